@@ -1,0 +1,2 @@
+# Allan-family sources of sn_analyzers (owned by the Allan work), relative to analyzers/.
+list(APPEND SN_ALLAN_SOURCES placeholder.cc)

@@ -1,0 +1,1 @@
+// Removed once the analyzers have sources of their own.

@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark targets); run with scripts/bench.sh.

@@ -1,0 +1,33 @@
+// A model SPEC names the terms to fit, joined by '+' (contract.md section 2):
+// quantization, white, bias_instability, gm (repeatable), random_walk, rate_ramp.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "lib/error.h"
+#include "lib/noise_model.h"
+
+namespace sn {
+
+struct ModelSpec {
+  bool quantization = false;
+  bool white = false;
+  bool bias_instability = false;
+  int gauss_markov_count = 0;
+  bool random_walk = false;
+  bool rate_ramp = false;
+
+  /// Number of free noise parameters (GM terms have two each).
+  [[nodiscard]] int ParameterCount() const;
+  /// Canonical text, terms in the order above: "white+gm+gm".
+  [[nodiscard]] std::string ToString() const;
+  /// The terms present in a model.
+  [[nodiscard]] static ModelSpec Of(const NoiseModel& model);
+  bool operator==(const ModelSpec&) const = default;
+};
+
+/// Parses "white+gm+random_walk"; a usage error names the unknown term.
+Expected<ModelSpec> ParseModelSpec(std::string_view text);
+
+}  // namespace sn

@@ -1,0 +1,3 @@
+# Tests of the analyzers layer, in two lists (Allan family; spectral).
+include(allan_tests.cmake)
+include(spectral_tests.cmake)

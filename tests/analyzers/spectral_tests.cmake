@@ -1,0 +1,1 @@
+# Spectral tests (Welch PSD, windows, FFT lines).
