@@ -20,7 +20,10 @@ endif()
 
 # Warnings as an INTERFACE target: applied to our code only, never to third-party headers.
 add_library(sn_warnings INTERFACE)
-target_compile_options(sn_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# -Wno-restrict: GCC 12 reports a false -Wrestrict on std::string concatenation at -O2/-O3
+# (GCC bug 105329); every other warning stays an error.
+target_compile_options(sn_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(SN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

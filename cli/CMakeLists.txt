@@ -1,6 +1,20 @@
 # The sensornoise executable: a thin front end, one file per subcommand.
+# sn_cli_support holds the file formats the commands share (YAML, JSON,
+# atomic writes) so tests can link them.
+add_library(sn_cli_support STATIC
+  atomic_file.cc
+  params_yaml.cc
+  model_json.cc
+  presets.cc
+)
+target_link_libraries(sn_cli_support PUBLIC sensornoise::core yaml-cpp nlohmann_json::nlohmann_json PRIVATE sn_warnings)
+
 add_executable(sensornoise
   main.cc
+  simulate_command.cc
+  info_command.cc
+  import_command.cc
 )
-target_link_libraries(sensornoise PRIVATE sensornoise::core sn_warnings fmt::fmt)
+target_compile_definitions(sensornoise PRIVATE SN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::core sn_warnings fmt::fmt)
 target_include_directories(sensornoise SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})

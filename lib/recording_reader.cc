@@ -1,0 +1,539 @@
+// Reading recordings (contract.md section 1) with the HDF5 C API.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "lib/hdf5_handle.h"
+#include "lib/recording.h"
+
+namespace sn {
+namespace hdf5 {
+void SilenceErrorPrinting() {
+  static std::once_flag once;
+  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+}  // namespace hdf5
+
+namespace {
+
+using hdf5::Handle;
+
+constexpr std::size_t kMaxAxes = 16;            // contract.md section 1
+constexpr hsize_t kBlockElements = 1u << 20;    // read block: 8 MiB of float64
+
+std::string Fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// --- attributes --------------------------------------------------------------
+
+bool HasAttribute(hid_t object, const char* name) { return H5Aexists(object, name) > 0; }
+
+std::optional<double> ReadNumericAttribute(hid_t object, const char* name) {
+  if (!HasAttribute(object, name)) return std::nullopt;
+  Handle attr = hdf5::Attribute(H5Aopen(object, name, H5P_DEFAULT));
+  if (!attr.valid()) return std::nullopt;
+  Handle type = hdf5::Datatype(H5Aget_type(attr.get()));
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) return std::nullopt;
+  Handle space = hdf5::Dataspace(H5Aget_space(attr.get()));
+  if (H5Sget_simple_extent_npoints(space.get()) < 1) return std::nullopt;
+  std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get())));
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()) < 0) return std::nullopt;
+  return values.front();
+}
+
+std::optional<std::string> ReadStringAttribute(hid_t object, const char* name) {
+  if (!HasAttribute(object, name)) return std::nullopt;
+  Handle attr = hdf5::Attribute(H5Aopen(object, name, H5P_DEFAULT));
+  if (!attr.valid()) return std::nullopt;
+  Handle type = hdf5::Datatype(H5Aget_type(attr.get()));
+  if (H5Tget_class(type.get()) != H5T_STRING) return std::nullopt;
+  Handle space = hdf5::Dataspace(H5Aget_space(attr.get()));
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) return std::nullopt;
+  if (H5Tis_variable_str(type.get()) > 0) {
+    Handle mem = hdf5::Datatype(H5Tcopy(H5T_C_S1));
+    H5Tset_size(mem.get(), H5T_VARIABLE);
+    H5Tset_cset(mem.get(), H5Tget_cset(type.get()));
+    char* value = nullptr;
+    if (H5Aread(attr.get(), mem.get(), &value) < 0 || value == nullptr) return std::nullopt;
+    std::string out(value);
+    H5free_memory(value);
+    return out;
+  }
+  const std::size_t size = H5Tget_size(type.get());
+  std::string out(size, '\0');
+  Handle mem = hdf5::Datatype(H5Tcopy(H5T_C_S1));
+  H5Tset_size(mem.get(), size);
+  if (H5Aread(attr.get(), mem.get(), out.data()) < 0) return std::nullopt;
+  out.resize(std::strlen(out.c_str()));  // fixed-length strings may be NUL padded
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+std::vector<std::string> SplitAxes(const std::string& text) {
+  std::vector<std::string> out;
+  std::string current;
+  for (char c : text) {
+    if (c == ',') {
+      out.push_back(current);
+      current.clear();
+    } else if (c != ' ') {
+      current += c;
+    }
+  }
+  out.push_back(current);
+  return out;
+}
+
+std::string ParentPath(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == 0 || slash == std::string::npos ? "/" : path.substr(0, slash);
+}
+
+std::string TypeName(hid_t type) {
+  const H5T_class_t cls = H5Tget_class(type);
+  const std::size_t size = H5Tget_size(type);
+  if (cls == H5T_FLOAT) return size == 4 ? "float32" : size == 8 ? "float64" : "float" + std::to_string(8 * size);
+  if (cls == H5T_INTEGER) {
+    const bool is_signed = H5Tget_sign(type) == H5T_SGN_2;
+    return std::string(is_signed ? "int" : "uint") + std::to_string(8 * size);
+  }
+  if (cls == H5T_STRING) return "string";
+  if (cls == H5T_COMPOUND) return "compound";
+  return "non-numeric";
+}
+
+// --- discovery ----------------------------------------------------------------
+
+struct Visit {
+  std::vector<std::string> datasets;
+};
+
+herr_t CollectDataset(hid_t, const char* name, const H5O_info_t* info, void* data) {
+  if (info->type == H5O_TYPE_DATASET) static_cast<Visit*>(data)->datasets.push_back(std::string("/") + name);
+  return 0;
+}
+
+bool Exists(hid_t file, const std::string& path) {
+  // H5Lexists needs every intermediate link to exist; walk the components.
+  std::string partial;
+  std::size_t start = 1;
+  while (start <= path.size()) {
+    const std::size_t end = std::min(path.find('/', start), path.size());
+    partial.push_back('/');
+    partial.append(path, start, end - start);
+    if (H5Lexists(file, partial.c_str(), H5P_DEFAULT) <= 0) return false;
+    start = end + 1;
+  }
+  return !partial.empty();
+}
+
+// --- time dataset -------------------------------------------------------------
+
+Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path, long long samples,
+                                       const std::string& where) {
+  TimestampQuality q;
+  q.present = true;
+  q.path = time_path;
+  Handle ds = hdf5::Dataset(H5Dopen2(file, time_path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) return InputError(where + ": cannot open time dataset " + time_path);
+  Handle space = hdf5::Dataspace(H5Dget_space(ds.get()));
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  const long long n = rank == 1 ? static_cast<long long>(dims[0])
+                                : rank == 2 && (dims[0] == 1 || dims[1] == 1)
+                                      ? static_cast<long long>(dims[0] * dims[1])
+                                      : -1;
+  Handle type = hdf5::Datatype(H5Dget_type(ds.get()));
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (n < 0 || (cls != H5T_FLOAT && cls != H5T_INTEGER))
+    return InputError(where + ": time dataset " + time_path + " must be a numeric vector");
+  if (n != samples)
+    return InputError(where + ": time dataset " + time_path + " has " + std::to_string(n) +
+                      " samples, the signal " + std::to_string(samples));
+  if (n < 2) return q;
+  // Stream the time stamps block by block; keep a thinned copy of the steps for the median.
+  std::vector<double> block;
+  std::vector<double> thinned;
+  const long long thin = std::max<long long>(1, n / 1000000);
+  double previous = 0.0;
+  bool have_previous = false;
+  double max_step = -INFINITY;
+  for (long long start = 0; start < n; start += static_cast<long long>(kBlockElements)) {
+    const hsize_t count = std::min<hsize_t>(kBlockElements, static_cast<hsize_t>(n - start));
+    block.resize(count);
+    Handle file_space = hdf5::Dataspace(H5Dget_space(ds.get()));
+    hsize_t offs[2] = {0, 0}, cnt[2] = {1, 1};
+    if (rank == 1) {
+      offs[0] = static_cast<hsize_t>(start);
+      cnt[0] = count;
+    } else if (dims[0] == 1) {
+      offs[1] = static_cast<hsize_t>(start);
+      cnt[1] = count;
+    } else {
+      offs[0] = static_cast<hsize_t>(start);
+      cnt[0] = count;
+    }
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs, nullptr, cnt, nullptr);
+    Handle mem_space = hdf5::Dataspace(H5Screate_simple(1, &count, nullptr));
+    if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, block.data()) < 0)
+      return InputError(where + ": cannot read time dataset " + time_path + " (corrupted file?)");
+    for (hsize_t i = 0; i < count; ++i) {
+      const double t = block[i];
+      const long long index = start + static_cast<long long>(i);
+      if (!std::isfinite(t))
+        return InputError(where + ": time dataset " + time_path + " has a non-finite value at index " +
+                          std::to_string(index));
+      if (have_previous) {
+        const double dt = t - previous;
+        if (dt == 0.0) {
+          if (q.duplicates++ == 0) q.first_duplicate = index;
+        } else if (dt < 0.0) {
+          if (q.out_of_order++ == 0) q.first_out_of_order = index;
+        } else if (index % thin == 0) {
+          thinned.push_back(dt);
+        }
+        max_step = std::max(max_step, dt);
+      }
+      previous = t;
+      have_previous = true;
+    }
+  }
+  if (thinned.empty()) return q;
+  std::nth_element(thinned.begin(), thinned.begin() + thinned.size() / 2, thinned.end());
+  q.nominal_period_s = thinned[thinned.size() / 2];
+  q.max_step_s = max_step;
+  // Gaps and jitter are relative to the median step, known only now: a second
+  // streaming pass counts them exactly.
+  have_previous = false;
+  double jitter_sum = 0.0;
+  long long jitter_count = 0;
+  for (long long start = 0; start < n; start += static_cast<long long>(kBlockElements)) {
+    const hsize_t count = std::min<hsize_t>(kBlockElements, static_cast<hsize_t>(n - start));
+    block.resize(count);
+    Handle file_space = hdf5::Dataspace(H5Dget_space(ds.get()));
+    hsize_t offs[2] = {0, 0}, cnt[2] = {1, 1};
+    if (rank == 1 || dims[0] != 1) {
+      offs[0] = static_cast<hsize_t>(start);
+      cnt[0] = count;
+    } else {
+      offs[1] = static_cast<hsize_t>(start);
+      cnt[1] = count;
+    }
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs, nullptr, cnt, nullptr);
+    Handle mem_space = hdf5::Dataspace(H5Screate_simple(1, &count, nullptr));
+    if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, block.data()) < 0)
+      return InputError(where + ": cannot read time dataset " + time_path);
+    for (hsize_t i = 0; i < count; ++i) {
+      const long long index = start + static_cast<long long>(i);
+      if (have_previous) {
+        const double dt = block[i] - previous;
+        if (dt > 1.5 * q.nominal_period_s) {
+          if (q.gaps++ == 0) q.first_gap = index;
+        } else if (dt > 0.0) {
+          const double d = dt - q.nominal_period_s;
+          jitter_sum += d * d;
+          ++jitter_count;
+        }
+      }
+      previous = block[i];
+      have_previous = true;
+    }
+  }
+  q.jitter_rms_s = jitter_count > 0 ? std::sqrt(jitter_sum / static_cast<double>(jitter_count)) : 0.0;
+  return q;
+}
+
+// --- one signal ------------------------------------------------------------------
+
+Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, const std::string& path,
+                                   const RecordingOptions& options) {
+  const std::string where = file_path + ": " + path;
+  SignalInfo info;
+  info.path = path;
+  info.name = path.substr(path.rfind('/') + 1);
+  Handle ds = hdf5::Dataset(H5Dopen2(file, path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) return InputError(where + ": cannot open dataset (corrupted file?)");
+  Handle type = hdf5::Datatype(H5Dget_type(ds.get()));
+  info.element_type = TypeName(type.get());
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER)
+    return InputError(where + ": dataset of " + info.element_type + " values; expected float or integer samples");
+  info.is_integer = cls == H5T_INTEGER;
+  Handle space = hdf5::Dataspace(H5Dget_space(ds.get()));
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 2)
+    return InputError(where + ": dataset has rank " + std::to_string(rank) + ", expected (N), (N,k) or (k,N)");
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  info.shape.assign(dims, dims + rank);
+  std::size_t k = 1;
+  if (rank == 1) {
+    info.samples = static_cast<long long>(dims[0]);
+  } else {
+    const auto layout = ReadStringAttribute(ds.get(), "layout");
+    info.axes_first = (layout && *layout == "axes_first") || (dims[0] <= kMaxAxes && dims[1] > dims[0]);
+    k = info.axes_first ? dims[0] : dims[1];
+    info.samples = static_cast<long long>(info.axes_first ? dims[1] : dims[0]);
+    if (k > kMaxAxes)
+      return InputError(where + ": dataset has " + std::to_string(k) + " axes; at most 16 are supported");
+  }
+  if (info.samples == 0 || k == 0) return InputError(where + ": dataset has zero samples");
+
+  // Integer counts need their scale (contract.md section 1).
+  if (info.is_integer) {
+    const auto scale = ReadNumericAttribute(ds.get(), "scale_factor");
+    if (!scale) return InputError(where + ": integer dataset without a scale_factor attribute");
+    if (!std::isfinite(*scale) || *scale == 0.0)
+      return InputError(where + ": scale_factor = " + Fmt(*scale) + "; required finite and non-zero");
+    info.scale_factor = *scale;
+    info.offset = ReadNumericAttribute(ds.get(), "offset").value_or(0.0);
+  } else {
+    // Floats may carry them too; apply when present.
+    info.scale_factor = ReadNumericAttribute(ds.get(), "scale_factor").value_or(1.0);
+    info.offset = ReadNumericAttribute(ds.get(), "offset").value_or(0.0);
+  }
+
+  // Axis names.
+  if (const auto axes = ReadStringAttribute(ds.get(), "axes")) {
+    info.axes = SplitAxes(*axes);
+    if (info.axes.size() != k)
+      return InputError(where + ": attribute axes = \"" + *axes + "\" names " + std::to_string(info.axes.size()) +
+                        " axes, the dataset has " + std::to_string(k));
+  } else {
+    static const char* kDefault[] = {"x", "y", "z"};
+    for (std::size_t i = 0; i < k; ++i)
+      info.axes.push_back(i < 3 ? kDefault[i] : "a" + std::to_string(i));
+    if (rank == 1) info.axes = {"x"};
+  }
+  info.units = ReadStringAttribute(ds.get(), "units").value_or("");
+
+  // Storage.
+  Handle plist = hdf5::Plist(H5Dget_create_plist(ds.get()));
+  const H5D_layout_t layout = H5Pget_layout(plist.get());
+  info.storage = layout == H5D_CHUNKED ? "chunked" : layout == H5D_COMPACT ? "compact" : "contiguous";
+  const int filters = H5Pget_nfilters(plist.get());
+  for (int i = 0; i < filters; ++i) {
+    unsigned flags = 0, cd[8];
+    std::size_t ncd = 8;
+    char name[64] = {0};
+    const H5Z_filter_t f = H5Pget_filter2(plist.get(), static_cast<unsigned>(i), &flags, &ncd, cd, sizeof name, name, nullptr);
+    if (f == H5Z_FILTER_DEFLATE) {
+      info.storage += ", deflate level " + std::to_string(ncd > 0 ? cd[0] : 0);
+      info.compressed = true;
+    } else if (f == H5Z_FILTER_SHUFFLE) {
+      info.storage += ", shuffle";
+    } else {
+      info.storage += std::string(", filter ") + name;
+      info.compressed = true;
+    }
+  }
+
+  // Sample rate: dataset, parent group, root attribute; then a sibling `time`; then --rate.
+  const std::string parent = ParentPath(path);
+  std::optional<double> rate = ReadNumericAttribute(ds.get(), "sample_rate_hz");
+  if (rate) info.rate_source = "attribute sample_rate_hz of " + path;
+  if (!rate) {
+    Handle group = hdf5::Object(H5Oopen(file, parent.c_str(), H5P_DEFAULT));
+    if (group.valid()) rate = ReadNumericAttribute(group.get(), "sample_rate_hz");
+    if (rate) info.rate_source = "attribute sample_rate_hz of " + parent;
+  }
+  if (!rate && parent != "/") {
+    Handle root = hdf5::Object(H5Oopen(file, "/", H5P_DEFAULT));
+    rate = ReadNumericAttribute(root.get(), "sample_rate_hz");
+    if (rate) info.rate_source = "attribute sample_rate_hz of /";
+  }
+  const std::string time_path = (parent == "/" ? "" : parent) + "/time";
+  if (time_path != path && Exists(file, time_path)) {
+    auto quality = AnalyseTime(file, time_path, info.samples, file_path);
+    if (!quality) return std::unexpected(quality.error());
+    info.time = *quality;
+    if (!rate && info.time.nominal_period_s > 0.0) {
+      rate = 1.0 / info.time.nominal_period_s;
+      info.rate_source = "median step of " + time_path;
+    }
+  }
+  if (!rate && options.rate_hz) {
+    rate = *options.rate_hz;
+    info.rate_source = "--rate";
+  }
+  if (!rate) return InputError(where + ": no sample rate (no sample_rate_hz attribute, no time dataset, no --rate)");
+  if (!std::isfinite(*rate) || *rate <= 0.0)
+    return InputError(where + ": sample rate " + Fmt(*rate) + " Hz from " + info.rate_source + "; required > 0");
+  info.sample_rate_hz = *rate;
+  return info;
+}
+
+// Checks that depend on the options (so that `info` can still show the facts).
+Status CheckTimeQuality(const SignalInfo& s, const std::string& file_path, bool allow_gaps) {
+  const TimestampQuality& q = s.time;
+  if (!q.present) return {};
+  const std::string where = file_path + ": " + q.path;
+  if (q.out_of_order > 0)
+    return InputError(where + " is not increasing: " + std::to_string(q.out_of_order) +
+                      " out-of-order samples, first at index " + std::to_string(q.first_out_of_order));
+  if (q.duplicates > 0)
+    return InputError(where + " is not strictly increasing: " + std::to_string(q.duplicates) +
+                      " duplicate time stamps, first at index " + std::to_string(q.first_duplicate));
+  if (q.gaps > 0 && !allow_gaps)
+    return InputError(where + " has " + std::to_string(q.gaps) + " gaps longer than 1.5 sample periods, first at index " +
+                      std::to_string(q.first_gap) + " (use --allow-gaps to analyse anyway)");
+  return {};
+}
+
+}  // namespace
+
+Status CheckTimestamps(const RecordingInfo& recording, bool allow_gaps) {
+  for (const SignalInfo& s : recording.signals)
+    if (auto ok = CheckTimeQuality(s, recording.path, allow_gaps); !ok) return ok;
+  return {};
+}
+
+Expected<RecordingInfo> InspectRecording(const std::string& path, const RecordingOptions& options) {
+  hdf5::SilenceErrorPrinting();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return InputError(path + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) return InputError(path + ": is a directory, not an HDF5 file");
+  RecordingInfo rec;
+  rec.path = path;
+  rec.file_size_bytes = std::filesystem::file_size(path, ec);
+  if (H5Fis_hdf5(path.c_str()) <= 0) return InputError(path + ": not an HDF5 file");
+  Handle file = hdf5::File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid()) return InputError(path + ": cannot open as HDF5 (truncated or corrupted file)");
+
+  std::vector<std::string> selected;
+  if (!options.datasets.empty()) {
+    for (std::string d : options.datasets) {
+      if (d.empty() || d[0] != '/') d = "/" + d;
+      if (!Exists(file.get(), d)) return InputError(path + ": no dataset " + d);
+      H5O_info_t oinfo;
+      if (H5Oget_info_by_name2(file.get(), d.c_str(), &oinfo, H5O_INFO_BASIC, H5P_DEFAULT) < 0 ||
+          oinfo.type != H5O_TYPE_DATASET)
+        return InputError(path + ": " + d + " is not a dataset");
+      selected.push_back(d);
+    }
+  } else {
+    for (const char* d : {"/gyro", "/accel"})
+      if (Exists(file.get(), d)) selected.emplace_back(d);
+    if (selected.empty()) {
+      Visit visit;
+      if (H5Ovisit2(file.get(), H5_INDEX_NAME, H5_ITER_INC, CollectDataset, &visit, H5O_INFO_BASIC) < 0)
+        return InputError(path + ": cannot list the datasets (corrupted file?)");
+      for (const std::string& d : visit.datasets) {
+        if (d.rfind("/truth/", 0) == 0) continue;  // simulator truth is not a signal
+        Handle ds = hdf5::Dataset(H5Dopen2(file.get(), d.c_str(), H5P_DEFAULT));
+        if (!ds.valid() || !HasAttribute(ds.get(), "units")) continue;
+        Handle type = hdf5::Datatype(H5Dget_type(ds.get()));
+        const H5T_class_t cls = H5Tget_class(type.get());
+        if (cls == H5T_FLOAT || cls == H5T_INTEGER) selected.push_back(d);
+      }
+    }
+    if (selected.empty())
+      return InputError(path + ": no signal found (no /gyro or /accel, and no numeric dataset with a units attribute); "
+                        "use --dataset PATH");
+  }
+  for (const std::string& d : selected) {
+    auto signal = InspectSignal(file.get(), path, d, options);
+    if (!signal) return std::unexpected(signal.error());
+    rec.signals.push_back(std::move(*signal));
+  }
+  if (options.check_timestamps)
+    if (auto ok = CheckTimestamps(rec, options.allow_gaps); !ok) return std::unexpected(ok.error());
+  return rec;
+}
+
+Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis,
+                                 SampleBuffer& out) {
+  hdf5::SilenceErrorPrinting();
+  const std::string where = recording.path + ": " + signal.path + " axis " +
+                            (axis >= 0 && axis < signal.axis_count() ? signal.axes[axis] : std::to_string(axis));
+  if (axis < 0 || axis >= signal.axis_count()) return InputError(where + ": no such axis");
+  Handle file = hdf5::File(H5Fopen(recording.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid()) return InputError(recording.path + ": cannot open as HDF5 (truncated or corrupted file)");
+  Handle ds = hdf5::Dataset(H5Dopen2(file.get(), signal.path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) return InputError(where + ": cannot open dataset");
+  const auto n = static_cast<hsize_t>(signal.samples);
+  out.Resize(static_cast<std::size_t>(n));
+  const std::size_t k = static_cast<std::size_t>(signal.axis_count());
+  const int rank = static_cast<int>(signal.shape.size());
+  std::vector<double> interleaved;
+  Handle file_space = hdf5::Dataspace(H5Dget_space(ds.get()));
+  // Rows per block: whole rows of (N,k) data so that reads are contiguous; the
+  // wanted column is then gathered from the small block buffer.
+  const hsize_t rows_per_block = (rank == 2 && !signal.axes_first) ? std::max<hsize_t>(1, kBlockElements / k) : kBlockElements;
+  for (hsize_t start = 0; start < n; start += rows_per_block) {
+    const hsize_t count = std::min(rows_per_block, n - start);
+    hsize_t offs[2] = {0, 0}, cnt[2] = {0, 0};
+    double* target = out.data() + start;
+    hsize_t mem_count = count;
+    if (rank == 1) {
+      offs[0] = start;
+      cnt[0] = count;
+    } else if (signal.axes_first) {
+      offs[0] = static_cast<hsize_t>(axis);
+      offs[1] = start;
+      cnt[0] = 1;
+      cnt[1] = count;
+    } else {
+      offs[0] = start;
+      cnt[0] = count;
+      cnt[1] = k;
+      mem_count = count * k;
+      if (k > 1) {
+        interleaved.resize(static_cast<std::size_t>(mem_count));
+        target = interleaved.data();
+      }
+    }
+    if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs, nullptr, cnt, nullptr) < 0)
+      return InputError(where + ": bad selection");
+    Handle mem_space = hdf5::Dataspace(H5Screate_simple(1, &mem_count, nullptr));
+    if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, target) < 0)
+      return InputError(where + ": read failed at sample " + std::to_string(start) + " (truncated or corrupted file)");
+    if (target != out.data() + start) {
+      double* dst = out.data() + start;
+      for (hsize_t i = 0; i < count; ++i) dst[i] = interleaved[i * k + static_cast<std::size_t>(axis)];
+    }
+  }
+  SampleScan scan;
+  double* v = out.data();
+  const double scale = signal.scale_factor, offset = signal.offset;
+  const bool convert = scale != 1.0 || offset != 0.0;
+  long long nonfinite = 0;
+  for (hsize_t i = 0; i < n; ++i) {
+    if (convert) v[i] = offset + scale * v[i];
+    nonfinite += !std::isfinite(v[i]);
+  }
+  if (nonfinite > 0) {
+    for (hsize_t i = 0; i < n; ++i) {
+      if (std::isnan(v[i])) {
+        if (scan.nan_count++ == 0) scan.first_nan = static_cast<long long>(i);
+      } else if (std::isinf(v[i])) {
+        if (scan.inf_count++ == 0) scan.first_inf = static_cast<long long>(i);
+      }
+    }
+  }
+  return scan;
+}
+
+Status ReadFiniteChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis, SampleBuffer& out) {
+  auto scan = ReadChannel(recording, signal, axis, out);
+  if (!scan) return std::unexpected(scan.error());
+  if (scan->AllFinite()) return {};
+  std::string what;
+  if (scan->nan_count > 0)
+    what = std::to_string(scan->nan_count) + " NaN samples, first at index " + std::to_string(scan->first_nan);
+  if (scan->inf_count > 0)
+    what += (what.empty() ? "" : "; ") + std::to_string(scan->inf_count) + " Inf samples, first at index " +
+            std::to_string(scan->first_inf);
+  return InputError(recording.path + ": " + signal.path + " axis " + signal.axes[axis] + ": " + what);
+}
+
+}  // namespace sn

@@ -1,0 +1,165 @@
+#include "lib/recording_writer.h"
+
+#include <unistd.h>
+
+#include <array>
+#include <filesystem>
+#include <random>
+
+#include "lib/hdf5_handle.h"
+
+namespace sn {
+
+namespace {
+constexpr hsize_t kChunkRows = 1u << 16;  // 64 Ki rows per chunk: large sequential I/O
+
+std::string TempNameFor(const std::filesystem::path& target) {
+  std::random_device rd;
+  const auto tag = std::to_string(static_cast<unsigned long>(getpid())) + "-" + std::to_string(rd() % 1000000);
+  return (target.parent_path() / ("." + target.filename().string() + ".tmp-" + tag)).string();
+}
+}  // namespace
+
+struct RecordingWriter::State {
+  std::string target;
+  std::string temp;
+  hdf5::Handle file;
+  struct Signal {
+    hdf5::Handle dataset;
+    std::size_t axes = 1;
+    long long rows = 0;
+    bool as_vector = false;
+  };
+  std::vector<Signal> signals;
+  bool committed = false;
+  ~State() {
+    signals.clear();
+    file.Reset();
+    if (!committed && !temp.empty()) {
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+    }
+  }
+};
+
+RecordingWriter::RecordingWriter(std::unique_ptr<State> state) : state_(std::move(state)) {}
+RecordingWriter::RecordingWriter(RecordingWriter&&) noexcept = default;
+RecordingWriter& RecordingWriter::operator=(RecordingWriter&&) noexcept = default;
+RecordingWriter::~RecordingWriter() = default;
+
+Expected<RecordingWriter> RecordingWriter::Create(const std::string& path, bool overwrite) {
+  hdf5::SilenceErrorPrinting();
+  std::error_code ec;
+  const std::filesystem::path target(path);
+  if (std::filesystem::exists(target, ec) && !overwrite)
+    return InputError(path + ": exists; not overwritten (use --force to replace it)");
+  const auto folder = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  if (!std::filesystem::is_directory(folder, ec)) return InputError(path + ": folder " + folder.string() + " does not exist");
+  auto state = std::make_unique<State>();
+  state->target = path;
+  state->temp = TempNameFor(target);
+  state->file = hdf5::File(H5Fcreate(state->temp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT));
+  if (!state->file.valid()) return InputError(path + ": cannot create a file in " + folder.string());
+  return RecordingWriter(std::move(state));
+}
+
+namespace {
+Expected<hdf5::Handle> OpenObject(hid_t file, const std::string& path) {
+  hdf5::Handle obj = hdf5::Object(H5Oopen(file, path.c_str(), H5P_DEFAULT));
+  if (!obj.valid()) return InputError("cannot open " + path + " to set an attribute");
+  return obj;
+}
+}  // namespace
+
+Status RecordingWriter::SetAttribute(const std::string& object_path, const std::string& name, double value) {
+  auto obj = OpenObject(state_->file.get(), object_path);
+  if (!obj) return std::unexpected(obj.error());
+  hdf5::Handle space = hdf5::Dataspace(H5Screate(H5S_SCALAR));
+  hdf5::Handle attr = hdf5::Attribute(H5Acreate2(obj->get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0)
+    return InputError(state_->target + ": cannot write attribute " + name + " of " + object_path);
+  return {};
+}
+
+Status RecordingWriter::SetAttribute(const std::string& object_path, const std::string& name, const std::string& value) {
+  auto obj = OpenObject(state_->file.get(), object_path);
+  if (!obj) return std::unexpected(obj.error());
+  hdf5::Handle type = hdf5::Datatype(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  hdf5::Handle space = hdf5::Dataspace(H5Screate(H5S_SCALAR));
+  hdf5::Handle attr = hdf5::Attribute(H5Acreate2(obj->get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  const char* text = value.c_str();
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), &text) < 0)
+    return InputError(state_->target + ": cannot write attribute " + name + " of " + object_path);
+  return {};
+}
+
+Expected<int> RecordingWriter::AddSignal(const std::string& dataset_path, long long rows,
+                                         const std::vector<std::string>& axes, const std::string& units,
+                                         bool as_vector) {
+  if (axes.empty()) return InputError(dataset_path + ": a signal needs axes");
+  State::Signal signal;
+  signal.axes = axes.size();
+  signal.rows = rows;
+  signal.as_vector = as_vector && axes.size() == 1;
+  const int rank = signal.as_vector ? 1 : 2;
+  // rows <= 0: length unknown (streamed import); the dataset grows with each write.
+  const bool extendible = rows <= 0;
+  signal.rows = extendible ? -1 : rows;
+  const std::array<hsize_t, 2> dims{extendible ? 0 : static_cast<hsize_t>(rows), signal.axes};
+  const std::array<hsize_t, 2> max_dims{extendible ? H5S_UNLIMITED : dims[0], signal.axes};
+  const std::array<hsize_t, 2> chunk{extendible ? kChunkRows : std::min<hsize_t>(kChunkRows, dims[0]), signal.axes};
+  hdf5::Handle space = hdf5::Dataspace(H5Screate_simple(rank, dims.data(), max_dims.data()));
+  hdf5::Handle dcpl = hdf5::Plist(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_chunk(dcpl.get(), rank, chunk.data());
+  hdf5::Handle lcpl = hdf5::Plist(H5Pcreate(H5P_LINK_CREATE));
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  signal.dataset = hdf5::Dataset(H5Dcreate2(state_->file.get(), dataset_path.c_str(), H5T_IEEE_F64LE, space.get(),
+                                            lcpl.get(), dcpl.get(), H5P_DEFAULT));
+  if (!signal.dataset.valid()) return InputError(state_->target + ": cannot create dataset " + dataset_path);
+  state_->signals.push_back(std::move(signal));
+  if (!units.empty())
+    if (auto ok = SetAttribute(dataset_path, "units", units); !ok) return std::unexpected(ok.error());
+  std::string axes_text;
+  for (const auto& a : axes) axes_text += (axes_text.empty() ? "" : ",") + a;
+  if (auto ok = SetAttribute(dataset_path, "axes", axes_text); !ok) return std::unexpected(ok.error());
+  return static_cast<int>(state_->signals.size() - 1);
+}
+
+Status RecordingWriter::WriteRows(int index, long long first_row, std::span<const double> values) {
+  State::Signal& s = state_->signals.at(static_cast<std::size_t>(index));
+  const hsize_t rows = values.size() / s.axes;
+  if (rows == 0) return {};
+  const long long end_row = first_row + static_cast<long long>(rows);
+  if (first_row < 0 || (s.rows >= 0 && end_row > s.rows)) return InputError(state_->target + ": write beyond the dataset");
+  if (s.rows < 0) {
+    const std::array<hsize_t, 2> extent{static_cast<hsize_t>(end_row), s.axes};
+    hdf5::Handle current = hdf5::Dataspace(H5Dget_space(s.dataset.get()));
+    hsize_t now[2] = {0, 0};
+    H5Sget_simple_extent_dims(current.get(), now, nullptr);
+    if (now[0] < extent[0] && H5Dset_extent(s.dataset.get(), extent.data()) < 0)
+      return InputError(state_->target + ": cannot extend the dataset");
+  }
+  hdf5::Handle file_space = hdf5::Dataspace(H5Dget_space(s.dataset.get()));
+  const std::array<hsize_t, 2> offs{static_cast<hsize_t>(first_row), 0};
+  const std::array<hsize_t, 2> cnt{rows, s.axes};
+  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs.data(), nullptr, cnt.data(), nullptr);
+  hdf5::Handle mem_space = hdf5::Dataspace(H5Screate_simple(s.as_vector ? 1 : 2, cnt.data(), nullptr));
+  if (H5Dwrite(s.dataset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, values.data()) < 0)
+    return InputError(state_->target + ": write failed (disk full?)");
+  return {};
+}
+
+Status RecordingWriter::Commit() {
+  state_->signals.clear();
+  if (H5Fflush(state_->file.get(), H5F_SCOPE_GLOBAL) < 0) return InputError(state_->target + ": flush failed (disk full?)");
+  state_->file.Reset();
+  std::error_code ec;
+  std::filesystem::rename(state_->temp, state_->target, ec);
+  if (ec) return InputError(state_->target + ": cannot rename the finished file into place: " + ec.message());
+  state_->committed = true;
+  return {};
+}
+
+}  // namespace sn

@@ -1,0 +1,32 @@
+// Each subcommand lives in its own file and registers itself on the CLI11 app:
+// it parses flags into an options struct, calls the libraries, writes the
+// result and returns a Status; main() maps the error to the exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lib/error.h"
+
+namespace sn::cli {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<Status()> run;
+};
+
+/// Flags every command shares.
+struct CommonFlags {
+  bool quiet = false;  ///< --quiet: no progress on stderr
+};
+
+void RegisterSimulateCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterInfoCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterImportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+
+/// The program's version string (from CMake).
+const char* Version();
+
+}  // namespace sn::cli

@@ -1,0 +1,18 @@
+// The noise model in JSON (contract.md section 3 schema, as `noise_model` in
+// results.json and the /truth `model` attribute of simulated files).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/params_yaml.h"
+#include "lib/noise_model.h"
+
+namespace sn::cli {
+
+nlohmann::json NoiseModelToJson(const NoiseModel& model);
+/// {"sample_rate_hz": .., "channels": {"gyro/x": {"units": .., terms...}}}
+nlohmann::json ModelFileToJson(const ModelFile& file);
+
+}  // namespace sn::cli

@@ -1,0 +1,35 @@
+// params.yaml and model files (contract.md section 3): per channel noise model in
+// the signal's own units. The same schema serves `simulate --model`, `fit -o`,
+// `validate --params` and `export`.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/error.h"
+#include "lib/noise_model.h"
+
+namespace sn::cli {
+
+struct ChannelModel {
+  std::string name;   ///< "gyro/x"
+  std::string units;  ///< "rad/s"
+  NoiseModel model;
+};
+
+struct ModelFile {
+  std::optional<double> sample_rate_hz;  ///< recording.sample_rate_hz (or top-level sample_rate_hz)
+  std::string recording_path;
+  long long samples = 0;
+  std::vector<ChannelModel> channels;    ///< in file order
+};
+
+/// Reads a model / params file. Errors name the file, the channel and the key.
+/// The `kalman` block, if any, is ignored: it is recomputed from the terms.
+Expected<ModelFile> ReadModelFile(const std::string& path);
+
+/// Parses the same schema from text (`source` names it in errors).
+Expected<ModelFile> ParseModelYaml(const std::string& text, const std::string& source);
+
+}  // namespace sn::cli

@@ -1,0 +1,54 @@
+// The report's unit presentation: SI unit strings of each noise parameter
+// derived from the signal's units, and the conventional datasheet figures
+// (IEEE Std 952-1997 Annex C; deg/sqrt(h), deg/h, deg/h/sqrt(h) for gyros;
+// m/s/sqrt(h), ug, ug/sqrt(Hz) for accelerometers). Conversion constants come
+// from lib/units.h only.
+//
+// Convention stated in every report: the white-noise coefficient N is the sqrt
+// of the TWO-sided PSD (AV = N^2 / tau, noise-models.md section 2); the
+// one-sided PSD level is 2 N^2.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sn::report {
+
+enum class SensorKind { kAngularRate, kAcceleration, kOther };
+
+/// The signal's stored unit and its factor to SI (rad/s or m/s^2).
+struct UnitFamily {
+  SensorKind kind = SensorKind::kOther;
+  double to_si = 1.0;  ///< value [stored unit] * to_si = value [rad/s or m/s^2]
+};
+
+/// Recognises rad/s, mrad/s, deg/s, deg/h, m/s^2 (m/s2, m/s²), g, mg, ug; others are kOther.
+UnitFamily ClassifyUnits(std::string_view units);
+
+/// What a noise-model parameter measures, which fixes its units.
+enum class ParameterKind {
+  kWhite,         ///< N [u/sqrt(Hz)]
+  kRate,          ///< B, GM sigma, bias [u]
+  kRandomWalk,    ///< K [u/sqrt(s)]
+  kQuantization,  ///< Q [u*s]
+  kRamp,          ///< R [u/s]
+  kTime,          ///< T [s]
+};
+
+/// The parameter's unit in the signal's own units, e.g. "rad/s/√Hz".
+std::string SiUnit(ParameterKind kind, std::string_view units);
+
+/// One conventional rendering of a value: the scale to multiply by and its unit.
+struct Conventional {
+  double scale = 1.0;  ///< value [stored] * scale = value [unit]
+  std::string unit;
+};
+
+/// The conventional figures of a parameter (possibly several, e.g. a white
+/// accelerometer density as m/s/√h and µg/√Hz); empty when the unit is unknown
+/// or the parameter has no conventional form (times).
+std::vector<Conventional> ConventionalUnits(ParameterKind kind, const UnitFamily& family);
+
+}  // namespace sn::report
