@@ -1,5 +1,11 @@
 # sensornoise::fitters — initial guess, Ceres cost functors, curve fits,
 # covariance, model selection (Ceres only here).
-add_library(sn_fitters INTERFACE)
+add_library(sn_fitters
+  parameter_layout.cc
+  model_edf.cc
+  allan_fit.cc
+)
 add_library(sensornoise::fitters ALIAS sn_fitters)
-target_link_libraries(sn_fitters INTERFACE sensornoise::analyzers Ceres::ceres)
+target_link_libraries(sn_fitters
+  PUBLIC sensornoise::analyzers Ceres::ceres
+  PRIVATE sn_warnings)

@@ -2,5 +2,4 @@
 # (registered here rather than in tests/lib so the fitter work owns them).
 sn_add_test(noise_theory_test
   SOURCES ${PROJECT_SOURCE_DIR}/tests/lib/noise_theory_test.cc
-  LIBS Eigen3::Eigen)
-target_include_directories(noise_theory_test PRIVATE ${PROJECT_SOURCE_DIR})
+  LIBS sensornoise::core)

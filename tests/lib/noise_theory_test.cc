@@ -197,5 +197,101 @@ TEST(NoiseTheory, ModelAllanVarianceSumsTheTerms) {
   EXPECT_DOUBLE_EQ(ModelAllanVariance(model, 500, tau0), expected);
 }
 
+
+// ---------------------------------------------------------------------------
+// Against the simulator: OADEV of a simulated record vs the closed form.
+// ---------------------------------------------------------------------------
+
+std::vector<double> Simulate(const NoiseModel& model, long long n, double rate_hz, std::uint64_t seed) {
+  SimulatorOptions options;
+  options.sample_rate_hz = rate_hz;
+  options.seed = seed;
+  auto sim = ChannelSimulator::Create(model, options);
+  EXPECT_TRUE(sim.has_value()) << (sim ? "" : sim.error().message);
+  std::vector<double> y(static_cast<std::size_t>(n));
+  if (sim) sim->Generate(y);
+  return y;
+}
+
+// Relative sd of an AV estimate is sqrt(2/edf) (noise-models.md section 4); 4 sd
+// keeps the chance of a false failure over all points of this file below 1e-3.
+// `edf` is the smallest power-law EDF the term can have at m (conservative).
+void ExpectWithinChiSquareBand(double estimate, double theory, double edf, double systematic = 0.0) {
+  EXPECT_NEAR(estimate / theory, 1.0, 4.0 * std::sqrt(2.0 / edf) + systematic)
+      << "estimate " << estimate << " theory " << theory << " edf " << edf;
+}
+
+double RandomWalkEdf(long long n, long long m) {  // NIST SP 1065 Table 5, RW FM
+  const double N = n + 1.0, md = static_cast<double>(m);
+  return (N - 2.0) / md * ((N - 1.0) * (N - 1.0) - 3.0 * md * (N - 1.0) + 4.0 * md * md) / ((N - 3.0) * (N - 3.0));
+}
+
+constexpr long long kSimSamples = 1 << 18;
+constexpr double kRate = 100.0, kTau0 = 1.0 / kRate;
+const std::vector<long long> kFactors = {1, 4, 16, 64, 256, 1024};
+
+TEST(NoiseTheorySimulated, WhiteQuantizationAndRampMatchTheClosedForms) {
+  NoiseModel white;
+  white.white = Parameter{0.01};
+  NoiseModel quant;
+  quant.quantization = Parameter{1e-4};
+  NoiseModel ramp;
+  ramp.rate_ramp = Parameter{2e-3};
+  const auto yw = Simulate(white, kSimSamples, kRate, 11);
+  const auto yq = Simulate(quant, kSimSamples, kRate, 12);
+  const auto yr = Simulate(ramp, kSimSamples, kRate, 13);
+  const auto cw = sn::testing::CumulativeSum(yw), cq = sn::testing::CumulativeSum(yq), cr = sn::testing::CumulativeSum(yr);
+  for (long long m : kFactors) {
+    SCOPED_TRACE(m);
+    const double tau = m * kTau0;
+    ExpectWithinChiSquareBand(sn::testing::OverlappingAllanVariance(yw, m, cw), WhiteAllanVariance(0.01, tau),
+                              sn::testing::WhiteFmEdf(kSimSamples, m));
+    // White PM EDF ~ n/2 at every m (NIST Table 5); white-FM EDF is smaller, hence conservative.
+    ExpectWithinChiSquareBand(sn::testing::OverlappingAllanVariance(yq, m, cq), QuantizationAllanVariance(1e-4, tau),
+                              sn::testing::WhiteFmEdf(kSimSamples, m));
+    // A ramp's Allan differences are all R tau: exact up to rounding.
+    EXPECT_NEAR(sn::testing::OverlappingAllanVariance(yr, m, cr) / RateRampAllanVariance(2e-3, tau), 1.0, 1e-6);
+  }
+}
+
+TEST(NoiseTheorySimulated, SampledGaussMarkovAndRandomWalkMatchAndContinuousFormsDoNot) {
+  NoiseModel gm;
+  gm.gauss_markov.push_back({Parameter{0.05}, Parameter{0.5}, true});  // T = 50 samples
+  NoiseModel rw;
+  rw.random_walk = Parameter{1e-3};
+  const auto yg = Simulate(gm, kSimSamples, kRate, 21);
+  const auto yk = Simulate(rw, kSimSamples, kRate, 22);
+  const auto cg = sn::testing::CumulativeSum(yg), ck = sn::testing::CumulativeSum(yk);
+  for (long long m : kFactors) {
+    SCOPED_TRACE(m);
+    const double edf = RandomWalkEdf(kSimSamples, m);  // the smallest of the power-law EDFs here
+    const double av_gm = sn::testing::OverlappingAllanVariance(yg, m, cg);
+    ExpectWithinChiSquareBand(av_gm, GaussMarkovAllanVariance(0.05, 0.5, m, kTau0), edf);
+    ExpectWithinChiSquareBand(sn::testing::OverlappingAllanVariance(yk, m, ck), RandomWalkAllanVariance(1e-3, m, kTau0),
+                              edf);
+  }
+  // At m = 1 the continuous forms are 1/1.5 of the truth (noise-models.md 2.1); the record resolves that.
+  const double av1 = sn::testing::OverlappingAllanVariance(yg, 1, cg);
+  EXPECT_GT(std::abs(av1 / GaussMarkovContinuousAllanVariance(0.05, 0.5, kTau0) - 1.0),
+            4.0 * std::sqrt(2.0 / RandomWalkEdf(kSimSamples, 1)));
+  const double avk = sn::testing::OverlappingAllanVariance(yk, 1, ck);
+  EXPECT_GT(std::abs(avk / RandomWalkContinuousAllanVariance(1e-3, kTau0) - 1.0),
+            4.0 * std::sqrt(2.0 / RandomWalkEdf(kSimSamples, 1)));
+}
+
+TEST(NoiseTheorySimulated, FlickerReachesThePlateau) {
+  NoiseModel flicker;
+  flicker.bias_instability = Parameter{1e-3};
+  const auto y = Simulate(flicker, kSimSamples, kRate, 31);
+  const auto c = sn::testing::CumulativeSum(y);
+  for (long long m : {64LL, 256LL, 1024LL}) {
+    SCOPED_TRACE(m);
+    // The simulator's 1/f synthesis has +/-1 % PSD ripple and noise-models.md
+    // quotes AV/plateau = 0.97-1.005 for synthesised 1/f noise: 3 % systematic.
+    ExpectWithinChiSquareBand(sn::testing::OverlappingAllanVariance(y, m, c), BiasInstabilityPlateauAllanVariance(1e-3),
+                              RandomWalkEdf(kSimSamples, m), 0.03);
+  }
+}
+
 }  // namespace
 }  // namespace sn::theory

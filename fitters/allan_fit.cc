@@ -1,0 +1,395 @@
+#include "fitters/allan_fit.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "fitters/model_edf.h"
+#include "lib/noise_theory.h"
+
+namespace sn {
+namespace {
+
+constexpr double kLn2 = 0.69314718055994530942;
+// Log-parameter margin under which a solution counts as "at the bound".
+constexpr double kBoundTolerance = 1e-3;
+
+// The Ceres functor: one residual per tau, data and the pass's sd in members,
+// the model AV from the shared template (style.md example 6).
+struct AllanCostFunctor {
+  ParameterLayout layout;
+  double tau0_s = 0.0;
+  std::vector<long long> m;
+  std::vector<double> av_hat;
+  std::vector<double> scale;  // sqrt(w_j) / sd_j
+
+  template <typename T>
+  bool operator()(T const* const* parameters, T* residuals) const {
+    const T* p = parameters[0];
+    for (std::size_t j = 0; j < m.size(); ++j)
+      residuals[j] = (av_hat[j] - LayoutAllanVariance(layout, p, m[j], tau0_s)) * scale[j];
+    return true;
+  }
+};
+
+// sd_j of AV_hat_j at a model: AV sqrt(2/edf) (noise-models.md section 3).
+std::vector<double> ResidualScales(const AllanFitData& data, const NoiseModel& model) {
+  std::vector<double> scale(data.m.size());
+  for (std::size_t j = 0; j < data.m.size(); ++j) {
+    const double av = theory::ModelAllanVariance(model, data.m[j], data.tau0_s);
+    const double edf = ModelAllanEdf(model, data.m[j], data.tau0_s, data.samples);
+    double sd = av * std::sqrt(2.0 / edf);
+    // A degenerate model (all terms at their floor) must not produce infinite weights.
+    if (!(sd > 0.0) || !std::isfinite(sd)) sd = data.av[j];
+    scale[j] = std::sqrt(data.density_weight[j]) / sd;
+  }
+  return scale;
+}
+
+double Objective(const AllanFitData& data, const ParameterLayout& layout, std::span<const double> p) {
+  const NoiseModel model = layout.ToModel(p.data());
+  const std::vector<double> scale = ResidualScales(data, model);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < data.m.size(); ++j) {
+    const double r = (data.av[j] - LayoutAllanVariance(layout, p.data(), data.m[j], data.tau0_s)) * scale[j];
+    sum += r * r;
+  }
+  return sum;
+}
+
+struct PassResult {
+  bool converged = false;
+  int iterations = 0;
+  std::string termination;
+  std::string message;
+};
+
+// One reweighting pass: weights from the current parameters, then solve.
+PassResult SolvePass(const AllanFitData& data, const ParameterLayout& layout, const ParameterBounds& bounds,
+                     std::vector<double>& p, int max_iterations, ceres::Problem* keep_problem = nullptr) {
+  auto functor = std::make_unique<AllanCostFunctor>();
+  functor->layout = layout;
+  functor->tau0_s = data.tau0_s;
+  functor->m = data.m;
+  functor->av_hat = data.av;
+  functor->scale = ResidualScales(data, layout.ToModel(p.data()));
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<AllanCostFunctor, 4>(functor.release());
+  cost->AddParameterBlock(layout.size);
+  cost->SetNumResiduals(static_cast<int>(data.m.size()));
+
+  std::unique_ptr<ceres::Problem> owned;
+  ceres::Problem* problem = keep_problem;
+  if (problem == nullptr) {
+    owned = std::make_unique<ceres::Problem>();
+    problem = owned.get();
+  }
+  problem->AddResidualBlock(cost, nullptr, p.data());
+  for (int i = 0; i < layout.size; ++i) {
+    problem->SetParameterLowerBound(p.data(), i, bounds.lower[i]);
+    problem->SetParameterUpperBound(p.data(), i, bounds.upper[i]);
+  }
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.max_num_iterations = max_iterations;
+  options.function_tolerance = 1e-12;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-10;
+  options.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, problem, &summary);
+  PassResult result;
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.termination = ceres::TerminationTypeToString(summary.termination_type);
+  result.message = summary.message;
+  return result;
+}
+
+double MinOver(const AllanFitData& data, auto&& value_of_j) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < data.m.size(); ++j) best = std::min(best, value_of_j(j));
+  return best;
+}
+
+double Tau(const AllanFitData& data, std::size_t j) { return static_cast<double>(data.m[j]) * data.tau0_s; }
+
+// Largest sigma^2 a GM of correlation time t can have below the curve.
+double GaussMarkovEnvelope(const AllanFitData& data, double t) {
+  return MinOver(data, [&](std::size_t j) {
+    return data.av[j] / theory::GaussMarkovAllanVariance(1.0, t, data.m[j], data.tau0_s);
+  });
+}
+
+struct Envelopes {
+  double q2, n2, b2, k2, r2, min_av, max_av;
+};
+
+Envelopes TangentEnvelopes(const AllanFitData& data) {
+  Envelopes e{};
+  e.q2 = MinOver(data, [&](std::size_t j) { return data.av[j] / theory::QuantizationAllanVariance(1.0, Tau(data, j)); });
+  e.n2 = MinOver(data, [&](std::size_t j) { return data.av[j] / theory::WhiteAllanVariance(1.0, Tau(data, j)); });
+  e.b2 = MinOver(data, [&](std::size_t j) { return data.av[j] / theory::BiasInstabilityPlateauAllanVariance(1.0); });
+  e.k2 = MinOver(data, [&](std::size_t j) {
+    return data.av[j] / theory::RandomWalkAllanVariance(1.0, data.m[j], data.tau0_s);
+  });
+  e.r2 = MinOver(data, [&](std::size_t j) { return data.av[j] / theory::RateRampAllanVariance(1.0, Tau(data, j)); });
+  e.min_av = MinOver(data, [&](std::size_t j) { return data.av[j]; });
+  e.max_av = -MinOver(data, [&](std::size_t j) { return -data.av[j]; });
+  return e;
+}
+
+}  // namespace
+
+double AllanFitData::EffectivePoints() const {
+  double s = 0.0;
+  for (double w : density_weight) s += w;
+  return s;
+}
+
+Status AllanFitOptions::Validate() const {
+  if (reweight_passes < 1)
+    return UsageError("AllanFitOptions::reweight_passes = " + std::to_string(reweight_passes) + "; required >= 1");
+  if (max_iterations < 1)
+    return UsageError("AllanFitOptions::max_iterations = " + std::to_string(max_iterations) + "; required >= 1");
+  if (start_passes < 1 || start_passes > reweight_passes)
+    return UsageError("AllanFitOptions::start_passes = " + std::to_string(start_passes) +
+                      "; required in [1, reweight_passes]");
+  return {};
+}
+
+Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve) {
+  if (!(curve.sample_period_s > 0.0) || !std::isfinite(curve.sample_period_s))
+    return InputError("AllanCurve::sample_period_s = " + std::to_string(curve.sample_period_s) + "; required > 0");
+  if (curve.samples < 8)
+    return InputError("AllanCurve::samples = " + std::to_string(curve.samples) + "; required >= 8");
+  if (curve.m.size() != curve.deviation.size())
+    return InputError("AllanCurve: m has " + std::to_string(curve.m.size()) + " entries but deviation has " +
+                      std::to_string(curve.deviation.size()));
+  AllanFitData data;
+  data.tau0_s = curve.sample_period_s;
+  data.samples = curve.samples;
+  std::vector<std::pair<long long, double>> points;
+  for (std::size_t j = 0; j < curve.m.size(); ++j) {
+    const long long m = curve.m[j];
+    const double d = curve.deviation[j];
+    if (m < 1 || 2 * m >= curve.samples || !std::isfinite(d) || !(d > 0.0)) continue;
+    points.emplace_back(m, d * d);
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end(),
+                           [](const auto& a, const auto& b) { return a.first == b.first; }),
+               points.end());
+  // Thin grids denser than 60 per decade (e.g. "all"): keep the first point of each 1/60-decade cell.
+  std::vector<std::pair<long long, double>> kept;
+  double last_cell = -1.0;
+  for (const auto& pt : points) {
+    const double cell = std::floor(60.0 * std::log10(static_cast<double>(pt.first)));
+    if (cell > last_cell) kept.push_back(pt), last_cell = cell;
+  }
+  if (kept.size() < 3)
+    return InputError("AllanCurve has " + std::to_string(kept.size()) +
+                      " usable points (finite, positive, m < n/2); the fit needs at least 3");
+  for (const auto& [m, av] : kept) {
+    data.m.push_back(m);
+    data.av.push_back(av);
+  }
+  const std::size_t J = data.m.size();
+  data.density_weight.assign(J, 1.0);
+  for (std::size_t j = 0; j < J; ++j) {
+    const double lo = std::log(static_cast<double>(data.m[j > 0 ? j - 1 : j]));
+    const double hi = std::log(static_cast<double>(data.m[j + 1 < J ? j + 1 : j]));
+    const double spacing = (hi - lo) / ((j > 0 ? 1.0 : 0.0) + (j + 1 < J ? 1.0 : 0.0));
+    data.density_weight[j] = std::min(1.0, spacing / kLn2);
+  }
+  return data;
+}
+
+ParameterBounds BoundsFor(const ParameterLayout& layout, const AllanFitData& data) {
+  const Envelopes e = TangentEnvelopes(data);
+  ParameterBounds b;
+  b.lower.assign(layout.size, 0.0);
+  b.upper.assign(layout.size, 0.0);
+  constexpr double kAbove = 3.0;  // e^3 = 20x the envelope amplitude
+  // Floor: the term's largest AV over the curve is 1e-8 of the curve's smallest AV.
+  auto set = [&](int index, double envelope_sq, double max_unit_av) {
+    if (index < 0) return;
+    b.upper[index] = 0.5 * std::log(envelope_sq) + kAbove;
+    b.lower[index] = 0.5 * std::log(1e-8 * e.min_av / max_unit_av);
+    if (b.lower[index] > b.upper[index] - 1.0) b.lower[index] = b.upper[index] - 1.0;
+  };
+  const double tau_min = Tau(data, 0), tau_max = Tau(data, data.m.size() - 1);
+  set(layout.quantization, e.q2, theory::QuantizationAllanVariance(1.0, tau_min));
+  set(layout.white, e.n2, theory::WhiteAllanVariance(1.0, tau_min));
+  set(layout.bias_instability, e.b2, theory::BiasInstabilityPlateauAllanVariance(1.0));
+  set(layout.random_walk, e.k2, theory::RandomWalkAllanVariance(1.0, data.m.back(), data.tau0_s));
+  set(layout.rate_ramp, e.r2, theory::RateRampAllanVariance(1.0, tau_max));
+  const double t_lo = 2.0 * data.tau0_s, t_hi = data.RecordLengthS();
+  double gm_env = 0.0;
+  for (int k = 0; k <= 24; ++k) gm_env = std::max(gm_env, GaussMarkovEnvelope(data, t_lo * std::pow(t_hi / t_lo, k / 24.0)));
+  for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i) {
+    set(layout.gm_sigma[i], gm_env, 0.381);  // peak AV of a GM: (0.6174 sigma)^2
+    b.lower[layout.gm_time[i]] = std::log(t_lo);
+    b.upper[layout.gm_time[i]] = std::log(t_hi);
+  }
+  return b;
+}
+
+NoiseModel TangentStart(const AllanFitData& data, const ModelSpec& spec, std::span<const double> gm_times_s) {
+  const Envelopes e = TangentEnvelopes(data);
+  // Half the envelope AV: several terms share the curve at their corners.
+  auto half = [](double env_sq) { return Parameter{std::sqrt(0.5 * env_sq)}; };
+  NoiseModel model;
+  if (spec.quantization) model.quantization = half(e.q2);
+  if (spec.white) model.white = half(e.n2);
+  if (spec.bias_instability) model.bias_instability = half(e.b2);
+  if (spec.random_walk) model.random_walk = half(e.k2);
+  if (spec.rate_ramp) model.rate_ramp = half(e.r2);
+  const double t_lo = 2.0 * data.tau0_s, t_hi = data.RecordLengthS();
+  for (int i = 0; i < spec.gauss_markov_count; ++i) {
+    double t = i < static_cast<int>(gm_times_s.size()) ? gm_times_s[i] : std::sqrt(t_lo * t_hi);
+    t = std::clamp(t, 1.5 * t_lo, 0.7 * t_hi);
+    model.gauss_markov.push_back(GaussMarkovTerm{Parameter{std::sqrt(0.5 * GaussMarkovEnvelope(data, t))},
+                                                 Parameter{t}, true});
+  }
+  return model;
+}
+
+std::vector<NoiseModel> DefaultStarts(const AllanFitData& data, const ModelSpec& spec, int max_starts) {
+  std::vector<NoiseModel> starts;
+  const int g = spec.gauss_markov_count;
+  if (g == 0) {
+    starts.push_back(TangentStart(data, spec, {}));
+    return starts;
+  }
+  const double t_lo = std::max(3.0 * data.tau0_s, Tau(data, 0));
+  const double t_hi = std::min(data.RecordLengthS() / 3.0, 2.0 * Tau(data, data.m.size() - 1));
+  const int grid = g == 1 ? std::max(2, max_starts) : (g == 2 ? 5 : 6);
+  std::vector<double> times;
+  for (int k = 0; k < grid; ++k) times.push_back(t_lo * std::pow(t_hi / t_lo, (k + 0.5) / grid));
+  // All g-subsets of the grid, in lexicographic order, up to max_starts.
+  std::vector<int> idx(g);
+  for (int i = 0; i < g; ++i) idx[i] = i;
+  while (static_cast<int>(starts.size()) < max_starts) {
+    std::vector<double> t;
+    for (int i : idx) t.push_back(times[i]);
+    starts.push_back(TangentStart(data, spec, t));
+    int pos = g - 1;
+    while (pos >= 0 && idx[pos] == grid - g + pos) --pos;
+    if (pos < 0) break;
+    ++idx[pos];
+    for (int i = pos + 1; i < g; ++i) idx[i] = idx[i - 1] + 1;
+  }
+  return starts;
+}
+
+std::vector<double> AllanResiduals(const AllanFitData& data, const ParameterLayout& layout,
+                                   std::span<const double> log_params, const NoiseModel& weight_model) {
+  const std::vector<double> scale = ResidualScales(data, weight_model);
+  std::vector<double> r(data.m.size());
+  for (std::size_t j = 0; j < data.m.size(); ++j)
+    r[j] = (data.av[j] - LayoutAllanVariance(layout, log_params.data(), data.m[j], data.tau0_s)) * scale[j];
+  return r;
+}
+
+Expected<AllanSpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
+                                    const std::vector<NoiseModel>& starts, const AllanFitOptions& options) {
+  if (Status s = options.Validate(); !s) return std::unexpected(s.error());
+  if (spec.ParameterCount() == 0) return UsageError("FitAllanSpec: the model spec names no term");
+  if (starts.empty()) return UsageError("FitAllanSpec: no start model");
+  const ParameterLayout layout = ParameterLayout::For(spec);
+  const ParameterBounds bounds = BoundsFor(layout, data);
+
+  auto clamp_into_bounds = [&](std::vector<double>& p) {
+    for (int i = 0; i < layout.size; ++i) {
+      const double margin = std::min(0.05, 0.25 * (bounds.upper[i] - bounds.lower[i]));
+      p[i] = std::clamp(p[i], bounds.lower[i] + margin, bounds.upper[i] - margin);
+    }
+  };
+
+  // Stage 1: every start, a few passes; keep the lowest self-consistent objective.
+  std::vector<double> best;
+  double best_objective = std::numeric_limits<double>::infinity();
+  int iterations = 0;
+  for (const NoiseModel& start : starts) {
+    if (ModelSpec::Of(start) != spec) return UsageError("FitAllanSpec: a start model does not match the spec");
+    std::vector<double> p = layout.FromModel(start);
+    clamp_into_bounds(p);
+    for (int pass = 0; pass < options.start_passes; ++pass)
+      iterations += SolvePass(data, layout, bounds, p, options.max_iterations).iterations;
+    const double obj = Objective(data, layout, p);
+    if (std::isfinite(obj) && obj < best_objective) best_objective = obj, best = p;
+  }
+  if (best.empty()) return NumericalError("Allan fit of '" + spec.ToString() + "': no start gave a finite objective");
+
+  // Stage 2: the remaining reweighting passes on the best start, the last one kept for the covariance.
+  AllanSpecFit fit;
+  fit.spec = spec;
+  fit.converged = true;
+  std::vector<double> p = best;
+  const int remaining = std::max(1, options.reweight_passes - options.start_passes);
+  ceres::Problem::Options problem_options;
+  std::unique_ptr<ceres::Problem> last_problem;
+  for (int pass = 0; pass < remaining; ++pass) {
+    const bool last = pass + 1 == remaining;
+    if (last) last_problem = std::make_unique<ceres::Problem>(problem_options);
+    const PassResult r = SolvePass(data, layout, bounds, p, options.max_iterations, last ? last_problem.get() : nullptr);
+    iterations += r.iterations;
+    if (last) {
+      fit.converged = r.converged;
+      fit.termination = r.termination;
+      fit.message = r.message;
+    }
+  }
+  fit.iterations = iterations;
+  for (double v : p)
+    if (!std::isfinite(v)) return NumericalError("Allan fit of '" + spec.ToString() + "' produced a non-finite parameter");
+  fit.log_params = p;
+  fit.objective = Objective(data, layout, p);
+  fit.effective_points = data.EffectivePoints();
+  if (!std::isfinite(fit.objective))
+    return NumericalError("Allan fit of '" + spec.ToString() + "' produced a non-finite objective");
+  for (int i = 0; i < layout.size; ++i) {
+    if (p[i] - bounds.lower[i] < kBoundTolerance) fit.at_lower_bound.push_back(layout.Name(i));
+    if (bounds.upper[i] - p[i] < kBoundTolerance) fit.at_upper_bound.push_back(layout.Name(i));
+  }
+
+  fit.model = layout.ToModel(p.data());
+  if (options.compute_covariance) {
+    ceres::Covariance::Options cov_options;
+    cov_options.algorithm_type = ceres::DENSE_SVD;
+    cov_options.null_space_rank = -1;  // drop directions below min_reciprocal_condition_number
+    cov_options.num_threads = 1;
+    ceres::Covariance covariance(cov_options);
+    std::vector<std::pair<const double*, const double*>> blocks{{p.data(), p.data()}};
+    if (covariance.Compute(blocks, last_problem.get())) {
+      fit.log_covariance.assign(static_cast<std::size_t>(layout.size * layout.size), 0.0);
+      covariance.GetCovarianceBlock(p.data(), p.data(), fit.log_covariance.data());
+      bool finite = true;
+      for (double c : fit.log_covariance) finite = finite && std::isfinite(c);
+      if (!finite) fit.log_covariance.clear();
+    } else {
+      fit.message += "; covariance not computable (rank-deficient Jacobian)";
+    }
+    if (!fit.log_covariance.empty()) {
+      // Delta method: sd(x) = x sd(log x).
+      auto se = [&](int i) { return std::exp(p[i]) * std::sqrt(std::max(0.0, fit.log_covariance[i * layout.size + i])); };
+      if (layout.quantization >= 0) fit.model.quantization->stderr_ = se(layout.quantization);
+      if (layout.white >= 0) fit.model.white->stderr_ = se(layout.white);
+      if (layout.bias_instability >= 0) fit.model.bias_instability->stderr_ = se(layout.bias_instability);
+      for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i) {
+        fit.model.gauss_markov[i].sigma.stderr_ = se(layout.gm_sigma[i]);
+        fit.model.gauss_markov[i].correlation_time_s.stderr_ = se(layout.gm_time[i]);
+      }
+      if (layout.random_walk >= 0) fit.model.random_walk->stderr_ = se(layout.random_walk);
+      if (layout.rate_ramp >= 0) fit.model.rate_ramp->stderr_ = se(layout.rate_ramp);
+    }
+  }
+  return fit;
+}
+
+}  // namespace sn

@@ -1,0 +1,115 @@
+// Weighted least-squares fit of a composite noise model of a FIXED spec to an
+// overlapping Allan curve (Ceres). The building block of FitNoiseModel
+// (fitters/noise_fit.h), which adds model selection, the PSD fit and the
+// report-level flags; exposed for tests, benchmarks and the bootstrap.
+//
+// Estimator (noise-models.md sections 3, 4, 9):
+//   minimise sum_j w_j [(AV_hat_j - AV(theta; m_j)) / sd_j]^2,
+//   sd_j = AV(theta_prev; m_j) sqrt(2 / edf(theta_prev; m_j)),
+// in LINEAR space (a log-space fit is biased by E log chi^2_nu/nu = -1/nu), with
+// the sd from the EDF at the CURRENT model (iteratively reweighted: each pass
+// takes the weights from the previous pass's model; weights from the noisy
+// empirical AV would bias the fit low). theta are log-parameters
+// (fitters/parameter_layout.h); AV(theta) uses the sampled forms of
+// lib/noise_theory.h.
+//
+// Correlation between taus: the overlapping estimates at neighbouring taus are
+// strongly correlated (GMWM uses the full inverse covariance). We use the
+// DIAGONAL approximation, with one correction: a point's weight w_j is divided by
+// the local number of grid points per octave (w_j = min(1, ln 2 / local log
+// spacing)), so an octave grid has w = 1 and a 10-per-decade grid (3.3 points
+// per octave) does not count its nearly redundant points as independent
+// information. Standard errors from the curvature of this objective assume the
+// octave points independent (adjacent octave estimates correlate ~0.3-0.5, so the
+// covariance errors are somewhat optimistic; the parametric bootstrap is the
+// calibrated alternative).
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fitters/parameter_layout.h"
+#include "lib/allan_curve.h"
+#include "lib/error.h"
+#include "lib/model_spec.h"
+#include "lib/noise_model.h"
+
+namespace sn {
+
+/// The Allan curve prepared for fitting: AV points with their octave-density weight.
+struct AllanFitData {
+  double tau0_s = 0.0;           ///< sample period [s]
+  long long samples = 0;         ///< n rate samples behind the curve
+  std::vector<long long> m;      ///< averaging factors used
+  std::vector<double> av;        ///< AV_hat = deviation^2 [units^2]
+  std::vector<double> density_weight;  ///< w_j in (0, 1], see the header comment
+  [[nodiscard]] double RecordLengthS() const { return tau0_s * static_cast<double>(samples); }
+  /// Effective number of independent points, sum_j w_j (octaves covered).
+  [[nodiscard]] double EffectivePoints() const;
+};
+
+/// Checks the curve (sample period > 0, samples > 0, sizes agree, m >= 1, finite
+/// positive deviations, at least 3 usable points) and prepares it. Points with a
+/// non-positive or non-finite deviation are dropped; grids denser than 60 points
+/// per decade are thinned to 60 per decade. Input error naming the field otherwise.
+Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve);
+
+struct AllanFitOptions {
+  int reweight_passes = 3;     ///< solves, each with weights from the previous model (>= 1)
+  int max_iterations = 200;    ///< Ceres iterations per solve
+  int start_passes = 2;        ///< passes spent on each start before the best one is kept
+  bool compute_covariance = true;  ///< ceres::Covariance at the solution
+  [[nodiscard]] Status Validate() const;
+};
+
+/// Lower/upper bounds of the log-parameters (see BoundsFor).
+struct ParameterBounds {
+  std::vector<double> lower, upper;
+};
+
+/// Bounds for a layout: amplitudes between a level whose AV is 1e-8 of the
+/// curve's smallest value (the term is then absent) and 20x the IEEE-952
+/// tangent-line envelope (no term can exceed its tangent); GM correlation times
+/// between 2 sample periods and the record length L.
+ParameterBounds BoundsFor(const ParameterLayout& layout, const AllanFitData& data);
+
+/// IEEE-952 slope-line (tangent) envelope of each term: the largest amplitude
+/// whose AV stays below the curve everywhere, e.g. N_env^2 = min_j AV_j tau_j.
+/// A start model built from these (each term at half its envelope AV, GM terms
+/// at the given correlation times with sigma read from the curve near 1.89 T).
+NoiseModel TangentStart(const AllanFitData& data, const ModelSpec& spec, std::span<const double> gm_times_s);
+
+/// A few start models for a spec: the tangent start with the GM correlation
+/// times on a log grid between a few tau0 and L/3 (all combinations for one
+/// GM, spread subsets for two or three), at most `max_starts`.
+std::vector<NoiseModel> DefaultStarts(const AllanFitData& data, const ModelSpec& spec, int max_starts = 10);
+
+/// One fixed-spec fit.
+struct AllanSpecFit {
+  ModelSpec spec;
+  NoiseModel model;                 ///< values and stderr_ (delta method from the log covariance)
+  std::vector<double> log_params;   ///< theta at the solution
+  std::vector<double> log_covariance;  ///< P x P row-major; empty when not available
+  double objective = 0.0;           ///< sum_j w_j r_j^2 with weights at the solution's own model
+  double effective_points = 0.0;    ///< sum_j w_j
+  int iterations = 0;               ///< Ceres iterations, all passes
+  bool converged = false;           ///< every pass ended with CONVERGENCE
+  std::string termination;          ///< Ceres termination type of the last pass
+  std::string message;              ///< Ceres message / our notes
+  std::vector<std::string> at_lower_bound;  ///< parameter names ending at their lower bound
+  std::vector<std::string> at_upper_bound;  ///< ... at their upper bound
+};
+
+/// Fits `spec` from each start (start_passes passes), keeps the lowest
+/// objective and finishes it (reweight_passes in total) with the covariance.
+/// Never returns NaN values: a non-finite outcome is a numerical error.
+Expected<AllanSpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
+                                    const std::vector<NoiseModel>& starts, const AllanFitOptions& options = {});
+
+/// The weighted residuals r_j = sqrt(w_j) (AV_hat_j - AV(theta)) / sd_j with the
+/// sd fixed from `weight_model` (the Ceres functor's math, for tests).
+std::vector<double> AllanResiduals(const AllanFitData& data, const ParameterLayout& layout,
+                                   std::span<const double> log_params, const NoiseModel& weight_model);
+
+}  // namespace sn

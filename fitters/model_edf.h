@@ -1,0 +1,31 @@
+// Equivalent degrees of freedom of the overlapping Allan variance AT A MODEL,
+// for the weights of the Allan fit (noise-models.md sections 3 and 4).
+#pragma once
+
+#include "lib/noise_model.h"
+
+namespace sn {
+
+/// Power-law EDFs of the overlapping AV (NIST SP 1065 Table 5, p. 38; Howe,
+/// Allan & Barnes), n rate samples (N = n + 1 phase points), factor m.
+double WhitePmEdf(long long n, long long m);    ///< alpha = 2: (N+1)(N-2m) / (2(N-m))
+double WhiteFmEdf(long long n, long long m);    ///< alpha = 0: [3(N-1)/(2m) - 2(N-2)/N] 4m^2/(4m^2+5)
+double FlickerFmEdf(long long n, long long m);  ///< alpha = -1: m=1 2(N-2)^2/(2.3N-4.9); else 5N^2/(4m(N+3m))
+double RandomWalkFmEdf(long long n, long long m);  ///< alpha = -2: (N-2)/m ((N-1)^2-3m(N-1)+4m^2)/(N-3)^2
+
+/// EDF of the overlapping AV at factor m for a record of n samples whose true
+/// model is `model`, by the LOCAL POWER LAW of the model's own curve: the ADEV
+/// slope mu = d ln ADEV / d ln tau of the model (over one octave, m/2 .. 2m)
+/// places the point between the power laws of the table (mu = -1 white PM,
+/// -1/2 white FM, 0 flicker FM, +1/2 random-walk FM) and log EDF is
+/// interpolated linearly in mu (clipped outside [-1, 1/2]).
+///
+/// This is a documented approximation to the exact Gaussian EDF of a mixture
+/// (noise-models.md section 4): it is exact for each pure power law, follows a GM
+/// from its random-walk-like side (tau << T) through its peak (flicker-like) to its
+/// white side (tau >> T), and treats a mixture by its dominant local behaviour.
+/// The fitter needs the EDF only to ~10-20 % (it sets weights), which this meets
+/// on the noise-models.md table (see tests/fitters). Always >= 1.
+double ModelAllanEdf(const NoiseModel& model, long long m, double tau0_s, long long n);
+
+}  // namespace sn

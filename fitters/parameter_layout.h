@@ -1,0 +1,75 @@
+// The fitted parameter vector of a model spec, and the model's Allan variance
+// and PSD as templates of it (shared by every cost functor of the fitters).
+//
+// All parameters are fitted as natural logarithms (positivity, and because the
+// amplitudes span decades): log Q, log N, log B, (log sigma_i, log T_i) per GM,
+// log K, log R, in this order (the ModelSpec order of contract.md section 2).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lib/model_spec.h"
+#include "lib/noise_model.h"
+#include "lib/noise_theory.h"
+
+namespace sn {
+
+struct ParameterLayout {
+  ModelSpec spec;
+  int quantization = -1;  ///< index of log Q, or -1
+  int white = -1;
+  int bias_instability = -1;
+  std::vector<int> gm_sigma;  ///< index of log sigma_i
+  std::vector<int> gm_time;   ///< index of log T_i
+  int random_walk = -1;
+  int rate_ramp = -1;
+  int size = 0;
+
+  /// Indices for a spec, in the order documented above.
+  [[nodiscard]] static ParameterLayout For(const ModelSpec& spec);
+  /// Log-parameters of the layout's terms taken from a model (terms must be present, values > 0).
+  [[nodiscard]] std::vector<double> FromModel(const NoiseModel& model) const;
+  /// The model of the log-parameters (values only; standard errors NaN).
+  [[nodiscard]] NoiseModel ToModel(const double* log_params) const;
+  /// Human-readable name of a parameter: "white.density", "gauss_markov[1].tau_c_s", ...
+  [[nodiscard]] std::string Name(int index) const;
+};
+
+/// AV [units^2] of the layout's model at averaging factor m (noise-models.md
+/// section 2, sampled forms; bias instability as the contract's plateau).
+template <typename T>
+T LayoutAllanVariance(const ParameterLayout& layout, const T* log_p, long long m, double tau0_s) {
+  using std::exp;
+  const double tau = static_cast<double>(m) * tau0_s;
+  T av = log_p[0] * 0.0;
+  if (layout.quantization >= 0) av += theory::QuantizationAllanVariance(exp(log_p[layout.quantization]), tau);
+  if (layout.white >= 0) av += theory::WhiteAllanVariance(exp(log_p[layout.white]), tau);
+  if (layout.bias_instability >= 0)
+    av += theory::BiasInstabilityPlateauAllanVariance(exp(log_p[layout.bias_instability]));
+  for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i)
+    av += theory::GaussMarkovAllanVariance(exp(log_p[layout.gm_sigma[i]]), exp(log_p[layout.gm_time[i]]), m,
+                                           tau0_s);
+  if (layout.random_walk >= 0) av += theory::RandomWalkAllanVariance(exp(log_p[layout.random_walk]), m, tau0_s);
+  if (layout.rate_ramp >= 0) av += theory::RateRampAllanVariance(exp(log_p[layout.rate_ramp]), tau);
+  return av;
+}
+
+/// One-sided PSD [units^2/Hz] of the layout's model at 0 < f <= fs/2, sampled
+/// forms (noise-models.md section 2). The rate ramp has no stationary PSD and
+/// contributes nothing (Welch removes the mean; the PSD fit leaves it out).
+template <typename T>
+T LayoutPsd(const ParameterLayout& layout, const T* log_p, double f_hz, double tau0_s) {
+  using std::exp;
+  T g = log_p[0] * 0.0;
+  if (layout.quantization >= 0) g += theory::QuantizationSampledPsd(exp(log_p[layout.quantization]), f_hz, tau0_s);
+  if (layout.white >= 0) g += theory::WhitePsd(exp(log_p[layout.white]));
+  if (layout.bias_instability >= 0) g += theory::BiasInstabilityPsd(exp(log_p[layout.bias_instability]), f_hz);
+  for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i)
+    g += theory::GaussMarkovSampledPsd(exp(log_p[layout.gm_sigma[i]]), exp(log_p[layout.gm_time[i]]), f_hz,
+                                       tau0_s);
+  if (layout.random_walk >= 0) g += theory::RandomWalkSampledPsd(exp(log_p[layout.random_walk]), f_hz, tau0_s);
+  return g;
+}
+
+}  // namespace sn
