@@ -1,2 +1,15 @@
 # Allan-family sources of sn_analyzers (owned by the Allan work), relative to analyzers/.
-list(APPEND SN_ALLAN_SOURCES placeholder.cc)
+set(SN_ALLAN_OWN_SOURCES
+  allan_statistic.cc
+  tau_grid.cc
+  allan_kernels.cc
+  chi_square.cc
+  edf.cc
+  noise_identification.cc
+  allan_deviation.cc
+)
+list(APPEND SN_ALLAN_SOURCES ${SN_ALLAN_OWN_SOURCES})
+# The inner loops carry `#pragma omp simd reduction`: -fopenmp-simd honours the
+# pragmas (vectorised reductions without it are latency bound, ~4x slower)
+# without linking the OpenMP runtime.
+set_source_files_properties(allan_kernels.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")

@@ -1,0 +1,176 @@
+#include "analyzers/allan_deviation.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "analyzers/allan_kernels.h"
+#include "analyzers/chi_square.h"
+#include "analyzers/edf.h"
+#include "analyzers/noise_identification.h"
+
+namespace sn {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string FormatSeconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g s", s);
+  return buf;
+}
+
+Expected<AllanCurve> CurveFromPhase(std::span<const double> x, double tau0, AllanStatistic statistic,
+                                    const AllanOptions& options, AllanSummary* summary) {
+  const long long n_pts = static_cast<long long>(x.size());
+  const long long n_rate = n_pts - 1;
+  Expected<TauGrid> grid = options.averaging_factors.empty()
+                               ? MakeTauGrid(options.grid, options.taus_per_decade, statistic, n_rate)
+                               : MakeTauGridFromFactors(options.averaging_factors, statistic, n_rate);
+  if (!grid) return std::unexpected(grid.error().WithContext(std::string(AllanStatisticName(statistic))));
+  const std::size_t k_taus = grid->m.size();
+  if (options.alpha_override.size() > 1 && options.alpha_override.size() != k_taus) {
+    return UsageError("AllanOptions::alpha_override has " +
+                      std::to_string(options.alpha_override.size()) + " values for " +
+                      std::to_string(k_taus) + " taus; required 0, 1 or one per tau");
+  }
+
+  AllanCurve curve;
+  curve.statistic = std::string(AllanStatisticName(statistic));
+  curve.sample_period_s = tau0;
+  curve.samples = n_rate;
+  curve.confidence = options.confidence;
+  curve.m = grid->m;
+  curve.tau_s.resize(k_taus);
+  curve.deviation.resize(k_taus);
+  curve.deviation_low.assign(k_taus, kNaN);
+  curve.deviation_high.assign(k_taus, kNaN);
+  curve.edf.assign(k_taus, kNaN);
+  curve.term_count.resize(k_taus);
+  curve.alpha.assign(k_taus, 0);
+
+  std::vector<double> variance(k_taus);
+  AllanVariances(statistic, x, curve.m, variance);
+  // Phase data in seconds: the differences are tau0 times rate differences.
+  const double scale = options.phase_input ? 1.0 / tau0 : 1.0;
+  std::vector<double> scratch;
+  for (std::size_t k = 0; k < k_taus; ++k) {
+    const long long m = curve.m[k];
+    curve.tau_s[k] = static_cast<double>(m) * tau0;
+    curve.deviation[k] = std::sqrt(variance[k]) * scale;
+    curve.term_count[k] = TermCount(statistic, n_pts, m);
+    if (!options.compute_intervals) continue;
+    int alpha = 0;
+    if (options.alpha_override.size() == 1) {
+      alpha = options.alpha_override[0];
+    } else if (!options.alpha_override.empty()) {
+      alpha = options.alpha_override[k];
+    } else {
+      auto id = IdentifyNoiseAtFactor(x, m, options.phase_input, statistic, scratch);
+      if (!id) return std::unexpected(id.error().WithContext(curve.statistic));
+      alpha = id->alpha;
+    }
+    curve.alpha[k] = alpha;
+    auto edf = StatisticEdf(statistic, alpha, m, n_pts);
+    if (!edf) return std::unexpected(edf.error().WithContext(curve.statistic));
+    curve.edf[k] = *edf;
+    auto interval = ChiSquareDeviationInterval(curve.deviation[k], *edf, options.confidence);
+    if (!interval) return std::unexpected(interval.error().WithContext(curve.statistic));
+    curve.deviation_low[k] = interval->low;
+    curve.deviation_high[k] = interval->high;
+  }
+  if (summary != nullptr) {
+    summary->grid = *grid;
+    summary->clip_message.clear();
+    if (grid->clipped > 0) {
+      summary->clip_message =
+          curve.statistic + ": " + std::to_string(grid->clipped) + " tau value(s) from " +
+          FormatSeconds(static_cast<double>(grid->first_clipped) * tau0) +
+          " dropped: above the largest tau " + FormatSeconds(static_cast<double>(grid->max_m) * tau0) +
+          " (m <= n/" + std::to_string(StopRatio(statistic)) + " for " + curve.statistic + ")";
+    }
+  }
+  return curve;
+}
+
+}  // namespace
+
+Status AllanOptions::Validate() const {
+  if (grid == TauGridKind::kPerDecade && averaging_factors.empty() && taus_per_decade < 1) {
+    return UsageError("AllanOptions::taus_per_decade = " + std::to_string(taus_per_decade) +
+                      "; required > 0");
+  }
+  if (!(confidence > 0.0 && confidence < 1.0)) {
+    return UsageError("AllanOptions::confidence = " + std::to_string(confidence) +
+                      "; required 0 < confidence < 1");
+  }
+  for (long long m : averaging_factors) {
+    if (m < 1) {
+      return UsageError("AllanOptions::averaging_factors contains " + std::to_string(m) +
+                        "; required >= 1");
+    }
+  }
+  for (int alpha : alpha_override) {
+    if (alpha < -4 || alpha > 2) {
+      return UsageError("AllanOptions::alpha_override contains " + std::to_string(alpha) +
+                        "; required -4 <= alpha <= 2");
+    }
+  }
+  return {};
+}
+
+Expected<std::vector<AllanCurve>> ComputeAllanCurves(std::span<const double> samples,
+                                                     double sample_rate_hz,
+                                                     std::span<const AllanStatistic> statistics,
+                                                     const AllanOptions& options,
+                                                     std::vector<AllanSummary>* summaries,
+                                                     SampleBuffer* workspace) {
+  if (auto valid = options.Validate(); !valid) return std::unexpected(valid.error());
+  if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz)) {
+    return UsageError("sample_rate_hz = " + std::to_string(sample_rate_hz) + "; required > 0");
+  }
+  const double tau0 = 1.0 / sample_rate_hz;
+  const double mean = AccurateMean(samples);
+  if (!std::isfinite(mean)) {
+    return InputError("the samples contain NaN or Inf; the Allan analysis needs finite samples");
+  }
+  if (samples.size() < 2) {
+    return InputError(std::to_string(samples.size()) + " samples; the Allan analysis needs more");
+  }
+  std::span<const double> x;
+  SampleBuffer local;
+  double removed_mean = 0.0;
+  if (options.phase_input) {
+    x = samples;
+  } else {
+    SampleBuffer& buffer = workspace != nullptr ? *workspace : local;
+    buffer.Resize(samples.size() + 1);
+    removed_mean = BuildPhaseFromRate(samples, buffer.span());
+    x = buffer.span();
+  }
+  std::vector<AllanCurve> curves;
+  curves.reserve(statistics.size());
+  if (summaries != nullptr) summaries->assign(statistics.size(), AllanSummary{});
+  for (std::size_t s = 0; s < statistics.size(); ++s) {
+    AllanSummary* summary = summaries != nullptr ? &(*summaries)[s] : nullptr;
+    auto curve = CurveFromPhase(x, tau0, statistics[s], options, summary);
+    if (!curve) return std::unexpected(curve.error());
+    if (summary != nullptr) summary->removed_mean = removed_mean;
+    curves.push_back(std::move(*curve));
+  }
+  return curves;
+}
+
+Expected<AllanCurve> ComputeAllanCurve(std::span<const double> samples, double sample_rate_hz,
+                                       const AllanOptions& options, AllanSummary* summary,
+                                       SampleBuffer* workspace) {
+  const AllanStatistic one[1] = {options.statistic};
+  std::vector<AllanSummary> summaries;
+  auto curves = ComputeAllanCurves(samples, sample_rate_hz, one, options,
+                                   summary != nullptr ? &summaries : nullptr, workspace);
+  if (!curves) return std::unexpected(curves.error());
+  if (summary != nullptr) *summary = summaries.front();
+  return std::move(curves->front());
+}
+
+}  // namespace sn

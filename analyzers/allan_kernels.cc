@@ -1,0 +1,238 @@
+#include "analyzers/allan_kernels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace sn {
+namespace {
+
+// Terms per double partial sum: short enough that the double sum loses nothing
+// (4096 terms: relative error < 1e-12 even in the worst case), long enough
+// that the long double addition after it costs nothing.
+constexpr long long kBlock = 4096;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Sum over i in [begin, end) of (x[i+2m] - 2 x[i+m] + x[i])^2.
+double SecondDifferenceSquares(const double* x, long long begin, long long end, long long m) {
+  double s = 0.0;
+#pragma omp simd reduction(+ : s)
+  for (long long i = begin; i < end; ++i) {
+    const double d = x[i + 2 * m] - 2.0 * x[i + m] + x[i];
+    s += d * d;
+  }
+  return s;
+}
+
+// Sum over i in [begin, end) of (x[i+3m] - 3 x[i+2m] + 3 x[i+m] - x[i])^2.
+double ThirdDifferenceSquares(const double* x, long long begin, long long end, long long m) {
+  double s = 0.0;
+#pragma omp simd reduction(+ : s)
+  for (long long i = begin; i < end; ++i) {
+    const double d = x[i + 3 * m] - 3.0 * x[i + 2 * m] + 3.0 * x[i + m] - x[i];
+    s += d * d;
+  }
+  return s;
+}
+
+// OADEV / OHDEV: one walk over the record in blocks; inside a block every m
+// reads x[b..b+kBlock) (hot in L1/L2) and its shifted copies.
+void OverlappingFamily(int order, const double* x, long long n_pts, std::span<const long long> ms,
+                       std::span<double> out) {
+  const std::size_t k_taus = ms.size();
+  std::vector<long double> total(k_taus, 0.0L);
+  std::vector<long long> count(k_taus, 0);
+  long long longest = 0;
+  for (std::size_t k = 0; k < k_taus; ++k) {
+    count[k] = n_pts - order * ms[k];
+    longest = std::max(longest, count[k]);
+  }
+  for (long long b = 0; b < longest; b += kBlock) {
+    for (std::size_t k = 0; k < k_taus; ++k) {
+      if (b >= count[k]) continue;
+      const long long e = std::min(count[k], b + kBlock);
+      total[k] += order == 2 ? SecondDifferenceSquares(x, b, e, ms[k])
+                             : ThirdDifferenceSquares(x, b, e, ms[k]);
+    }
+  }
+  // [1] eq. (11): AVAR = sum / (2 m^2 tau0^2 (N - 2m)); eq. (19): HVAR = sum / (6 m^2 tau0^2 (N - 3m)).
+  const long double norm = order == 2 ? 2.0L : 6.0L;
+  for (std::size_t k = 0; k < k_taus; ++k) {
+    const long double m = static_cast<long double>(ms[k]);
+    out[k] = count[k] >= 1 ? static_cast<double>(total[k] / (norm * m * m * count[k])) : kNaN;
+  }
+}
+
+// [1] eq. (7): non-overlapping, stride m, floor((N-1)/m) - 1 terms.
+double NonOverlapping(const double* x, long long n_pts, long long m) {
+  const long long count = (n_pts - 1) / m - 1;
+  if (count < 1) return kNaN;
+  long double total = 0.0L;
+  for (long long b = 0; b < count; b += kBlock) {
+    const long long e = std::min(count, b + kBlock);
+    double s = 0.0;
+    for (long long j = b; j < e; ++j) {
+      const long long i = j * m;
+      const double d = x[i + 2 * m] - 2.0 * x[i + m] + x[i];
+      s += d * d;
+    }
+    total += s;
+  }
+  const long double mm = static_cast<long double>(m);
+  return static_cast<double>(total / (2.0L * mm * mm * count));
+}
+
+// [1] eq. (14): MVAR = sum_j (sum_{i=j}^{j+m-1} d_i)^2 / (2 m^4 tau0^2 (N - 3m + 1)),
+// d_i = x[i+2m] - 2x[i+m] + x[i]. The inner sums slide: s_{j+1} = s_j + d_{j+m} - d_j,
+// in long double so that 10^9 updates lose nothing; kChains independent chains
+// (each started from a direct sum) hide the latency of the x87 additions.
+double Modified(const double* x, long long n_pts, long long m) {
+  const long long count = n_pts - 3 * m + 1;
+  if (count < 1) return kNaN;
+  auto d = [x, m](long long i) { return x[i + 2 * m] - 2.0 * x[i + m] + x[i]; };
+  constexpr int kChains = 4;
+  const long long chunk = (count + kChains - 1) / kChains;
+  long double inner[kChains];
+  long double total[kChains];
+  long long start[kChains];
+  long long len[kChains];
+  for (int c = 0; c < kChains; ++c) {
+    start[c] = std::min(count, c * chunk);
+    len[c] = std::min(count, start[c] + chunk) - start[c];
+    inner[c] = 0.0L;
+    total[c] = 0.0L;
+    if (len[c] > 0) {
+      for (long long i = start[c]; i < start[c] + m; ++i) inner[c] += d(i);
+    }
+  }
+  // Every chain runs at least `common` steps that all have a successor; the
+  // last step of each chain (whose successor may lie past the record) is guarded.
+  const long long common = std::max<long long>(0, len[kChains - 1] - 1);
+  for (long long t = 0; t < common; ++t) {
+    for (int c = 0; c < kChains; ++c) {
+      const long long j = start[c] + t;
+      total[c] += inner[c] * inner[c];
+      inner[c] += static_cast<long double>(d(j + m)) - d(j);
+    }
+  }
+  for (int c = 0; c < kChains; ++c) {
+    for (long long t = common; t < len[c]; ++t) {
+      const long long j = start[c] + t;
+      total[c] += inner[c] * inner[c];
+      if (t + 1 < len[c]) inner[c] += static_cast<long double>(d(j + m)) - d(j);
+    }
+  }
+  long double sum = 0.0L;
+  for (int c = 0; c < kChains; ++c) sum += total[c];
+  const long double mm = static_cast<long double>(m);
+  return static_cast<double>(sum / (2.0L * mm * mm * mm * mm * count));
+}
+
+// [1] eq. (25) with sec. 5.2.11: TOTVAR = sum_{i=2}^{N-1} (x*_{i-m} - 2x_i + x*_{i+m})^2
+// / (2 m^2 tau0^2 (N - 2)), x* the record extended by reflection about both ends:
+// x*_{1-j} = 2x_1 - x_{1+j}, x*_{N+j} = 2x_N - x_{N-j} (1-based).
+double Total(const double* x, long long n_pts, long long m) {
+  if (n_pts < 3 || m > n_pts - 1) return kNaN;
+  const long long last = n_pts - 1;  // 0-based index of x_N
+  auto ext = [x, last](long long k) {
+    if (k < 0) return 2.0 * x[0] - x[-k];
+    if (k > last) return 2.0 * x[last] - x[2 * last - k];
+    return x[k];
+  };
+  // 0-based i runs over 1..N-2; the plain region has i-m >= 0 and i+m <= N-1.
+  const long long lo = std::max<long long>(1, m);
+  const long long hi = std::min<long long>(n_pts - 2, last - m);  // inclusive
+  long double total = 0.0L;
+  auto edge = [&](long long from, long long to) {  // inclusive range, reflected
+    double s = 0.0;
+    for (long long i = from; i <= to; ++i) {
+      const double dd = ext(i - m) - 2.0 * x[i] + ext(i + m);
+      s += dd * dd;
+    }
+    total += s;
+  };
+  if (lo <= hi) {
+    edge(1, lo - 1);
+    for (long long b = lo; b <= hi; b += kBlock) {
+      const long long e = std::min(hi + 1, b + kBlock);
+      // x[i+m] - 2x[i] + x[i-m] == the second difference starting at i - m.
+      total += SecondDifferenceSquares(x, b - m, e - m, m);
+    }
+    edge(hi + 1, n_pts - 2);
+  } else {
+    edge(1, n_pts - 2);
+  }
+  const long double mm = static_cast<long double>(m);
+  return static_cast<double>(total / (2.0L * mm * mm * (n_pts - 2)));
+}
+
+}  // namespace
+
+double AccurateMean(std::span<const double> samples) {
+  const long long n = static_cast<long long>(samples.size());
+  if (n == 0) return 0.0;
+  const double* y = samples.data();
+  long double total = 0.0L;
+  for (long long b = 0; b < n; b += kBlock) {
+    const long long e = std::min(n, b + kBlock);
+    double s = 0.0;
+#pragma omp simd reduction(+ : s)
+    for (long long i = b; i < e; ++i) s += y[i];
+    total += s;
+  }
+  return static_cast<double>(total / n);
+}
+
+double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase) {
+  const double mean = AccurateMean(rate);
+  const long double mean_ld = static_cast<long double>(mean);
+  const std::size_t n = rate.size();
+  const double* y = rate.data();
+  double* x = phase.data();
+  long double acc = 0.0L;
+  x[0] = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    acc += static_cast<long double>(y[i]) - mean_ld;
+    x[i + 1] = static_cast<double>(acc);
+  }
+  return mean;
+}
+
+void AllanVariances(AllanStatistic statistic, std::span<const double> x,
+                    std::span<const long long> m, std::span<double> variance) {
+  const long long n_pts = static_cast<long long>(x.size());
+  // Factors without a single term are answered NaN and left out of the walk.
+  std::vector<long long> valid;
+  std::vector<std::size_t> where;
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    variance[k] = kNaN;
+    if (m[k] >= 1 && TermCount(statistic, n_pts, m[k]) >= 1) {
+      valid.push_back(m[k]);
+      where.push_back(k);
+    }
+  }
+  if (valid.empty()) return;
+  std::vector<double> out(valid.size(), kNaN);
+  switch (statistic) {
+    case AllanStatistic::kOverlapping:
+      OverlappingFamily(2, x.data(), n_pts, valid, out);
+      break;
+    case AllanStatistic::kOverlappingHadamard:
+      OverlappingFamily(3, x.data(), n_pts, valid, out);
+      break;
+    case AllanStatistic::kNonOverlapping:
+      for (std::size_t k = 0; k < valid.size(); ++k) out[k] = NonOverlapping(x.data(), n_pts, valid[k]);
+      break;
+    case AllanStatistic::kModified:
+      for (std::size_t k = 0; k < valid.size(); ++k) out[k] = Modified(x.data(), n_pts, valid[k]);
+      break;
+    case AllanStatistic::kTotal:
+      for (std::size_t k = 0; k < valid.size(); ++k) out[k] = Total(x.data(), n_pts, valid[k]);
+      break;
+  }
+  for (std::size_t k = 0; k < valid.size(); ++k) variance[where[k]] = out[k];
+}
+
+}  // namespace sn

@@ -1,0 +1,79 @@
+// Equivalent degrees of freedom (EDF) of the Allan-family variance estimators:
+// the general Greenhall-Riley algorithm, the simple NIST table, the TOTVAR
+// table, and the exact Gaussian EDF of the overlapping AV for any stationary
+// rate process given its autocovariance.
+//
+// nu * AV_hat / AV ~ chi2_nu approximately; the EDF also weights the fitters
+// (Var(AV_hat) = 2 AV^2 / nu).
+//
+// References:
+//  [1] C. A. Greenhall, W. J. Riley, "Uncertainty of stability variances based on
+//      finite differences", Proc. 35th PTTI (2003), eqs. (7)-(13), Tables 1-3
+//      (the algorithm Stable32 and allantools' edf_greenhall implement).
+//  [2] NIST SP 1065 (2008), sec. 5.3.3 Table 5 (simple OAVAR EDF), Table 7 (TOTVAR).
+//  [3] noise-models.md section 4 (exact Gaussian EDF of the overlapping AV).
+#pragma once
+
+#include <span>
+
+#include "analyzers/allan_statistic.h"
+#include "lib/error.h"
+
+namespace sn {
+
+/// Greenhall-Riley EDF [1] of a variance built from d-th phase differences.
+///   alpha: power-law exponent of S_y(f) ~ f^alpha, integer in [-4, 2] with
+///          alpha + 2 d > 1 (so d = 2 allows alpha >= -2, d = 3 allows >= -4);
+///   d: 1 (first differences), 2 (Allan family), 3 (Hadamard family);
+///   m: averaging factor; n_phase: number of phase points N (rate samples + 1);
+///   overlapping: stride 1 (OADEV, OHDEV, MDEV) instead of m (ADEV, HDEV);
+///   modified: the modified variances (MDEV, TDEV: filter factor F = 1).
+/// Cases 1-4 of [1, sec. 5] with J_max = 100: the exact basic sum [1, eq. (10)]
+/// when J <= J_max, else the asymptotic Tables 1-3. Case 4 (white PM, unmodified)
+/// is evaluated exactly for every r = M/S, including r <= d which [1] leaves to
+/// the sum: 1/edf = (1/M) [1 + 2 sum_{l=1}^{min(d, ceil(r)-1)} (1 - l/r) rho_l^2],
+/// rho_l the normalised autocorrelation of the binomial filter (for r > d this is
+/// [1]'s a0 - a1/r with a0 = C(4d,2d)/C(2d,d)^2, a1 = d/2).
+/// The t^2 ln|t| kernel (flicker PM) is evaluated in a cancellation-free form, so
+/// large m (10^7) is accurate. Usage error on arguments outside these ranges or
+/// when no estimator term exists (M < 1).
+[[nodiscard]] Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase,
+                                            bool overlapping, bool modified);
+
+/// The simple EDF approximations for the overlapping Allan variance [2, Table 5]
+/// (noise-models.md section 4), N = n_phase phase points:
+///  alpha  2: (N+1)(N-2m) / (2(N-m))
+///  alpha  1: exp( sqrt( ln((N-1)/(2m)) ln((2m+1)(N-1)/4) ) )
+///  alpha  0: [3(N-1)/(2m) - 2(N-2)/N] 4m^2 / (4m^2+5)
+///  alpha -1: m = 1: 2(N-2)^2/(2.3N-4.9); m >= 2: 5N^2 / (4m(N+3m))
+///  alpha -2: (N-2)/m ((N-1)^2 - 3m(N-1) + 4m^2) / (N-3)^2
+/// Usage error for other alpha.
+[[nodiscard]] Expected<double> SimpleOverlappingAllanEdf(int alpha, long long m, long long n_phase);
+
+/// EDF of the total variance [2, Table 7]: b N/m - c with (b, c) = (1.50, 0) for
+/// white FM, (1.17, 0.22) flicker FM, (0.93, 0.36) RW FM; for white and flicker
+/// PM (not in the table) the simple OAVAR EDF above, as Stable32/allantools do.
+[[nodiscard]] Expected<double> TotalVarianceEdf(int alpha, long long m, long long n_phase);
+
+/// EDF of `statistic` at factor m for noise alpha on N phase points: Greenhall's
+/// algorithm with the statistic's (d, overlapping, modified), TOTVAR's table for
+/// kTotal. alpha is clamped into the statistic's valid range first
+/// ([-2, 2] for the Allan family, [-4, 2] for Hadamard).
+[[nodiscard]] Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m,
+                                            long long n_phase);
+
+/// Exact Gaussian EDF of the overlapping Allan variance of a zero-mean
+/// stationary Gaussian rate process with autocovariance gamma(j) =
+/// autocovariance[|j|] (zero beyond the span), at factor m with n rate samples
+/// [3, sec. 4]: the Allan differences delta_k = mean(y_{k+m..k+2m-1}) -
+/// mean(y_{k..k+m-1}) have covariance c(h) = sum_j gamma(j) r(h-j), r(d) =
+/// (2m-3|d|)/m^2 (|d| <= m), -(2m-|d|)/m^2 (m < |d| < 2m); with M = n + 1 - 2m,
+///   Var(AV_hat) = (1/(2M^2)) sum_{|h|<M} (M-|h|) c(h)^2,  EDF = 2 AV^2 / Var(AV_hat),
+///   AV = c(0)/2.
+/// c(h) is evaluated in O(1) per lag from prefix sums of gamma and j gamma (r is
+/// piecewise linear), so the cost is O(span + m) time and memory. Usage error on
+/// an empty autocovariance, m < 1 or M < 1; numerical error when AV <= 0.
+[[nodiscard]] Expected<double> ExactOverlappingAllanEdf(std::span<const double> autocovariance,
+                                                        long long m, long long n_rate);
+
+}  // namespace sn

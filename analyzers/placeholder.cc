@@ -1,1 +1,0 @@
-// Removed once the analyzers have sources of their own.
