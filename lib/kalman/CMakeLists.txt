@@ -1,4 +1,13 @@
-# sensornoise::kalman — exact discretisation, the bias Kalman filter, consistency tests.
-add_library(sn_kalman INTERFACE)
+# sensornoise::kalman — exact discretisation, the bias Kalman filter, consistency
+# tests, the verdict and the filter-parameter export.
+add_library(sn_kalman STATIC
+  distributions.cc
+  flicker_fit.cc
+  bias_model.cc
+  bias_filter.cc
+  consistency.cc
+  verdict.cc
+  validate_channel.cc
+)
 add_library(sensornoise::kalman ALIAS sn_kalman)
-target_link_libraries(sn_kalman INTERFACE sensornoise::core)
+target_link_libraries(sn_kalman PUBLIC sensornoise::core PRIVATE sn_warnings)

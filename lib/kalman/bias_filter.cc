@@ -1,0 +1,459 @@
+#include "lib/kalman/bias_filter.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace sn {
+namespace {
+
+constexpr int kM = kMaxBiasStates;
+
+// The model in the form the recursion uses: diagonal Phi (phi), diagonal Qd,
+// 0/1 H, and the one off-diagonal Phi entry of a rate ramp (c' = c + dt s).
+struct Compact {
+  int n = 0;
+  std::array<double, kM> phi{};
+  std::array<double, kM> qd{};
+  std::array<double, kM> h{};
+  double r = 0.0;
+  int ramp_c = -1;
+  int ramp_s = -1;
+  double ramp_dt = 0.0;
+};
+
+Expected<Compact> Compress(const KalmanBiasModel& m) {
+  Compact c;
+  c.n = m.size();
+  if (c.n < 1 || c.n > kM)
+    return InputError("bias filter: " + std::to_string(c.n) + " states; supported 1.." + std::to_string(kM));
+  if (!m.Phi.allFinite() || !m.Qd.allFinite() || !m.P0.allFinite() || !std::isfinite(m.r) || !(m.r > 0.0))
+    return InputError("bias filter: the model has non-finite matrices or R <= 0");
+  for (int i = 0; i < c.n; ++i) {
+    c.phi[static_cast<std::size_t>(i)] = m.Phi(i, i);
+    c.qd[static_cast<std::size_t>(i)] = m.Qd(i, i);
+    c.h[static_cast<std::size_t>(i)] = m.H(i);
+    for (int j = 0; j < c.n; ++j) {
+      if (i == j) continue;
+      if (m.Qd(i, j) != 0.0) return InputError("bias filter: non-diagonal Qd is not supported");
+      if (m.Phi(i, j) != 0.0) {
+        if (c.ramp_c >= 0) return InputError("bias filter: more than one off-diagonal Phi entry");
+        c.ramp_c = i;
+        c.ramp_s = j;
+        c.ramp_dt = m.Phi(i, j);
+      }
+    }
+  }
+  c.r = m.r;
+  return c;
+}
+
+struct GenericState {
+  std::array<double, kM> x{};
+  std::array<double, kM * kM> p{};  // row-major P
+};
+
+// One covariance predict step (O(n^2)); the state predict is separate because
+// the smoother's recomputation needs only the covariance.
+inline void PredictCovariance(const Compact& c, double* p) {
+  const int n = c.n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) p[i * kM + j] *= c.phi[static_cast<std::size_t>(i)] * c.phi[static_cast<std::size_t>(j)];
+  if (c.ramp_c >= 0) {  // P <- T P T^T, T = I + dt e_c e_s^T
+    for (int j = 0; j < n; ++j) p[c.ramp_c * kM + j] += c.ramp_dt * p[c.ramp_s * kM + j];
+    for (int i = 0; i < n; ++i) p[i * kM + c.ramp_c] += c.ramp_dt * p[i * kM + c.ramp_s];
+  }
+  for (int i = 0; i < n; ++i) p[i * kM + i] += c.qd[static_cast<std::size_t>(i)];
+}
+
+inline void PredictState(const Compact& c, double* x) {
+  if (c.ramp_c >= 0) x[c.ramp_c] += c.ramp_dt * x[c.ramp_s];
+  for (int i = 0; i < c.n; ++i) x[i] *= c.phi[static_cast<std::size_t>(i)];
+}
+
+// Covariance update; writes P- H^T into ph and returns S.
+inline double UpdateCovariance(const Compact& c, double* p, double* ph) {
+  const int n = c.n;
+  double s = c.r;
+  for (int i = 0; i < n; ++i) {
+    double acc = 0.0;
+    for (int j = 0; j < n; ++j) acc += p[i * kM + j] * c.h[static_cast<std::size_t>(j)];
+    ph[i] = acc;
+    s += c.h[static_cast<std::size_t>(i)] * acc;
+  }
+  const double inv_s = 1.0 / s;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) p[i * kM + j] -= (ph[i] * ph[j]) * inv_s;
+  return s;
+}
+
+inline double Measure(const Compact& c, const double* x) {
+  double b = 0.0;
+  for (int i = 0; i < c.n; ++i) b += c.h[static_cast<std::size_t>(i)] * x[i];
+  return b;
+}
+
+Status CheckSizes(std::size_t n, const BiasFilterOutputs& o) {
+  auto bad = [n](std::span<double> s) { return !s.empty() && s.size() != n; };
+  if (bad(o.bias) || bad(o.corrected) || bad(o.normalized_innovation) || bad(o.bias_variance))
+    return UsageError("bias filter: an output buffer's size differs from the input's (" + std::to_string(n) + ")");
+  return {};
+}
+
+Status FirstNonFinite(std::span<const double> y, long long offset) {
+  for (std::size_t k = 0; k < y.size(); ++k)
+    if (!std::isfinite(y[k]))
+      return InputError("bias filter: sample " + std::to_string(offset + static_cast<long long>(k)) +
+                        " is not finite");
+  return InputError("bias filter: the state became non-finite (overflow)");
+}
+
+}  // namespace
+
+struct BiasFilter::Impl {
+  Compact c;
+  GenericState st;
+  long long samples = 0;
+  double last_gain = 0.0;
+  double last_s = 0.0;
+  bool steady = false;      // one-state model at its constant gain
+  double steady_k = 0.0;
+  double steady_p = 0.0;    // P+ at the fixed point
+  double steady_s = 0.0;
+
+  void ProcessOne(std::span<const double> y, const BiasFilterOutputs& o);
+  void ProcessTwo(std::span<const double> y, const BiasFilterOutputs& o);
+  void ProcessGeneric(std::span<const double> y, const BiasFilterOutputs& o);
+};
+
+// One state: scalar recursion, then the constant-gain loop once P- is at its
+// floating-point fixed point (|P-_k - P-_{k-1}| <= 2 ulp).
+void BiasFilter::Impl::ProcessOne(std::span<const double> y, const BiasFilterOutputs& o) {
+  const double phi = c.phi[0], qd = c.qd[0], r = c.r;
+  double x = st.x[0], p = st.p[0];
+  double* ob = o.bias.empty() ? nullptr : o.bias.data();
+  double* oc = o.corrected.empty() ? nullptr : o.corrected.data();
+  double* on = o.normalized_innovation.empty() ? nullptr : o.normalized_innovation.data();
+  double* ov = o.bias_variance.empty() ? nullptr : o.bias_variance.data();
+  const std::size_t n = y.size();
+  std::size_t k = 0;
+  double prev_pm = -1.0;
+  double s = last_s, kk = last_gain;
+  for (; k < n && !steady; ++k) {
+    const double xm = phi * x;
+    const double pm = phi * phi * p + qd;
+    s = pm + r;
+    kk = pm / s;
+    const double nu = y[k] - xm;
+    x = xm + kk * nu;
+    p = pm * (r / s);  // (1 - K) P- without cancellation
+    if (ob) ob[k] = x;
+    if (oc) oc[k] = y[k] - x;
+    if (on) on[k] = nu / std::sqrt(s);
+    if (ov) ov[k] = p;
+    if (std::abs(pm - prev_pm) <= 2.0 * std::numeric_limits<double>::epsilon() * pm) {
+      steady = true;
+      steady_k = kk;
+      steady_p = p;
+      steady_s = s;
+    }
+    prev_pm = pm;
+  }
+  if (steady && k < n) {
+    const double gain = steady_k;
+    const double inv_sqrt_s = 1.0 / std::sqrt(steady_s);
+    const double pv = steady_p;
+    // Four loop variants so the hot loop has no per-sample branches for the
+    // common output sets.
+    if (ob && oc && on) {
+      for (; k < n; ++k) {
+        const double xm = phi * x;
+        const double nu = y[k] - xm;
+        x = xm + gain * nu;
+        ob[k] = x;
+        oc[k] = y[k] - x;
+        on[k] = nu * inv_sqrt_s;
+        if (ov) ov[k] = pv;
+      }
+    } else if (!ob && !oc && !on && !ov) {
+      for (; k < n; ++k) x = phi * x + gain * (y[k] - phi * x);
+    } else {
+      for (; k < n; ++k) {
+        const double xm = phi * x;
+        const double nu = y[k] - xm;
+        x = xm + gain * nu;
+        if (ob) ob[k] = x;
+        if (oc) oc[k] = y[k] - x;
+        if (on) on[k] = nu * inv_sqrt_s;
+        if (ov) ov[k] = pv;
+      }
+    }
+    p = steady_p;
+    s = steady_s;
+    kk = steady_k;
+  }
+  st.x[0] = x;
+  st.p[0] = p;
+  last_gain = kk;
+  last_s = s;
+}
+
+// Two states (state 0 with phi0, state 1 with phi1, both measured): unrolled.
+void BiasFilter::Impl::ProcessTwo(std::span<const double> y, const BiasFilterOutputs& o) {
+  const double f0 = c.phi[0], f1 = c.phi[1], q0 = c.qd[0], q1 = c.qd[1], r = c.r;
+  double x0 = st.x[0], x1 = st.x[1];
+  double p00 = st.p[0], p01 = st.p[1], p11 = st.p[kM + 1];
+  double s = last_s, hk = last_gain;
+  double* ob = o.bias.empty() ? nullptr : o.bias.data();
+  double* oc = o.corrected.empty() ? nullptr : o.corrected.data();
+  double* on = o.normalized_innovation.empty() ? nullptr : o.normalized_innovation.data();
+  double* ov = o.bias_variance.empty() ? nullptr : o.bias_variance.data();
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    const double xm0 = f0 * x0, xm1 = f1 * x1;
+    const double m00 = f0 * f0 * p00 + q0, m01 = f0 * f1 * p01, m11 = f1 * f1 * p11 + q1;
+    const double ph0 = m00 + m01, ph1 = m01 + m11;
+    s = ph0 + ph1 + r;
+    const double inv_s = 1.0 / s;
+    const double k0 = ph0 * inv_s, k1 = ph1 * inv_s;
+    const double nu = y[k] - (xm0 + xm1);
+    x0 = xm0 + k0 * nu;
+    x1 = xm1 + k1 * nu;
+    p00 = m00 - ph0 * k0;
+    p01 = m01 - ph0 * k1;
+    p11 = m11 - ph1 * k1;
+    hk = k0 + k1;
+    const double b = x0 + x1;
+    if (ob) ob[k] = b;
+    if (oc) oc[k] = y[k] - b;
+    if (on) on[k] = nu * std::sqrt(inv_s);
+    if (ov) ov[k] = p00 + 2.0 * p01 + p11;
+  }
+  st.x[0] = x0;
+  st.x[1] = x1;
+  st.p[0] = p00;
+  st.p[1] = st.p[kM] = p01;
+  st.p[kM + 1] = p11;
+  last_gain = hk;
+  last_s = s;
+}
+
+void BiasFilter::Impl::ProcessGeneric(std::span<const double> y, const BiasFilterOutputs& o) {
+  const int n = c.n;
+  std::array<double, kM> ph{};
+  double* x = st.x.data();
+  double* p = st.p.data();
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    PredictState(c, x);
+    PredictCovariance(c, p);
+    const double nu = y[k] - Measure(c, x);
+    const double s = UpdateCovariance(c, p, ph.data());
+    double hk = 0.0;
+    for (int i = 0; i < n; ++i) {
+      x[i] += ph[static_cast<std::size_t>(i)] / s * nu;
+      hk += c.h[static_cast<std::size_t>(i)] * ph[static_cast<std::size_t>(i)] / s;
+    }
+    const double b = Measure(c, x);
+    if (!o.bias.empty()) o.bias[k] = b;
+    if (!o.corrected.empty()) o.corrected[k] = y[k] - b;
+    if (!o.normalized_innovation.empty()) o.normalized_innovation[k] = nu / std::sqrt(s);
+    if (!o.bias_variance.empty()) {
+      double v = 0.0;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          v += c.h[static_cast<std::size_t>(i)] * p[i * kM + j] * c.h[static_cast<std::size_t>(j)];
+      o.bias_variance[k] = v;
+    }
+    last_gain = hk;
+    last_s = s;
+  }
+}
+
+BiasFilter::BiasFilter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+BiasFilter::BiasFilter(BiasFilter&&) noexcept = default;
+BiasFilter& BiasFilter::operator=(BiasFilter&&) noexcept = default;
+BiasFilter::~BiasFilter() = default;
+
+Expected<BiasFilter> BiasFilter::Create(const KalmanBiasModel& model) {
+  auto c = Compress(model);
+  if (!c) return std::unexpected(c.error());
+  auto impl = std::make_unique<Impl>();
+  impl->c = *c;
+  // The recursion starts with a predict, so store the prior as a "posterior at
+  // k = -1" whose predict gives (x0, P0): exact for the diagonal stationary
+  // and diffuse priors when the prior is put directly into P-; we do that by
+  // inverting the predict: keep x0 = 0 and pre-compensate P.
+  for (int i = 0; i < c->n; ++i) {
+    const double phi = c->phi[static_cast<std::size_t>(i)];
+    const double p0 = model.P0(i, i);
+    const double qd = c->qd[static_cast<std::size_t>(i)];
+    // P-_0 = phi^2 P + qd = p0  =>  P = (p0 - qd) / phi^2 (p0 >= qd: stationary GM variance >= Qd).
+    impl->st.p[static_cast<std::size_t>(i * kM + i)] = phi > 0.0 ? std::max(0.0, p0 - qd) / (phi * phi) : p0;
+    impl->st.x[static_cast<std::size_t>(i)] = model.x0(i);
+  }
+  return BiasFilter(std::move(impl));
+}
+
+Status BiasFilter::Process(std::span<const double> y, const BiasFilterOutputs& outputs) {
+  if (auto ok = CheckSizes(y.size(), outputs); !ok) return ok;
+  Impl& m = *impl_;
+  const bool simple_two = m.c.n == 2 && m.c.ramp_c < 0 && m.c.h[0] == 1.0 && m.c.h[1] == 1.0;
+  if (m.c.n == 1 && m.c.h[0] == 1.0) m.ProcessOne(y, outputs);
+  else if (simple_two) m.ProcessTwo(y, outputs);
+  else m.ProcessGeneric(y, outputs);
+  bool finite = std::isfinite(m.last_s);
+  for (int i = 0; i < m.c.n; ++i) finite = finite && std::isfinite(m.st.x[static_cast<std::size_t>(i)]);
+  if (!finite) return FirstNonFinite(y, m.samples);
+  m.samples += static_cast<long long>(y.size());
+  return {};
+}
+
+long long BiasFilter::samples() const { return impl_->samples; }
+double BiasFilter::last_bias_gain() const { return impl_->last_gain; }
+double BiasFilter::last_innovation_variance() const { return impl_->last_s; }
+
+Eigen::VectorXd BiasFilter::state() const {
+  Eigen::VectorXd x(impl_->c.n);
+  for (int i = 0; i < impl_->c.n; ++i) x(i) = impl_->st.x[static_cast<std::size_t>(i)];
+  return x;
+}
+
+Eigen::MatrixXd BiasFilter::covariance() const {
+  const int n = impl_->c.n;
+  Eigen::MatrixXd p(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) p(i, j) = impl_->st.p[static_cast<std::size_t>(i * kM + j)];
+  return p;
+}
+
+// ---------------------------------------------------------------------------
+// RTS smoother
+// ---------------------------------------------------------------------------
+
+std::size_t SmootherWorkspaceSize(const KalmanBiasModel& model, std::size_t n) {
+  const auto s = static_cast<std::size_t>(model.size());
+  const auto block = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(std::max<std::size_t>(n, 1)))));
+  const std::size_t blocks = (n + block - 1) / block;
+  return n * s + (blocks + block) * s * s;
+}
+
+Status SmoothBias(const KalmanBiasModel& model, std::span<const double> y, const SmootherOutputs& outputs,
+                  std::span<double> workspace) {
+  const std::size_t n = y.size();
+  if ((!outputs.bias.empty() && outputs.bias.size() != n) ||
+      (!outputs.bias_variance.empty() && outputs.bias_variance.size() != n))
+    return UsageError("smoother: an output buffer's size differs from the input's (" + std::to_string(n) + ")");
+  if (n == 0) return {};
+  auto compact = Compress(model);
+  if (!compact) return std::unexpected(compact.error());
+  const Compact& c = *compact;
+  const int s = c.n;
+  const auto su = static_cast<std::size_t>(s);
+  const std::size_t need = SmootherWorkspaceSize(model, n);
+  std::vector<double> own;
+  if (workspace.empty()) {
+    own.resize(need);
+    workspace = own;
+  }
+  if (workspace.size() < need)
+    return UsageError("smoother: workspace has " + std::to_string(workspace.size()) + " doubles; needs " +
+                      std::to_string(need));
+  const auto block = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const std::size_t blocks = (n + block - 1) / block;
+  double* xs = workspace.data();                 // n * s filtered states
+  double* checkpoints = xs + n * su;             // blocks * s * s: P+ at the start of each block
+  double* block_p = checkpoints + blocks * su * su;  // block * s * s: recomputed P+ of one block
+
+  // Forward pass (generic recursion; the smoother is O(s^3) per sample anyway).
+  auto filter = BiasFilter::Create(model);
+  if (!filter) return std::unexpected(filter.error());
+  GenericState st;
+  {
+    // Same prior handling as BiasFilter::Create.
+    for (int i = 0; i < s; ++i) {
+      const double phi = c.phi[static_cast<std::size_t>(i)];
+      const double p0 = model.P0(i, i);
+      st.p[static_cast<std::size_t>(i * kM + i)] =
+          phi > 0.0 ? std::max(0.0, p0 - c.qd[static_cast<std::size_t>(i)]) / (phi * phi) : p0;
+      st.x[static_cast<std::size_t>(i)] = model.x0(i);
+    }
+  }
+  const GenericState prior = st;
+  std::array<double, kM> ph{};
+  auto store_p = [&](const double* p, double* dst) {
+    for (int i = 0; i < s; ++i)
+      for (int j = 0; j < s; ++j) dst[static_cast<std::size_t>(i * s + j)] = p[i * kM + j];
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k % block == 0) store_p(st.p.data(), checkpoints + (k / block) * su * su);  // P+_{k-1}
+    PredictState(c, st.x.data());
+    PredictCovariance(c, st.p.data());
+    const double nu = y[k] - Measure(c, st.x.data());
+    const double sk = UpdateCovariance(c, st.p.data(), ph.data());
+    for (int i = 0; i < s; ++i) st.x[static_cast<std::size_t>(i)] += ph[static_cast<std::size_t>(i)] / sk * nu;
+    for (int i = 0; i < s; ++i) xs[k * su + static_cast<std::size_t>(i)] = st.x[static_cast<std::size_t>(i)];
+    if (!std::isfinite(sk) || !std::isfinite(st.x[0])) return FirstNonFinite(y, 0);
+  }
+  (void)prior;
+
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kM, kM>;
+  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kM, 1>;
+  Mat phi = Mat::Zero(s, s);
+  Mat qd = Mat::Zero(s, s);
+  Vec h(s);
+  for (int i = 0; i < s; ++i) {
+    phi(i, i) = c.phi[static_cast<std::size_t>(i)];
+    qd(i, i) = c.qd[static_cast<std::size_t>(i)];
+    h(i) = c.h[static_cast<std::size_t>(i)];
+  }
+  if (c.ramp_c >= 0) phi(c.ramp_c, c.ramp_s) = c.ramp_dt;
+
+  Vec x_next_s(s);  // x^s_{k+1}
+  Mat p_next_s(s, s);
+  Mat p_plus(s, s), p_minus(s, s), gain(s, s);
+  Vec x_plus(s), x_minus(s);
+  Eigen::LDLT<Mat> ldlt(s);
+  bool have_next = false;
+  for (std::size_t b = blocks; b-- > 0;) {
+    // Recompute P+ over this block from its checkpoint.
+    const std::size_t k0 = b * block;
+    const std::size_t k1 = std::min(n, k0 + block);
+    GenericState cov;
+    for (int i = 0; i < s; ++i)
+      for (int j = 0; j < s; ++j)
+        cov.p[static_cast<std::size_t>(i * kM + j)] = checkpoints[b * su * su + static_cast<std::size_t>(i * s + j)];
+    for (std::size_t k = k0; k < k1; ++k) {
+      PredictCovariance(c, cov.p.data());
+      UpdateCovariance(c, cov.p.data(), ph.data());
+      store_p(cov.p.data(), block_p + (k - k0) * su * su);
+    }
+    for (std::size_t k = k1; k-- > k0;) {
+      for (int i = 0; i < s; ++i) {
+        x_plus(i) = xs[k * su + static_cast<std::size_t>(i)];
+        for (int j = 0; j < s; ++j) p_plus(i, j) = block_p[(k - k0) * su * su + static_cast<std::size_t>(i * s + j)];
+      }
+      if (!have_next) {
+        x_next_s = x_plus;
+        p_next_s = p_plus;
+        have_next = true;
+      } else {
+        x_minus.noalias() = phi * x_plus;
+        p_minus.noalias() = phi * p_plus * phi.transpose();
+        p_minus += qd;
+        ldlt.compute(p_minus);
+        // C = P+ Phi^T (P-)^{-1}  =>  C^T = (P-)^{-1} Phi P+  (P-, P+ symmetric)
+        gain = ldlt.solve(phi * p_plus).transpose();
+        const Vec xs_k = x_plus + gain * (x_next_s - x_minus);
+        const Mat ps_k = p_plus + gain * (p_next_s - p_minus) * gain.transpose();
+        x_next_s = xs_k;
+        p_next_s = 0.5 * (ps_k + ps_k.transpose());
+      }
+      if (!outputs.bias.empty()) outputs.bias[k] = h.dot(x_next_s);
+      if (!outputs.bias_variance.empty()) outputs.bias_variance[k] = h.dot(p_next_s * h);
+    }
+  }
+  return {};
+}
+
+}  // namespace sn

@@ -1,0 +1,152 @@
+#include "lib/kalman/consistency.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "lib/kalman/distributions.h"
+
+namespace sn {
+namespace {
+
+// Pairwise-free compensated sum of x_k x_{k+lag}: long double accumulation in
+// blocks keeps ~1e-12 relative accuracy for n = 1e8.
+double LaggedProduct(std::span<const double> v, std::size_t lag) {
+  const std::size_t n = v.size() - lag;
+  long double total = 0.0L;
+  constexpr std::size_t kBlock = 4096;
+  for (std::size_t start = 0; start < n; start += kBlock) {
+    const std::size_t end = std::min(n, start + kBlock);
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;  // 4 chains for the FPU pipeline
+    std::size_t k = start;
+    for (; k + 4 <= end; k += 4) {
+      a0 += v[k] * v[k + lag];
+      a1 += v[k + 1] * v[k + 1 + lag];
+      a2 += v[k + 2] * v[k + 2 + lag];
+      a3 += v[k + 3] * v[k + 3 + lag];
+    }
+    for (; k < end; ++k) a0 += v[k] * v[k + lag];
+    total += static_cast<long double>((a0 + a1) + (a2 + a3));
+  }
+  return static_cast<double>(total);
+}
+
+}  // namespace
+
+ChiSquareInterval MeanChiSquareInterval(double dof, double confidence) {
+  ChiSquareInterval out;
+  out.dof = dof;
+  out.confidence = confidence;
+  const double tail = 0.5 * (1.0 - confidence);
+  out.lower = ChiSquareQuantile(tail, dof) / dof;
+  out.upper = ChiSquareQuantile(1.0 - tail, dof) / dof;
+  return out;
+}
+
+Expected<NisResult> ComputeNis(std::span<const double> nu, double confidence) {
+  if (nu.size() < 2) return InputError("NIS: fewer than 2 innovations");
+  if (!(confidence > 0.0 && confidence < 1.0))
+    return UsageError("NIS: confidence = " + std::to_string(confidence) + "; required in (0, 1)");
+  NisResult out;
+  out.samples = static_cast<long long>(nu.size());
+  out.mean = LaggedProduct(nu, 0) / static_cast<double>(nu.size());
+  out.interval = MeanChiSquareInterval(static_cast<double>(nu.size()), confidence);
+  return out;
+}
+
+Status WhitenessOptions::Validate() const {
+  if (ljung_box_lags < 1)
+    return UsageError("WhitenessOptions::ljung_box_lags = " + std::to_string(ljung_box_lags) + "; required >= 1");
+  for (long long l : lags)
+    if (l < 1) return UsageError("WhitenessOptions::lags holds " + std::to_string(l) + "; required >= 1");
+  if (!(confidence > 0.0 && confidence < 1.0))
+    return UsageError("WhitenessOptions::confidence = " + std::to_string(confidence) + "; required in (0, 1)");
+  return {};
+}
+
+Expected<WhitenessResult> ComputeWhiteness(std::span<const double> nu, const WhitenessOptions& options) {
+  if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
+  long long max_lag = options.ljung_box_lags;
+  for (long long l : options.lags) max_lag = std::max(max_lag, l);
+  const auto n = static_cast<long long>(nu.size());
+  if (n <= 2 * max_lag)
+    return InputError("whiteness: " + std::to_string(n) + " innovations; need more than twice the largest lag (" +
+                      std::to_string(max_lag) + ")");
+  WhitenessResult out;
+  out.samples = n;
+  const double c0 = LaggedProduct(nu, 0);
+  if (!(c0 > 0.0)) return InputError("whiteness: the innovations are all zero");
+  auto expected = [&](long long lag) { return lag == 1 ? options.expected_lag1 : 0.0; };
+  out.bound = NormalQuantile(0.5 * (1.0 + options.confidence)) / std::sqrt(static_cast<double>(n));
+  for (long long l : options.lags) {
+    const double rho = LaggedProduct(nu, static_cast<std::size_t>(l)) / c0;
+    out.lags.push_back(l);
+    out.autocorrelation.push_back(rho);
+    if (std::abs(rho - expected(l)) > out.bound) ++out.outside;
+  }
+  out.ljung_box_lags = options.ljung_box_lags;
+  const double nd = static_cast<double>(n);
+  double q = 0.0, sq = 0.0;
+  for (long long l = 1; l <= options.ljung_box_lags; ++l) {
+    const auto it = std::find(options.lags.begin(), options.lags.end(), l);
+    const double rho = it != options.lags.end()
+                           ? out.autocorrelation[static_cast<std::size_t>(it - options.lags.begin())]
+                           : LaggedProduct(nu, static_cast<std::size_t>(l)) / c0;
+    const double d = rho - expected(l);
+    q += d * d / (nd - static_cast<double>(l));
+    sq += d * d;
+  }
+  out.ljung_box = nd * (nd + 2.0) * q;
+  out.ljung_box_p_value = ChiSquareSurvival(out.ljung_box, options.ljung_box_lags);
+  out.ljung_box_rms = std::sqrt(sq / options.ljung_box_lags);
+  return out;
+}
+
+Status TruthAccumulator::Add(std::span<const double> b_hat, std::span<const double> p,
+                             std::span<const double> truth) {
+  if (b_hat.size() != p.size() || b_hat.size() != truth.size())
+    return InputError("truth comparison: bias estimate, variance and truth differ in length (" +
+                      std::to_string(b_hat.size()) + ", " + std::to_string(p.size()) + ", " +
+                      std::to_string(truth.size()) + ")");
+  long double se = 0.0L, sv = 0.0L, sn = 0.0L;
+  for (std::size_t k = 0; k < b_hat.size(); ++k) {
+    if (!(p[k] > 0.0))
+      return InputError("truth comparison: bias variance " + std::to_string(p[k]) + " at sample " +
+                        std::to_string(samples + static_cast<long long>(k)) + "; required > 0");
+    const double e = truth[k] - b_hat[k];
+    se += e * e;
+    sv += p[k];
+    sn += e * e / p[k];
+  }
+  sum_squared_error += static_cast<double>(se);
+  sum_variance += static_cast<double>(sv);
+  sum_nees += static_cast<double>(sn);
+  samples += static_cast<long long>(b_hat.size());
+  return {};
+}
+
+Expected<TruthComparison> TruthAccumulator::Finish(double tau0_s, double tau_f_s, double confidence) const {
+  if (samples < 2) return InputError("truth comparison: fewer than 2 samples");
+  if (!(tau0_s > 0.0) || !(tau_f_s > 0.0))
+    return UsageError("truth comparison: tau0 and the filter time constant must be > 0");
+  TruthComparison out;
+  const double n = static_cast<double>(samples);
+  out.samples = samples;
+  out.bias_rmse = std::sqrt(sum_squared_error / n);
+  out.predicted_rms = std::sqrt(sum_variance / n);
+  out.nees_mean = sum_nees / n;
+  // noise-models.md section 6; never more than n, never fewer than 1.
+  out.effective_samples = std::clamp(n * tau0_s / (2.0 * tau_f_s), 1.0, n);
+  out.interval = MeanChiSquareInterval(out.effective_samples, confidence);
+  return out;
+}
+
+Expected<TruthComparison> CompareWithTruth(std::span<const double> b_hat, std::span<const double> p,
+                                           std::span<const double> truth, double tau0_s, double tau_f_s,
+                                           double confidence) {
+  TruthAccumulator acc;
+  if (auto ok = acc.Add(b_hat, p, truth); !ok) return std::unexpected(ok.error());
+  return acc.Finish(tau0_s, tau_f_s, confidence);
+}
+
+}  // namespace sn

@@ -1,0 +1,233 @@
+#include "lib/kalman/verdict.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "lib/kalman/distributions.h"
+
+namespace sn {
+namespace {
+
+std::string Num(double v, int digits = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+// Expected AV of the normalised innovations at m (see verdict.h).
+double ExpectedInnovationAv(double q, long long m) {
+  const double md = static_cast<double>(m);
+  return (1.0 - q) / md + 1.5 * q / (md * md);
+}
+
+AdevComparison Compare(const std::string& name, const AllanCurve& curve, double scale_av, double q,
+                       double level, double floor) {
+  AdevComparison out;
+  out.name = name;
+  for (std::size_t j = 0; j < curve.size(); ++j) {
+    AdevBandPoint p;
+    p.tau_s = curve.tau_s[j];
+    p.m = j < curve.m.size() ? curve.m[j]
+                             : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
+    p.observed = curve.deviation[j];
+    p.expected = std::sqrt(scale_av * ExpectedInnovationAv(q, p.m));
+    p.ratio = p.observed / p.expected;
+    p.edf = WhiteFmEdf(curve.samples, p.m);
+    p.tested = p.edf >= 2.0 && std::isfinite(p.ratio);
+    if (p.tested) {
+      // edf * AV_hat / AV ~ chi^2_edf  =>  ratio^2 in [chi2_{a/2}, chi2_{1-a/2}] / edf.
+      const double lo = std::sqrt(ChiSquareQuantile(0.5 * level, p.edf) / p.edf);
+      const double hi = std::sqrt(ChiSquareQuantile(1.0 - 0.5 * level, p.edf) / p.edf);
+      p.low = std::min(lo, 1.0 - floor);
+      p.high = std::max(hi, 1.0 + floor);
+      out.above += p.above() ? 1 : 0;
+      out.below += p.below() ? 1 : 0;
+    }
+    out.points.push_back(p);
+  }
+  return out;
+}
+
+int CountTested(const AllanCurve& curve) {
+  int n = 0;
+  for (std::size_t j = 0; j < curve.size(); ++j) {
+    const long long m = j < curve.m.size()
+                            ? curve.m[j]
+                            : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
+    n += WhiteFmEdf(curve.samples, m) >= 2.0 ? 1 : 0;
+  }
+  return n;
+}
+
+// One sentence on the ADEV points outside their band, in one direction.
+std::string DescribeAdev(const AdevComparison& c, bool above, const std::string& line) {
+  const AdevBandPoint* worst = nullptr;
+  double first = 0.0, last = 0.0;
+  int count = 0;
+  for (const AdevBandPoint& p : c.points) {
+    if (!(above ? p.above() : p.below())) continue;
+    if (count == 0) first = p.tau_s;
+    last = p.tau_s;
+    ++count;
+    const double badness = above ? p.ratio / p.high : p.low / p.ratio;
+    if (!worst || badness > (above ? worst->ratio / worst->high : worst->low / worst->ratio)) worst = &p;
+  }
+  std::string s = "Allan deviation of the " + c.name + " is " + (above ? "above" : "below") +
+                  " its band at " + std::to_string(count) + " tau" + (count > 1 ? "s" : "") + " (" +
+                  (count > 1 ? "tau = " + Num(first) + " to " + Num(last) + " s" : "tau = " + Num(first) + " s") +
+                  "; worst " + Num(worst->ratio) + "x the " + line + " at tau = " + Num(worst->tau_s) +
+                  " s, accepted " + Num(worst->low) + "x to " + Num(worst->high) + "x at EDF " +
+                  Num(worst->edf) + "): ";
+  if (above)
+    s += "a bump above the band means the model misses low-frequency power at these time scales (a "
+         "Gauss-Markov or random-walk term too small, its correlation time too short, or a term left "
+         "out), so the filter does not follow the bias";
+  else
+    s += "a dip below the band means the filter is over-tuned: the model's bias process noise is larger "
+         "than the sensor's (a Gauss-Markov sigma too large or correlation time too short), so the "
+         "filter follows the noise and removes power the bias does not have";
+  return s;
+}
+
+}  // namespace
+
+double WhiteFmEdf(long long n, long long m) {
+  const double big_n = static_cast<double>(n) + 1.0;
+  const double md = static_cast<double>(m);
+  if (m < 1 || big_n - 1.0 < 2.0 * md) return 0.0;
+  const double edf = (3.0 * (big_n - 1.0) / (2.0 * md) - 2.0 * (big_n - 2.0) / big_n) * 4.0 * md * md /
+                     (4.0 * md * md + 5.0);
+  return std::max(edf, 0.0);
+}
+
+Status ValidationOptions::Validate() const {
+  auto in01 = [](double v) { return v > 0.0 && v < 1.0; };
+  if (!in01(family_wise_level))
+    return UsageError("ValidationOptions::family_wise_level = " + std::to_string(family_wise_level) +
+                      "; required in (0, 1)");
+  if (!in01(display_confidence))
+    return UsageError("ValidationOptions::display_confidence = " + std::to_string(display_confidence) +
+                      "; required in (0, 1)");
+  if (!(nis_floor >= 0.0) || !(adev_floor >= 0.0) || !(autocorrelation_floor >= 0.0))
+    return UsageError("ValidationOptions: the floors must be >= 0");
+  return whiteness.Validate();
+}
+
+Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::span<const double> nu,
+                                          const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
+                                          const std::optional<TruthComparison>& truth,
+                                          const ValidationOptions& options) {
+  if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
+  for (const AllanCurve* c : {&corrected_adev, &innovation_adev})
+    if (c->size() == 0 || c->deviation.size() != c->size() || c->samples < 2 || !(c->sample_period_s > 0.0))
+      return InputError("validation: an Allan curve is empty or inconsistent");
+  auto steady = SolveSteadyState(model);
+  if (!steady) return std::unexpected(steady.error());
+  ValidationResult out;
+  out.steady_state = *steady;
+  const double s = steady->s;
+  const double k = steady->bias_gain;
+  const double q = model.r_quantization / s;
+  out.expected_lag1 = -0.5 * q;
+
+  // Bonferroni over every individual test.
+  out.tests = CountTested(corrected_adev) + CountTested(innovation_adev) + 1 /*NIS*/ +
+              static_cast<int>(options.whiteness.lags.size()) + 1 /*Ljung-Box*/ + (truth ? 1 : 0);
+  out.test_level = options.family_wise_level / out.tests;
+  const double level = out.test_level;
+
+  // NIS.
+  auto nis = ComputeNis(nu, options.display_confidence);
+  if (!nis) return std::unexpected(nis.error());
+  out.nis = *nis;
+  const ChiSquareInterval nis_band = MeanChiSquareInterval(static_cast<double>(nis->samples), 1.0 - level);
+  out.nis_accept_low = std::min(nis_band.lower, 1.0 - options.nis_floor);
+  out.nis_accept_high = std::max(nis_band.upper, 1.0 + options.nis_floor);
+  if (nis->mean < out.nis_accept_low || nis->mean > out.nis_accept_high) {
+    const bool high = nis->mean > out.nis_accept_high;
+    out.reasons.push_back(
+        "NIS mean " + Num(nis->mean, 4) + " is outside its accepted range [" + Num(out.nis_accept_low, 4) + ", " +
+        Num(out.nis_accept_high, 4) + "] (chi-square bound for " + std::to_string(nis->samples) +
+        " innovations at the test level " + Num(level, 2) + ", widened to the practical floor +/-" +
+        Num(options.nis_floor) + "): the innovations are " + (high ? "larger" : "smaller") +
+        " than the model predicts, i.e. the model " + (high ? "under" : "over") +
+        "states the white noise N or the bias variation");
+  }
+
+  // Whiteness.
+  WhitenessOptions wo = options.whiteness;
+  wo.confidence = options.display_confidence;
+  wo.expected_lag1 = out.expected_lag1;
+  auto white = ComputeWhiteness(nu, wo);
+  if (!white) return std::unexpected(white.error());
+  out.whiteness = *white;
+  const double n = static_cast<double>(white->samples);
+  out.autocorrelation_limit =
+      std::max(NormalQuantile(1.0 - 0.5 * level) / std::sqrt(n), options.autocorrelation_floor);
+  {
+    int bad = 0;
+    std::size_t worst = 0;
+    double worst_dev = 0.0;
+    for (std::size_t i = 0; i < white->lags.size(); ++i) {
+      const double dev = white->autocorrelation[i] - (white->lags[i] == 1 ? out.expected_lag1 : 0.0);
+      if (std::abs(dev) > out.autocorrelation_limit) {
+        ++bad;
+        if (std::abs(dev) > worst_dev) { worst_dev = std::abs(dev); worst = i; }
+      }
+    }
+    if (bad > 0) {
+      const double rho = white->autocorrelation[worst];
+      out.reasons.push_back(
+          "the innovations are not white: their autocorrelation exceeds +/-" + Num(out.autocorrelation_limit) +
+          " at " + std::to_string(bad) + " of " + std::to_string(white->lags.size()) + " lags (worst " +
+          Num(rho) + " at lag " + std::to_string(white->lags[worst]) + " = " +
+          Num(static_cast<double>(white->lags[worst]) * model.dt_s) + " s): " +
+          (rho > 0.0 ? "positive correlation means slowly varying error the model does not describe "
+                       "(missing low-frequency power)"
+                     : "negative correlation means the filter over-corrects (over-tuned) or high-frequency "
+                       "noise such as quantization is not modelled"));
+    }
+    const double lb_threshold = ChiSquareQuantile(1.0 - level, white->ljung_box_lags);
+    if (white->ljung_box > lb_threshold && white->ljung_box_rms > options.autocorrelation_floor) {
+      out.reasons.push_back("Ljung-Box statistic Q = " + Num(white->ljung_box, 4) + " over lags 1.." +
+                            std::to_string(white->ljung_box_lags) + " exceeds its chi-square limit " +
+                            Num(lb_threshold, 4) + " (p = " + Num(white->ljung_box_p_value, 2) +
+                            ", rms autocorrelation " + Num(white->ljung_box_rms) +
+                            "): the innovations are correlated over short lags, the model is incomplete");
+    }
+  }
+
+  // ADEV of the normalised innovations and of the corrected signal.
+  out.innovation_adev = Compare("normalised innovations", innovation_adev, 1.0, q, level, options.adev_floor);
+  out.corrected_adev = Compare("corrected signal", corrected_adev, (1.0 - k) * (1.0 - k) * s, q, level,
+                               options.adev_floor);
+  for (const AdevComparison* c : {&out.innovation_adev, &out.corrected_adev}) {
+    const std::string line = c == &out.innovation_adev ? "white line sqrt(tau0/tau)"
+                                                       : "white line N sqrt(1-K)/sqrt(tau)";
+    if (c->above > 0) out.reasons.push_back(DescribeAdev(*c, true, line));
+    if (c->below > 0) out.reasons.push_back(DescribeAdev(*c, false, line));
+  }
+
+  // NEES with truth.
+  if (truth) {
+    out.truth = truth;
+    const ChiSquareInterval band = MeanChiSquareInterval(truth->effective_samples, 1.0 - level);
+    out.nees_accept_low = std::min(band.lower, 1.0 - options.nis_floor);
+    out.nees_accept_high = std::max(band.upper, 1.0 + options.nis_floor);
+    if (truth->nees_mean < out.nees_accept_low || truth->nees_mean > out.nees_accept_high) {
+      const bool high = truth->nees_mean > out.nees_accept_high;
+      out.reasons.push_back("NEES mean " + Num(truth->nees_mean, 4) + " against the simulated truth is outside [" +
+                            Num(out.nees_accept_low, 4) + ", " + Num(out.nees_accept_high, 4) + "] (n_eff = " +
+                            Num(truth->effective_samples) + "): the actual bias error (RMSE " +
+                            Num(truth->bias_rmse) + ") is " + (high ? "larger" : "smaller") +
+                            " than the filter's own sqrt(P) (" + Num(truth->predicted_rms) + "), the filter is " +
+                            (high ? "over-confident" : "under-confident"));
+    }
+  }
+  out.pass = out.reasons.empty();
+  return out;
+}
+
+}  // namespace sn

@@ -1,0 +1,121 @@
+// The verdict of `sensornoise validate` (contract.md section 4 "The verdict";
+// noise-models.md sections 5-6): does the noise model explain the recording?
+//
+// A filter built from the right model has normalised innovations that are
+// white N(0, 1), so (i) their overlapping Allan deviation follows
+// sqrt(tau0/tau) within its white-FM EDF band at every tau, (ii) the NIS mean
+// is 1 within chi-square bounds, (iii) their autocorrelation is 0 within
+// +/- z/sqrt(n) and the Ljung-Box statistic is chi-square(L); and the
+// corrected signal y - b_hat has the ADEV N sqrt(1-K)/sqrt(tau)
+// (noise-models.md section 5; generalised below for quantization). With
+// simulated truth, (iv) the NEES mean is 1 within bounds at n_eff.
+//
+// Levels. One record tests ~2x(number of taus) ADEV points, 1 NIS, |lags|
+// autocorrelations, 1 Ljung-Box (and 1 NEES): each test gets the Bonferroni
+// level family_wise_level / (number of tests), so a TRUE model fails a record
+// with probability <= family_wise_level (default 0.2 %; the Monte-Carlo test
+// tests/kalman/verdict_test.cc measures it). With 1e6-1e8 samples these
+// bounds resolve model errors far below practical interest (a 0.1 % error in N
+// moves the NIS by 0.2 %), so each statistic also has a practical floor: a
+// deviation smaller than the floor never fails (defaults: NIS within +/-2 %,
+// ADEV within +/-1 %, |autocorrelation| below 0.01 -- i.e. "1 % in the noise
+// std"). Both the statistical bound and the floor are reported.
+//
+// Expected values with quantization (the filter puts 2Q^2/dt^2 into R and
+// ignores its MA(1) correlation, bias_model.h): with q = (2Q^2/dt^2)/S the
+// quantization share of the innovation variance,
+//   AV_nu(m) = (1 - q)/m + 1.5 q/m^2,  rho(1) = -q/2,
+//   AV_corrected(m) = (1 - K)^2 S AV_nu(m)   (= N^2 (1 - K)/tau for Q = 0),
+// valid while K << 1 (the filter's response to the MA(1) part is neglected).
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lib/allan_curve.h"
+#include "lib/error.h"
+#include "lib/kalman/bias_model.h"
+#include "lib/kalman/consistency.h"
+
+namespace sn {
+
+struct ValidationOptions {
+  /// Probability that a true model fails one record (all statistics and taus together).
+  double family_wise_level = 0.002;
+  double nis_floor = 0.02;              ///< |NIS mean - 1| below this never fails
+  double adev_floor = 0.01;             ///< |ADEV / expected - 1| below this never fails
+  double autocorrelation_floor = 0.01;  ///< |rho - expected| below this never fails (also the
+                                        ///< Ljung-Box effect-size floor on the rms of rho)
+  double display_confidence = 0.95;     ///< level of the reported NIS/NEES bounds and rho bound
+  WhitenessOptions whiteness;           ///< lags; its confidence/expected_lag1 are set internally
+  [[nodiscard]] Status Validate() const;
+};
+
+/// One tau of an ADEV-vs-expectation comparison.
+struct AdevBandPoint {
+  double tau_s = 0.0;
+  long long m = 0;
+  double observed = 0.0;   ///< ADEV of the curve [units of the curve]
+  double expected = 0.0;   ///< the model's line at this tau
+  double ratio = 0.0;      ///< observed / expected
+  double edf = 0.0;        ///< white-FM EDF (noise-models.md section 4) at (n, m)
+  double low = 0.0;        ///< accepted ratio range: statistical band at the test level,
+  double high = 0.0;       ///< widened to at least 1 -/+ adev_floor
+  bool tested = false;     ///< edf >= 2 (below, the point is shown but not judged)
+  [[nodiscard]] bool above() const { return tested && ratio > high; }
+  [[nodiscard]] bool below() const { return tested && ratio < low; }
+};
+
+struct AdevComparison {
+  std::string name;  ///< "normalised innovations" | "corrected signal"
+  std::vector<AdevBandPoint> points;
+  int above = 0;
+  int below = 0;
+};
+
+struct ValidationResult {
+  bool pass = true;
+  std::vector<std::string> reasons;  ///< one sentence per failed statistic; empty on pass
+
+  SteadyState steady_state;          ///< K, S, tau_f of the model's filter
+  int tests = 0;                     ///< number of individual tests
+  double test_level = 0.0;           ///< family_wise_level / tests
+
+  NisResult nis;                     ///< mean and its display-level chi-square bounds
+  double nis_accept_low = 0.0;       ///< verdict's band: test-level bounds widened to the floor
+  double nis_accept_high = 0.0;
+
+  WhitenessResult whiteness;         ///< rho at the lags; bound at the display level
+  double autocorrelation_limit = 0.0;  ///< the verdict's limit on |rho - expected|
+  double expected_lag1 = 0.0;
+
+  AdevComparison innovation_adev;    ///< against sqrt(tau0/tau) (AV_nu above)
+  AdevComparison corrected_adev;     ///< against N sqrt(1-K)/sqrt(tau) (AV_corrected above)
+
+  std::optional<TruthComparison> truth;  ///< simulated records only
+  double nees_accept_low = 0.0;
+  double nees_accept_high = 0.0;
+};
+
+/// Judges a filter run. `normalized_innovation`: BiasFilterOutputs::
+/// normalized_innovation without its first model.diffuse_count() samples;
+/// `corrected_adev` and `innovation_adev`: overlapping ADEV (e.g. analyzers'
+/// ComputeAllanCurve) of y - b_hat and of the normalised innovations, computed
+/// by the caller (lib/kalman sits below the analyzers); `truth`: from
+/// TruthAccumulator/CompareWithTruth when the record is simulated.
+/// Fails with an input error on empty curves or too few innovations.
+Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model,
+                                          std::span<const double> normalized_innovation,
+                                          const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
+                                          const std::optional<TruthComparison>& truth,
+                                          const ValidationOptions& options = {});
+
+/// White-FM EDF of the overlapping AV for n rate samples (N = n + 1 phase
+/// points) at averaging factor m: [3(N-1)/(2m) - 2(N-2)/N] 4m^2/(4m^2+5)
+/// (Howe, Allan, Barnes 1981, as tabulated in NIST SP 1065 section 5.3;
+/// noise-models.md section 4).
+double WhiteFmEdf(long long n, long long m);
+
+}  // namespace sn
