@@ -18,3 +18,7 @@ add_executable(sensornoise
 target_compile_definitions(sensornoise PRIVATE SN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::core sn_warnings fmt::fmt)
 target_include_directories(sensornoise SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
+  add_subdirectory(report)
+endif()

@@ -4,6 +4,7 @@
 add_library(sn_core
   sample_buffer.cc
   model_spec.cc
+  random.cc
   simulator.cc
   recording_reader.cc
   recording_writer.cc

@@ -68,10 +68,14 @@ struct ChannelSimulator::State {
   std::optional<NormalStream> random_walk;
 
   // 1/f noise as a sum of AR(1) processes with log-spaced correlation times
-  // (Keshner, "1/f noise", Proc. IEEE 70(3), 1982): with two terms per decade
-  // and equal variance c = B^2 ln(10)/(2 pi) each, the one-sided PSD is
-  // B^2/(pi f) (noise-models.md section 2) within about +/-1 % ripple between
-  // 1/(2 pi T_max) and fs/(2 pi); below 1/(2 pi T_max) it is flat.
+  // (Keshner, "1/f noise", Proc. IEEE 70(3), 1982), two per decade from one
+  // sample period to SimulatorOptions::flicker_max_time_s, each of variance
+  // c = B^2 ln(10) / (2 pi): the one-sided PSD is then B^2/(pi f)
+  // (noise-models.md section 2) between about 1/(2 pi T_max) and fs/(2 pi), and
+  // flat below 1/(2 pi T_max), the low-frequency limit. In the Allan domain the
+  // floor (2 ln2/pi) B^2 holds within 2 % from tau = 30 tau0 to T_max/10 (the
+  // sampled-AR(1) AV sum gives 0.982 at m = 30, 0.9995 at 1000, 0.9975 at
+  // T_max/100); below 30 tau0 it is lower (0.87 at m = 1).
   std::vector<Ar1> flicker;
 
   std::vector<double> scratch;

@@ -1,1 +1,6 @@
-# Tests of the cli layer.
+# Tests of the command line, run against the built executable.
+sn_add_test(cli_foundation_test SOURCES cli_foundation_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
+target_include_directories(cli_foundation_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+add_dependencies(cli_foundation_test sensornoise)
+include(export_tests.cmake OPTIONAL)
+include(report_tests.cmake OPTIONAL)
