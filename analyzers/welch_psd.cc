@@ -1,0 +1,264 @@
+#include "analyzers/welch_psd.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "analyzers/log_binning.h"
+#include "analyzers/welch_edf.h"
+
+namespace sn {
+namespace {
+
+struct DetrendName {
+  Detrend detrend;
+  std::string_view name;
+};
+constexpr std::array<DetrendName, 3> kDetrendNames{{
+    {Detrend::kNone, "none"},
+    {Detrend::kMean, "mean"},
+    {Detrend::kLinear, "linear"},
+}};
+
+constexpr long long kMaxDefaultSegment = 1LL << 16;
+constexpr long long kMinSegment = 4;
+constexpr long long kMinRecord = 16;
+
+std::string FormatSeconds(double s) {
+  std::ostringstream os;
+  os.precision(6);
+  os << s;
+  return os.str();
+}
+
+// Sums |X_k|^2 over segments [first, last) into acc (size N/2 + 1).
+void AccumulateSegments(std::span<const double> samples, std::span<const double> window,
+                        long long hop, Detrend detrend, const RealFftPlan& plan, long long first,
+                        long long last, std::vector<double>& acc) {
+  const long long n = static_cast<long long>(window.size());
+  AlignedBuffer<double> buffer(static_cast<std::size_t>(n));
+  AlignedBuffer<std::complex<double>> spectrum(static_cast<std::size_t>(n / 2 + 1));
+  const double centre = 0.5 * static_cast<double>(n - 1);
+  // sum_t (t - centre)^2 = n (n^2 - 1) / 12
+  const double nd = static_cast<double>(n);
+  const double tt = nd * (nd * nd - 1.0) / 12.0;
+  double* buf = buffer.data();
+  const double* w = window.data();
+  for (long long s = first; s < last; ++s) {
+    const double* x = samples.data() + s * hop;
+    double a = 0.0;
+    double b = 0.0;
+    if (detrend != Detrend::kNone) {
+      double sx = 0.0;
+      double stx = 0.0;
+      for (long long t = 0; t < n; ++t) {
+        sx += x[t];
+        stx += (static_cast<double>(t) - centre) * x[t];
+      }
+      a = sx / nd;
+      if (detrend == Detrend::kLinear && tt > 0.0) b = stx / tt;
+    }
+    for (long long t = 0; t < n; ++t) {
+      buf[t] = w[t] * (x[t] - a - b * (static_cast<double>(t) - centre));
+    }
+    plan.Forward(buffer.span(), spectrum.span());
+    const std::complex<double>* z = spectrum.data();
+    double* out = acc.data();
+    const long long half = n / 2 + 1;
+    for (long long k = 0; k < half; ++k) {
+      out[k] += z[k].real() * z[k].real() + z[k].imag() * z[k].imag();
+    }
+  }
+}
+
+Expected<long long> ResolveSegment(const WelchOptions& options, long long record,
+                                   double sample_rate_hz) {
+  long long segment = options.segment_samples;
+  if (segment == 0 && options.segment_s > 0.0) {
+    segment = std::llround(options.segment_s * sample_rate_hz);
+  }
+  if (segment == 0) segment = DefaultWelchSegmentSamples(record);
+  if (segment < kMinSegment) {
+    return InputError("PSD segment of " + std::to_string(segment) + " samples is too short; " +
+                      "required >= " + std::to_string(kMinSegment));
+  }
+  if (segment > record) {
+    return InputError("PSD segment of " + std::to_string(segment) + " samples (" +
+                      FormatSeconds(static_cast<double>(segment) / sample_rate_hz) +
+                      " s) is longer than the record (" + std::to_string(record) + " samples, " +
+                      FormatSeconds(static_cast<double>(record) / sample_rate_hz) + " s)");
+  }
+  if (segment > (1LL << 30)) {
+    return InputError("PSD segment of " + std::to_string(segment) +
+                      " samples is too long; required <= 2^30");
+  }
+  return segment;
+}
+
+}  // namespace
+
+std::string_view ToString(Detrend detrend) {
+  for (const auto& row : kDetrendNames) {
+    if (row.detrend == detrend) return row.name;
+  }
+  return "unknown";
+}
+
+Expected<Detrend> ParseDetrend(std::string_view name) {
+  std::string accepted;
+  for (const auto& row : kDetrendNames) {
+    if (row.name == name) return row.detrend;
+    accepted += (accepted.empty() ? "" : ", ") + std::string(row.name);
+  }
+  return UsageError("unknown detrend '" + std::string(name) + "'; expected one of " + accepted);
+}
+
+long long DefaultWelchSegmentSamples(long long record_samples) {
+  if (record_samples < kMinRecord) return 0;
+  // 16 segments at 50 % overlap span 17 N / 2 samples.
+  const long long limit = std::min(kMaxDefaultSegment, 2 * record_samples / 17);
+  long long n = 1;
+  while (2 * n <= limit) n *= 2;
+  if (n >= kMinRecord) return n;
+  n = 1;
+  while (2 * n <= record_samples) n *= 2;
+  return n;
+}
+
+long long WelchHopSamples(long long segment_samples, double overlap) {
+  const long long shared = std::llround(overlap * static_cast<double>(segment_samples));
+  return std::max<long long>(1, segment_samples - shared);
+}
+
+Status WelchOptions::Validate() const {
+  if (segment_samples < 0) {
+    return UsageError("WelchOptions::segment_samples = " + std::to_string(segment_samples) +
+                      "; required >= 0 (0 = default)");
+  }
+  if (segment_samples > 0 && segment_samples < kMinSegment) {
+    return UsageError("WelchOptions::segment_samples = " + std::to_string(segment_samples) +
+                      "; required >= " + std::to_string(kMinSegment));
+  }
+  if (!std::isfinite(segment_s) || segment_s < 0.0) {
+    return UsageError("WelchOptions::segment_s = " + FormatSeconds(segment_s) +
+                      "; required finite and >= 0 (0 = default)");
+  }
+  if (segment_samples > 0 && segment_s > 0.0) {
+    return UsageError("WelchOptions: segment_samples = " + std::to_string(segment_samples) +
+                      " and segment_s = " + FormatSeconds(segment_s) + " both set; set only one");
+  }
+  if (!(overlap >= 0.0 && overlap < 1.0)) {
+    return UsageError("WelchOptions::overlap = " + FormatSeconds(overlap) +
+                      "; required in [0, 1)");
+  }
+  if (bins_per_decade < 0 || bins_per_decade > 1000) {
+    return UsageError("WelchOptions::bins_per_decade = " + std::to_string(bins_per_decade) +
+                      "; required in 0 .. 1000 (0 = no binned output)");
+  }
+  if (threads < 1) {
+    return UsageError("WelchOptions::threads = " + std::to_string(threads) + "; required >= 1");
+  }
+  return {};
+}
+
+Expected<PsdEstimate> ComputeWelchPsd(std::span<const double> samples, double sample_rate_hz,
+                                      const WelchOptions& options) {
+  if (auto st = options.Validate(); !st) return std::unexpected(st.error());
+  if (!(std::isfinite(sample_rate_hz) && sample_rate_hz > 0.0)) {
+    return InputError("PSD: sample rate " + FormatSeconds(sample_rate_hz) +
+                      " Hz; required finite and > 0");
+  }
+  const long long record = static_cast<long long>(samples.size());
+  if (record < kMinRecord) {
+    return InputError("PSD: record of " + std::to_string(record) +
+                      " samples is too short; required >= " + std::to_string(kMinRecord));
+  }
+  auto segment_or = ResolveSegment(options, record, sample_rate_hz);
+  if (!segment_or) return std::unexpected(segment_or.error());
+  const long long n = *segment_or;
+  const long long hop = WelchHopSamples(n, options.overlap);
+  const long long segments = (record - n) / hop + 1;
+
+  auto plan = RealFftPlan::Get(n, options.fft_rigor);
+  if (!plan) return std::unexpected(plan.error());
+  const std::vector<double> window = MakeWindow(options.window, n);
+  const long long half = n / 2 + 1;
+
+  // Contiguous blocks of segments per thread, summed in thread order.
+  const long long threads = std::min<long long>(options.threads, segments);
+  std::vector<std::vector<double>> partial(static_cast<std::size_t>(threads),
+                                           std::vector<double>(static_cast<std::size_t>(half), 0.0));
+  {
+    std::vector<std::jthread> workers;
+    for (long long i = 1; i < threads; ++i) {
+      workers.emplace_back([&, i] {
+        AccumulateSegments(samples, window, hop, options.detrend, **plan, segments * i / threads,
+                           segments * (i + 1) / threads, partial[static_cast<std::size_t>(i)]);
+      });
+    }
+    AccumulateSegments(samples, window, hop, options.detrend, **plan, 0, segments / threads,
+                       partial[0]);
+  }
+  for (long long i = 1; i < threads; ++i) {
+    for (long long k = 0; k < half; ++k) {
+      partial[0][static_cast<std::size_t>(k)] +=
+          partial[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
+    }
+  }
+  const std::vector<double>& acc = partial[0];
+
+  double sum_w2 = 0.0;
+  for (double v : window) sum_w2 += v * v;
+  const double scale = 2.0 / (sample_rate_hz * sum_w2 * static_cast<double>(segments));
+
+  PsdEstimate psd;
+  psd.window = std::string(ToString(options.window));
+  psd.segment_samples = n;
+  psd.segments_averaged = segments;
+  psd.sample_rate_hz = sample_rate_hz;
+  const long long last = n / 2;
+  psd.freq_hz.resize(static_cast<std::size_t>(last));
+  psd.density.resize(static_cast<std::size_t>(last));
+  const double df = sample_rate_hz / static_cast<double>(n);
+  for (long long k = 1; k <= last; ++k) {
+    // The Nyquist ordinate of an even N keeps the factor 2 too, so that it is an
+    // unbiased density like the others (scipy halves it instead); a Parseval sum
+    // then gives it half weight.
+    const double g = scale * acc[static_cast<std::size_t>(k)];
+    if (!std::isfinite(g)) {
+      return InputError("PSD: the samples contain NaN or Inf");
+    }
+    psd.freq_hz[static_cast<std::size_t>(k - 1)] = df * static_cast<double>(k);
+    psd.density[static_cast<std::size_t>(k - 1)] = g;
+  }
+
+  const std::vector<OrdinateBin> bins = MakeLogOrdinateBins(1, last, options.bins_per_decade);
+  if (!bins.empty()) {
+    std::vector<long long> counts;
+    counts.reserve(bins.size());
+    for (const auto& bin : bins) counts.push_back(bin.count);
+    auto edf = WelchBinEdf(window, hop, segments, counts);
+    if (!edf) return std::unexpected(edf.error());
+    for (std::size_t b = 0; b < bins.size(); ++b) {
+      double f = 0.0;
+      double g = 0.0;
+      for (long long k = bins[b].first; k < bins[b].first + bins[b].count; ++k) {
+        f += psd.freq_hz[static_cast<std::size_t>(k - 1)];
+        g += psd.density[static_cast<std::size_t>(k - 1)];
+      }
+      const double m = static_cast<double>(bins[b].count);
+      psd.binned_freq_hz.push_back(f / m);
+      psd.binned_density.push_back(g / m);
+      psd.binned_count.push_back(bins[b].count);
+      psd.binned_edf.push_back((*edf)[b]);
+    }
+  }
+  return psd;
+}
+
+}  // namespace sn
