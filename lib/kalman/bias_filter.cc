@@ -122,6 +122,7 @@ struct BiasFilter::Impl {
   double steady_k = 0.0;
   double steady_p = 0.0;    // P+ at the fixed point
   double steady_s = 0.0;
+  double prev_pm = -1.0;    // P- of the previous sample (one-state fixed-point test)
 
   void ProcessOne(std::span<const double> y, const BiasFilterOutputs& o);
   void ProcessTwo(std::span<const double> y, const BiasFilterOutputs& o);
@@ -139,7 +140,6 @@ void BiasFilter::Impl::ProcessOne(std::span<const double> y, const BiasFilterOut
   double* ov = o.bias_variance.empty() ? nullptr : o.bias_variance.data();
   const std::size_t n = y.size();
   std::size_t k = 0;
-  double prev_pm = -1.0;
   double s = last_s, kk = last_gain;
   for (; k < n && !steady; ++k) {
     const double xm = phi * x;
@@ -280,17 +280,11 @@ Expected<BiasFilter> BiasFilter::Create(const KalmanBiasModel& model) {
   if (!c) return std::unexpected(c.error());
   auto impl = std::make_unique<Impl>();
   impl->c = *c;
-  // The recursion starts with a predict, so store the prior as a "posterior at
-  // k = -1" whose predict gives (x0, P0): exact for the diagonal stationary
-  // and diffuse priors when the prior is put directly into P-; we do that by
-  // inverting the predict: keep x0 = 0 and pre-compensate P.
+  // (x0, P0) is the prior of the FIRST sample (x-_0, P-_0): the first
+  // Process call updates without a predict.
   for (int i = 0; i < c->n; ++i) {
-    const double phi = c->phi[static_cast<std::size_t>(i)];
-    const double p0 = model.P0(i, i);
-    const double qd = c->qd[static_cast<std::size_t>(i)];
-    // P-_0 = phi^2 P + qd = p0  =>  P = (p0 - qd) / phi^2 (p0 >= qd: stationary GM variance >= Qd).
-    impl->st.p[static_cast<std::size_t>(i * kM + i)] = phi > 0.0 ? std::max(0.0, p0 - qd) / (phi * phi) : p0;
     impl->st.x[static_cast<std::size_t>(i)] = model.x0(i);
+    for (int j = 0; j < c->n; ++j) impl->st.p[static_cast<std::size_t>(i * kM + j)] = model.P0(i, j);
   }
   return BiasFilter(std::move(impl));
 }
@@ -298,10 +292,37 @@ Expected<BiasFilter> BiasFilter::Create(const KalmanBiasModel& model) {
 Status BiasFilter::Process(std::span<const double> y, const BiasFilterOutputs& outputs) {
   if (auto ok = CheckSizes(y.size(), outputs); !ok) return ok;
   Impl& m = *impl_;
+  BiasFilterOutputs rest = outputs;
+  std::span<const double> todo = y;
+  if (m.samples == 0 && !y.empty()) {
+    // First sample: update the prior (x-_0, P-_0) = (x0, P0) without a predict.
+    std::array<double, kM> ph{};
+    const double nu = y[0] - Measure(m.c, m.st.x.data());
+    const double s = UpdateCovariance(m.c, m.st.p.data(), ph.data());
+    double hk = 0.0, v = 0.0;
+    for (int i = 0; i < m.c.n; ++i) {
+      m.st.x[static_cast<std::size_t>(i)] += ph[static_cast<std::size_t>(i)] / s * nu;
+      hk += m.c.h[static_cast<std::size_t>(i)] * ph[static_cast<std::size_t>(i)] / s;
+      for (int j = 0; j < m.c.n; ++j)
+        v += m.c.h[static_cast<std::size_t>(i)] * m.st.p[static_cast<std::size_t>(i * kM + j)] *
+             m.c.h[static_cast<std::size_t>(j)];
+    }
+    const double b = Measure(m.c, m.st.x.data());
+    if (!outputs.bias.empty()) outputs.bias[0] = b;
+    if (!outputs.corrected.empty()) outputs.corrected[0] = y[0] - b;
+    if (!outputs.normalized_innovation.empty()) outputs.normalized_innovation[0] = nu / std::sqrt(s);
+    if (!outputs.bias_variance.empty()) outputs.bias_variance[0] = v;
+    m.last_gain = hk;
+    m.last_s = s;
+    auto tail = [](std::span<double> sp) { return sp.empty() ? sp : sp.subspan(1); };
+    rest = {tail(outputs.bias), tail(outputs.corrected), tail(outputs.normalized_innovation),
+            tail(outputs.bias_variance)};
+    todo = y.subspan(1);
+  }
   const bool simple_two = m.c.n == 2 && m.c.ramp_c < 0 && m.c.h[0] == 1.0 && m.c.h[1] == 1.0;
-  if (m.c.n == 1 && m.c.h[0] == 1.0) m.ProcessOne(y, outputs);
-  else if (simple_two) m.ProcessTwo(y, outputs);
-  else m.ProcessGeneric(y, outputs);
+  if (m.c.n == 1 && m.c.h[0] == 1.0) m.ProcessOne(todo, rest);
+  else if (simple_two) m.ProcessTwo(todo, rest);
+  else m.ProcessGeneric(todo, rest);
   bool finite = std::isfinite(m.last_s);
   for (int i = 0; i < m.c.n; ++i) finite = finite && std::isfinite(m.st.x[static_cast<std::size_t>(i)]);
   if (!finite) return FirstNonFinite(y, m.samples);
@@ -366,36 +387,28 @@ Status SmoothBias(const KalmanBiasModel& model, std::span<const double> y, const
   double* block_p = checkpoints + blocks * su * su;  // block * s * s: recomputed P+ of one block
 
   // Forward pass (generic recursion; the smoother is O(s^3) per sample anyway).
-  auto filter = BiasFilter::Create(model);
-  if (!filter) return std::unexpected(filter.error());
   GenericState st;
-  {
-    // Same prior handling as BiasFilter::Create.
-    for (int i = 0; i < s; ++i) {
-      const double phi = c.phi[static_cast<std::size_t>(i)];
-      const double p0 = model.P0(i, i);
-      st.p[static_cast<std::size_t>(i * kM + i)] =
-          phi > 0.0 ? std::max(0.0, p0 - c.qd[static_cast<std::size_t>(i)]) / (phi * phi) : p0;
-      st.x[static_cast<std::size_t>(i)] = model.x0(i);
-    }
+  for (int i = 0; i < s; ++i) {
+    st.x[static_cast<std::size_t>(i)] = model.x0(i);
+    for (int j = 0; j < s; ++j) st.p[static_cast<std::size_t>(i * kM + j)] = model.P0(i, j);
   }
-  const GenericState prior = st;
   std::array<double, kM> ph{};
   auto store_p = [&](const double* p, double* dst) {
     for (int i = 0; i < s; ++i)
       for (int j = 0; j < s; ++j) dst[static_cast<std::size_t>(i * s + j)] = p[i * kM + j];
   };
   for (std::size_t k = 0; k < n; ++k) {
-    if (k % block == 0) store_p(st.p.data(), checkpoints + (k / block) * su * su);  // P+_{k-1}
-    PredictState(c, st.x.data());
-    PredictCovariance(c, st.p.data());
+    if (k % block == 0) store_p(st.p.data(), checkpoints + (k / block) * su * su);  // P+_{k-1} (P0 at k = 0)
+    if (k > 0) {
+      PredictState(c, st.x.data());
+      PredictCovariance(c, st.p.data());
+    }
     const double nu = y[k] - Measure(c, st.x.data());
     const double sk = UpdateCovariance(c, st.p.data(), ph.data());
     for (int i = 0; i < s; ++i) st.x[static_cast<std::size_t>(i)] += ph[static_cast<std::size_t>(i)] / sk * nu;
     for (int i = 0; i < s; ++i) xs[k * su + static_cast<std::size_t>(i)] = st.x[static_cast<std::size_t>(i)];
     if (!std::isfinite(sk) || !std::isfinite(st.x[0])) return FirstNonFinite(y, 0);
   }
-  (void)prior;
 
   using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kM, kM>;
   using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kM, 1>;
@@ -424,7 +437,7 @@ Status SmoothBias(const KalmanBiasModel& model, std::span<const double> y, const
       for (int j = 0; j < s; ++j)
         cov.p[static_cast<std::size_t>(i * kM + j)] = checkpoints[b * su * su + static_cast<std::size_t>(i * s + j)];
     for (std::size_t k = k0; k < k1; ++k) {
-      PredictCovariance(c, cov.p.data());
+      if (k > 0) PredictCovariance(c, cov.p.data());
       UpdateCovariance(c, cov.p.data(), ph.data());
       store_p(cov.p.data(), block_p + (k - k0) * su * su);
     }
