@@ -147,19 +147,21 @@ Expected<double> ChiSquareQuantile(double p, double dof) {
     if (f < 0.0) lo = g; else hi = g;
     // density of Gamma(a, 1) at g; Halley with f''/f' = (a - 1)/g - 1.
     const double density = std::exp(LogPrefactor(a, g)) * a / g;
-    double next = g;
-    if (density > 0.0 && std::isfinite(density)) {
-      const double step = f / density;
-      const double curvature = (a - 1.0) / g - 1.0;
-      const double halley = step / std::max(0.5, 1.0 - 0.5 * step * curvature);
-      next = g - halley;
+    if (!(density > 0.0) || !std::isfinite(density)) {
+      // Far in a tail where the density underflows: bisect (or expand) the bracket.
+      g = std::isinf(hi) ? 2.0 * std::max(g, lo) + 1.0 : 0.5 * (lo + hi);
+      continue;
     }
-    if (!(next > lo && next < hi)) {  // safeguard: bisect (or expand) the bracket
-      next = std::isinf(hi) ? 2.0 * std::max(g, lo) + 1.0 : 0.5 * (lo + hi);
+    const double step = f / density;
+    const double curvature = (a - 1.0) / g - 1.0;
+    const double halley = step / std::max(0.5, 1.0 - 0.5 * step * curvature);
+    const double next = g - halley;
+    if (std::abs(halley) <= 1e-14 * g) return 2.0 * next;  // converged
+    if (next > lo && next < hi) {
+      g = next;
+    } else {  // safeguard: the Halley step left the bracket
+      g = std::isinf(hi) ? 2.0 * std::max(g, lo) + 1.0 : 0.5 * (lo + hi);
     }
-    const bool converged = std::abs(next - g) <= 1e-14 * next;
-    g = next;
-    if (converged) break;
   }
   return 2.0 * g;
 }
