@@ -3,3 +3,12 @@ find_package(ZLIB REQUIRED)  # the reference files include gzip text (read in pl
 sn_add_test(allan_stable32_test
   SOURCES allan_stable32_test.cc
   LIBS sensornoise::analyzers ZLIB::ZLIB)
+sn_add_test(allan_nbs14_test
+  SOURCES allan_nbs14_test.cc
+  LIBS sensornoise::analyzers)
+sn_add_test(chi_square_test
+  SOURCES chi_square_test.cc
+  LIBS sensornoise::analyzers)
+sn_add_test(edf_test
+  SOURCES edf_test.cc
+  LIBS sensornoise::analyzers)
