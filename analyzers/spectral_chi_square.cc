@@ -55,14 +55,6 @@ double ChiSquareSurvival(double x, double nu) {
   return GammaQFraction(a, z);
 }
 
-double ChiSquareCdf(double x, double nu) {
-  if (!(x > 0.0)) return 0.0;
-  const double a = 0.5 * nu;
-  const double z = 0.5 * x;
-  if (z < a + 1.0) return GammaPSeries(a, z);
-  return 1.0 - GammaQFraction(a, z);
-}
-
 double ChiSquarePdf(double x, double nu) {
   if (!(x > 0.0)) return 0.0;
   const double a = 0.5 * nu;

@@ -12,8 +12,6 @@ namespace sn {
 /// P(chi^2_nu > x) for nu > 0, x >= 0 (= exp(-x/2) for nu = 2).
 double ChiSquareSurvival(double x, double nu);
 
-/// P(chi^2_nu <= x).
-double ChiSquareCdf(double x, double nu);
 
 /// Density of chi^2_nu at x.
 double ChiSquarePdf(double x, double nu);

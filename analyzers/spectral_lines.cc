@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <mutex>
+#include <tuple>
 #include <string>
 
 #include "analyzers/spectral_chi_square.h"
@@ -52,7 +54,7 @@ double FalseAlarm(double t, double s, double nu) {
 }
 
 // Threshold t on G_k / S_k with per-ordinate false-alarm probability p.
-double Threshold(double p, double s, double nu) {
+double SolveThreshold(double p, double s, double nu) {
   const double t0 = ChiSquareUpperQuantile(p, nu) / nu;
   double lo = std::log(t0);
   double hi = lo + 1.0;
@@ -68,6 +70,23 @@ double Threshold(double p, double s, double nu) {
   return std::exp(hi);
 }
 
+// Thresholds depend only on (p, s, nu); channels of one recording share them,
+// so they are solved once per process.
+double Threshold(double p, double s, double nu) {
+  static std::mutex mutex;
+  static std::map<std::tuple<double, double, double>, double> cache;
+  const auto key = std::make_tuple(p, s, nu);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  const double t = SolveThreshold(p, s, nu);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() > 4096) cache.clear();  // bound the memory of long-running callers
+  cache.emplace(key, t);
+  return t;
+}
+
 struct Line {
   long long peak = 0;     // ordinate of the peak
   double position = 0.0;  // peak + offset [ordinates]
@@ -76,6 +95,32 @@ struct Line {
 };
 
 }  // namespace
+
+Status LineDetectionOptions::Validate() const {
+  if (!(false_alarm_probability > 0.0 && false_alarm_probability < 1.0)) {
+    return UsageError("LineDetectionOptions::false_alarm_probability = " +
+                      Num(false_alarm_probability) + "; required in (0, 1)");
+  }
+  if (floor_half_width < kMinFloorHalfWidth) {
+    return UsageError("LineDetectionOptions::floor_half_width = " +
+                      std::to_string(floor_half_width) + "; required >= " +
+                      std::to_string(kMinFloorHalfWidth));
+  }
+  if (!std::isfinite(min_freq_hz) || min_freq_hz < 0.0) {
+    return UsageError("LineDetectionOptions::min_freq_hz = " + Num(min_freq_hz) +
+                      "; required finite and >= 0");
+  }
+  if (!std::isfinite(max_freq_hz) || max_freq_hz < 0.0 ||
+      (max_freq_hz > 0.0 && max_freq_hz <= min_freq_hz)) {
+    return UsageError("LineDetectionOptions::max_freq_hz = " + Num(max_freq_hz) +
+                      "; required 0 (Nyquist) or > min_freq_hz = " + Num(min_freq_hz));
+  }
+  if (max_lines < 1) {
+    return UsageError("LineDetectionOptions::max_lines = " + std::to_string(max_lines) +
+                      "; required >= 1");
+  }
+  return {};
+}
 
 Status LineSearchOptions::Validate() const {
   if (segment_samples < 0) {
@@ -92,54 +137,21 @@ Status LineSearchOptions::Validate() const {
   if (!(overlap >= 0.0 && overlap < 1.0)) {
     return UsageError("LineSearchOptions::overlap = " + Num(overlap) + "; required in [0, 1)");
   }
-  if (!(false_alarm_probability > 0.0 && false_alarm_probability < 1.0)) {
-    return UsageError("LineSearchOptions::false_alarm_probability = " +
-                      Num(false_alarm_probability) + "; required in (0, 1)");
-  }
-  if (floor_half_width < kMinFloorHalfWidth) {
-    return UsageError("LineSearchOptions::floor_half_width = " + std::to_string(floor_half_width) +
-                      "; required >= " + std::to_string(kMinFloorHalfWidth));
-  }
-  if (!std::isfinite(min_freq_hz) || min_freq_hz < 0.0) {
-    return UsageError("LineSearchOptions::min_freq_hz = " + Num(min_freq_hz) +
-                      "; required finite and >= 0");
-  }
-  if (!std::isfinite(max_freq_hz) || max_freq_hz < 0.0 ||
-      (max_freq_hz > 0.0 && max_freq_hz <= min_freq_hz)) {
-    return UsageError("LineSearchOptions::max_freq_hz = " + Num(max_freq_hz) +
-                      "; required 0 (Nyquist) or > min_freq_hz = " + Num(min_freq_hz));
-  }
-  if (max_lines < 1) {
-    return UsageError("LineSearchOptions::max_lines = " + std::to_string(max_lines) +
-                      "; required >= 1");
-  }
   if (threads < 1) {
     return UsageError("LineSearchOptions::threads = " + std::to_string(threads) +
                       "; required >= 1");
   }
-  return {};
+  return detection.Validate();
 }
 
-Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> samples,
-                                                      double sample_rate_hz,
-                                                      const LineSearchOptions& options) {
-  if (auto st = options.Validate(); !st) return std::unexpected(st.error());
-  const long long record = static_cast<long long>(samples.size());
-  WelchOptions welch;
-  welch.segment_samples = options.segment_samples;
-  welch.segment_s = options.segment_s;
-  if (welch.segment_samples == 0 && welch.segment_s == 0.0) {
-    welch.segment_samples = std::min(kMaxDefaultSegment, record);
-  }
-  welch.window = options.window;
-  welch.overlap = options.overlap;
-  welch.detrend = options.detrend;
-  welch.bins_per_decade = 0;
-  welch.threads = options.threads;
-  welch.fft_rigor = options.fft_rigor;
-  auto psd = ComputeWelchPsd(samples, sample_rate_hz, welch);
-  if (!psd) return std::unexpected(psd.error().WithContext("spectral lines"));
+namespace {
 
+// The search proper, on a Welch estimate made with `window` and hop `hop`.
+Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, WindowKind window_kind,
+                                                long long hop,
+                                                const LineDetectionOptions& options) {
+  const PsdEstimate* psd = &psd_in;
+  const double sample_rate_hz = psd->sample_rate_hz;
   const long long n = psd->segment_samples;
   const long long kmax = n / 2;
   if (kmax < 2 * kMinFloorHalfWidth + 3) {
@@ -151,9 +163,14 @@ Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> sa
   auto G = [&](long long k) { return g_all[static_cast<std::size_t>(k - 1)]; };
   const double df = sample_rate_hz / static_cast<double>(n);
 
-  const std::vector<double> window = MakeWindow(options.window, n);
+  if (static_cast<long long>(psd->density.size()) != kmax || psd->segments_averaged < 1 ||
+      !(sample_rate_hz > 0.0)) {
+    return InputError("spectral lines: inconsistent PSD estimate (" +
+                      std::to_string(psd->density.size()) + " ordinates for a segment of " +
+                      std::to_string(n) + " samples)");
+  }
+  const std::vector<double> window = MakeWindow(window_kind, n);
   const WindowGains gains = ComputeWindowGains(window);
-  const long long hop = WelchHopSamples(n, options.overlap);
   auto nu = WelchOrdinateEdf(window, hop, psd->segments_averaged);
   if (!nu) return std::unexpected(nu.error());
 
@@ -245,7 +262,7 @@ Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> sa
     return G(a) / S(a) > G(b) / S(b);
   });
 
-  const int lobe = MainLobeHalfWidthBins(options.window);
+  const int lobe = MainLobeHalfWidthBins(window_kind);
   const double bin_power = gains.enbw_bins * df;  // density -> power of one line ordinate
   std::vector<Line> lines;
   // Leakage of the accepted lines into ordinate k [u^2/Hz].
@@ -253,7 +270,7 @@ Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> sa
     double sum = 0.0;
     for (const Line& line : lines) {
       sum += line.power *
-             WindowKernelPower(options.window, static_cast<double>(k) - line.position) / bin_power;
+             WindowKernelPower(window_kind, static_cast<double>(k) - line.position) / bin_power;
     }
     return sum;
   };
@@ -280,8 +297,8 @@ Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> sa
       double hi = 0.5;
       // log K(-1-x) - log K(1-x) decreases with x.
       auto ratio = [&](double x) {
-        return std::log(WindowKernelPower(options.window, -1.0 - x)) -
-               std::log(WindowKernelPower(options.window, 1.0 - x));
+        return std::log(WindowKernelPower(window_kind, -1.0 - x)) -
+               std::log(WindowKernelPower(window_kind, 1.0 - x));
       };
       if (target >= ratio(lo)) {
         offset = lo;
@@ -307,7 +324,7 @@ Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> sa
     double kernel = 0.0;
     for (long long k = std::max<long long>(1, k0 - lobe); k <= std::min(kmax, k0 + lobe); ++k) {
       excess += residual(k) - floor_at(k);
-      kernel += WindowKernelPower(options.window, static_cast<double>(k - k0) - offset);
+      kernel += WindowKernelPower(window_kind, static_cast<double>(k - k0) - offset);
     }
     const double power = excess * bin_power / kernel;
     if (!(power > 0.0)) continue;
@@ -330,6 +347,42 @@ Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> sa
   std::sort(result.begin(), result.end(),
             [](const SpectralLine& a, const SpectralLine& b) { return a.freq_hz < b.freq_hz; });
   return result;
+}
+
+}  // namespace
+
+Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> samples,
+                                                      double sample_rate_hz,
+                                                      const LineSearchOptions& options) {
+  if (auto st = options.Validate(); !st) return std::unexpected(st.error());
+  const long long record = static_cast<long long>(samples.size());
+  WelchOptions welch;
+  welch.segment_samples = options.segment_samples;
+  welch.segment_s = options.segment_s;
+  if (welch.segment_samples == 0 && welch.segment_s == 0.0) {
+    welch.segment_samples = std::min(kMaxDefaultSegment, record);
+  }
+  welch.window = options.window;
+  welch.overlap = options.overlap;
+  welch.detrend = options.detrend;
+  welch.bins_per_decade = 0;
+  welch.threads = options.threads;
+  welch.fft_rigor = options.fft_rigor;
+  auto psd = ComputeWelchPsd(samples, sample_rate_hz, welch);
+  if (!psd) return std::unexpected(psd.error().WithContext("spectral lines"));
+  return SearchLines(*psd, options.window, WelchHopSamples(psd->segment_samples, options.overlap),
+                     options.detection);
+}
+
+Expected<std::vector<SpectralLine>> FindSpectralLinesInPsd(const PsdEstimate& psd, double overlap,
+                                                           const LineDetectionOptions& options) {
+  if (auto st = options.Validate(); !st) return std::unexpected(st.error());
+  if (!(overlap >= 0.0 && overlap < 1.0)) {
+    return UsageError("spectral lines: overlap = " + Num(overlap) + "; required in [0, 1)");
+  }
+  auto window = ParseWindowKind(psd.window);
+  if (!window) return std::unexpected(window.error().WithContext("spectral lines"));
+  return SearchLines(psd, *window, WelchHopSamples(psd.segment_samples, overlap), options);
 }
 
 }  // namespace sn

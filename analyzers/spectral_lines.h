@@ -43,6 +43,21 @@
 
 namespace sn {
 
+/// What counts as a line (the spectrum it is searched in is set elsewhere).
+struct LineDetectionOptions {
+  /// Probability that pure Gaussian noise yields at least one line (family-wise).
+  double false_alarm_probability = 1e-3;
+  /// Ordinates on each side of k in the running-median floor (>= 16). Lines are
+  /// searched only where at least 16 ordinates exist on both sides.
+  int floor_half_width = 100;
+  double min_freq_hz = 0.0;  ///< lower edge of the search band [Hz]
+  double max_freq_hz = 0.0;  ///< upper edge [Hz]; 0 = Nyquist
+  int max_lines = 64;        ///< strongest lines kept
+
+  /// Names the field, its value and the rule it breaks (usage error).
+  [[nodiscard]] Status Validate() const;
+};
+
 struct LineSearchOptions {
   /// Segment length [samples]; 0: segment_s, or the default min(2^20, record)
   /// (the whole record when it is shorter than 2^20 samples).
@@ -52,16 +67,9 @@ struct LineSearchOptions {
   WindowKind window = WindowKind::kHann;
   double overlap = 0.5;                ///< segment overlap, [0, 1)
   Detrend detrend = Detrend::kLinear;  ///< linear: drifting records leak less
-  /// Probability that pure Gaussian noise yields at least one line (family-wise).
-  double false_alarm_probability = 1e-3;
-  /// Ordinates on each side of k in the running-median floor (>= 16). Lines are
-  /// searched only where at least 16 ordinates exist on both sides.
-  int floor_half_width = 100;
-  double min_freq_hz = 0.0;  ///< lower edge of the search band [Hz]
-  double max_freq_hz = 0.0;  ///< upper edge [Hz]; 0 = Nyquist
-  int max_lines = 64;        ///< strongest lines kept
-  int threads = 1;           ///< worker threads of the Welch pass
+  int threads = 1;                     ///< worker threads of the Welch pass
   FftRigor fft_rigor = FftRigor::kEstimate;
+  LineDetectionOptions detection;
 
   /// Names the field, its value and the rule it breaks (usage error).
   [[nodiscard]] Status Validate() const;
@@ -69,12 +77,23 @@ struct LineSearchOptions {
 
 /// Tones in `samples` (rate samples at `sample_rate_hz` [Hz], units u) standing
 /// above the local noise floor: frequency [Hz], amplitude [u, peak], SNR [dB];
-/// sorted by frequency. An empty vector when there is none.
+/// sorted by frequency. An empty vector when there is none. Computes its own
+/// long-segment Welch spectrum (cost about that of ComputeWelchPsd).
 /// Fails (usage error) on invalid options and (input error) like
 /// ComputeWelchPsd: segment longer than the record, NaN/Inf samples, a bad
-/// sample rate, or a segment too short for the floor (< 2 * 16 + 3 ordinates).
+/// sample rate, or a segment too short for the floor (< 2 * (2 * 16 + 3) samples).
 Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> samples,
                                                       double sample_rate_hz,
                                                       const LineSearchOptions& options = {});
+
+/// The same search in a Welch estimate already computed by ComputeWelchPsd
+/// with segment overlap `overlap` (needed for the ordinates' degrees of
+/// freedom): no second pass over the data. With the default 2^16 segments the
+/// ordinates average thousands of segments, so lines far weaker than the
+/// floor's single-periodogram spread are found, at resolution fs / 2^16.
+/// Fails (input error) when `psd` is inconsistent or its segment is too short,
+/// (usage error) on invalid options or an unknown psd.window.
+Expected<std::vector<SpectralLine>> FindSpectralLinesInPsd(const PsdEstimate& psd, double overlap,
+                                                           const LineDetectionOptions& options = {});
 
 }  // namespace sn

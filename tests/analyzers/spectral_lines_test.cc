@@ -112,7 +112,7 @@ TEST(SpectralLines, FalseAlarmRateOnPureNoiseIsAtMostTheStatedProbability) {
   const int records = 300;
   int with_lines = 0;
   LineSearchOptions options;
-  options.false_alarm_probability = 0.1;
+  options.detection.false_alarm_probability = 0.1;
   for (int r = 0; r < records; ++r) {
     const auto x = testing::WhiteNoise(1 << 13, 1.0, 10.0, 2000 + static_cast<std::uint64_t>(r));
     auto lines = FindSpectralLines(x, 10.0, options);
@@ -166,6 +166,74 @@ TEST(SpectralLines, AveragedSegmentsDetectWeakerTones) {
   EXPECT_NEAR((*lines)[0].amplitude, amplitude, 10.0 * AmplitudeCrlb(density * density * fs, n));
 }
 
+TEST(SpectralLinesInPsd, FindsTonesBelowTheFloorSpreadOnColouredNoise) {
+  // Welch PSD of 2^21 samples in 4096-sample segments (nu ~ 1940): tones at
+  // +10 dB and -3 dB relative to the floor power in one ENBW bin, on a GM
+  // (T = 5 s, corner 0.03 Hz) plus white background that falls 30 dB across the band.
+  const double fs = 100.0;
+  const long long n = 1 << 21;
+  const long long seg = 4096;
+  auto x = testing::GaussMarkov(n, 1.0, 5.0, fs, /*seed=*/101);
+  const auto w = testing::WhiteNoise(n, 0.01, fs, /*seed=*/102);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += w[i];
+  const double df = fs / static_cast<double>(seg);
+  const double sigma = 1.0;
+  const double t_s = 5.0;
+  auto floor_density = [&](double f) {  // GM (continuous form, f << fs) + white
+    return 4.0 * sigma * sigma * t_s / (1.0 + std::pow(2.0 * pi * f * t_s, 2)) + 2.0 * 0.01 * 0.01;
+  };
+  auto amplitude_for = [&](double f, double snr_db) {  // A^2/2 = snr * S * ENBW * df
+    return std::sqrt(2.0 * std::pow(10.0, snr_db / 10.0) * floor_density(f) * 1.5 * df);
+  };
+  const std::vector<Tone> tones{{1000.3 * df, amplitude_for(1000.3 * df, 10.0)},
+                                {300.0 * df, amplitude_for(300.0 * df, -3.0)}};
+  AddTones(x, fs, tones);
+  WelchOptions welch;
+  welch.segment_samples = seg;
+  auto psd = ComputeWelchPsd(x, fs, welch);
+  ASSERT_TRUE(psd) << psd.error().message;
+  auto lines = FindSpectralLinesInPsd(*psd, welch.overlap);
+  ASSERT_TRUE(lines) << lines.error().message;
+  ASSERT_EQ(lines->size(), 2u);
+  // Sorted by frequency: the -3 dB tone first.
+  const SpectralLine& weak = (*lines)[0];
+  const SpectralLine& strong = (*lines)[1];
+  // Amplitude: the CRLB with the local density as white level, var(A) >= S fs / (2 n) * 2.
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Tone& tone = tones[1 - i];
+    const double sd = std::sqrt(floor_density(tone.freq_hz) * fs / static_cast<double>(n));
+    EXPECT_NEAR((*lines)[i].amplitude, tone.amplitude, 10.0 * sd) << tone.freq_hz;
+  }
+  // Frequency: the +10 dB tone's neighbours carry 2.5x the floor against an
+  // ordinate spread of sqrt(2/nu) = 3 %, so the offset is good to ~0.01 bin;
+  // the weak tone only to its peak ordinate.
+  EXPECT_NEAR(strong.freq_hz / df, 1000.3, 0.05);
+  EXPECT_NEAR(weak.freq_hz / df, 300.0, 0.5);
+  EXPECT_NEAR(strong.snr_db, 10.0, 1.0);
+}
+
+TEST(SpectralLinesInPsd, FalseAlarmRateOnAveragedNoiseIsAtMostTheStatedProbability) {
+  // As for the single periodogram, with nu ~ 240 (127 half-overlapping segments).
+  const int records = 300;
+  int with_lines = 0;
+  LineDetectionOptions detection;
+  detection.false_alarm_probability = 0.1;
+  WelchOptions welch;
+  welch.segment_samples = 256;
+  welch.bins_per_decade = 0;
+  for (int r = 0; r < records; ++r) {
+    const auto x = testing::WhiteNoise(1 << 14, 1.0, 10.0, 3000 + static_cast<std::uint64_t>(r));
+    auto psd = ComputeWelchPsd(x, 10.0, welch);
+    ASSERT_TRUE(psd);
+    auto lines = FindSpectralLinesInPsd(*psd, welch.overlap, detection);
+    ASSERT_TRUE(lines) << lines.error().message;
+    if (!lines->empty()) ++with_lines;
+  }
+  EXPECT_LE(with_lines, 30 + 4 * 5.2);
+  EXPECT_GE(with_lines, 3);
+  RecordProperty("records_with_false_lines", with_lines);
+}
+
 TEST(SpectralLines, RejectsSegmentLongerThanRecordAndBadOptions) {
   const auto x = testing::WhiteNoise(4096, 1.0, 10.0, 5);
   LineSearchOptions options;
@@ -175,10 +243,10 @@ TEST(SpectralLines, RejectsSegmentLongerThanRecordAndBadOptions) {
   EXPECT_EQ(lines.error().code, ErrorCode::kInput);
   EXPECT_NE(lines.error().message.find("longer than the record"), std::string::npos);
   options = {};
-  options.false_alarm_probability = 0.0;
+  options.detection.false_alarm_probability = 0.0;
   EXPECT_EQ(FindSpectralLines(x, 10.0, options).error().code, ErrorCode::kUsage);
   options = {};
-  options.floor_half_width = 3;
+  options.detection.floor_half_width = 3;
   EXPECT_EQ(FindSpectralLines(x, 10.0, options).error().code, ErrorCode::kUsage);
   // Too few ordinates for a floor.
   EXPECT_EQ(FindSpectralLines(std::span<const double>(x.data(), 40), 10.0).error().code,
