@@ -6,14 +6,20 @@ add_library(sn_cli_support STATIC
   params_yaml.cc
   model_json.cc
   presets.cc
+  analysis_flags.cc
+  channel_analysis.cc
+  results_json.cc
 )
-target_link_libraries(sn_cli_support PUBLIC sensornoise::core yaml-cpp nlohmann_json::nlohmann_json PRIVATE sn_warnings)
+target_link_libraries(sn_cli_support PUBLIC sensornoise::analyzers sensornoise::core yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE sn_warnings)
+target_include_directories(sn_cli_support SYSTEM PUBLIC ${CLI11_INCLUDE_DIR})
 
 add_executable(sensornoise
   main.cc
   simulate_command.cc
   info_command.cc
   import_command.cc
+  analyze_command.cc
 )
 target_compile_definitions(sensornoise PRIVATE SN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::core sn_warnings fmt::fmt)

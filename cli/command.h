@@ -25,6 +25,7 @@ struct CommonFlags {
 void RegisterSimulateCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 void RegisterInfoCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 void RegisterImportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterAnalyzeCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 
 /// The program's version string (from CMake).
 const char* Version();

@@ -1,0 +1,68 @@
+// sensornoise analyze REC.h5 [--dataset PATH]... [--taus octave|decade|all|K] [--psd-segment S] -o analysis.json
+//
+// The `allan` and `psd` parts of results.json (contract.md section 4), the
+// other Allan-family statistics asked for with --stats, and the FFT lines.
+#include <cstdio>
+#include <sstream>
+
+#include "cli/analysis_flags.h"
+#include "cli/atomic_file.h"
+#include "cli/channel_runner.h"
+#include "cli/command.h"
+#include "cli/progress.h"
+#include "cli/results_json.h"
+
+namespace sn::cli {
+namespace {
+
+struct AnalyzeOptions {
+  std::string input;
+  std::string output;
+  bool force = false;
+  int jobs = 0;
+  RecordingFlags recording;
+  AnalysisFlags analysis;
+};
+
+Status Run(const AnalyzeOptions& o, const CommonFlags& common) {
+  auto analysis_options = o.analysis.ToOptions();
+  if (!analysis_options) return std::unexpected(analysis_options.error());
+  if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
+  auto rec = InspectRecording(o.input, o.recording.ToOptions());
+  if (!rec) return std::unexpected(rec.error());
+  const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
+  auto results = ForEachChannel<ChannelAnalysis>(
+      *rec, jobs, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
+        Progress::Note(!common.quiet, "analyze " + ref.name());
+        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *analysis_options, buffers.scratch);
+        if (!a) return std::unexpected(a.error().WithContext(o.input + ": " + ref.name()));
+        a->name = ref.name();
+        a->units = ref.signal->units;
+        return a;
+      });
+  if (!results) return std::unexpected(results.error());
+  nlohmann::json out = ResultsSkeleton(*rec);
+  for (const ChannelAnalysis& a : *results) {
+    out["channels"].push_back(ChannelAnalysisToJson(a));
+    for (const std::string& w : a.warnings)
+      if (!common.quiet) std::fprintf(stderr, "sensornoise analyze: warning: %s: %s\n", a.name.c_str(), w.c_str());
+  }
+  out["options"] = o.analysis.Describe();
+  return WriteFileAtomically(o.output, out.dump(1) + "\n");
+}
+
+}  // namespace
+
+void RegisterAnalyzeCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common) {
+  auto options = std::make_shared<AnalyzeOptions>();
+  CLI::App* app = root.add_subcommand("analyze", "Allan deviation (with confidence intervals), Welch PSD and FFT lines");
+  app->add_option("input", options->input, "recording (.h5)")->required();
+  app->add_option("-o,--output", options->output, "analysis.json")->required();
+  app->add_flag("--force", options->force, "replace an existing output file");
+  app->add_option("--jobs", options->jobs, "channels in parallel (default: all cores)")->check(CLI::NonNegativeNumber);
+  options->recording.Add(*app);
+  options->analysis.Add(*app);
+  commands.push_back({app, [options, &common] { return Run(*options, common); }});
+}
+
+}  // namespace sn::cli

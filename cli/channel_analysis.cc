@@ -1,0 +1,38 @@
+#include "cli/channel_analysis.h"
+
+#include <chrono>
+#include <numeric>
+
+namespace sn::cli {
+
+Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double sample_rate_hz,
+                                         const AnalysisOptions& options, SampleBuffer& workspace) {
+  const auto start = std::chrono::steady_clock::now();
+  ChannelAnalysis out;
+  out.sample_rate_hz = sample_rate_hz;
+  out.samples = static_cast<long long>(samples.size());
+  long double sum = 0.0L;
+  for (double v : samples) sum += v;
+  out.mean = static_cast<double>(sum / static_cast<long double>(samples.size()));
+
+  std::vector<AllanSummary> summaries;
+  auto curves = ComputeAllanCurves(samples, sample_rate_hz, options.statistics, options.allan, &summaries, &workspace);
+  if (!curves) return std::unexpected(curves.error());
+  out.allan = std::move(*curves);
+  for (const AllanSummary& s : summaries)
+    if (!s.clip_message.empty()) out.warnings.push_back(s.clip_message);
+
+  auto psd = ComputeWelchPsd(samples, sample_rate_hz, options.welch);
+  if (!psd) return std::unexpected(psd.error());
+  out.psd = std::move(*psd);
+
+  if (options.find_lines) {
+    auto lines = FindSpectralLines(samples, sample_rate_hz, options.lines);
+    if (!lines) return std::unexpected(lines.error());
+    out.lines = std::move(*lines);
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace sn::cli

@@ -1,0 +1,42 @@
+// One channel through the analysers: the Allan family, Welch PSD and FFT lines.
+// Shared by `analyze` and `run`, so both produce the same curves.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analyzers/allan_deviation.h"
+#include "analyzers/spectral_lines.h"
+#include "analyzers/welch_psd.h"
+#include "lib/allan_curve.h"
+#include "lib/psd_estimate.h"
+#include "lib/sample_buffer.h"
+
+namespace sn::cli {
+
+struct AnalysisOptions {
+  std::vector<AllanStatistic> statistics{AllanStatistic::kOverlapping};  ///< the first is the fitted one
+  AllanOptions allan;          ///< grid, confidence, phase input
+  WelchOptions welch;          ///< segment, window, overlap, detrend
+  bool find_lines = true;
+  LineSearchOptions lines;
+};
+
+struct ChannelAnalysis {
+  std::string name;    ///< "gyro/x"
+  std::string units;
+  double sample_rate_hz = 0.0;
+  long long samples = 0;
+  double mean = 0.0;   ///< the record's mean: the turn-on bias [units]
+  std::vector<AllanCurve> allan;  ///< one per requested statistic, allan[0] = OADEV when requested first
+  PsdEstimate psd;
+  std::vector<SpectralLine> lines;
+  std::vector<std::string> warnings;  ///< e.g. taus clipped
+  double seconds = 0.0;               ///< wall time of the analysis
+};
+
+/// Runs the analysers on `samples`. The buffer `workspace` is reused across calls.
+Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double sample_rate_hz,
+                                         const AnalysisOptions& options, SampleBuffer& workspace);
+
+}  // namespace sn::cli

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine: installs what is missing
+# (apt-get, non-interactive), configures and builds Release, then
+#   scripts/setup.sh demo   runs the main job on the embedded default (the seed
+#                           paper's Table 1 sensor), writing into ./demo-out
+#   scripts/setup.sh test   runs the whole test suite through ctest
+#   scripts/setup.sh build  only installs and builds
+# Environment: BUILD_DIR (default build), JOBS (default nproc).
+set -euo pipefail
+mode="${1:-demo}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+build_dir="${BUILD_DIR:-build}"
+jobs="${JOBS:-$(nproc)}"
+
+packages=(build-essential cmake pkg-config ccache
+  libeigen3-dev libfftw3-dev libceres-dev libhdf5-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
+if [ "$mode" = "test" ]; then
+  # The report is rendered in a real browser and its screenshot checked.
+  packages+=(chromium imagemagick)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -q </dev/null
+  $sudo apt-get install -y -q --no-install-recommends "${missing[@]}" </dev/null
+fi
+
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} </dev/null
+cmake --build "$build_dir" -j "$jobs" </dev/null
+
+case "$mode" in
+  demo)
+    out="${DEMO_OUT:-demo-out}"
+    if "$build_dir/cli/sensornoise" run --help >/dev/null 2>&1; then
+      "$build_dir/cli/sensornoise" run --demo --force -o "$out"
+      echo "setup: the report is $out/report.html"
+    else
+      "$build_dir/cli/sensornoise" simulate --preset table1 --duration 200000 --force -o table1.h5
+      "$build_dir/cli/sensornoise" info table1.h5
+    fi
+    ;;
+  test)
+    ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" ${CTEST_ARGS:-} </dev/null
+    ;;
+  build) ;;
+  *)
+    echo "usage: scripts/setup.sh [demo|test|build]" >&2
+    exit 2
+    ;;
+esac
