@@ -29,6 +29,11 @@ constexpr const char* kAxisColours[] = {"#0072B2", "#D55E00", "#009E73", "#E69F0
                                         "#CC79A7", "#56B4E9", "#F0E442", "#000000"};
 const char* AxisColour(std::size_t i) { return kAxisColours[i % std::size(kAxisColours)]; }
 
+// Legend under the plot in columns: the plot keeps the full width of an A4 page.
+constexpr const char* kKeyBelow =
+    "set key outside below center horizontal Left reverse samplen 4 spacing 1.1 width 2 height 1 maxrows 4 font \",12\"\n"
+    "set xlabel offset 0,0.4\n";
+
 // Points per decade of the model curves: smooth at A4 width.
 constexpr int kModelPointsPerDecade = 40;
 
@@ -91,6 +96,8 @@ class Script {
         "set terminal svg size {},{} dynamic enhanced font \"Helvetica,14\" linewidth 1.2 "
         "background \"#ffffff\"\n",
         width, height);
+    // Open symbols come out about twice as large in gnuplot's SVG as in pngcairo.
+    s += "PS_MARK = 1.4\n";
     s += "set output " + GnuplotQuoted(svg.string()) + "\n" + body + "unset output\n";
     s += "reset\n";
     s += fmt::format(
@@ -98,6 +105,7 @@ class Script {
         "background \"#ffffff\"\n",
         static_cast<int>(width * png_scale), static_cast<int>(height * png_scale), 10.5 * png_scale,
         1.2 * png_scale);
+    s += "PS_MARK = 2.0\n";
     s += "set output " + GnuplotQuoted(png.string()) + "\n" + body + "unset output\n";
     return s;
   }
@@ -127,6 +135,7 @@ std::string LogLogAxes(const std::string& xlabel, const std::string& ylabel, con
 class PlotList {
  public:
   void Add(std::string element) { items_.push_back(std::move(element)); }
+  void Append(const PlotList& other) { items_.insert(items_.end(), other.items_.begin(), other.items_.end()); }
   [[nodiscard]] bool empty() const { return items_.empty(); }
   [[nodiscard]] std::string Command() const {
     std::string s = "plot ";
@@ -304,7 +313,8 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
       }
     }
   }
-  PlotList plot;
+  PlotList plot;   // measured points, read-offs and legend entries: drawn last, on top
+  PlotList lines;  // model curves, drawn first
   std::vector<std::string> names, dashes;
   bool any_model = false;
   bool readoff[3] = {false, false, false};
@@ -331,12 +341,12 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
       for (const auto& [c, xy] : mc.parts) {
         const std::string d = script.Block(xy);
         if (d.empty()) continue;
-        plot.Add(fmt::format("{} using 1:2 with lines lw 1.3 dt {} lc rgb \"{}\" notitle", d, c.dash, colour));
+        lines.Add(fmt::format("{} using 1:2 with lines lw 1.3 dt {} lc rgb \"{}\" notitle", d, c.dash, colour));
         NoteComponent(c, names, dashes);
       }
       const std::string d = script.Block(mc.total);
       if (!d.empty()) {
-        plot.Add(fmt::format("{} using 1:2 with lines lw 2.2 lc rgb \"{}\" notitle", d, colour));
+        lines.Add(fmt::format("{} using 1:2 with lines lw 2 lc rgb \"{}\" notitle", d, colour));
         any_model = true;
       }
     }
@@ -363,7 +373,7 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
         xy.Add(m.tau, m.adev);
         yr.Include(m.adev);
         const std::string d = script.Block(xy);
-        plot.Add(fmt::format("{} using 1:2 with points pt {} ps 2.2 lw 2 lc rgb \"{}\" notitle", d, m.pt, colour));
+        plot.Add(fmt::format("{} using 1:2 with points pt {} ps PS_MARK lw 2 lc rgb \"{}\" notitle", d, m.pt, colour));
         readoff[m.slot] = true;
       }
     }
@@ -375,7 +385,7 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
   const int readoff_pt[] = {4, 6, 8};
   for (int i = 0; i < 3; ++i) {
     if (readoff[i]) {
-      plot.Add(fmt::format("NaN with points pt {} ps 2 lw 2 lc rgb \"#000000\" {}", readoff_pt[i],
+      plot.Add(fmt::format("NaN with points pt {} ps PS_MARK lw 2 lc rgb \"#000000\" {}", readoff_pt[i],
                            Title(readoff_names[i])));
     }
   }
@@ -385,8 +395,9 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
   }
   std::string body = LogLogAxes("averaging time τ [s]", "overlapping Allan deviation σ(τ) [" + UnitsOf(channels) + "]",
                                 xr, yr);
-  body += "set key outside right top vertical Left reverse samplen 3 spacing 1.1 font \",12\"\n";
-  body += plot.Command();
+  body += kKeyBelow;
+  lines.Append(plot);
+  body += lines.Command();
   return body;
 }
 
@@ -404,7 +415,8 @@ std::string PsdBody(const ReportData& data, const std::vector<const ChannelResul
       yr.Include(ch->psd->density[i]);
     }
   }
-  PlotList plot;
+  PlotList plot;   // measured points and legend entries, on top
+  PlotList lines;  // model curves, underneath
   std::vector<std::string> names, dashes;
   bool any_model = false;
   for (std::size_t a = 0; a < channels.size(); ++a) {
@@ -413,7 +425,7 @@ std::string PsdBody(const ReportData& data, const std::vector<const ChannelResul
     const char* colour = AxisColour(a);
     const std::string d = script.Block({&ch.psd->freq_hz, &ch.psd->density});
     if (!d.empty()) {
-      plot.Add(fmt::format("{} using 1:2 with points pt 7 ps 0.45 lc rgb \"{}\" {}", d, colour,
+      plot.Add(fmt::format("{} using 1:2 with points pt 7 ps 0.6 lc rgb \"{}\" {}", d, colour,
                            Title(ch.Axis() + " measured")));
     }
     if (ch.noise_model && ValidModel(*ch.noise_model) && xr.valid()) {
@@ -422,12 +434,12 @@ std::string PsdBody(const ReportData& data, const std::vector<const ChannelResul
       for (const auto& [c, xy] : mc.parts) {
         const std::string b = script.Block(xy);
         if (b.empty()) continue;
-        plot.Add(fmt::format("{} using 1:2 with lines lw 1.3 dt {} lc rgb \"{}\" notitle", b, c.dash, colour));
+        lines.Add(fmt::format("{} using 1:2 with lines lw 1.3 dt {} lc rgb \"{}\" notitle", b, c.dash, colour));
         NoteComponent(c, names, dashes);
       }
       const std::string b = script.Block(mc.total);
       if (!b.empty()) {
-        plot.Add(fmt::format("{} using 1:2 with lines lw 2.2 lc rgb \"{}\" notitle", b, colour));
+        lines.Add(fmt::format("{} using 1:2 with lines lw 2 lc rgb \"{}\" notitle", b, colour));
         any_model = true;
       }
     }
@@ -440,8 +452,9 @@ std::string PsdBody(const ReportData& data, const std::vector<const ChannelResul
   }
   const std::string units = UnitsOf(channels);
   std::string body = LogLogAxes("frequency f [Hz]", "one-sided PSD G(f) [(" + units + ")²/Hz]", xr, yr);
-  body += "set key outside right top vertical Left reverse samplen 3 spacing 1.1 font \",12\"\n";
-  body += plot.Command();
+  body += kKeyBelow;
+  lines.Append(plot);
+  body += lines.Command();
   return body;
 }
 
@@ -471,7 +484,8 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
     yr.lo /= 1.5;
     yr.hi *= 1.5;
   }
-  PlotList before, after;
+  PlotList before, after;              // measured curves
+  PlotList before_model, after_white;  // dashed theory, drawn on top of the measured curves
   bool any_model = false, any_white = false;
   for (std::size_t a = 0; a < channels.size(); ++a) {
     const ChannelResult& ch = *channels[a];
@@ -485,7 +499,7 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
       const ModelCurves mc = AllanModel(*ch.noise_model, SamplePeriod(data, ch), xr.lo / 1.5, xr.hi * 1.5);
       const std::string b = script.Block(mc.total);
       if (!b.empty()) {
-        before.Add(fmt::format("{} using 1:2 with lines lw 1.3 dt 2 lc rgb \"{}\" notitle", b, colour));
+        before_model.Add(fmt::format("{} using 1:2 with lines lw 1.4 dt 2 lc rgb \"{}\" notitle", b, colour));
         any_model = true;
       }
     }
@@ -508,20 +522,22 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
     if (!v.predicted_white.empty()) {
       const std::string b = script.Block({&v.predicted_white.tau_s, &v.predicted_white.deviation});
       if (!b.empty()) {
-        after.Add(fmt::format("{} using 1:2 with lines lw 1.3 dt 2 lc rgb \"{}\" notitle", b, colour));
+        after_white.Add(fmt::format("{} using 1:2 with lines lw 1.4 dt 2 lc rgb \"#000000\" notitle", b));
         any_white = true;
       }
     }
   }
-  if (any_model) before.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"fitted model\"");
+  before.Append(before_model);
+  after.Append(after_white);
+  if (any_model) before.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"fitted model (dashed, axis colour)\"");
   if (any_white) after.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"predicted white N√(1−K)/√τ\"");
   const std::string ylabel = "overlapping Allan deviation σ(τ) [" + UnitsOf(channels) + "]";
   std::string body = "set multiplot layout 1,2\n";
   body += LogLogAxes("averaging time τ [s]", ylabel, xr, yr);
-  body += "set key inside left bottom vertical Left reverse samplen 3 spacing 1.05 font \",11\" box opaque\n";
-  body += "set title \"Before correction (seed paper Fig. 2)\"\n";
+  body += "set key inside left bottom vertical Left reverse samplen 4 spacing 1.05 font \",11\" box opaque\n";
+  body += "set title \"Before correction (seed paper Fig. 2); dashed = fitted model\"\n";
   body += before.empty() ? "plot NaN notitle\n" : before.Command();
-  body += "set title \"After Kalman bias correction (seed paper Fig. 3)\"\n";
+  body += "set title \"After Kalman bias correction (seed paper Fig. 3); dashed = N√(1−K)/√τ\"\n";
   body += after.empty() ? "plot NaN notitle\n" : after.Command();
   body += "unset multiplot\n";
   return body;

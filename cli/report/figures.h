@@ -23,7 +23,7 @@ namespace sn::report {
 struct FigureOptions {
   GnuplotOptions gnuplot;
   int width_px = 960;            ///< SVG user units of a single-panel figure (A4 text width at ~90 dpi x 1.1)
-  int height_px = 620;           ///< SVG user units of a single-panel figure
+  int height_px = 680;           ///< SVG user units of a single-panel figure
   int validation_width_px = 1240;  ///< the two-panel validation figure
   int validation_height_px = 560;
   double png_scale = 1.5;        ///< PNG pixels per SVG unit (sharp when printed at A4 width)

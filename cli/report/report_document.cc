@@ -24,17 +24,30 @@ std::string Superscript(int exponent) {
   return out;
 }
 
-// Plain numbers in [1e-3, 1e5) are printed positionally, others with a power of ten.
+// Plain numbers in [1e-3, 1e6) are printed positionally, others with a power of ten.
 bool NeedsExponent(double v) {
   const double a = std::abs(v);
-  return a != 0.0 && (a < 1e-3 || a >= 1e5);
+  return a != 0.0 && (a < 1e-3 || a >= 1e6);
 }
 
+// Drops trailing zeros after a decimal point ("0.09620" -> "0.0962", "2.000" -> "2").
+std::string TrimZeros(std::string s) {
+  if (s.find('.') == std::string::npos) return s;
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+// `significant` significant digits, positional or as mantissa×10^k, trailing zeros dropped.
 std::string Number(double v, int significant = 5) {
   if (!std::isfinite(v)) return "—";
-  if (!NeedsExponent(v)) return fmt::format("{:.{}g}", v, significant);
+  if (v == 0.0) return "0";
   const int k = static_cast<int>(std::floor(std::log10(std::abs(v))));
-  return fmt::format("{:.{}f}×10{}", v / std::pow(10.0, k), significant - 1, Superscript(k));
+  if (!NeedsExponent(v)) {
+    const int decimals = std::max(0, significant - 1 - k);
+    return TrimZeros(fmt::format("{:.{}f}", v, decimals));
+  }
+  return TrimZeros(fmt::format("{:.{}f}", v / std::pow(10.0, k), significant - 1)) + "×10" + Superscript(k);
 }
 
 std::string Integer(long long v) {
@@ -469,8 +482,16 @@ std::string FormatWithUncertainty(double value, double se) {
   const double scale = std::pow(10.0, k);
   const double v = value / scale;
   const double s = se / scale;
-  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(s))), 0, 12);
-  const std::string body = fmt::format("{:.{}f} ± {:.{}f}", v, decimals, s, decimals);
+  const int last_digit = 1 - static_cast<int>(std::floor(std::log10(s)));  // decimals to print
+  double vr = v, sr = s;
+  if (last_digit < 0) {
+    // Uncertainty >= 100: round both to its second significant digit (9120 ± 2853 -> 9100 ± 2900).
+    const double q = std::pow(10.0, -last_digit);
+    vr = std::round(v / q) * q;
+    sr = std::round(s / q) * q;
+  }
+  const int decimals = std::clamp(last_digit, 0, 12);
+  const std::string body = fmt::format("{:.{}f} ± {:.{}f}", vr, decimals, sr, decimals);
   return k == 0 ? body : "(" + body + ")×10" + Superscript(k);
 }
 

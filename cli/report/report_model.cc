@@ -12,7 +12,8 @@
 namespace sn::report {
 namespace {
 
-using nlohmann::json;
+// ordered_json keeps the file's key order (signals, options and timings print as written).
+using json = nlohmann::ordered_json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
