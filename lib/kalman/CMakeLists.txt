@@ -8,6 +8,7 @@ add_library(sn_kalman STATIC
   consistency.cc
   verdict.cc
   validate_channel.cc
+  filter_export.cc
 )
 add_library(sensornoise::kalman ALIAS sn_kalman)
 target_link_libraries(sn_kalman PUBLIC sensornoise::core PRIVATE sn_warnings)

@@ -23,22 +23,29 @@ inline AllanCurve OverlappingAdev(std::span<const double> y, double rate_hz, lon
   long double mean = 0.0L;
   for (double v : y) mean += v;
   mean /= static_cast<long double>(n);
-  std::vector<long double> x(static_cast<std::size_t>(n) + 1, 0.0L);
-  for (long long k = 0; k < n; ++k)
-    x[static_cast<std::size_t>(k) + 1] = x[static_cast<std::size_t>(k)] + (y[static_cast<std::size_t>(k)] - mean);
+  // Phase accumulated in long double, stored in double: with the mean removed
+  // it grows like sqrt(n) sigma, so the second differences keep ~13 digits.
+  std::vector<double> x(static_cast<std::size_t>(n) + 1, 0.0);
+  long double acc = 0.0L;
+  for (long long k = 0; k < n; ++k) {
+    acc += y[static_cast<std::size_t>(k)] - mean;
+    x[static_cast<std::size_t>(k) + 1] = static_cast<double>(acc);
+  }
   AllanCurve c;
   c.sample_period_s = tau0;
   c.samples = n;
   if (max_m <= 0) max_m = n / 4;
   for (long long m = 1; m <= max_m; m *= 2) {
-    long double sum = 0.0L;
-    for (long long k = 0; k + 2 * m <= n; ++k) {
-      const long double d = x[static_cast<std::size_t>(k + 2 * m)] - 2.0L * x[static_cast<std::size_t>(k + m)] +
-                            x[static_cast<std::size_t>(k)];
+    double sum = 0.0;
+    const double* p = x.data();
+    const auto mu = static_cast<std::size_t>(m);
+    const auto last = static_cast<std::size_t>(n - 2 * m);
+    for (std::size_t k = 0; k <= last; ++k) {
+      const double d = p[k + 2 * mu] - 2.0 * p[k + mu] + p[k];
       sum += d * d;
     }
     const double terms = static_cast<double>(n + 1 - 2 * m);
-    const double av = static_cast<double>(sum) / (2.0 * terms * static_cast<double>(m) * static_cast<double>(m));
+    const double av = sum / (2.0 * terms * static_cast<double>(m) * static_cast<double>(m));
     c.m.push_back(m);
     c.tau_s.push_back(static_cast<double>(m) * tau0);
     c.deviation.push_back(std::sqrt(av));  // x in units*samples: the tau0 factors cancel
