@@ -458,9 +458,20 @@ Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInf
   if (axis < 0 || axis >= signal.axis_count()) return InputError(where + ": no such axis");
   Handle file = hdf5::File(H5Fopen(recording.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!file.valid()) return InputError(recording.path + ": cannot open as HDF5 (truncated or corrupted file)");
-  Handle ds = hdf5::Dataset(H5Dopen2(file.get(), signal.path.c_str(), H5P_DEFAULT));
+  // A chunk cache that holds a whole read block, so blocks that straddle chunk
+  // boundaries do not decode (or fetch) a chunk twice.
+  Handle dapl = hdf5::Plist(H5Pcreate(H5P_DATASET_ACCESS));
+  H5Pset_chunk_cache(dapl.get(), 521, std::size_t{64} << 20, 1.0);
+  Handle ds = hdf5::Dataset(H5Dopen2(file.get(), signal.path.c_str(), dapl.get()));
   if (!ds.valid()) return InputError(where + ": cannot open dataset");
   const auto n = static_cast<hsize_t>(signal.samples);
+  hsize_t chunk_rows = 0;  // rows per stored chunk along the sample axis (0: contiguous)
+  {
+    Handle dcpl = hdf5::Plist(H5Dget_create_plist(ds.get()));
+    hsize_t chunk[2] = {0, 0};
+    if (H5Pget_layout(dcpl.get()) == H5D_CHUNKED && H5Pget_chunk(dcpl.get(), 2, chunk) > 0)
+      chunk_rows = signal.shape.size() == 2 && signal.axes_first ? chunk[1] : chunk[0];
+  }
   out.Resize(static_cast<std::size_t>(n));
   const std::size_t k = static_cast<std::size_t>(signal.axis_count());
   const int rank = static_cast<int>(signal.shape.size());
@@ -468,7 +479,8 @@ Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInf
   Handle file_space = hdf5::Dataspace(H5Dget_space(ds.get()));
   // Rows per block: whole rows of (N,k) data so that reads are contiguous; the
   // wanted column is then gathered from the small block buffer.
-  const hsize_t rows_per_block = (rank == 2 && !signal.axes_first) ? std::max<hsize_t>(1, kBlockElements / k) : kBlockElements;
+  hsize_t rows_per_block = (rank == 2 && !signal.axes_first) ? std::max<hsize_t>(1, kBlockElements / k) : kBlockElements;
+  if (chunk_rows > 0 && chunk_rows <= rows_per_block) rows_per_block -= rows_per_block % chunk_rows;  // whole chunks
   for (hsize_t start = 0; start < n; start += rows_per_block) {
     const hsize_t count = std::min(rows_per_block, n - start);
     hsize_t offs[2] = {0, 0}, cnt[2] = {0, 0};
@@ -494,7 +506,10 @@ Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInf
     }
     if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs, nullptr, cnt, nullptr) < 0)
       return InputError(where + ": bad selection");
-    Handle mem_space = hdf5::Dataspace(H5Screate_simple(1, &mem_count, nullptr));
+    // The memory space has the selection's own shape, so HDF5 copies whole
+    // contiguous runs instead of iterating a shape-changing selection.
+    Handle mem_space = rank == 1 ? hdf5::Dataspace(H5Screate_simple(1, &mem_count, nullptr))
+                                 : hdf5::Dataspace(H5Screate_simple(2, cnt, nullptr));
     if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, target) < 0)
       return InputError(where + ": read failed at sample " + std::to_string(start) + " (truncated or corrupted file)");
     if (target != out.data() + start) {
