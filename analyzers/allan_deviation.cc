@@ -1,5 +1,6 @@
 #include "analyzers/allan_deviation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -69,6 +70,16 @@ Expected<AllanCurve> CurveFromPhase(std::span<const double> x, double tau0, Alla
       auto id = IdentifyNoiseAtFactor(x, m, options.phase_input, statistic, scratch);
       if (!id) return std::unexpected(id.error().WithContext(curve.statistic));
       alpha = id->alpha;
+      // With fewer than 30 averages the B1 ratio separates noise types poorly;
+      // a phase-noise reading there (alpha >= 1, from B1 ~ B1(N, -2) and R(n))
+      // after an FM type at the shorter tau would multiply the EDF of the least
+      // certain points (e.g. 4 -> 150 at the last gps tau). Power-law sums do
+      // not return to PM at long tau, so such a reading keeps the previous
+      // alpha; on the reference sets this is what Stable32 reports (gps, pink,
+      // PHASE.DAT last taus).
+      if (id->method == NoiseIdMethod::kB1Ratio && k > 0 && alpha >= 1 && curve.alpha[k - 1] < 1) {
+        alpha = curve.alpha[k - 1];
+      }
     }
     curve.alpha[k] = alpha;
     auto edf = StatisticEdf(statistic, alpha, m, n_pts);

@@ -134,16 +134,18 @@ Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x, l
                       std::to_string(2 * m) + " phase points, got " + std::to_string(n_pts));
   }
   const int dmax = DifferenceOrder(statistic);
-  const long long averages = (n_pts - 1) / m;  // m-sample rate averages
-  const long long decimated = (n_pts - 1) / m + 1;  // x[0], x[m], ...
-  const long long points = phase_input ? decimated : averages;
-  if (points >= kMinLag1Points) {
-    const long long used = std::min(points, kMaxLag1Points);
+  // The lag-1 method runs on the m-sample frequency averages for both input
+  // kinds (for phase data: the differences of the m-decimated phase). On the
+  // reference sets this reproduces Stable32's Alpha column wherever the method
+  // applies, including Cs 5071A at m = 10^4 where the decimated-phase variant
+  // (quadratic detrend of 56 points) reads white PM instead of white FM.
+  (void)phase_input;
+  const long long averages = (n_pts - 1) / m;
+  if (averages >= kMinLag1Points) {
+    const long long used = std::min(averages, kMaxLag1Points);
     scratch.resize(static_cast<std::size_t>(used));
-    for (long long k = 0; k < used; ++k) {
-      scratch[k] = phase_input ? x[k * m] : (x[(k + 1) * m] - x[k * m]);
-    }
-    return IdentifyNoiseLag1(std::span<double>(scratch.data(), scratch.size()), phase_input, dmax);
+    for (long long k = 0; k < used; ++k) scratch[k] = x[(k + 1) * m] - x[k * m];
+    return IdentifyNoiseLag1(std::span<double>(scratch.data(), scratch.size()), false, dmax);
   }
   // B1 ratio on the m-sample averages: standard variance / Allan variance.
   scratch.resize(static_cast<std::size_t>(averages));

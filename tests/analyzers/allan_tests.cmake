@@ -12,3 +12,6 @@ sn_add_test(chi_square_test
 sn_add_test(edf_test
   SOURCES edf_test.cc
   LIBS sensornoise::analyzers)
+sn_add_test(noise_identification_test
+  SOURCES noise_identification_test.cc
+  LIBS sensornoise::analyzers ZLIB::ZLIB)
