@@ -4,6 +4,10 @@ add_library(sn_fitters
   parameter_layout.cc
   model_edf.cc
   allan_fit.cc
+  psd_fit.cc
+  classical_figures.cc
+  bootstrap.cc
+  noise_fit.cc
 )
 add_library(sensornoise::fitters ALIAS sn_fitters)
 target_link_libraries(sn_fitters

@@ -2,10 +2,15 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <tuple>
+#include <utility>
 
 #include "fitters/model_edf.h"
 #include "lib/noise_theory.h"
@@ -17,47 +22,101 @@ constexpr double kLn2 = 0.69314718055994530942;
 // Log-parameter margin under which a solution counts as "at the bound".
 constexpr double kBoundTolerance = 1e-3;
 
-// The Ceres functor: one residual per tau, data and the pass's sd in members,
-// the model AV from the shared template (style.md example 6).
+// How the residuals are weighted at one pass: r_j = (AV_hat_j - AV_j) / sd_j,
+// then whitened by the inverse Cholesky factor of the correlation matrix
+// (e = L^-1 r, R = L L^T), or only sqrt(w_j)-scaled in the diagonal mode.
+struct Weighting {
+  std::vector<double> scale;  // 1/sd_j (x sqrt(w_j) in the diagonal mode)
+  std::vector<double> linv;   // J x J lower-triangular L^-1, row-major; empty = diagonal
+  double log_det = 0.0;       // ln det Sigma = sum_j 2 ln sd_j + ln det R
+};
+
+// The Ceres functor: data and the pass's weighting in members, the model AV from
+// the shared template (style.md example 6).
 struct AllanCostFunctor {
   ParameterLayout layout;
   double tau0_s = 0.0;
   std::vector<long long> m;
   std::vector<double> av_hat;
-  std::vector<double> scale;  // sqrt(w_j) / sd_j
+  Weighting weighting;
 
   template <typename T>
   bool operator()(T const* const* parameters, T* residuals) const {
     const T* p = parameters[0];
-    for (std::size_t j = 0; j < m.size(); ++j)
-      residuals[j] = (av_hat[j] - LayoutAllanVariance(layout, p, m[j], tau0_s)) * scale[j];
+    const std::size_t J = m.size();
+    if (weighting.linv.empty()) {
+      for (std::size_t j = 0; j < J; ++j)
+        residuals[j] = (av_hat[j] - LayoutAllanVariance(layout, p, m[j], tau0_s)) * weighting.scale[j];
+      return true;
+    }
+    std::vector<T> r(J);
+    for (std::size_t j = 0; j < J; ++j)
+      r[j] = (av_hat[j] - LayoutAllanVariance(layout, p, m[j], tau0_s)) * weighting.scale[j];
+    for (std::size_t i = 0; i < J; ++i) {
+      T e = r[i] * weighting.linv[i * J + i];
+      for (std::size_t k = 0; k < i; ++k) e += r[k] * weighting.linv[i * J + k];
+      residuals[i] = e;
+    }
     return true;
   }
 };
 
-// sd_j of AV_hat_j at a model: AV sqrt(2/edf) (noise-models.md section 3).
-std::vector<double> ResidualScales(const AllanFitData& data, const NoiseModel& model) {
-  std::vector<double> scale(data.m.size());
-  for (std::size_t j = 0; j < data.m.size(); ++j) {
+// sd_j of AV_hat_j at a model: AV sqrt(2/edf) (noise-models.md section 3), and
+// the correlation across taus (fitters/model_edf.h AllanCorrelationMatrix).
+Weighting ComputeWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated) {
+  const std::size_t J = data.m.size();
+  Weighting w;
+  w.scale.resize(J);
+  std::vector<double> slopes(J);
+  for (std::size_t j = 0; j < J; ++j) {
     const double av = theory::ModelAllanVariance(model, data.m[j], data.tau0_s);
     const double edf = ModelAllanEdf(model, data.m[j], data.tau0_s, data.samples);
     double sd = av * std::sqrt(2.0 / edf);
     // A degenerate model (all terms at their floor) must not produce infinite weights.
     if (!(sd > 0.0) || !std::isfinite(sd)) sd = data.av[j];
-    scale[j] = std::sqrt(data.density_weight[j]) / sd;
+    w.scale[j] = (correlated ? 1.0 : std::sqrt(data.density_weight[j])) / sd;
+    w.log_det += 2.0 * std::log(sd / (correlated ? 1.0 : std::sqrt(data.density_weight[j])));
+    slopes[j] = ModelAllanSlope(model, data.m[j], data.tau0_s);
   }
-  return scale;
+  if (!correlated) return w;
+  const std::vector<double> r = AllanCorrelationMatrix(data.m, slopes);
+  Eigen::MatrixXd R(J, J);
+  for (std::size_t i = 0; i < J; ++i)
+    for (std::size_t j = 0; j < J; ++j) R(i, j) = r[i * J + j];
+  R.diagonal().array() += 1e-9;  // rounding guard; the kernel is positive definite
+  Eigen::LLT<Eigen::MatrixXd> llt(R);
+  if (llt.info() != Eigen::Success) return w;  // fall back to the diagonal weighting
+  const Eigen::MatrixXd L = llt.matrixL();
+  const Eigen::MatrixXd linv = L.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(J, J));
+  for (std::size_t j = 0; j < J; ++j) w.log_det += 2.0 * std::log(L(j, j));
+  w.linv.assign(J * J, 0.0);
+  for (std::size_t i = 0; i < J; ++i)
+    for (std::size_t j = 0; j <= i; ++j) w.linv[i * J + j] = linv(i, j);
+  return w;
 }
 
-double Objective(const AllanFitData& data, const ParameterLayout& layout, std::span<const double> p) {
-  const NoiseModel model = layout.ToModel(p.data());
-  const std::vector<double> scale = ResidualScales(data, model);
+std::vector<double> WeightedResiduals(const AllanFitData& data, const ParameterLayout& layout,
+                                      std::span<const double> p, const Weighting& w) {
+  AllanCostFunctor f;
+  f.layout = layout;
+  f.tau0_s = data.tau0_s;
+  f.m = data.m;
+  f.av_hat = data.av;
+  f.weighting = w;
+  std::vector<double> r(data.m.size());
+  const double* params[] = {p.data()};
+  f(params, r.data());
+  return r;
+}
+
+// chi2_w at the model's own weighting, and ln det Sigma of that weighting.
+std::pair<double, double> Objective(const AllanFitData& data, const ParameterLayout& layout, std::span<const double> p,
+                                    bool correlated) {
+  const Weighting w = ComputeWeighting(data, layout.ToModel(p.data()), correlated);
+  const std::vector<double> r = WeightedResiduals(data, layout, p, w);
   double sum = 0.0;
-  for (std::size_t j = 0; j < data.m.size(); ++j) {
-    const double r = (data.av[j] - LayoutAllanVariance(layout, p.data(), data.m[j], data.tau0_s)) * scale[j];
-    sum += r * r;
-  }
-  return sum;
+  for (double v : r) sum += v * v;
+  return {sum, w.log_det};
 }
 
 struct PassResult {
@@ -69,13 +128,14 @@ struct PassResult {
 
 // One reweighting pass: weights from the current parameters, then solve.
 PassResult SolvePass(const AllanFitData& data, const ParameterLayout& layout, const ParameterBounds& bounds,
-                     std::vector<double>& p, int max_iterations, ceres::Problem* keep_problem = nullptr) {
+                     std::vector<double>& p, int max_iterations, bool correlated,
+                     ceres::Problem* keep_problem = nullptr) {
   auto functor = std::make_unique<AllanCostFunctor>();
   functor->layout = layout;
   functor->tau0_s = data.tau0_s;
   functor->m = data.m;
   functor->av_hat = data.av;
-  functor->scale = ResidualScales(data, layout.ToModel(p.data()));
+  functor->weighting = ComputeWeighting(data, layout.ToModel(p.data()), correlated);
   auto* cost = new ceres::DynamicAutoDiffCostFunction<AllanCostFunctor, 4>(functor.release());
   cost->AddParameterBlock(layout.size);
   cost->SetNumResiduals(static_cast<int>(data.m.size()));
@@ -146,9 +206,8 @@ Envelopes TangentEnvelopes(const AllanFitData& data) {
 }  // namespace
 
 double AllanFitData::EffectivePoints() const {
-  double s = 0.0;
-  for (double w : density_weight) s += w;
-  return s;
+  if (m.empty()) return 0.0;
+  return std::log2(static_cast<double>(m.back()) / static_cast<double>(m.front())) + 1.0;
 }
 
 Status AllanFitOptions::Validate() const {
@@ -184,11 +243,11 @@ Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve) {
   points.erase(std::unique(points.begin(), points.end(),
                            [](const auto& a, const auto& b) { return a.first == b.first; }),
                points.end());
-  // Thin grids denser than 60 per decade (e.g. "all"): keep the first point of each 1/60-decade cell.
+  // Thin grids denser than 20 per decade (e.g. "all"): keep the first point of each 1/20-decade cell.
   std::vector<std::pair<long long, double>> kept;
   double last_cell = -1.0;
   for (const auto& pt : points) {
-    const double cell = std::floor(60.0 * std::log10(static_cast<double>(pt.first)));
+    const double cell = std::floor(20.0 * std::log10(static_cast<double>(pt.first)));
     if (cell > last_cell) kept.push_back(pt), last_cell = cell;
   }
   if (kept.size() < 3)
@@ -288,15 +347,12 @@ std::vector<NoiseModel> DefaultStarts(const AllanFitData& data, const ModelSpec&
 }
 
 std::vector<double> AllanResiduals(const AllanFitData& data, const ParameterLayout& layout,
-                                   std::span<const double> log_params, const NoiseModel& weight_model) {
-  const std::vector<double> scale = ResidualScales(data, weight_model);
-  std::vector<double> r(data.m.size());
-  for (std::size_t j = 0; j < data.m.size(); ++j)
-    r[j] = (data.av[j] - LayoutAllanVariance(layout, log_params.data(), data.m[j], data.tau0_s)) * scale[j];
-  return r;
+                                   std::span<const double> log_params, const NoiseModel& weight_model,
+                                   bool correlated) {
+  return WeightedResiduals(data, layout, log_params, ComputeWeighting(data, weight_model, correlated));
 }
 
-Expected<AllanSpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
+Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
                                     const std::vector<NoiseModel>& starts, const AllanFitOptions& options) {
   if (Status s = options.Validate(); !s) return std::unexpected(s.error());
   if (spec.ParameterCount() == 0) return UsageError("FitAllanSpec: the model spec names no term");
@@ -320,14 +376,15 @@ Expected<AllanSpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& s
     std::vector<double> p = layout.FromModel(start);
     clamp_into_bounds(p);
     for (int pass = 0; pass < options.start_passes; ++pass)
-      iterations += SolvePass(data, layout, bounds, p, options.max_iterations).iterations;
-    const double obj = Objective(data, layout, p);
+      iterations += SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated).iterations;
+    const auto [chi2, log_det] = Objective(data, layout, p, options.correlated);
+    const double obj = chi2 + log_det;  // Gaussian -2 ln L up to a constant
     if (std::isfinite(obj) && obj < best_objective) best_objective = obj, best = p;
   }
   if (best.empty()) return NumericalError("Allan fit of '" + spec.ToString() + "': no start gave a finite objective");
 
   // Stage 2: the remaining reweighting passes on the best start, the last one kept for the covariance.
-  AllanSpecFit fit;
+  SpecFit fit;
   fit.spec = spec;
   fit.converged = true;
   std::vector<double> p = best;
@@ -337,7 +394,8 @@ Expected<AllanSpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& s
   for (int pass = 0; pass < remaining; ++pass) {
     const bool last = pass + 1 == remaining;
     if (last) last_problem = std::make_unique<ceres::Problem>(problem_options);
-    const PassResult r = SolvePass(data, layout, bounds, p, options.max_iterations, last ? last_problem.get() : nullptr);
+    const PassResult r =
+        SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated, last ? last_problem.get() : nullptr);
     iterations += r.iterations;
     if (last) {
       fit.converged = r.converged;
@@ -349,9 +407,9 @@ Expected<AllanSpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& s
   for (double v : p)
     if (!std::isfinite(v)) return NumericalError("Allan fit of '" + spec.ToString() + "' produced a non-finite parameter");
   fit.log_params = p;
-  fit.objective = Objective(data, layout, p);
+  std::tie(fit.objective, fit.log_det) = Objective(data, layout, p, options.correlated);
   fit.effective_points = data.EffectivePoints();
-  if (!std::isfinite(fit.objective))
+  if (!std::isfinite(fit.objective) || !std::isfinite(fit.log_det))
     return NumericalError("Allan fit of '" + spec.ToString() + "' produced a non-finite objective");
   for (int i = 0; i < layout.size; ++i) {
     if (p[i] - bounds.lower[i] < kBoundTolerance) fit.at_lower_bound.push_back(layout.Name(i));

@@ -14,15 +14,18 @@
 // lib/noise_theory.h.
 //
 // Correlation between taus: the overlapping estimates at neighbouring taus are
-// strongly correlated (GMWM uses the full inverse covariance). We use the
-// DIAGONAL approximation, with one correction: a point's weight w_j is divided by
-// the local number of grid points per octave (w_j = min(1, ln 2 / local log
-// spacing)), so an octave grid has w = 1 and a 10-per-decade grid (3.3 points
-// per octave) does not count its nearly redundant points as independent
-// information. Standard errors from the curvature of this objective assume the
-// octave points independent (adjacent octave estimates correlate ~0.3-0.5, so the
-// covariance errors are somewhat optimistic; the parametric bootstrap is the
-// calibrated alternative).
+// strongly correlated (adjacent octaves: 0.5 for white FM, 0.87 for random walk,
+// measured). By default (AllanFitOptions::correlated) we use a FULL weighting
+// matrix, GMWM-style: Sigma = D R D with D = diag(sd_j) from the model EDF and R
+// the correlation model of fitters/model_edf.h (AllanCorrelationMatrix, from the
+// model's local power law), refreshed with the weights at every pass; the
+// residuals are whitened by the inverse Cholesky factor of R. With
+// correlated = false the DIAGONAL approximation is used, with one correction: a
+// point's weight w_j is divided by the local number of grid points per octave
+// (w_j = min(1, ln 2 / local log spacing)), so a 10-per-decade grid does not count
+// its nearly redundant points as independent information; its standard errors
+// are then optimistic. The parametric bootstrap (fitters/bootstrap.h) is the
+// calibrated alternative in both modes.
 #pragma once
 
 #include <span>
@@ -45,14 +48,15 @@ struct AllanFitData {
   std::vector<double> av;        ///< AV_hat = deviation^2 [units^2]
   std::vector<double> density_weight;  ///< w_j in (0, 1], see the header comment
   [[nodiscard]] double RecordLengthS() const { return tau0_s * static_cast<double>(samples); }
-  /// Effective number of independent points, sum_j w_j (octaves covered).
+  /// Octaves covered, log2(m_max / m_min) + 1: the effective number of independent
+  /// points (the BIC's n; equals J on an octave grid).
   [[nodiscard]] double EffectivePoints() const;
 };
 
 /// Checks the curve (sample period > 0, samples > 0, sizes agree, m >= 1, finite
 /// positive deviations, at least 3 usable points) and prepares it. Points with a
-/// non-positive or non-finite deviation are dropped; grids denser than 60 points
-/// per decade are thinned to 60 per decade. Input error naming the field otherwise.
+/// non-positive or non-finite deviation are dropped; grids denser than 20 points
+/// per decade are thinned to 20 per decade. Input error naming the field otherwise.
 Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve);
 
 struct AllanFitOptions {
@@ -60,6 +64,7 @@ struct AllanFitOptions {
   int max_iterations = 200;    ///< Ceres iterations per solve
   int start_passes = 2;        ///< passes spent on each start before the best one is kept
   bool compute_covariance = true;  ///< ceres::Covariance at the solution
+  bool correlated = true;          ///< full weighting matrix (true) or diagonal (see the file comment)
   [[nodiscard]] Status Validate() const;
 };
 
@@ -86,13 +91,18 @@ NoiseModel TangentStart(const AllanFitData& data, const ModelSpec& spec, std::sp
 std::vector<NoiseModel> DefaultStarts(const AllanFitData& data, const ModelSpec& spec, int max_starts = 10);
 
 /// One fixed-spec fit.
-struct AllanSpecFit {
+struct SpecFit {
   ModelSpec spec;
   NoiseModel model;                 ///< values and stderr_ (delta method from the log covariance)
   std::vector<double> log_params;   ///< theta at the solution
   std::vector<double> log_covariance;  ///< P x P row-major; empty when not available
-  double objective = 0.0;           ///< sum_j w_j r_j^2 with weights at the solution's own model
-  double effective_points = 0.0;    ///< sum_j w_j
+  double objective = 0.0;           ///< chi2_w: sum of squared weighted residuals, weights at the solution's own model
+  /// ln det Sigma(theta) of that weighting; objective + log_det is the Gaussian
+  /// -2 ln L of the AV estimates up to a constant (used to compare starts and
+  /// models: with model-based weights, chi2_w alone rewards a model that
+  /// over-predicts the noisy long-tau points, since it inflates their sd).
+  double log_det = 0.0;
+  double effective_points = 0.0;    ///< AllanFitData::EffectivePoints()
   int iterations = 0;               ///< Ceres iterations, all passes
   bool converged = false;           ///< every pass ended with CONVERGENCE
   std::string termination;          ///< Ceres termination type of the last pass
@@ -102,14 +112,16 @@ struct AllanSpecFit {
 };
 
 /// Fits `spec` from each start (start_passes passes), keeps the lowest
-/// objective and finishes it (reweight_passes in total) with the covariance.
+/// objective + log_det and finishes it (reweight_passes in total) with the covariance.
 /// Never returns NaN values: a non-finite outcome is a numerical error.
-Expected<AllanSpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
+Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
                                     const std::vector<NoiseModel>& starts, const AllanFitOptions& options = {});
 
-/// The weighted residuals r_j = sqrt(w_j) (AV_hat_j - AV(theta)) / sd_j with the
-/// sd fixed from `weight_model` (the Ceres functor's math, for tests).
+/// The weighted residuals of the Ceres functor with the weighting fixed from
+/// `weight_model`: (AV_hat_j - AV(theta)) / sd_j whitened by L^-1 (correlated),
+/// or times sqrt(w_j) (diagonal). For tests and diagnostics.
 std::vector<double> AllanResiduals(const AllanFitData& data, const ParameterLayout& layout,
-                                   std::span<const double> log_params, const NoiseModel& weight_model);
+                                   std::span<const double> log_params, const NoiseModel& weight_model,
+                                   bool correlated = true);
 
 }  // namespace sn

@@ -2,6 +2,9 @@
 // for the weights of the Allan fit (noise-models.md sections 3 and 4).
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "lib/noise_model.h"
 
 namespace sn {
@@ -27,5 +30,22 @@ double RandomWalkFmEdf(long long n, long long m);  ///< alpha = -2: (N-2)/m ((N-
 /// The fitter needs the EDF only to ~10-20 % (it sets weights), which this meets
 /// on the noise-models.md table (see tests/fitters). Always >= 1.
 double ModelAllanEdf(const NoiseModel& model, long long m, double tau0_s, long long n);
+
+/// Local ADEV slope mu = d ln ADEV / d ln tau of the model's curve over the octave
+/// m/2 .. 2m (one-sided at m = 1), clipped to [-1, 1/2]; 0 for a degenerate model.
+double ModelAllanSlope(const NoiseModel& model, long long m, double tau0_s);
+
+/// Correlation between the overlapping AV estimates at factors m1 and m2 of one
+/// record, for the full weighting matrix of the Allan fit. Model (fitted to a
+/// Monte Carlo of 400 records of 2^16 samples per noise type, octave grid):
+/// rho = exp(-|s(m1) - s(m2)|^1.5) with the warped log-tau coordinate
+/// ds = c(mu)^(1/1.5) d log2(m), c = 1.9 / 0.67 / 0.39 / 0.14 at mu = -1 / -1/2 / 0 / +1/2
+/// (white PM / white FM / flicker FM / RW FM; measured adjacent-octave
+/// correlations 0.15 / 0.51 / 0.68 / 0.87, two octaves 0.3 / 0.17 / 0.28 / 0.64),
+/// linear in mu between. The warped form keeps the matrix positive definite
+/// (exp(-|x|^p) is a positive-definite kernel for p <= 2).
+/// `slopes` are ModelAllanSlope at each m (sorted ascending); returns the J x J
+/// matrix row-major.
+std::vector<double> AllanCorrelationMatrix(std::span<const long long> m, std::span<const double> slopes);
 
 }  // namespace sn

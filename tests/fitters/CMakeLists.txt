@@ -3,3 +3,9 @@
 sn_add_test(noise_theory_test
   SOURCES ${PROJECT_SOURCE_DIR}/tests/lib/noise_theory_test.cc
   LIBS sensornoise::core)
+sn_add_test(allan_fit_test
+  SOURCES allan_fit_test.cc
+  LIBS sensornoise::fitters)
+sn_add_test(noise_fit_test
+  SOURCES noise_fit_test.cc
+  LIBS sensornoise::fitters)

@@ -1,0 +1,132 @@
+// FitNoiseModel: the whole `sensornoise fit` of one channel (issue 4): the
+// weighted Allan fit (fitters/allan_fit.h) of a given spec or of the spec chosen
+// by an information criterion, standard errors, identifiability flags, the
+// IEEE-952 read-off figures, the PSD fit with its agreement, and an optional
+// parametric bootstrap.
+//
+// Model selection (`--model auto`, FitOptions::auto_select): greedy forward
+// selection over the terms {quantization, white, bias_instability, gm (up to
+// max_gauss_markov), random_walk, rate_ramp} starting from the empty model, each
+// step adding the term that lowers the criterion most, then one backward sweep
+// removing terms whose removal lowers it. The criterion is Schwarz's BIC on the
+// weighted objective: the GMWM-style chi-square of the Allan fit with the full
+// weighting matrix (noise-models.md section 3) plus ln det of that model-based
+// covariance, i.e. the Gaussian -2 ln L of the AV estimates up to a constant
+// (without the ln det term a wrong model that over-predicts the few-dof
+// long-tau points would look good, since it inflates their sd):
+//     BIC_w = chi2_w + ln det Sigma(theta) + k ln(n),
+// k free parameters, n the record's sample count. The ln(n) penalty (rather than
+// ln of the number of taus, or AIC's 2) makes the selection consistent: with
+// 1e6-1e8 samples the chi-square resolves tiny systematic misfits of any
+// closed-form model (EDF and correlation approximations, a synthesised 1/f
+// floor), and a penalty that does not grow with n then adds spurious terms.
+// GMWM's WVIC plays the same role. A candidate is rejected ("not clean") when a
+// parameter ends at its lower bound (the term is not supported; the candidate is
+// then refitted without those terms, "pruned"), a GM has T at a bound (white- or
+// random-walk-like: the white / random_walk terms describe it with fewer
+// parameters), or the solver did not converge. Every fitted candidate is listed
+// with its criterion.
+//
+// Identifiability (noise-models.md 8.1): a GM with T > identifiable_max_fraction *
+// L cannot be told from a random walk; it is reported identifiable = false with
+// the well-determined random-walk equivalent K = sigma sqrt(2/T). A GM with T
+// below white_like_samples sample periods is white-like (identifiable = false,
+// white equivalent N = sigma sqrt(2 T)).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fitters/allan_fit.h"
+#include "fitters/classical_figures.h"
+#include "fitters/psd_fit.h"
+#include "lib/allan_curve.h"
+#include "lib/error.h"
+#include "lib/model_spec.h"
+#include "lib/noise_model.h"
+#include "lib/psd_estimate.h"
+
+namespace sn {
+
+/// The BIC's sample size n in k ln(n).
+enum class SelectionPenalty {
+  kLogSamples,  ///< n = the record's sample count (default; see the file comment)
+  kLogOctaves,  ///< n = octaves the curve covers (lighter; adds spurious terms on long records)
+};
+
+struct FitOptions {
+  ModelSpec spec;                 ///< terms to fit when auto_select is false
+  bool auto_select = true;        ///< choose the terms by BIC_w (see the file comment)
+  int max_gauss_markov = 3;       ///< auto selection: at most this many GM terms (0..3)
+  SelectionPenalty penalty = SelectionPenalty::kLogSamples;  ///< BIC sample size
+  long long samples_for_penalty = 0;  ///< internal: set from the curve
+  int reweight_passes = 3;        ///< IRLS passes of each fit (noise-models.md 9: 2-3)
+  int max_iterations = 200;       ///< Ceres iterations per pass
+  bool fit_psd = true;            ///< also fit the PSD when one is given
+  double agreement_z = 3.0;       ///< |z| above which Allan and PSD fits "disagree"
+  double identifiable_max_fraction = 1.0 / 3.0;  ///< GM with T > this * L is random-walk-like
+  double white_like_samples = 5.0;               ///< GM with T < this * tau0 is white-like
+  int bootstrap = 0;              ///< parametric bootstrap replicates B (0 = off)
+  std::uint64_t bootstrap_seed = 1;  ///< seed of the bootstrap simulations
+  [[nodiscard]] Status Validate() const;
+};
+
+/// One model considered by the selection.
+struct Candidate {
+  std::string spec;          ///< canonical spec text
+  int parameters = 0;        ///< k
+  double objective = 0.0;    ///< weighted chi-square
+  double criterion = 0.0;    ///< BIC_w = objective + ln det Sigma + k ln(n)
+  bool clean = false;        ///< usable as a winner (see the file comment)
+  std::string note;          ///< why not clean, or "selected"
+};
+
+/// Per-GM-term report beside the NoiseModel's (sigma, T, identifiable).
+struct GaussMarkovDiagnostics {
+  bool random_walk_like = false;  ///< T > identifiable_max_fraction * L
+  bool white_like = false;        ///< T < white_like_samples * tau0
+  Parameter random_walk_equivalent;  ///< K_eq = sigma sqrt(2/T) [units/sqrt(s)], with stderr
+  Parameter white_equivalent;        ///< N_eq = sigma sqrt(2T) [units/sqrt(Hz)], with stderr
+};
+
+/// Parametric-bootstrap summary of one parameter.
+struct BootstrapInterval {
+  std::string name;     ///< layout name, "white.density", ...
+  double value = 0.0;   ///< the fit's value
+  double stddev = 0.0;  ///< std of the replicates
+  double low = 0.0;     ///< 2.5 % quantile of the replicates
+  double high = 0.0;    ///< 97.5 % quantile
+  int replicates = 0;   ///< usable replicates behind the numbers
+};
+
+struct FitResult {
+  NoiseModel model;              ///< fitted terms with stderr_ (ceres::Covariance, delta method); bias not set
+  ModelSpec spec;                ///< the fitted (or selected) spec
+  bool usable = false;           ///< converged and no parameter at a bound (T at L excepted, see notes)
+  std::string termination;       ///< Ceres termination type of the final pass
+  std::string message;           ///< solver message and our notes, one line
+  int iterations = 0;            ///< Ceres iterations of the final model's fit
+  double objective = 0.0;        ///< weighted chi-square of the final model
+  double effective_points = 0.0; ///< J_eff
+  std::vector<Candidate> candidates;   ///< auto selection: every model tried, in order
+  std::string selection_reason;        ///< why the winner won
+  std::vector<GaussMarkovDiagnostics> gauss_markov;  ///< parallel to model.gauss_markov
+  ClassicalFigures classical;          ///< IEEE-952 read-off figures of the curve
+  PsdFitAgreement psd;                 ///< PSD fit and agreement (performed = false without a PSD)
+  std::vector<BootstrapInterval> bootstrap;  ///< empty unless FitOptions::bootstrap > 0
+  SpecFit allan_fit;                   ///< the raw fit (log parameters and covariance)
+};
+
+/// Fits the noise model of one channel to its overlapping Allan curve (and its
+/// PSD when `psd` is not null). See the file comment for the estimator, the
+/// selection and the flags; fitters/allan_fit.h for the weighting.
+/// Errors: usage error for invalid options; input error for an unusable curve;
+/// numerical error when no candidate gives a finite fit. A fit that ran but did
+/// not converge or ended at a bound is NOT an error: it returns usable = false
+/// with the termination and message (the CLI maps it to exit code 4).
+/// Never returns NaN values (stderr_ is NaN only when not available, by the
+/// Parameter convention; writers omit it then).
+Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options);
+
+}  // namespace sn
