@@ -31,6 +31,34 @@ double LaggedProduct(std::span<const double> v, std::size_t lag) {
   return static_cast<double>(total);
 }
 
+// sum_k v_k v_{k+l} for every lag in `lags` in one pass: blocks of 8192 samples
+// stay in L1/L2 while all lags are accumulated (one pass over memory instead of
+// one per lag, which is what makes 30 lags over 1e8 samples memory-bound).
+std::vector<double> LaggedProducts(std::span<const double> v, const std::vector<std::size_t>& lags) {
+  std::vector<long double> total(lags.size(), 0.0L);
+  constexpr std::size_t kBlock = 8192;
+  const std::size_t n = v.size();
+  for (std::size_t start = 0; start < n; start += kBlock) {
+    const std::size_t end = std::min(n, start + kBlock);
+    for (std::size_t li = 0; li < lags.size(); ++li) {
+      const std::size_t lag = lags[li];
+      if (start + lag >= n) continue;
+      const std::size_t stop = std::min(end, n - lag);
+      // 8 independent lanes: the compiler maps them onto SIMD registers (no
+      // reassociation needed), and 8 chains hide the add latency.
+      double acc[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      std::size_t k = start;
+      const double* p = v.data();
+      for (; k + 8 <= stop; k += 8)
+        for (int j = 0; j < 8; ++j) acc[j] += p[k + j] * p[k + j + lag];
+      for (; k < stop; ++k) acc[0] += p[k] * p[k + lag];
+      const double a0 = acc[0] + acc[4], a1 = acc[1] + acc[5], a2 = acc[2] + acc[6], a3 = acc[3] + acc[7];
+      total[li] += static_cast<long double>((a0 + a1) + (a2 + a3));
+    }
+  }
+  return std::vector<double>(total.begin(), total.end());
+}
+
 }  // namespace
 
 ChiSquareInterval MeanChiSquareInterval(double dof, double confidence) {
@@ -74,12 +102,23 @@ Expected<WhitenessResult> ComputeWhiteness(std::span<const double> nu, const Whi
                       std::to_string(max_lag) + ")");
   WhitenessResult out;
   out.samples = n;
-  const double c0 = LaggedProduct(nu, 0);
+  // Every lag needed (0, the requested ones, 1..L) in one pass.
+  std::vector<std::size_t> all = {0};
+  for (long long l : options.lags) all.push_back(static_cast<std::size_t>(l));
+  for (long long l = 1; l <= options.ljung_box_lags; ++l) all.push_back(static_cast<std::size_t>(l));
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  const std::vector<double> products = LaggedProducts(nu, all);
+  auto product = [&](long long lag) {
+    return products[static_cast<std::size_t>(std::lower_bound(all.begin(), all.end(), static_cast<std::size_t>(lag)) -
+                                              all.begin())];
+  };
+  const double c0 = product(0);
   if (!(c0 > 0.0)) return InputError("whiteness: the innovations are all zero");
   auto expected = [&](long long lag) { return lag == 1 ? options.expected_lag1 : 0.0; };
   out.bound = NormalQuantile(0.5 * (1.0 + options.confidence)) / std::sqrt(static_cast<double>(n));
   for (long long l : options.lags) {
-    const double rho = LaggedProduct(nu, static_cast<std::size_t>(l)) / c0;
+    const double rho = product(l) / c0;
     out.lags.push_back(l);
     out.autocorrelation.push_back(rho);
     if (std::abs(rho - expected(l)) > out.bound) ++out.outside;
@@ -88,11 +127,7 @@ Expected<WhitenessResult> ComputeWhiteness(std::span<const double> nu, const Whi
   const double nd = static_cast<double>(n);
   double q = 0.0, sq = 0.0;
   for (long long l = 1; l <= options.ljung_box_lags; ++l) {
-    const auto it = std::find(options.lags.begin(), options.lags.end(), l);
-    const double rho = it != options.lags.end()
-                           ? out.autocorrelation[static_cast<std::size_t>(it - options.lags.begin())]
-                           : LaggedProduct(nu, static_cast<std::size_t>(l)) / c0;
-    const double d = rho - expected(l);
+    const double d = product(l) / c0 - expected(l);
     q += d * d / (nd - static_cast<double>(l));
     sq += d * d;
   }

@@ -148,8 +148,9 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
     const NoiseModel& m = ch.model;
     bool finite = std::isfinite(m.bias.value);
     for (const std::optional<Parameter>* p :
-         {&m.white, &m.quantization, &m.random_walk, &m.bias_instability, &m.rate_ramp})
+         {&m.white, &m.quantization, &m.random_walk, &m.bias_instability})
       if (p->has_value()) finite = finite && std::isfinite((*p)->value) && (*p)->value >= 0.0;
+    if (m.rate_ramp) finite = finite && std::isfinite(m.rate_ramp->value);  // a slope may be negative
     for (const GaussMarkovTerm& gm : m.gauss_markov)
       finite = finite && std::isfinite(gm.sigma.value) && gm.sigma.value >= 0.0 &&
                std::isfinite(gm.correlation_time_s.value) && gm.correlation_time_s.value > 0.0;

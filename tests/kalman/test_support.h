@@ -17,7 +17,8 @@ namespace sn::testing {
 
 /// Overlapping ADEV of rate samples at octave m = 1, 2, 4, ... <= n/4 (NIST SP
 /// 1065 eq. (14), p. 21, from the phase x = tau0 cumsum(y - mean) held in long double).
-inline AllanCurve OverlappingAdev(std::span<const double> y, double rate_hz, long long max_m = 0) {
+inline AllanCurve OverlappingAdev(std::span<const double> y, double rate_hz, long long max_m = 0,
+                                  std::vector<long long> m_list = {}) {
   const auto n = static_cast<long long>(y.size());
   const double tau0 = 1.0 / rate_hz;
   long double mean = 0.0L;
@@ -35,7 +36,9 @@ inline AllanCurve OverlappingAdev(std::span<const double> y, double rate_hz, lon
   c.sample_period_s = tau0;
   c.samples = n;
   if (max_m <= 0) max_m = n / 4;
-  for (long long m = 1; m <= max_m; m *= 2) {
+  if (m_list.empty())
+    for (long long m = 1; m <= max_m; m *= 2) m_list.push_back(m);
+  for (long long m : m_list) {
     double sum = 0.0;
     const double* p = x.data();
     const auto mu = static_cast<std::size_t>(m);
