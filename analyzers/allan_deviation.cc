@@ -82,7 +82,7 @@ Expected<AllanCurve> CurveFromPhase(std::span<const double> x, double tau0, Alla
       }
     }
     curve.alpha[k] = alpha;
-    auto edf = StatisticEdf(statistic, alpha, m, n_pts);
+    auto edf = StatisticEdf(statistic, alpha, m, n_pts, options.edf_method);
     if (!edf) return std::unexpected(edf.error().WithContext(curve.statistic));
     curve.edf[k] = *edf;
     auto interval = ChiSquareDeviationInterval(curve.deviation[k], *edf, options.confidence);

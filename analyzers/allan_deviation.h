@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "analyzers/allan_statistic.h"
+#include "analyzers/edf.h"
 #include "analyzers/tau_grid.h"
 #include "lib/allan_curve.h"
 #include "lib/error.h"
@@ -39,6 +40,10 @@ struct AllanOptions {
   /// e.g. clock time error in s (the Stable32 reference sets).
   bool phase_input = false;
   bool compute_intervals = true;  ///< noise ID + EDF + interval; false: deviation only
+  /// kSampled (default): exact EDF of the sampled power laws where known (OADEV of
+  /// white and RW rate noise), Greenhall-Riley otherwise; kGreenhallRiley:
+  /// Greenhall-Riley everywhere, as Stable32 (edf.h explains the difference).
+  EdfMethod edf_method = EdfMethod::kSampled;
   /// Noise exponents to use instead of the identification: empty = identify per
   /// tau; one value = that alpha at every tau; one per tau = as given (the
   /// Stable32 'Alpha' column, for reproducing its intervals).

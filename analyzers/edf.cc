@@ -250,10 +250,47 @@ Expected<double> TotalVarianceEdf(int alpha, long long m, long long n_phase) {
   return edf;
 }
 
-Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m, long long n_phase) {
+Expected<double> SampledRandomWalkOverlappingAllanEdf(long long m, long long n_rate) {
+  if (m < 1) return UsageError("RW EDF: m = " + std::to_string(m) + "; required >= 1");
+  const long long big_m = n_rate + 1 - 2 * m;
+  if (big_m < 1) {
+    return UsageError("RW EDF: M = n + 1 - 2m = " + std::to_string(big_m) + "; required >= 1");
+  }
+  const long double mm = static_cast<long double>(m);
+  auto g = [&](long long j) -> long double {
+    if (j < 1 || j >= 2 * m) return 0.0L;
+    return j < m ? j / mm : (2 * m - j) / mm;
+  };
+  const long double bm = static_cast<long double>(big_m);
+  long double c0 = 0.0L;
+  long double var_sum = 0.0L;
+  for (long long h = 0; h < std::min<long long>(big_m, 2 * m - 1); ++h) {
+    long double c = 0.0L;
+    for (long long j = 1; j + h < 2 * m; ++j) c += g(j) * g(j + h);
+    if (h == 0) {
+      c0 = c;
+      var_sum += bm * c * c;
+    } else {
+      var_sum += 2.0L * (bm - h) * c * c;
+    }
+  }
+  const long double av = 0.5L * c0;
+  return static_cast<double>(2.0L * av * av / (var_sum / (2.0L * bm * bm)));
+}
+
+Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m, long long n_phase,
+                              EdfMethod method) {
   const int d = DifferenceOrder(statistic);
   const int alpha_min = d == 3 ? -4 : -2;
   alpha = std::clamp(alpha, alpha_min, 2);
+  if (method == EdfMethod::kSampled && statistic == AllanStatistic::kOverlapping) {
+    constexpr long long kExactRwMaxM = 256;
+    if (alpha == 0) {
+      const double white[1] = {1.0};
+      return ExactOverlappingAllanEdf(white, m, n_phase - 1);
+    }
+    if (alpha == -2 && m <= kExactRwMaxM) return SampledRandomWalkOverlappingAllanEdf(m, n_phase - 1);
+  }
   switch (statistic) {
     case AllanStatistic::kOverlapping: return GreenhallEdf(alpha, 2, m, n_phase, true, false);
     case AllanStatistic::kNonOverlapping: return GreenhallEdf(alpha, 2, m, n_phase, false, false);

@@ -55,12 +55,37 @@ namespace sn {
 /// PM (not in the table) the simple OAVAR EDF above, as Stable32/allantools do.
 [[nodiscard]] Expected<double> TotalVarianceEdf(int alpha, long long m, long long n_phase);
 
+/// Which EDF model the curves use.
+enum class EdfMethod {
+  /// Exact Gaussian EDF of the OADEV for the *sampled* power laws a sensor
+  /// record is (white FM: white rate samples; RW FM: a discrete random walk of
+  /// the rate; white PM: Greenhall case 4, exact), Greenhall-Riley otherwise.
+  /// Greenhall's continuous-time models differ from the sampled ones at small m:
+  /// at m = 1 his EDF is 1.17x the exact one for white FM and 0.76x for RW FM,
+  /// which moves the 68.3 % coverage to 64.5 % and 74.8 % (allan_coverage_test).
+  kSampled,
+  /// Greenhall-Riley everywhere: reproduces Stable32 / allantools bounds.
+  kGreenhallRiley,
+};
+
+/// Exact Gaussian EDF of the overlapping AV of a discrete random walk of the
+/// rate (y_k = y_{k-1} + w_k, w white) with n rate samples: the Allan
+/// differences are g * w with the triangle g_j = j/m (1 <= j < m),
+/// (2m - j)/m (m <= j < 2m), so c(h) = sum_j g_j g_{j+h} and the variance sum
+/// of ExactOverlappingAllanEdf applies (AV = c(0)/2 = (2m^2 + 1)/(6m), the
+/// sampled RRW form of noise-models.md section 2). O(m^2): intended for
+/// m <= 256; beyond, it equals Greenhall's EDF to < 1e-3 (edf_test).
+/// Usage error on m < 1 or M = n + 1 - 2m < 1.
+[[nodiscard]] Expected<double> SampledRandomWalkOverlappingAllanEdf(long long m, long long n_rate);
+
 /// EDF of `statistic` at factor m for noise alpha on N phase points: Greenhall's
 /// algorithm with the statistic's (d, overlapping, modified), TOTVAR's table for
-/// kTotal. alpha is clamped into the statistic's valid range first
-/// ([-2, 2] for the Allan family, [-4, 2] for Hadamard).
+/// kTotal; with EdfMethod::kSampled the OADEV of white FM and (m <= 256) RW FM
+/// use the exact sampled EDFs above. alpha is clamped into the statistic's
+/// valid range first ([-2, 2] for the Allan family, [-4, 2] for Hadamard).
 [[nodiscard]] Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m,
-                                            long long n_phase);
+                                            long long n_phase,
+                                            EdfMethod method = EdfMethod::kSampled);
 
 /// Exact Gaussian EDF of the overlapping Allan variance of a zero-mean
 /// stationary Gaussian rate process with autocovariance gamma(j) =

@@ -84,6 +84,7 @@ TEST_P(Stable32, ReproducesDeviationTermCountsAndBounds) {
   options.phase_input = c.phase;
   for (const Stable32Row& r : rows) options.averaging_factors.push_back(r.af);
   options.compute_intervals = c.ci != Ci::kNone;
+  options.edf_method = EdfMethod::kGreenhallRiley;  // Stable32's EDF
   if (c.ci == Ci::kAlphaZero) options.alpha_override = {0};
   if (c.ci == Ci::kFileAlpha) {
     for (const Stable32Row& r : rows) options.alpha_override.push_back(r.alpha);

@@ -15,3 +15,9 @@ sn_add_test(edf_test
 sn_add_test(noise_identification_test
   SOURCES noise_identification_test.cc
   LIBS sensornoise::analyzers ZLIB::ZLIB)
+sn_add_test(allan_precision_test
+  SOURCES allan_precision_test.cc
+  LIBS sensornoise::analyzers)
+sn_add_test(allan_coverage_test
+  SOURCES allan_coverage_test.cc
+  LIBS sensornoise::analyzers)

@@ -101,6 +101,32 @@ TEST(GreenhallEdf, IsSmoothForFlickerPmAtHugeFactors) {
   }
 }
 
+TEST(SampledRandomWalkOverlappingAllanEdf, IsExactAtMOneAndMeetsGreenhallAtLargeM) {
+  // m = 1: the Allan differences of a discrete random walk are its white
+  // increments, so EDF = M = n - 1 exactly (Greenhall's continuous RW FM gives 0.76 M).
+  EXPECT_NEAR(*SampledRandomWalkOverlappingAllanEdf(1, kN), kN - 1.0, 1e-6);
+  // Large m: the sampled and continuous models converge (O(1/m^2) in the AV).
+  for (long long m : {128LL, 256LL}) {
+    EXPECT_NEAR(*SampledRandomWalkOverlappingAllanEdf(m, kN) / *GreenhallEdf(-2, 2, m, kN + 1, true, false),
+                1.0, 1e-3)
+        << m;
+  }
+  EXPECT_FALSE(SampledRandomWalkOverlappingAllanEdf(0, kN).has_value());
+}
+
+TEST(StatisticEdf, UsesTheSampledModelsOnlyForOadevByDefault) {
+  const long long n_phase = kN + 1;
+  const std::vector<double> white = {1.0};
+  EXPECT_EQ(*StatisticEdf(AllanStatistic::kOverlapping, 0, 4, n_phase),
+            *ExactOverlappingAllanEdf(white, 4, kN));
+  EXPECT_EQ(*StatisticEdf(AllanStatistic::kOverlapping, 0, 4, n_phase, EdfMethod::kGreenhallRiley),
+            *GreenhallEdf(0, 2, 4, n_phase, true, false));
+  EXPECT_EQ(*StatisticEdf(AllanStatistic::kModified, 0, 4, n_phase),
+            *GreenhallEdf(0, 2, 4, n_phase, true, true));
+  // alpha outside the Allan range is clamped (-3 -> -2), not an error.
+  EXPECT_TRUE(StatisticEdf(AllanStatistic::kNonOverlapping, -3, 4, n_phase).has_value());
+}
+
 TEST(GreenhallEdf, RejectsUndefinedCombinations) {
   EXPECT_FALSE(GreenhallEdf(-3, 2, 4, 1000, true, false).has_value());  // alpha + 2d = 1
   EXPECT_TRUE(GreenhallEdf(-3, 3, 4, 1000, true, false).has_value());

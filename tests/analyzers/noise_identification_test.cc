@@ -45,6 +45,7 @@ AllanCurve OwnIdentification(const File& f, const std::vector<double>& data,
   AllanOptions options;
   options.statistic = f.statistic;
   options.phase_input = f.phase;
+  options.edf_method = EdfMethod::kGreenhallRiley;  // Stable32's EDF
   for (const auto& r : rows) options.averaging_factors.push_back(r.af);
   auto curve = ComputeAllanCurve(data, 1.0, options);
   EXPECT_TRUE(curve.has_value()) << f.result;

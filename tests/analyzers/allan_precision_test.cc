@@ -1,0 +1,114 @@
+// Accumulation accuracy of the O(n) Allan kernels (allan_kernels.h): the mean
+// is removed (long double over double partial sums), the phase is a long
+// double cumulative sum rounded once per point, the variance sums add double
+// SIMD partial sums of 4096 terms into long double.
+//
+// The test record has 10^7 samples of unit white noise on a bias of 10^6: the
+// phase of the *raw* record would reach n * bias = 10^13, which is what a 10^9
+// sample record with a bias of 10^4 noise sigmas (a MEMS gyro's turn-on bias
+// against its per-sample noise) produces. The reference is a brute-force
+// long double evaluation of the definition (sliding sums of y - y_0, exact
+// differences of doubles), independent of the kernels.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "analyzers/allan_deviation.h"
+#include "analyzers/allan_kernels.h"
+
+namespace sn {
+namespace {
+
+constexpr std::size_t kN = 10'000'000;
+constexpr double kBias = 1.0e6;
+
+std::vector<double> BiasedWhite() {
+  std::mt19937_64 rng(20261214);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<double> y(kN);
+  for (double& v : y) v = kBias + normal(rng);
+  return y;
+}
+
+// OAVAR(m) = 1/(2M) sum_k (mean(y[k+m..k+2m-1]) - mean(y[k..k+m-1]))^2,
+// M = n - 2m + 1, sliding sums in long double on y - y_0 (exact: both ~1e6).
+long double BruteForceOverlappingAllanVariance(const std::vector<double>& y, long long m) {
+  const long long n = static_cast<long long>(y.size());
+  const long double y0 = y[0];
+  auto v = [&](long long i) { return static_cast<long double>(y[i]) - y0; };
+  long double s1 = 0.0L;
+  long double s2 = 0.0L;
+  for (long long i = 0; i < m; ++i) {
+    s1 += v(i);
+    s2 += v(i + m);
+  }
+  const long long big_m = n - 2 * m + 1;
+  long double total = 0.0L;
+  for (long long k = 0; k < big_m; ++k) {
+    const long double d = (s2 - s1) / m;
+    total += d * d;
+    if (k + 1 < big_m) {
+      s1 += v(k + m) - v(k);
+      s2 += v(k + 2 * m) - v(k + m);
+    }
+  }
+  return total / (2.0L * big_m);
+}
+
+// What a plain double implementation does: phase = running double sum of the raw
+// rate (no mean removal), then the textbook second-difference sum in double.
+double NaiveOverlappingAllanVariance(const std::vector<double>& y, long long m) {
+  std::vector<double> x(y.size() + 1, 0.0);
+  for (std::size_t i = 0; i < y.size(); ++i) x[i + 1] = x[i] + y[i];
+  const long long count = static_cast<long long>(x.size()) - 2 * m;
+  double total = 0.0;
+  for (long long i = 0; i < count; ++i) {
+    const double d = x[i + 2 * m] - 2.0 * x[i + m] + x[i];
+    total += d * d;
+  }
+  return total / (2.0 * m * m * count);
+}
+
+TEST(AllanAccumulation, StaysExactWithALargeBiasOverManySamples) {
+  const std::vector<double> y = BiasedWhite();
+  // The mean: long double sum of the doubles as reference.
+  long double mean_ref = 0.0L;
+  for (double v : y) mean_ref += v;
+  mean_ref /= kN;
+  EXPECT_NEAR(AccurateMean(y) / static_cast<double>(mean_ref), 1.0, 2e-16);
+
+  AllanOptions options;
+  options.averaging_factors = {1, 10, 1000, 100000, 2000000};
+  options.compute_intervals = false;
+  auto curve = ComputeAllanCurve(y, 1.0, options);
+  ASSERT_TRUE(curve.has_value());
+  ASSERT_EQ(curve->size(), options.averaging_factors.size());
+  double worst_ours = 0.0;
+  double worst_naive = 0.0;
+  for (std::size_t k = 0; k < curve->size(); ++k) {
+    const long long m = curve->m[k];
+    const double ref = static_cast<double>(BruteForceOverlappingAllanVariance(y, m));
+    const double ours = curve->deviation[k] * curve->deviation[k];
+    const double err = std::abs(ours / ref - 1.0);
+    worst_ours = std::max(worst_ours, err);
+    if (m <= 1000) worst_naive = std::max(worst_naive, std::abs(NaiveOverlappingAllanVariance(y, m) / ref - 1.0));
+    // Bound: the rounding of x (|x| <= ~4 sqrt(n) = 1.3e4 after mean removal)
+    // is 1.3e4 * 1.1e-16 = 1.4e-12 per point against second differences of
+    // ~sqrt(2m) >= 1.4: < 1e-12 relative per term; 1e-10 leaves a margin of 100.
+    EXPECT_LT(err, 1e-10) << "m = " << m;
+  }
+  std::printf("[ accuracy ] OAVAR relative error vs long-double brute force, n = 1e7, bias 1e6 sigma:"
+              " ours %.2e, plain double cumsum without mean removal %.2e\n",
+              worst_ours, worst_naive);
+  ::testing::Test::RecordProperty("ours_relative_error", std::to_string(worst_ours));
+  ::testing::Test::RecordProperty("naive_relative_error", std::to_string(worst_naive));
+  // The naive phase reaches 1e13 (ulp 2e-3): errors of order 1e-3 at m = 1, which
+  // is why the mean removal and the long double sum are there.
+  EXPECT_GT(worst_naive, 1e-6);
+}
+
+}  // namespace
+}  // namespace sn
