@@ -21,3 +21,6 @@ sn_add_test(allan_precision_test
 sn_add_test(allan_coverage_test
   SOURCES allan_coverage_test.cc
   LIBS sensornoise::analyzers)
+sn_add_test(tau_grid_test
+  SOURCES tau_grid_test.cc
+  LIBS sensornoise::analyzers)
