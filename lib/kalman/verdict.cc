@@ -132,9 +132,25 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   const double q = model.r_quantization / s;
   out.expected_lag1 = -0.5 * q;
 
+  const bool judge_nees = truth.has_value() && options.judge_nees && !model.flicker.has_value();
+  if (truth && !judge_nees)
+    out.notes.push_back(model.flicker ? "NEES reported, not judged: the bias-instability approximation cannot "
+                                        "follow the shortest 1/f components the simulated truth contains"
+                                      : "NEES reported, not judged (ValidationOptions::judge_nees = false)");
+  if (model.flicker)
+    out.notes.push_back("bias instability approximated by " + std::to_string(model.flicker->sigma.size()) +
+                        " Gauss-Markov states over tau = " + Num(model.flicker->tau_min_s) + " to " +
+                        Num(model.flicker->tau_max_s) + " s; worst Allan-variance error " +
+                        Num(100.0 * model.flicker->worst_relative_error, 2) + " % at tau = " +
+                        Num(model.flicker->worst_error_tau_s) + " s");
+  if (model.r_quantization > 0.0)
+    out.notes.push_back("quantization enters R as 2 Q^2/dt^2 (" + Num(100.0 * q, 2) +
+                        " % of the innovation variance); its lag-1 correlation " + Num(out.expected_lag1) +
+                        " is expected and subtracted");
+
   // Bonferroni over every individual test.
   out.tests = CountTested(corrected_adev) + CountTested(innovation_adev) + 1 /*NIS*/ +
-              static_cast<int>(options.whiteness.lags.size()) + 1 /*Ljung-Box*/ + (truth ? 1 : 0);
+              static_cast<int>(options.whiteness.lags.size()) + 1 /*Ljung-Box*/ + (judge_nees ? 1 : 0);
   out.test_level = options.family_wise_level / out.tests;
   const double level = out.test_level;
 
@@ -216,7 +232,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
     const ChiSquareInterval band = MeanChiSquareInterval(truth->effective_samples, 1.0 - level);
     out.nees_accept_low = std::min(band.lower, 1.0 - options.nis_floor);
     out.nees_accept_high = std::max(band.upper, 1.0 + options.nis_floor);
-    if (truth->nees_mean < out.nees_accept_low || truth->nees_mean > out.nees_accept_high) {
+    if (judge_nees && (truth->nees_mean < out.nees_accept_low || truth->nees_mean > out.nees_accept_high)) {
       const bool high = truth->nees_mean > out.nees_accept_high;
       out.reasons.push_back("NEES mean " + Num(truth->nees_mean, 4) + " against the simulated truth is outside [" +
                             Num(out.nees_accept_low, 4) + ", " + Num(out.nees_accept_high, 4) + "] (n_eff = " +

@@ -49,6 +49,11 @@ struct ValidationOptions {
   double autocorrelation_floor = 0.01;  ///< |rho - expected| below this never fails (also the
                                         ///< Ljung-Box effect-size floor on the rms of rho)
   double display_confidence = 0.95;     ///< level of the reported NIS/NEES bounds and rho bound
+  /// Let the NEES (truth given) decide too. It is never judged when the model
+  /// has bias instability: the simulator's 1/f truth holds components shorter
+  /// than the GM approximation's range, which no filter can separate from
+  /// white noise, so the NEES is then biased high by construction.
+  bool judge_nees = true;
   WhitenessOptions whiteness;           ///< lags; its confidence/expected_lag1 are set internally
   [[nodiscard]] Status Validate() const;
 };
@@ -78,6 +83,7 @@ struct AdevComparison {
 struct ValidationResult {
   bool pass = true;
   std::vector<std::string> reasons;  ///< one sentence per failed statistic; empty on pass
+  std::vector<std::string> notes;    ///< informational remarks (what was not judged and why)
 
   SteadyState steady_state;          ///< K, S, tau_f of the model's filter
   int tests = 0;                     ///< number of individual tests

@@ -106,6 +106,34 @@ TEST(Verdict, WrongModelsFailOnTable1SensorForTheRightReason) {
   std::printf("sigma x10:\n%s\nGM left out:\n%s", Reasons(sigma_x10).c_str(), Reasons(left_out).c_str());
 }
 
+// The generic path: bias instability (replaced by GM states), a random walk
+// and quantization at 30 % of R (its MA(1) correlation is in the expected
+// values). The true model passes; leaving the bias instability out leaves its
+// power in the innovations (a bump above the band). 1e6 samples, seed fixed.
+TEST(Verdict, BiasInstabilityModelPassesAndFailsWhenLeftOut) {
+  NoiseModel truth_model;
+  truth_model.white = Parameter{0.01};
+  truth_model.quantization = Parameter{3.9e-4};  // 2 Q^2/dt^2 = 3.0e-3 vs N^2/dt = 1e-2
+  truth_model.bias_instability = Parameter{0.002};
+  truth_model.random_walk = Parameter{1e-4};
+  std::vector<double> y, truth;
+  Simulate(truth_model, 100.0, 4242, 1000000, y, truth);
+  ChannelValidationOptions options;
+  auto v = ValidateChannel(y, 100.0, truth_model, TestAllan(), options, truth);
+  ASSERT_TRUE(v) << v.error().message;
+  EXPECT_TRUE(v->result.pass) << Reasons(v->result);
+  ASSERT_TRUE(v->model.flicker.has_value());
+  EXPECT_LT(v->model.flicker->worst_relative_error, 0.15);
+  EXPECT_FALSE(v->result.notes.empty());  // says NEES was not judged and how B was approximated
+  NoiseModel without = truth_model;
+  without.bias_instability.reset();
+  auto w = ValidateChannel(y, 100.0, without, TestAllan(), options, truth);
+  ASSERT_TRUE(w);
+  EXPECT_FALSE(w->result.pass);
+  EXPECT_TRUE(AnyReasonContains(w->result, "normalised innovations is above", "misses low-frequency power"))
+      << Reasons(w->result);
+}
+
 // Issue 5 section 3 at library level, x axis of Table 1 over the paper's
 // 2e5 s at 100 Hz: the filter's steady-state gain, the verdict, and the
 // corrected ADEV at tau = 1000 s on the white line N sqrt(1-K)/sqrt(tau) =
