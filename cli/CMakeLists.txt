@@ -9,8 +9,10 @@ add_library(sn_cli_support STATIC
   analysis_flags.cc
   channel_analysis.cc
   results_json.cc
+  params_writer.cc
+  fit_json.cc
 )
-target_link_libraries(sn_cli_support PUBLIC sensornoise::analyzers sensornoise::core yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(sn_cli_support PUBLIC sensornoise::fitters sensornoise::analyzers sensornoise::kalman sensornoise::core yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE sn_warnings)
 target_include_directories(sn_cli_support SYSTEM PUBLIC ${CLI11_INCLUDE_DIR})
 
@@ -20,6 +22,7 @@ add_executable(sensornoise
   info_command.cc
   import_command.cc
   analyze_command.cc
+  fit_command.cc
 )
 target_compile_definitions(sensornoise PRIVATE SN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::core sn_warnings fmt::fmt)

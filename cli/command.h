@@ -26,6 +26,7 @@ void RegisterSimulateCommand(CLI::App& root, std::vector<Command>& commands, con
 void RegisterInfoCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 void RegisterImportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 void RegisterAnalyzeCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterFitCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 
 /// The program's version string (from CMake).
 const char* Version();

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   RegisterInfoCommand(app, commands, common);
   RegisterImportCommand(app, commands, common);
   RegisterAnalyzeCommand(app, commands, common);
+  RegisterFitCommand(app, commands, common);
   for (Command& c : commands) c.app->add_flag("--quiet,-q", common.quiet, "no progress text on stderr");
 
   int exit_code = 0;

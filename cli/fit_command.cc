@@ -1,0 +1,125 @@
+// sensornoise fit (REC.h5 | analysis.json) [--model auto|SPEC] -o params.yaml
+//
+// Fits the composite noise model to each channel's Allan curve (and its PSD),
+// writes params.yaml with the model, uncertainties, identifiability, the fit
+// summary and the Kalman configuration; exit 4 when a fit is not usable (the
+// file still says which and why).
+#include <cstdio>
+
+#include "cli/analysis_flags.h"
+#include "cli/atomic_file.h"
+#include "cli/channel_runner.h"
+#include "cli/command.h"
+#include "cli/fit_json.h"
+#include "cli/fit_options.h"
+#include "cli/params_writer.h"
+#include "cli/progress.h"
+#include "cli/results_json.h"
+
+namespace sn::cli {
+namespace {
+
+struct FitCommandOptions {
+  std::string input;
+  std::string output;
+  bool force = false;
+  int jobs = 0;
+  RecordingFlags recording;
+  AnalysisFlags analysis;
+  FitFlags fit;
+};
+
+bool IsJson(const std::string& path) { return path.size() >= 5 && path.substr(path.size() - 5) == ".json"; }
+
+Expected<std::vector<ChannelAnalysis>> LoadAnalyses(const FitCommandOptions& o, const CommonFlags& common,
+                                                    ParamsDocument& doc) {
+  if (IsJson(o.input)) {
+    auto j = ReadJsonFile(o.input);
+    if (!j) return std::unexpected(j.error());
+    if (!j->contains("channels") || !(*j)["channels"].is_array() || (*j)["channels"].empty())
+      return InputError(o.input + ": no 'channels' array (expected the output of sensornoise analyze)");
+    std::vector<ChannelAnalysis> out;
+    for (const auto& c : (*j)["channels"]) {
+      auto a = ChannelAnalysisFromJson(c, o.input);
+      if (!a) return std::unexpected(a.error());
+      out.push_back(std::move(*a));
+    }
+    doc.recording_path = j->value("/recording/path"_json_pointer, std::string());
+    doc.sample_rate_hz = out[0].sample_rate_hz;
+    doc.samples = out[0].samples;
+    return out;
+  }
+  auto options = o.analysis.ToOptions();
+  if (!options) return std::unexpected(options.error());
+  options->find_lines = false;
+  auto rec = InspectRecording(o.input, o.recording.ToOptions());
+  if (!rec) return std::unexpected(rec.error());
+  doc.recording_path = rec->path;
+  doc.sample_rate_hz = rec->signals[0].sample_rate_hz;
+  doc.samples = rec->signals[0].samples;
+  return ForEachChannel<ChannelAnalysis>(
+      *rec, o.jobs > 0 ? o.jobs : DefaultJobs(),
+      [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
+        Progress::Note(!common.quiet, "analyze " + ref.name());
+        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *options, buffers.scratch);
+        if (!a) return std::unexpected(a.error().WithContext(o.input + ": " + ref.name()));
+        a->name = ref.name();
+        a->units = ref.signal->units;
+        return a;
+      });
+}
+
+Status Run(const FitCommandOptions& o, const CommonFlags& common) {
+  auto fit_options = o.fit.ToOptions();
+  if (!fit_options) return std::unexpected(fit_options.error());
+  if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
+  ParamsDocument doc;
+  auto analyses = LoadAnalyses(o, common, doc);
+  if (!analyses) return std::unexpected(analyses.error());
+  std::vector<std::string> unusable;
+  for (const ChannelAnalysis& a : *analyses) {
+    Progress::Note(!common.quiet, "fit " + a.name);
+    const PsdEstimate* psd = a.psd.binned_freq_hz.empty() ? nullptr : &a.psd;
+    auto fit = FitNoiseModel(a.allan[0], psd, *fit_options);
+    if (!fit) return std::unexpected(fit.error().WithContext(o.input + ": " + a.name));
+    ParamsChannel pc;
+    pc.model.name = a.name;
+    pc.model.units = a.units;
+    pc.model.model = fit->model;
+    pc.model.model.bias = Parameter{a.mean};
+    const nlohmann::json j = FitResultToJson(*fit, a.mean, a.units);
+    pc.extra["fit"] = j["fit"];
+    pc.extra["classical"] = j["classical"];
+    for (std::size_t i = 0; i < fit->gauss_markov.size() && i < pc.model.model.gauss_markov.size(); ++i)
+      pc.model.model.gauss_markov[i].identifiable =
+          !fit->gauss_markov[i].random_walk_like && !fit->gauss_markov[i].white_like;
+    if (!fit->usable) unusable.push_back(a.name + " (" + fit->termination + ": " + fit->message + ")");
+    doc.channels.push_back(std::move(pc));
+  }
+  auto yaml = ParamsToYaml(doc);
+  if (!yaml) return std::unexpected(yaml.error());
+  if (auto ok = WriteFileAtomically(o.output, *yaml); !ok) return ok;
+  if (!unusable.empty()) {
+    std::string list;
+    for (const auto& u : unusable) list += (list.empty() ? "" : "; ") + u;
+    return NumericalError(o.input + ": fit not usable for " + list + " (written to " + o.output + " with usable: false)");
+  }
+  return {};
+}
+
+}  // namespace
+
+void RegisterFitCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common) {
+  auto options = std::make_shared<FitCommandOptions>();
+  CLI::App* app = root.add_subcommand("fit", "fit the noise model (Ceres) to the Allan curve and PSD of each channel");
+  app->add_option("input", options->input, "recording (.h5) or analysis.json from sensornoise analyze")->required();
+  app->add_option("-o,--output", options->output, "params.yaml")->required();
+  app->add_flag("--force", options->force, "replace an existing output file");
+  app->add_option("--jobs", options->jobs, "channels analysed in parallel (default: all cores)")->check(CLI::NonNegativeNumber);
+  options->recording.Add(*app);
+  options->analysis.Add(*app);
+  options->fit.Add(*app);
+  commands.push_back({app, [options, &common] { return Run(*options, common); }});
+}
+
+}  // namespace sn::cli

@@ -1,0 +1,102 @@
+#include "cli/fit_json.h"
+
+#include <cmath>
+
+#include "cli/model_json.h"
+
+namespace sn::cli {
+namespace {
+
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+SensorKind KindOf(const std::string& units) {
+  if (units == "rad/s") return SensorKind::kGyro;
+  if (units == "m/s^2" || units == "m/s2") return SensorKind::kAccelerometer;
+  return SensorKind::kOther;
+}
+
+}  // namespace
+
+nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::string& units) {
+  NoiseModel model = fit.model;
+  model.bias = Parameter{bias};
+  nlohmann::json nm = NoiseModelToJson(model);
+  for (std::size_t i = 0; i < fit.gauss_markov.size() && i < nm["gauss_markov"].size(); ++i) {
+    const GaussMarkovDiagnostics& d = fit.gauss_markov[i];
+    nlohmann::json& g = nm["gauss_markov"][i];
+    if (d.random_walk_like) {
+      g["note"] = "correlation time beyond a third of the record: not separable from a random walk; "
+                  "only the random-walk equivalent K = sigma sqrt(2/T) is determined";
+      g["random_walk_equivalent"] = {{"density", Finite(d.random_walk_equivalent.value)},
+                                     {"density_stderr", Finite(d.random_walk_equivalent.stderr_)}};
+    }
+    if (d.white_like) {
+      g["note"] = "correlation time of a few samples: not separable from white noise; only the white "
+                  "equivalent N = sigma sqrt(2T) is determined";
+      g["white_equivalent"] = {{"density", Finite(d.white_equivalent.value)},
+                               {"density_stderr", Finite(d.white_equivalent.stderr_)}};
+    }
+  }
+  nlohmann::json f;
+  f["usable"] = fit.usable;
+  f["spec"] = fit.spec.ToString();
+  f["termination"] = fit.termination;
+  f["message"] = fit.message;
+  f["iterations"] = fit.iterations;
+  f["objective"] = Finite(fit.objective);
+  f["effective_points"] = Finite(fit.effective_points);
+  f["method"] = "weighted least squares of the overlapping Allan variance in linear space, weights from the "
+                "EDF at the current model, iteratively re-weighted";
+  if (!fit.candidates.empty()) {
+    nlohmann::json cands = nlohmann::json::array();
+    for (const Candidate& c : fit.candidates)
+      cands.push_back({{"spec", c.spec},
+                       {"parameters", c.parameters},
+                       {"objective", Finite(c.objective)},
+                       {"criterion", Finite(c.criterion)},
+                       {"clean", c.clean},
+                       {"note", c.note}});
+    f["candidates"] = cands;
+    f["selection_reason"] = fit.selection_reason;
+  }
+  if (fit.psd.performed) {
+    nlohmann::json p;
+    p["usable"] = fit.psd.usable;
+    p["termination"] = fit.psd.termination;
+    p["agree"] = fit.psd.agree;
+    p["threshold_z"] = fit.psd.threshold_z;
+    p["summary"] = fit.psd.summary;
+    p["noise_model"] = NoiseModelToJson(fit.psd.model);
+    nlohmann::json params = nlohmann::json::array();
+    for (const ParameterAgreement& a : fit.psd.parameters)
+      params.push_back({{"name", a.name}, {"allan", Finite(a.allan)}, {"psd", Finite(a.psd)}, {"z", Finite(a.z)},
+                        {"agree", a.agree}});
+    p["parameters"] = params;
+    f["psd_fit"] = p;
+  }
+  if (!fit.bootstrap.empty()) {
+    nlohmann::json b = nlohmann::json::array();
+    for (const BootstrapInterval& i : fit.bootstrap)
+      b.push_back({{"name", i.name}, {"value", Finite(i.value)}, {"stddev", Finite(i.stddev)},
+                   {"low_2.5", Finite(i.low)}, {"high_97.5", Finite(i.high)}, {"replicates", i.replicates}});
+    f["bootstrap"] = b;
+  }
+  const ClassicalFigures& c = fit.classical;
+  nlohmann::json cl = nlohmann::json::object();
+  cl["method"] = "IEEE 952 read-off: N from the -1/2 line at tau = 1 s, B = ADEV minimum / 0.664, K from the +1/2 "
+                 "line at tau = 3 s";
+  if (c.white_density) cl["N"] = *c.white_density, cl["N_tau_s"] = c.white_tau_s;
+  if (c.bias_instability) cl["B"] = *c.bias_instability, cl["B_tau_s"] = c.bias_instability_tau_s;
+  if (c.random_walk) cl["K"] = *c.random_walk, cl["K_tau_s"] = c.random_walk_tau_s;
+  const SensorKind kind = KindOf(units);
+  if (kind != SensorKind::kOther) {
+    nlohmann::json conv = nlohmann::json::array();
+    for (const ConventionalFigure& fig :
+         ToConventionalUnits(c.white_density, c.bias_instability, c.random_walk, kind))
+      conv.push_back({{"name", fig.name}, {"value", Finite(fig.value)}, {"unit", fig.unit}, {"convention", fig.convention}});
+    cl["conventional"] = conv;
+  }
+  return {{"noise_model", nm}, {"fit", f}, {"classical", cl}};
+}
+
+}  // namespace sn::cli
