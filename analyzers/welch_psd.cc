@@ -36,43 +36,98 @@ std::string FormatSeconds(double s) {
   return os.str();
 }
 
+// Transforms of the detrending basis: the segment's DFT after removing
+// a + b (t - c) is DFT(w x) - a DFT(w) - b DFT(w (t - c)) (linearity), so the
+// trend is removed in the frequency domain and the time-domain pass over the
+// samples is a single fused multiply-and-sum. DFT(w) of a cosine-sum window is
+// zero beyond its last coefficient, so mean removal touches a few ordinates.
+struct DetrendBasis {
+  std::vector<std::complex<double>> window_dft;  // DFT(w), k = 0 .. n/2
+  long long window_dft_last = 0;                 // last k with DFT(w)_k != 0
+  std::vector<std::complex<double>> ramp_dft;    // DFT(w (t - c)); kLinear only
+};
+
+DetrendBasis MakeDetrendBasis(std::span<const double> window, Detrend detrend,
+                              const RealFftPlan& plan) {
+  DetrendBasis basis;
+  if (detrend == Detrend::kNone) return basis;
+  const long long n = static_cast<long long>(window.size());
+  const auto half = static_cast<std::size_t>(n / 2 + 1);
+  AlignedBuffer<double> in(static_cast<std::size_t>(n));
+  AlignedBuffer<std::complex<double>> out(half);
+  for (long long t = 0; t < n; ++t) in[static_cast<std::size_t>(t)] = window[static_cast<std::size_t>(t)];
+  plan.Forward(in.span(), out.span());
+  basis.window_dft.assign(out.data(), out.data() + half);
+  const double w0 = std::abs(basis.window_dft[0]);
+  for (std::size_t k = 0; k < half; ++k) {
+    if (std::abs(basis.window_dft[k]) > 1e-13 * w0) basis.window_dft_last = static_cast<long long>(k);
+  }
+  if (detrend == Detrend::kLinear) {
+    const double centre = 0.5 * static_cast<double>(n - 1);
+    for (long long t = 0; t < n; ++t) {
+      in[static_cast<std::size_t>(t)] =
+          window[static_cast<std::size_t>(t)] * (static_cast<double>(t) - centre);
+    }
+    plan.Forward(in.span(), out.span());
+    basis.ramp_dft.assign(out.data(), out.data() + half);
+  }
+  return basis;
+}
+
 // Sums |X_k|^2 over segments [first, last) into acc (size N/2 + 1).
 void AccumulateSegments(std::span<const double> samples, std::span<const double> window,
-                        long long hop, Detrend detrend, const RealFftPlan& plan, long long first,
-                        long long last, std::vector<double>& acc) {
+                        long long hop, Detrend detrend, const DetrendBasis& basis,
+                        const RealFftPlan& plan, long long first, long long last,
+                        std::vector<double>& acc) {
   const long long n = static_cast<long long>(window.size());
   AlignedBuffer<double> buffer(static_cast<std::size_t>(n));
   AlignedBuffer<std::complex<double>> spectrum(static_cast<std::size_t>(n / 2 + 1));
   const double centre = 0.5 * static_cast<double>(n - 1);
-  // sum_t (t - centre)^2 = n (n^2 - 1) / 12
   const double nd = static_cast<double>(n);
-  const double tt = nd * (nd * nd - 1.0) / 12.0;
+  const double tt = nd * (nd * nd - 1.0) / 12.0;  // sum_t (t - centre)^2
   double* buf = buffer.data();
   const double* w = window.data();
+  const long long half = n / 2 + 1;
   for (long long s = first; s < last; ++s) {
     const double* x = samples.data() + s * hop;
-    double a = 0.0;
-    double b = 0.0;
-    if (detrend != Detrend::kNone) {
-      double sx = 0.0;
-      double stx = 0.0;
-      for (long long t = 0; t < n; ++t) {
-        sx += x[t];
-        stx += (static_cast<double>(t) - centre) * x[t];
+    // Four independent partial sums: a single accumulator chain would make
+    // this loop latency-bound (issue 3 measured 4x).
+    double sx[4] = {0.0, 0.0, 0.0, 0.0};
+    double stx[4] = {0.0, 0.0, 0.0, 0.0};
+    long long t = 0;
+    for (; t + 4 <= n; t += 4) {
+      for (int j = 0; j < 4; ++j) {
+        const double v = x[t + j];
+        buf[t + j] = w[t + j] * v;
+        sx[j] += v;
+        stx[j] += static_cast<double>(t + j) * v;
       }
-      a = sx / nd;
-      if (detrend == Detrend::kLinear && tt > 0.0) b = stx / tt;
     }
-    for (long long t = 0; t < n; ++t) {
-      buf[t] = w[t] * (x[t] - a - b * (static_cast<double>(t) - centre));
+    for (; t < n; ++t) {
+      buf[t] = w[t] * x[t];
+      sx[0] += x[t];
+      stx[0] += static_cast<double>(t) * x[t];
     }
     plan.Forward(buffer.span(), spectrum.span());
     const std::complex<double>* z = spectrum.data();
     double* out = acc.data();
-    const long long half = n / 2 + 1;
-    for (long long k = 0; k < half; ++k) {
-      out[k] += z[k].real() * z[k].real() + z[k].imag() * z[k].imag();
+    if (detrend == Detrend::kNone) {
+      for (long long k = 0; k < half; ++k) out[k] += std::norm(z[k]);
+      continue;
     }
+    const double sum_x = (sx[0] + sx[1]) + (sx[2] + sx[3]);
+    const double a = sum_x / nd;
+    const std::complex<double>* wd = basis.window_dft.data();
+    if (detrend == Detrend::kMean) {
+      const long long lo = std::min(half, basis.window_dft_last + 1);
+      for (long long k = 0; k < lo; ++k) out[k] += std::norm(z[k] - a * wd[k]);
+      for (long long k = lo; k < half; ++k) out[k] += std::norm(z[k]);
+      continue;
+    }
+    // sum (t - c) x = sum t x - c sum x
+    const double b = ((stx[0] + stx[1]) + (stx[2] + stx[3]) - centre * sum_x) / tt;
+    const std::complex<double>* rd = basis.ramp_dft.data();
+    for (long long k = 0; k < half; ++k) out[k] += std::norm(z[k] - a * wd[k] - b * rd[k]);
   }
 }
 
@@ -188,6 +243,7 @@ Expected<PsdEstimate> ComputeWelchPsd(std::span<const double> samples, double sa
   if (!plan) return std::unexpected(plan.error());
   const std::vector<double> window = MakeWindow(options.window, n);
   const long long half = n / 2 + 1;
+  const DetrendBasis basis = MakeDetrendBasis(window, options.detrend, **plan);
 
   // Contiguous blocks of segments per thread, summed in thread order.
   const long long threads = std::min<long long>(options.threads, segments);
@@ -197,11 +253,11 @@ Expected<PsdEstimate> ComputeWelchPsd(std::span<const double> samples, double sa
     std::vector<std::jthread> workers;
     for (long long i = 1; i < threads; ++i) {
       workers.emplace_back([&, i] {
-        AccumulateSegments(samples, window, hop, options.detrend, **plan, segments * i / threads,
+        AccumulateSegments(samples, window, hop, options.detrend, basis, **plan, segments * i / threads,
                            segments * (i + 1) / threads, partial[static_cast<std::size_t>(i)]);
       });
     }
-    AccumulateSegments(samples, window, hop, options.detrend, **plan, 0, segments / threads,
+    AccumulateSegments(samples, window, hop, options.detrend, basis, **plan, 0, segments / threads,
                        partial[0]);
   }
   for (long long i = 1; i < threads; ++i) {

@@ -87,6 +87,36 @@ void BM_SpectralLines(benchmark::State& state) {
   }
   state.counters["lines_on_white_noise"] = static_cast<double>(lines);
 }
+// The CLI's cheap path: lines searched in the 2^16 Welch estimate it already has.
+void BM_WelchPsdThenLinesInPsd(benchmark::State& state) {
+  const auto& record = Record();
+  sn::WelchOptions options;
+  options.segment_samples = 1 << 16;
+  options.threads = static_cast<int>(state.range(0));
+  std::size_t lines = 0;
+  for (auto _ : state) {
+    auto psd = sn::ComputeWelchPsd(record, 100.0, options);
+    if (!psd) {
+      state.SkipWithError(psd.error().message.c_str());
+      return;
+    }
+    auto found = sn::FindSpectralLinesInPsd(*psd, options.overlap);
+    if (!found) {
+      state.SkipWithError(found.error().message.c_str());
+      return;
+    }
+    lines = found->size();
+  }
+  state.counters["lines_on_white_noise"] = static_cast<double>(lines);
+}
+BENCHMARK(BM_WelchPsdThenLinesInPsd)
+    ->ArgNames({"threads"})
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 BENCHMARK(BM_SpectralLines)
     ->ArgNames({"threads"})
     ->Arg(1)

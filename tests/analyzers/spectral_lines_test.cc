@@ -212,6 +212,24 @@ TEST(SpectralLinesInPsd, FindsTonesBelowTheFloorSpreadOnColouredNoise) {
   EXPECT_NEAR(strong.snr_db, 10.0, 1.0);
 }
 
+TEST(SpectralLinesInPsd, NoFalseLineOnAveragedRandomWalk) {
+  // nu ~ 480 ordinates of a spectrum falling 60 dB across the band: the median
+  // floor must follow the slope to well within the ~30 % threshold (1 + 4.9 sqrt(2/nu)).
+  const double fs = 100.0;
+  for (std::uint64_t seed : {111u, 112u}) {
+    const auto x = testing::RandomWalk(1 << 20, 0.01, fs, seed);
+    WelchOptions welch;
+    welch.segment_samples = 4096;
+    welch.detrend = Detrend::kLinear;
+    auto psd = ComputeWelchPsd(x, fs, welch);
+    ASSERT_TRUE(psd);
+    auto lines = FindSpectralLinesInPsd(*psd, welch.overlap);
+    ASSERT_TRUE(lines);
+    EXPECT_TRUE(lines->empty()) << "seed " << seed << ": " << lines->size() << " lines, first at "
+                                << (lines->empty() ? 0.0 : lines->front().freq_hz) << " Hz";
+  }
+}
+
 TEST(SpectralLinesInPsd, FalseAlarmRateOnAveragedNoiseIsAtMostTheStatedProbability) {
   // As for the single periodogram, with nu ~ 240 (127 half-overlapping segments).
   const int records = 300;

@@ -397,6 +397,56 @@ TEST(WelchPsd, DefaultSegmentKeepsSixteenSegmentsUpTo65536) {
   EXPECT_EQ(psd->segment_samples, 256);
 }
 
+TEST(WelchPsd, DetrendMatchesTimeDomainLeastSquaresRemoval) {
+  // The analyser removes the trend in the frequency domain; the reference
+  // removes the least-squares mean / line from the samples, windows and
+  // transforms. Linearity makes them equal up to rounding: the offset (1e3 sd)
+  // costs ~eps * 1e3 * log2 N relative, hence 1e-9.
+  const double fs = 10.0;
+  const long long n = 2048;
+  auto x = testing::WhiteNoise(n, 1.0 / std::sqrt(fs), fs, 5);
+  for (long long t = 0; t < n; ++t) x[static_cast<std::size_t>(t)] += 1000.0 + 0.37 * static_cast<double>(t);
+  const std::vector<double> w = MakeWindow(WindowKind::kBlackmanHarris, n);
+  double sw2 = 0.0;
+  for (double v : w) sw2 += v * v;
+  auto plan = RealFftPlan::Get(n);
+  ASSERT_TRUE(plan);
+  for (Detrend detrend : {Detrend::kMean, Detrend::kLinear}) {
+    // Least-squares fit of a + b t by the normal equations in long double.
+    long double st = 0, stt = 0, sx = 0, stx = 0;
+    for (long long t = 0; t < n; ++t) {
+      st += t;
+      stt += static_cast<long double>(t) * t;
+      sx += x[static_cast<std::size_t>(t)];
+      stx += static_cast<long double>(t) * x[static_cast<std::size_t>(t)];
+    }
+    long double b = 0, a = sx / n;
+    if (detrend == Detrend::kLinear) {
+      b = (n * stx - st * sx) / (n * stt - st * st);
+      a = (sx - b * st) / n;
+    }
+    AlignedBuffer<double> in(static_cast<std::size_t>(n));
+    for (long long t = 0; t < n; ++t) {
+      in[static_cast<std::size_t>(t)] =
+          w[static_cast<std::size_t>(t)] * static_cast<double>(x[static_cast<std::size_t>(t)] - a - b * t);
+    }
+    AlignedBuffer<std::complex<double>> out(static_cast<std::size_t>(n / 2 + 1));
+    (*plan)->Forward(in.span(), out.span());
+    WelchOptions options;
+    options.segment_samples = n;
+    options.window = WindowKind::kBlackmanHarris;
+    options.detrend = detrend;
+    auto psd = ComputeWelchPsd(x, fs, options);
+    ASSERT_TRUE(psd) << psd.error().message;
+    ASSERT_EQ(psd->segments_averaged, 1);
+    for (long long k = 1; k <= n / 2; ++k) {
+      const double ref = 2.0 * std::norm(out[static_cast<std::size_t>(k)]) / (fs * sw2);
+      EXPECT_NEAR(psd->density[static_cast<std::size_t>(k - 1)] / ref, 1.0, 1e-9)
+          << ToString(detrend) << " k = " << k;
+    }
+  }
+}
+
 TEST(WelchPsd, ThreadCountChangesOnlyRounding) {
   const auto x = testing::WhiteNoise(1 << 18, 1.0, 100.0, 4);
   WelchOptions one;
