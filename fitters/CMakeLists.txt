@@ -8,6 +8,7 @@ add_library(sn_fitters
   classical_figures.cc
   bootstrap.cc
   noise_fit.cc
+  likelihood_fit.cc
 )
 add_library(sensornoise::fitters ALIAS sn_fitters)
 target_link_libraries(sn_fitters

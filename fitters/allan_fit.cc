@@ -12,6 +12,7 @@
 #include <tuple>
 #include <utility>
 
+#include "fitters/allan_cost.h"
 #include "fitters/model_edf.h"
 #include "lib/noise_theory.h"
 
@@ -21,45 +22,6 @@ namespace {
 constexpr double kLn2 = 0.69314718055994530942;
 // Log-parameter margin under which a solution counts as "at the bound".
 constexpr double kBoundTolerance = 1e-3;
-
-// How the residuals are weighted at one pass: r_j = (AV_hat_j - AV_j) / sd_j,
-// then whitened by the inverse Cholesky factor of the correlation matrix
-// (e = L^-1 r, R = L L^T), or only sqrt(w_j)-scaled in the diagonal mode.
-struct Weighting {
-  std::vector<double> scale;  // 1/sd_j (x sqrt(w_j) in the diagonal mode)
-  std::vector<double> linv;   // J x J lower-triangular L^-1, row-major; empty = diagonal
-  double log_det = 0.0;       // ln det Sigma = sum_j 2 ln sd_j + ln det R
-};
-
-// The Ceres functor: data and the pass's weighting in members, the model AV from
-// the shared template (style.md example 6).
-struct AllanCostFunctor {
-  ParameterLayout layout;
-  double tau0_s = 0.0;
-  std::vector<long long> m;
-  std::vector<double> av_hat;
-  Weighting weighting;
-
-  template <typename T>
-  bool operator()(T const* const* parameters, T* residuals) const {
-    const T* p = parameters[0];
-    const std::size_t J = m.size();
-    if (weighting.linv.empty()) {
-      for (std::size_t j = 0; j < J; ++j)
-        residuals[j] = (av_hat[j] - LayoutAllanVariance(layout, p, m[j], tau0_s)) * weighting.scale[j];
-      return true;
-    }
-    std::vector<T> r(J);
-    for (std::size_t j = 0; j < J; ++j)
-      r[j] = (av_hat[j] - LayoutAllanVariance(layout, p, m[j], tau0_s)) * weighting.scale[j];
-    for (std::size_t i = 0; i < J; ++i) {
-      T e = r[i] * weighting.linv[i * J + i];
-      for (std::size_t k = 0; k < i; ++k) e += r[k] * weighting.linv[i * J + k];
-      residuals[i] = e;
-    }
-    return true;
-  }
-};
 
 // sd_j of AV_hat_j at a model: AV sqrt(2/edf) (noise-models.md section 3), and
 // the correlation across taus (fitters/model_edf.h AllanCorrelationMatrix).
@@ -204,6 +166,10 @@ Envelopes TangentEnvelopes(const AllanFitData& data) {
 }
 
 }  // namespace
+
+Weighting AllanWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated) {
+  return ComputeWeighting(data, model, correlated);
+}
 
 double AllanFitData::EffectivePoints() const {
   if (m.empty()) return 0.0;

@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "fitters/allan_cost.h"
 #include "fitters/parameter_layout.h"
 #include "lib/allan_curve.h"
 #include "lib/error.h"
@@ -116,6 +117,10 @@ struct SpecFit {
 /// Never returns NaN values: a non-finite outcome is a numerical error.
 Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
                                     const std::vector<NoiseModel>& starts, const AllanFitOptions& options = {});
+
+/// The weighting (sd_j from the model EDF, whitening from the correlation model)
+/// the fit uses at `model`.
+Weighting AllanWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated = true);
 
 /// The weighted residuals of the Ceres functor with the weighting fixed from
 /// `weight_model`: (AV_hat_j - AV(theta)) / sd_j whitened by L^-1 (correlated),

@@ -29,15 +29,30 @@ double RandomWalkFmEdf(long long n, long long m) {
 }
 
 double ModelAllanSlope(const NoiseModel& model, long long m, double tau0_s) {
-  const long long lo = std::max(1LL, m / 2);
-  const long long hi = 2 * m;
-  const double av_lo = theory::ModelAllanVariance(model, lo, tau0_s);
-  const double av_hi = theory::ModelAllanVariance(model, hi, tau0_s);
-  double mu = 0.0;
-  if (av_lo > 0.0 && av_hi > 0.0)
-    mu = 0.5 * std::log(av_hi / av_lo) / std::log(static_cast<double>(hi) / static_cast<double>(lo));
-  if (!std::isfinite(mu)) mu = 0.0;
-  return std::clamp(mu, -1.0, 0.5);
+  // Share-weighted nominal slopes: each term's ADEV slope (quantization -1,
+  // white -1/2, flicker 0, random walk +1/2, ramp +1; a GM's local slope from its
+  // continuous form over tau/sqrt2 .. tau sqrt2) weighted by its share of the AV
+  // at m. Exact for pure power laws at every m (a finite difference of the sampled
+  // forms is not: the sampled random walk has slope 0.29 between m = 1 and 2).
+  const double tau = static_cast<double>(m) * tau0_s;
+  double total = 0.0, weighted = 0.0;
+  auto add = [&](double av, double mu) {
+    if (av > 0.0 && std::isfinite(av)) total += av, weighted += av * mu;
+  };
+  if (model.quantization) add(theory::QuantizationAllanVariance(model.quantization->value, tau), -1.0);
+  if (model.white) add(theory::WhiteAllanVariance(model.white->value, tau), -0.5);
+  if (model.bias_instability) add(theory::BiasInstabilityPlateauAllanVariance(model.bias_instability->value), 0.0);
+  for (const GaussMarkovTerm& gm : model.gauss_markov) {
+    const double s = gm.sigma.value, t = gm.correlation_time_s.value;
+    const double lo = theory::GaussMarkovContinuousAllanVariance(s, t, tau / std::sqrt(2.0));
+    const double hi = theory::GaussMarkovContinuousAllanVariance(s, t, tau * std::sqrt(2.0));
+    const double mu = (lo > 0.0 && hi > 0.0) ? 0.5 * std::log(hi / lo) / std::log(2.0) : 0.0;
+    add(theory::GaussMarkovAllanVariance(s, t, m, tau0_s), std::isfinite(mu) ? mu : 0.0);
+  }
+  if (model.random_walk) add(theory::RandomWalkAllanVariance(model.random_walk->value, m, tau0_s), 0.5);
+  if (model.rate_ramp) add(theory::RateRampAllanVariance(model.rate_ramp->value, tau), 1.0);
+  if (!(total > 0.0)) return 0.0;
+  return std::clamp(weighted / total, -1.0, 0.5);
 }
 
 double ModelAllanEdf(const NoiseModel& model, long long m, double tau0_s, long long n) {

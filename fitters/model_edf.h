@@ -18,8 +18,8 @@ double RandomWalkFmEdf(long long n, long long m);  ///< alpha = -2: (N-2)/m ((N-
 
 /// EDF of the overlapping AV at factor m for a record of n samples whose true
 /// model is `model`, by the LOCAL POWER LAW of the model's own curve: the ADEV
-/// slope mu = d ln ADEV / d ln tau of the model (over one octave, m/2 .. 2m)
-/// places the point between the power laws of the table (mu = -1 white PM,
+/// slope mu of the model at m (ModelAllanSlope) places the point between the
+/// power laws of the table (mu = -1 white PM,
 /// -1/2 white FM, 0 flicker FM, +1/2 random-walk FM) and log EDF is
 /// interpolated linearly in mu (clipped outside [-1, 1/2]).
 ///
@@ -31,8 +31,10 @@ double RandomWalkFmEdf(long long n, long long m);  ///< alpha = -2: (N-2)/m ((N-
 /// on the noise-models.md table (see tests/fitters). Always >= 1.
 double ModelAllanEdf(const NoiseModel& model, long long m, double tau0_s, long long n);
 
-/// Local ADEV slope mu = d ln ADEV / d ln tau of the model's curve over the octave
-/// m/2 .. 2m (one-sided at m = 1), clipped to [-1, 1/2]; 0 for a degenerate model.
+/// Local ADEV slope mu of the model at m: the terms' nominal slopes (quantization
+/// -1, white -1/2, flicker 0, random walk +1/2, ramp +1, GM: the local slope of
+/// its continuous form) weighted by their shares of the AV at m; clipped to
+/// [-1, 1/2]; 0 for a degenerate model.
 double ModelAllanSlope(const NoiseModel& model, long long m, double tau0_s);
 
 /// Correlation between the overlapping AV estimates at factors m1 and m2 of one

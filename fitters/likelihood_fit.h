@@ -1,0 +1,68 @@
+// Exact Gaussian likelihood refinement of a white + Gauss-Markov (+ random
+// walk) model, for records too short for the Allan fit (L < ~100 T;
+// noise-models.md section 8 and 8.1: there the AV-WLS fit overestimates T by
+// 15-24 % on average and has heavy tails).
+//
+// The likelihood is the Kalman-filter prediction-error decomposition
+// (noise-models.md section 8; Brown & Hwang 1997, ch. 5; Harvey 1989, 3.4):
+//     -2 ln L(theta) = sum_k [ln S_k + nu_k^2 / S_k]  (+ const),
+// state = the GM states (exact discretisation phi_i = exp(-tau0/T_i),
+// Qd_i = sigma_i^2 (1 - phi_i^2), stationary start P0 = sigma_i^2) and, when
+// present, the random-walk state (Qd = K^2 tau0, started at 0); measurement
+// y_k = sum of the states + white noise of variance R = N^2 / tau0.
+// The unknown constant bias (and the random walk's unknown start) is
+// concentrated out EXACTLY: the innovations are affine in a constant offset b,
+// nu_k(b) = nu_k - b g_k, with g_k the same filter's innovations of the constant
+// sequence 1; b is profiled out by GLS and the restricted (REML) term
+// ln(sum g_k^2 / S_k) is added, which is the diffuse-prior likelihood.
+// Once the Riccati recursion has converged (the gain changes by < 1e-12
+// relative, derivatives included) the steady-state gain is used: O(n) per
+// evaluation with a few operations per sample.
+// Minimised over log-parameters with Ceres' L-BFGS (GradientProblemSolver), from
+// the Allan fit; standard errors from the inverse of a finite-difference Hessian
+// of -ln L (central differences of the analytic gradient).
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "lib/error.h"
+#include "lib/model_spec.h"
+#include "lib/noise_model.h"
+
+namespace sn {
+
+struct LikelihoodFitOptions {
+  int max_iterations = 100;  ///< L-BFGS iterations
+  [[nodiscard]] Status Validate() const;
+};
+
+struct LikelihoodFit {
+  NoiseModel model;              ///< refined terms with stderr_ (inverse Hessian, delta method)
+  bool usable = false;           ///< converged, finite, Hessian positive definite
+  std::string termination;       ///< Ceres termination type
+  std::string message;           ///< solver message / notes
+  double neg2_log_likelihood = 0.0;  ///< at the solution (up to the constant n ln 2 pi)
+  int iterations = 0;
+};
+
+/// True when the model can be refined here: terms only white (required), GM
+/// (at least one) and random walk.
+bool SupportsLikelihoodRefinement(const ModelSpec& spec);
+
+/// True when refinement is advised: supported, and the record is shorter than
+/// 100 x the longest GM correlation time (noise-models.md 8.1).
+bool ShouldRefineByLikelihood(const NoiseModel& model, double record_length_s);
+
+/// -2 ln L of rate samples y at a model (for tests and diagnostics).
+/// Usage error for an unsupported model.
+Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz,
+                                              const NoiseModel& model);
+
+/// Refines `start` (e.g. the Allan fit) by maximising the exact likelihood of
+/// the rate samples y. Usage error for an unsupported model or too few samples
+/// (< 16); a non-converged solve returns usable = false, never NaN values.
+Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& start,
+                                           const LikelihoodFitOptions& options = {});
+
+}  // namespace sn
