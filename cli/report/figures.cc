@@ -126,8 +126,10 @@ std::string LogLogAxes(const std::string& xlabel, const std::string& ylabel, con
   s += "set grid xtics ytics mxtics mytics lt 1 lc rgb \"#cfcfcf\" lw 0.6, lt 1 lc rgb \"#ececec\" lw 0.5\n";
   s += "set xlabel " + GnuplotQuoted(xlabel) + " noenhanced\n";
   s += "set ylabel " + GnuplotQuoted(ylabel) + " noenhanced\n";
-  if (x.valid()) s += "set xrange " + x.Gnuplot() + "\n";
-  if (y.valid()) s += "set yrange " + y.Gnuplot() + "\n";
+  // Without a single positive finite point the axes still need a range: gnuplot
+  // cannot autoscale a log axis on nothing.
+  s += "set xrange " + (x.valid() ? x.Gnuplot() : std::string("[0.1:10]")) + "\n";
+  s += "set yrange " + (y.valid() ? y.Gnuplot() : std::string("[0.1:10]")) + "\n";
   return s;
 }
 
@@ -138,6 +140,7 @@ class PlotList {
   void Append(const PlotList& other) { items_.insert(items_.end(), other.items_.begin(), other.items_.end()); }
   [[nodiscard]] bool empty() const { return items_.empty(); }
   [[nodiscard]] std::string Command() const {
+    if (items_.empty()) return "plot NaN notitle\n";  // an empty frame with its axes and labels
     std::string s = "plot ";
     for (std::size_t i = 0; i < items_.size(); ++i) s += (i ? ", \\\n     " : "") + items_[i];
     return s + "\n";
@@ -536,9 +539,9 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
   body += LogLogAxes("averaging time τ [s]", ylabel, xr, yr);
   body += "set key inside left bottom vertical Left reverse samplen 4 spacing 1.05 font \",11\" box opaque\n";
   body += "set title \"Before correction (seed paper Fig. 2); dashed = fitted model\"\n";
-  body += before.empty() ? "plot NaN notitle\n" : before.Command();
+  body += before.Command();
   body += "set title \"After Kalman bias correction (seed paper Fig. 3); dashed = N√(1−K)/√τ\"\n";
-  body += after.empty() ? "plot NaN notitle\n" : after.Command();
+  body += after.Command();
   body += "unset multiplot\n";
   return body;
 }

@@ -4,14 +4,15 @@
 // Input: tests/cli/data/table1_results.json, a results.json of the seed
 // paper's Table 1 sensor computed from the closed forms of noise-models.md by
 // tests/cli/data/make_table1_results.py (no pipeline needed).
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -60,6 +61,28 @@ class ScratchDir {
 
 void WriteJson(const fs::path& dir, const json& j) {
   std::ofstream(dir / "results.json") << j.dump(1);
+}
+
+// The values of every attribute `name` (src, href) in markup, quoted with ' or ".
+// (A scanner, not std::regex: g++ 12's <regex> trips -Wmaybe-uninitialized under ASan.)
+std::vector<std::string> AttributeValues(const std::string& text, const std::string& name) {
+  std::vector<std::string> out;
+  const std::string key = name + "=";
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+    const char before = at > 0 ? text[at - 1] : ' ';
+    if (std::isalnum(static_cast<unsigned char>(before)) || before == '-') continue;  // e.g. data-src=
+    std::size_t v = at + key.size();
+    if (v >= text.size()) break;
+    const char quote = text[v];
+    if (quote != '"' && quote != '\'') {
+      out.push_back(text.substr(v, text.find_first_of(" >", v) - v));  // unquoted value
+      continue;
+    }
+    const std::size_t end = text.find(quote, v + 1);
+    if (end == std::string::npos) break;
+    out.push_back(text.substr(v + 1, end - v - 1));
+  }
+  return out;
 }
 
 int CountOf(const std::string& text, const std::string& what) {
@@ -114,8 +137,7 @@ TEST_F(ExampleReport, WritesHtmlMarkdownAndEveryFigureAsSvgAndPng) {
 TEST_F(ExampleReport, HtmlIsSelfContainedWithEveryFigureInline) {
   const std::string html = ReadAll(Dir() / "report.html");
   // No external resource of any kind: no URL scheme in src/href, no script, no link/import.
-  const std::regex external(R"((src|href)\s*=\s*["']?\s*(https?:|//|file:|data:text/html))", std::regex::icase);
-  EXPECT_FALSE(std::regex_search(html, external));
+  EXPECT_TRUE(AttributeValues(html, "src").empty());
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
@@ -123,10 +145,9 @@ TEST_F(ExampleReport, HtmlIsSelfContainedWithEveryFigureInline) {
   EXPECT_EQ(html.find("@import"), std::string::npos);
   EXPECT_EQ(html.find("<img"), std::string::npos);
   // Every href is an in-page anchor or an SVG symbol reference.
-  const std::regex href(R"(href=["']([^"']*)["'])");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), href); it != std::sregex_iterator(); ++it) {
-    EXPECT_EQ((*it)[1].str().rfind('#', 0), 0u) << (*it)[1].str();
-  }
+  const std::vector<std::string> hrefs = AttributeValues(html, "href");
+  EXPECT_GT(hrefs.size(), 10u);  // the table of contents and the SVG symbol uses
+  for (const std::string& target : hrefs) EXPECT_EQ(target.rfind('#', 0), 0u) << target;
   // Three figures, each inline as one <svg> element with a unique id prefix.
   EXPECT_EQ(CountOf(html, "<svg"), 3);
   EXPECT_EQ(CountOf(html, "</svg>"), 3);
@@ -161,10 +182,13 @@ TEST_F(ExampleReport, ParameterTableShowsConventionalUnitsOfTheFit) {
 
 TEST_F(ExampleReport, MarkdownReferencesExistingPngs) {
   const std::string md = ReadAll(Dir() / "report.md");
-  const std::regex image(R"(!\[[^\]]*\]\(([^)]+)\))");
   int images = 0;
-  for (auto it = std::sregex_iterator(md.begin(), md.end(), image); it != std::sregex_iterator(); ++it) {
-    const std::string target = (*it)[1].str();
+  // Images are "![alt](target)"; our alt text escapes ']' so the first "](" closes it.
+  for (std::size_t at = md.find("!["); at != std::string::npos; at = md.find("![", at + 2)) {
+    const std::size_t open = md.find("](", at);
+    const std::size_t close = md.find(')', open);
+    ASSERT_NE(close, std::string::npos);
+    const std::string target = md.substr(open + 2, close - open - 2);
     EXPECT_EQ(fs::path(target).extension(), ".png") << target;
     EXPECT_TRUE(fs::is_regular_file(Dir() / target)) << target;
     ++images;
@@ -214,6 +238,23 @@ TEST(Report, AnalyzeOnlyResultsStillReport) {
   EXPECT_NE(html.find("No PSD"), std::string::npos);
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "report.md"));
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "figures" / "adev_gyro.png"));
+}
+
+TEST(Report, ChannelWithoutUsablePointsStillReports) {
+  // A writer's NaN is JSON null; a curve of nulls (or zeros) has nothing to draw
+  // on log axes, and the model of a single channel may be absent.
+  json j = ExampleJson();
+  json& c = j["channels"][0];
+  for (auto& v : c["allan"]["adev"]) v = nullptr;
+  for (auto& v : c["allan"]["adev_low"]) v = 0.0;
+  c.erase("noise_model");
+  c.erase("classical");
+  json only = {{"tool", j["tool"]}, {"recording", j["recording"]}, {"channels", json::array({c})}};
+  ScratchDir dir("no-points");
+  WriteJson(dir.path(), only);
+  auto written = WriteReport(dir.path());
+  ASSERT_TRUE(written.has_value()) << written.error().message;
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "figures" / "adev_gyro.svg"));
 }
 
 TEST(Report, TwoSignalsGetTheirOwnFiguresAndAccelUnits) {
@@ -386,31 +427,59 @@ std::string Shell(const std::string& command) {
   return out;
 }
 
-TEST_F(ExampleReport, RendersInHeadlessChromiumToANonBlankA4Screenshot) {
+bool BrowserCheckRuns() {
   const char* ci = std::getenv("CI");
   const bool in_ci = ci != nullptr && std::string(ci) == "true";
-  if (!HaveChromium()) {
-    if (in_ci) FAIL() << "CI=true but chromium is not installed (apt-get install -y chromium)";
-    GTEST_SKIP() << "chromium not installed; the browser check runs in CI";
-  }
-  const fs::path png = Dir() / "screenshot.png";
+  if (HaveChromium()) return true;
+  if (in_ci) ADD_FAILURE() << "CI=true but chromium is not installed (apt-get install -y chromium)";
+  return false;
+}
+
+// Renders `html` with scripts/render_report_screenshot.sh; returns the script's output.
+std::string Screenshot(const fs::path& html, const fs::path& png, const std::string& size) {
   const std::string script = std::string(SN_SOURCE_DIR) + "/scripts/render_report_screenshot.sh";
-  const std::string cmd = "'" + script + "' '" + (Dir() / "report.html").string() + "' '" + png.string() + "' 2>&1";
-  const std::string log = Shell(cmd);
+  return Shell("'" + script + "' '" + html.string() + "' '" + png.string() + "' " + size + " 2>&1");
+}
+
+double ImageStat(const fs::path& png, const std::string& operations) {
+  return std::atof(Shell("convert '" + png.string() + "' " + operations + " info:").c_str());
+}
+
+TEST_F(ExampleReport, RendersInHeadlessChromiumToANonBlankA4Screenshot) {
+  if (!BrowserCheckRuns()) GTEST_SKIP() << "chromium not installed; the browser check runs in CI";
+  const fs::path png = Dir() / "screenshot.png";
+  const std::string log = Screenshot(Dir() / "report.html", png, "1240,1754");
   ASSERT_TRUE(fs::is_regular_file(png)) << log;
   // Size: the --window-size of the script, A4 at 150 dpi.
-  const std::string geometry = Shell("identify -format '%w %h' '" + png.string() + "'");
-  EXPECT_EQ(geometry, "1240 1754");
-  // Not blank: a white page has pixel standard deviation 0; text, tables and an
-  // inline plot give well above 0.05 (normalised 0..1 grey levels). A page whose
-  // SVG failed to render is mostly white with a few headings: about 0.1, so the
-  // second check asks for ink in the figure area (lower half of the page).
-  const double stddev = std::atof(Shell("convert '" + png.string() + "' -colorspace Gray -format '%[fx:standard_deviation]' info:").c_str());
-  EXPECT_GT(stddev, 0.05) << "screenshot looks blank: stddev " << stddev;
-  const double lower_mean = std::atof(
-      Shell("convert '" + png.string() + "' -colorspace Gray -crop 1240x877+0+877 +repage -format '%[fx:mean]' info:")
-          .c_str());
-  EXPECT_LT(lower_mean, 0.985) << "lower half of the first page is almost white: " << lower_mean;
+  EXPECT_EQ(Shell("identify -format '%w %h' '" + png.string() + "'"), "1240 1754");
+  // Not blank: a uniform page has grey-level standard deviation 0; this page of
+  // headings, tables and the top of a figure measured 0.13 (grey levels 0..1).
+  // 0.05 leaves room for font differences between machines.
+  const double stddev = ImageStat(png, "-colorspace Gray -format '%[fx:standard_deviation]'");
+  EXPECT_GT(stddev, 0.05) << "screenshot looks blank";
+}
+
+TEST_F(ExampleReport, InlineSvgFigureRendersInHeadlessChromium) {
+  if (!BrowserCheckRuns()) GTEST_SKIP() << "chromium not installed; the browser check runs in CI";
+  // A page with the report's own <head> and only its ADEV figure: the coloured
+  // curves can only come from the inline SVG.
+  const std::string html = ReadAll(Dir() / "report.html");
+  const std::size_t body = html.find("<body>");
+  const std::size_t fig = html.find("<figure id=\"fig-adev_gyro\">");
+  const std::size_t fig_end = html.find("</figure>", fig);
+  ASSERT_NE(body, std::string::npos);
+  ASSERT_NE(fig, std::string::npos);
+  ASSERT_NE(fig_end, std::string::npos);
+  const fs::path page = Dir() / "figure_only.html";
+  std::ofstream(page) << html.substr(0, body + 6) << html.substr(fig, fig_end + 9 - fig) << "</body></html>";
+  const fs::path png = Dir() / "figure_only.png";
+  const std::string log = Screenshot(page, png, "1240,1000");
+  ASSERT_TRUE(fs::is_regular_file(png)) << log;
+  // Fraction of saturated pixels (HSL saturation > 30 %): the Okabe-Ito curves
+  // cover 1.2 % of this page; a page whose SVG did not render has none (grey text only).
+  // A quarter of the measured value is the bound.
+  const double coloured = ImageStat(png, "-colorspace HSL -channel G -separate +channel -threshold 30% -format '%[fx:mean]'");
+  EXPECT_GT(coloured, 0.003) << "the inline SVG figure did not render in the browser";
 }
 
 }  // namespace
