@@ -90,24 +90,41 @@ void AccumulateSegments(std::span<const double> samples, std::span<const double>
   const long long half = n / 2 + 1;
   for (long long s = first; s < last; ++s) {
     const double* x = samples.data() + s * hop;
-    // Four independent partial sums: a single accumulator chain would make
-    // this loop latency-bound (issue 3 measured 4x).
-    double sx[4] = {0.0, 0.0, 0.0, 0.0};
-    double stx[4] = {0.0, 0.0, 0.0, 0.0};
+    // Four independent partial sums held in registers: a single accumulator
+    // chain would make this loop latency-bound (issue 3 measured 4x).
+    double sx0 = 0.0, sx1 = 0.0, sx2 = 0.0, sx3 = 0.0;
+    double st0 = 0.0, st1 = 0.0, st2 = 0.0, st3 = 0.0;
     long long t = 0;
-    for (; t + 4 <= n; t += 4) {
-      for (int j = 0; j < 4; ++j) {
-        const double v = x[t + j];
-        buf[t + j] = w[t + j] * v;
-        sx[j] += v;
-        stx[j] += static_cast<double>(t + j) * v;
+    if (detrend == Detrend::kNone) {
+      for (; t < n; ++t) buf[t] = w[t] * x[t];
+    } else {
+      double td = 0.0;
+      for (; t + 4 <= n; t += 4, td += 4.0) {
+        const double v0 = x[t];
+        const double v1 = x[t + 1];
+        const double v2 = x[t + 2];
+        const double v3 = x[t + 3];
+        buf[t] = w[t] * v0;
+        buf[t + 1] = w[t + 1] * v1;
+        buf[t + 2] = w[t + 2] * v2;
+        buf[t + 3] = w[t + 3] * v3;
+        sx0 += v0;
+        sx1 += v1;
+        sx2 += v2;
+        sx3 += v3;
+        st0 += td * v0;
+        st1 += (td + 1.0) * v1;
+        st2 += (td + 2.0) * v2;
+        st3 += (td + 3.0) * v3;
+      }
+      for (; t < n; ++t) {
+        buf[t] = w[t] * x[t];
+        sx0 += x[t];
+        st0 += static_cast<double>(t) * x[t];
       }
     }
-    for (; t < n; ++t) {
-      buf[t] = w[t] * x[t];
-      sx[0] += x[t];
-      stx[0] += static_cast<double>(t) * x[t];
-    }
+    const double sum_x = (sx0 + sx1) + (sx2 + sx3);
+    const double sum_tx = (st0 + st1) + (st2 + st3);
     plan.Forward(buffer.span(), spectrum.span());
     const std::complex<double>* z = spectrum.data();
     double* out = acc.data();
@@ -115,7 +132,6 @@ void AccumulateSegments(std::span<const double> samples, std::span<const double>
       for (long long k = 0; k < half; ++k) out[k] += std::norm(z[k]);
       continue;
     }
-    const double sum_x = (sx[0] + sx[1]) + (sx[2] + sx[3]);
     const double a = sum_x / nd;
     const std::complex<double>* wd = basis.window_dft.data();
     if (detrend == Detrend::kMean) {
@@ -125,7 +141,7 @@ void AccumulateSegments(std::span<const double> samples, std::span<const double>
       continue;
     }
     // sum (t - c) x = sum t x - c sum x
-    const double b = ((stx[0] + stx[1]) + (stx[2] + stx[3]) - centre * sum_x) / tt;
+    const double b = (sum_tx - centre * sum_x) / tt;
     const std::complex<double>* rd = basis.ramp_dft.data();
     for (long long k = 0; k < half; ++k) out[k] += std::norm(z[k] - a * wd[k] - b * rd[k]);
   }
