@@ -252,6 +252,27 @@ TEST(SpectralLinesInPsd, FalseAlarmRateOnAveragedNoiseIsAtMostTheStatedProbabili
   RecordProperty("records_with_false_lines", with_lines);
 }
 
+TEST(SpectralLines, SearchesOnlyTheRequestedBandAndKeepsTheStrongest) {
+  const double fs = 100.0;
+  const long long n = 1 << 16;
+  auto x = testing::WhiteNoise(n, 0.01, fs, /*seed=*/121);
+  AddTones(x, fs, {{5.0, 0.05}, {20.0, 0.05}, {25.0, 0.2}, {40.0, 0.05}});
+  LineSearchOptions options;
+  options.detection.min_freq_hz = 10.0;
+  options.detection.max_freq_hz = 30.0;
+  auto lines = FindSpectralLines(x, fs, options);
+  ASSERT_TRUE(lines) << lines.error().message;
+  ASSERT_EQ(lines->size(), 2u);
+  // 0.1 Hz = 65 ordinates: far more than any estimation error at these SNRs.
+  EXPECT_NEAR((*lines)[0].freq_hz, 20.0, 0.1);
+  EXPECT_NEAR((*lines)[1].freq_hz, 25.0, 0.1);
+  options.detection.max_lines = 1;
+  lines = FindSpectralLines(x, fs, options);
+  ASSERT_TRUE(lines);
+  ASSERT_EQ(lines->size(), 1u);
+  EXPECT_NEAR((*lines)[0].freq_hz, 25.0, 0.1);  // the strongest relative to its floor
+}
+
 TEST(SpectralLines, RejectsSegmentLongerThanRecordAndBadOptions) {
   const auto x = testing::WhiteNoise(4096, 1.0, 10.0, 5);
   LineSearchOptions options;
