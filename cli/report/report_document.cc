@@ -341,10 +341,10 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
     const ValidationResult& v = *ch->validation;
     std::string bounds = "—", inside = "—";
     if (v.nis_low && v.nis_high) {
-      bounds = fmt::format("[{}, {}]", Number(*v.nis_low, 6), Number(*v.nis_high, 6));
+      bounds = fmt::format("[{:.5f}, {:.5f}]", *v.nis_low, *v.nis_high);
       if (v.nis_mean) inside = (*v.nis_mean >= *v.nis_low && *v.nis_mean <= *v.nis_high) ? "yes" : "NO";
     }
-    t.rows.push_back({ch->Axis(), v.verdict.empty() ? "—" : v.verdict, v.nis_mean ? Number(*v.nis_mean, 6) : "—",
+    t.rows.push_back({ch->Axis(), v.verdict.empty() ? "—" : v.verdict, v.nis_mean ? fmt::format("{:.5f}", *v.nis_mean) : "—",
                       bounds, inside});
   }
   doc.blocks.push_back(TableBlock(std::move(t)));
