@@ -284,12 +284,14 @@ Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m, 
   const int alpha_min = d == 3 ? -4 : -2;
   alpha = std::clamp(alpha, alpha_min, 2);
   if (method == EdfMethod::kSampled && statistic == AllanStatistic::kOverlapping) {
-    constexpr long long kExactRwMaxM = 256;
-    if (alpha == 0) {
+    // Beyond m = 256 the sampled and Greenhall's continuous models agree to
+    // < 1e-3 (edf_test), and Greenhall's closed forms are O(1) instead of O(m).
+    constexpr long long kExactMaxM = 256;
+    if (alpha == 0 && m <= kExactMaxM) {
       const double white[1] = {1.0};
       return ExactOverlappingAllanEdf(white, m, n_phase - 1);
     }
-    if (alpha == -2 && m <= kExactRwMaxM) return SampledRandomWalkOverlappingAllanEdf(m, n_phase - 1);
+    if (alpha == -2 && m <= kExactMaxM) return SampledRandomWalkOverlappingAllanEdf(m, n_phase - 1);
   }
   switch (statistic) {
     case AllanStatistic::kOverlapping: return GreenhallEdf(alpha, 2, m, n_phase, true, false);

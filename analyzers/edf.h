@@ -80,8 +80,8 @@ enum class EdfMethod {
 
 /// EDF of `statistic` at factor m for noise alpha on N phase points: Greenhall's
 /// algorithm with the statistic's (d, overlapping, modified), TOTVAR's table for
-/// kTotal; with EdfMethod::kSampled the OADEV of white FM and (m <= 256) RW FM
-/// use the exact sampled EDFs above. alpha is clamped into the statistic's
+/// kTotal; with EdfMethod::kSampled the OADEV of white FM and RW FM at m <= 256
+/// use the exact sampled EDFs above (beyond, they equal Greenhall's to < 1e-3). alpha is clamped into the statistic's
 /// valid range first ([-2, 2] for the Allan family, [-4, 2] for Hadamard).
 [[nodiscard]] Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m,
                                             long long n_phase,
