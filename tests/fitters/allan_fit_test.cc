@@ -139,7 +139,7 @@ TEST(ModelEdf, IsExactForPurePowerLaws) {
 // Accuracy on simulated GM + white records (issue 4 section 7): per seed, the
 // noise-models.md 8.1 recommended tolerances (~1.3 x the Monte-Carlo q95 of a
 // weighted Allan fit): N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L). The many-seed
-// q95 study is bench/fit_bench.cc.
+// q95 study is bench/fit_bench.cc. T = 100 s gives the note's SNR sigma^2 T / N^2 = 100.
 void ExpectGmWhiteRecovered(double t_c, double ratio, std::uint64_t first_seed, int seeds) {
   const long long n = static_cast<long long>(ratio * t_c * kRate);
   const double root = std::sqrt(1.0 / ratio);
@@ -159,9 +159,9 @@ void ExpectGmWhiteRecovered(double t_c, double ratio, std::uint64_t first_seed, 
   }
 }
 
-TEST(AllanFit, RecoversGaussMarkovPlusWhiteAt100CorrelationTimes) { ExpectGmWhiteRecovered(20.0, 100.0, 1, 4); }
+TEST(AllanFit, RecoversGaussMarkovPlusWhiteAt100CorrelationTimes) { ExpectGmWhiteRecovered(100.0, 100.0, 1, 4); }
 
-TEST(AllanFit, RecoversGaussMarkovPlusWhiteAt300CorrelationTimes) { ExpectGmWhiteRecovered(20.0, 300.0, 11, 3); }
+TEST(AllanFit, RecoversGaussMarkovPlusWhiteAt300CorrelationTimes) { ExpectGmWhiteRecovered(100.0, 300.0, 11, 3); }
 
 TEST(AllanFit, ReportsATermTheDataDoNotSupportAtItsLowerBound) {
   NoiseModel white;

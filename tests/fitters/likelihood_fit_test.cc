@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -33,26 +34,93 @@ NoiseModel GmWhite(double t_c) {
   return model;
 }
 
-TEST(LikelihoodFit, Explore) {
-  const double rate = 100.0, t_c = 100.0;
-  const long long n = static_cast<long long>(20 * t_c * rate);
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+TEST(LikelihoodFit, MatchesTheDenseGaussianRestrictedLikelihood) {
+  // Independent check: the REML -2 ln L of y ~ N(mu 1, Sigma) with mu unknown,
+  //   ln det Sigma + ln(1' Sigma^-1 1) + r' Sigma^-1 r,  r = y - mu_GLS 1,
+  // with the dense Toeplitz covariance of GM + GM + random walk + white (the RW
+  // started at 0: its unknown start is the constant offset). Equal up to the
+  // dropped constant, so differences between two models must agree to rounding.
+  const double rate = 10.0, tau0 = 0.1;
+  const int n = 120;
+  NoiseModel a;
+  a.white = Parameter{0.3};
+  a.gauss_markov = {{Parameter{0.5}, Parameter{0.7}, true}, {Parameter{0.2}, Parameter{5.0}, true}};
+  a.random_walk = Parameter{0.05};
+  NoiseModel b = a;
+  b.gauss_markov[0].correlation_time_s = Parameter{2.0};
+  b.white = Parameter{0.25};
+  const auto y = Simulate(a, n, rate, 3);
+  auto dense = [&](const NoiseModel& m) {
+    Eigen::MatrixXd cov(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        double c = (i == j) ? m.white->value * m.white->value / tau0 : 0.0;
+        for (const auto& gm : m.gauss_markov)
+          c += gm.sigma.value * gm.sigma.value * std::exp(-std::abs(i - j) * tau0 / gm.correlation_time_s.value);
+        // RW state x_k = sum of k steps (x_0 = 0): Cov = K^2 tau0 min(i, j).
+        c += m.random_walk->value * m.random_walk->value * tau0 * std::min(i, j);
+        cov(i, j) = c;
+      }
+    Eigen::LLT<Eigen::MatrixXd> llt(cov);
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+    const Eigen::VectorXd yv = Eigen::Map<const Eigen::VectorXd>(y.data(), n);
+    const Eigen::VectorXd si1 = llt.solve(ones), siy = llt.solve(yv);
+    const double mu = ones.dot(siy) / ones.dot(si1);
+    const Eigen::VectorXd r = yv - mu * ones;
+    const Eigen::MatrixXd L = llt.matrixL();
+    double logdet = 0.0;
+    for (int i = 0; i < n; ++i) logdet += 2.0 * std::log(L(i, i));
+    return logdet + std::log(ones.dot(si1)) + r.dot(llt.solve(r));
+  };
+  const double kf_a = *GaussMarkovNeg2LogLikelihood(y, rate, a), kf_b = *GaussMarkovNeg2LogLikelihood(y, rate, b);
+  EXPECT_NEAR(kf_a - kf_b, dense(a) - dense(b), 1e-8 * std::abs(dense(a)));
+  // and the offset convention: the same constant for every model of this record.
+  EXPECT_NEAR(kf_a - dense(a), kf_b - dense(b), 1e-8 * std::abs(dense(a)));
+}
+
+TEST(LikelihoodFit, ClosesTheGapOfTheAllanFitAtTwentyCorrelationTimes) {
+  // noise-models.md 8.1: at L = 20 T the weighted Allan fit overestimates T
+  // (+15-24 % mean) with heavy tails; the likelihood is the efficient estimator.
+  // Over 8 fixed seeds (paired): the likelihood's mean |ln(T_hat/T)| must be
+  // smaller than the Allan fit's, and each likelihood estimate inside the
+  // recommended tolerances (N 1 %, sigma 2 sqrt(T/L), T 5 sqrt(T/L)). The
+  // 50-seed q95 table is in bench/fit_bench.cc.
+  const double rate = 100.0, t_c = 100.0, ratio = 20.0;  // SNR sigma^2 T / N^2 = 100 as in 8.1
+  const long long n = static_cast<long long>(ratio * t_c * rate);
+  const double root = std::sqrt(1.0 / ratio);
+  double wls_err = 0.0, ml_err = 0.0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE(seed);
     const auto y = Simulate(GmWhite(t_c), n, rate, seed);
     const AllanCurve curve = sn::testing::MakeCurve(y, rate, sn::testing::OctaveFactors(n));
     auto data = PrepareAllanFitData(curve);
-    ModelSpec spec{.white = true, .gauss_markov_count = 1};
+    ASSERT_TRUE(data.has_value());
+    const ModelSpec spec{.white = true, .gauss_markov_count = 1};
     auto wls = FitAllanSpec(*data, spec, DefaultStarts(*data, spec));
     ASSERT_TRUE(wls.has_value());
-    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_TRUE(ShouldRefineByLikelihood(wls->model, n / rate));
     auto ml = RefineByLikelihood(y, rate, wls->model);
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_TRUE(ml.has_value()) << ml.error().message;
-    printf("seed %d  wls: sigma %+.3f T %+.3f | ml: N %+.4f sigma %+.3f T %+.3f (se %.3f %.3f) usable %d it %d %.2fs %s\n", (int)seed,
-           wls->model.gauss_markov[0].sigma.value / kSigma - 1, wls->model.gauss_markov[0].correlation_time_s.value / t_c - 1,
-           ml->model.white->value / kN - 1, ml->model.gauss_markov[0].sigma.value / kSigma - 1,
-           ml->model.gauss_markov[0].correlation_time_s.value / t_c - 1, ml->model.gauss_markov[0].sigma.stderr_ / kSigma,
-           ml->model.gauss_markov[0].correlation_time_s.stderr_ / t_c, ml->usable, ml->iterations, dt, ml->termination.c_str());
+    EXPECT_TRUE(ml->usable) << ml->message;
+    const auto& g = ml->model.gauss_markov[0];
+    EXPECT_NEAR(ml->model.white->value / kN, 1.0, 0.01);
+    EXPECT_NEAR(g.sigma.value / kSigma, 1.0, 2.0 * root);
+    EXPECT_NEAR(g.correlation_time_s.value / t_c, 1.0, 5.0 * root);
+    EXPECT_TRUE(g.sigma.has_stderr() && g.correlation_time_s.has_stderr());
+    wls_err += std::abs(std::log(wls->model.gauss_markov[0].correlation_time_s.value / t_c));
+    ml_err += std::abs(std::log(g.correlation_time_s.value / t_c));
   }
+  EXPECT_LT(ml_err, wls_err) << "mean |ln T error|: likelihood " << ml_err / 8 << ", Allan fit " << wls_err / 8;
+}
+
+TEST(LikelihoodFit, RefusesModelsItCannotRepresent) {
+  NoiseModel m;
+  m.white = Parameter{1.0};
+  m.bias_instability = Parameter{1.0};
+  m.gauss_markov.push_back({Parameter{1.0}, Parameter{1.0}, true});
+  const std::vector<double> y(100, 0.0);
+  EXPECT_EQ(RefineByLikelihood(y, 1.0, m).error().code, ErrorCode::kUsage);
+  EXPECT_FALSE(SupportsLikelihoodRefinement(ModelSpec::Of(m)));
 }
 
 }  // namespace
