@@ -1,0 +1,213 @@
+// Fitter benchmarks (issue 4 sections 7 and 9):
+//  * speed: one channel, auto model selection, octave and 10-per-decade curves
+//    (target < 1 s); a fixed-spec fit; the likelihood refinement; the parametric
+//    bootstrap with B = 100 on a 1e7-sample record (target < 1 min).
+//  * accuracy study (Iterations(1), counters): 50 seeds of GM + white at fs =
+//    100 Hz, T = 100 s, L = 20T / 100T / 300T (noise-models.md 8.1 model): q95 of
+//    |relative error| of N, sigma, T for the weighted Allan fit, and for the
+//    likelihood refinement at 20T; the ratio of the mean reported stderr to
+//    the Monte-Carlo spread; and model selection on the composite cases over 10 seeds.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "analyzers/allan_deviation.h"
+#include "fitters/likelihood_fit.h"
+#include "fitters/noise_fit.h"
+#include "lib/simulator.h"
+
+namespace sn {
+namespace {
+
+constexpr double kRate = 100.0;
+constexpr double kN = 8.727e-5, kSigma = 8.727e-5;
+
+NoiseModel GmWhite(double t_c) {
+  NoiseModel model;
+  model.white = Parameter{kN};
+  model.gauss_markov.push_back({Parameter{kSigma}, Parameter{t_c}, true});
+  return model;
+}
+
+std::vector<double> Simulate(const NoiseModel& model, long long n, std::uint64_t seed) {
+  SimulatorOptions options;
+  options.sample_rate_hz = kRate;
+  options.seed = seed;
+  options.flicker_max_time_s = 10.0 * static_cast<double>(n) / kRate;
+  auto sim = ChannelSimulator::Create(model, options);
+  std::vector<double> y(static_cast<std::size_t>(n));
+  if (sim) sim->Generate(y);
+  return y;
+}
+
+AllanCurve Curve(std::span<const double> y, bool decade) {
+  AllanOptions options;
+  if (decade) {
+    options.grid = TauGridKind::kPerDecade;
+    options.taus_per_decade = 10;
+  }
+  return *ComputeAllanCurve(y, kRate, options);
+}
+
+double Quantile95(std::vector<double> v) {
+  for (double& x : v) x = std::abs(x);
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) - 1];
+}
+
+// --- speed -----------------------------------------------------------------
+
+void BM_FitOneChannelAuto(benchmark::State& state) {
+  NoiseModel model = GmWhite(100.0);
+  model.random_walk = Parameter{2e-7};
+  const auto y = Simulate(model, 2000000, 1);
+  const AllanCurve curve = Curve(y, state.range(0) == 1);
+  std::size_t candidates = 0;
+  for (auto _ : state) {
+    auto fit = FitNoiseModel(curve, nullptr, FitOptions{});
+    candidates = fit ? fit->candidates.size() : 0;
+    benchmark::DoNotOptimize(fit);
+  }
+  state.counters["taus"] = static_cast<double>(curve.size());
+  state.counters["candidates"] = static_cast<double>(candidates);
+  state.SetLabel(state.range(0) == 1 ? "10 per decade" : "octave");
+}
+BENCHMARK(BM_FitOneChannelAuto)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_FitFixedSpec(benchmark::State& state) {
+  const auto y = Simulate(GmWhite(100.0), 2000000, 2);
+  const AllanCurve curve = Curve(y, false);
+  FitOptions options;
+  options.auto_select = false;
+  options.spec = *ParseModelSpec("white+gm");
+  for (auto _ : state) benchmark::DoNotOptimize(FitNoiseModel(curve, nullptr, options));
+}
+BENCHMARK(BM_FitFixedSpec)->Unit(benchmark::kMillisecond);
+
+void BM_LikelihoodRefine(benchmark::State& state) {
+  const long long n = state.range(0);
+  const auto y = Simulate(GmWhite(100.0), n, 3);
+  for (auto _ : state) benchmark::DoNotOptimize(RefineByLikelihood(y, kRate, GmWhite(100.0)));
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(BM_LikelihoodRefine)->Arg(200000)->Arg(2000000)->Unit(benchmark::kMillisecond);
+
+void BM_Bootstrap(benchmark::State& state) {
+  const long long n = 10000000;
+  const auto y = Simulate(GmWhite(100.0), n, 4);
+  const AllanCurve curve = Curve(y, false);
+  FitOptions options;
+  options.auto_select = false;
+  options.spec = *ParseModelSpec("white+gm");
+  options.bootstrap = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(FitNoiseModel(curve, nullptr, options));
+  state.counters["B"] = static_cast<double>(options.bootstrap);
+}
+BENCHMARK(BM_Bootstrap)->Arg(100)->Iterations(1)->Unit(benchmark::kSecond);
+
+// --- accuracy study --------------------------------------------------------
+
+void BM_AccuracyGmWhite(benchmark::State& state) {
+  const double t_c = 100.0, ratio = static_cast<double>(state.range(0));
+  const int seeds = 50;
+  const long long n = static_cast<long long>(ratio * t_c * kRate);
+  std::vector<double> en, es, et, ml_n, ml_s, ml_t, se_s, se_t;
+  int unusable = 0;
+  for (auto _ : state) {
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const auto y = Simulate(GmWhite(t_c), n, 1000 + seed);
+      FitOptions options;
+      options.auto_select = false;
+      options.spec = *ParseModelSpec("white+gm");
+      options.fit_psd = false;
+      auto fit = FitNoiseModel(Curve(y, false), nullptr, options);
+      if (!fit) continue;
+      unusable += !fit->usable;
+      const auto& g = fit->model.gauss_markov[0];
+      en.push_back(fit->model.white->value / kN - 1.0);
+      es.push_back(g.sigma.value / kSigma - 1.0);
+      et.push_back(g.correlation_time_s.value / t_c - 1.0);
+      se_s.push_back(g.sigma.stderr_ / kSigma);
+      se_t.push_back(g.correlation_time_s.stderr_ / t_c);
+      if (ratio < 100.0) {
+        auto ml = RefineByLikelihood(y, kRate, fit->model);
+        if (ml) {
+          ml_n.push_back(ml->model.white->value / kN - 1.0);
+          ml_s.push_back(ml->model.gauss_markov[0].sigma.value / kSigma - 1.0);
+          ml_t.push_back(ml->model.gauss_markov[0].correlation_time_s.value / t_c - 1.0);
+        }
+      }
+    }
+  }
+  auto sd = [](const std::vector<double>& v) {
+    double m = 0.0, s = 0.0;
+    for (double x : v) m += x;
+    m /= static_cast<double>(v.size());
+    for (double x : v) s += (x - m) * (x - m);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+  };
+  auto mean = [](const std::vector<double>& v) {
+    double m = 0.0;
+    for (double x : v) m += x;
+    return m / static_cast<double>(v.size());
+  };
+  state.counters["runs"] = static_cast<double>(en.size());
+  state.counters["unusable"] = unusable;
+  state.counters["wls_N_q95"] = Quantile95(en);
+  state.counters["wls_sigma_q95"] = Quantile95(es);
+  state.counters["wls_T_q95"] = Quantile95(et);
+  state.counters["wls_T_mean"] = mean(et);
+  state.counters["wls_sigma_se_over_sd"] = mean(se_s) / sd(es);
+  state.counters["wls_T_se_over_sd"] = mean(se_t) / sd(et);
+  state.counters["bound_sigma_1.5sqrt"] = 1.5 * std::sqrt(1.0 / ratio);
+  if (!ml_t.empty()) {
+    state.counters["ml_N_q95"] = Quantile95(ml_n);
+    state.counters["ml_sigma_q95"] = Quantile95(ml_s);
+    state.counters["ml_T_q95"] = Quantile95(ml_t);
+    state.counters["ml_T_mean"] = mean(ml_t);
+  }
+}
+BENCHMARK(BM_AccuracyGmWhite)->Arg(20)->Arg(100)->Arg(300)->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_SelectionComposite(benchmark::State& state) {
+  struct Case {
+    std::string spec;
+    NoiseModel model;
+    long long samples;
+  };
+  std::vector<Case> cases;
+  NoiseModel a;
+  a.white = Parameter{1e-3};
+  a.gauss_markov.push_back({Parameter{5e-4}, Parameter{10.0}, true});
+  a.random_walk = Parameter{2e-5};
+  cases.push_back({"white+gm+random_walk", a, 2500000});
+  NoiseModel b;
+  b.white = Parameter{1e-3};
+  b.gauss_markov.push_back({Parameter{2e-3}, Parameter{1.0}, true});
+  b.gauss_markov.push_back({Parameter{1e-3}, Parameter{100.0}, true});
+  cases.push_back({"white+gm+gm", b, 3000000});
+  NoiseModel c;
+  c.quantization = Parameter{1.8e-4};
+  c.white = Parameter{1e-3};
+  c.bias_instability = Parameter{1.5e-4};
+  cases.push_back({"quantization+white+bias_instability", c, 1000000});
+  const Case& k = cases[static_cast<std::size_t>(state.range(0))];
+  int right = 0, seeds = 10;
+  for (auto _ : state)
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const auto y = Simulate(k.model, k.samples, 500 + seed);
+      auto fit = FitNoiseModel(Curve(y, false), nullptr, FitOptions{});
+      right += fit && fit->spec.ToString() == k.spec;
+    }
+  state.SetLabel(k.spec);
+  state.counters["right_of_10"] = right;
+}
+BENCHMARK(BM_SelectionComposite)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace sn
+
+BENCHMARK_MAIN();
