@@ -2,10 +2,11 @@
 // above the local noise floor of a long-segment spectrum.
 //
 // Method:
-//  1. Welch spectrum G_k with long segments (default: the whole record up to
-//     2^20 samples; analyzers/welch_psd.h), linear detrend, Hann window. Its
-//     noise ordinates follow G_k ~ S_k chi^2_nu / nu, nu from
-//     analyzers/welch_edf.h (nu = 2 for one segment).
+//  1. Welch spectrum G_k: FindSpectralLines makes one with long segments
+//     (default: the whole record up to 2^20 samples, linear detrend, Hann);
+//     FindSpectralLinesInPsd searches one the caller already has. Its noise
+//     ordinates follow G_k ~ S_k chi^2_nu / nu, nu from analyzers/welch_edf.h
+//     (nu = 2 for one segment).
 //  2. Local floor S_k: running median of G over k +- floor_half_width ordinates,
 //     divided by the chi^2_nu/nu median (ln 2 for nu = 2) so that it estimates
 //     the mean; evaluated every few ordinates and interpolated geometrically.
@@ -27,6 +28,10 @@
 //     by the coherent gain this does not depend on where the tone falls between
 //     ordinates (no scalloping loss). SNR: P over the floor power in one
 //     equivalent noise bandwidth (S_k * ENBW * fs / N).
+// Measured false-alarm rate (tests/analyzers/spectral_lines_test.cc, 300 white
+// records each, nominal 0.1 per record): 25/300 = 8.3 % for one periodogram,
+// 22/300 = 7.3 % for 127 averaged segments; Bonferroni is slightly conservative
+// because neighbouring ordinates are correlated.
 // References: F. J. Harris, Proc. IEEE 66(1), 1978 (kernels, ENBW, scalloping);
 // D. B. Percival, A. T. Walden, "Spectral Analysis for Physical Applications",
 // 1993, section 10.9-10.10 (tests for periodicity against a coloured background).
