@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "fitters/bootstrap.h"
+#include "fitters/likelihood_fit.h"
 
 namespace sn {
 namespace {
@@ -18,9 +19,9 @@ AllanFitOptions SpecOptions(const FitOptions& o) {
   return a;
 }
 
-// BIC_w (see noise_fit.h).
-double Criterion(const SpecFit& fit, const FitOptions& options) {
-  const double n = options.penalty == SelectionPenalty::kLogSamples ? static_cast<double>(options.samples_for_penalty)
+// BIC_w (see noise_fit.h); `samples` is the record's sample count.
+double Criterion(const SpecFit& fit, const FitOptions& options, long long samples) {
+  const double n = options.penalty == SelectionPenalty::kLogSamples ? static_cast<double>(samples)
                                                                      : fit.effective_points;
   return fit.objective + fit.log_det + fit.spec.ParameterCount() * std::log(std::max(2.0, n));
 }
@@ -118,8 +119,6 @@ struct Selected {
 
 Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& options) {
   Selected out;
-  FitOptions opt = options;
-  opt.samples_for_penalty = data.samples;
   const AllanFitOptions fo = SpecOptions(options);
   std::optional<SpecFit> current;
   double current_criterion = std::numeric_limits<double>::infinity();
@@ -138,7 +137,7 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
       return std::nullopt;
     }
     c.objective = fit->objective;
-    c.criterion = Criterion(*fit, opt);
+    c.criterion = Criterion(*fit, options, data.samples);
     c.note = Unclean(*fit, ParameterLayout::For(spec));
     c.clean = c.note.empty();
     out.candidates.push_back(c);
@@ -207,8 +206,8 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     }
     if (next.empty()) break;
     std::sort(next.begin(), next.end(),
-              [&](const SpecFit& a, const SpecFit& b) { return Criterion(a, opt) < Criterion(b, opt); });
-    const double level_best = Criterion(next.front(), opt);
+              [&](const SpecFit& a, const SpecFit& b) { return Criterion(a, options, data.samples) < Criterion(b, options, data.samples); });
+    const double level_best = Criterion(next.front(), options, data.samples);
     const bool improved = level_best < current_criterion;
     if (improved) {
       current = next.front();
@@ -229,9 +228,9 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
       const ModelSpec spec = Remove(current->spec, term);
       if (spec.ParameterCount() == 0) continue;
       auto fit = evaluate(spec, nullptr);
-      if (fit && Criterion(*fit, opt) < current_criterion) {
+      if (fit && Criterion(*fit, options, data.samples) < current_criterion) {
         current = std::move(fit);
-        current_criterion = Criterion(*current, opt);
+        current_criterion = Criterion(*current, options, data.samples);
         improved = true;
       }
     }
@@ -435,6 +434,35 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
   result.message = notes;
   result.allan_fit = std::move(fit);
   return result;
+}
+
+}  // namespace sn
+
+namespace sn {
+
+Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double sample_rate_hz, FitResult& result,
+                                         bool force) {
+  const double record = static_cast<double>(samples.size()) / sample_rate_hz;
+  if (!SupportsLikelihoodRefinement(result.spec)) return false;
+  if (!force && !ShouldRefineByLikelihood(result.model, record)) return false;
+  auto ml = RefineByLikelihood(samples, sample_rate_hz, result.model);
+  if (!ml) return std::unexpected(ml.error().WithContext("likelihood refinement"));
+  if (!ml->usable) {
+    result.message += "; likelihood refinement not used (" + ml->termination + ": " + ml->message + ")";
+    return false;
+  }
+  result.model.white = ml->model.white;
+  if (result.spec.random_walk) result.model.random_walk = ml->model.random_walk;
+  for (std::size_t i = 0; i < result.model.gauss_markov.size(); ++i) {
+    const bool identifiable = result.model.gauss_markov[i].identifiable;
+    result.model.gauss_markov[i] = ml->model.gauss_markov[i];
+    result.model.gauss_markov[i].identifiable = identifiable;
+    const double s = ml->model.gauss_markov[i].sigma.value, t = ml->model.gauss_markov[i].correlation_time_s.value;
+    result.gauss_markov[i].random_walk_equivalent.value = s * std::sqrt(2.0 / t);
+    result.gauss_markov[i].white_equivalent.value = s * std::sqrt(2.0 * t);
+  }
+  result.message += "; refined by the exact likelihood (record < 100 T; noise-models.md 8)";
+  return true;
 }
 
 }  // namespace sn

@@ -35,6 +35,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,6 @@ struct FitOptions {
   bool auto_select = true;        ///< choose the terms by BIC_w (see the file comment)
   int max_gauss_markov = 3;       ///< auto selection: at most this many GM terms (0..3)
   SelectionPenalty penalty = SelectionPenalty::kLogSamples;  ///< BIC sample size
-  long long samples_for_penalty = 0;  ///< internal: set from the curve
   int reweight_passes = 3;        ///< IRLS passes of each fit (noise-models.md 9: 2-3)
   int max_iterations = 200;       ///< Ceres iterations per pass
   bool fit_psd = true;            ///< also fit the PSD when one is given
@@ -128,5 +128,16 @@ struct FitResult {
 /// Never returns NaN values (stderr_ is NaN only when not available, by the
 /// Parameter convention; writers omit it then).
 Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options);
+
+/// Second stage for short records (noise-models.md 8, fitters/likelihood_fit.h):
+/// when the fitted spec is white + GM(s) [+ random walk] and the record is
+/// shorter than 100 x the longest T (or `force`), refines the white, GM and
+/// random-walk values and standard errors in `result` by the exact Gaussian
+/// likelihood of the rate samples, and notes it in result.message. Returns true
+/// when the model was replaced; false when not applicable or the refinement did
+/// not converge (noted; the Allan fit is kept). The flags and the PSD comparison
+/// keep the Allan fit's values. Cost O(n) per evaluation, ~0.2 s per 1e5 samples.
+Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double sample_rate_hz, FitResult& result,
+                                         bool force = false);
 
 }  // namespace sn

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fitters/allan_fit.h"
+#include "fitters/noise_fit.h"
 #include "lib/simulator.h"
 #include "tests/fitters/test_support.h"
 
@@ -111,6 +112,29 @@ TEST(LikelihoodFit, ClosesTheGapOfTheAllanFitAtTwentyCorrelationTimes) {
     ml_err += std::abs(std::log(g.correlation_time_s.value / t_c));
   }
   EXPECT_LT(ml_err, wls_err) << "mean |ln T error|: likelihood " << ml_err / 8 << ", Allan fit " << wls_err / 8;
+}
+
+TEST(LikelihoodFit, RefinesAShortRecordsFitResult) {
+  const double rate = 100.0, t_c = 20.0;
+  const long long n = static_cast<long long>(20 * t_c * rate);
+  const auto y = Simulate(GmWhite(t_c), n, rate, 21);
+  FitOptions options;
+  options.auto_select = false;
+  options.spec = *ParseModelSpec("white+gm");
+  auto fit = FitNoiseModel(sn::testing::MakeCurve(y, rate, sn::testing::OctaveFactors(n)), nullptr, options);
+  ASSERT_TRUE(fit.has_value());
+  const double t_allan = fit->model.gauss_markov[0].correlation_time_s.value;
+  auto applied = ApplyLikelihoodRefinement(y, rate, *fit);
+  ASSERT_TRUE(applied.has_value()) << applied.error().message;
+  EXPECT_TRUE(*applied);
+  EXPECT_NE(fit->message.find("refined by the exact likelihood"), std::string::npos);
+  EXPECT_NE(fit->model.gauss_markov[0].correlation_time_s.value, t_allan);
+  EXPECT_TRUE(fit->model.gauss_markov[0].correlation_time_s.has_stderr());
+  // A long record (L >= 100 T) is left to the Allan fit.
+  const auto y_long = Simulate(GmWhite(1.0), 20000, rate, 22);
+  auto fit_long = FitNoiseModel(sn::testing::MakeCurve(y_long, rate, sn::testing::OctaveFactors(20000)), nullptr, options);
+  ASSERT_TRUE(fit_long.has_value());
+  EXPECT_FALSE(*ApplyLikelihoodRefinement(y_long, rate, *fit_long));
 }
 
 TEST(LikelihoodFit, RefusesModelsItCannotRepresent) {
