@@ -15,7 +15,9 @@ namespace sn {
 namespace {
 
 constexpr int kMinFloorHalfWidth = 16;
-constexpr long long kMaxDefaultSegment = 1LL << 20;
+// FFTs up to 2^17 doubles stay in a 1 MiB L2 cache: on this machine FFTW costs
+// 3.3 ns/sample at 2^17 against 11 ns/sample at 2^20.
+constexpr long long kMaxDefaultSegment = 1LL << 17;
 
 std::string Num(double v) {
   char buf[32];

@@ -3,7 +3,7 @@
 //
 // Method:
 //  1. Welch spectrum G_k: FindSpectralLines makes one with long segments
-//     (default: the whole record up to 2^20 samples, linear detrend, Hann);
+//     (default: the whole record up to 2^17 samples, linear detrend, Hann);
 //     FindSpectralLinesInPsd searches one the caller already has. Its noise
 //     ordinates follow G_k ~ S_k chi^2_nu / nu, nu from analyzers/welch_edf.h
 //     (nu = 2 for one segment).
@@ -64,8 +64,10 @@ struct LineDetectionOptions {
 };
 
 struct LineSearchOptions {
-  /// Segment length [samples]; 0: segment_s, or the default min(2^20, record)
-  /// (the whole record when it is shorter than 2^20 samples).
+  /// Segment length [samples]; 0: segment_s, or the default min(2^17, record)
+  /// (the whole record when it is shorter than 2^17 samples; longer segments
+  /// resolve closer lines but cost ~3x more per sample once they leave the L2
+  /// cache).
   long long segment_samples = 0;
   /// Segment length [s]; used when segment_samples == 0 and > 0.
   double segment_s = 0.0;

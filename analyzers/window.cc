@@ -42,9 +42,14 @@ std::string_view ToString(WindowKind kind) {
 }
 
 Expected<WindowKind> ParseWindowKind(std::string_view name) {
+  // "blackman-harris" and "flat-top" are accepted for the table's underscores.
+  std::string normalised(name);
+  for (char& c : normalised) {
+    if (c == '-') c = '_';
+  }
   std::string accepted;
   for (const auto& row : kNames) {
-    if (row.name == name) return row.kind;
+    if (row.name == normalised) return row.kind;
     accepted += (accepted.empty() ? "" : ", ") + std::string(row.name);
   }
   return UsageError("unknown window '" + std::string(name) + "'; expected one of " + accepted);

@@ -36,7 +36,8 @@ std::span<const WindowKindName> WindowKindNames();
 /// The table name of `kind` ("hann", ...).
 std::string_view ToString(WindowKind kind);
 
-/// Parses a table name; fails (usage error) naming the accepted values.
+/// Parses a table name ('-' accepted for '_': "flat-top"); fails (usage error)
+/// naming the accepted values.
 Expected<WindowKind> ParseWindowKind(std::string_view name);
 
 /// The n-point periodic window (see file comment). Requires n >= 1.

@@ -49,7 +49,9 @@ TEST(SpectralLines, FindsInjectedTonesInWhiteNoise) {
   // SNR in one ENBW bin: A^2/2 / (2 N^2 * 1.5 * fs/n) = 19.4, 29.4, 33.9 dB.
   const std::vector<Tone> tones{{1.2345, 0.004}, {12.5, 0.0125}, {33.3, 0.021}};
   AddTones(x, fs, tones);
-  auto lines = FindSpectralLines(x, fs);
+  LineSearchOptions options;
+  options.segment_samples = n;  // whole record: the CRLB below is for n samples
+  auto lines = FindSpectralLines(x, fs, options);
   ASSERT_TRUE(lines) << lines.error().message;
   ASSERT_EQ(lines->size(), tones.size());
   const double df = fs / static_cast<double>(n);

@@ -258,6 +258,8 @@ TEST(WindowGains, MatchHarrisTable) {
     EXPECT_EQ(*parsed, row.kind);
     EXPECT_EQ(ToString(row.kind), row.name);
   }
+  EXPECT_EQ(ParseWindowKind("flat-top").value(), WindowKind::kFlatTop);
+  EXPECT_EQ(ParseWindowKind("blackman-harris").value(), WindowKind::kBlackmanHarris);
   EXPECT_FALSE(ParseWindowKind("boxcar"));
   EXPECT_EQ(ParseWindowKind("boxcar").error().code, ErrorCode::kUsage);
 }
