@@ -93,43 +93,57 @@ double NonOverlapping(const double* x, long long n_pts, long long m) {
 }
 
 // [1] eq. (14): MVAR = sum_j (sum_{i=j}^{j+m-1} d_i)^2 / (2 m^4 tau0^2 (N - 3m + 1)),
-// d_i = x[i+2m] - 2x[i+m] + x[i]. The inner sums slide: s_{j+1} = s_j + d_{j+m} - d_j,
-// in long double so that 10^9 updates lose nothing; kChains independent chains
-// (each started from a direct sum) hide the latency of the x87 additions.
-double Modified(const double* x, long long n_pts, long long m) {
+// d_i = x[i+2m] - 2x[i+m] + x[i]. The inner sums slide: s_{j+1} = s_j + d_{j+m} - d_j.
+// A double running sum rounds once per step, unbiased, so after k steps its
+// error is ~eps |s| sqrt(k): 3e-12 relative after 10^9 steps (allan_precision_test
+// checks MDEV against a long double evaluation). kChains independent chains,
+// each started from a direct long double sum, keep the additions in flight
+// (the single chain is latency bound); each chain's squares go to blocks of
+// kBlock terms summed in long double.
+SN_HOT_LOOP double Modified(const double* x, long long n_pts, long long m) {
   const long long count = n_pts - 3 * m + 1;
   if (count < 1) return kNaN;
   auto d = [x, m](long long i) { return x[i + 2 * m] - 2.0 * x[i + m] + x[i]; };
-  constexpr int kChains = 4;
+  constexpr int kChains = 8;
   const long long chunk = (count + kChains - 1) / kChains;
-  long double inner[kChains];
+  double inner[kChains];
+  double partial[kChains];
   long double total[kChains];
   long long start[kChains];
   long long len[kChains];
   for (int c = 0; c < kChains; ++c) {
     start[c] = std::min(count, c * chunk);
     len[c] = std::min(count, start[c] + chunk) - start[c];
-    inner[c] = 0.0L;
-    total[c] = 0.0L;
+    long double direct = 0.0L;
     if (len[c] > 0) {
-      for (long long i = start[c]; i < start[c] + m; ++i) inner[c] += d(i);
+      for (long long i = start[c]; i < start[c] + m; ++i) direct += d(i);
     }
+    inner[c] = static_cast<double>(direct);
+    partial[c] = 0.0;
+    total[c] = 0.0L;
   }
   // Every chain runs at least `common` steps that all have a successor; the
   // last step of each chain (whose successor may lie past the record) is guarded.
   const long long common = std::max<long long>(0, len[kChains - 1] - 1);
-  for (long long t = 0; t < common; ++t) {
+  for (long long t0 = 0; t0 < common; t0 += kBlock) {
+    const long long t1 = std::min(common, t0 + kBlock);
+    for (long long t = t0; t < t1; ++t) {
+      for (int c = 0; c < kChains; ++c) {
+        const long long j = start[c] + t;
+        partial[c] += inner[c] * inner[c];
+        inner[c] += d(j + m) - d(j);
+      }
+    }
     for (int c = 0; c < kChains; ++c) {
-      const long long j = start[c] + t;
-      total[c] += inner[c] * inner[c];
-      inner[c] += static_cast<long double>(d(j + m)) - d(j);
+      total[c] += partial[c];
+      partial[c] = 0.0;
     }
   }
   for (int c = 0; c < kChains; ++c) {
     for (long long t = common; t < len[c]; ++t) {
       const long long j = start[c] + t;
-      total[c] += inner[c] * inner[c];
-      if (t + 1 < len[c]) inner[c] += static_cast<long double>(d(j + m)) - d(j);
+      total[c] += static_cast<long double>(inner[c]) * inner[c];
+      if (t + 1 < len[c]) inner[c] += d(j + m) - d(j);
     }
   }
   long double sum = 0.0L;

@@ -58,6 +58,26 @@ long double BruteForceOverlappingAllanVariance(const std::vector<double>& y, lon
   return total / (2.0L * big_m);
 }
 
+// MVAR(m) = sum_j (sum_{i=j}^{j+m-1} (X[i+2m] - 2X[i+m] + X[i]))^2 / (2 m^4 (N - 3m + 1)),
+// X the long double phase of y - y_0 (exact differences), sliding sums in long double.
+long double BruteForceModifiedAllanVariance(const std::vector<double>& y, long long m) {
+  std::vector<long double> x(y.size() + 1, 0.0L);
+  const long double y0 = y[0];
+  for (std::size_t i = 0; i < y.size(); ++i) x[i + 1] = x[i] + (static_cast<long double>(y[i]) - y0);
+  const long long n_pts = static_cast<long long>(x.size());
+  auto d = [&](long long i) { return x[i + 2 * m] - 2.0L * x[i + m] + x[i]; };
+  const long long count = n_pts - 3 * m + 1;
+  long double inner = 0.0L;
+  for (long long i = 0; i < m; ++i) inner += d(i);
+  long double total = 0.0L;
+  for (long long j = 0; j < count; ++j) {
+    total += inner * inner;
+    if (j + 1 < count) inner += d(j + m) - d(j);
+  }
+  const long double mm = static_cast<long double>(m);
+  return total / (2.0L * mm * mm * mm * mm * count);
+}
+
 // What a plain double implementation does: phase = running double sum of the raw
 // rate (no mean removal), then the textbook second-difference sum in double.
 double NaiveOverlappingAllanVariance(const std::vector<double>& y, long long m) {
@@ -105,9 +125,31 @@ TEST(AllanAccumulation, StaysExactWithALargeBiasOverManySamples) {
               worst_ours, worst_naive);
   ::testing::Test::RecordProperty("ours_relative_error", std::to_string(worst_ours));
   ::testing::Test::RecordProperty("naive_relative_error", std::to_string(worst_naive));
-  // The naive phase reaches 1e13 (ulp 2e-3): errors of order 1e-3 at m = 1, which
-  // is why the mean removal and the long double sum are there.
+  // The naive phase reaches 1e13 (ulp 2e-3): errors of 1e-6 .. 1e-3, which is why
+  // the mean removal and the long double sum are there.
   EXPECT_GT(worst_naive, 1e-6);
+}
+
+TEST(AllanAccumulation, ModifiedAllanRunningSumsStayExact) {
+  // MDEV slides its inner sums in double (one rounding per step, error
+  // ~eps sqrt(steps) relative: 3e-13 here, 3e-12 at 10^9 steps); checked against
+  // long double throughout.
+  const std::vector<double> y = BiasedWhite();
+  AllanOptions options;
+  options.statistic = AllanStatistic::kModified;
+  options.averaging_factors = {1, 10, 1000, 100000};
+  options.compute_intervals = false;
+  auto curve = ComputeAllanCurve(y, 1.0, options);
+  ASSERT_TRUE(curve.has_value());
+  ASSERT_EQ(curve->size(), 4u);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < curve->size(); ++k) {
+    const double ref = static_cast<double>(BruteForceModifiedAllanVariance(y, curve->m[k]));
+    const double ratio = curve->deviation[k] * curve->deviation[k] / ref;
+    worst = std::max(worst, std::abs(ratio - 1.0));
+    EXPECT_NEAR(ratio, 1.0, 1e-10) << "m = " << curve->m[k];
+  }
+  std::printf("[ accuracy ] MVAR relative error vs long double, n = 1e7, bias 1e6 sigma: %.2e\n", worst);
 }
 
 }  // namespace
