@@ -396,7 +396,8 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
     yr.lo /= 1.5;
     yr.hi *= 1.5;
   }
-  std::string body = LogLogAxes("averaging time τ [s]", "overlapping Allan deviation σ(τ) [" + UnitsOf(channels) + "]",
+  std::string body = LogLogAxes("averaging time τ [s]",
+                                StatisticName(channels.front()->allan.statistic) + " σ(τ) [" + UnitsOf(channels) + "]",
                                 xr, yr);
   body += kKeyBelow;
   lines.Append(plot);
@@ -534,7 +535,8 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
   after.Append(after_white);
   if (any_model) before.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"fitted model (dashed, axis colour)\"");
   if (any_white) after.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"predicted white N√(1−K)/√τ\"");
-  const std::string ylabel = "overlapping Allan deviation σ(τ) [" + UnitsOf(channels) + "]";
+  const std::string ylabel =
+      StatisticName(channels.front()->allan.statistic) + " σ(τ) [" + UnitsOf(channels) + "]";
   std::string body = "set multiplot layout 1,2\n";
   body += LogLogAxes("averaging time τ [s]", ylabel, xr, yr);
   body += "set key inside left bottom vertical Left reverse samplen 4 spacing 1.05 font \",11\" box opaque\n";

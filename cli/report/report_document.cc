@@ -255,31 +255,48 @@ void RecordingSection(const ReportData& data, Document& doc) {
   for (const ChannelResult& ch : data.channels) channels += (channels.empty() ? "" : ", ") + ch.name + " [" + ch.units + "]";
   t.rows.push_back({"channels analysed", channels});
   doc.blocks.push_back(TableBlock(std::move(t)));
-  if (!r.signals.empty()) {
-    doc.blocks.push_back(Heading(3, "Signals"));
-    // Columns: the union of keys, in first-appearance order.
-    std::vector<std::string> keys;
-    for (const auto& s : r.signals) {
-      for (const KeyValue& kv : s) {
-        if (std::find(keys.begin(), keys.end(), kv.key) == keys.end()) keys.push_back(kv.key);
-      }
+  // Signals: one column per signal, one row per property; the time-base rows
+  // (time.*, rate_source) go to the timestamp-quality table instead.
+  auto is_time_key = [](const std::string& key) { return key.rfind("time.", 0) == 0 || key == "rate_source"; };
+  std::vector<std::string> keys, time_keys;
+  for (const auto& s : r.signals) {
+    for (const KeyValue& kv : s) {
+      auto& list = is_time_key(kv.key) ? time_keys : keys;
+      if (std::find(list.begin(), list.end(), kv.key) == list.end()) list.push_back(kv.key);
     }
+  }
+  auto per_signal = [&](const std::vector<std::string>& rows) {
     Table st;
-    st.header = keys;
-    for (const auto& s : r.signals) {
-      std::vector<std::string> row(keys.size(), "—");
-      for (const KeyValue& kv : s) {
-        row[std::find(keys.begin(), keys.end(), kv.key) - keys.begin()] = kv.value;
+    st.header = {"property"};
+    for (std::size_t i = 0; i < r.signals.size(); ++i) {
+      std::string name = fmt::format("signal {}", i + 1);
+      for (const KeyValue& kv : r.signals[i]) {
+        if (kv.key == "name" || (kv.key == "path" && name.rfind("signal ", 0) == 0)) name = kv.value;
+      }
+      st.header.push_back(name);
+    }
+    for (const std::string& key : rows) {
+      std::vector<std::string> row = {key};
+      for (const auto& s : r.signals) {
+        std::string value = "—";
+        for (const KeyValue& kv : s) {
+          if (kv.key == key) value = kv.value;
+        }
+        row.push_back(value);
       }
       st.rows.push_back(std::move(row));
     }
-    doc.blocks.push_back(TableBlock(std::move(st)));
+    return st;
+  };
+  if (!keys.empty()) {
+    doc.blocks.push_back(Heading(3, "Signals"));
+    doc.blocks.push_back(TableBlock(per_signal(keys)));
   }
   doc.blocks.push_back(Heading(3, "Timestamp quality"));
-  if (r.timestamp_quality.empty()) {
+  if (!r.timestamp_quality.empty()) doc.blocks.push_back(TableBlock(KeyValueTable(r.timestamp_quality)));
+  if (!time_keys.empty()) doc.blocks.push_back(TableBlock(per_signal(time_keys)));
+  if (r.timestamp_quality.empty() && time_keys.empty()) {
     doc.blocks.push_back(Paragraph("Not reported.", Tone::kNote));
-  } else {
-    doc.blocks.push_back(TableBlock(KeyValueTable(r.timestamp_quality)));
   }
 }
 
@@ -391,6 +408,14 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
 void SignalSection(const ReportData& data, const std::string& signal, const SignalFigures* figs, Document& doc) {
   const auto channels = data.ChannelsOf(signal);
   doc.blocks.push_back(Heading(2, "Signal " + signal, Anchor("signal-" + signal)));
+  std::vector<std::string> warnings;
+  for (const auto* ch : channels) {
+    for (const std::string& w : ch->warnings) warnings.push_back(ch->name + ": " + w);
+  }
+  if (!warnings.empty()) {
+    doc.blocks.push_back(Paragraph("Analysis warnings:", Tone::kFail));
+    doc.blocks.push_back(List(std::move(warnings)));
+  }
   doc.blocks.push_back(Heading(3, signal + ": Allan deviation", Anchor(signal + "-adev")));
   if (figs && figs->adev) doc.blocks.push_back(FigureBlock(*figs->adev));
   if (std::any_of(channels.begin(), channels.end(), [](const auto* c) { return c->classical.has_value(); })) {

@@ -173,6 +173,9 @@ Expected<DeviationCurve> ReadCurve(const Reader& r, const json& object, const st
   if (!high) return std::unexpected(high.error());
   auto edf = r.Numbers(object, "edf", path, false);
   if (!edf) return std::unexpected(edf.error());
+  auto statistic = r.String(object, "statistic", path, false);
+  if (!statistic) return std::unexpected(statistic.error());
+  if (!statistic->empty()) c.statistic = *statistic;
   c.tau_s = std::move(*tau);
   c.deviation = std::move(*dev);
   c.low = std::move(*low);
@@ -287,6 +290,10 @@ Expected<ChannelResult> ReadChannel(const Reader& r, const json& c, const std::s
       out.push_back(line);
     }
     ch.fft_lines = std::move(out);
+  }
+  if (const json* warnings = Reader::Find(c, "warnings")) {
+    if (!warnings->is_array()) return r.Fail(path + ".warnings", "expected an array of strings");
+    for (const json& w : *warnings) ch.warnings.push_back(ScalarText(w));
   }
   if (const json* m = Reader::Find(c, "noise_model")) {
     auto model = ReadNoiseModel(r, *m, path + ".noise_model");
@@ -442,6 +449,16 @@ Expected<ReportData> ReadRoot(const Reader& r, const json& root) {
 }
 
 }  // namespace
+
+std::string StatisticName(std::string_view statistic) {
+  if (statistic == "oadev") return "overlapping Allan deviation";
+  if (statistic == "adev") return "Allan deviation";
+  if (statistic == "mdev") return "modified Allan deviation";
+  if (statistic == "ohdev") return "overlapping Hadamard deviation";
+  if (statistic == "hdev") return "Hadamard deviation";
+  if (statistic == "totdev") return "total deviation";
+  return std::string(statistic);
+}
 
 std::string ChannelResult::Signal() const {
   const auto slash = name.rfind('/');

@@ -28,6 +28,7 @@ struct KeyValue {
 
 /// A deviation curve against averaging time (before or after the Kalman correction).
 struct DeviationCurve {
+  std::string statistic = "oadev"; ///< oadev | adev | mdev | ohdev | totdev (lib/allan_curve.h)
   std::vector<double> tau_s;       ///< averaging time [s]
   std::vector<double> deviation;   ///< ADEV [units]
   std::vector<double> low;         ///< 68.3 % lower bound [units]; empty when absent
@@ -81,6 +82,7 @@ struct ChannelResult {
   std::optional<NoiseModel> noise_model;
   std::optional<ClassicalReadOff> classical;
   std::optional<ValidationResult> validation;
+  std::vector<std::string> warnings;  ///< the analysers' warnings ("warnings": [...])
   /// "gyro" for "gyro/x": the prefix before the last '/', or the whole name.
   [[nodiscard]] std::string Signal() const;
   /// "x" for "gyro/x"; the whole name when it has no '/'.
@@ -124,6 +126,9 @@ struct ReportData {
 /// naming the JSON path: "results.json: channels[1].allan.adev: 40 values, tau_s has 41".
 /// JSON null inside a numeric array is read as NaN (a writer's spelling of NaN).
 Expected<ReportData> ParseResults(std::string_view json_text, std::string_view source);
+
+/// The plotted statistic's name for axis labels: "overlapping Allan deviation" for "oadev".
+std::string StatisticName(std::string_view statistic);
 
 /// Reads and parses a results.json file; an unreadable file is an input error.
 Expected<ReportData> ReadResults(const std::filesystem::path& path);

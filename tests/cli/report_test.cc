@@ -264,6 +264,8 @@ TEST(Report, TwoSignalsGetTheirOwnFiguresAndAccelUnits) {
   accel["units"] = "m/s^2";
   accel.erase("validation");
   accel["fft_lines"] = json::array({{{"freq_hz", 12.5}, {"amplitude", 3.0e-3}, {"snr_db", 31.2}}});
+  accel["warnings"] = {"record shorter than 20 correlation times"};
+  accel["allan"]["statistic"] = "mdev";
   j["channels"].push_back(accel);
   ScratchDir dir("two-signals");
   WriteJson(dir.path(), j);
@@ -276,7 +278,10 @@ TEST(Report, TwoSignalsGetTheirOwnFiguresAndAccelUnits) {
   EXPECT_EQ(CountOf(html, "<svg"), 5);
   EXPECT_NE(html.find("m/s/√h"), std::string::npos);
   EXPECT_NE(html.find("µg/√Hz"), std::string::npos);
-  EXPECT_NE(html.find("12.5"), std::string::npos);  // the FFT line row
+  EXPECT_NE(html.find("<td>12.5</td>"), std::string::npos);  // the FFT line row
+  EXPECT_NE(html.find("accel/x: record shorter than 20 correlation times"), std::string::npos);
+  const std::string svg = ReadAll(dir.path() / "figures" / "adev_accel.svg");
+  EXPECT_NE(svg.find("modified Allan deviation"), std::string::npos);
 }
 
 TEST(Report, EscapesEveryStringFromTheJson) {

@@ -81,7 +81,7 @@ def octave_ms():
 
 
 def allan(sigma2):
-    out = {"tau_s": [], "adev": [], "adev_low": [], "adev_high": [], "edf": []}
+    out = {"statistic": "oadev", "tau_s": [], "adev": [], "adev_low": [], "adev_high": [], "edf": []}
     for m in octave_ms():
         av_w = WHITE_N ** 2 / (m * TAU0)
         av_g = gm_av_sampled(sigma2, T_TRUE, m)
@@ -179,6 +179,7 @@ def channel(axis, sigma2, nis_mean):
         "allan": a,
         "psd": psd(sigma2),
         "fft_lines": [],
+        "warnings": [],
         "noise_model": {
             "white": {"density": float(f"{WHITE_N * (1 + rng.gauss(0, 3e-4)):.6g}"), "density_stderr": 1.1e-5},
             "gauss_markov": [{
@@ -222,8 +223,10 @@ def main():
             "sample_rate_hz": FS,
             "samples": N_SAMPLES,
             "duration_s": DURATION,
-            "signals": [{"name": "gyro", "dataset": "/gyro", "units": "rad/s", "axes": "x,y,z",
-                         "shape": [N_SAMPLES, 3], "dtype": "float64"}],
+            # The shape cli/results_json.cc writes for each signal.
+            "signals": [{"path": "/gyro", "shape": [N_SAMPLES, 3], "type": "float64", "units": "rad/s",
+                         "axes": "x,y,z", "samples": N_SAMPLES, "sample_rate_hz": FS,
+                         "rate_source": "root attribute sample_rate_hz", "storage": "contiguous"}],
             "timestamp_quality": {"source": "sample_rate_hz attribute", "jitter_rms_s": 0.0, "gaps": 0},
         },
         "channels": channels,
