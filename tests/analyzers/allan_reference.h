@@ -5,6 +5,7 @@
 #include <zlib.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,26 +16,32 @@ inline std::string ReferencePath(const std::string& relative) {
   return std::string(SN_REFERENCE_DIR) + "/allantools/" + relative;
 }
 
-/// Lines of a text file, gzip or plain (zlib reads both).
-inline std::vector<std::string> ReadLines(const std::string& path) {
-  std::vector<std::string> lines;
+/// Whole content of a text file, gzip or plain (zlib reads both).
+inline std::string ReadText(const std::string& path) {
+  std::string text;
   gzFile file = gzopen(path.c_str(), "rb");
-  if (file == nullptr) return lines;
-  std::string current;
-  char buf[1 << 16];
+  if (file == nullptr) return text;
+  gzbuffer(file, 1 << 20);
+  std::vector<char> buf(1 << 20);
   int got = 0;
-  while ((got = gzread(file, buf, sizeof buf)) > 0) {
-    for (int i = 0; i < got; ++i) {
-      if (buf[i] == '\n') {
-        lines.push_back(current);
-        current.clear();
-      } else if (buf[i] != '\r') {
-        current.push_back(buf[i]);
-      }
-    }
-  }
-  if (!current.empty()) lines.push_back(current);
+  while ((got = gzread(file, buf.data(), static_cast<unsigned>(buf.size()))) > 0) text.append(buf.data(), got);
   gzclose(file);
+  return text;
+}
+
+/// Lines of a text file (without '\n' and '\r').
+inline std::vector<std::string> ReadLines(const std::string& path) {
+  const std::string text = ReadText(path);
+  std::vector<std::string> lines;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::size_t stop = end;
+    if (stop > begin && text[stop - 1] == '\r') --stop;
+    lines.emplace_back(text, begin, stop - begin);
+    begin = end + 1;
+  }
   return lines;
 }
 
@@ -45,10 +52,17 @@ inline bool IsComment(const std::string& line) {
 
 /// One number per line; '#' lines are comments.
 inline std::vector<double> ReadDataFile(const std::string& path) {
+  const std::string text = ReadText(path);
   std::vector<double> values;
-  for (const std::string& line : ReadLines(path)) {
-    if (IsComment(line)) continue;
-    values.push_back(std::strtod(line.c_str(), nullptr));
+  const char* p = text.c_str();
+  const char* end = p + text.size();
+  while (p < end) {
+    const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (eol == nullptr) eol = end;
+    const char* q = p;
+    while (q < eol && (*q == ' ' || *q == '\t')) ++q;
+    if (q < eol && *q != '#' && *q != '\r') values.push_back(std::strtod(q, nullptr));
+    p = eol + 1;
   }
   return values;
 }
