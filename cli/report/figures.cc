@@ -31,8 +31,8 @@ const char* AxisColour(std::size_t i) { return kAxisColours[i % std::size(kAxisC
 
 // Legend under the plot in columns: the plot keeps the full width of an A4 page.
 constexpr const char* kKeyBelow =
-    "set key outside below center horizontal Left reverse samplen 4 spacing 1.1 width 2 height 1 maxrows 4 font \",12\"\n"
-    "set xlabel offset 0,0.4\n";
+    "set key outside below center horizontal Left reverse samplen 4 spacing 1.1 width 2 height 1 maxrows 4 font KEYFONT\n"
+    "set xlabel offset 0,0.15\n";
 
 // Points per decade of the model curves: smooth at A4 width.
 constexpr int kModelPointsPerDecade = 40;
@@ -93,19 +93,20 @@ class Script {
                    const std::string& body) const {
     std::string s = "set encoding utf8\n" + data_;
     s += fmt::format(
-        "set terminal svg size {},{} dynamic enhanced font \"Helvetica,14\" linewidth 1.2 "
+        "set terminal svg size {},{} dynamic enhanced font \"Helvetica,15\" linewidth 1.2 "
         "background \"#ffffff\"\n",
         width, height);
     // Open symbols come out about twice as large in gnuplot's SVG as in pngcairo.
-    s += "PS_MARK = 1.4\n";
+    s += "PS_MARK = 1.4\nPS_DATA = 0.55\nKEYFONT = \",13\"\nKEYFONT_SMALL = \",12\"\n";
     s += "set output " + GnuplotQuoted(svg.string()) + "\n" + body + "unset output\n";
     s += "reset\n";
     s += fmt::format(
         "set terminal pngcairo size {},{} enhanced font \"Helvetica,{:.0f}\" linewidth {:.2f} "
         "background \"#ffffff\"\n",
-        static_cast<int>(width * png_scale), static_cast<int>(height * png_scale), 10.5 * png_scale,
+        static_cast<int>(width * png_scale), static_cast<int>(height * png_scale), 12.0 * png_scale,
         1.2 * png_scale);
-    s += "PS_MARK = 2.0\n";
+    s += fmt::format("PS_MARK = 2.0\nPS_DATA = 0.9\nKEYFONT = \",{:.0f}\"\nKEYFONT_SMALL = \",{:.0f}\"\n", 12.0 * png_scale,
+                     11.0 * png_scale);
     s += "set output " + GnuplotQuoted(png.string()) + "\n" + body + "unset output\n";
     return s;
   }
@@ -328,13 +329,13 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
     if (ch.allan.has_bounds()) {
       const std::string d = script.Block({&ch.allan.tau_s, &ch.allan.deviation, &ch.allan.low, &ch.allan.high});
       if (!d.empty()) {
-        plot.Add(fmt::format("{} using 1:2:3:4 with yerrorbars pt 7 ps 0.55 lw 1.2 lc rgb \"{}\" {}", d, colour,
+        plot.Add(fmt::format("{} using 1:2:3:4 with yerrorbars pt 7 ps PS_DATA lw 1.2 lc rgb \"{}\" {}", d, colour,
                              Title(label + " measured (68 % CI)")));
       }
     } else {
       const std::string d = script.Block({&ch.allan.tau_s, &ch.allan.deviation});
       if (!d.empty()) {
-        plot.Add(fmt::format("{} using 1:2 with points pt 7 ps 0.55 lc rgb \"{}\" {}", d, colour,
+        plot.Add(fmt::format("{} using 1:2 with points pt 7 ps PS_DATA lc rgb \"{}\" {}", d, colour,
                              Title(label + " measured")));
       }
     }
@@ -429,7 +430,7 @@ std::string PsdBody(const ReportData& data, const std::vector<const ChannelResul
     const char* colour = AxisColour(a);
     const std::string d = script.Block({&ch.psd->freq_hz, &ch.psd->density});
     if (!d.empty()) {
-      plot.Add(fmt::format("{} using 1:2 with points pt 7 ps 0.6 lc rgb \"{}\" {}", d, colour,
+      plot.Add(fmt::format("{} using 1:2 with points pt 7 ps PS_DATA lc rgb \"{}\" {}", d, colour,
                            Title(ch.Axis() + " measured")));
     }
     if (ch.noise_model && ValidModel(*ch.noise_model) && xr.valid()) {
@@ -496,7 +497,7 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
     const char* colour = AxisColour(a);
     const std::string d = script.Block({&ch.allan.tau_s, &ch.allan.deviation});
     if (!d.empty()) {
-      before.Add(fmt::format("{} using 1:2 with linespoints pt 7 ps 0.45 lw 1.6 lc rgb \"{}\" {}", d, colour,
+      before.Add(fmt::format("{} using 1:2 with linespoints pt 7 ps 0.8*PS_DATA lw 1.6 lc rgb \"{}\" {}", d, colour,
                              Title(ch.Axis() + " before correction")));
     }
     if (ch.noise_model && ValidModel(*ch.noise_model) && xr.valid()) {
@@ -513,13 +514,13 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
     if (c.has_bounds()) {
       const std::string b = script.Block({&c.tau_s, &c.deviation, &c.low, &c.high});
       if (!b.empty()) {
-        after.Add(fmt::format("{} using 1:2:3:4 with yerrorlines pt 7 ps 0.45 lw 1.6 lc rgb \"{}\" {}", b, colour,
+        after.Add(fmt::format("{} using 1:2:3:4 with yerrorlines pt 7 ps 0.8*PS_DATA lw 1.6 lc rgb \"{}\" {}", b, colour,
                               Title(ch.Axis() + " after KF (68 % CI)")));
       }
     } else if (!c.empty()) {
       const std::string b = script.Block({&c.tau_s, &c.deviation});
       if (!b.empty()) {
-        after.Add(fmt::format("{} using 1:2 with linespoints pt 7 ps 0.45 lw 1.6 lc rgb \"{}\" {}", b, colour,
+        after.Add(fmt::format("{} using 1:2 with linespoints pt 7 ps 0.8*PS_DATA lw 1.6 lc rgb \"{}\" {}", b, colour,
                               Title(ch.Axis() + " after KF")));
       }
     }
@@ -539,7 +540,7 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
       StatisticName(channels.front()->allan.statistic) + " σ(τ) [" + UnitsOf(channels) + "]";
   std::string body = "set multiplot layout 1,2\n";
   body += LogLogAxes("averaging time τ [s]", ylabel, xr, yr);
-  body += "set key inside left bottom vertical Left reverse samplen 4 spacing 1.05 font \",11\" box opaque\n";
+  body += "set key inside left bottom vertical Left reverse samplen 4 spacing 1.05 font KEYFONT_SMALL box opaque\n";
   body += "set title \"Before correction (seed paper Fig. 2); dashed = fitted model\"\n";
   body += before.Command();
   body += "set title \"After Kalman bias correction (seed paper Fig. 3); dashed = N√(1−K)/√τ\"\n";
