@@ -52,6 +52,21 @@ TEST(ExactOverlappingAllanEdf, MatchesTheNoiseModelsTableForWhiteFm) {
   EXPECT_NEAR(*ExactOverlappingAllanEdf(white, 1, kN), 2.0 * big_m * big_m / (3.0 * big_m - 1.0), 1e-6);
 }
 
+TEST(ExactOverlappingAllanEdf, MatchesTheNoiseModelsTableForGaussMarkovPlusWhite) {
+  // noise-models.md section 4, row "GM(T=200)+white", exact column 13506 / 1464 /
+  // 77 / 10.2. The table does not print the mixture; GM variance = 4 x the white
+  // per-sample variance, T = 200 samples, reproduces all four printed values
+  // (the m = 1 value fixes the ratio; m = 16, 256, 2048 then follow).
+  const double phi = std::exp(-1.0 / 200.0);
+  std::vector<double> gamma(kN);
+  for (std::size_t k = 0; k < gamma.size(); ++k) gamma[k] = 4.0 * std::pow(phi, static_cast<double>(k));
+  gamma[0] += 1.0;  // white
+  ExpectRounded(*ExactOverlappingAllanEdf(gamma, 1, kN), 13506, 1);
+  ExpectRounded(*ExactOverlappingAllanEdf(gamma, 16, kN), 1464, 1);
+  ExpectRounded(*ExactOverlappingAllanEdf(gamma, 256, kN), 77, 1);
+  ExpectRounded(*ExactOverlappingAllanEdf(gamma, 2048, kN), 10.2, 0.1);
+}
+
 TEST(ExactOverlappingAllanEdf, ScalesOutTheVarianceAndRejectsBadInput) {
   const std::vector<double> a = {2.0, 0.5, 0.1};
   const std::vector<double> b = {8.0, 2.0, 0.4};  // 4 a: same correlation structure
