@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "lib/kalman/distributions.h"
+#include "lib/chi_square.h"
 #include "lib/kalman/validate_channel.h"
 #include "lib/kalman/verdict.h"
 #include "tests/kalman/test_support.h"
@@ -51,8 +51,8 @@ TEST(SeedPaper, Table1XAxisCorrectedAdevFollowsTheWhiteLine) {
   const double line = 0.01 * std::sqrt(1.0 - k) / std::sqrt(1000.0);
   EXPECT_NEAR(line, 3.160e-4, 1e-6);
   const double edf = WhiteFmEdf(after.samples, 100000);
-  const double lo = std::sqrt(ChiSquareQuantile(0.0005, edf) / edf);
-  const double hi = std::sqrt(ChiSquareQuantile(0.9995, edf) / edf);
+  const double lo = std::sqrt(ChiSquareQuantileOrNaN(0.0005, edf) / edf);
+  const double hi = std::sqrt(ChiSquareQuantileOrNaN(0.9995, edf) / edf);
   EXPECT_GT(after.deviation.back() / line, lo);
   EXPECT_LT(after.deviation.back() / line, hi);
   // At tau = 1 s and 10 s the EDF is large (~3e4, ~3e3): within 2 % and 6 %

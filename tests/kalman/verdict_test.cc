@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "lib/kalman/bias_filter.h"
-#include "lib/kalman/distributions.h"
+#include "lib/chi_square.h"
 #include "lib/kalman/validate_channel.h"
 #include "tests/kalman/test_support.h"
 
