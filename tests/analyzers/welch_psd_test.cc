@@ -10,6 +10,7 @@
 #include "analyzers/log_binning.h"
 #include "analyzers/welch_edf.h"
 #include "analyzers/window.h"
+#include "lib/simulator.h"
 #include "tests/analyzers/spectral_test_signals.h"
 
 namespace sn {
@@ -196,6 +197,59 @@ TEST(WelchPsd, RandomWalkMatchesClosedFormAwayFromDc) {
   EXPECT_GT(tested, 30);
   // Closed form of noise-models.md at 0.5 Hz: within 0.1 % of the sampled form.
   EXPECT_NEAR(sampled(0.5) / (k_rw * k_rw / (2 * pi * pi * 0.25)), 1.0, 1e-3);
+}
+
+TEST(WelchPsd, MatchesClosedFormOnTheProjectSimulator) {
+  // Cross-check with the foundation simulator (lib/simulator.h): white N = 0.01
+  // plus GM sigma = 0.1, T = 2 s at 100 Hz. Expected one-sided density: 2 N^2
+  // plus the sampled AR(1) form (noise-models.md sections 1-2). Bins from the
+  // 3rd ordinate on. Leakage: the Hann power kernel has second moment 1/3
+  // bin^2, so curvature biases an ordinate by about G''/(6 G) (G'' per bin^2);
+  // allowed for at the bin's worst ordinate.
+  const double fs = 100.0;
+  NoiseModel model;
+  model.white = Parameter{0.01};
+  GaussMarkovTerm gm;
+  gm.sigma.value = 0.1;
+  gm.correlation_time_s.value = 2.0;
+  model.gauss_markov.push_back(gm);
+  SimulatorOptions sim_options;
+  sim_options.sample_rate_hz = fs;
+  sim_options.seed = 131;
+  auto sim = ChannelSimulator::Create(model, sim_options);
+  ASSERT_TRUE(sim) << sim.error().message;
+  std::vector<double> x(1 << 21);
+  sim->Generate(x);
+  WelchOptions options;
+  options.segment_samples = 4096;
+  auto psd = ComputeWelchPsd(x, fs, options);
+  ASSERT_TRUE(psd) << psd.error().message;
+  const double tau0 = 1.0 / fs;
+  const double phi = std::exp(-tau0 / 2.0);
+  auto truth_at = [&](double f) {
+    return 2.0 * 0.01 * 0.01 + 2.0 * tau0 * 0.01 * (1.0 - phi * phi) /
+                                   (1.0 - 2.0 * phi * std::cos(2.0 * pi * f * tau0) + phi * phi);
+  };
+  int tested = 0;
+  for (std::size_t b = 0; b < psd->binned_density.size(); ++b) {
+    const long long m = psd->binned_count[b];
+    const double k_first = psd->binned_freq_hz[b] * 4096 / fs - 0.5 * static_cast<double>(m - 1);
+    if (k_first < 3.0) continue;
+    double truth = 0.0;
+    double leakage = 0.0;
+    const double df = fs / 4096;
+    for (long long j = 0; j < m; ++j) {
+      const double f = (k_first + static_cast<double>(j)) * df;
+      truth += truth_at(f);
+      const double curvature = (truth_at(f + df) - 2.0 * truth_at(f) + truth_at(f - df)) / truth_at(f);
+      leakage = std::max(leakage, std::abs(curvature) / 6.0);
+    }
+    truth /= static_cast<double>(m);
+    const double tol = kSigmas * std::sqrt(2.0 / psd->binned_edf[b]) + leakage;
+    EXPECT_NEAR(psd->binned_density[b] / truth, 1.0, tol) << "f = " << psd->binned_freq_hz[b];
+    ++tested;
+  }
+  EXPECT_GT(tested, 50);
 }
 
 TEST(WelchPsd, SineOfKnownAmplitudeGivesItsPowerForEveryWindow) {
