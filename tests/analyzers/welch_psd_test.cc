@@ -339,38 +339,49 @@ TEST(WelchEdf, HannHalfOverlapMatchesPercivalWalden) {
 TEST(WelchEdf, BinVarianceMatchesMonteCarlo) {
   // 400 records: the sample variance of a bin's value over records, relative to
   // its mean squared, estimates 2/edf with relative sd sqrt(2/399) = 7 %; 4 sd.
+  // Two configurations: Hann at 50 % overlap (one overlapping lag) and
+  // Blackman-Harris at 75 % (three lags, wider frequency correlation).
   const double fs = 10.0;
   const int records = 400;
-  WelchOptions options;
-  options.segment_samples = 512;
-  options.bins_per_decade = 10;
-  std::vector<std::vector<double>> values;
-  std::vector<double> edf;
-  std::vector<long long> counts;
-  for (int r = 0; r < records; ++r) {
-    const auto x = testing::WhiteNoise(8192, 1.0, fs, /*seed=*/1000 + static_cast<std::uint64_t>(r));
-    auto psd = ComputeWelchPsd(x, fs, options);
-    ASSERT_TRUE(psd) << psd.error().message;
-    if (values.empty()) {
-      values.resize(psd->binned_density.size());
-      edf = psd->binned_edf;
-      counts = psd->binned_count;
+  struct Config {
+    WindowKind window;
+    double overlap;
+  };
+  for (const Config& config : {Config{WindowKind::kHann, 0.5}, Config{WindowKind::kBlackmanHarris, 0.75}}) {
+    WelchOptions options;
+    options.segment_samples = 512;
+    options.bins_per_decade = 10;
+    options.window = config.window;
+    options.overlap = config.overlap;
+    std::vector<std::vector<double>> values;
+    std::vector<double> edf;
+    std::vector<long long> counts;
+    for (int r = 0; r < records; ++r) {
+      const auto x = testing::WhiteNoise(8192, 1.0, fs, /*seed=*/1000 + static_cast<std::uint64_t>(r));
+      auto psd = ComputeWelchPsd(x, fs, options);
+      ASSERT_TRUE(psd) << psd.error().message;
+      if (values.empty()) {
+        values.resize(psd->binned_density.size());
+        edf = psd->binned_edf;
+        counts = psd->binned_count;
+      }
+      for (std::size_t b = 0; b < values.size(); ++b) values[b].push_back(psd->binned_density[b]);
     }
-    for (std::size_t b = 0; b < values.size(); ++b) values[b].push_back(psd->binned_density[b]);
+    int checked = 0;
+    for (std::size_t b = 0; b < values.size(); ++b) {
+      if (counts[b] < 4) continue;  // multi-ordinate bins: where frequency correlation matters
+      const double mean = std::accumulate(values[b].begin(), values[b].end(), 0.0) / records;
+      double var = 0.0;
+      for (double v : values[b]) var += (v - mean) * (v - mean);
+      var /= records - 1;
+      const double predicted = 2.0 / edf[b];
+      EXPECT_NEAR(var / (mean * mean) / predicted, 1.0, 4.0 * std::sqrt(2.0 / (records - 1)))
+          << ToString(config.window) << " overlap " << config.overlap << ", bin of " << counts[b]
+          << " ordinates";
+      ++checked;
+    }
+    EXPECT_GE(checked, 5);
   }
-  int checked = 0;
-  for (std::size_t b = 0; b < values.size(); ++b) {
-    if (counts[b] < 4) continue;  // multi-ordinate bins: where frequency correlation matters
-    const double mean = std::accumulate(values[b].begin(), values[b].end(), 0.0) / records;
-    double var = 0.0;
-    for (double v : values[b]) var += (v - mean) * (v - mean);
-    var /= records - 1;
-    const double predicted = 2.0 / edf[b];
-    EXPECT_NEAR(var / (mean * mean) / predicted, 1.0, 4.0 * std::sqrt(2.0 / (records - 1)))
-        << "bin of " << counts[b] << " ordinates";
-    ++checked;
-  }
-  EXPECT_GE(checked, 5);
 }
 
 TEST(LogBinning, KeepsLowOrdinatesAndCoversEveryOrdinateOnce) {
