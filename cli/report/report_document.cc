@@ -352,30 +352,36 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
   }
   if (figs && figs->validation) doc.blocks.push_back(FigureBlock(*figs->validation));
   Table t;
-  t.header = {"axis", "verdict", "NIS mean", "NIS bounds", "NIS inside bounds"};
+  t.header = {"axis", "verdict", "NIS mean", "χ² interval of the mean", "verdict band (test level, floor)",
+              "inside verdict band"};
   for (const auto* ch : channels) {
     if (!ch->validation) continue;
     const ValidationResult& v = *ch->validation;
-    std::string bounds = "—", inside = "—";
+    std::string interval = "—", band = "—", inside = "—";
     if (v.nis_low && v.nis_high) {
-      bounds = fmt::format("[{:.5f}, {:.5f}]", *v.nis_low, *v.nis_high);
-      if (v.nis_mean) inside = (*v.nis_mean >= *v.nis_low && *v.nis_mean <= *v.nis_high) ? "yes" : "NO";
+      interval = fmt::format("[{:.5f}, {:.5f}]", *v.nis_low, *v.nis_high);
+      if (v.nis_confidence) interval += fmt::format(" ({:.4g} %)", 100.0 * *v.nis_confidence);
     }
-    t.rows.push_back({ch->Axis(), v.verdict.empty() ? "—" : v.verdict, v.nis_mean ? fmt::format("{:.5f}", *v.nis_mean) : "—",
-                      bounds, inside});
+    // The verdict's band when given, else the chi-square interval itself.
+    const std::optional<double> lo = v.nis_accept_low ? v.nis_accept_low : v.nis_low;
+    const std::optional<double> hi = v.nis_accept_high ? v.nis_accept_high : v.nis_high;
+    if (v.nis_accept_low && v.nis_accept_high) band = fmt::format("[{:.5f}, {:.5f}]", *lo, *hi);
+    if (v.nis_mean && lo && hi) inside = (*v.nis_mean >= *lo && *v.nis_mean <= *hi) ? "yes" : "NO";
+    t.rows.push_back({ch->Axis(), v.verdict.empty() ? "—" : v.verdict,
+                      v.nis_mean ? fmt::format("{:.5f}", *v.nis_mean) : "—", interval, band, inside});
   }
   doc.blocks.push_back(TableBlock(std::move(t)));
 
-  // Whiteness: one row per statistic, one column per axis.
-  std::vector<std::string> keys;
-  for (const auto* ch : channels) {
-    if (!ch->validation) continue;
-    for (const KeyValue& kv : ch->validation->whiteness) {
-      if (std::find(keys.begin(), keys.end(), kv.key) == keys.end()) keys.push_back(kv.key);
+  auto per_axis = [&](const std::string& title, std::vector<KeyValue> ValidationResult::*rows) {
+    std::vector<std::string> keys;
+    for (const auto* ch : channels) {
+      if (!ch->validation) continue;
+      for (const KeyValue& kv : (*ch->validation).*rows) {
+        if (std::find(keys.begin(), keys.end(), kv.key) == keys.end()) keys.push_back(kv.key);
+      }
     }
-  }
-  if (!keys.empty()) {
-    doc.blocks.push_back(Heading(4, "Whiteness of the normalised innovations"));
+    if (keys.empty()) return;
+    doc.blocks.push_back(Heading(4, title));
     Table w;
     w.header = {"statistic"};
     for (const auto* ch : channels) {
@@ -386,7 +392,7 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
       for (const auto* ch : channels) {
         if (!ch->validation) continue;
         std::string value = "—";
-        for (const KeyValue& kv : ch->validation->whiteness) {
+        for (const KeyValue& kv : (*ch->validation).*rows) {
           if (kv.key == key) value = kv.value;
         }
         row.push_back(value);
@@ -394,7 +400,9 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
       w.rows.push_back(std::move(row));
     }
     doc.blocks.push_back(TableBlock(std::move(w)));
-  }
+  };
+  per_axis("Whiteness of the normalised innovations", &ValidationResult::whiteness);
+  per_axis("Other validation statistics", &ValidationResult::other);
   doc.blocks.push_back(Heading(4, "Verdict"));
   for (const auto* ch : channels) {
     if (!ch->validation) continue;
@@ -402,6 +410,10 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
     const Tone tone = v.verdict == "pass" ? Tone::kPass : v.verdict == "fail" ? Tone::kFail : Tone::kNone;
     doc.blocks.push_back(Paragraph(ch->name + ": " + (v.verdict.empty() ? "no verdict" : v.verdict), tone));
     if (!v.reasons.empty()) doc.blocks.push_back(List(v.reasons));
+    if (!v.notes.empty()) {
+      doc.blocks.push_back(Paragraph("Notes:", Tone::kNote));
+      doc.blocks.push_back(List(v.notes));
+    }
   }
 }
 

@@ -159,6 +159,15 @@ std::vector<KeyValue> Flattened(const json* v) {
   return out;
 }
 
+// Drops the "[N values]" rows of long arrays (curves, autocorrelation sequences):
+// they are figures, not table cells.
+std::vector<KeyValue> WithoutLongArrays(std::vector<KeyValue> rows) {
+  std::erase_if(rows, [](const KeyValue& kv) {
+    return kv.value.size() > 8 && kv.value.front() == '[' && kv.value.ends_with(" values]");
+  });
+  return rows;
+}
+
 Expected<DeviationCurve> ReadCurve(const Reader& r, const json& object, const std::string& path,
                                    const char* deviation_key) {
   if (!object.is_object()) return r.Fail(path, "expected an object");
@@ -356,7 +365,29 @@ Expected<ChannelResult> ReadChannel(const Reader& r, const json& c, const std::s
       if (!curve) return std::unexpected(curve.error());
       val.predicted_white = std::move(*curve);
     }
-    val.whiteness = Flattened(Reader::Find(*v, "whiteness"));
+    auto confidence = r.Number(*v, "nis_confidence", p);
+    if (!confidence) return std::unexpected(confidence.error());
+    val.nis_confidence = *confidence;
+    if (const json* accept = Reader::Find(*v, "nis_accept")) {
+      if (!accept->is_array() || accept->size() != 2) {
+        return r.Fail(p + ".nis_accept", "expected [low, high]");
+      }
+      if ((*accept)[0].is_number()) val.nis_accept_low = (*accept)[0].get<double>();
+      if ((*accept)[1].is_number()) val.nis_accept_high = (*accept)[1].get<double>();
+    }
+    if (const json* notes = Reader::Find(*v, "notes")) {
+      if (!notes->is_array()) return r.Fail(p + ".notes", "expected an array of strings");
+      for (const json& n : *notes) val.notes.push_back(ScalarText(n));
+    }
+    val.whiteness = WithoutLongArrays(Flattened(Reader::Find(*v, "whiteness")));
+    static constexpr const char* kConsumed[] = {"verdict",  "reasons",        "notes",          "nis_mean",
+                                                "nis_low",  "nis_high",       "nis_confidence", "nis_accept",
+                                                "whiteness", "allan_after",   "predicted_white"};
+    json rest = json::object();
+    for (const auto& [key, value] : v->items()) {
+      if (std::find(std::begin(kConsumed), std::end(kConsumed), key) == std::end(kConsumed)) rest[key] = value;
+    }
+    val.other = WithoutLongArrays(Flattened(&rest));
     ch.validation = std::move(val);
   }
   return ch;

@@ -68,9 +68,16 @@ struct ValidationResult {
   std::optional<double> nis_mean;
   std::optional<double> nis_low;     ///< lower bound of the NIS mean
   std::optional<double> nis_high;    ///< upper bound of the NIS mean
+  std::optional<double> nis_confidence;  ///< two-sided level of [nis_low, nis_high]
+  std::optional<double> nis_accept_low;  ///< the verdict's NIS band (test level, practical floor)
+  std::optional<double> nis_accept_high;
+  std::vector<std::string> notes;    ///< remarks that are not reasons for the verdict
   DeviationCurve allan_after;        ///< ADEV of the Kalman-corrected signal
   DeviationCurve predicted_white;    ///< N sqrt(1-K)/sqrt(tau) (noise-models.md section 5)
-  std::vector<KeyValue> whiteness;   ///< free-form whiteness statistics
+  std::vector<KeyValue> whiteness;   ///< free-form whiteness statistics (long arrays left out)
+  /// Every other scalar of the validation block, flattened ("steady_state.bias_gain",
+  /// "truth.nees_mean", "corrected_band.above", ...); long arrays left out.
+  std::vector<KeyValue> other;
 };
 
 struct ChannelResult {

@@ -163,7 +163,7 @@ TEST_F(ExampleReport, HtmlCarriesTheSectionsOfIssue6) {
   for (const char* text :
        {"Recording", "SHA-256", "table1_demo.h5", "Timestamp quality", "Conventions", "two-sided",
         "Signal gyro", "IEEE-952 graphical read-off", "Spectral lines (FFT)", "No spectral lines found",
-        "noise-model parameters", "°/√h", "°/h", "identifiable", "NIS mean", "ljung_box_q", "pass",
+        "noise-model parameters", "°/√h", "°/h", "identifiable", "NIS mean", "ljung_box_p_value", "steady_state.bias_gain", "stationary recording only", "pass",
         "Filter-parameter exports", "gyroscope_noise_density", "Provenance", "sensornoise run --demo -o demo_out",
         "psd_segment_s", "Timings", "0.1.0"}) {
     EXPECT_NE(html.find(text), std::string::npos) << "missing: " << text;
