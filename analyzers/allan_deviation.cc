@@ -6,7 +6,7 @@
 #include <string>
 
 #include "analyzers/allan_kernels.h"
-#include "analyzers/chi_square.h"
+#include "lib/chi_square.h"
 #include "analyzers/edf.h"
 #include "analyzers/noise_identification.h"
 

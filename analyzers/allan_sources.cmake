@@ -3,7 +3,6 @@ set(SN_ALLAN_OWN_SOURCES
   allan_statistic.cc
   tau_grid.cc
   allan_kernels.cc
-  chi_square.cc
   edf.cc
   noise_identification.cc
   allan_deviation.cc

@@ -7,27 +7,6 @@
 
 namespace sn {
 
-double WhitePmEdf(long long n, long long m) {
-  const double N = static_cast<double>(n + 1), md = static_cast<double>(m);
-  return (N + 1.0) * (N - 2.0 * md) / (2.0 * (N - md));
-}
-
-double WhiteFmEdf(long long n, long long m) {
-  const double N = static_cast<double>(n + 1), md = static_cast<double>(m);
-  return (3.0 * (N - 1.0) / (2.0 * md) - 2.0 * (N - 2.0) / N) * 4.0 * md * md / (4.0 * md * md + 5.0);
-}
-
-double FlickerFmEdf(long long n, long long m) {
-  const double N = static_cast<double>(n + 1), md = static_cast<double>(m);
-  if (m == 1) return 2.0 * (N - 2.0) * (N - 2.0) / (2.3 * N - 4.9);
-  return 5.0 * N * N / (4.0 * md * (N + 3.0 * md));
-}
-
-double RandomWalkFmEdf(long long n, long long m) {
-  const double N = static_cast<double>(n + 1), md = static_cast<double>(m);
-  return (N - 2.0) / md * ((N - 1.0) * (N - 1.0) - 3.0 * md * (N - 1.0) + 4.0 * md * md) / ((N - 3.0) * (N - 3.0));
-}
-
 double ModelAllanSlope(const NoiseModel& model, long long m, double tau0_s) {
   // Share-weighted nominal slopes: each term's ADEV slope (quantization -1,
   // white -1/2, flicker 0, random walk +1/2, ramp +1; a GM's local slope from its

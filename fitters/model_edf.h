@@ -6,15 +6,12 @@
 #include <vector>
 
 #include "lib/noise_model.h"
+#include "lib/power_law_edf.h"
 
 namespace sn {
 
-/// Power-law EDFs of the overlapping AV (NIST SP 1065 Table 5, p. 38; Howe,
-/// Allan & Barnes), n rate samples (N = n + 1 phase points), factor m.
-double WhitePmEdf(long long n, long long m);    ///< alpha = 2: (N+1)(N-2m) / (2(N-m))
-double WhiteFmEdf(long long n, long long m);    ///< alpha = 0: [3(N-1)/(2m) - 2(N-2)/N] 4m^2/(4m^2+5)
-double FlickerFmEdf(long long n, long long m);  ///< alpha = -1: m=1 2(N-2)^2/(2.3N-4.9); else 5N^2/(4m(N+3m))
-double RandomWalkFmEdf(long long n, long long m);  ///< alpha = -2: (N-2)/m ((N-1)^2-3m(N-1)+4m^2)/(N-3)^2
+// The power-law EDFs of the overlapping AV (WhitePmEdf, WhiteFmEdf, FlickerFmEdf,
+// RandomWalkFmEdf) are in lib/power_law_edf.h.
 
 /// EDF of the overlapping AV at factor m for a record of n samples whose true
 /// model is `model`, by the LOCAL POWER LAW of the model's own curve: the ADEV

@@ -5,6 +5,7 @@ add_library(sn_core
   sample_buffer.cc
   model_spec.cc
   random.cc
+  chi_square.cc
   simulator.cc
   recording_reader.cc
   recording_writer.cc

@@ -1,7 +1,6 @@
 # sensornoise::kalman — exact discretisation, the bias Kalman filter, consistency
 # tests, the verdict and the filter-parameter export.
 add_library(sn_kalman STATIC
-  distributions.cc
   flicker_fit.cc
   bias_model.cc
   bias_filter.cc

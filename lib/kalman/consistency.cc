@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "lib/kalman/distributions.h"
+#include "lib/chi_square.h"
 
 namespace sn {
 namespace {
@@ -66,8 +66,8 @@ ChiSquareInterval MeanChiSquareInterval(double dof, double confidence) {
   out.dof = dof;
   out.confidence = confidence;
   const double tail = 0.5 * (1.0 - confidence);
-  out.lower = ChiSquareQuantile(tail, dof) / dof;
-  out.upper = ChiSquareQuantile(1.0 - tail, dof) / dof;
+  out.lower = ChiSquareQuantileOrNaN(tail, dof) / dof;
+  out.upper = ChiSquareQuantileOrNaN(1.0 - tail, dof) / dof;
   return out;
 }
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "lib/kalman/distributions.h"
+#include "lib/chi_square.h"
 
 namespace sn {
 namespace {
@@ -38,8 +38,8 @@ AdevComparison Compare(const std::string& name, const AllanCurve& curve, double 
     p.tested = p.edf >= 2.0 && std::isfinite(p.ratio);
     if (p.tested) {
       // edf * AV_hat / AV ~ chi^2_edf  =>  ratio^2 in [chi2_{a/2}, chi2_{1-a/2}] / edf.
-      const double lo = std::sqrt(ChiSquareQuantile(0.5 * level, p.edf) / p.edf);
-      const double hi = std::sqrt(ChiSquareQuantile(1.0 - 0.5 * level, p.edf) / p.edf);
+      const double lo = std::sqrt(ChiSquareQuantileOrNaN(0.5 * level, p.edf) / p.edf);
+      const double hi = std::sqrt(ChiSquareQuantileOrNaN(1.0 - 0.5 * level, p.edf) / p.edf);
       p.low = std::min(lo, 1.0 - floor);
       p.high = std::max(hi, 1.0 + floor);
       out.above += p.above() ? 1 : 0;
@@ -93,14 +93,6 @@ std::string DescribeAdev(const AdevComparison& c, bool above, const std::string&
 
 }  // namespace
 
-double WhiteFmEdf(long long n, long long m) {
-  const double big_n = static_cast<double>(n) + 1.0;
-  const double md = static_cast<double>(m);
-  if (m < 1 || big_n - 1.0 < 2.0 * md) return 0.0;
-  const double edf = (3.0 * (big_n - 1.0) / (2.0 * md) - 2.0 * (big_n - 2.0) / big_n) * 4.0 * md * md /
-                     (4.0 * md * md + 5.0);
-  return std::max(edf, 0.0);
-}
 
 Status ValidationOptions::Validate() const {
   auto in01 = [](double v) { return v > 0.0 && v < 1.0; };
@@ -110,7 +102,7 @@ Status ValidationOptions::Validate() const {
   if (!in01(display_confidence))
     return UsageError("ValidationOptions::display_confidence = " + std::to_string(display_confidence) +
                       "; required in (0, 1)");
-  if (!(nis_floor >= 0.0) || !(adev_floor >= 0.0) || !(autocorrelation_floor >= 0.0))
+  if (!(nis_floor >= 0.0) || !(adev_floor >= 0.0) || !(autocorrelation_floor >= 0.0) || !(nees_floor >= 0.0))
     return UsageError("ValidationOptions: the floors must be >= 0");
   return whiteness.Validate();
 }
@@ -205,7 +197,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
                      : "negative correlation means the filter over-corrects (over-tuned) or high-frequency "
                        "noise such as quantization is not modelled"));
     }
-    const double lb_threshold = ChiSquareQuantile(1.0 - level, white->ljung_box_lags);
+    const double lb_threshold = ChiSquareQuantileOrNaN(1.0 - level, white->ljung_box_lags);
     if (white->ljung_box > lb_threshold && white->ljung_box_rms > options.autocorrelation_floor) {
       out.reasons.push_back("Ljung-Box statistic Q = " + Num(white->ljung_box, 4) + " over lags 1.." +
                             std::to_string(white->ljung_box_lags) + " exceeds its chi-square limit " +
@@ -230,13 +222,14 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   if (truth) {
     out.truth = truth;
     const ChiSquareInterval band = MeanChiSquareInterval(truth->effective_samples, 1.0 - level);
-    out.nees_accept_low = std::min(band.lower, 1.0 - options.nis_floor);
-    out.nees_accept_high = std::max(band.upper, 1.0 + options.nis_floor);
+    out.nees_accept_low = std::min(band.lower, 1.0 - options.nees_floor);
+    out.nees_accept_high = std::max(band.upper, 1.0 + options.nees_floor);
     if (judge_nees && (truth->nees_mean < out.nees_accept_low || truth->nees_mean > out.nees_accept_high)) {
       const bool high = truth->nees_mean > out.nees_accept_high;
       out.reasons.push_back("NEES mean " + Num(truth->nees_mean, 4) + " against the simulated truth is outside [" +
                             Num(out.nees_accept_low, 4) + ", " + Num(out.nees_accept_high, 4) + "] (n_eff = " +
-                            Num(truth->effective_samples) + "): the actual bias error (RMSE " +
+                            Num(truth->effective_samples) + ", practical floor +/-" + Num(options.nees_floor) +
+                            "): the actual bias error (RMSE " +
                             Num(truth->bias_rmse) + ") is " + (high ? "larger" : "smaller") +
                             " than the filter's own sqrt(P) (" + Num(truth->predicted_rms) + "), the filter is " +
                             (high ? "over-confident" : "under-confident"));

@@ -16,10 +16,17 @@
 // with probability <= family_wise_level (default 0.2 %; the Monte-Carlo test
 // tests/kalman/verdict_test.cc measures it). With 1e6-1e8 samples these
 // bounds resolve model errors far below practical interest (a 0.1 % error in N
-// moves the NIS by 0.2 %), so each statistic also has a practical floor: a
-// deviation smaller than the floor never fails (defaults: NIS within +/-2 %,
-// ADEV within +/-1 %, |autocorrelation| below 0.01 -- i.e. "1 % in the noise
-// std"). Both the statistical bound and the floor are reported.
+// moves the NIS by 0.2 %; on the Table 1 sensor over 2e7 samples a 30 % error
+// in the GM's random-walk equivalent sigma sqrt(2/T) moves the innovation ADEV
+// by 25-35 %, and the band there is about +/-5 %, so even the few-% error a
+// good fit leaves would fail at 1e8 samples), so each statistic also has a
+// practical floor: a deviation smaller than the floor never fails. Defaults:
+// ADEV within +/-10 % (the model's noise std right to 10 % at every time
+// scale), NIS within +/-2 % (1 % in the white noise std), |autocorrelation|
+// below 0.01, NEES within +/-25 % (the claimed bias std right to ~12 %).
+// The wrong models of issue 5 (GM sigma x10 / x0.1, T x10, GM left out) move
+// the innovation ADEV by factors of 2 to 10 and fail far beyond these floors.
+// Both the statistical bound and the floor are reported.
 //
 // Expected values with quantization (the filter puts 2Q^2/dt^2 into R and
 // ignores its MA(1) correlation, bias_model.h): with q = (2Q^2/dt^2)/S the
@@ -38,6 +45,7 @@
 #include "lib/error.h"
 #include "lib/kalman/bias_model.h"
 #include "lib/kalman/consistency.h"
+#include "lib/power_law_edf.h"
 
 namespace sn {
 
@@ -45,9 +53,10 @@ struct ValidationOptions {
   /// Probability that a true model fails one record (all statistics and taus together).
   double family_wise_level = 0.002;
   double nis_floor = 0.02;              ///< |NIS mean - 1| below this never fails
-  double adev_floor = 0.01;             ///< |ADEV / expected - 1| below this never fails
+  double adev_floor = 0.10;             ///< |ADEV / expected - 1| below this never fails
   double autocorrelation_floor = 0.01;  ///< |rho - expected| below this never fails (also the
                                         ///< Ljung-Box effect-size floor on the rms of rho)
+  double nees_floor = 0.25;             ///< |NEES mean - 1| below this never fails
   double display_confidence = 0.95;     ///< level of the reported NIS/NEES bounds and rho bound
   /// Let the NEES (truth given) decide too. It is never judged when the model
   /// has bias instability: the simulator's 1/f truth holds components shorter
@@ -118,10 +127,5 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model,
                                           const std::optional<TruthComparison>& truth,
                                           const ValidationOptions& options = {});
 
-/// White-FM EDF of the overlapping AV for n rate samples (N = n + 1 phase
-/// points) at averaging factor m: [3(N-1)/(2m) - 2(N-2)/N] 4m^2/(4m^2+5)
-/// (Howe, Allan, Barnes 1981, as tabulated in NIST SP 1065 section 5.3;
-/// noise-models.md section 4).
-double WhiteFmEdf(long long n, long long m);
 
 }  // namespace sn

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "analyzers/chi_square.h"
+#include "lib/chi_square.h"
 
 namespace sn {
 namespace {

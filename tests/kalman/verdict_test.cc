@@ -48,6 +48,7 @@ TEST(Verdict, TrueModelFailsFewerThanOnePercentOfRecords) {
   options.validation.nis_floor = 0.0;
   options.validation.adev_floor = 0.0;
   options.validation.autocorrelation_floor = 0.0;
+  options.validation.nees_floor = 0.0;
   options.truth_constant_bias = 0.3;
   int fails = 0;
   std::string first_reasons;

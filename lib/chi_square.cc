@@ -1,4 +1,4 @@
-#include "analyzers/chi_square.h"
+#include "lib/chi_square.h"
 
 #include <cmath>
 #include <limits>
@@ -179,6 +179,24 @@ Expected<DeviationInterval> ChiSquareDeviationInterval(double deviation, double 
   if (!chi_high) return std::unexpected(chi_high.error());
   return DeviationInterval{deviation * std::sqrt(edf / *chi_high),
                            deviation * std::sqrt(edf / *chi_low)};
+}
+
+double NormalCdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+
+double ChiSquareSurvival(double x, double dof) {
+  if (!(x > 0.0)) return 1.0;
+  return RegularizedGammaQ(0.5 * dof, 0.5 * x);
+}
+
+double ChiSquarePdf(double x, double dof) {
+  if (!(x > 0.0)) return 0.0;
+  const double a = 0.5 * dof;
+  return std::exp((a - 1.0) * std::log(x) - 0.5 * x - a * std::numbers::ln2 - std::lgamma(a));
+}
+
+double ChiSquareQuantileOrNaN(double p, double dof) {
+  auto q = ChiSquareQuantile(p, dof);
+  return q ? *q : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace sn
