@@ -123,6 +123,7 @@ void BM_AccuracyGmWhite(benchmark::State& state) {
       options.auto_select = false;
       options.spec = *ParseModelSpec("white+gm");
       options.fit_psd = false;
+      options.correlated_weights = state.range(1) == 1;
       auto fit = FitNoiseModel(Curve(y, false), nullptr, options);
       if (!fit) continue;
       unusable += !fit->usable;
@@ -132,7 +133,7 @@ void BM_AccuracyGmWhite(benchmark::State& state) {
       et.push_back(g.correlation_time_s.value / t_c - 1.0);
       se_s.push_back(g.sigma.stderr_ / kSigma);
       se_t.push_back(g.correlation_time_s.stderr_ / t_c);
-      if (ratio < 100.0) {
+      if (ratio < 100.0 || state.range(2) == 1) {
         auto ml = RefineByLikelihood(y, kRate, fit->model);
         if (ml) {
           ml_n.push_back(ml->model.white->value / kN - 1.0);
@@ -170,7 +171,15 @@ void BM_AccuracyGmWhite(benchmark::State& state) {
     state.counters["ml_T_mean"] = mean(ml_t);
   }
 }
-BENCHMARK(BM_AccuracyGmWhite)->Arg(20)->Arg(100)->Arg(300)->Iterations(1)->Unit(benchmark::kSecond);
+// Args: L/T, full weighting matrix (1) or diagonal (0), likelihood also above 100 T (1).
+BENCHMARK(BM_AccuracyGmWhite)
+    ->Args({20, 1, 0})
+    ->Args({100, 1, 0})
+    ->Args({300, 1, 0})
+    ->Args({100, 0, 0})
+    ->Args({100, 1, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 void BM_SelectionComposite(benchmark::State& state) {
   struct Case {

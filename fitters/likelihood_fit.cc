@@ -14,6 +14,10 @@ namespace {
 
 constexpr int kMaxStates = 4;
 constexpr int kMaxParams = 8;
+// Measured (bench/fit_bench.cc, 50 seeds, GM + white at SNR 100): at L = 100 T the
+// likelihood reaches q95 sigma 0.15 / T 0.37 where the Allan fit gives 0.18 / 0.47;
+// at 300 T the Allan fit already meets the bounds (0.06 / 0.13).
+constexpr double kRefineBelowCorrelationTimes = 300.0;
 using Jet = ceres::Jet<double, kMaxParams>;
 
 double Change(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), 1e-300); }
@@ -172,7 +176,7 @@ bool ShouldRefineByLikelihood(const NoiseModel& model, double record_length_s) {
   if (!SupportsLikelihoodRefinement(ModelSpec::Of(model))) return false;
   double t_max = 0.0;
   for (const auto& gm : model.gauss_markov) t_max = std::max(t_max, gm.correlation_time_s.value);
-  return record_length_s < 100.0 * t_max;
+  return record_length_s < kRefineBelowCorrelationTimes * t_max;
 }
 
 Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz,

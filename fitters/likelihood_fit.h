@@ -1,5 +1,5 @@
 // Exact Gaussian likelihood refinement of a white + Gauss-Markov (+ random
-// walk) model, for records too short for the Allan fit (L < ~100 T;
+// walk) model, for records too short for the Allan fit (L < ~100-300 T;
 // noise-models.md section 8 and 8.1: there the AV-WLS fit overestimates T by
 // 15-24 % on average and has heavy tails).
 //
@@ -51,7 +51,10 @@ struct LikelihoodFit {
 bool SupportsLikelihoodRefinement(const ModelSpec& spec);
 
 /// True when refinement is advised: supported, and the record is shorter than
-/// 100 x the longest GM correlation time (noise-models.md 8.1).
+/// 300 x the longest GM correlation time. noise-models.md 8.1 puts the limit at
+/// 100 T; our 50-seed study (bench/fit_bench.cc) shows the Allan fit still ~25 %
+/// less efficient than the likelihood at 100 T (q95 sigma 0.18 vs 0.15, T 0.47
+/// vs 0.37) and on par at 300 T.
 bool ShouldRefineByLikelihood(const NoiseModel& model, double record_length_s);
 
 /// -2 ln L of rate samples y at a model (for tests and diagnostics).

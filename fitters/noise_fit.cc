@@ -16,6 +16,7 @@ AllanFitOptions SpecOptions(const FitOptions& o) {
   a.reweight_passes = o.reweight_passes;
   a.max_iterations = o.max_iterations;
   a.start_passes = std::min(2, o.reweight_passes);
+  a.correlated = o.correlated_weights;
   return a;
 }
 
@@ -461,7 +462,7 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     result.gauss_markov[i].random_walk_equivalent.value = s * std::sqrt(2.0 / t);
     result.gauss_markov[i].white_equivalent.value = s * std::sqrt(2.0 * t);
   }
-  result.message += "; refined by the exact likelihood (record < 100 T; noise-models.md 8)";
+  result.message += "; refined by the exact likelihood (record < 300 T; noise-models.md 8)";
   return true;
 }
 

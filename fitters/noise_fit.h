@@ -62,6 +62,7 @@ struct FitOptions {
   int max_gauss_markov = 3;       ///< auto selection: at most this many GM terms (0..3)
   SelectionPenalty penalty = SelectionPenalty::kLogSamples;  ///< BIC sample size
   int reweight_passes = 3;        ///< IRLS passes of each fit (noise-models.md 9: 2-3)
+  bool correlated_weights = true; ///< full weighting matrix (see fitters/allan_fit.h) or diagonal
   int max_iterations = 200;       ///< Ceres iterations per pass
   bool fit_psd = true;            ///< also fit the PSD when one is given
   double agreement_z = 3.0;       ///< |z| above which Allan and PSD fits "disagree"
@@ -131,7 +132,7 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
 
 /// Second stage for short records (noise-models.md 8, fitters/likelihood_fit.h):
 /// when the fitted spec is white + GM(s) [+ random walk] and the record is
-/// shorter than 100 x the longest T (or `force`), refines the white, GM and
+/// shorter than 300 x the longest T (ShouldRefineByLikelihood; or `force`), refines the white, GM and
 /// random-walk values and standard errors in `result` by the exact Gaussian
 /// likelihood of the rate samples, and notes it in result.message. Returns true
 /// when the model was replaced; false when not applicable or the refinement did
