@@ -10,9 +10,10 @@ namespace sn {
 namespace {
 
 // Terms per double partial sum: short enough that the double sum loses nothing
-// (4096 terms: relative error < 1e-12 even in the worst case), long enough
-// that the long double addition after it costs nothing.
-constexpr long long kBlock = 4096;
+// (16384 terms: relative error < 2e-12 even in the worst case, ~1e-16 typical),
+// long enough that the long double addition after it costs nothing; also the
+// block of the fused multi-tau walk (128 KiB of x: stays in L2 across the taus).
+constexpr long long kBlock = 16384;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The two hot loops are compiled for AVX2 as well as the baseline and picked at
@@ -23,16 +24,43 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 #define SN_HOT_LOOP
 #endif
 
-// Sum over i in [begin, end) of (x[i+2m] - 2 x[i+m] + x[i])^2.
+// Sum over i in [begin, end) of (x[i+2m] - 2 x[i+m] + x[i])^2. With the data in
+// cache the sum is bound by the latency of its additions, so it keeps four
+// independent 4-wide accumulators (GCC vector extensions: one AVX2 register
+// each, or two SSE2 registers in the baseline clone), 16 terms per step.
+using Double4 = double __attribute__((vector_size(32)));
+// Unaligned, aliasing view of four consecutive doubles (GCC: may_alias makes the
+// access through this type legal on a double array).
+using Double4Unaligned = double __attribute__((vector_size(32), aligned(8), may_alias));
+#define SN_LOAD4(p) (*reinterpret_cast<const Double4Unaligned*>(p))
 SN_HOT_LOOP double SecondDifferenceSquares(const double* x, long long begin, long long end, long long m) {
-  double s = 0.0;
-#pragma omp simd reduction(+ : s)
-  for (long long i = begin; i < end; ++i) {
-    const double d = x[i + 2 * m] - 2.0 * x[i + m] + x[i];
+  const double* x1 = x + m;
+  const double* x2 = x + 2 * m;
+  const Double4 two = {2.0, 2.0, 2.0, 2.0};
+  Double4 a0 = {0.0, 0.0, 0.0, 0.0};
+  Double4 a1 = a0;
+  Double4 a2 = a0;
+  Double4 a3 = a0;
+  long long i = begin;
+  for (; i + 16 <= end; i += 16) {
+    const Double4 d0 = SN_LOAD4(x2 + i) - two * SN_LOAD4(x1 + i) + SN_LOAD4(x + i);
+    const Double4 d1 = SN_LOAD4(x2 + i + 4) - two * SN_LOAD4(x1 + i + 4) + SN_LOAD4(x + i + 4);
+    const Double4 d2 = SN_LOAD4(x2 + i + 8) - two * SN_LOAD4(x1 + i + 8) + SN_LOAD4(x + i + 8);
+    const Double4 d3 = SN_LOAD4(x2 + i + 12) - two * SN_LOAD4(x1 + i + 12) + SN_LOAD4(x + i + 12);
+    a0 += d0 * d0;
+    a1 += d1 * d1;
+    a2 += d2 * d2;
+    a3 += d3 * d3;
+  }
+  const Double4 a = (a0 + a1) + (a2 + a3);
+  double s = (a[0] + a[1]) + (a[2] + a[3]);
+  for (; i < end; ++i) {
+    const double d = x2[i] - 2.0 * x1[i] + x[i];
     s += d * d;
   }
   return s;
 }
+#undef SN_LOAD4
 
 // Sum over i in [begin, end) of (x[i+3m] - 3 x[i+2m] + 3 x[i+m] - x[i])^2.
 SN_HOT_LOOP double ThirdDifferenceSquares(const double* x, long long begin, long long end, long long m) {

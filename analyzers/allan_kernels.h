@@ -6,7 +6,7 @@
 // differences of m-sample averages. Accuracy at 10^9 samples: the mean is
 // accumulated in long double over blocks of double SIMD partial sums, the
 // cumulative sum runs in long double (64-bit mantissa) and is rounded to double
-// once per point, and each variance sum adds double SIMD partial sums of 4096
+// once per point, and each variance sum adds double SIMD partial sums of 16384
 // terms into a long double total. The error of a deviation is then a few
 // 1e-16 relative plus the rounding of x itself (|x| eps / |second difference|);
 // removing the mean keeps |x| ~ sigma sqrt(n) instead of n |mean| (a 1e4 sigma

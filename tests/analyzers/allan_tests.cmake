@@ -18,9 +18,11 @@ sn_add_test(noise_identification_test
 sn_add_test(allan_precision_test
   SOURCES allan_precision_test.cc
   LIBS sensornoise::analyzers)
+# Monte Carlo (800 simulated records): 'heavy' = run in Release only, not again under ASan.
 sn_add_test(allan_coverage_test
   SOURCES allan_coverage_test.cc
-  LIBS sensornoise::analyzers)
+  LIBS sensornoise::analyzers
+  LABELS heavy)
 sn_add_test(tau_grid_test
   SOURCES tau_grid_test.cc
   LIBS sensornoise::analyzers)
