@@ -483,7 +483,14 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
   };
   for (const auto* ch : channels) {
     include(ch->allan);
-    if (ch->validation) include(ch->validation->allan_after);
+    if (ch->validation) {
+      include(ch->validation->allan_after);
+      const DeviationCurve& band = ch->validation->corrected_band;
+      for (std::size_t i = 0; i < band.tau_s.size(); ++i) {
+        yr.Include(band.low[i]);
+        yr.Include(band.high[i]);
+      }
+    }
   }
   if (yr.valid()) {
     yr.lo /= 1.5;
@@ -491,7 +498,8 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
   }
   PlotList before, after;              // measured curves
   PlotList before_model, after_white;  // dashed theory, drawn on top of the measured curves
-  bool any_model = false, any_white = false;
+  PlotList bands;                      // acceptance bands, drawn first (underneath)
+  bool any_model = false, any_white = false, any_band = false;
   for (std::size_t a = 0; a < channels.size(); ++a) {
     const ChannelResult& ch = *channels[a];
     const char* colour = AxisColour(a);
@@ -510,6 +518,16 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
     }
     if (!ch.validation) continue;
     const ValidationResult& v = *ch.validation;
+    const DeviationCurve& band = v.corrected_band;
+    if (!band.tau_s.empty()) {
+      const std::string b = script.Block({&band.tau_s, &band.low, &band.high});
+      if (!b.empty()) {
+        // Translucent grey: the three axes' bands overlap without hiding the curves.
+        bands.Add(fmt::format("{} using 1:2:3 with filledcurves fc rgb \"#808080\" fs transparent solid 0.15 noborder {}",
+                              b, any_band ? "notitle" : "title \"verdict acceptance band\""));
+        any_band = true;
+      }
+    }
     const DeviationCurve& c = v.allan_after;
     if (c.has_bounds()) {
       const std::string b = script.Block({&c.tau_s, &c.deviation, &c.low, &c.high});
@@ -534,6 +552,8 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
   }
   before.Append(before_model);
   after.Append(after_white);
+  bands.Append(after);
+  after = bands;
   if (any_model) before.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"fitted model (dashed, axis colour)\"");
   if (any_white) after.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"predicted white N√(1−K)/√τ\"");
   const std::string ylabel =
@@ -694,7 +714,8 @@ Expected<std::vector<SignalFigures>> MakeFigures(const ReportData& data, const f
       auto f = Render("validation_" + stem, signal + ": Allan deviation before and after the Kalman bias correction",
                       "Left: the recording's ADEV with the fitted model (dashed), as in the seed paper's Fig. 2. "
                       "Right: the ADEV of the Kalman-corrected signal with the predicted white line "
-                      "N√(1−K)/√τ (dashed), as in its Fig. 3; a matched filter follows the line at every τ.",
+                      "N√(1−K)/√τ (dashed), as in its Fig. 3, and the verdict's acceptance band (grey) where "
+                      "results.json gives it; a matched filter follows the line at every τ.",
                       script, body, options.validation_width_px, options.validation_height_px, options,
                       tmp->path(), outdir);
       if (!f) return std::unexpected(f.error());

@@ -365,6 +365,23 @@ Expected<ChannelResult> ReadChannel(const Reader& r, const json& c, const std::s
       if (!curve) return std::unexpected(curve.error());
       val.predicted_white = std::move(*curve);
     }
+    if (const json* band = Reader::Find(*v, "corrected_band")) {
+      const std::string bp = p + ".corrected_band";
+      if (!band->is_object()) return r.Fail(bp, "expected an object");
+      auto tau = r.Numbers(*band, "tau_s", bp, true);
+      if (!tau) return std::unexpected(tau.error());
+      auto low = r.Numbers(*band, "accept_low", bp, true);
+      if (!low) return std::unexpected(low.error());
+      auto high = r.Numbers(*band, "accept_high", bp, true);
+      if (!high) return std::unexpected(high.error());
+      if (low->size() != tau->size() || high->size() != tau->size()) {
+        return r.Fail(bp, fmt::format("accept_low/accept_high have {}/{} values, tau_s has {}", low->size(),
+                                      high->size(), tau->size()));
+      }
+      val.corrected_band.tau_s = std::move(*tau);
+      val.corrected_band.low = std::move(*low);
+      val.corrected_band.high = std::move(*high);
+    }
     auto confidence = r.Number(*v, "nis_confidence", p);
     if (!confidence) return std::unexpected(confidence.error());
     val.nis_confidence = *confidence;

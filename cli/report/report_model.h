@@ -74,6 +74,9 @@ struct ValidationResult {
   std::vector<std::string> notes;    ///< remarks that are not reasons for the verdict
   DeviationCurve allan_after;        ///< ADEV of the Kalman-corrected signal
   DeviationCurve predicted_white;    ///< N sqrt(1-K)/sqrt(tau) (noise-models.md section 5)
+  /// The verdict's acceptance band for allan_after ("corrected_band": tau_s,
+  /// accept_low, accept_high [units]); deviation empty. Empty when absent.
+  DeviationCurve corrected_band;
   std::vector<KeyValue> whiteness;   ///< free-form whiteness statistics (long arrays left out)
   /// Every other scalar of the validation block, flattened ("steady_state.bias_gain",
   /// "truth.nees_mean", "corrected_band.above", ...); long arrays left out.

@@ -130,6 +130,8 @@ def validation(sigma2, nis_mean):
     k = kalman_gain(sigma2)
     after = {"tau_s": [], "adev": [], "adev_low": [], "adev_high": []}
     white = {"tau_s": [], "adev": []}
+    band = {"name": "corrected", "tau_s": [], "adev": [], "expected": [], "accept_low": [], "accept_high": [],
+            "tested": [], "above": 0, "below": 0}
     for m in octave_ms():
         tau = m * TAU0
         pred = WHITE_N * math.sqrt(1 - k) / math.sqrt(tau)
@@ -138,6 +140,12 @@ def validation(sigma2, nis_mean):
         low, high = bounds(adev, edf)
         for key, v in (("tau_s", tau), ("adev", adev), ("adev_low", low), ("adev_high", high)):
             after[key].append(float(f"{v:.6g}"))
+        # The verdict's band: 99.9 % (z = 3.29) of the chi-square spread of ADEV.
+        for key, v in (("tau_s", tau), ("adev", adev), ("expected", pred),
+                       ("accept_low", pred * math.exp(-3.29 / math.sqrt(2 * edf))),
+                       ("accept_high", pred * math.exp(3.29 / math.sqrt(2 * edf)))):
+            band[key].append(float(f"{v:.6g}"))
+        band["tested"].append(True)
         white["tau_s"].append(float(f"{tau:.6g}"))
         white["adev"].append(float(f"{pred:.6g}"))
     half95 = 1.96 * math.sqrt(2 / N_SAMPLES)  # 95 % chi-square interval of the NIS mean
@@ -167,6 +175,7 @@ def validation(sigma2, nis_mean):
                          "time_constant_s": float(f"{TAU0 / k:.4g}")},
         "allan_after": after,
         "predicted_white": white,
+        "corrected_band": band,
         "whiteness": {
             "lags": lags,
             "autocorrelation": [float(f"{r:.3g}") for r in rho],
