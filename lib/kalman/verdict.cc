@@ -118,6 +118,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   auto steady = SolveSteadyState(model);
   if (!steady) return std::unexpected(steady.error());
   ValidationResult out;
+  out.options = options;
   out.steady_state = *steady;
   const double s = steady->s;
   const double k = steady->bias_gain;

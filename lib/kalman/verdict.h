@@ -94,6 +94,7 @@ struct ValidationResult {
   std::vector<std::string> reasons;  ///< one sentence per failed statistic; empty on pass
   std::vector<std::string> notes;    ///< informational remarks (what was not judged and why)
 
+  ValidationOptions options;         ///< the levels and practical floors used (write them into the results)
   SteadyState steady_state;          ///< K, S, tau_f of the model's filter
   int tests = 0;                     ///< number of individual tests
   double test_level = 0.0;           ///< family_wise_level / tests
