@@ -11,10 +11,15 @@ add_library(sn_cli_support STATIC
   results_json.cc
   params_writer.cc
   fit_json.cc
+  validation_json.cc
+  validation_step.cc
+  truth.cc
 )
 target_link_libraries(sn_cli_support PUBLIC sensornoise::fitters sensornoise::analyzers sensornoise::kalman sensornoise::core yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE sn_warnings)
 target_include_directories(sn_cli_support SYSTEM PUBLIC ${CLI11_INCLUDE_DIR})
+
+add_subdirectory(report)
 
 add_executable(sensornoise
   main.cc
@@ -23,11 +28,10 @@ add_executable(sensornoise
   import_command.cc
   analyze_command.cc
   fit_command.cc
+  validate_command.cc
+  export_command.cc
+  report_command.cc
 )
 target_compile_definitions(sensornoise PRIVATE SN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::core sn_warnings fmt::fmt)
+target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::report sensornoise::core sn_warnings fmt::fmt)
 target_include_directories(sensornoise SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
-
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
-  add_subdirectory(report)
-endif()

@@ -30,10 +30,12 @@ inline std::vector<ChannelRef> ListChannels(const RecordingInfo& recording) {
   return out;
 }
 
-/// Per worker: the channel's samples and a scratch buffer, both reused.
+/// Per worker: the channel's samples, a scratch buffer and (simulated records)
+/// the truth, all reused from channel to channel.
 struct WorkerBuffers {
   SampleBuffer samples;
   SampleBuffer scratch;
+  SampleBuffer truth;
 };
 
 template <typename Result>

@@ -27,6 +27,9 @@ void RegisterInfoCommand(CLI::App& root, std::vector<Command>& commands, const C
 void RegisterImportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 void RegisterAnalyzeCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 void RegisterFitCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterValidateCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterExportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterReportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 
 /// The program's version string (from CMake).
 const char* Version();

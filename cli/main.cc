@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   RegisterImportCommand(app, commands, common);
   RegisterAnalyzeCommand(app, commands, common);
   RegisterFitCommand(app, commands, common);
+  RegisterValidateCommand(app, commands, common);
+  RegisterExportCommand(app, commands, common);
+  RegisterReportCommand(app, commands, common);
   for (Command& c : commands) c.app->add_flag("--quiet,-q", common.quiet, "no progress text on stderr");
 
   int exit_code = 0;

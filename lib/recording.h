@@ -86,6 +86,11 @@ struct RecordingOptions {
 /// allowed).
 Expected<RecordingInfo> InspectRecording(const std::string& path, const RecordingOptions& options = {});
 
+/// A string attribute of an object in the file (e.g. the /truth `model` JSON of a
+/// simulated recording); nullopt when absent or not a string.
+std::optional<std::string> ReadStringAttribute(const std::string& file_path, const std::string& object_path,
+                                               const std::string& name);
+
 /// Input error for a non-increasing `time` dataset, or gaps unless allowed.
 Status CheckTimestamps(const RecordingInfo& recording, bool allow_gaps);
 

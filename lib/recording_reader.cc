@@ -391,6 +391,16 @@ Status CheckTimeQuality(const SignalInfo& s, const std::string& file_path, bool 
 
 }  // namespace
 
+std::optional<std::string> ReadStringAttribute(const std::string& file_path, const std::string& object_path,
+                                               const std::string& name) {
+  hdf5::SilenceErrorPrinting();
+  Handle file = hdf5::File(H5Fopen(file_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid() || !Exists(file.get(), object_path)) return std::nullopt;
+  Handle object = hdf5::Object(H5Oopen(file.get(), object_path.c_str(), H5P_DEFAULT));
+  if (!object.valid()) return std::nullopt;
+  return ReadStringAttribute(object.get(), name.c_str());
+}
+
 Status CheckTimestamps(const RecordingInfo& recording, bool allow_gaps) {
   for (const SignalInfo& s : recording.signals)
     if (auto ok = CheckTimeQuality(s, recording.path, allow_gaps); !ok) return ok;
