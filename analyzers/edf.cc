@@ -363,4 +363,8 @@ Expected<double> ExactOverlappingAllanEdf(std::span<const double> autocovariance
   return static_cast<double>(2.0L * av * av / var_av);
 }
 
+Expected<double> OverlappingAllanEdf(int alpha, long long m, long long n_rate, EdfMethod method) {
+  return StatisticEdf(AllanStatistic::kOverlapping, alpha, m, n_rate + 1, method);
+}
+
 }  // namespace sn

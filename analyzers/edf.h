@@ -87,6 +87,12 @@ enum class EdfMethod {
                                             long long n_phase,
                                             EdfMethod method = EdfMethod::kSampled);
 
+/// The fitters' entry point: EDF of the overlapping AV of n rate samples at
+/// factor m for power-law noise alpha = StatisticEdf(kOverlapping, alpha, m,
+/// n + 1, method) (note: n rate samples, not phase points).
+[[nodiscard]] Expected<double> OverlappingAllanEdf(int alpha, long long m, long long n_rate,
+                                                   EdfMethod method = EdfMethod::kSampled);
+
 /// Exact Gaussian EDF of the overlapping Allan variance of a zero-mean
 /// stationary Gaussian rate process with autocovariance gamma(j) =
 /// autocovariance[|j|] (zero beyond the span), at factor m with n rate samples

@@ -138,6 +138,7 @@ TEST(StatisticEdf, UsesTheSampledModelsOnlyForOadevByDefault) {
             *GreenhallEdf(0, 2, 4, n_phase, true, false));
   EXPECT_EQ(*StatisticEdf(AllanStatistic::kModified, 0, 4, n_phase),
             *GreenhallEdf(0, 2, 4, n_phase, true, true));
+  EXPECT_EQ(*OverlappingAllanEdf(-2, 4, kN), *StatisticEdf(AllanStatistic::kOverlapping, -2, 4, n_phase));
   // alpha outside the Allan range is clamped (-3 -> -2), not an error.
   EXPECT_TRUE(StatisticEdf(AllanStatistic::kNonOverlapping, -3, 4, n_phase).has_value());
 }
