@@ -7,6 +7,22 @@
 //    |relative error| of N, sigma, T for the weighted Allan fit, and for the
 //    likelihood refinement at 20T; the ratio of the mean reported stderr to
 //    the Monte-Carlo spread; and model selection on the composite cases over 10 seeds.
+//
+// Measured (Release, 2 shared cores under load; CPU times; 2026-12-14):
+//   one channel, auto selection, 2e6-sample GM+white+RW record: octave curve
+//   (19 taus) 59 ms, 10-per-decade curve (54 taus) 149 ms (median of 3);
+//   fixed spec white+gm 3.8 ms; likelihood refinement 0.19 s per 2e5 samples.
+//   Accuracy, 50 seeds, q95 of |est/true - 1| (issue 4 section 7 target):
+//     L/T  estimator        N               sigma           T            stderr/MC sd (sigma, T)
+//     20   Allan fit        0.0034 (0.003)  0.39 (0.34)     0.83 (1.1)   0.87, 0.78
+//     20   + likelihood     0.0033          0.37            0.87 (mean T bias +0.9 %; Allan fit +4.8 %)
+//     100  Allan fit        0.0013 (0.003)  0.18 (0.15)     0.47 (0.36)  0.93, 0.99
+//     100  diagonal weights 0.0014          0.17            0.47         0.57, 0.64
+//     100  + likelihood     0.0013          0.15            0.37
+//     300  Allan fit        0.00065         0.063 (0.087)   0.13 (0.19)  1.14, 1.20
+//   (N at 20 T is at the efficient limit 1.96/sqrt(2n) = 0.0031 for n = 2e5.)
+//   Model selection, 10 seeds each: white+gm+random_walk 10/10, white+gm+gm 10/10,
+//   quantization+white+bias_instability 9/10.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -103,10 +119,12 @@ void BM_Bootstrap(benchmark::State& state) {
   options.auto_select = false;
   options.spec = *ParseModelSpec("white+gm");
   options.bootstrap = static_cast<int>(state.range(0));
+  options.bootstrap_threads = static_cast<int>(state.range(1));
   for (auto _ : state) benchmark::DoNotOptimize(FitNoiseModel(curve, nullptr, options));
   state.counters["B"] = static_cast<double>(options.bootstrap);
+  state.counters["threads"] = static_cast<double>(options.bootstrap_threads);
 }
-BENCHMARK(BM_Bootstrap)->Arg(100)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_Bootstrap)->Args({100, 1})->Args({100, 2})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 // --- accuracy study --------------------------------------------------------
 

@@ -12,5 +12,5 @@ add_library(sn_fitters
 )
 add_library(sensornoise::fitters ALIAS sn_fitters)
 target_link_libraries(sn_fitters
-  PUBLIC sensornoise::analyzers Ceres::ceres
+  PUBLIC sensornoise::analyzers Ceres::ceres Threads::Threads
   PRIVATE sn_warnings)

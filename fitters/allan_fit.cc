@@ -192,15 +192,22 @@ Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve) {
     return InputError("AllanCurve::sample_period_s = " + std::to_string(curve.sample_period_s) + "; required > 0");
   if (curve.samples < 8)
     return InputError("AllanCurve::samples = " + std::to_string(curve.samples) + "; required >= 8");
-  if (curve.m.size() != curve.deviation.size())
+  if (!curve.statistic.empty() && curve.statistic != "oadev" && curve.statistic != "adev")
+    return InputError("AllanCurve::statistic = '" + curve.statistic +
+                      "'; the fit models the Allan variance (oadev or adev)");
+  // A curve read back from analysis.json may carry tau_s only: m = round(tau / tau0).
+  std::vector<long long> factors = curve.m;
+  if (factors.empty() && curve.tau_s.size() == curve.deviation.size())
+    for (double tau : curve.tau_s) factors.push_back(std::llround(tau / curve.sample_period_s));
+  if (factors.size() != curve.deviation.size())
     return InputError("AllanCurve: m has " + std::to_string(curve.m.size()) + " entries but deviation has " +
                       std::to_string(curve.deviation.size()));
   AllanFitData data;
   data.tau0_s = curve.sample_period_s;
   data.samples = curve.samples;
   std::vector<std::pair<long long, double>> points;
-  for (std::size_t j = 0; j < curve.m.size(); ++j) {
-    const long long m = curve.m[j];
+  for (std::size_t j = 0; j < factors.size(); ++j) {
+    const long long m = factors[j];
     const double d = curve.deviation[j];
     if (m < 1 || 2 * m >= curve.samples || !std::isfinite(d) || !(d > 0.0)) continue;
     points.emplace_back(m, d * d);

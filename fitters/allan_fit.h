@@ -54,7 +54,8 @@ struct AllanFitData {
   [[nodiscard]] double EffectivePoints() const;
 };
 
-/// Checks the curve (sample period > 0, samples > 0, sizes agree, m >= 1, finite
+/// Checks the curve (statistic oadev or adev, sample period > 0, samples > 0, sizes agree, m >= 1, finite
+/// (m is derived as round(tau_s / sample_period_s) when the curve has none),
 /// positive deviations, at least 3 usable points) and prepares it. Points with a
 /// non-positive or non-finite deviation are dropped; grids denser than 20 points
 /// per decade are thinned to 20 per decade. Input error naming the field otherwise.

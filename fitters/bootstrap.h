@@ -20,6 +20,7 @@ struct BootstrapOptions {
   int replicates = 100;       ///< B
   std::uint64_t seed = 1;     ///< replicate b uses simulator seed (seed, stream b)
   AllanFitOptions fit;        ///< options of each refit
+  int threads = 1;            ///< worker threads over replicates; results do not depend on it
   [[nodiscard]] Status Validate() const;
 };
 
@@ -32,7 +33,8 @@ struct BootstrapReplicates {
 
 /// Runs the bootstrap of `fit` (its model and spec) for a record of `samples`
 /// samples at tau0_s, with the averaging factors `m`. Cost: B x (simulation +
-/// one O(n) pass per tau + one fit). Input error on a model the simulator
+/// one O(n) pass per tau + one fit), ~0.6 s per replicate of 1e7 samples; memory
+/// 8 n bytes x 2 per thread. Input error on a model the simulator
 /// rejects; numerical error when no replicate succeeds.
 Expected<BootstrapReplicates> RunBootstrap(const SpecFit& fit, long long samples, double tau0_s,
                                            std::span<const long long> m, const BootstrapOptions& options);

@@ -306,6 +306,8 @@ Status FitOptions::Validate() const {
     return UsageError("FitOptions::max_iterations = " + std::to_string(max_iterations) + "; required >= 1");
   if (bootstrap < 0 || bootstrap == 1)
     return UsageError("FitOptions::bootstrap = " + std::to_string(bootstrap) + "; required 0 (off) or >= 2");
+  if (bootstrap_threads < 1)
+    return UsageError("FitOptions::bootstrap_threads = " + std::to_string(bootstrap_threads) + "; required >= 1");
   if (!(agreement_z > 0.0))
     return UsageError("FitOptions::agreement_z = " + std::to_string(agreement_z) + "; required > 0");
   if (!(identifiable_max_fraction > 0.0) || identifiable_max_fraction > 1.0)
@@ -410,6 +412,7 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
     bo.replicates = options.bootstrap;
     bo.seed = options.bootstrap_seed;
     bo.fit = SpecOptions(options);
+    bo.threads = options.bootstrap_threads;
     auto reps = RunBootstrap(fit, data->samples, data->tau0_s, data->m, bo);
     if (!reps) return std::unexpected(reps.error());
     for (int i = 0; i < layout.size; ++i) {

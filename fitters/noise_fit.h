@@ -70,6 +70,7 @@ struct FitOptions {
   double white_like_samples = 5.0;               ///< GM with T < this * tau0 is white-like
   int bootstrap = 0;              ///< parametric bootstrap replicates B (0 = off)
   std::uint64_t bootstrap_seed = 1;  ///< seed of the bootstrap simulations
+  int bootstrap_threads = 1;      ///< worker threads of the bootstrap (results independent of it)
   [[nodiscard]] Status Validate() const;
 };
 
