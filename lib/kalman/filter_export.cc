@@ -15,19 +15,19 @@ namespace {
 struct UnitInfo {
   std::string_view name;
   double to_si;
-  SensorKind kind;
+  ImuSensorKind kind;
 };
 constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kStandardGravity = 9.80665;
 constexpr std::array<UnitInfo, 8> kUnits = {{
-    {"rad/s", 1.0, SensorKind::kGyroscope},
-    {"deg/s", kDegree, SensorKind::kGyroscope},
-    {"deg/h", kDegree / 3600.0, SensorKind::kGyroscope},
-    {"rad/h", 1.0 / 3600.0, SensorKind::kGyroscope},
-    {"m/s^2", 1.0, SensorKind::kAccelerometer},
-    {"m/s2", 1.0, SensorKind::kAccelerometer},
-    {"g", kStandardGravity, SensorKind::kAccelerometer},
-    {"mg", 1e-3 * kStandardGravity, SensorKind::kAccelerometer},
+    {"rad/s", 1.0, ImuSensorKind::kGyroscope},
+    {"deg/s", kDegree, ImuSensorKind::kGyroscope},
+    {"deg/h", kDegree / 3600.0, ImuSensorKind::kGyroscope},
+    {"rad/h", 1.0 / 3600.0, ImuSensorKind::kGyroscope},
+    {"m/s^2", 1.0, ImuSensorKind::kAccelerometer},
+    {"m/s2", 1.0, ImuSensorKind::kAccelerometer},
+    {"g", kStandardGravity, ImuSensorKind::kAccelerometer},
+    {"mg", 1e-3 * kStandardGravity, ImuSensorKind::kAccelerometer},
 }};
 
 std::string Num(double v) {
@@ -36,11 +36,11 @@ std::string Num(double v) {
   return buf;
 }
 
-const char* KindName(SensorKind k) { return k == SensorKind::kGyroscope ? "gyroscope" : "accelerometer"; }
-const char* SiRate(SensorKind k) { return k == SensorKind::kGyroscope ? "rad/s" : "m/s^2"; }
-const char* SiDensity(SensorKind k) { return k == SensorKind::kGyroscope ? "rad/s/sqrt(Hz)" : "m/s^2/sqrt(Hz)"; }
-const char* SiWalk(SensorKind k) { return k == SensorKind::kGyroscope ? "rad/s^2/sqrt(Hz)" : "m/s^3/sqrt(Hz)"; }
-const char* SiBiasRate(SensorKind k) { return k == SensorKind::kGyroscope ? "rad/s^2" : "m/s^3"; }
+const char* KindName(ImuSensorKind k) { return k == ImuSensorKind::kGyroscope ? "gyroscope" : "accelerometer"; }
+const char* SiRate(ImuSensorKind k) { return k == ImuSensorKind::kGyroscope ? "rad/s" : "m/s^2"; }
+const char* SiDensity(ImuSensorKind k) { return k == ImuSensorKind::kGyroscope ? "rad/s/sqrt(Hz)" : "m/s^2/sqrt(Hz)"; }
+const char* SiWalk(ImuSensorKind k) { return k == ImuSensorKind::kGyroscope ? "rad/s^2/sqrt(Hz)" : "m/s^3/sqrt(Hz)"; }
+const char* SiBiasRate(ImuSensorKind k) { return k == ImuSensorKind::kGyroscope ? "rad/s^2" : "m/s^3"; }
 
 std::string JsonString(std::string_view s) {
   std::string out = "\"";
@@ -57,7 +57,7 @@ std::string JsonString(std::string_view s) {
   return out + "\"";
 }
 
-const ReducedNoise* Find(const std::vector<ReducedNoise>& v, SensorKind k) {
+const ReducedNoise* Find(const std::vector<ReducedNoise>& v, ImuSensorKind k) {
   for (const ReducedNoise& r : v)
     if (r.kind == k) return &r;
   return nullptr;
@@ -223,7 +223,7 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
 
 std::vector<ReducedNoise> AggregateAxes(const std::vector<ReducedNoise>& reduced, AxisPolicy policy) {
   std::vector<ReducedNoise> out;
-  for (SensorKind kind : {SensorKind::kGyroscope, SensorKind::kAccelerometer}) {
+  for (ImuSensorKind kind : {ImuSensorKind::kGyroscope, ImuSensorKind::kAccelerometer}) {
     std::vector<const ReducedNoise*> axes;
     for (const ReducedNoise& r : reduced)
       if (r.kind == kind) axes.push_back(&r);
@@ -279,8 +279,8 @@ Expected<std::string> RenderFilterExport(ExportFormat format, const std::vector<
     return UsageError(std::string("export --format ") + ExportFormatName(format) +
                       " takes one value per sensor; use the axis policy 'worst' or 'mean' (per_axis: json only)");
   const std::vector<ReducedNoise> sensors = AggregateAxes(*reduced, o.axis_policy);
-  const ReducedNoise* gyro = Find(sensors, SensorKind::kGyroscope);
-  const ReducedNoise* accel = Find(sensors, SensorKind::kAccelerometer);
+  const ReducedNoise* gyro = Find(sensors, ImuSensorKind::kGyroscope);
+  const ReducedNoise* accel = Find(sensors, ImuSensorKind::kAccelerometer);
   const double f_ekf = o.filter_rate_hz;
   std::string s;
   switch (format) {

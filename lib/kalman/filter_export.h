@@ -50,7 +50,7 @@ namespace sn {
 
 enum class ExportFormat { kKalibr, kPx4, kArduPilot, kGazebo, kJson };
 enum class AxisPolicy { kPerAxis, kWorst, kMean };
-enum class SensorKind { kGyroscope, kAccelerometer };
+enum class ImuSensorKind { kGyroscope, kAccelerometer };
 
 /// "kalibr" | "px4" | "ardupilot" | "gazebo" | "json"; usage error otherwise.
 Expected<ExportFormat> ParseExportFormat(std::string_view text);
@@ -82,7 +82,7 @@ struct ExportOptions {
 /// A channel (or a sensor's axis aggregate) reduced to filter terms, SI units.
 struct ReducedNoise {
   std::string name;                 ///< "gyro/x", or "gyro (worst of x, y, z)"
-  SensorKind kind = SensorKind::kGyroscope;
+  ImuSensorKind kind = ImuSensorKind::kGyroscope;
   std::string units_in;             ///< the channel's own units
   double to_si = 1.0;               ///< factor from the channel's units to SI
   double noise_density = 0.0;       ///< N_eff [rad/s/sqrt(Hz) | m/s^2/sqrt(Hz)]

@@ -29,7 +29,7 @@ Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sa
   ChannelValidation out;
   out.samples = static_cast<long long>(n);
   std::vector<double> corrected(n), nu(n);
-  const std::size_t chunk = std::max<std::size_t>(options.chunk_samples, 1024);
+  const std::size_t chunk = std::min(n, std::max<std::size_t>(options.chunk_samples, 1024));
   std::vector<double> bias_chunk, var_chunk, truth_chunk;
   TruthAccumulator acc;
   const bool with_truth = !truth.empty();
