@@ -14,6 +14,7 @@ add_library(sn_cli_support STATIC
   validation_json.cc
   validation_step.cc
   truth.cc
+  file_digest.cc
 )
 target_link_libraries(sn_cli_support PUBLIC sensornoise::fitters sensornoise::analyzers sensornoise::kalman sensornoise::core yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE sn_warnings)
@@ -31,6 +32,8 @@ add_executable(sensornoise
   validate_command.cc
   export_command.cc
   report_command.cc
+  run_command.cc
+  pipeline.cc
 )
 target_compile_definitions(sensornoise PRIVATE SN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::report sensornoise::core sn_warnings fmt::fmt)

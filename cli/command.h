@@ -34,4 +34,9 @@ void RegisterReportCommand(CLI::App& root, std::vector<Command>& commands, const
 /// The program's version string (from CMake).
 const char* Version();
 
+/// The command line as typed (for provenance), set once by main().
+const std::string& CommandLine();
+void SetCommandLine(int argc, char** argv);
+void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+
 }  // namespace sn::cli

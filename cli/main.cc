@@ -12,6 +12,17 @@
 
 namespace sn::cli {
 const char* Version() { return SN_VERSION; }
+namespace {
+std::string& CommandLineStorage() {
+  static std::string text;
+  return text;
+}
+}  // namespace
+const std::string& CommandLine() { return CommandLineStorage(); }
+void SetCommandLine(int argc, char** argv) {
+  std::string& text = CommandLineStorage();
+  for (int i = 0; i < argc; ++i) text += (i ? " " : "") + std::string(argv[i]);
+}
 }  // namespace sn::cli
 
 int main(int argc, char** argv) {
@@ -21,6 +32,7 @@ int main(int argc, char** argv) {
                "sensornoise"};
   app.set_version_flag("--version", Version());
   app.require_subcommand(1);
+  SetCommandLine(argc, argv);
   CommonFlags common;
   std::vector<Command> commands;
   RegisterSimulateCommand(app, commands, common);
@@ -31,6 +43,7 @@ int main(int argc, char** argv) {
   RegisterValidateCommand(app, commands, common);
   RegisterExportCommand(app, commands, common);
   RegisterReportCommand(app, commands, common);
+  RegisterRunCommand(app, commands, common);
   for (Command& c : commands) c.app->add_flag("--quiet,-q", common.quiet, "no progress text on stderr");
 
   int exit_code = 0;

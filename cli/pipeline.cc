@@ -1,0 +1,233 @@
+#include "cli/pipeline.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <mutex>
+
+#include "cli/atomic_file.h"
+#include "cli/channel_analysis.h"
+#include "cli/channel_runner.h"
+#include "cli/command.h"
+#include "cli/file_digest.h"
+#include "cli/fit_json.h"
+#include "cli/params_writer.h"
+#include "cli/progress.h"
+#include "cli/report/report.h"
+#include "cli/results_json.h"
+#include "cli/validation_json.h"
+#include "cli/validation_step.h"
+#include "lib/kalman/filter_export.h"
+
+namespace sn::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Everything one channel contributes.
+struct ChannelOutcome {
+  nlohmann::json json;
+  ParamsChannel params;
+  bool fit_usable = true;
+  std::string fit_problem;
+  bool pass = true;
+  double seconds_analysis = 0.0, seconds_fit = 0.0, seconds_validation = 0.0;
+  std::string summary;
+};
+
+std::string Summary(const std::string& name, const std::string& units, const FitResult& fit, const std::string& verdict) {
+  char buf[512];
+  std::string out = name + ":";
+  if (fit.model.white) {
+    std::snprintf(buf, sizeof buf, " N %.4g %s/sqrt(Hz)", fit.model.white->value, units.c_str());
+    out += buf;
+  }
+  if (fit.classical.bias_instability) {
+    std::snprintf(buf, sizeof buf, ", B %.4g %s (ADEV min at %.3g s)", *fit.classical.bias_instability, units.c_str(),
+                  fit.classical.bias_instability_tau_s);
+    out += buf;
+  }
+  for (std::size_t i = 0; i < fit.model.gauss_markov.size(); ++i) {
+    const GaussMarkovTerm& gm = fit.model.gauss_markov[i];
+    std::snprintf(buf, sizeof buf, ", GM sigma %.4g %s T %.4g s%s", gm.sigma.value, units.c_str(),
+                  gm.correlation_time_s.value,
+                  i < fit.gauss_markov.size() && fit.gauss_markov[i].random_walk_like ? " (random-walk-like)" : "");
+    out += buf;
+  }
+  if (fit.model.random_walk) {
+    std::snprintf(buf, sizeof buf, ", K %.4g %s/sqrt(s)", fit.model.random_walk->value, units.c_str());
+    out += buf;
+  }
+  return out + "; model " + fit.spec.ToString() + (fit.usable ? "" : " (fit NOT usable)") + "; verdict " + verdict;
+}
+
+bool IsInertial(const std::vector<ChannelModel>& channels) {
+  for (const ChannelModel& c : channels) {
+    const std::string signal = c.name.substr(0, c.name.find('/'));
+    if (signal == "gyro" || signal == "accel") return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Status RunPipeline(const PipelineOptions& o) {
+  const auto start = Clock::now();
+  namespace fs = std::filesystem;
+  auto analysis_options = o.analysis.ToOptions();
+  if (!analysis_options) return std::unexpected(analysis_options.error());
+  auto fit_options = o.fit.ToOptions();
+  if (!fit_options) return std::unexpected(fit_options.error());
+  auto rec = InspectRecording(o.recording, o.recording_flags.ToOptions());
+  if (!rec) return std::unexpected(rec.error());
+  std::error_code ec;
+  fs::create_directories(o.outdir, ec);
+  if (!fs::is_directory(o.outdir)) return InputError(o.outdir + ": cannot create the output folder");
+
+  // The digest of a long file costs seconds: it runs beside the analysis.
+  auto digest = std::async(std::launch::async, [&] { return Sha256OfFile(o.recording); });
+
+  const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
+  std::mutex print;
+  auto outcomes = ForEachChannel<ChannelOutcome>(
+      *rec, jobs, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelOutcome> {
+        const std::string name = ref.name();
+        const std::string where = o.recording + ": " + name;
+        ChannelOutcome out;
+        Progress::Note(!o.quiet, "run " + name + ": analyse");
+        auto t = Clock::now();
+        auto analysis = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *analysis_options, buffers.scratch);
+        if (!analysis) return std::unexpected(analysis.error().WithContext(where));
+        analysis->name = name;
+        analysis->units = ref.signal->units;
+        out.seconds_analysis = Since(t);
+
+        Progress::Note(!o.quiet, "run " + name + ": fit");
+        t = Clock::now();
+        const PsdEstimate* psd = analysis->psd.binned_freq_hz.empty() ? nullptr : &analysis->psd;
+        auto fit = FitNoiseModel(analysis->allan[0], psd, *fit_options);
+        if (!fit) return std::unexpected(fit.error().WithContext(where));
+        out.seconds_fit = Since(t);
+        NoiseModel model = fit->model;
+        model.bias = Parameter{analysis->mean};
+        for (std::size_t i = 0; i < fit->gauss_markov.size() && i < model.gauss_markov.size(); ++i)
+          model.gauss_markov[i].identifiable = !fit->gauss_markov[i].random_walk_like && !fit->gauss_markov[i].white_like;
+
+        out.json = ChannelAnalysisToJson(*analysis);
+        const nlohmann::json fj = FitResultToJson(*fit, analysis->mean, analysis->units);
+        out.json["noise_model"] = fj["noise_model"];
+        out.json["fit"] = fj["fit"];
+        out.json["classical"] = fj["classical"];
+        out.params.model = {name, ref.signal->units, model};
+        out.params.extra["fit"] = fj["fit"];
+        out.params.extra["classical"] = fj["classical"];
+        out.fit_usable = fit->usable;
+        if (!fit->usable) out.fit_problem = name + " (" + fit->termination + ": " + fit->message + ")";
+
+        std::string verdict = "not validated";
+        if (fit->usable && (model.white || model.quantization)) {
+          Progress::Note(!o.quiet, "run " + name + ": validate");
+          t = Clock::now();
+          auto v = ValidateOneChannel(*rec, ref, model, buffers, o.smoother);
+          if (!v) return std::unexpected(v.error().WithContext(where));
+          out.seconds_validation = Since(t);
+          out.json["validation"] = ValidationToJson(*v);
+          out.pass = v->result.pass;
+          verdict = v->result.pass ? "pass" : "fail";
+        } else {
+          out.json["validation"] = {{"verdict", "not validated"},
+                                    {"reasons", {fit->usable ? "the model has no white or quantization noise, so no "
+                                                               "measurement noise for the filter"
+                                                             : "the fit is not usable"}}};
+        }
+        out.summary = Summary(name, ref.signal->units, *fit, verdict);
+        out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
+                                 {"validation", out.seconds_validation}};
+        std::lock_guard lock(print);
+        Progress::Note(!o.quiet, "run " + name + ": done (" + verdict + ")");
+        return out;
+      });
+  if (!outcomes) return std::unexpected(outcomes.error());
+
+  // Results, parameter files and exports.
+  nlohmann::json results = ResultsSkeleton(*rec);
+  auto sha = digest.get();
+  if (sha) results["recording"]["sha256"] = *sha;
+  ParamsDocument params;
+  params.recording_path = rec->path;
+  params.sample_rate_hz = rec->signals[0].sample_rate_hz;
+  params.samples = rec->signals[0].samples;
+  std::vector<std::string> unusable;
+  bool all_pass = true;
+  nlohmann::json timings = nlohmann::json::object();
+  for (const auto& [label, seconds] : o.extra_timings_s) timings[label] = seconds;
+  for (ChannelOutcome& c : *outcomes) {
+    results["channels"].push_back(c.json);
+    params.channels.push_back(c.params);
+    if (!c.fit_usable) unusable.push_back(c.fit_problem);
+    all_pass = all_pass && c.pass;
+    timings["channels"][c.params.model.name] = c.json["timings_s"];
+  }
+  auto yaml = ParamsToYaml(params);
+  if (!yaml) return std::unexpected(yaml.error());
+  std::vector<ChannelModel> models;
+  for (const ParamsChannel& p : params.channels) models.push_back(p.model);
+  std::vector<ExportChannel> export_channels;
+  for (const ChannelModel& c : models) export_channels.push_back({c.name, c.units, c.model});
+  ExportOptions export_options;
+  export_options.sample_rate_hz = params.sample_rate_hz;
+  export_options.source = o.outdir + "/params.yaml";
+  export_options.tool_version = Version();
+  nlohmann::json exports = nlohmann::json::object();
+  std::string kalibr;
+  if (IsInertial(models) && unusable.empty()) {
+    for (ExportFormat f : {ExportFormat::kKalibr, ExportFormat::kPx4, ExportFormat::kArduPilot, ExportFormat::kGazebo}) {
+      auto text = RenderFilterExport(f, export_channels, export_options);
+      if (text) {
+        exports[ExportFormatName(f)] = *text;
+        if (f == ExportFormat::kKalibr) kalibr = *text;
+      } else {
+        exports[ExportFormatName(f)] = "not written: " + text.error().message;
+      }
+    }
+  }
+  results["exports"] = exports;
+  timings["total_before_report"] = Since(start);
+  results["provenance"] = {{"command_line", o.command_line},
+                           {"options", {{"analysis", o.analysis.Describe()},
+                                        {"model", o.fit.model},
+                                        {"max_gm", o.fit.max_gm},
+                                        {"bootstrap", o.fit.bootstrap},
+                                        {"jobs", jobs},
+                                        {"smoother", o.smoother}}},
+                           {"timings_s", timings}};
+  const fs::path dir(o.outdir);
+  if (auto ok = WriteFileAtomically((dir / "results.json").string(), results.dump(1) + "\n"); !ok) return ok;
+  if (auto ok = WriteFileAtomically((dir / "params.yaml").string(), *yaml); !ok) return ok;
+  if (!kalibr.empty())
+    if (auto ok = WriteFileAtomically((dir / "kalibr_imu.yaml").string(), kalibr); !ok) return ok;
+  Progress::Note(!o.quiet, "run: report");
+  auto report = report::WriteReport(dir);
+  if (!report) return std::unexpected(report.error().WithContext(o.outdir));
+
+  std::string summary;
+  for (const ChannelOutcome& c : *outcomes) summary += c.summary + "\n";
+  char total[96];
+  std::snprintf(total, sizeof total, "wrote %s/report.html in %.1f s\n", o.outdir.c_str(), Since(start));
+  summary += total;
+  std::fwrite(summary.data(), 1, summary.size(), stdout);
+  std::fflush(stdout);
+  if (!unusable.empty()) {
+    std::string list;
+    for (const auto& u : unusable) list += (list.empty() ? "" : "; ") + u;
+    return NumericalError(o.recording + ": fit not usable for " + list);
+  }
+  if (o.strict && !all_pass)
+    return std::unexpected(Error{ErrorCode::kVerdictFail, o.recording + ": the model fails validation on at least one channel (--strict)"});
+  return {};
+}
+
+}  // namespace sn::cli

@@ -1,0 +1,74 @@
+// sensornoise run REC.h5 -o OUTDIR [--model auto|SPEC] [--jobs N]
+// sensornoise run --demo -o OUTDIR
+//
+// The whole job in one command (cli/pipeline.h). --demo first simulates the
+// seed paper's Table 1 sensor (2e5 s at 100 Hz) into OUTDIR.
+#include <chrono>
+#include <filesystem>
+
+#include "cli/command.h"
+#include "cli/pipeline.h"
+
+namespace sn::cli {
+namespace {
+
+struct RunOptions {
+  PipelineOptions pipeline;
+  bool demo = false;
+  bool force = false;
+  bool keep_recording = false;
+  double demo_duration_s = 200000.0;
+  std::uint64_t seed = 1;
+};
+
+Status Run(RunOptions o, const CommonFlags& common, const std::string& command_line) {
+  namespace fs = std::filesystem;
+  PipelineOptions& p = o.pipeline;
+  p.quiet = common.quiet;
+  p.command_line = command_line;
+  if (o.demo == !p.recording.empty()) return UsageError("give a recording, or --demo");
+  std::error_code ec;
+  if (fs::exists(fs::path(p.outdir) / "results.json", ec) && !o.force)
+    return InputError(p.outdir + ": holds results already; not overwritten (use --force)");
+  if (fs::exists(p.outdir, ec) && !fs::is_directory(p.outdir, ec))
+    return InputError(p.outdir + ": exists and is not a folder");
+  fs::create_directories(p.outdir, ec);
+  std::string demo_recording;
+  if (o.demo) {
+    demo_recording = (fs::path(p.outdir) / "table1_demo.h5").string();
+    const auto t = std::chrono::steady_clock::now();
+    const std::string self = fs::read_symlink("/proc/self/exe", ec).string();
+    // The demo uses the same simulate command a user would run.
+    const std::string cmd = "'" + self + "' simulate --preset table1 --duration " + std::to_string(o.demo_duration_s) +
+                            " --seed " + std::to_string(o.seed) + " --force --quiet -o '" + demo_recording + "'";
+    if (std::system(cmd.c_str()) != 0) return InputError(demo_recording + ": the demo simulation failed");
+    p.extra_timings_s.emplace_back("demo_simulation", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+    p.recording = demo_recording;
+  }
+  Status status = RunPipeline(p);
+  if (o.demo && !o.keep_recording) fs::remove(demo_recording, ec);
+  return status;
+}
+
+}  // namespace
+
+void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* app = root.add_subcommand("run", "the whole job: analyse, fit, validate, export and report");
+  app->add_option("input", options->pipeline.recording, "recording (.h5)");
+  app->add_flag("--demo", options->demo, "simulate the seed paper's Table 1 sensor (2e5 s, 100 Hz) and run on it");
+  app->add_option("-o,--output", options->pipeline.outdir, "output folder")->required();
+  app->add_flag("--force", options->force, "replace the results of an earlier run in OUTDIR");
+  app->add_option("--jobs", options->pipeline.jobs, "channels in parallel (default: all cores)")->check(CLI::NonNegativeNumber);
+  app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
+  app->add_flag("--strict", options->pipeline.strict, "exit 5 when the verdict of any channel is fail");
+  app->add_flag("--keep-recording", options->keep_recording, "--demo: keep the simulated recording in OUTDIR");
+  app->add_option("--demo-duration", options->demo_duration_s, "--demo: simulated duration [s]")->check(CLI::PositiveNumber);
+  app->add_option("--demo-seed", options->seed, "--demo: simulation seed");
+  options->pipeline.recording_flags.Add(*app);
+  options->pipeline.analysis.Add(*app);
+  options->pipeline.fit.Add(*app);
+  commands.push_back({app, [options, &common] { return Run(*options, common, CommandLine()); }});
+}
+
+}  // namespace sn::cli
