@@ -37,7 +37,9 @@ double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase)
 /// Every m must satisfy TermCount(statistic, x.size(), m) >= 1 (the tau grid
 /// guarantees it); entries that do not get NaN. Sums over all overlapping
 /// terms exactly as [1]; the OADEV and OHDEV sums walk the record once for all
-/// m (blocked so the data is read from cache for each m).
+/// m (blocks of 16384 points, so each block is read from cache for every m;
+/// OADEV takes the factors four at a time, sharing the loads of x[i]).
+/// Any order of m is accepted.
 void AllanVariances(AllanStatistic statistic, std::span<const double> x,
                     std::span<const long long> m, std::span<double> variance);
 

@@ -30,9 +30,9 @@ namespace sn {
 /// Fewest points of the m-sample series for the lag-1 method ([1]: "N >= 30").
 inline constexpr long long kMinLag1Points = 30;
 /// The lag-1 method reads at most this many consecutive points (the first
-/// ones); its standard error ~1/sqrt(points) is then < 0.001, far below what
+/// ones); its standard error ~1/sqrt(points) is then < 0.002, far below what
 /// separates two noise types (|delta step| = 0.5).
-inline constexpr long long kMaxLag1Points = 1LL << 20;
+inline constexpr long long kMaxLag1Points = 1LL << 18;
 
 enum class NoiseIdMethod { kLag1Autocorrelation, kB1Ratio };
 

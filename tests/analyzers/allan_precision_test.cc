@@ -155,3 +155,30 @@ TEST(AllanAccumulation, ModifiedAllanRunningSumsStayExact) {
 
 }  // namespace
 }  // namespace sn
+
+namespace sn {
+namespace {
+
+TEST(AllanKernels, FactorGroupsAgreeWithSingleFactorWalks) {
+  // OADEV walks the record once, four factors at a time (shared loads), with the
+  // factors' different term counts handled at the tail; each factor alone must
+  // give the same sum up to rounding (1e-14).
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<double> y(100003);
+  for (double& v : y) v = normal(rng);
+  std::vector<double> x(y.size() + 1);
+  BuildPhaseFromRate(y, x);
+  const std::vector<long long> ms = {21, 1, 3, 2, 5, 8, 13, 4000, 20000};  // unsorted on purpose
+  std::vector<double> together(ms.size());
+  AllanVariances(AllanStatistic::kOverlapping, x, ms, together);
+  for (std::size_t k = 0; k < ms.size(); ++k) {
+    const long long one[1] = {ms[k]};
+    double alone[1];
+    AllanVariances(AllanStatistic::kOverlapping, x, one, alone);
+    EXPECT_NEAR(together[k] / alone[0], 1.0, 1e-14) << "m = " << ms[k];
+  }
+}
+
+}  // namespace
+}  // namespace sn
