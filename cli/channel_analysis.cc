@@ -27,7 +27,9 @@ Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double
   out.psd = std::move(*psd);
 
   if (options.find_lines) {
-    auto lines = FindSpectralLines(samples, sample_rate_hz, options.lines);
+    // Lines from the Welch PSD already computed: no second pass over the samples
+    // (resolution fs / segment instead of a longer dedicated FFT).
+    auto lines = FindSpectralLinesInPsd(out.psd, options.welch.overlap, options.lines.detection);
     if (!lines) return std::unexpected(lines.error());
     out.lines = std::move(*lines);
   }

@@ -38,6 +38,13 @@ nlohmann::json ValidationToJson(const ChannelValidation& v) {
   out["nis_confidence"] = r.nis.interval.confidence;
   out["nis_accept"] = {Finite(r.nis_accept_low), Finite(r.nis_accept_high)};
   out["tests"] = r.tests;
+  // The verdict's levels and practical floors (contract.md section 4: stated in the results).
+  out["levels"] = {{"family_wise_level", r.options.family_wise_level},
+                   {"nis_floor", r.options.nis_floor},
+                   {"adev_floor", r.options.adev_floor},
+                   {"autocorrelation_floor", r.options.autocorrelation_floor},
+                   {"rule", "a true model fails a record with probability at most family_wise_level (Bonferroni over "
+                            "every tau, lag and statistic); a deviation smaller than its floor never fails"}};
   out["test_level"] = Finite(r.test_level);
   out["steady_state"] = {{"bias_gain", Finite(r.steady_state.bias_gain)},
                          {"innovation_variance", Finite(r.steady_state.s)},

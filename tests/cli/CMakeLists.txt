@@ -4,3 +4,7 @@ target_include_directories(cli_foundation_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIR
 add_dependencies(cli_foundation_test sensornoise)
 include(export_tests.cmake OPTIONAL)
 include(report_tests.cmake OPTIONAL)
+sn_add_test(cli_pipeline_test SOURCES cli_pipeline_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
+  LABELS slow)
+target_include_directories(cli_pipeline_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+add_dependencies(cli_pipeline_test sensornoise)
