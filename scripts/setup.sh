@@ -19,7 +19,7 @@ packages=(build-essential cmake pkg-config ccache
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
 if [ "$mode" = "test" ]; then
   # The report is rendered in a real browser and its screenshot checked.
-  packages+=(chromium imagemagick)
+  packages+=(chromium imagemagick fonts-dejavu-core)
 fi
 
 missing=()
