@@ -84,9 +84,11 @@ TEST(LikelihoodFit, ClosesTheGapOfTheAllanFitAtTwentyCorrelationTimes) {
   // (+15-24 % mean) with heavy tails; the likelihood is the efficient estimator.
   // Over 8 fixed seeds (paired): the likelihood's mean |ln(T_hat/T)| must be
   // smaller than the Allan fit's, and each likelihood estimate inside the
-  // recommended tolerances (N 1 %, sigma 2 sqrt(T/L), T 5 sqrt(T/L)). The
-  // 50-seed q95 table is in bench/fit_bench.cc.
-  const double rate = 100.0, t_c = 100.0, ratio = 20.0;  // SNR sigma^2 T / N^2 = 100 as in 8.1
+  // recommended tolerances (sigma 2 sqrt(T/L), T 5 sqrt(T/L); N 4 sd of the
+  // efficient estimate, 4 / sqrt(2n)). The 50-seed q95 table at fs = 100 Hz is in
+  // bench/fit_bench.cc; here fs = 20 Hz keeps the test cheap under sanitizers
+  // (sigma and T are set by the low frequencies; SNR sigma^2 T / N^2 = 100 as in 8.1).
+  const double rate = 20.0, t_c = 100.0, ratio = 20.0;
   const long long n = static_cast<long long>(ratio * t_c * rate);
   const double root = std::sqrt(1.0 / ratio);
   double wls_err = 0.0, ml_err = 0.0;
@@ -104,7 +106,7 @@ TEST(LikelihoodFit, ClosesTheGapOfTheAllanFitAtTwentyCorrelationTimes) {
     ASSERT_TRUE(ml.has_value()) << ml.error().message;
     EXPECT_TRUE(ml->usable) << ml->message;
     const auto& g = ml->model.gauss_markov[0];
-    EXPECT_NEAR(ml->model.white->value / kN, 1.0, 0.01);
+    EXPECT_NEAR(ml->model.white->value / kN, 1.0, 4.0 / std::sqrt(2.0 * static_cast<double>(n)));
     EXPECT_NEAR(g.sigma.value / kSigma, 1.0, 2.0 * root);
     EXPECT_NEAR(g.correlation_time_s.value / t_c, 1.0, 5.0 * root);
     EXPECT_TRUE(g.sigma.has_stderr() && g.correlation_time_s.has_stderr());

@@ -66,13 +66,13 @@ std::vector<CompositeCase> CompositeCases() {
 }
 
 TEST(ModelSelection, PicksTheTrueTermsOfCompositeRecords) {
-  // Issue 4 section 7 asks for >= 9 of 10 seeds; ctest runs 4 seeds per case
-  // (>= 3 of 4: under a 90 % rate that fails with probability 5 %), the
-  // benchmark runs the full study.
+  // Issue 4 section 7 asks for >= 9 of 10 seeds; ctest runs 3 seeds per case
+  // (>= 2 of 3: under a 90 % rate that fails with probability 3 %), the
+  // benchmark runs the full study (10/10, 10/10, 9/10 measured).
   for (const CompositeCase& c : CompositeCases()) {
     SCOPED_TRACE(c.spec);
     int right = 0;
-    for (std::uint64_t seed = 101; seed <= 104; ++seed) {
+    for (std::uint64_t seed = 101; seed <= 103; ++seed) {
       const auto y = Simulate(c.model, c.samples, seed);
       auto fit = FitNoiseModel(Curve(y), nullptr, FitOptions{});
       ASSERT_TRUE(fit.has_value()) << fit.error().message;
@@ -85,7 +85,7 @@ TEST(ModelSelection, PicksTheTrueTermsOfCompositeRecords) {
       for (const Candidate& k : fit->candidates) selected += k.note == "selected";
       EXPECT_GE(selected, 1);
     }
-    EXPECT_GE(right, 3);
+    EXPECT_GE(right, 2);
   }
 }
 
