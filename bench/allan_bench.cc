@@ -46,9 +46,11 @@ SampleBuffer& Workspace() {
   return workspace;
 }
 
-void RunCurve(benchmark::State& state, TauGridKind grid, bool intervals, bool warm) {
+void RunCurve(benchmark::State& state, TauGridKind grid, bool intervals, bool warm,
+              AllanStatistic statistic = AllanStatistic::kOverlapping) {
   const SampleBuffer& y = WhiteSamples();
   AllanOptions options;
+  options.statistic = statistic;
   options.grid = grid;
   options.taus_per_decade = 10;
   options.compute_intervals = intervals;
@@ -70,6 +72,12 @@ void BM_OadevOctaveWithIntervalsColdWorkspace(benchmark::State& s) { RunCurve(s,
 void BM_OadevOctaveDeviationOnly(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, false, true); }
 void BM_OadevTenPerDecadeWithIntervals(benchmark::State& s) { RunCurve(s, TauGridKind::kPerDecade, true, true); }
 
+// The other members, octave taus with intervals (3 repetitions: they are slower).
+void BM_AdevOctave(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kNonOverlapping); }
+void BM_MdevOctave(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kModified); }
+void BM_OhdevOctave(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kOverlappingHadamard); }
+void BM_TotdevOctave(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kTotal); }
+
 void BM_PhaseIntegration(benchmark::State& state) {
   const SampleBuffer& y = WhiteSamples();
   Workspace().Resize(kSamples + 1);
@@ -83,6 +91,12 @@ SN_ALLAN_BENCH(BM_OadevOctaveDeviationOnly);
 SN_ALLAN_BENCH(BM_OadevOctaveWithIntervals);
 SN_ALLAN_BENCH(BM_OadevOctaveWithIntervalsColdWorkspace);
 SN_ALLAN_BENCH(BM_OadevTenPerDecadeWithIntervals);
+#define SN_ALLAN_BENCH3(fn) \
+  BENCHMARK(fn)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)
+SN_ALLAN_BENCH3(BM_AdevOctave);
+SN_ALLAN_BENCH3(BM_MdevOctave);
+SN_ALLAN_BENCH3(BM_OhdevOctave);
+SN_ALLAN_BENCH3(BM_TotdevOctave);
 
 }  // namespace
 }  // namespace sn
