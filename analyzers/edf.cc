@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "lib/power_law_edf.h"
+
 namespace sn {
 namespace {
 
@@ -203,27 +205,22 @@ Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase, 
 }
 
 Expected<double> SimpleOverlappingAllanEdf(int alpha, long long m, long long n_phase) {
-  const double n = static_cast<double>(n_phase);
-  const double md = static_cast<double>(m);
+  // One definition of the table for every layer (lib/power_law_edf.h, n rate
+  // samples); flicker PM, which the fitters do not use, is computed here.
+  const long long n_rate = n_phase - 1;
   double edf = 0.0;
   switch (alpha) {
-    case 2: edf = (n + 1.0) * (n - 2.0 * md) / (2.0 * (n - md)); break;
-    case 1:
+    case 2: edf = WhitePmEdf(n_rate, m); break;
+    case 1: {
+      const double n = static_cast<double>(n_phase);
+      const double md = static_cast<double>(m);
       edf = std::exp(std::sqrt(std::log((n - 1.0) / (2.0 * md)) *
                                std::log((2.0 * md + 1.0) * (n - 1.0) / 4.0)));
       break;
-    case 0:
-      edf = (3.0 * (n - 1.0) / (2.0 * md) - 2.0 * (n - 2.0) / n) * 4.0 * md * md /
-            (4.0 * md * md + 5.0);
-      break;
-    case -1:
-      edf = m == 1 ? 2.0 * (n - 2.0) * (n - 2.0) / (2.3 * n - 4.9)
-                   : 5.0 * n * n / (4.0 * md * (n + 3.0 * md));
-      break;
-    case -2:
-      edf = (n - 2.0) / md * ((n - 1.0) * (n - 1.0) - 3.0 * md * (n - 1.0) + 4.0 * md * md) /
-            ((n - 3.0) * (n - 3.0));
-      break;
+    }
+    case 0: edf = WhiteFmEdf(n_rate, m); break;
+    case -1: edf = FlickerFmEdf(n_rate, m); break;
+    case -2: edf = RandomWalkFmEdf(n_rate, m); break;
     default:
       return UsageError("simple OAVAR EDF: alpha = " + std::to_string(alpha) +
                         "; required -2 <= alpha <= 2");
