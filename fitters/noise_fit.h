@@ -4,10 +4,13 @@
 // IEEE-952 read-off figures, the PSD fit with its agreement, and an optional
 // parametric bootstrap.
 //
-// Model selection (`--model auto`, FitOptions::auto_select): greedy forward
-// selection over the terms {quantization, white, bias_instability, gm (up to
-// max_gauss_markov), random_walk, rate_ramp} starting from the empty model, each
-// step adding the term that lowers the criterion most, then one backward sweep
+// Model selection (`--model auto`, FitOptions::auto_select): a beam search
+// over the terms {quantization, white, bias_instability, gm (up to
+// max_gauss_markov), random_walk, rate_ramp}: level k adds one term to each of
+// the 3 best specs of level k-1 (a single greedy path gets stuck when a cheaper
+// proxy wins early, e.g. bias instability standing in for a GM hump plus a
+// random-walk rise), levels continue while the best criterion improves (and
+// always up to three terms), then one backward sweep
 // removing terms whose removal lowers it. The criterion is Schwarz's BIC on the
 // weighted objective: the GMWM-style chi-square of the Allan fit with the full
 // weighting matrix (noise-models.md section 3) plus ln det of that model-based
@@ -20,7 +23,10 @@
 // 1e6-1e8 samples the chi-square resolves tiny systematic misfits of any
 // closed-form model (EDF and correlation approximations, a synthesised 1/f
 // floor), and a penalty that does not grow with n then adds spurious terms.
-// GMWM's WVIC plays the same role. A candidate is rejected ("not clean") when a
+// GMWM's WVIC plays the same role. (Measured on the composite cases of
+// bench/fit_bench.cc, 10 seeds: ln(octaves) picked a spurious ramp/quantization
+// in 2/10 and 1/10 records; ln(n) picks the true terms 10/10, 10/10, 9/10.)
+// A candidate is rejected ("not clean") when a
 // parameter ends at its lower bound (the term is not supported; the candidate is
 // then refitted without those terms, "pruned"), a GM has T at a bound (white- or
 // random-walk-like: the white / random_walk terms describe it with fewer
