@@ -20,7 +20,7 @@ Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double
   if (!curves) return std::unexpected(curves.error());
   out.allan = std::move(*curves);
   for (const AllanSummary& s : summaries)
-    if (!s.clip_message.empty()) out.warnings.push_back(s.clip_message);
+    if (!s.clip_message.empty()) out.notes.push_back(s.clip_message);
 
   auto psd = ComputeWelchPsd(samples, sample_rate_hz, options.welch);
   if (!psd) return std::unexpected(psd.error());

@@ -31,7 +31,10 @@ struct ChannelAnalysis {
   std::vector<AllanCurve> allan;  ///< one per requested statistic, allan[0] = OADEV when requested first
   PsdEstimate psd;
   std::vector<SpectralLine> lines;
-  std::vector<std::string> warnings;  ///< e.g. taus clipped
+  std::vector<std::string> warnings;  ///< what the user should act on
+  /// What the analysers did by design, e.g. the generated tau grid stopping at
+  /// the statistic's largest tau (not a warning: nothing was asked for and lost).
+  std::vector<std::string> notes;
   double seconds = 0.0;               ///< wall time of the analysis
 };
 

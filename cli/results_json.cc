@@ -155,6 +155,7 @@ nlohmann::json ChannelAnalysisToJson(const ChannelAnalysis& a) {
     lines.push_back({{"freq_hz", l.freq_hz}, {"amplitude", l.amplitude}, {"snr_db", l.snr_db}});
   out["fft_lines"] = lines;
   out["warnings"] = a.warnings;
+  out["notes"] = a.notes;
   return out;
 }
 
