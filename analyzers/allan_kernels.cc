@@ -183,64 +183,88 @@ double NonOverlapping(const double* x, long long n_pts, long long m) {
   return static_cast<double>(total / (2.0L * mm * mm * count));
 }
 
-// [1] eq. (14): MVAR = sum_j (sum_{i=j}^{j+m-1} d_i)^2 / (2 m^4 tau0^2 (N - 3m + 1)),
-// d_i = x[i+2m] - 2x[i+m] + x[i]. The inner sums slide: s_{j+1} = s_j + d_{j+m} - d_j.
-// A double running sum rounds once per step, unbiased, so after k steps its
-// error is ~eps |s| sqrt(k): 3e-12 relative after 10^9 steps (allan_precision_test
-// checks MDEV against a long double evaluation). kChains independent chains,
-// each started from a direct long double sum, keep the additions in flight
-// (the single chain is latency bound); each chain's squares go to blocks of
-// kBlock terms summed in long double.
-SN_HOT_LOOP double Modified(const double* x, long long n_pts, long long m) {
+// out[t] = x[j+3m] - 3x[j+2m] + 3x[j+m] - x[j] for j = begin + t, t < end - begin.
+SN_HOT_LOOP void ThirdDifferences(const double* x, long long begin, long long end, long long m,
+                                  double* out) {
+  const double* x1 = x + m;
+  const double* x2 = x + 2 * m;
+  const double* x3 = x + 3 * m;
+#pragma omp simd
+  for (long long j = begin; j < end; ++j) out[j - begin] = x3[j] - 3.0 * x2[j] + 3.0 * x1[j] - x[j];
+}
+
+// Sum of v[0..n) with four independent 4-wide accumulators (not latency bound).
+using Double4UnalignedSum = double __attribute__((vector_size(32), aligned(8), may_alias));
+SN_HOT_LOOP double Sum(const double* v, long long n) {
+  Double4 a0 = {0.0, 0.0, 0.0, 0.0};
+  Double4 a1 = a0;
+  Double4 a2 = a0;
+  Double4 a3 = a0;
+  long long i = 0;
+  for (; i + 16 <= n; i += 16) {
+    a0 += *reinterpret_cast<const Double4UnalignedSum*>(v + i);
+    a1 += *reinterpret_cast<const Double4UnalignedSum*>(v + i + 4);
+    a2 += *reinterpret_cast<const Double4UnalignedSum*>(v + i + 8);
+    a3 += *reinterpret_cast<const Double4UnalignedSum*>(v + i + 12);
+  }
+  const Double4 a = (a0 + a1) + (a2 + a3);
+  double s = (a[0] + a[1]) + (a[2] + a[3]);
+  for (; i < n; ++i) s += v[i];
+  return s;
+}
+
+// [1] eq. (14): MVAR = sum_j s_j^2 / (2 m^4 tau0^2 (N - 3m + 1)), with the inner
+// sums s_j = sum_{i=j}^{j+m-1} (x[i+2m] - 2x[i+m] + x[i]). They slide by the third
+// difference: s_{j+1} = s_j + e_j, e_j = x[j+3m] - 3x[j+2m] + 3x[j+m] - x[j].
+// Per block of kBlock values of j, e goes (SIMD) into a block buffer reused
+// across blocks, the block is split into kParts parts whose start values come
+// from SIMD part sums, and the parts' running sums advance as kParts
+// independent chains (one running sum would be bound by the addition latency).
+// The running sum is a double rounded once per step, unbiased, so after k steps
+// its error is ~eps |s| sqrt(k): 3e-12 relative at 10^9 steps
+// (allan_precision_test checks MDEV against a long double evaluation).
+double Modified(const double* x, long long n_pts, long long m) {
   const long long count = n_pts - 3 * m + 1;
   if (count < 1) return kNaN;
-  auto d = [x, m](long long i) { return x[i + 2 * m] - 2.0 * x[i + m] + x[i]; };
-  constexpr int kChains = 8;
-  const long long chunk = (count + kChains - 1) / kChains;
-  double inner[kChains];
-  double partial[kChains];
-  long double total[kChains];
-  long long start[kChains];
-  long long len[kChains];
-  for (int c = 0; c < kChains; ++c) {
-    start[c] = std::min(count, c * chunk);
-    len[c] = std::min(count, start[c] + chunk) - start[c];
-    long double direct = 0.0L;
-    if (len[c] > 0) {
-      for (long long i = start[c]; i < start[c] + m; ++i) direct += d(i);
-    }
-    inner[c] = static_cast<double>(direct);
-    partial[c] = 0.0;
-    total[c] = 0.0L;
-  }
-  // Every chain runs at least `common` steps that all have a successor; the
-  // last step of each chain (whose successor may lie past the record) is guarded.
-  const long long common = std::max<long long>(0, len[kChains - 1] - 1);
-  for (long long t0 = 0; t0 < common; t0 += kBlock) {
-    const long long t1 = std::min(common, t0 + kBlock);
-    for (long long t = t0; t < t1; ++t) {
-      for (int c = 0; c < kChains; ++c) {
-        const long long j = start[c] + t;
-        partial[c] += inner[c] * inner[c];
-        inner[c] += d(j + m) - d(j);
+  constexpr int kParts = 8;
+  constexpr long long kPart = kBlock / kParts;
+  static_assert(kBlock % kParts == 0);
+  std::vector<double> e(static_cast<std::size_t>(kBlock), 0.0);
+  long double first = 0.0L;
+  for (long long i = 0; i < m; ++i) first += x[i + 2 * m] - 2.0 * x[i + m] + x[i];
+  double inner = static_cast<double>(first);  // s_b at the start of each block
+  long double total = 0.0L;
+  for (long long b = 0; b < count; b += kBlock) {
+    const long long len = std::min(kBlock, count - b);
+    // e_j for j = b .. b+len-1, except for the last s (j = count - 1), which has no
+    // successor (its e would read past the record); e[len-1] then stays stale and unused.
+    const long long steps = (b + len == count) ? len - 1 : len;
+    ThirdDifferences(x, b, b + steps, m, e.data());
+    double block = 0.0;
+    if (len == kBlock) {
+      double start[kParts];
+      double acc[kParts];
+      start[0] = inner;
+      for (int p = 0; p + 1 < kParts; ++p) start[p + 1] = start[p] + Sum(e.data() + p * kPart, kPart);
+      for (int p = 0; p < kParts; ++p) acc[p] = 0.0;
+      for (long long t = 0; t < kPart; ++t) {
+        for (int p = 0; p < kParts; ++p) {
+          acc[p] += start[p] * start[p];
+          start[p] += e[p * kPart + t];
+        }
+      }
+      for (int p = 0; p < kParts; ++p) block += acc[p];
+      inner = start[kParts - 1];  // s_{b + kBlock}
+    } else {
+      for (long long t = 0; t < len; ++t) {
+        block += inner * inner;
+        if (t < steps) inner += e[t];
       }
     }
-    for (int c = 0; c < kChains; ++c) {
-      total[c] += partial[c];
-      partial[c] = 0.0;
-    }
+    total += block;
   }
-  for (int c = 0; c < kChains; ++c) {
-    for (long long t = common; t < len[c]; ++t) {
-      const long long j = start[c] + t;
-      total[c] += static_cast<long double>(inner[c]) * inner[c];
-      if (t + 1 < len[c]) inner[c] += d(j + m) - d(j);
-    }
-  }
-  long double sum = 0.0L;
-  for (int c = 0; c < kChains; ++c) sum += total[c];
   const long double mm = static_cast<long double>(m);
-  return static_cast<double>(sum / (2.0L * mm * mm * mm * mm * count));
+  return static_cast<double>(total / (2.0L * mm * mm * mm * mm * count));
 }
 
 // [1] eq. (25) with sec. 5.2.11: TOTVAR = sum_{i=2}^{N-1} (x*_{i-m} - 2x_i + x*_{i+m})^2

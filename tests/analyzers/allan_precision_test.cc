@@ -180,5 +180,27 @@ TEST(AllanKernels, FactorGroupsAgreeWithSingleFactorWalks) {
   }
 }
 
+TEST(AllanKernels, ModifiedBlocksAgreeWithTheDefinitionAtEveryBoundary) {
+  // MDEV runs in blocks of 16384 inner sums; records whose number of sums is
+  // just below, at and just above a multiple of the block must all match the
+  // long double evaluation of the definition (1e-12: the sums of ~4e4 squares).
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const long long m = 5;
+  for (long long sums : {32767LL, 32768LL, 32769LL, 16384LL, 100LL}) {
+    std::vector<double> y(static_cast<std::size_t>(sums + 3 * m - 2));  // N - 3m + 1 = sums
+    for (double& v : y) v = normal(rng);
+    AllanOptions options;
+    options.statistic = AllanStatistic::kModified;
+    options.averaging_factors = {m};
+    options.compute_intervals = false;
+    auto curve = ComputeAllanCurve(y, 1.0, options);
+    ASSERT_TRUE(curve.has_value());
+    ASSERT_EQ(curve->term_count[0], sums);
+    const double ref = static_cast<double>(BruteForceModifiedAllanVariance(y, m));
+    EXPECT_NEAR(curve->deviation[0] * curve->deviation[0] / ref, 1.0, 1e-12) << sums;
+  }
+}
+
 }  // namespace
 }  // namespace sn
