@@ -15,6 +15,12 @@ Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double
   for (double v : samples) sum += v;
   out.mean = static_cast<double>(sum / static_cast<long double>(samples.size()));
 
+  // Every m costs a full pass: on a long record `all` would run for hours, not a result anyone waits for.
+  constexpr long long kMaxSamplesForAllTaus = 1'000'000;
+  if (options.allan.grid == TauGridKind::kAll && out.samples > kMaxSamplesForAllTaus)
+    return InputError("--taus all on " + std::to_string(out.samples) + " samples needs one pass per tau (" +
+                      std::to_string(out.samples / 4) + " passes); use --taus K (K per decade) or octave, or at most " +
+                      std::to_string(kMaxSamplesForAllTaus) + " samples");
   std::vector<AllanSummary> summaries;
   auto curves = ComputeAllanCurves(samples, sample_rate_hz, options.statistics, options.allan, &summaries, &workspace);
   if (!curves) return std::unexpected(curves.error());
