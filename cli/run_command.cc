@@ -2,7 +2,8 @@
 // sensornoise run --demo -o OUTDIR
 //
 // The whole job in one command (cli/pipeline.h). --demo first simulates the
-// seed paper's Table 1 sensor (2e5 s at 100 Hz) into OUTDIR.
+// seed paper's Table 1 sensor (2e5 s at 100 Hz) into OUTDIR and fits the
+// paper's model (white + gm) unless --model says otherwise.
 #include <chrono>
 #include <filesystem>
 
@@ -17,6 +18,7 @@ struct RunOptions {
   bool demo = false;
   bool force = false;
   bool keep_recording = false;
+  bool model_given = false;  ///< --model on the command line
   double demo_duration_s = 200000.0;
   std::uint64_t seed = 1;
 };
@@ -44,6 +46,10 @@ Status Run(RunOptions o, const CommonFlags& common, const std::string& command_l
     if (std::system(cmd.c_str()) != 0) return InputError(demo_recording + ": the demo simulation failed");
     p.extra_timings_s.emplace_back("demo_simulation", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
     p.recording = demo_recording;
+    // The paper's model structure (wide-band noise + one first-order GM) unless the
+    // user asks otherwise: on 20 correlation times the automatic selection prefers
+    // the random-walk approximation of the GM by BIC (both pass validation).
+    if (!o.model_given) p.fit.model = "white+gm";
   }
   Status status = RunPipeline(p);
   if (o.demo && !o.keep_recording) fs::remove(demo_recording, ec);
@@ -68,7 +74,10 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   options->pipeline.recording_flags.Add(*app);
   options->pipeline.analysis.Add(*app);
   options->pipeline.fit.Add(*app);
-  commands.push_back({app, [options, &common] { return Run(*options, common, CommandLine()); }});
+  commands.push_back({app, [options, &common, app] {
+                        options->model_given = app->get_option("--model")->count() > 0;
+                        return Run(*options, common, CommandLine());
+                      }});
 }
 
 }  // namespace sn::cli
