@@ -21,8 +21,13 @@
 //     100  + likelihood     0.0013          0.15            0.37
 //     300  Allan fit        0.00065         0.063 (0.087)   0.13 (0.19)  1.14, 1.20
 //   (N at 20 T is at the efficient limit 1.96/sqrt(2n) = 0.0031 for n = 2e5.)
-//   Model selection, 10 seeds each: white+gm+random_walk 10/10, white+gm+gm 10/10,
-//   quantization+white+bias_instability 9/10.
+//   Model selection, true terms picked (10 seeds; Table 1 x axis at L = 20 T: 5 seeds):
+//     penalty        white+gm+rw  white+gm+gm  quant+white+BI  table1-x
+//     ln n (default) 10/10        10/10        9/10            0/5 (picks white+random_walk)
+//     ln(n)/2         9/10        10/10        9/10            2/5
+//     ln(octaves)     7/10         8/10        8/10            4/5
+//   Bootstrap B = 100 on 1e7 samples: 0.85 s CPU per replicate (simulation 0.40 s,
+//   OADEV of 22 taus 0.40 s, refit 0.01 s): ~85 s on one core, ~45 s with 2 threads.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -221,18 +226,29 @@ void BM_SelectionComposite(benchmark::State& state) {
   c.white = Parameter{1e-3};
   c.bias_instability = Parameter{1.5e-4};
   cases.push_back({"quantization+white+bias_instability", c, 1000000});
+  NoiseModel d;  // Table 1 x axis (seed paper), L = 20 T
+  d.white = Parameter{0.01};
+  d.gauss_markov.push_back({Parameter{0.1}, Parameter{1.0e4}, true});
+  cases.push_back({"white+gm", d, 20000000});
   const Case& k = cases[static_cast<std::size_t>(state.range(0))];
-  int right = 0, seeds = 10;
+  FitOptions options;
+  options.penalty = static_cast<SelectionPenalty>(state.range(1));
+  int right = 0, seeds = k.samples > 5000000 ? 5 : 10;
   for (auto _ : state)
     for (int seed = 1; seed <= seeds; ++seed) {
       const auto y = Simulate(k.model, k.samples, 500 + seed);
-      auto fit = FitNoiseModel(Curve(y, false), nullptr, FitOptions{});
+      auto fit = FitNoiseModel(Curve(y, false), nullptr, options);
       right += fit && fit->spec.ToString() == k.spec;
     }
   state.SetLabel(k.spec);
-  state.counters["right_of_10"] = right;
+  state.counters["right"] = right;
+  state.counters["seeds"] = seeds;
 }
-BENCHMARK(BM_SelectionComposite)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+// Args: case, SelectionPenalty (0 ln n, 1 ln(n)/2, 2 ln octaves).
+BENCHMARK(BM_SelectionComposite)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1, 2}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace sn

@@ -22,9 +22,10 @@ AllanFitOptions SpecOptions(const FitOptions& o) {
 
 // BIC_w (see noise_fit.h); `samples` is the record's sample count.
 double Criterion(const SpecFit& fit, const FitOptions& options, long long samples) {
-  const double n = options.penalty == SelectionPenalty::kLogSamples ? static_cast<double>(samples)
-                                                                     : fit.effective_points;
-  return fit.objective + fit.log_det + fit.spec.ParameterCount() * std::log(std::max(2.0, n));
+  double per_parameter = std::log(std::max(2.0, static_cast<double>(samples)));
+  if (options.penalty == SelectionPenalty::kHalfLogSamples) per_parameter *= 0.5;
+  if (options.penalty == SelectionPenalty::kLogOctaves) per_parameter = std::log(std::max(2.0, fit.effective_points));
+  return fit.objective + fit.log_det + fit.spec.ParameterCount() * per_parameter;
 }
 
 // Why a fit cannot be a selection winner; empty when clean.

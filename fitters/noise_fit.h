@@ -23,9 +23,16 @@
 // 1e6-1e8 samples the chi-square resolves tiny systematic misfits of any
 // closed-form model (EDF and correlation approximations, a synthesised 1/f
 // floor), and a penalty that does not grow with n then adds spurious terms.
-// GMWM's WVIC plays the same role. (Measured on the composite cases of
-// bench/fit_bench.cc, 10 seeds: ln(octaves) picked a spurious ramp/quantization
-// in 2/10 and 1/10 records; ln(n) picks the true terms 10/10, 10/10, 9/10.)
+// GMWM's WVIC plays the same role. Measured (bench/fit_bench.cc,
+// BM_SelectionComposite; true terms picked, 10 seeds per composite case):
+//   penalty        white+gm+rw  white+gm+gm  quant+white+BI  Table 1 x at L=20T (5 seeds)
+//   ln n           10/10        10/10        9/10            0/5 (white+random_walk)
+//   ln(n)/2         9/10        10/10        9/10            2/5
+//   ln(octaves)     7/10         8/10        8/10            4/5
+// ln n is the default. Its price: a GM observed over only ~20 T whose hump
+// barely shows (Table 1 at L = 20 T) is summarised as a random walk (K equal to
+// the GM's K_eq); white+gm is then the listed runner-up (typically within a few
+// units of the criterion), and a spec given by the user is fitted as asked.
 // A candidate is rejected ("not clean") when a
 // parameter ends at its lower bound (the term is not supported; the candidate is
 // then refitted without those terms, "pruned"), a GM has T at a bound (white- or
@@ -58,8 +65,9 @@ namespace sn {
 
 /// The BIC's sample size n in k ln(n).
 enum class SelectionPenalty {
-  kLogSamples,  ///< n = the record's sample count (default; see the file comment)
-  kLogOctaves,  ///< n = octaves the curve covers (lighter; adds spurious terms on long records)
+  kLogSamples,      ///< n = the record's sample count (see the file comment)
+  kHalfLogSamples,  ///< (1/2) ln(n) per parameter
+  kLogOctaves,      ///< n = octaves the curve covers (lighter; adds spurious terms on long records)
 };
 
 struct FitOptions {
