@@ -27,7 +27,8 @@
 //     ln(n)/2         9/10        10/10        9/10            2/5
 //     ln(octaves)     7/10         8/10        8/10            4/5
 //   Bootstrap B = 100 on 1e7 samples: 0.85 s CPU per replicate (simulation 0.40 s,
-//   OADEV of 22 taus 0.40 s, refit 0.01 s): ~85 s on one core, ~45 s with 2 threads.
+//   OADEV of 22 taus 0.40 s, refit 0.01 s): ~85 s on one core; with 2 threads
+//   94 s wall measured at load average 4-5 on the 2 shared cores (~45 s expected idle).
 #include <algorithm>
 #include <cmath>
 #include <string>
