@@ -28,6 +28,7 @@ struct SimulateOptions {
   std::string output;
   bool force = false;
   int jobs = 0;
+  bool no_truth = false;  ///< skip /truth (halves the bytes written)
 };
 
 struct SignalGroup {
@@ -91,6 +92,7 @@ Status Run(const SimulateOptions& o, const CommonFlags& common) {
     auto id = writer->AddSignal("/" + g.name, samples, g.axes, g.units);
     if (!id) return std::unexpected(id.error());
     data_ids.push_back(*id);
+    if (o.no_truth) continue;
     auto tid = writer->AddSignal("/truth/" + g.name + "_bias", samples, g.axes, g.units);
     if (!tid) return std::unexpected(tid.error());
     truth_ids.push_back(*tid);
@@ -98,7 +100,8 @@ Status Run(const SimulateOptions& o, const CommonFlags& common) {
   if (auto ok = writer->SetAttribute("/", "sample_rate_hz", rate); !ok) return ok;
   if (auto ok = writer->SetAttribute("/", "generator", std::string("sensornoise ") + Version() + " simulate"); !ok) return ok;
   if (auto ok = writer->SetAttribute("/", "seed", static_cast<double>(o.seed)); !ok) return ok;
-  if (auto ok = writer->SetAttribute("/truth", "model", ModelFileToJson(*model).dump()); !ok) return ok;
+  if (!o.no_truth)
+    if (auto ok = writer->SetAttribute("/truth", "model", ModelFileToJson(*model).dump()); !ok) return ok;
 
   constexpr long long kChunk = 1 << 18;
   const std::size_t n_channels = model->channels.size();
@@ -110,12 +113,13 @@ Status Run(const SimulateOptions& o, const CommonFlags& common) {
   for (long long start = 0; start < samples; start += kChunk) {
     const auto count = static_cast<std::size_t>(std::min(kChunk, samples - start));
     ParallelFor(n_channels, jobs, [&](std::size_t c) {
-      simulators[c].Generate(std::span<double>(data[c].data(), count), std::span<double>(truth[c].data(), count));
+      simulators[c].Generate(std::span<double>(data[c].data(), count),
+                             o.no_truth ? std::span<double>() : std::span<double>(truth[c].data(), count));
     });
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const std::size_t k = groups[g].channels.size();
       rows.resize(count * k);
-      for (int pass = 0; pass < 2; ++pass) {
+      for (int pass = 0; pass < (o.no_truth ? 1 : 2); ++pass) {
         const auto& source = pass == 0 ? data : truth;
         for (std::size_t a = 0; a < k; ++a) {
           const double* src = source[groups[g].channels[a]].data();
@@ -143,6 +147,7 @@ void RegisterSimulateCommand(CLI::App& root, std::vector<Command>& commands, con
   app->add_option("-o,--output", options->output, "output recording (.h5)")->required();
   app->add_flag("--force", options->force, "replace an existing output file");
   app->add_option("--jobs", options->jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app->add_flag("--no-truth", options->no_truth, "do not write /truth (the simulated bias variation and model)");
   commands.push_back({app, [options, &common] { return Run(*options, common); }});
 }
 
