@@ -110,6 +110,11 @@ Status RunPipeline(const PipelineOptions& o) {
         const PsdEstimate* psd = analysis->psd.binned_freq_hz.empty() ? nullptr : &analysis->psd;
         auto fit = FitNoiseModel(analysis->allan[0], psd, *fit_options);
         if (!fit) return std::unexpected(fit.error().WithContext(where));
+        if (o.fit.refine) {
+          Progress::Note(!o.quiet, "run " + name + ": likelihood refinement");
+          auto refined = ApplyLikelihoodRefinement(buffers.samples.span(), ref.signal->sample_rate_hz, *fit);
+          if (!refined) return std::unexpected(refined.error().WithContext(where));
+        }
         out.seconds_fit = Since(t);
         NoiseModel model = fit->model;
         model.bias = Parameter{analysis->mean};
