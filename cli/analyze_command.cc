@@ -31,15 +31,7 @@ Status Run(const AnalyzeOptions& o, const CommonFlags& common) {
   auto rec = InspectRecording(o.input, o.recording.ToOptions());
   if (!rec) return std::unexpected(rec.error());
   const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
-  auto results = ForEachChannel<ChannelAnalysis>(
-      *rec, jobs, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
-        Progress::Note(!common.quiet, "analyze " + ref.name());
-        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *analysis_options, buffers.scratch);
-        if (!a) return std::unexpected(a.error().WithContext(o.input + ": " + ref.name()));
-        a->name = ref.name();
-        a->units = ref.signal->units;
-        return a;
-      });
+  auto results = AnalyzeRecording(*rec, *analysis_options, jobs, common.quiet);
   if (!results) return std::unexpected(results.error());
   nlohmann::json out = ResultsSkeleton(*rec);
   for (const ChannelAnalysis& a : *results) {

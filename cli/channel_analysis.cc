@@ -3,6 +3,9 @@
 #include <chrono>
 #include <numeric>
 
+#include "cli/channel_runner.h"
+#include "cli/progress.h"
+
 namespace sn::cli {
 
 Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double sample_rate_hz,
@@ -41,6 +44,19 @@ Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
+}
+
+Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& recording, const AnalysisOptions& options,
+                                                        int jobs, bool quiet) {
+  return ForEachChannel<ChannelAnalysis>(
+      recording, jobs, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
+        Progress::Note(!quiet, "analyze " + ref.name());
+        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, options, buffers.scratch);
+        if (!a) return std::unexpected(a.error().WithContext(recording.path + ": " + ref.name()));
+        a->name = ref.name();
+        a->units = ref.signal->units;
+        return a;
+      });
 }
 
 }  // namespace sn::cli

@@ -10,6 +10,7 @@
 #include "analyzers/welch_psd.h"
 #include "lib/allan_curve.h"
 #include "lib/psd_estimate.h"
+#include "lib/recording.h"
 #include "lib/sample_buffer.h"
 
 namespace sn::cli {
@@ -41,5 +42,10 @@ struct ChannelAnalysis {
 /// Runs the analysers on `samples`. The buffer `workspace` is reused across calls.
 Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double sample_rate_hz,
                                          const AnalysisOptions& options, SampleBuffer& workspace);
+
+/// Every channel of a recording, read once each, `jobs` at a time; progress
+/// notes unless `quiet`. Errors name the file and the channel.
+Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& recording, const AnalysisOptions& options,
+                                                        int jobs, bool quiet);
 
 }  // namespace sn::cli

@@ -57,16 +57,7 @@ Expected<std::vector<ChannelAnalysis>> LoadAnalyses(const FitCommandOptions& o, 
   doc.recording_path = rec->path;
   doc.sample_rate_hz = rec->signals[0].sample_rate_hz;
   doc.samples = rec->signals[0].samples;
-  return ForEachChannel<ChannelAnalysis>(
-      *rec, o.jobs > 0 ? o.jobs : DefaultJobs(),
-      [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
-        Progress::Note(!common.quiet, "analyze " + ref.name());
-        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *options, buffers.scratch);
-        if (!a) return std::unexpected(a.error().WithContext(o.input + ": " + ref.name()));
-        a->name = ref.name();
-        a->units = ref.signal->units;
-        return a;
-      });
+  return AnalyzeRecording(*rec, *options, o.jobs > 0 ? o.jobs : DefaultJobs(), common.quiet);
 }
 
 Status Run(const FitCommandOptions& o, const CommonFlags& common) {
