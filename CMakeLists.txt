@@ -27,6 +27,11 @@ target_compile_options(sn_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
 
 if(SN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Eigen chooses its aligned allocator by __SANITIZE_ADDRESS__: our instrumented code
+  # would free with the hand-made aligned free what Ceres' uninstrumented shared
+  # library allocated with plain malloc (or the reverse), an ODR mismatch ASan reports
+  # as a heap-buffer-overflow. glibc malloc is 16-byte aligned, all Eigen needs here.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
