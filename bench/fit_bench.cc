@@ -136,9 +136,10 @@ BENCHMARK(BM_Bootstrap)->Args({100, 1})->Args({100, 2})->Iterations(1)->Unit(ben
 
 void BM_AccuracyGmWhite(benchmark::State& state) {
   const double t_c = 100.0, ratio = static_cast<double>(state.range(0));
-  const int seeds = 50;
+  const int seeds = state.range(3) > 0 ? static_cast<int>(state.range(3)) : 50;
   const long long n = static_cast<long long>(ratio * t_c * kRate);
-  std::vector<double> en, es, et, ml_n, ml_s, ml_t, se_s, se_t;
+  std::vector<double> en, es, et, ml_n, ml_s, ml_t, se_s, se_t, full_s, full_t, ml_se_s, ml_se_t;
+  double block = 0.0;
   int unusable = 0;
   for (auto _ : state) {
     for (int seed = 1; seed <= seeds; ++seed) {
@@ -158,11 +159,22 @@ void BM_AccuracyGmWhite(benchmark::State& state) {
       se_s.push_back(g.sigma.stderr_ / kSigma);
       se_t.push_back(g.correlation_time_s.stderr_ / t_c);
       if (ratio < 100.0 || state.range(2) == 1) {
-        auto ml = RefineByLikelihood(y, kRate, fit->model);
+        auto ml = RefineByLikelihood(y, kRate, fit->model);  // block means (the default)
         if (ml) {
+          block = static_cast<double>(ml->block_size);
           ml_n.push_back(ml->model.white->value / kN - 1.0);
           ml_s.push_back(ml->model.gauss_markov[0].sigma.value / kSigma - 1.0);
           ml_t.push_back(ml->model.gauss_markov[0].correlation_time_s.value / t_c - 1.0);
+          ml_se_s.push_back(ml->model.gauss_markov[0].sigma.stderr_ / kSigma);
+          ml_se_t.push_back(ml->model.gauss_markov[0].correlation_time_s.stderr_ / t_c);
+        }
+        LikelihoodFitOptions every_sample;
+        every_sample.block_size = 1;
+        auto full = seeds <= 50 ? RefineByLikelihood(y, kRate, fit->model, every_sample)
+                                : Expected<LikelihoodFit>(UsageError("skipped: many seeds"));
+        if (full) {
+          full_s.push_back(full->model.gauss_markov[0].sigma.value / kSigma - 1.0);
+          full_t.push_back(full->model.gauss_markov[0].correlation_time_s.value / t_c - 1.0);
         }
       }
     }
@@ -193,15 +205,26 @@ void BM_AccuracyGmWhite(benchmark::State& state) {
     state.counters["ml_sigma_q95"] = Quantile95(ml_s);
     state.counters["ml_T_q95"] = Quantile95(ml_t);
     state.counters["ml_T_mean"] = mean(ml_t);
+    state.counters["ml_block"] = block;
+    state.counters["ml_sigma_se_over_sd"] = mean(ml_se_s) / sd(ml_s);
+    state.counters["ml_T_se_over_sd"] = mean(ml_se_t) / sd(ml_t);
+  }
+  if (!full_t.empty()) {
+    state.counters["full_sigma_q95"] = Quantile95(full_s);
+    state.counters["full_T_q95"] = Quantile95(full_t);
+    state.counters["full_T_mean"] = mean(full_t);
   }
 }
-// Args: L/T, full weighting matrix (1) or diagonal (0), likelihood also above 100 T (1).
+// Args: L/T, full weighting matrix (1) or diagonal (0), likelihood also above 100 T (1),
+// seeds (0 = 50; above 50 the every-sample likelihood is skipped).
 BENCHMARK(BM_AccuracyGmWhite)
-    ->Args({20, 1, 0})
-    ->Args({100, 1, 0})
-    ->Args({300, 1, 0})
-    ->Args({100, 0, 0})
-    ->Args({100, 1, 1})
+    ->Args({20, 1, 0, 0})
+    ->Args({100, 1, 0, 0})
+    ->Args({300, 1, 0, 0})
+    ->Args({100, 0, 0, 0})
+    ->Args({100, 1, 1, 0})
+    ->Args({20, 1, 0, 400})
+    ->Args({100, 1, 1, 400})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -8,6 +8,7 @@ add_library(sn_cli_support STATIC
   presets.cc
   analysis_flags.cc
   channel_analysis.cc
+  channel_fit.cc
   results_json.cc
   params_writer.cc
   fit_json.cc

@@ -1,13 +1,14 @@
 // sensornoise fit (REC.h5 | analysis.json) [--model auto|SPEC] -o params.yaml
 //
 // Fits the composite noise model to each channel's Allan curve (and its PSD),
-// writes params.yaml with the model, uncertainties, identifiability, the fit
+// refines short records (< 300 T) by the exact likelihood of the samples, writes params.yaml with the model, uncertainties, identifiability, the fit
 // summary and the Kalman configuration; exit 4 when a fit is not usable (the
 // file still says which and why).
 #include <cstdio>
 
 #include "cli/analysis_flags.h"
 #include "cli/atomic_file.h"
+#include "cli/channel_fit.h"
 #include "cli/channel_runner.h"
 #include "cli/command.h"
 #include "cli/fit_json.h"
@@ -31,24 +32,37 @@ struct FitCommandOptions {
 
 bool IsJson(const std::string& path) { return path.size() >= 5 && path.substr(path.size() - 5) == ".json"; }
 
-Expected<std::vector<ChannelAnalysis>> LoadAnalyses(const FitCommandOptions& o, const CommonFlags& common,
-                                                    ParamsDocument& doc) {
-  if (IsJson(o.input)) {
-    auto j = ReadJsonFile(o.input);
-    if (!j) return std::unexpected(j.error());
-    if (!j->contains("channels") || !(*j)["channels"].is_array() || (*j)["channels"].empty())
-      return InputError(o.input + ": no 'channels' array (expected the output of sensornoise analyze)");
-    std::vector<ChannelAnalysis> out;
-    for (const auto& c : (*j)["channels"]) {
-      auto a = ChannelAnalysisFromJson(c, o.input);
-      if (!a) return std::unexpected(a.error());
-      out.push_back(std::move(*a));
-    }
-    doc.recording_path = j->value("/recording/path"_json_pointer, std::string());
-    doc.sample_rate_hz = out[0].sample_rate_hz;
-    doc.samples = out[0].samples;
-    return out;
+struct FittedChannel {
+  ChannelAnalysis analysis;
+  FitResult fit;
+};
+
+// From analysis.json: the curves only, so no likelihood refinement (noted per channel).
+Expected<std::vector<FittedChannel>> FitAnalysisFile(const FitCommandOptions& o, const FitOptions& fit_options,
+                                                     const CommonFlags& common, ParamsDocument& doc) {
+  auto j = ReadJsonFile(o.input);
+  if (!j) return std::unexpected(j.error());
+  if (!j->contains("channels") || !(*j)["channels"].is_array() || (*j)["channels"].empty())
+    return InputError(o.input + ": no 'channels' array (expected the output of sensornoise analyze)");
+  std::vector<FittedChannel> out;
+  for (const auto& c : (*j)["channels"]) {
+    auto a = ChannelAnalysisFromJson(c, o.input);
+    if (!a) return std::unexpected(a.error());
+    Progress::Note(!common.quiet, "fit " + a->name);
+    auto fit = FitChannel(*a, {}, fit_options, o.fit.refine);
+    if (!fit) return std::unexpected(fit.error().WithContext(o.input + ": " + a->name));
+    out.push_back({std::move(*a), std::move(*fit)});
   }
+  doc.recording_path = j->value("/recording/path"_json_pointer, std::string());
+  doc.sample_rate_hz = out[0].analysis.sample_rate_hz;
+  doc.samples = out[0].analysis.samples;
+  return out;
+}
+
+// From the recording: each channel read once, analysed and fitted while its
+// samples are in memory (the likelihood refinement needs them), `jobs` at a time.
+Expected<std::vector<FittedChannel>> FitRecording(const FitCommandOptions& o, const FitOptions& fit_options,
+                                                  const CommonFlags& common, ParamsDocument& doc) {
   auto options = o.analysis.ToOptions();
   if (!options) return std::unexpected(options.error());
   options->find_lines = false;
@@ -57,7 +71,20 @@ Expected<std::vector<ChannelAnalysis>> LoadAnalyses(const FitCommandOptions& o, 
   doc.recording_path = rec->path;
   doc.sample_rate_hz = rec->signals[0].sample_rate_hz;
   doc.samples = rec->signals[0].samples;
-  return AnalyzeRecording(*rec, *options, o.jobs > 0 ? o.jobs : DefaultJobs(), common.quiet);
+  return ForEachChannel<FittedChannel>(
+      *rec, o.jobs > 0 ? o.jobs : DefaultJobs(),
+      [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<FittedChannel> {
+        const std::string where = rec->path + ": " + ref.name();
+        Progress::Note(!common.quiet, "fit " + ref.name() + ": analyse");
+        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *options, buffers.scratch);
+        if (!a) return std::unexpected(a.error().WithContext(where));
+        a->name = ref.name();
+        a->units = ref.signal->units;
+        Progress::Note(!common.quiet, "fit " + ref.name() + ": fit");
+        auto fit = FitChannel(*a, buffers.samples.span(), fit_options, o.fit.refine);
+        if (!fit) return std::unexpected(fit.error().WithContext(where));
+        return FittedChannel{std::move(*a), std::move(*fit)};
+      });
 }
 
 Status Run(const FitCommandOptions& o, const CommonFlags& common) {
@@ -65,26 +92,25 @@ Status Run(const FitCommandOptions& o, const CommonFlags& common) {
   if (!fit_options) return std::unexpected(fit_options.error());
   if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
   ParamsDocument doc;
-  auto analyses = LoadAnalyses(o, common, doc);
-  if (!analyses) return std::unexpected(analyses.error());
+  auto fitted = IsJson(o.input) ? FitAnalysisFile(o, *fit_options, common, doc)
+                                : FitRecording(o, *fit_options, common, doc);
+  if (!fitted) return std::unexpected(fitted.error());
   std::vector<std::string> unusable;
-  for (const ChannelAnalysis& a : *analyses) {
-    Progress::Note(!common.quiet, "fit " + a.name);
-    const PsdEstimate* psd = a.psd.binned_freq_hz.empty() ? nullptr : &a.psd;
-    auto fit = FitNoiseModel(a.allan[0], psd, *fit_options);
-    if (!fit) return std::unexpected(fit.error().WithContext(o.input + ": " + a.name));
+  for (const FittedChannel& c : *fitted) {
+    const ChannelAnalysis& a = c.analysis;
+    const FitResult& fit = c.fit;
     ParamsChannel pc;
     pc.model.name = a.name;
     pc.model.units = a.units;
-    pc.model.model = fit->model;
+    pc.model.model = fit.model;
     pc.model.model.bias = Parameter{a.mean};
-    const nlohmann::json j = FitResultToJson(*fit, a.mean, a.units);
+    const nlohmann::json j = FitResultToJson(fit, a.mean, a.units);
     pc.extra["fit"] = j["fit"];
     pc.extra["classical"] = j["classical"];
-    for (std::size_t i = 0; i < fit->gauss_markov.size() && i < pc.model.model.gauss_markov.size(); ++i)
+    for (std::size_t i = 0; i < fit.gauss_markov.size() && i < pc.model.model.gauss_markov.size(); ++i)
       pc.model.model.gauss_markov[i].identifiable =
-          !fit->gauss_markov[i].random_walk_like && !fit->gauss_markov[i].white_like;
-    if (!fit->usable) unusable.push_back(a.name + " (" + fit->termination + ": " + fit->message + ")");
+          !fit.gauss_markov[i].random_walk_like && !fit.gauss_markov[i].white_like;
+    if (!fit.usable) unusable.push_back(a.name + " (" + fit.termination + ": " + fit.message + ")");
     doc.channels.push_back(std::move(pc));
   }
   auto yaml = ParamsToYaml(doc);

@@ -14,7 +14,7 @@ struct FitFlags {
   int max_gm = 3;                ///< auto: at most this many GM terms
   int bootstrap = 0;             ///< parametric bootstrap replicates
   std::uint64_t seed = 1;        ///< bootstrap seed
-  bool refine = false;           ///< run: refine white+GM fits of short records by the exact likelihood
+  bool refine = true;            ///< refine white+GM fits of short records by the exact likelihood
   void Add(CLI::App& app) {
     app.add_option("--model", model, "auto, or terms joined by '+': quantization, white, bias_instability, gm, "
                                      "random_walk, rate_ramp (gm repeatable)")->capture_default_str();
@@ -22,8 +22,9 @@ struct FitFlags {
         ->check(CLI::Range(0, 3))->capture_default_str();
     app.add_option("--bootstrap", bootstrap, "parametric bootstrap replicates (0 = off)")->check(CLI::NonNegativeNumber);
     app.add_option("--seed", seed, "seed of the bootstrap simulations");
-    app.add_flag("--refine", refine, "refine white+gm fits of records shorter than 300 T by the exact Kalman "
-                                     "likelihood (noise-models.md 8; O(n) per iteration, ~1 s per 1e6 samples)");
+    app.add_flag("--refine,!--no-refine", refine,
+                 "refine white+gm[+gm][+random_walk] fits of records shorter than 300 T by the exact likelihood of "
+                 "block means (noise-models.md 8; default on; --no-refine keeps the Allan fit)");
   }
   [[nodiscard]] Expected<FitOptions> ToOptions() const {
     FitOptions o;

@@ -9,6 +9,7 @@
 
 #include "cli/atomic_file.h"
 #include "cli/channel_analysis.h"
+#include "cli/channel_fit.h"
 #include "cli/channel_runner.h"
 #include "cli/command.h"
 #include "cli/file_digest.h"
@@ -107,14 +108,8 @@ Status RunPipeline(const PipelineOptions& o) {
 
         Progress::Note(!o.quiet, "run " + name + ": fit");
         t = Clock::now();
-        const PsdEstimate* psd = analysis->psd.binned_freq_hz.empty() ? nullptr : &analysis->psd;
-        auto fit = FitNoiseModel(analysis->allan[0], psd, *fit_options);
+        auto fit = FitChannel(*analysis, buffers.samples.span(), *fit_options, o.fit.refine);
         if (!fit) return std::unexpected(fit.error().WithContext(where));
-        if (o.fit.refine) {
-          Progress::Note(!o.quiet, "run " + name + ": likelihood refinement");
-          auto refined = ApplyLikelihoodRefinement(buffers.samples.span(), ref.signal->sample_rate_hz, *fit);
-          if (!refined) return std::unexpected(refined.error().WithContext(where));
-        }
         out.seconds_fit = Since(t);
         NoiseModel model = fit->model;
         model.bias = Parameter{analysis->mean};

@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <vector>
 
 #include "fitters/parameter_layout.h"
@@ -18,6 +20,10 @@ constexpr int kMaxParams = 8;
 // likelihood reaches q95 sigma 0.15 / T 0.37 where the Allan fit gives 0.18 / 0.47;
 // at 300 T the Allan fit already meets the bounds (0.06 / 0.13).
 constexpr double kRefineBelowCorrelationTimes = 300.0;
+// Block length rule (see the header): the correlated part of the spectrum is at
+// most this fraction of the white level at the block means' Nyquist frequency.
+constexpr double kBlockWhiteFraction = 0.01;
+constexpr long long kMinBlocks = 200;
 using Jet = ceres::Jet<double, kMaxParams>;
 
 double Change(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), 1e-300); }
@@ -28,66 +34,112 @@ double Change(const Jet& a, const Jet& b) {
   return c;
 }
 
-// -2 ln L (restricted, constant offset profiled out); see the header.
+// State-space form of the means of blocks of m samples (m = 1: the samples).
+// Each correlated component (a GM, or the random walk with phi = 1) has one
+// state, its value at the start of a block, s' = rho s + w, and contributes
+// c s + eta to the block mean, eta correlated with w. For the per-sample
+// recursion g_{k+1} = phi g_k + e_k, Var e = q (derivation: write the block's
+// samples as phi^i s + sum_l phi^(i-l) e_l and sum):
+//   rho = phi^m,  c = r_m / m,  Var w = q (1 - phi^2m)/(1 - phi^2) (GM: sigma^2 (1 - rho^2); RW: q m),
+//   Var eta = q/m^2 sum_{j<m} r_j^2,  Cov(w, eta) = q/m sum_{j<m} phi^j r_j,
+// with r_j = (1 - phi^j)/(1 - phi) = 1 + phi + ... + phi^(j-1) summed by the
+// recurrence r_j = phi r_{j-1} + 1: positive terms only, no cancellation even for
+// T / (m tau0) ~ 1e6. The block mean's white part has variance N^2 / (m tau0).
 template <typename T>
-T Neg2LogLikelihood(std::span<const double> y, double tau0, const ParameterLayout& layout, const T* p) {
+struct BlockModel {
+  int states = 0;
+  T rho[kMaxStates], c[kMaxStates], qw[kMaxStates], cross[kMaxStates], p0[kMaxStates];
+  T r;  // measurement-noise variance: white + every component's eta
+};
+
+template <typename T>
+void AddComponent(BlockModel<T>& b, const T& phi, const T& q, const T& qw, const T& p0, long long m) {
+  const int i = b.states++;
+  T rj(0.0), sum_r2(0.0), sum_pr(0.0), phij(1.0);
+  for (long long j = 1; j < m; ++j) {
+    rj = phi * rj + 1.0;  // r_j
+    phij = phij * phi;    // phi^j
+    sum_r2 += rj * rj;
+    sum_pr += phij * rj;
+  }
+  const T r_m = phi * rj + 1.0;
+  const double md = static_cast<double>(m);
+  b.rho[i] = phij * phi;
+  b.c[i] = r_m / md;
+  b.qw[i] = qw;
+  b.cross[i] = q * sum_pr / md;
+  b.r += q * sum_r2 / (md * md);
+  b.p0[i] = p0;
+}
+
+template <typename T>
+BlockModel<T> MakeBlockModel(const ParameterLayout& layout, const T* p, double tau0, long long m) {
   using std::exp;
   using std::expm1;
+  BlockModel<T> b;
+  const T n_white = exp(p[layout.white]);
+  b.r = n_white * n_white / (tau0 * static_cast<double>(m));
+  for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i) {
+    const T sigma2 = exp(2.0 * p[layout.gm_sigma[i]]);
+    const T a = tau0 / exp(p[layout.gm_time[i]]);
+    const T q = -sigma2 * expm1(-2.0 * a);
+    const T qw = -sigma2 * expm1(-2.0 * static_cast<double>(m) * a);
+    AddComponent(b, exp(-a), q, qw, sigma2, m);  // stationary start
+  }
+  if (layout.random_walk >= 0) {
+    const T k = exp(p[layout.random_walk]);
+    const T q = k * k * tau0;
+    AddComponent(b, T(1.0), q, q * static_cast<double>(m), T(0.0), m);  // started at 0
+  }
+  return b;
+}
+
+// -2 ln L (restricted, constant offset profiled out) of the block means y; see
+// the header. One-step predictor with correlated process and measurement noise
+// (Anderson & Moore 1979, 5.5): gain K = (F P H' + S) / (H P H' + R).
+template <typename T>
+T Neg2LogLikelihood(std::span<const double> y, double tau0, long long m, const ParameterLayout& layout, const T* p) {
   using std::log;
-  const int g = static_cast<int>(layout.gm_sigma.size());
-  const bool rw = layout.random_walk >= 0;
-  const int s = g + (rw ? 1 : 0);
-  T phi[kMaxStates], qd[kMaxStates];
+  const BlockModel<T> b = MakeBlockModel(layout, p, tau0, m);
+  const int s = b.states;
   T P[kMaxStates][kMaxStates];
   for (int i = 0; i < kMaxStates; ++i)
     for (int j = 0; j < kMaxStates; ++j) P[i][j] = T(0.0);
-  for (int i = 0; i < g; ++i) {
-    const T sigma = exp(p[layout.gm_sigma[i]]);
-    const T a = tau0 / exp(p[layout.gm_time[i]]);
-    phi[i] = exp(-a);
-    qd[i] = -sigma * sigma * expm1(-2.0 * a);
-    P[i][i] = sigma * sigma;  // stationary start
-  }
-  if (rw) {
-    const T k = exp(p[layout.random_walk]);
-    phi[g] = T(1.0);
-    qd[g] = k * k * tau0;
-  }
-  const T n_white = exp(p[layout.white]);
-  const T r = n_white * n_white / tau0;
+  for (int i = 0; i < s; ++i) P[i][i] = b.p0[i];
 
   T x[kMaxStates], xg[kMaxStates], gain[kMaxStates], gain_prev[kMaxStates];
   for (int i = 0; i < kMaxStates; ++i) x[i] = xg[i] = gain[i] = gain_prev[i] = T(0.0);
-  T S = r, log_s = log(r);
+  T S = b.r, log_s = log(b.r);
   T sum_log_s(0.0), sum_nu2(0.0), sum_nug(0.0), sum_g2(0.0);
   bool steady = false;
   int stable_steps = 0;
   const std::size_t n = y.size();
   std::size_t k = 0;
   for (; k < n && !steady; ++k) {
-    // P holds P-_k. Gain and innovation variance.
+    // P holds P-_k. h = P H', innovation variance, predictor gain.
     T h[kMaxStates];
-    S = r;
+    S = b.r;
     for (int i = 0; i < s; ++i) {
       h[i] = T(0.0);
-      for (int j = 0; j < s; ++j) h[i] += P[i][j];
-      S += h[i];
+      for (int j = 0; j < s; ++j) h[i] += P[i][j] * b.c[j];
+      S += b.c[i] * h[i];
     }
-    for (int i = 0; i < s; ++i) gain[i] = h[i] / S;
+    for (int i = 0; i < s; ++i) gain[i] = (b.rho[i] * h[i] + b.cross[i]) / S;
     log_s = log(S);
     T nu = T(y[k]), nug = T(1.0);
-    for (int i = 0; i < s; ++i) nu -= x[i], nug -= xg[i];
+    for (int i = 0; i < s; ++i) nu -= b.c[i] * x[i], nug -= b.c[i] * xg[i];
     sum_log_s += log_s;
     sum_nu2 += nu * nu / S;
     sum_nug += nu * nug / S;
     sum_g2 += nug * nug / S;
     for (int i = 0; i < s; ++i) {
-      x[i] = phi[i] * (x[i] + gain[i] * nu);
-      xg[i] = phi[i] * (xg[i] + gain[i] * nug);
+      x[i] = b.rho[i] * x[i] + gain[i] * nu;
+      xg[i] = b.rho[i] * xg[i] + gain[i] * nug;
     }
-    // P-_{k+1} = Phi (P- - h h^T / S) Phi + Qd.
+    // P-_{k+1} = F P- F' + Q - K S K'.
     for (int i = 0; i < s; ++i)
-      for (int j = 0; j < s; ++j) P[i][j] = phi[i] * phi[j] * (P[i][j] - h[i] * h[j] / S) + (i == j ? qd[i] : T(0.0));
+      for (int j = 0; j < s; ++j)
+        P[i][j] = b.rho[i] * b.rho[j] * P[i][j] + (i == j ? b.qw[i] : T(0.0)) - gain[i] * gain[j] * S;
     double change = 0.0;
     for (int i = 0; i < s; ++i) change = std::max(change, Change(gain[i], gain_prev[i]));
     for (int i = 0; i < s; ++i) gain_prev[i] = gain[i];
@@ -99,13 +151,13 @@ T Neg2LogLikelihood(std::span<const double> y, double tau0, const ParameterLayou
   T acc_nu2(0.0), acc_nug(0.0), acc_g2(0.0);
   for (; k < n; ++k) {
     T nu = T(y[k]), nug = T(1.0);
-    for (int i = 0; i < s; ++i) nu -= x[i], nug -= xg[i];
+    for (int i = 0; i < s; ++i) nu -= b.c[i] * x[i], nug -= b.c[i] * xg[i];
     acc_nu2 += nu * nu;
     acc_nug += nu * nug;
     acc_g2 += nug * nug;
     for (int i = 0; i < s; ++i) {
-      x[i] = phi[i] * (x[i] + gain[i] * nu);
-      xg[i] = phi[i] * (xg[i] + gain[i] * nug);
+      x[i] = b.rho[i] * x[i] + gain[i] * nu;
+      xg[i] = b.rho[i] * xg[i] + gain[i] * nug;
     }
     sum_log_s += log_s;
   }
@@ -115,46 +167,71 @@ T Neg2LogLikelihood(std::span<const double> y, double tau0, const ParameterLayou
   return sum_log_s + sum_nu2 - sum_nug * sum_nug / sum_g2 + log(sum_g2);
 }
 
+// -ln L over the free log-parameters; with blocks (m > 1) the white density is
+// held at its start value (the block means carry little of its information).
 class LikelihoodFunction final : public ceres::FirstOrderFunction {
  public:
-  LikelihoodFunction(std::vector<double> y, double tau0, ParameterLayout layout)
-      : y_(std::move(y)), tau0_(tau0), layout_(std::move(layout)) {
-    record_s_ = tau0_ * static_cast<double>(y_.size());
+  LikelihoodFunction(std::vector<double> y, double tau0, long long m, ParameterLayout layout,
+                     std::vector<double> start, std::vector<int> free)
+      : y_(std::move(y)), tau0_(tau0), m_(m), layout_(std::move(layout)), start_(std::move(start)),
+        free_(std::move(free)) {
+    record_s_ = tau0_ * static_cast<double>(m_) * static_cast<double>(y_.size());
   }
-  bool Evaluate(const double* p, double* cost, double* gradient) const override {
+  bool Evaluate(const double* q, double* cost, double* gradient) const override {
+    std::vector<double> p = start_;
+    for (std::size_t i = 0; i < free_.size(); ++i) p[free_[i]] = q[i];
     // Keep the line search inside the physical range.
     for (int idx : layout_.gm_time)
       if (!(p[idx] > std::log(0.1 * tau0_)) || !(p[idx] < std::log(1e3 * record_s_))) return false;
-    for (int i = 0; i < layout_.size; ++i)
-      if (!std::isfinite(p[i]) || std::abs(p[i]) > 700.0) return false;
+    for (double v : p)
+      if (!std::isfinite(v) || std::abs(v) > 700.0) return false;
     if (gradient == nullptr) {
-      *cost = 0.5 * Neg2LogLikelihood<double>(y_, tau0_, layout_, p);
+      *cost = 0.5 * Neg2LogLikelihood<double>(y_, tau0_, m_, layout_, p.data());
       return std::isfinite(*cost);
     }
     Jet pj[kMaxParams];
-    for (int i = 0; i < layout_.size; ++i) pj[i] = Jet(p[i], i);
-    const Jet v = Neg2LogLikelihood<Jet>(y_, tau0_, layout_, pj);
+    for (int i = 0; i < layout_.size; ++i) pj[i] = Jet(p[i]);
+    for (std::size_t i = 0; i < free_.size(); ++i) pj[free_[i]] = Jet(p[free_[i]], static_cast<int>(i));
+    const Jet v = Neg2LogLikelihood<Jet>(y_, tau0_, m_, layout_, pj);
     *cost = 0.5 * v.a;
-    for (int i = 0; i < layout_.size; ++i) gradient[i] = 0.5 * v.v[i];
     bool ok = std::isfinite(*cost);
-    for (int i = 0; i < layout_.size; ++i) ok = ok && std::isfinite(gradient[i]);
+    for (std::size_t i = 0; i < free_.size(); ++i) {
+      gradient[i] = 0.5 * v.v[i];
+      ok = ok && std::isfinite(gradient[i]);
+    }
     return ok;
   }
-  int NumParameters() const override { return layout_.size; }
+  int NumParameters() const override { return static_cast<int>(free_.size()); }
+  [[nodiscard]] std::vector<double> Full(const double* q) const {
+    std::vector<double> p = start_;
+    for (std::size_t i = 0; i < free_.size(); ++i) p[free_[i]] = q[i];
+    return p;
+  }
 
  private:
   std::vector<double> y_;
   double tau0_;
-  double record_s_;
+  long long m_;
   ParameterLayout layout_;
+  std::vector<double> start_;
+  std::vector<int> free_;
+  double record_s_;
 };
 
-std::vector<double> MeanRemoved(std::span<const double> y) {
-  double mean = 0.0;
-  for (double v : y) mean += v;
-  mean /= static_cast<double>(y.size());
-  std::vector<double> out(y.begin(), y.end());
-  for (double& v : out) v -= mean;
+// Means of consecutive blocks of m mean-removed samples (a trailing partial block
+// is dropped). m = 1: the mean-removed samples.
+std::vector<double> MeanRemovedBlockMeans(std::span<const double> y, long long m) {
+  long double total = 0.0L;
+  for (double v : y) total += v;
+  const double mean = static_cast<double>(total / static_cast<long double>(y.size()));
+  const std::size_t blocks = y.size() / static_cast<std::size_t>(m);
+  std::vector<double> out(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double acc = 0.0;
+    const double* p = y.data() + b * static_cast<std::size_t>(m);
+    for (long long i = 0; i < m; ++i) acc += p[i] - mean;
+    out[b] = acc / static_cast<double>(m);
+  }
   return out;
 }
 
@@ -163,6 +240,8 @@ std::vector<double> MeanRemoved(std::span<const double> y) {
 Status LikelihoodFitOptions::Validate() const {
   if (max_iterations < 1)
     return UsageError("LikelihoodFitOptions::max_iterations = " + std::to_string(max_iterations) + "; required >= 1");
+  if (block_size < 0)
+    return UsageError("LikelihoodFitOptions::block_size = " + std::to_string(block_size) + "; required >= 0");
   return {};
 }
 
@@ -179,15 +258,37 @@ bool ShouldRefineByLikelihood(const NoiseModel& model, double record_length_s) {
   return record_length_s < kRefineBelowCorrelationTimes * t_max;
 }
 
+long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, long long samples) {
+  if (!model.white || !(model.white->value > 0.0) || !(sample_rate_hz > 0.0)) return 1;
+  const double tau0 = 1.0 / sample_rate_hz;
+  // K_tot^2: the f^-2 level of every correlated term, 2 sigma^2 / T per GM plus K^2.
+  double k2 = 0.0, t_min = std::numeric_limits<double>::infinity();
+  for (const auto& gm : model.gauss_markov) {
+    k2 += 2.0 * gm.sigma.value * gm.sigma.value / gm.correlation_time_s.value;
+    t_min = std::min(t_min, gm.correlation_time_s.value);
+  }
+  if (model.random_walk) k2 += model.random_walk->value * model.random_walk->value;
+  if (!(k2 > 0.0)) return 1;
+  // Two-sided PSDs: correlated K^2/(4 pi^2 f^2) against white N^2; at the block
+  // means' Nyquist frequency 1/(2D) their ratio is K^2 D^2 / (pi^2 N^2) <= eps.
+  double d = std::numbers::pi * model.white->value * std::sqrt(kBlockWhiteFraction / k2);
+  d = std::min(d, 0.1 * t_min);  // the shortest GM's corner stays far inside the band
+  const double m_max = static_cast<double>(samples / kMinBlocks);
+  const double m = std::min(std::floor(d / tau0), m_max);
+  return m >= 4.0 ? static_cast<long long>(m) : 1;
+}
+
 Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz,
-                                              const NoiseModel& model) {
+                                              const NoiseModel& model, long long block_size) {
   const ModelSpec spec = ModelSpec::Of(model);
   if (!SupportsLikelihoodRefinement(spec))
     return UsageError("likelihood: model '" + spec.ToString() + "' is not white + gm [+ gm ...] [+ random_walk]");
+  if (block_size < 1 || static_cast<std::size_t>(block_size) > y.size())
+    return UsageError("likelihood: block size " + std::to_string(block_size) + " not in [1, samples]");
   const ParameterLayout layout = ParameterLayout::For(spec);
   const std::vector<double> p = layout.FromModel(model);
-  const std::vector<double> centred = MeanRemoved(y);
-  return Neg2LogLikelihood<double>(centred, 1.0 / sample_rate_hz, layout, p.data());
+  const std::vector<double> blocks = MeanRemovedBlockMeans(y, block_size);
+  return Neg2LogLikelihood<double>(blocks, 1.0 / sample_rate_hz, block_size, layout, p.data());
 }
 
 Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& start,
@@ -201,11 +302,20 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   if (!(sample_rate_hz > 0.0)) return UsageError("likelihood refinement: sample rate must be > 0");
   const ParameterLayout layout = ParameterLayout::For(spec);
   const double tau0 = 1.0 / sample_rate_hz;
-  std::vector<double> p = layout.FromModel(start);
-  for (double v : p)
+  const std::vector<double> p_start = layout.FromModel(start);
+  for (double v : p_start)
     if (!std::isfinite(v)) return UsageError("likelihood refinement: start model has a non-positive parameter");
+  const long long n = static_cast<long long>(y.size());
+  const long long m = options.block_size > 0 ? std::min<long long>(options.block_size, n / 16)
+                                             : LikelihoodBlockSize(start, sample_rate_hz, n);
+  std::vector<int> free;
+  for (int i = 0; i < layout.size; ++i)
+    if (m == 1 || i != layout.white) free.push_back(i);
+  std::vector<double> q;
+  for (int i : free) q.push_back(p_start[i]);
 
-  auto* function = new LikelihoodFunction(MeanRemoved(y), tau0, layout);
+  auto* function = new LikelihoodFunction(MeanRemovedBlockMeans(y, std::max(1LL, m)), tau0, std::max(1LL, m), layout,
+                                          p_start, free);
   ceres::GradientProblem problem(function);
   ceres::GradientProblemSolver::Options so;
   so.line_search_direction_type = ceres::LBFGS;
@@ -215,31 +325,33 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   so.gradient_tolerance = 1e-9;
   so.parameter_tolerance = 1e-10;
   ceres::GradientProblemSolver::Summary summary;
-  ceres::Solve(so, problem, p.data(), &summary);
+  ceres::Solve(so, problem, q.data(), &summary);
 
   LikelihoodFit fit;
   fit.termination = ceres::TerminationTypeToString(summary.termination_type);
   fit.message = summary.message;
   fit.iterations = static_cast<int>(summary.iterations.size());
-  for (double v : p)
+  fit.block_size = std::max(1LL, m);
+  for (double v : q)
     if (!std::isfinite(v)) return NumericalError("likelihood refinement produced a non-finite parameter");
   fit.neg2_log_likelihood = 2.0 * summary.final_cost;
+  const std::vector<double> p = function->Full(q.data());
   fit.model = layout.ToModel(p.data());
   fit.usable = summary.termination_type == ceres::CONVERGENCE;
 
-  // Hessian of -ln L by central differences of the gradient.
-  const int P = layout.size;
+  // Hessian of -ln L over the free parameters by central differences of the gradient.
+  const int P = static_cast<int>(free.size());
   Eigen::MatrixXd H(P, P);
   bool ok = true;
   const double h = 1e-4;
-  std::vector<double> gp(P), gm(P), q(p);
+  std::vector<double> gp(P), gm(P), qq(q);
   double c = 0.0;
   for (int i = 0; i < P && ok; ++i) {
-    q = p;
-    q[i] += h;
-    ok = ok && problem.Evaluate(q.data(), &c, gp.data());
-    q[i] -= 2.0 * h;
-    ok = ok && problem.Evaluate(q.data(), &c, gm.data());
+    qq = q;
+    qq[i] += h;
+    ok = ok && problem.Evaluate(qq.data(), &c, gp.data());
+    qq[i] -= 2.0 * h;
+    ok = ok && problem.Evaluate(qq.data(), &c, gm.data());
     for (int j = 0; j < P; ++j) H(i, j) = (gp[j] - gm[j]) / (2.0 * h);
   }
   if (ok) {
@@ -247,8 +359,13 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
     Eigen::LLT<Eigen::MatrixXd> llt(Hs);
     if (llt.info() == Eigen::Success) {
       const Eigen::MatrixXd cov = llt.solve(Eigen::MatrixXd::Identity(P, P));
-      auto se = [&](int i) { return std::exp(p[i]) * std::sqrt(std::max(0.0, cov(i, i))); };
-      fit.model.white->stderr_ = se(layout.white);
+      auto se = [&](int layout_index) {
+        const auto it = std::find(free.begin(), free.end(), layout_index);
+        if (it == free.end()) return std::numeric_limits<double>::quiet_NaN();
+        const int k = static_cast<int>(it - free.begin());
+        return std::exp(p[layout_index]) * std::sqrt(std::max(0.0, cov(k, k)));
+      };
+      fit.model.white->stderr_ = m == 1 ? se(layout.white) : start.white->stderr_;
       for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i) {
         fit.model.gauss_markov[i].sigma.stderr_ = se(layout.gm_sigma[i]);
         fit.model.gauss_markov[i].correlation_time_s.stderr_ = se(layout.gm_time[i]);

@@ -18,6 +18,26 @@
 // Once the Riccati recursion has converged (the gain changes by < 1e-12
 // relative, derivatives included) the steady-state gain is used: O(n) per
 // evaluation with a few operations per sample.
+//
+// Long records: the likelihood of BLOCK MEANS. The time-domain likelihood costs
+// O(n) per evaluation (~1 s per 1e6 samples with derivatives); noise-models.md 8
+// suggests the debiased Whittle likelihood for n >= 1e7. We use instead the
+// exact Gaussian likelihood of the means of blocks of m samples, which is as
+// cheap (O(n/m + m) per evaluation after one O(n) pass) and exact, not an
+// asymptotic approximation: block means of a GM (or random walk) plus white noise
+// are again a linear state-space model, one state per term (the term's value at
+// the block start, with process noise correlated with the block's measurement
+// noise; formulas in likelihood_fit.cc). Averaging discards only frequencies
+// above 1/(2 m tau0); m is chosen (LikelihoodBlockSize) so that there the
+// correlated terms' PSD, K_tot^2 / (4 pi^2 f^2) with K_tot^2 = sum 2 sigma_i^2/T_i
+// + K^2, is at most 1 % of the white level N^2: the Fisher information on sigma,
+// T, K above that frequency is a fraction ~0.4 eps^1.5 = 4e-4 of the total
+// (it falls as (S_corr/N^2)^2 per ordinate). Also m tau0 <= T_min / 10 and at
+// least 200 blocks. The white density carries most of its information in those
+// high frequencies, so with m > 1 it is held at the Allan fit's value (that fit
+// already reaches the efficient limit for N: q95 0.3 %, noise-models.md 8.1).
+// For Table 1 (T = 1e4 s, 100 Hz) m = 220: a 2e7-sample refinement in ~0.1 s.
+//
 // Minimised over log-parameters with Ceres' L-BFGS (GradientProblemSolver), from
 // the Allan fit; standard errors from the inverse of a finite-difference Hessian
 // of -ln L (central differences of the analytic gradient).
@@ -34,6 +54,7 @@ namespace sn {
 
 struct LikelihoodFitOptions {
   int max_iterations = 100;  ///< L-BFGS iterations
+  long long block_size = 0;  ///< samples per block mean: 0 = LikelihoodBlockSize, 1 = every sample
   [[nodiscard]] Status Validate() const;
 };
 
@@ -44,6 +65,7 @@ struct LikelihoodFit {
   std::string message;           ///< solver message / notes
   double neg2_log_likelihood = 0.0;  ///< at the solution (up to the constant n ln 2 pi)
   int iterations = 0;
+  long long block_size = 1;      ///< samples per block mean the likelihood used
 };
 
 /// True when the model can be refined here: terms only white (required), GM
@@ -57,10 +79,15 @@ bool SupportsLikelihoodRefinement(const ModelSpec& spec);
 /// vs 0.37) and on par at 300 T.
 bool ShouldRefineByLikelihood(const NoiseModel& model, double record_length_s);
 
-/// -2 ln L of rate samples y at a model (for tests and diagnostics).
-/// Usage error for an unsupported model.
+/// The block length (samples) for the likelihood of a record of `samples` at a
+/// model (see the file comment); 1 when blocks would not help (m < 4).
+long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, long long samples);
+
+/// -2 ln L of the means of blocks of `block_size` rate samples y at a model (for
+/// tests and diagnostics; block_size = 1: of the samples). Usage error for an
+/// unsupported model or a block size outside [1, samples].
 Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz,
-                                              const NoiseModel& model);
+                                              const NoiseModel& model, long long block_size = 1);
 
 /// Refines `start` (e.g. the Allan fit) by maximising the exact likelihood of
 /// the rate samples y. Usage error for an unsupported model or too few samples

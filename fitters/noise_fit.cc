@@ -467,6 +467,8 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     result.gauss_markov[i].white_equivalent.value = s * std::sqrt(2.0 * t);
   }
   result.message += "; refined by the exact likelihood (record < 300 T; noise-models.md 8)";
+  if (ml->block_size > 1)
+    result.message += " of the means of blocks of " + std::to_string(ml->block_size) + " samples, N kept from the Allan fit";
   return true;
 }
 

@@ -79,6 +79,77 @@ TEST(LikelihoodFit, MatchesTheDenseGaussianRestrictedLikelihood) {
   EXPECT_NEAR(kf_a - dense(a), kf_b - dense(b), 1e-8 * std::abs(dense(a)));
 }
 
+TEST(LikelihoodFit, BlockMeansMatchTheDenseGaussianRestrictedLikelihood) {
+  // The block-mean state-space model against brute force: the covariance of the
+  // means of blocks of m samples is A Sigma A' (A averages each block), Sigma the
+  // dense sample covariance of GM + GM + random walk + white; REML as above.
+  const double rate = 10.0, tau0 = 0.1;
+  const int m = 7, blocks = 40, n = m * blocks + 3;  // 3 trailing samples are dropped
+  NoiseModel a;
+  a.white = Parameter{0.3};
+  a.gauss_markov = {{Parameter{0.5}, Parameter{0.9}, true}, {Parameter{0.2}, Parameter{12.0}, true}};
+  a.random_walk = Parameter{0.05};
+  NoiseModel b = a;
+  b.gauss_markov[0].correlation_time_s = Parameter{3.0};
+  b.gauss_markov[1].sigma = Parameter{0.35};
+  b.random_walk = Parameter{0.02};
+  const auto y = Simulate(a, n, rate, 5);
+  auto dense = [&](const NoiseModel& model) {
+    Eigen::MatrixXd cov(blocks, blocks);
+    for (int bi = 0; bi < blocks; ++bi)
+      for (int bj = 0; bj < blocks; ++bj) {
+        double c = 0.0;
+        for (int i = bi * m; i < (bi + 1) * m; ++i)
+          for (int j = bj * m; j < (bj + 1) * m; ++j) {
+            double s = (i == j) ? model.white->value * model.white->value / tau0 : 0.0;
+            for (const auto& gm : model.gauss_markov)
+              s += gm.sigma.value * gm.sigma.value * std::exp(-std::abs(i - j) * tau0 / gm.correlation_time_s.value);
+            s += model.random_walk->value * model.random_walk->value * tau0 * std::min(i, j);
+            c += s;
+          }
+        cov(bi, bj) = c / (m * m);
+      }
+    Eigen::VectorXd yv(blocks);
+    for (int bi = 0; bi < blocks; ++bi) {
+      double acc = 0.0;
+      for (int i = bi * m; i < (bi + 1) * m; ++i) acc += y[i];
+      yv(bi) = acc / m;
+    }
+    Eigen::LLT<Eigen::MatrixXd> llt(cov);
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(blocks);
+    const Eigen::VectorXd si1 = llt.solve(ones), siy = llt.solve(yv);
+    const double mu = ones.dot(siy) / ones.dot(si1);
+    const Eigen::VectorXd r = yv - mu * ones;
+    const Eigen::MatrixXd L = llt.matrixL();
+    double logdet = 0.0;
+    for (int i = 0; i < blocks; ++i) logdet += 2.0 * std::log(L(i, i));
+    return logdet + std::log(ones.dot(si1)) + r.dot(llt.solve(r));
+  };
+  const double kf_a = *GaussMarkovNeg2LogLikelihood(y, rate, a, m), kf_b = *GaussMarkovNeg2LogLikelihood(y, rate, b, m);
+  EXPECT_NEAR(kf_a - kf_b, dense(a) - dense(b), 1e-8 * std::abs(dense(a)));
+  EXPECT_NEAR(kf_a - dense(a), kf_b - dense(b), 1e-8 * std::abs(dense(a)));
+  EXPECT_EQ(GaussMarkovNeg2LogLikelihood(y, rate, a, 0).error().code, ErrorCode::kUsage);
+}
+
+TEST(LikelihoodFit, BlockSizeFollowsTheWhiteCrossover) {
+  // Table 1 x axis (seed paper): N = 0.01, sigma = 0.1, T = 1e4 s at 100 Hz:
+  // K_tot = sigma sqrt(2/T) = 1.414e-3, D = pi N sqrt(0.01) / K_tot = 2.22 s = 222 samples.
+  NoiseModel t1;
+  t1.white = Parameter{0.01};
+  t1.gauss_markov.push_back({Parameter{0.1}, Parameter{1.0e4}, true});
+  EXPECT_EQ(LikelihoodBlockSize(t1, 100.0, 20000000), 222);
+  EXPECT_EQ(LikelihoodBlockSize(t1, 100.0, 20000), 100);  // at least 200 blocks
+  // A GM hardly above the white floor: the T_min/10 cap (T = 100 s -> 1000 samples) does not bind,
+  // the crossover rule does: 2 sigma^2/T = 2e-4/100 -> D = pi 1e-2 0.1 / 1.414e-3 = 2.22 s.
+  NoiseModel weak = t1;
+  weak.gauss_markov[0] = {Parameter{0.01}, Parameter{100.0}, true};
+  EXPECT_EQ(LikelihoodBlockSize(weak, 100.0, 20000000), 222);
+  // A short GM: the T_min / 10 cap, 0.02 s at 100 Hz = 2 samples -> no blocks.
+  NoiseModel fast = t1;
+  fast.gauss_markov[0] = {Parameter{0.1}, Parameter{0.2}, true};
+  EXPECT_EQ(LikelihoodBlockSize(fast, 100.0, 20000000), 1);
+}
+
 TEST(LikelihoodFit, ClosesTheGapOfTheAllanFitAtTwentyCorrelationTimes) {
   // noise-models.md 8.1: at L = 20 T the weighted Allan fit overestimates T
   // (+15-24 % mean) with heavy tails; the likelihood is the efficient estimator.

@@ -1,0 +1,24 @@
+#include "cli/channel_fit.h"
+
+#include "fitters/likelihood_fit.h"
+
+namespace sn::cli {
+
+Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, std::span<const double> samples,
+                               const FitOptions& options, bool refine) {
+  const PsdEstimate* psd = analysis.psd.binned_freq_hz.empty() ? nullptr : &analysis.psd;
+  auto fit = FitNoiseModel(analysis.allan[0], psd, options);
+  if (!fit || !refine || !fit->usable) return fit;
+  const double record_s = static_cast<double>(analysis.samples) / analysis.sample_rate_hz;
+  if (!ShouldRefineByLikelihood(fit->model, record_s)) return fit;
+  if (samples.empty()) {
+    fit->message += "; not refined by the likelihood (record < 300 T): the fit came from an analysis file, "
+                    "fit the recording itself to refine";
+    return fit;
+  }
+  auto refined = ApplyLikelihoodRefinement(samples, analysis.sample_rate_hz, *fit);
+  if (!refined) return std::unexpected(refined.error());
+  return fit;
+}
+
+}  // namespace sn::cli
