@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lib/error.h"
+#include "lib/kalman/validate_channel.h"
 #include "lib/parallel.h"
 #include "lib/recording.h"
 #include "lib/sample_buffer.h"
@@ -30,12 +31,13 @@ inline std::vector<ChannelRef> ListChannels(const RecordingInfo& recording) {
   return out;
 }
 
-/// Per worker: the channel's samples, a scratch buffer and (simulated records)
-/// the truth, all reused from channel to channel.
+/// Per worker: the channel's samples, a scratch buffer, (simulated records)
+/// the truth and the validation's buffers, all reused from channel to channel.
 struct WorkerBuffers {
   SampleBuffer samples;
   SampleBuffer scratch;
   SampleBuffer truth;
+  ValidationWorkspace validation;
 };
 
 template <typename Result>

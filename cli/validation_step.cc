@@ -18,7 +18,8 @@ Expected<ChannelValidation> ValidateOneChannel(const RecordingInfo& recording, c
   };
   std::span<const double> truth_span;
   if (truth->present) truth_span = buffers.truth.span();
-  return ValidateChannel(buffers.samples.span(), ref.signal->sample_rate_hz, model, adev, options, truth_span);
+  return ValidateChannel(buffers.samples.span(), ref.signal->sample_rate_hz, model, adev, options, truth_span,
+                         &buffers.validation);
 }
 
 }  // namespace sn::cli

@@ -123,6 +123,8 @@ struct BiasFilter::Impl {
   double steady_p = 0.0;    // P+ at the fixed point
   double steady_s = 0.0;
   double prev_pm = -1.0;    // P- of the previous sample (one-state fixed-point test)
+  std::array<double, kM> steady_gain{};  // generic path: the last gain, then the fixed one
+  int stable_steps = 0;                  // generic path: samples with an unchanged gain
 
   void ProcessOne(std::span<const double> y, const BiasFilterOutputs& o);
   void ProcessTwo(std::span<const double> y, const BiasFilterOutputs& o);
@@ -239,34 +241,62 @@ void BiasFilter::Impl::ProcessTwo(std::span<const double> y, const BiasFilterOut
   last_s = s;
 }
 
+// Any number of states: the full recursion until the gain vector stops changing
+// (relative change <= 1e-14 for 3 samples: the Riccati recursion at its fixed
+// point), then the constant-gain filter, O(states) per sample instead of
+// O(states^2). A model with a diffuse constant (or ramp) state never gets there
+// (its gain keeps falling as 1/k) and runs the full recursion throughout.
 void BiasFilter::Impl::ProcessGeneric(std::span<const double> y, const BiasFilterOutputs& o) {
   const int n = c.n;
   std::array<double, kM> ph{};
   double* x = st.x.data();
   double* p = st.p.data();
-  for (std::size_t k = 0; k < y.size(); ++k) {
+  std::size_t k = 0;
+  for (; k < y.size() && !steady; ++k) {
     PredictState(c, x);
     PredictCovariance(c, p);
     const double nu = y[k] - Measure(c, x);
     const double s = UpdateCovariance(c, p, ph.data());
-    double hk = 0.0;
+    double hk = 0.0, change = 0.0, scale = 0.0;
     for (int i = 0; i < n; ++i) {
-      x[i] += ph[static_cast<std::size_t>(i)] / s * nu;
-      hk += c.h[static_cast<std::size_t>(i)] * ph[static_cast<std::size_t>(i)] / s;
+      const double gain = ph[static_cast<std::size_t>(i)] / s;
+      x[i] += gain * nu;
+      hk += c.h[static_cast<std::size_t>(i)] * gain;
+      change = std::max(change, std::abs(gain - steady_gain[static_cast<std::size_t>(i)]));
+      scale = std::max(scale, std::abs(gain));
+      steady_gain[static_cast<std::size_t>(i)] = gain;
     }
     const double b = Measure(c, x);
+    double v = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        v += c.h[static_cast<std::size_t>(i)] * p[i * kM + j] * c.h[static_cast<std::size_t>(j)];
     if (!o.bias.empty()) o.bias[k] = b;
     if (!o.corrected.empty()) o.corrected[k] = y[k] - b;
     if (!o.normalized_innovation.empty()) o.normalized_innovation[k] = nu / std::sqrt(s);
-    if (!o.bias_variance.empty()) {
-      double v = 0.0;
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-          v += c.h[static_cast<std::size_t>(i)] * p[i * kM + j] * c.h[static_cast<std::size_t>(j)];
-      o.bias_variance[k] = v;
-    }
+    if (!o.bias_variance.empty()) o.bias_variance[k] = v;
     last_gain = hk;
     last_s = s;
+    stable_steps = change <= 1e-14 * scale ? stable_steps + 1 : 0;
+    if (stable_steps >= 3) {
+      steady = true;
+      steady_s = s;
+      steady_p = v;
+    }
+  }
+  if (k == y.size()) return;
+  // Constant gain; P stays at its fixed point.
+  const double inv_sqrt_s = 1.0 / std::sqrt(steady_s);
+  const std::array<double, kM> gain = steady_gain;
+  for (; k < y.size(); ++k) {
+    PredictState(c, x);
+    const double nu = y[k] - Measure(c, x);
+    for (int i = 0; i < n; ++i) x[i] += gain[static_cast<std::size_t>(i)] * nu;
+    const double b = Measure(c, x);
+    if (!o.bias.empty()) o.bias[k] = b;
+    if (!o.corrected.empty()) o.corrected[k] = y[k] - b;
+    if (!o.normalized_innovation.empty()) o.normalized_innovation[k] = nu * inv_sqrt_s;
+    if (!o.bias_variance.empty()) o.bias_variance[k] = steady_p;
   }
 }
 

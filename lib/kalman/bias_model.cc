@@ -121,7 +121,12 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
                      "bias_instability_gm[" + std::to_string(i) + "]"});
     out.flicker = *std::move(fit);
   }
-  const bool has_constant = options.constant_bias_state || model.rate_ramp.has_value();
+  // With a random walk, the walk's diffuse start IS the constant bias (the same
+  // distribution): one state fewer, and the filter reaches a steady state (a
+  // diffuse constant's gain keeps falling as 1/k, so the full recursion would
+  // run for every sample). The ramp needs the constant it drives.
+  const bool has_constant =
+      (options.constant_bias_state && !model.random_walk.has_value()) || model.rate_ramp.has_value();
   if (model.random_walk) {
     if (auto ok = CheckPositive("random_walk density", model.random_walk->value); !ok)
       return std::unexpected(ok.error());

@@ -66,7 +66,9 @@ struct BiasStateInfo {
 struct KalmanModelOptions {
   double sample_rate_hz = 0.0;  ///< fs [Hz]; dt = 1/fs
   /// Carry the constant (turn-on) bias as a state with a diffuse prior
-  /// (contract.md section 3). Off reproduces the seed paper's filter.
+  /// (contract.md section 3). Off reproduces the seed paper's filter. A model
+  /// with a random walk needs no extra state: the walk's diffuse start is the
+  /// constant bias.
   bool constant_bias_state = true;
   /// Prior variance of diffuse states = diffuse_prior_scale * (R + sum of the
   /// stationary state variances) [units^2]. Large enough to carry no

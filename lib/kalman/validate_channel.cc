@@ -11,7 +11,7 @@ namespace sn {
 Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sample_rate_hz,
                                             const NoiseModel& noise_model, const AllanFunction& allan,
                                             const ChannelValidationOptions& options,
-                                            std::span<const double> truth) {
+                                            std::span<const double> truth, ValidationWorkspace* workspace) {
   const std::size_t n = y.size();
   if (n < 100) return InputError("validate: " + std::to_string(n) + " samples; need at least 100");
   if (!truth.empty() && truth.size() != n)
@@ -28,7 +28,12 @@ Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sa
 
   ChannelValidation out;
   out.samples = static_cast<long long>(n);
-  std::vector<double> corrected(n), nu(n);
+  ValidationWorkspace local;
+  ValidationWorkspace& ws = workspace != nullptr ? *workspace : local;
+  ws.corrected.Resize(n);
+  ws.innovations.Resize(n);
+  const std::span<double> corrected = ws.corrected.span();
+  const std::span<double> nu = ws.innovations.span();
   const std::size_t chunk = std::min(n, std::max<std::size_t>(options.chunk_samples, 1024));
   std::vector<double> bias_chunk, var_chunk, truth_chunk;
   TruthAccumulator acc;
@@ -41,8 +46,8 @@ Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sa
   for (std::size_t start = 0; start < n; start += chunk) {
     const std::size_t len = std::min(chunk, n - start);
     BiasFilterOutputs o;
-    o.corrected = std::span<double>(corrected).subspan(start, len);
-    o.normalized_innovation = std::span<double>(nu).subspan(start, len);
+    o.corrected = corrected.subspan(start, len);
+    o.normalized_innovation = nu.subspan(start, len);
     if (with_truth) {
       o.bias = std::span<double>(bias_chunk).first(len);
       o.bias_variance = std::span<double>(var_chunk).first(len);
@@ -69,7 +74,8 @@ Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sa
   // The first innovations carry the diffuse prior (nu ~ 0 with S ~ huge): leave them out.
   const auto skip = static_cast<std::size_t>(model->diffuse_count());
   const std::span<const double> nu_used = std::span<const double>(nu).subspan(skip);
-  auto corrected_curve = allan(corrected, sample_rate_hz);
+  const std::span<const double> corrected_used = corrected;
+  auto corrected_curve = allan(corrected_used, sample_rate_hz);
   if (!corrected_curve) return std::unexpected(corrected_curve.error().WithContext("ADEV of the corrected signal"));
   auto innovation_curve = allan(nu_used, sample_rate_hz);
   if (!innovation_curve)
@@ -105,7 +111,7 @@ Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sa
     }
     if (options.keep_smoothed_bias) out.smoothed_bias = std::move(smoothed);
   }
-  if (options.keep_corrected) out.corrected = std::move(corrected);
+  if (options.keep_corrected) out.corrected.assign(corrected.begin(), corrected.end());
   out.model = *std::move(model);
   return out;
 }

@@ -17,8 +17,16 @@
 #include "lib/kalman/consistency.h"
 #include "lib/kalman/verdict.h"
 #include "lib/noise_model.h"
+#include "lib/sample_buffer.h"
 
 namespace sn {
+
+/// Buffers ValidateChannel may reuse from call to call (a worker validating one
+/// channel after another): no allocation, zeroing and page faults per channel.
+struct ValidationWorkspace {
+  SampleBuffer corrected;
+  SampleBuffer innovations;
+};
 
 /// Overlapping ADEV of rate samples at sample_rate_hz, e.g.
 ///   [&](std::span<const double> x, double fs) { return ComputeAllanCurve(x, fs, allan_options); }
@@ -50,8 +58,9 @@ struct ChannelValidation {
 };
 
 /// Validates `model` on the rate samples y [units] at sample_rate_hz.
-/// Memory: two n-sample buffers (corrected signal, normalised innovations)
-/// plus one chunk of scratch; the smoother adds SmootherWorkspaceSize doubles.
+/// Memory: two n-sample buffers (corrected signal, normalised innovations; in
+/// `workspace` when given, else allocated) plus one chunk of scratch; the
+/// smoother adds SmootherWorkspaceSize doubles.
 /// `truth` (optional, y.size()): simulated bias variation.
 /// Fails with the errors of BuildKalmanBiasModel, BiasFilter, the Allan
 /// function (with context) and JudgeFilterRun; an input error when y is
@@ -59,6 +68,7 @@ struct ChannelValidation {
 Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sample_rate_hz,
                                             const NoiseModel& model, const AllanFunction& allan,
                                             const ChannelValidationOptions& options = {},
-                                            std::span<const double> truth = {});
+                                            std::span<const double> truth = {},
+                                            ValidationWorkspace* workspace = nullptr);
 
 }  // namespace sn
