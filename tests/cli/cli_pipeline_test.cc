@@ -91,6 +91,38 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
   EXPECT_EQ(RunSensornoise("export " + Path("out/params.yaml") + " --format nosuch").exit_code, 2);
 }
 
+TEST_F(Pipeline, FitRefinesAShortRecordByTheLikelihoodUnlessToldNot) {
+  // L = 30 T: below 300 T, so `fit REC.h5` refines by the block-mean likelihood;
+  // --no-refine keeps the Allan fit; from analysis.json there are no samples.
+  const auto r0 = RunSensornoise("simulate --model " + Path("truth.yaml") + " --duration 300 --seed 7 -o " + Path("short.h5"));
+  ASSERT_EQ(r0.exit_code, 0) << r0.err;
+  auto r = RunSensornoise("fit " + Path("short.h5") + " --model white+gm -o " + Path("short.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string refined = Slurp(Path("short.yaml"));
+  EXPECT_NE(refined.find("refined by the exact likelihood"), std::string::npos) << refined;
+  r = RunSensornoise("fit " + Path("short.h5") + " --model white+gm --no-refine -o " + Path("plain.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Slurp(Path("plain.yaml")).find("refined by the exact likelihood"), std::string::npos);
+  r = RunSensornoise("analyze " + Path("short.h5") + " -o " + Path("short.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunSensornoise("fit " + Path("short.json") + " --model white+gm -o " + Path("from_json.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(Slurp(Path("from_json.yaml")).find("not refined by the likelihood"), std::string::npos);
+  // The refined values through run (same FitChannel), against the truth with
+  // noise-models.md 8.1 tolerances below 100 T: sigma 2 sqrt(T/L), T 5 sqrt(T/L).
+  r = RunSensornoise("run " + Path("short.h5") + " --model white+gm -o " + Path("short_run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto results = nlohmann::json::parse(Slurp(Path("short_run/results.json")));
+  const double rel = std::sqrt(kT / 300.0);
+  for (const auto& c : results["channels"]) {
+    const auto& m = c["noise_model"];
+    EXPECT_NEAR(m["white"]["density"].get<double>() / kN, 1.0, 0.01) << c["name"];
+    EXPECT_NEAR(m["gauss_markov"][0]["sigma"].get<double>() / kSigma, 1.0, 2 * rel) << c["name"];
+    EXPECT_NEAR(m["gauss_markov"][0]["tau_c_s"].get<double>() / kT, 1.0, 5 * rel) << c["name"];
+    EXPECT_NE(c["fit"]["message"].get<std::string>().find("refined"), std::string::npos);
+  }
+}
+
 TEST_F(Pipeline, RunWritesEveryFileAndASelfContainedReport) {
   const std::string out = Path("run2");
   auto r = RunSensornoise("run " + Path("rec.h5") + " --model white+gm -o " + out);

@@ -110,6 +110,21 @@ TEST(BiasFilter, GenericPathMatchesTextbookFilter) {
   ExpectMatchesReference(km, y, 1e-7);
 }
 
+TEST(BiasFilter, GenericPathReachesItsSteadyStateAndStillMatches) {
+  // GM + GM + random walk: the walk's diffuse start stands for the constant bias
+  // (no separate state), so the Riccati recursion converges (a few thousand
+  // steps here) and the constant-gain loop runs for most of the 60000 samples.
+  NoiseModel nm = WhiteGm(0.01, 0.1, 5.0, 0.5);
+  nm.gauss_markov.push_back(GaussMarkovTerm{Parameter{0.05}, Parameter{0.5}});
+  nm.random_walk = Parameter{0.002};
+  std::vector<double> y, truth;
+  Simulate(nm, 100.0, 14, 60000, y, truth);
+  const KalmanBiasModel km = Build(nm, 100.0, true);
+  ASSERT_EQ(km.size(), 3);
+  EXPECT_TRUE(km.states.back().diffuse);
+  ExpectMatchesReference(km, y, 1e-8);
+}
+
 TEST(BiasFilter, ChunkedProcessingEqualsOnePass) {
   const NoiseModel nm = WhiteGm(0.01, 0.1, 20.0, 0.2);
   std::vector<double> y, truth;
