@@ -26,9 +26,20 @@
 //     ln n (default) 10/10        10/10        9/10            0/5 (picks white+random_walk)
 //     ln(n)/2         9/10        10/10        9/10            2/5
 //     ln(octaves)     7/10         8/10        8/10            4/5
-//   Bootstrap B = 100 on 1e7 samples: 0.85 s CPU per replicate (simulation 0.40 s,
-//   OADEV of 22 taus 0.40 s, refit 0.01 s): ~85 s on one core; with 2 threads
-//   94 s wall measured at load average 4-5 on the 2 shared cores (~45 s expected idle).
+//   Bootstrap B = 100 on 1e7 samples: 0.6 s CPU per replicate (simulation 0.40 s,
+//   OADEV of 22 taus by the analysers' kernels, refit 0.01 s): 59.9 s on one
+//   core, 29.5 s with 2 threads (fit --bootstrap uses all cores); was 85 s with
+//   the plain OADEV loop.
+//   Likelihood refinement (block means, m ~ 220): 1.3 ms per 2e5 samples, 11 ms
+//   per 2e6 (every-sample likelihood: 190 ms per 2e5).
+//   Accuracy with the block-mean likelihood, 400 seeds (q95; target in brackets):
+//     L/T  estimator   N                sigma           T             stderr/MC sd (sigma, T)
+//     20   Allan fit   0.0034           0.42            1.00          0.89, 0.76
+//     20   likelihood  0.0034 (0.003)   0.338 (0.335)   0.71 (1.1)    1.01, 0.99
+//     100  Allan fit   0.0015           0.149           0.375         0.91, 0.94
+//     100  likelihood  0.0015 (0.003)   0.138 (0.15)    0.312 (0.36)  1.01, 1.00
+//   (block-mean vs every-sample likelihood, 50 seeds: sigma 0.372/0.370, T 0.851/0.874 at 20 T;
+//   0.153/0.152, 0.371/0.370 at 100 T.)
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fitters/noise_fit.h"
+#include "lib/parallel.h"
 
 namespace sn::cli {
 
@@ -37,6 +38,7 @@ struct FitFlags {
     o.max_gauss_markov = max_gm;
     o.bootstrap = bootstrap;
     o.bootstrap_seed = seed;
+    o.bootstrap_threads = DefaultJobs();  // replicates are independent; results do not depend on it
     if (auto ok = o.Validate(); !ok) return UsageError(ok.error().message);
     return o;
   }

@@ -6,6 +6,8 @@
 #include <optional>
 #include <thread>
 
+#include "analyzers/allan_deviation.h"
+#include "lib/sample_buffer.h"
 #include "lib/simulator.h"
 
 namespace sn {
@@ -75,8 +77,12 @@ Expected<BootstrapReplicates> RunBootstrap(const SpecFit& fit, long long samples
   const int B = options.replicates;
   std::vector<std::optional<std::vector<double>>> results(static_cast<std::size_t>(B));
   std::atomic<int> next{0};
+  AllanOptions allan_options;
+  allan_options.averaging_factors.assign(m.begin(), m.end());
+  allan_options.compute_intervals = false;
   auto worker = [&] {
     std::vector<double> y(static_cast<std::size_t>(samples));
+    SampleBuffer phase;
     for (int b = next++; b < B; b = next++) {
       SimulatorOptions sim_options;
       sim_options.sample_rate_hz = 1.0 / tau0_s;
@@ -86,14 +92,22 @@ Expected<BootstrapReplicates> RunBootstrap(const SpecFit& fit, long long samples
       auto sim = ChannelSimulator::Create(fit.model, sim_options);
       if (!sim) continue;
       sim->Generate(y);
-      const std::vector<double> av = OverlappingAllanVariances(y, m);
+      // The analysers' OADEV (SIMD kernels, reused phase buffer) at the fit's
+      // factors, deviation only: ~5x faster than the plain loop below, which
+      // stays as the fallback should the grid clip a factor.
       AllanCurve curve;
-      curve.sample_period_s = tau0_s;
-      curve.samples = samples;
-      for (std::size_t j = 0; j < m.size(); ++j) {
-        curve.m.push_back(m[j]);
-        curve.tau_s.push_back(static_cast<double>(m[j]) * tau0_s);
-        curve.deviation.push_back(std::sqrt(av[j]));
+      auto fast = ComputeAllanCurve(y, 1.0 / tau0_s, allan_options, nullptr, &phase);
+      if (fast && fast->m.size() == m.size()) {
+        curve = std::move(*fast);
+      } else {
+        const std::vector<double> av = OverlappingAllanVariances(y, m);
+        curve.sample_period_s = tau0_s;
+        curve.samples = samples;
+        for (std::size_t j = 0; j < m.size(); ++j) {
+          curve.m.push_back(m[j]);
+          curve.tau_s.push_back(static_cast<double>(m[j]) * tau0_s);
+          curve.deviation.push_back(std::sqrt(av[j]));
+        }
       }
       auto data = PrepareAllanFitData(curve);
       if (!data) continue;
