@@ -155,7 +155,11 @@ Expected<std::vector<AllanCurve>> ComputeAllanCurves(std::span<const double> sam
     x = samples;
   } else {
     SampleBuffer& buffer = workspace != nullptr ? *workspace : local;
-    buffer.Resize(samples.size() + 1);
+    const bool in_place = workspace != nullptr && samples.data() == workspace->data();
+    if (in_place && workspace->capacity() < samples.size() + 1)
+      return UsageError("in-place Allan analysis: the workspace holding the samples needs capacity n + 1 = " +
+                        std::to_string(samples.size() + 1));
+    buffer.Resize(samples.size() + 1);  // in place: the same mapping, the samples kept until overwritten
     removed_mean = BuildPhaseFromRate(samples, buffer.span());
     x = buffer.span();
   }

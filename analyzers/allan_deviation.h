@@ -67,7 +67,10 @@ struct AllanSummary {
 /// Fills every field of AllanCurve (term_count = Stable32's '#', alpha, edf and
 /// the bounds; the bounds and edf are NaN when compute_intervals is false).
 /// `workspace` (optional) is the reusable phase buffer (n + 1 doubles, huge
-/// pages); without it a buffer is mapped for the call.
+/// pages); without it a buffer is mapped for the call. When `samples` lie in
+/// `workspace` itself (samples.data() == workspace->data(), capacity >= n + 1)
+/// the phase is built over them in place: no second n-sample buffer, and the
+/// samples are destroyed (rate input only).
 /// Fails: usage error on invalid options or rate; input error on a non-finite
 /// sample, too few samples for m = 1, or an explicit factor list with nothing
 /// left after clipping.

@@ -328,11 +328,21 @@ double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase)
   const std::size_t n = rate.size();
   const double* y = rate.data();
   double* x = phase.data();
+  // Each rate sample is read before the phase value that may overwrite it is
+  // written, so `phase` may start at `rate` (the phase then replaces the rate
+  // in one buffer of n + 1).
   long double acc = 0.0L;
+  double next = n > 0 ? y[0] : 0.0;
   x[0] = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    acc += static_cast<long double>(y[i]) - mean_ld;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double current = next;
+    next = y[i + 1];
+    acc += static_cast<long double>(current) - mean_ld;
     x[i + 1] = static_cast<double>(acc);
+  }
+  if (n > 0) {
+    acc += static_cast<long double>(next) - mean_ld;
+    x[n] = static_cast<double>(acc);
   }
   return mean;
 }

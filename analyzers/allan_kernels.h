@@ -28,7 +28,8 @@ namespace sn {
 
 /// Writes phase[0] = 0, phase[k] = sum_{i<k} (rate[i] - mean) for k = 1..n
 /// [rate units * samples] and returns the mean that was removed.
-/// Requires phase.size() == rate.size() + 1 (checked by the caller).
+/// Requires phase.size() == rate.size() + 1 (checked by the caller). In place
+/// allowed: phase.data() == rate.data() (the rate is then overwritten).
 double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase);
 
 /// Variances of `statistic` at the averaging factors `m` from phase x, written

@@ -204,3 +204,50 @@ TEST(AllanKernels, ModifiedBlocksAgreeWithTheDefinitionAtEveryBoundary) {
 
 }  // namespace
 }  // namespace sn
+
+namespace sn {
+namespace {
+
+TEST(AllanInPlace, PhaseOverTheSamplesGivesTheSameCurve) {
+  // The samples in the workspace itself: the phase is built over them (one
+  // buffer of n + 1 instead of two); the curve must be the out-of-place one
+  // bit for bit (same arithmetic, same order).
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const std::size_t n = 100000;
+  std::vector<double> y(n);
+  double rw = 0.0;
+  for (double& v : y) v = 3.0 + normal(rng) + (rw += 0.01 * normal(rng));
+  AllanOptions options;
+  auto reference = ComputeAllanCurve(y, 10.0, options);
+  ASSERT_TRUE(reference.has_value());
+
+  SampleBuffer buffer;
+  buffer.Resize(n + 1);
+  buffer.Resize(n);
+  std::copy(y.begin(), y.end(), buffer.data());
+  auto in_place = ComputeAllanCurve(buffer.span(), 10.0, options, nullptr, &buffer);
+  ASSERT_TRUE(in_place.has_value()) << in_place.error().message;
+  ASSERT_EQ(in_place->size(), reference->size());
+  for (std::size_t j = 0; j < reference->size(); ++j) {
+    EXPECT_EQ(in_place->deviation[j], reference->deviation[j]) << j;
+    EXPECT_EQ(in_place->edf[j], reference->edf[j]) << j;
+  }
+  EXPECT_EQ(buffer[0], 0.0);  // the samples were replaced by the phase
+
+  // Capacity exactly n (n doubles fill whole 4 KiB pages): refused, samples untouched.
+  const std::size_t whole_pages = 102400;
+  std::vector<double> z(y.begin(), y.begin() + 50000);
+  z.resize(whole_pages, 1.0);
+  SampleBuffer tight;
+  tight.Resize(whole_pages);
+  ASSERT_EQ(tight.capacity(), whole_pages);
+  std::copy(z.begin(), z.end(), tight.data());
+  auto refused = ComputeAllanCurve(tight.span(), 10.0, options, nullptr, &tight);
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error().code, ErrorCode::kUsage);
+  EXPECT_EQ(tight[0], z[0]);
+}
+
+}  // namespace
+}  // namespace sn
