@@ -13,11 +13,16 @@ Expected<ChannelValidation> ValidateOneChannel(const RecordingInfo& recording, c
   options.smoother = smoother;
   options.truth_constant_bias = truth->constant_bias;
   AllanOptions allan;  // OADEV, octave taus, with EDF and intervals
-  const AllanFunction adev = [&](std::span<const double> x, double fs) {
-    return ComputeAllanCurve(x, fs, allan, nullptr, &buffers.scratch);
+  const AllanFunction adev = [&](std::span<const double> x, double fs, SampleBuffer* phase) {
+    return ComputeAllanCurve(x, fs, allan, nullptr, phase);
   };
   std::span<const double> truth_span;
   if (truth->present) truth_span = buffers.truth.span();
+  // The last stage that needs the samples: without the smoother, validate in
+  // the samples' buffer and the scratch only (memory: 2 n-sample buffers, not 4).
+  if (!smoother)
+    return ValidateChannelConsuming(buffers.samples.span(), ref.signal->sample_rate_hz, model, adev, options,
+                                    truth_span, buffers.scratch);
   return ValidateChannel(buffers.samples.span(), ref.signal->sample_rate_hz, model, adev, options, truth_span,
                          &buffers.validation);
 }

@@ -8,7 +8,8 @@
 
 namespace sn::cli {
 
-/// buffers.samples holds the channel; buffers.scratch and buffers.truth are reused.
+/// buffers.samples holds the channel and is CONSUMED (overwritten by the
+/// innovations) unless `smoother`; buffers.scratch and buffers.truth are reused.
 Expected<ChannelValidation> ValidateOneChannel(const RecordingInfo& recording, const ChannelRef& ref,
                                                const NoiseModel& model, WorkerBuffers& buffers, bool smoother);
 

@@ -26,11 +26,13 @@ namespace sn {
 struct ValidationWorkspace {
   SampleBuffer corrected;
   SampleBuffer innovations;
+  SampleBuffer phase;
 };
 
-/// Overlapping ADEV of rate samples at sample_rate_hz, e.g.
-///   [&](std::span<const double> x, double fs) { return ComputeAllanCurve(x, fs, allan_options); }
-using AllanFunction = std::function<Expected<AllanCurve>(std::span<const double>, double)>;
+/// Overlapping ADEV of rate samples at sample_rate_hz, with a phase workspace
+/// (which may hold the samples themselves: then the phase is built over them), e.g.
+///   [&](std::span<const double> x, double fs, SampleBuffer* w) { return ComputeAllanCurve(x, fs, o, nullptr, w); }
+using AllanFunction = std::function<Expected<AllanCurve>(std::span<const double>, double, SampleBuffer*)>;
 
 struct ChannelValidationOptions {
   KalmanModelOptions model;          ///< sample_rate_hz and record_duration_s are filled in from the call
@@ -58,9 +60,9 @@ struct ChannelValidation {
 };
 
 /// Validates `model` on the rate samples y [units] at sample_rate_hz.
-/// Memory: two n-sample buffers (corrected signal, normalised innovations; in
-/// `workspace` when given, else allocated) plus one chunk of scratch; the
-/// smoother adds SmootherWorkspaceSize doubles.
+/// Memory: three n-sample buffers (corrected signal, normalised innovations,
+/// phase; in `workspace` when given, else allocated) plus one chunk of scratch;
+/// the smoother adds SmootherWorkspaceSize doubles.
 /// `truth` (optional, y.size()): simulated bias variation.
 /// Fails with the errors of BuildKalmanBiasModel, BiasFilter, the Allan
 /// function (with context) and JudgeFilterRun; an input error when y is
@@ -70,5 +72,16 @@ Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sa
                                             const ChannelValidationOptions& options = {},
                                             std::span<const double> truth = {},
                                             ValidationWorkspace* workspace = nullptr);
+
+/// The same validation in ONE n-sample buffer beyond the samples, for long
+/// records: the filter writes the normalised innovations over `y` (the samples
+/// are destroyed) and the corrected signal into `scratch`, whose ADEV phase is
+/// then built in place; the innovations' ADEV uses `scratch` as its phase
+/// buffer. Results equal ValidateChannel's. Usage error with options.smoother or
+/// options.keep_corrected (they need the samples or a second buffer).
+Expected<ChannelValidation> ValidateChannelConsuming(std::span<double> y, double sample_rate_hz,
+                                                     const NoiseModel& model, const AllanFunction& allan,
+                                                     const ChannelValidationOptions& options, std::span<const double> truth,
+                                                     SampleBuffer& scratch);
 
 }  // namespace sn

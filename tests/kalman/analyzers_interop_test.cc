@@ -36,7 +36,9 @@ TEST(KalmanWithAnalyzers, VerdictPassesTrueModelAndFailsMissingGm) {
   std::vector<double> y, truth;
   testing::Simulate(truth_model, 100.0, 32, 500000, y, truth);
   AllanOptions o;  // the CLI's default: overlapping, octave taus
-  const AllanFunction adev = [&](std::span<const double> x, double fs) { return ComputeAllanCurve(x, fs, o); };
+  const AllanFunction adev = [&](std::span<const double> x, double fs, SampleBuffer* w) {
+    return ComputeAllanCurve(x, fs, o, nullptr, w);
+  };
   ChannelValidationOptions options;
   options.truth_constant_bias = 0.3;
   auto right = ValidateChannel(y, 100.0, truth_model, adev, options, truth);
@@ -47,6 +49,40 @@ TEST(KalmanWithAnalyzers, VerdictPassesTrueModelAndFailsMissingGm) {
   auto wrong = ValidateChannel(y, 100.0, no_gm, adev, options, truth);
   ASSERT_TRUE(wrong);
   EXPECT_FALSE(wrong->result.pass);
+}
+
+TEST(KalmanWithAnalyzers, ConsumingValidationEqualsTheOrdinaryOne) {
+  // One buffer beyond the samples (innovations over y, corrected signal and its
+  // phase in place in the scratch) must give the ordinary validation's numbers.
+  NoiseModel model = testing::WhiteGm(0.01, 0.05, 2.0, 0.3);
+  model.random_walk = Parameter{1e-4};  // a walk too: the generic filter and its steady state
+  model.gauss_markov.push_back(GaussMarkovTerm{Parameter{0.02}, Parameter{0.3}});
+  std::vector<double> y, truth;
+  testing::Simulate(model, 100.0, 33, 300000, y, truth);
+  AllanOptions o;
+  const AllanFunction adev = [&](std::span<const double> x, double fs, SampleBuffer* w) {
+    return ComputeAllanCurve(x, fs, o, nullptr, w);
+  };
+  ChannelValidationOptions options;
+  options.truth_constant_bias = 0.3;
+  auto ordinary = ValidateChannel(y, 100.0, model, adev, options, truth);
+  ASSERT_TRUE(ordinary) << ordinary.error().message;
+  SampleBuffer samples(y.size()), scratch;
+  std::copy(y.begin(), y.end(), samples.data());
+  auto lean = ValidateChannelConsuming(samples.span(), 100.0, model, adev, options, truth, scratch);
+  ASSERT_TRUE(lean) << lean.error().message;
+  EXPECT_EQ(lean->result.pass, ordinary->result.pass);
+  EXPECT_EQ(lean->result.reasons, ordinary->result.reasons);
+  EXPECT_EQ(lean->final_bias, ordinary->final_bias);
+  ASSERT_EQ(lean->corrected_adev.size(), ordinary->corrected_adev.size());
+  for (std::size_t j = 0; j < lean->corrected_adev.size(); ++j) {
+    EXPECT_EQ(lean->corrected_adev.deviation[j], ordinary->corrected_adev.deviation[j]) << j;
+    EXPECT_EQ(lean->innovation_adev.deviation[j], ordinary->innovation_adev.deviation[j]) << j;
+  }
+  EXPECT_NE(samples[1000], y[1000]);  // consumed: the innovations replaced the samples
+  options.smoother = true;
+  EXPECT_EQ(ValidateChannelConsuming(samples.span(), 100.0, model, adev, options, truth, scratch).error().code,
+            ErrorCode::kUsage);
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ TEST(SeedPaper, Table1XAxisCorrectedAdevFollowsTheWhiteLine) {
   std::vector<double> y, truth;
   Simulate(truth_model, 100.0, 2025, 20000000, y, truth);
   const std::vector<long long> ms = {1, 10, 100, 1000, 10000, 100000};
-  AllanFunction decades = [&](std::span<const double> x, double fs) -> Expected<AllanCurve> {
+  AllanFunction decades = [&](std::span<const double> x, double fs, SampleBuffer*) -> Expected<AllanCurve> {
     return OverlappingAdev(x, fs, 0, ms);
   };
   ChannelValidationOptions options;

@@ -21,7 +21,7 @@ using testing::Simulate;
 using testing::WhiteGm;
 
 AllanFunction TestAllan() {
-  return [](std::span<const double> x, double fs) -> Expected<AllanCurve> { return OverlappingAdev(x, fs); };
+  return [](std::span<const double> x, double fs, SampleBuffer*) -> Expected<AllanCurve> { return OverlappingAdev(x, fs); };
 }
 
 bool AnyReasonContains(const ValidationResult& r, const std::string& a, const std::string& b = "") {
