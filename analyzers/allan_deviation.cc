@@ -51,7 +51,7 @@ Expected<AllanCurve> CurveFromPhase(std::span<const double> x, double tau0, Alla
   curve.alpha.assign(k_taus, 0);
 
   std::vector<double> variance(k_taus);
-  AllanVariances(statistic, x, curve.m, variance);
+  AllanVariances(statistic, x, curve.m, variance, options.threads);
   // Phase data in seconds: the differences are tau0 times rate differences.
   const double scale = options.phase_input ? 1.0 / tau0 : 1.0;
   std::vector<double> scratch;
@@ -121,6 +121,7 @@ Status AllanOptions::Validate() const {
                         "; required >= 1");
     }
   }
+  if (threads < 1) return UsageError("AllanOptions::threads = " + std::to_string(threads) + "; required >= 1");
   for (int alpha : alpha_override) {
     if (alpha < -4 || alpha > 2) {
       return UsageError("AllanOptions::alpha_override contains " + std::to_string(alpha) +

@@ -40,6 +40,7 @@ struct AllanOptions {
   /// e.g. clock time error in s (the Stable32 reference sets).
   bool phase_input = false;
   bool compute_intervals = true;  ///< noise ID + EDF + interval; false: deviation only
+  int threads = 1;  ///< threads of the OADEV/OHDEV walk (results do not depend on it)
   /// kSampled (default): exact EDF of the sampled power laws where known (OADEV of
   /// white and RW rate noise), Greenhall-Riley otherwise; kGreenhallRiley:
   /// Greenhall-Riley everywhere, as Stable32 (edf.h explains the difference).

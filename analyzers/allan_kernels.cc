@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <thread>
 #include <vector>
 
 namespace sn {
@@ -118,7 +119,7 @@ SN_HOT_LOOP double ThirdDifferenceSquares(const double* x, long long begin, long
 // OADEV / OHDEV: one walk over the record in blocks; inside a block every m
 // reads x[b..b+kBlock) (hot in L1/L2) and its shifted copies.
 void OverlappingFamily(int order, const double* x, long long n_pts, std::span<const long long> ms,
-                       std::span<double> out) {
+                       std::span<double> out, int threads) {
   const std::size_t k_taus = ms.size();
   // Ascending m, so that in each group of four the last has the fewest terms.
   std::vector<long long> m(ms.begin(), ms.end());
@@ -134,28 +135,47 @@ void OverlappingFamily(int order, const double* x, long long n_pts, std::span<co
     longest = std::max(longest, count[k]);
   }
   const std::size_t grouped = order == 2 ? k_taus / 4 * 4 : 0;
-  for (long long b = 0; b < longest; b += kBlock) {
-    const long long block_end = b + kBlock;
-    std::size_t k = 0;
-    for (; k < grouped; k += 4) {
-      const long long common = std::min(count[k + 3], block_end);  // all four have these terms
-      if (b < common) {
-        double sums[4] = {0.0, 0.0, 0.0, 0.0};
-        SecondDifferenceSquares4(x, b, common, &m[k], sums);
-        for (int g = 0; g < 4; ++g) total[k + g] += sums[g];
+  // Each block's sums go to their own slot and are added in block order
+  // afterwards: the result does not depend on the number of threads.
+  const long long blocks = (std::max(longest, 0LL) + kBlock - 1) / kBlock;
+  std::vector<long double> partial(static_cast<std::size_t>(blocks) * k_taus, 0.0L);
+  auto walk = [&](long long first_block, long long last_block) {
+    for (long long blk = first_block; blk < last_block; ++blk) {
+      long double* slot = partial.data() + static_cast<std::size_t>(blk) * k_taus;
+      const long long b = blk * kBlock;
+      const long long block_end = b + kBlock;
+      std::size_t k = 0;
+      for (; k < grouped; k += 4) {
+        const long long common = std::min(count[k + 3], block_end);  // all four have these terms
+        if (b < common) {
+          double sums[4] = {0.0, 0.0, 0.0, 0.0};
+          SecondDifferenceSquares4(x, b, common, &m[k], sums);
+          for (int g = 0; g < 4; ++g) slot[k + g] += sums[g];
+        }
+        for (std::size_t g = k; g < k + 4; ++g) {  // the terms only the smaller m have
+          const long long from = std::max(b, count[k + 3]);
+          const long long to = std::min(count[g], block_end);
+          if (from < to) slot[g] += SecondDifferenceSquares(x, from, to, m[g]);
+        }
       }
-      for (std::size_t g = k; g < k + 4; ++g) {  // the terms only the smaller m have
-        const long long from = std::max(b, count[k + 3]);
-        const long long to = std::min(count[g], block_end);
-        if (from < to) total[g] += SecondDifferenceSquares(x, from, to, m[g]);
+      for (; k < k_taus; ++k) {
+        if (b >= count[k]) continue;
+        const long long e = std::min(count[k], block_end);
+        slot[k] += order == 2 ? SecondDifferenceSquares(x, b, e, m[k]) : ThirdDifferenceSquares(x, b, e, m[k]);
       }
     }
-    for (; k < k_taus; ++k) {
-      if (b >= count[k]) continue;
-      const long long e = std::min(count[k], block_end);
-      total[k] += order == 2 ? SecondDifferenceSquares(x, b, e, m[k]) : ThirdDifferenceSquares(x, b, e, m[k]);
-    }
+  };
+  const long long workers = std::clamp<long long>(threads, 1, std::max(1LL, blocks));
+  if (workers == 1) {
+    walk(0, blocks);
+  } else {
+    std::vector<std::jthread> pool;
+    for (long long t = 1; t < workers; ++t)
+      pool.emplace_back([&, t] { walk(blocks * t / workers, blocks * (t + 1) / workers); });
+    walk(0, blocks / workers);
   }
+  for (long long blk = 0; blk < blocks; ++blk)
+    for (std::size_t k = 0; k < k_taus; ++k) total[k] += partial[static_cast<std::size_t>(blk) * k_taus + k];
   // [1] eq. (11): AVAR = sum / (2 m^2 tau0^2 (N - 2m)); eq. (19): HVAR = sum / (6 m^2 tau0^2 (N - 3m)).
   const long double norm = order == 2 ? 2.0L : 6.0L;
   for (std::size_t k = 0; k < k_taus; ++k) {
@@ -348,7 +368,7 @@ double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase)
 }
 
 void AllanVariances(AllanStatistic statistic, std::span<const double> x,
-                    std::span<const long long> m, std::span<double> variance) {
+                    std::span<const long long> m, std::span<double> variance, int threads) {
   const long long n_pts = static_cast<long long>(x.size());
   // Factors without a single term are answered NaN and left out of the walk.
   std::vector<long long> valid;
@@ -364,10 +384,10 @@ void AllanVariances(AllanStatistic statistic, std::span<const double> x,
   std::vector<double> out(valid.size(), kNaN);
   switch (statistic) {
     case AllanStatistic::kOverlapping:
-      OverlappingFamily(2, x.data(), n_pts, valid, out);
+      OverlappingFamily(2, x.data(), n_pts, valid, out, threads);
       break;
     case AllanStatistic::kOverlappingHadamard:
-      OverlappingFamily(3, x.data(), n_pts, valid, out);
+      OverlappingFamily(3, x.data(), n_pts, valid, out, threads);
       break;
     case AllanStatistic::kNonOverlapping:
       for (std::size_t k = 0; k < valid.size(); ++k) out[k] = NonOverlapping(x.data(), n_pts, valid[k]);

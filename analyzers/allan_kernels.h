@@ -40,8 +40,10 @@ double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase)
 /// terms exactly as [1]; the OADEV and OHDEV sums walk the record once for all
 /// m (blocks of 16384 points, so each block is read from cache for every m;
 /// OADEV takes the factors four at a time, sharing the loads of x[i]).
-/// Any order of m is accepted.
+/// Any order of m is accepted. `threads` > 1 splits the OADEV/OHDEV walk into
+/// ranges of blocks; every block's sums are kept apart and added in block
+/// order, so the result is the same for any number of threads.
 void AllanVariances(AllanStatistic statistic, std::span<const double> x,
-                    std::span<const long long> m, std::span<double> variance);
+                    std::span<const long long> m, std::span<double> variance, int threads = 1);
 
 }  // namespace sn

@@ -8,6 +8,7 @@
 #include "cli/analysis_flags.h"
 #include "cli/atomic_file.h"
 #include "cli/channel_runner.h"
+#include "cli/resource_flags.h"
 #include "cli/command.h"
 #include "cli/progress.h"
 #include "cli/results_json.h"
@@ -19,7 +20,7 @@ struct AnalyzeOptions {
   std::string input;
   std::string output;
   bool force = false;
-  int jobs = 0;
+  ResourceFlags resources;
   RecordingFlags recording;
   AnalysisFlags analysis;
 };
@@ -30,8 +31,7 @@ Status Run(const AnalyzeOptions& o, const CommonFlags& common) {
   if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
   auto rec = InspectRecording(o.input, o.recording.ToOptions());
   if (!rec) return std::unexpected(rec.error());
-  const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
-  auto results = AnalyzeRecording(*rec, *analysis_options, jobs, common.quiet);
+  auto results = AnalyzeRecording(*rec, *analysis_options, o.resources.Plan(*rec), common.quiet);
   if (!results) return std::unexpected(results.error());
   nlohmann::json out = ResultsSkeleton(*rec);
   for (const ChannelAnalysis& a : *results) {
@@ -51,7 +51,7 @@ void RegisterAnalyzeCommand(CLI::App& root, std::vector<Command>& commands, cons
   app->add_option("input", options->input, "recording (.h5)")->required();
   app->add_option("-o,--output", options->output, "analysis.json")->required();
   app->add_flag("--force", options->force, "replace an existing output file");
-  app->add_option("--jobs", options->jobs, "channels in parallel (default: all cores)")->check(CLI::NonNegativeNumber);
+  options->resources.Add(*app);
   options->recording.Add(*app);
   options->analysis.Add(*app);
   commands.push_back({app, [options, &common] { return Run(*options, common); }});

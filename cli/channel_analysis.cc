@@ -9,7 +9,7 @@
 namespace sn::cli {
 
 Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double sample_rate_hz,
-                                         const AnalysisOptions& options, SampleBuffer& workspace) {
+                                         const AnalysisOptions& options, SampleBuffer& workspace, int threads) {
   const auto start = std::chrono::steady_clock::now();
   ChannelAnalysis out;
   out.sample_rate_hz = sample_rate_hz;
@@ -25,13 +25,17 @@ Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double
                       std::to_string(out.samples / 4) + " passes); use --taus K (K per decade) or octave, or at most " +
                       std::to_string(kMaxSamplesForAllTaus) + " samples");
   std::vector<AllanSummary> summaries;
-  auto curves = ComputeAllanCurves(samples, sample_rate_hz, options.statistics, options.allan, &summaries, &workspace);
+  AllanOptions allan = options.allan;
+  allan.threads = std::max(1, threads);
+  auto curves = ComputeAllanCurves(samples, sample_rate_hz, options.statistics, allan, &summaries, &workspace);
   if (!curves) return std::unexpected(curves.error());
   out.allan = std::move(*curves);
   for (const AllanSummary& s : summaries)
     if (!s.clip_message.empty()) out.notes.push_back(s.clip_message);
 
-  auto psd = ComputeWelchPsd(samples, sample_rate_hz, options.welch);
+  WelchOptions welch = options.welch;
+  welch.threads = std::max(1, threads);
+  auto psd = ComputeWelchPsd(samples, sample_rate_hz, welch);
   if (!psd) return std::unexpected(psd.error());
   out.psd = std::move(*psd);
 
@@ -47,11 +51,12 @@ Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double
 }
 
 Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& recording, const AnalysisOptions& options,
-                                                        int jobs, bool quiet) {
+                                                        const ChannelPlan& plan, bool quiet) {
   return ForEachChannel<ChannelAnalysis>(
-      recording, jobs, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
+      recording, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
         Progress::Note(!quiet, "analyze " + ref.name());
-        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, options, buffers.scratch);
+        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, options, buffers.scratch,
+                                buffers.threads);
         if (!a) return std::unexpected(a.error().WithContext(recording.path + ": " + ref.name()));
         a->name = ref.name();
         a->units = ref.signal->units;

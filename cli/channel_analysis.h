@@ -12,6 +12,7 @@
 #include "lib/psd_estimate.h"
 #include "lib/recording.h"
 #include "lib/sample_buffer.h"
+#include "cli/channel_runner.h"
 
 namespace sn::cli {
 
@@ -39,13 +40,15 @@ struct ChannelAnalysis {
   double seconds = 0.0;               ///< wall time of the analysis
 };
 
-/// Runs the analysers on `samples`. The buffer `workspace` is reused across calls.
+/// Runs the analysers on `samples` with `threads` inside the long passes (Allan
+/// walk, Welch segments; results do not depend on it beyond the Welch sum's
+/// rounding). The buffer `workspace` is reused across calls.
 Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double sample_rate_hz,
-                                         const AnalysisOptions& options, SampleBuffer& workspace);
+                                         const AnalysisOptions& options, SampleBuffer& workspace, int threads = 1);
 
 /// Every channel of a recording, read once each, `jobs` at a time; progress
 /// notes unless `quiet`. Errors name the file and the channel.
 Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& recording, const AnalysisOptions& options,
-                                                        int jobs, bool quiet);
+                                                        const ChannelPlan& plan, bool quiet);
 
 }  // namespace sn::cli

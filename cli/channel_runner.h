@@ -4,6 +4,8 @@
 // channel order. The first error wins and is returned.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -32,21 +34,49 @@ inline std::vector<ChannelRef> ListChannels(const RecordingInfo& recording) {
 }
 
 /// Per worker: the channel's samples, a scratch buffer, (simulated records)
-/// the truth and the validation's buffers, all reused from channel to channel.
+/// the truth and the validation's buffers, all reused from channel to channel;
+/// and the threads the worker may use inside a channel.
 struct WorkerBuffers {
   SampleBuffer samples;
   SampleBuffer scratch;
   SampleBuffer truth;
-  ValidationWorkspace validation;
+  ValidationWorkspace validation;  ///< only with --smoother (the lean validation needs none)
+  int threads = 1;
 };
+
+/// Channels at once, and threads inside each channel.
+struct ChannelPlan {
+  int workers = 1;
+  int threads_per_channel = 1;
+  double bytes_per_channel = 0.0;  ///< the estimate the plan used
+};
+
+/// As many channels at once as `jobs` allows and `memory_limit_bytes` holds,
+/// at least one; the jobs left over split each channel's long passes (the
+/// Allan walk, Welch segments, the whiteness products). A channel holds two
+/// n-sample buffers (samples + one scratch: the phase is built in place and the
+/// validation consumes the samples), three with a simulated record's truth.
+inline ChannelPlan PlanChannels(const RecordingInfo& recording, int jobs, double memory_limit_bytes,
+                                bool has_truth) {
+  long long longest = 0;
+  for (const SignalInfo& s : recording.signals) longest = std::max(longest, s.samples);
+  const int channels = static_cast<int>(ListChannels(recording).size());
+  ChannelPlan plan;
+  plan.bytes_per_channel = (has_truth ? 3.0 : 2.0) * 8.0 * static_cast<double>(longest + 1);
+  const double fit = std::floor(memory_limit_bytes / std::max(plan.bytes_per_channel, 1.0));
+  plan.workers = std::max(1, std::min({jobs, channels, static_cast<int>(std::min(fit, 1e6))}));
+  plan.threads_per_channel = std::max(1, jobs / plan.workers);
+  return plan;
+}
 
 template <typename Result>
 Expected<std::vector<Result>> ForEachChannel(
-    const RecordingInfo& recording, int jobs,
+    const RecordingInfo& recording, const ChannelPlan& plan,
     const std::function<Expected<Result>(const ChannelRef&, WorkerBuffers&)>& work) {
   const std::vector<ChannelRef> channels = ListChannels(recording);
-  const int workers = std::max(1, std::min<int>(jobs, static_cast<int>(channels.size())));
+  const int workers = std::max(1, std::min<int>(plan.workers, static_cast<int>(channels.size())));
   std::vector<WorkerBuffers> pool(static_cast<std::size_t>(workers));
+  for (WorkerBuffers& b : pool) b.threads = std::max(1, plan.threads_per_channel);
   std::vector<int> free_slots;
   for (int i = 0; i < workers; ++i) free_slots.push_back(i);
   std::mutex mutex;

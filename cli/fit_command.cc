@@ -10,6 +10,7 @@
 #include "cli/atomic_file.h"
 #include "cli/channel_fit.h"
 #include "cli/channel_runner.h"
+#include "cli/resource_flags.h"
 #include "cli/command.h"
 #include "cli/fit_json.h"
 #include "cli/fit_options.h"
@@ -24,7 +25,7 @@ struct FitCommandOptions {
   std::string input;
   std::string output;
   bool force = false;
-  int jobs = 0;
+  ResourceFlags resources;
   RecordingFlags recording;
   AnalysisFlags analysis;
   FitFlags fit;
@@ -72,11 +73,12 @@ Expected<std::vector<FittedChannel>> FitRecording(const FitCommandOptions& o, co
   doc.sample_rate_hz = rec->signals[0].sample_rate_hz;
   doc.samples = rec->signals[0].samples;
   return ForEachChannel<FittedChannel>(
-      *rec, o.jobs > 0 ? o.jobs : DefaultJobs(),
+      *rec, o.resources.Plan(*rec),
       [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<FittedChannel> {
         const std::string where = rec->path + ": " + ref.name();
         Progress::Note(!common.quiet, "fit " + ref.name() + ": analyse");
-        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *options, buffers.scratch);
+        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *options, buffers.scratch,
+                                buffers.threads);
         if (!a) return std::unexpected(a.error().WithContext(where));
         a->name = ref.name();
         a->units = ref.signal->units;
@@ -132,7 +134,7 @@ void RegisterFitCommand(CLI::App& root, std::vector<Command>& commands, const Co
   app->add_option("input", options->input, "recording (.h5) or analysis.json from sensornoise analyze")->required();
   app->add_option("-o,--output", options->output, "params.yaml")->required();
   app->add_flag("--force", options->force, "replace an existing output file");
-  app->add_option("--jobs", options->jobs, "channels analysed in parallel (default: all cores)")->check(CLI::NonNegativeNumber);
+  options->resources.Add(*app);
   options->recording.Add(*app);
   options->analysis.Add(*app);
   options->fit.Add(*app);

@@ -18,6 +18,7 @@
 #include "cli/progress.h"
 #include "cli/report/report.h"
 #include "cli/results_json.h"
+#include "cli/truth.h"
 #include "cli/validation_json.h"
 #include "cli/validation_step.h"
 #include "lib/kalman/filter_export.h"
@@ -91,16 +92,18 @@ Status RunPipeline(const PipelineOptions& o) {
   // The digest of a long file costs seconds: it runs beside the analysis.
   auto digest = std::async(std::launch::async, [&] { return Sha256OfFile(o.recording); });
 
-  const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
+  const int jobs = o.resources.Jobs();
+  const ChannelPlan plan = o.resources.Plan(*rec, RecordingHasTruth(rec->path));
   std::mutex print;
   auto outcomes = ForEachChannel<ChannelOutcome>(
-      *rec, jobs, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelOutcome> {
+      *rec, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelOutcome> {
         const std::string name = ref.name();
         const std::string where = o.recording + ": " + name;
         ChannelOutcome out;
         Progress::Note(!o.quiet, "run " + name + ": analyse");
         auto t = Clock::now();
-        auto analysis = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *analysis_options, buffers.scratch);
+        auto analysis = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *analysis_options,
+                                       buffers.scratch, buffers.threads);
         if (!analysis) return std::unexpected(analysis.error().WithContext(where));
         analysis->name = name;
         analysis->units = ref.signal->units;
@@ -202,6 +205,9 @@ Status RunPipeline(const PipelineOptions& o) {
                                         {"max_gm", o.fit.max_gm},
                                         {"bootstrap", o.fit.bootstrap},
                                         {"jobs", jobs},
+                                        {"max_memory_gb", o.resources.max_memory_gb},
+                                        {"channels_at_once", plan.workers},
+                                        {"threads_per_channel", plan.threads_per_channel},
                                         {"smoother", o.smoother}}},
                            {"timings_s", timings}};
   const fs::path dir(o.outdir);

@@ -8,6 +8,7 @@
 
 #include "cli/analysis_flags.h"
 #include "cli/fit_options.h"
+#include "cli/resource_flags.h"
 #include "lib/error.h"
 
 namespace sn::cli {
@@ -18,7 +19,7 @@ struct PipelineOptions {
   RecordingFlags recording_flags;
   AnalysisFlags analysis;
   FitFlags fit;
-  int jobs = 0;              ///< channels in parallel (0: all cores)
+  ResourceFlags resources;   ///< --jobs, --max-memory
   bool smoother = false;
   bool quiet = false;
   bool strict = false;       ///< exit 5 when a verdict is fail

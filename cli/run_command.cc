@@ -65,7 +65,7 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   app->add_flag("--demo", options->demo, "simulate the seed paper's Table 1 sensor (2e5 s, 100 Hz) and run on it");
   app->add_option("-o,--output", options->pipeline.outdir, "output folder")->required();
   app->add_flag("--force", options->force, "replace the results of an earlier run in OUTDIR");
-  app->add_option("--jobs", options->pipeline.jobs, "channels in parallel (default: all cores)")->check(CLI::NonNegativeNumber);
+  options->pipeline.resources.Add(*app);
   app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
   app->add_flag("--strict", options->pipeline.strict, "exit 5 when the verdict of any channel is fail");
   app->add_flag("--keep-recording", options->keep_recording, "--demo: keep the simulated recording in OUTDIR");

@@ -4,6 +4,8 @@
 
 namespace sn::cli {
 
+bool RecordingHasTruth(const std::string& path) { return ReadStringAttribute(path, "/truth", "model").has_value(); }
+
 Expected<ChannelTruth> ReadChannelTruth(const RecordingInfo& recording, const SignalInfo& signal, int axis,
                                         SampleBuffer& out) {
   ChannelTruth truth;

@@ -15,6 +15,9 @@ struct ChannelTruth {
   double constant_bias = 0.0;  ///< the simulated constant bias of the channel [units]
 };
 
+/// True when the recording carries a simulated truth (/truth with its model).
+bool RecordingHasTruth(const std::string& path);
+
 /// Reads the truth of one channel into `out` when the recording has one.
 Expected<ChannelTruth> ReadChannelTruth(const RecordingInfo& recording, const SignalInfo& signal, int axis,
                                         SampleBuffer& out);

@@ -9,6 +9,7 @@
 #include "cli/analysis_flags.h"
 #include "cli/atomic_file.h"
 #include "cli/channel_runner.h"
+#include "cli/resource_flags.h"
 #include "cli/command.h"
 #include "cli/params_yaml.h"
 #include "cli/progress.h"
@@ -27,7 +28,7 @@ struct ValidateOptions {
   bool force = false;
   bool strict = false;
   bool smoother = false;
-  int jobs = 0;
+  ResourceFlags resources;
   RecordingFlags recording;
 };
 
@@ -46,7 +47,7 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
     return InputError(o.params + ": no channel of " + o.input + " has a model here (names are <signal>/<axis>)");
 
   auto results = ForEachChannel<nlohmann::json>(
-      *rec, o.jobs > 0 ? o.jobs : DefaultJobs(),
+      *rec, o.resources.Plan(*rec, RecordingHasTruth(rec->path)),
       [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<nlohmann::json> {
         const ChannelModel* cm = nullptr;
         for (const ChannelModel& c : params->channels)
@@ -101,7 +102,7 @@ void RegisterValidateCommand(CLI::App& root, std::vector<Command>& commands, con
   app->add_flag("--force", options->force, "replace an existing output file");
   app->add_flag("--strict", options->strict, "exit 5 when the verdict of any channel is fail");
   app->add_flag("--smoother", options->smoother, "also run the RTS smoother (batch bias estimate)");
-  app->add_option("--jobs", options->jobs, "channels in parallel (default: all cores)")->check(CLI::NonNegativeNumber);
+  options->resources.Add(*app);
   options->recording.Add(*app);
   commands.push_back({app, [options, &common] { return Run(*options, common); }});
 }

@@ -13,6 +13,8 @@ Expected<ChannelValidation> ValidateOneChannel(const RecordingInfo& recording, c
   options.smoother = smoother;
   options.truth_constant_bias = truth->constant_bias;
   AllanOptions allan;  // OADEV, octave taus, with EDF and intervals
+  allan.threads = buffers.threads;
+  options.validation.whiteness.threads = buffers.threads;
   const AllanFunction adev = [&](std::span<const double> x, double fs, SampleBuffer* phase) {
     return ComputeAllanCurve(x, fs, allan, nullptr, phase);
   };

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "lib/chi_square.h"
 
@@ -34,28 +36,47 @@ double LaggedProduct(std::span<const double> v, std::size_t lag) {
 // sum_k v_k v_{k+l} for every lag in `lags` in one pass: blocks of 8192 samples
 // stay in L1/L2 while all lags are accumulated (one pass over memory instead of
 // one per lag, which is what makes 30 lags over 1e8 samples memory-bound).
-std::vector<double> LaggedProducts(std::span<const double> v, const std::vector<std::size_t>& lags) {
-  std::vector<long double> total(lags.size(), 0.0L);
+std::vector<double> LaggedProducts(std::span<const double> v, const std::vector<std::size_t>& lags, int threads) {
   constexpr std::size_t kBlock = 8192;
   const std::size_t n = v.size();
-  for (std::size_t start = 0; start < n; start += kBlock) {
-    const std::size_t end = std::min(n, start + kBlock);
-    for (std::size_t li = 0; li < lags.size(); ++li) {
-      const std::size_t lag = lags[li];
-      if (start + lag >= n) continue;
-      const std::size_t stop = std::min(end, n - lag);
-      // 8 independent lanes: the compiler maps them onto SIMD registers (no
-      // reassociation needed), and 8 chains hide the add latency.
-      double acc[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-      std::size_t k = start;
-      const double* p = v.data();
-      for (; k + 8 <= stop; k += 8)
-        for (int j = 0; j < 8; ++j) acc[j] += p[k + j] * p[k + j + lag];
-      for (; k < stop; ++k) acc[0] += p[k] * p[k + lag];
-      const double a0 = acc[0] + acc[4], a1 = acc[1] + acc[5], a2 = acc[2] + acc[6], a3 = acc[3] + acc[7];
-      total[li] += static_cast<long double>((a0 + a1) + (a2 + a3));
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  // One double per (block, lag), added in block order at the end: the same
+  // result for any number of threads.
+  std::vector<double> partial(blocks * lags.size(), 0.0);
+  auto walk = [&](std::size_t first_block, std::size_t last_block) {
+    for (std::size_t blk = first_block; blk < last_block; ++blk) {
+      const std::size_t start = blk * kBlock;
+      const std::size_t end = std::min(n, start + kBlock);
+      for (std::size_t li = 0; li < lags.size(); ++li) {
+        const std::size_t lag = lags[li];
+        if (start + lag >= n) continue;
+        const std::size_t stop = std::min(end, n - lag);
+        // 8 independent lanes: the compiler maps them onto SIMD registers (no
+        // reassociation needed), and 8 chains hide the add latency.
+        double acc[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        std::size_t k = start;
+        const double* p = v.data();
+        for (; k + 8 <= stop; k += 8)
+          for (int j = 0; j < 8; ++j) acc[j] += p[k + j] * p[k + j + lag];
+        for (; k < stop; ++k) acc[0] += p[k] * p[k + lag];
+        const double a0 = acc[0] + acc[4], a1 = acc[1] + acc[5], a2 = acc[2] + acc[6], a3 = acc[3] + acc[7];
+        partial[blk * lags.size() + li] = (a0 + a1) + (a2 + a3);
+      }
     }
+  };
+  const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1,
+                                                      std::max<std::size_t>(1, blocks));
+  if (workers == 1) {
+    walk(0, blocks);
+  } else {
+    std::vector<std::jthread> pool;
+    for (std::size_t t = 1; t < workers; ++t)
+      pool.emplace_back([&, t] { walk(blocks * t / workers, blocks * (t + 1) / workers); });
+    walk(0, blocks / workers);
   }
+  std::vector<long double> total(lags.size(), 0.0L);
+  for (std::size_t blk = 0; blk < blocks; ++blk)
+    for (std::size_t li = 0; li < lags.size(); ++li) total[li] += static_cast<long double>(partial[blk * lags.size() + li]);
   return std::vector<double>(total.begin(), total.end());
 }
 
@@ -89,6 +110,7 @@ Status WhitenessOptions::Validate() const {
     if (l < 1) return UsageError("WhitenessOptions::lags holds " + std::to_string(l) + "; required >= 1");
   if (!(confidence > 0.0 && confidence < 1.0))
     return UsageError("WhitenessOptions::confidence = " + std::to_string(confidence) + "; required in (0, 1)");
+  if (threads < 1) return UsageError("WhitenessOptions::threads = " + std::to_string(threads) + "; required >= 1");
   return {};
 }
 
@@ -108,7 +130,7 @@ Expected<WhitenessResult> ComputeWhiteness(std::span<const double> nu, const Whi
   for (long long l = 1; l <= options.ljung_box_lags; ++l) all.push_back(static_cast<std::size_t>(l));
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
-  const std::vector<double> products = LaggedProducts(nu, all);
+  const std::vector<double> products = LaggedProducts(nu, all, options.threads);
   auto product = [&](long long lag) {
     return products[static_cast<std::size_t>(std::lower_bound(all.begin(), all.end(), static_cast<std::size_t>(lag)) -
                                               all.begin())];

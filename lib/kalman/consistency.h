@@ -53,6 +53,7 @@ struct WhitenessOptions {
   /// Lags [samples] at which the normalised autocorrelation is reported.
   std::vector<long long> lags = {1, 2, 3, 5, 10, 20, 50, 100, 200, 500, 1000};
   int ljung_box_lags = 20;     ///< L of the portmanteau: lags 1..L
+  int threads = 1;             ///< threads of the lagged-product pass (results do not depend on it)
   double confidence = 0.95;    ///< of the +/- z/sqrt(n) bound and the p-value display
   /// Expected lag-1 autocorrelation under the model (non-zero only for a
   /// quantization term: -(Q^2/dt^2)/S, see bias_model.h); subtracted before

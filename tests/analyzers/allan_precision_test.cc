@@ -208,6 +208,32 @@ TEST(AllanKernels, ModifiedBlocksAgreeWithTheDefinitionAtEveryBoundary) {
 namespace sn {
 namespace {
 
+TEST(AllanThreads, TheWalkSplitOverThreadsGivesTheSameBits) {
+  // Block sums are kept apart and added in block order: 1, 2 and 3 threads agree
+  // exactly, for OADEV (groups of four factors) and OHDEV (single walks).
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<double> y(300000);
+  for (double& v : y) v = 5.0 + normal(rng);
+  for (AllanStatistic statistic : {AllanStatistic::kOverlapping, AllanStatistic::kOverlappingHadamard}) {
+    AllanOptions options;
+    options.statistic = statistic;
+    options.grid = TauGridKind::kPerDecade;
+    auto one = ComputeAllanCurve(y, 100.0, options);
+    ASSERT_TRUE(one.has_value());
+    for (int threads : {2, 3}) {
+      options.threads = threads;
+      auto many = ComputeAllanCurve(y, 100.0, options);
+      ASSERT_TRUE(many.has_value());
+      ASSERT_EQ(many->size(), one->size());
+      for (std::size_t j = 0; j < one->size(); ++j) EXPECT_EQ(many->deviation[j], one->deviation[j]) << j;
+    }
+  }
+  AllanOptions bad;
+  bad.threads = 0;
+  EXPECT_EQ(ComputeAllanCurve(y, 100.0, bad).error().code, ErrorCode::kUsage);
+}
+
 TEST(AllanInPlace, PhaseOverTheSamplesGivesTheSameCurve) {
   // The samples in the workspace itself: the phase is built over them (one
   // buffer of n + 1 instead of two); the curve must be the out-of-place one
