@@ -52,6 +52,8 @@ Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double
 
 Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& recording, const AnalysisOptions& options,
                                                         const ChannelPlan& plan, bool quiet) {
+  ChannelProgress progress("analyze", static_cast<int>(ListChannels(recording).size()),
+                           recording.signals[0].samples, !quiet);
   return ForEachChannel<ChannelAnalysis>(
       recording, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
         Progress::Note(!quiet, "analyze " + ref.name());
@@ -60,6 +62,7 @@ Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& rec
         if (!a) return std::unexpected(a.error().WithContext(recording.path + ": " + ref.name()));
         a->name = ref.name();
         a->units = ref.signal->units;
+        progress.Done(ref.name(), "analysed");
         return a;
       });
 }

@@ -94,7 +94,7 @@ Status RunPipeline(const PipelineOptions& o) {
 
   const int jobs = o.resources.Jobs();
   const ChannelPlan plan = o.resources.Plan(*rec, RecordingHasTruth(rec->path));
-  std::mutex print;
+  ChannelProgress progress("run", static_cast<int>(ListChannels(*rec).size()), rec->signals[0].samples, !o.quiet);
   auto outcomes = ForEachChannel<ChannelOutcome>(
       *rec, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelOutcome> {
         const std::string name = ref.name();
@@ -149,8 +149,7 @@ Status RunPipeline(const PipelineOptions& o) {
         out.summary = Summary(name, ref.signal->units, *fit, verdict);
         out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
                                  {"validation", out.seconds_validation}};
-        std::lock_guard lock(print);
-        Progress::Note(!o.quiet, "run " + name + ": done (" + verdict + ")");
+        progress.Done(name, "done (" + verdict + ")");
         return out;
       });
   if (!outcomes) return std::unexpected(outcomes.error());
