@@ -33,6 +33,12 @@
 // barely shows (Table 1 at L = 20 T) is summarised as a random walk (K equal to
 // the GM's K_eq); white+gm is then the listed runner-up (typically within a few
 // units of the criterion), and a spec given by the user is fitted as asked.
+// This is what the data support, not an artefact of the Allan criterion: the
+// exact likelihood of the block means (fitters/likelihood_fit.h) ranked the same
+// two candidates by BIC_L = -2 ln L + k ln(n_blocks) on the demo record and agreed
+// (white+random_walk ahead by 7.0 / 5.0 / 0.8 on x / y / z; tried 2026-12-14 and
+// not kept): over 20 T only ~3 Fourier ordinates lie below the GM's corner
+// 1/(2 pi T), too few to pay for the extra parameter (AIC's penalty of 2 would).
 // A candidate is rejected ("not clean") when a
 // parameter ends at its lower bound (the term is not supported; the candidate is
 // then refitted without those terms, "pruned"), a GM has T at a bound (white- or
