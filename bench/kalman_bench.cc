@@ -40,6 +40,7 @@ void RunFilter(benchmark::State& state, const NoiseModel& nm, bool constant, boo
   const std::vector<double>& y = Samples(n);
   KalmanModelOptions o;
   o.sample_rate_hz = 100.0;
+  o.record_duration_s = static_cast<double>(n) / 100.0;  // the flicker GMs' range
   o.constant_bias_state = constant;
   auto km = BuildKalmanBiasModel(nm, o);
   if (!km) {
@@ -71,6 +72,18 @@ void BM_GenericFiveStateWithOutputs(benchmark::State& s) {
   RunFilter(s, m, true, true);
 }
 
+// White + bias instability (flicker as fitted GM states) + constant: the
+// constant is profiled out (augmented filter) and the GM part runs at its
+// steady-state gain. Measured 2026-12-14, 1e8 samples: 1.94 s; the validation
+// stage of `run` on such a channel went from 11.4 s (the full recursion
+// throughout) to 6.0 s, with the same NIS to 12 digits.
+void BM_FlickerConstantWithOutputs(benchmark::State& s) {
+  NoiseModel m;
+  m.white = Parameter{1.5e-4};
+  m.bias_instability = Parameter{3e-5};
+  RunFilter(s, m, true, true);
+}
+
 void BM_WhitenessDefaultLags(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const std::vector<double>& y = Samples(n);
@@ -85,6 +98,7 @@ BENCHMARK(BM_OneStateGm)->Arg(100'000'000)->Unit(benchmark::kMillisecond)->Itera
 BENCHMARK(BM_OneStateGmWithOutputs)->Arg(100'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_TwoStateGmConstantWithOutputs)->Arg(100'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_GenericFiveStateWithOutputs)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_FlickerConstantWithOutputs)->Arg(100'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_WhitenessDefaultLags)->Arg(100'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

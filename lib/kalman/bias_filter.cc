@@ -125,8 +125,18 @@ struct BiasFilter::Impl {
   double prev_pm = -1.0;    // P- of the previous sample (one-state fixed-point test)
   std::array<double, kM> steady_gain{};  // generic path: the last gain, then the fixed one
   int stable_steps = 0;                  // generic path: samples with an unchanged gain
+  // Augmented path (a diffuse constant bias profiled out, see ProcessAugmented):
+  bool augmented = false;
+  int constant_index = -1;               // the constant's index in the model's state vector
+  std::array<double, kM> x_one{};        // the z-filter run on the constant sequence 1
+  double info = 0.0;                     // Lambda_k = 1/D + sum g^2/S: the constant's information
+  double inv_info = 0.0;                 // 1 / Lambda_k
+  double info_y = 0.0;                   // sum g e / S
+  double c_hat = 0.0;                    // c_k = info_y / Lambda_k
+  double one_residual = 1.0;             // 1 - H z+_k(1)
 
   void ProcessOne(std::span<const double> y, const BiasFilterOutputs& o);
+  void ProcessAugmented(std::span<const double> y, const BiasFilterOutputs& o);
   void ProcessTwo(std::span<const double> y, const BiasFilterOutputs& o);
   void ProcessGeneric(std::span<const double> y, const BiasFilterOutputs& o);
 };
@@ -300,21 +310,158 @@ void BiasFilter::Impl::ProcessGeneric(std::span<const double> y, const BiasFilte
   }
 }
 
+// A model whose constant bias c (Phi = 1, Qd = 0, prior N(0, D)) is the only
+// state that never settles: the filter of the other states z runs alone on y
+// and on the constant sequence 1 (same gains), and c is their regression
+// coefficient, updated by GLS sums (the augmented Kalman filter: de Jong 1991,
+// "The diffuse Kalman filter", Ann. Statist. 19(2); Harvey 1989, 3.4.3). Exact
+// for the prior D, not an approximation: with g_k = 1 - H z-_k(1),
+// e_k = y_k - H z-_k(y) and the z-filter's S_k, K_k:
+//   innovation   nu_k = e_k - g_k c_{k-1},   variance S_k + g_k^2 / Lambda_{k-1},
+//   Lambda_k = 1/D + sum g^2/S,   c_k = (sum g e / S) / Lambda_k,
+//   b_k = H z+_k(y) + c_k (1 - H z+_k(1)),   Var b_k = H P+_k H' + (1 - H z+_k(1))^2 / Lambda_k.
+// The z-filter reaches its steady state (GMs, flicker GMs), so after the
+// transient every sample costs O(states) instead of the full O(states^2)
+// recursion whose constant-state gain falls as 1/k and never settles.
+void BiasFilter::Impl::ProcessAugmented(std::span<const double> y, const BiasFilterOutputs& o) {
+  const int n = c.n;
+  std::array<double, kM> ph{}, gain{};
+  double* x = st.x.data();
+  double* x1 = x_one.data();
+  double* p = st.p.data();
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    const bool first = samples == 0 && k == 0;  // the prior is of the first sample: no predict
+    if (!first) {
+      PredictState(c, x);
+      PredictState(c, x1);
+      if (!steady) PredictCovariance(c, p);
+    }
+    const double e = y[k] - Measure(c, x);
+    const double g = 1.0 - Measure(c, x1);
+    double s = steady_s, v = steady_p;
+    if (steady) {
+      gain = steady_gain;
+    } else {
+      s = UpdateCovariance(c, p, ph.data());
+      double change = 0.0, scale = 0.0;
+      for (int i = 0; i < n; ++i) {
+        gain[static_cast<std::size_t>(i)] = ph[static_cast<std::size_t>(i)] / s;
+        change = std::max(change, std::abs(gain[static_cast<std::size_t>(i)] - steady_gain[static_cast<std::size_t>(i)]));
+        scale = std::max(scale, std::abs(gain[static_cast<std::size_t>(i)]));
+      }
+      steady_gain = gain;
+      v = 0.0;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          v += c.h[static_cast<std::size_t>(i)] * p[i * kM + j] * c.h[static_cast<std::size_t>(j)];
+      stable_steps = !first && change <= 1e-14 * scale ? stable_steps + 1 : 0;
+      if (stable_steps >= 3) {
+        steady = true;
+        steady_s = s;
+        steady_p = v;
+      }
+    }
+    const double c_prev = c_hat;
+    const double nu = e - g * c_prev;
+    const double s_full = s + g * g * inv_info;
+    double hk = 0.0;
+    for (int i = 0; i < n; ++i) {
+      x[i] += gain[static_cast<std::size_t>(i)] * e;
+      x1[i] += gain[static_cast<std::size_t>(i)] * g;
+      hk += c.h[static_cast<std::size_t>(i)] * gain[static_cast<std::size_t>(i)];
+    }
+    const double inv_s = 1.0 / s;
+    info += g * g * inv_s;
+    info_y += g * e * inv_s;
+    inv_info = 1.0 / info;
+    c_hat = info_y * inv_info;
+    one_residual = 1.0 - Measure(c, x1);
+    const double b = Measure(c, x) + c_hat * one_residual;
+    if (!o.bias.empty()) o.bias[k] = b;
+    if (!o.corrected.empty()) o.corrected[k] = y[k] - b;
+    if (!o.normalized_innovation.empty()) o.normalized_innovation[k] = nu / std::sqrt(s_full);
+    if (!o.bias_variance.empty()) o.bias_variance[k] = v + one_residual * one_residual * inv_info;
+    last_s = s_full;
+    last_gain = hk + g * inv_s * inv_info * one_residual;  // d b_k / d y_k
+  }
+}
+
 BiasFilter::BiasFilter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 BiasFilter::BiasFilter(BiasFilter&&) noexcept = default;
 BiasFilter& BiasFilter::operator=(BiasFilter&&) noexcept = default;
 BiasFilter::~BiasFilter() = default;
 
+namespace {
+
+// The index of a constant-bias state the augmented path can profile out (Phi =
+// 1, Qd = 0, zero prior mean, measured, coupled to nothing, beside at least two
+// other states; no ramp, whose slope drives it), or -1.
+int ProfilableConstant(const KalmanBiasModel& model) {
+  int found = -1;
+  for (int i = 0; i < model.size(); ++i) {
+    const BiasStateKind kind = model.states[static_cast<std::size_t>(i)].kind;
+    if (kind == BiasStateKind::kRampSlope) return -1;
+    if (kind == BiasStateKind::kConstant) found = i;
+  }
+  // GM + constant keeps the unrolled two-state recursion (as fast; 1.2 s per 1e8).
+  if (found < 0 || model.size() < 3) return -1;
+  for (int j = 0; j < model.size(); ++j) {
+    if (j == found) continue;
+    if (model.Phi(found, j) != 0.0 || model.Phi(j, found) != 0.0 || model.Qd(found, j) != 0.0 ||
+        model.P0(found, j) != 0.0)
+      return -1;
+  }
+  const bool plain = model.Phi(found, found) == 1.0 && model.Qd(found, found) == 0.0 && model.H(found) == 1.0 &&
+                     model.x0(found) == 0.0 && model.P0(found, found) > 0.0;
+  return plain ? found : -1;
+}
+
+KalmanBiasModel WithoutState(const KalmanBiasModel& model, int drop) {
+  KalmanBiasModel out = model;
+  const int n = model.size() - 1;
+  std::vector<int> keep;
+  for (int i = 0; i < model.size(); ++i)
+    if (i != drop) keep.push_back(i);
+  out.states.clear();
+  for (int i : keep) out.states.push_back(model.states[static_cast<std::size_t>(i)]);
+  out.Phi.resize(n, n);
+  out.Qd.resize(n, n);
+  out.P0.resize(n, n);
+  out.x0.resize(n);
+  out.H.resize(1, n);
+  for (int a = 0; a < n; ++a) {
+    out.x0(a) = model.x0(keep[static_cast<std::size_t>(a)]);
+    out.H(a) = model.H(keep[static_cast<std::size_t>(a)]);
+    for (int b = 0; b < n; ++b) {
+      out.Phi(a, b) = model.Phi(keep[static_cast<std::size_t>(a)], keep[static_cast<std::size_t>(b)]);
+      out.Qd(a, b) = model.Qd(keep[static_cast<std::size_t>(a)], keep[static_cast<std::size_t>(b)]);
+      out.P0(a, b) = model.P0(keep[static_cast<std::size_t>(a)], keep[static_cast<std::size_t>(b)]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Expected<BiasFilter> BiasFilter::Create(const KalmanBiasModel& model) {
-  auto c = Compress(model);
+  const int constant = ProfilableConstant(model);
+  const KalmanBiasModel reduced = constant >= 0 ? WithoutState(model, constant) : KalmanBiasModel{};
+  const KalmanBiasModel& filtered = constant >= 0 ? reduced : model;
+  auto c = Compress(filtered);
   if (!c) return std::unexpected(c.error());
   auto impl = std::make_unique<Impl>();
   impl->c = *c;
+  if (constant >= 0) {
+    impl->augmented = true;
+    impl->constant_index = constant;
+    impl->info = 1.0 / model.P0(constant, constant);
+    impl->inv_info = model.P0(constant, constant);
+  }
   // (x0, P0) is the prior of the FIRST sample (x-_0, P-_0): the first
   // Process call updates without a predict.
   for (int i = 0; i < c->n; ++i) {
-    impl->st.x[static_cast<std::size_t>(i)] = model.x0(i);
-    for (int j = 0; j < c->n; ++j) impl->st.p[static_cast<std::size_t>(i * kM + j)] = model.P0(i, j);
+    impl->st.x[static_cast<std::size_t>(i)] = filtered.x0(i);
+    for (int j = 0; j < c->n; ++j) impl->st.p[static_cast<std::size_t>(i * kM + j)] = filtered.P0(i, j);
   }
   return BiasFilter(std::move(impl));
 }
@@ -322,6 +469,14 @@ Expected<BiasFilter> BiasFilter::Create(const KalmanBiasModel& model) {
 Status BiasFilter::Process(std::span<const double> y, const BiasFilterOutputs& outputs) {
   if (auto ok = CheckSizes(y.size(), outputs); !ok) return ok;
   Impl& m = *impl_;
+  if (m.augmented) {
+    m.ProcessAugmented(y, outputs);
+    bool finite = std::isfinite(m.last_s) && std::isfinite(m.info_y);
+    for (int i = 0; i < m.c.n; ++i) finite = finite && std::isfinite(m.st.x[static_cast<std::size_t>(i)]);
+    if (!finite) return FirstNonFinite(y, m.samples);
+    m.samples += static_cast<long long>(y.size());
+    return {};
+  }
   BiasFilterOutputs rest = outputs;
   std::span<const double> todo = y;
   if (m.samples == 0 && !y.empty()) {
@@ -364,17 +519,48 @@ long long BiasFilter::samples() const { return impl_->samples; }
 double BiasFilter::last_bias_gain() const { return impl_->last_gain; }
 double BiasFilter::last_innovation_variance() const { return impl_->last_s; }
 
+// In the augmented path the model's full state: z = z(y) - c z(1) and c, with
+// Var z = P_z + z(1) z(1)' / Lambda, Cov(z, c) = -z(1) / Lambda, Var c = 1 / Lambda.
 Eigen::VectorXd BiasFilter::state() const {
-  Eigen::VectorXd x(impl_->c.n);
-  for (int i = 0; i < impl_->c.n; ++i) x(i) = impl_->st.x[static_cast<std::size_t>(i)];
+  const Impl& m = *impl_;
+  const int n = m.c.n;
+  if (!m.augmented) {
+    Eigen::VectorXd x(n);
+    for (int i = 0; i < n; ++i) x(i) = m.st.x[static_cast<std::size_t>(i)];
+    return x;
+  }
+  const double c_hat = m.c_hat;
+  Eigen::VectorXd x(n + 1);
+  for (int i = 0, a = 0; i <= n; ++i) {
+    if (i == m.constant_index) {
+      x(i) = c_hat;
+      continue;
+    }
+    x(i) = m.st.x[static_cast<std::size_t>(a)] - c_hat * m.x_one[static_cast<std::size_t>(a)];
+    ++a;
+  }
   return x;
 }
 
 Eigen::MatrixXd BiasFilter::covariance() const {
-  const int n = impl_->c.n;
-  Eigen::MatrixXd p(n, n);
+  const Impl& m = *impl_;
+  const int n = m.c.n;
+  Eigen::MatrixXd pz(n, n);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) p(i, j) = impl_->st.p[static_cast<std::size_t>(i * kM + j)];
+    for (int j = 0; j < n; ++j) pz(i, j) = m.st.p[static_cast<std::size_t>(i * kM + j)];
+  if (!m.augmented) return pz;
+  Eigen::VectorXd z1(n);
+  for (int i = 0; i < n; ++i) z1(i) = m.x_one[static_cast<std::size_t>(i)];
+  const double var_c = 1.0 / m.info;
+  Eigen::MatrixXd p(n + 1, n + 1);
+  std::vector<int> index;  // full index of reduced state a
+  for (int i = 0; i <= n; ++i)
+    if (i != m.constant_index) index.push_back(i);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) p(index[a], index[b]) = pz(a, b) + z1(a) * z1(b) * var_c;
+    p(index[a], m.constant_index) = p(m.constant_index, index[a]) = -z1(a) * var_c;
+  }
+  p(m.constant_index, m.constant_index) = var_c;
   return p;
 }
 

@@ -125,6 +125,34 @@ TEST(BiasFilter, GenericPathReachesItsSteadyStateAndStillMatches) {
   ExpectMatchesReference(km, y, 1e-8);
 }
 
+TEST(BiasFilter, ProfiledConstantMatchesTheTextbookFilterStateAndCovariance) {
+  // GM + GM + constant bias: the constant is profiled out (augmented filter,
+  // de Jong 1991), the GM filter reaches its steady state and runs at constant
+  // gain; outputs, the final full state and covariance must be the textbook
+  // filter's (which carries the constant with its finite diffuse prior).
+  NoiseModel nm = WhiteGm(0.01, 0.1, 5.0, 0.5);
+  nm.gauss_markov.push_back(GaussMarkovTerm{Parameter{0.05}, Parameter{0.5}});
+  std::vector<double> y, truth;
+  Simulate(nm, 100.0, 15, 60000, y, truth);
+  const KalmanBiasModel km = Build(nm, 100.0, true);
+  ASSERT_EQ(km.size(), 3);
+  ASSERT_EQ(km.states.back().kind, BiasStateKind::kConstant);
+  ExpectMatchesReference(km, y, 1e-8);
+  auto f = BiasFilter::Create(km);
+  ASSERT_TRUE(f);
+  ASSERT_TRUE(f->Process(y));
+  const Reference r = RunReference(km, y);
+  const Eigen::VectorXd x = f->state();
+  const Eigen::MatrixXd p = f->covariance();
+  ASSERT_EQ(x.size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(x(i), r.x_plus.back()(i), 1e-8 * std::sqrt(r.p_plus.back()(i, i))) << i;
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(p(i, j), r.p_plus.back()(i, j), 1e-7 * std::sqrt(r.p_plus.back()(i, i) * r.p_plus.back()(j, j)))
+          << i << "," << j;
+  }
+}
+
 TEST(BiasFilter, ChunkedProcessingEqualsOnePass) {
   const NoiseModel nm = WhiteGm(0.01, 0.1, 20.0, 0.2);
   std::vector<double> y, truth;
