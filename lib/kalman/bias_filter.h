@@ -9,7 +9,11 @@
 // coupling, H is 0/1), no allocation after Create. Fast paths: one state
 // (a GM or a random walk; after P- has reached its floating-point fixed point,
 // within 2 ulp, the recursion continues with that constant gain, which is the
-// same arithmetic to rounding) and two states (GM + constant bias).
+// same arithmetic to rounding) and two states (GM + constant bias). More
+// states: the full recursion until the gain stops changing (1e-14 relative),
+// then constant gain, O(states) per sample; a diffuse constant bias beside them,
+// whose gain would fall as 1/k forever, is profiled out exactly by the
+// augmented filter (de Jong 1991; bias_filter.cc ProcessAugmented).
 //
 // The input is the raw rate signal, constant bias included; b_hat is the sum
 // of the bias states, so corrected = y - b_hat is the bias-free signal.
