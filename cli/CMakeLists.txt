@@ -2,7 +2,6 @@
 # sn_cli_support holds the file formats the commands share (YAML, JSON,
 # atomic writes) so tests can link them.
 add_library(sn_cli_support STATIC
-  atomic_file.cc
   params_yaml.cc
   model_json.cc
   presets.cc

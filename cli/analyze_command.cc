@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "cli/analysis_flags.h"
-#include "cli/atomic_file.h"
+#include "lib/atomic_file.h"
 #include "cli/channel_runner.h"
 #include "cli/resource_flags.h"
 #include "cli/command.h"

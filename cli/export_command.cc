@@ -4,7 +4,7 @@
 // file states its conventions. Without -o the text goes to stdout.
 #include <cstdio>
 
-#include "cli/atomic_file.h"
+#include "lib/atomic_file.h"
 #include "cli/command.h"
 #include "cli/params_yaml.h"
 #include "lib/kalman/filter_export.h"

@@ -7,7 +7,7 @@
 #include <future>
 #include <mutex>
 
-#include "cli/atomic_file.h"
+#include "lib/atomic_file.h"
 #include "cli/channel_analysis.h"
 #include "cli/channel_fit.h"
 #include "cli/channel_runner.h"

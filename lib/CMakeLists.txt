@@ -9,6 +9,7 @@ add_library(sn_core
   simulator.cc
   recording_reader.cc
   recording_writer.cc
+  atomic_file.cc
   fft_plan.cc
 )
 add_library(sensornoise::core ALIAS sn_core)

@@ -1,7 +1,6 @@
 # sn_report: report.html / report.md / figures from results.json (issue 6).
 # Figures are drawn by gnuplot (Debian gnuplot-nox) run as a child process.
 add_library(sn_report STATIC
-  atomic_file.cc
   conventional_units.cc
   figures.cc
   gnuplot_runner.cc

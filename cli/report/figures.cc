@@ -15,7 +15,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/report/atomic_file.h"
+#include "lib/atomic_file.h"
 #include "lib/noise_theory.h"
 
 namespace sn::report {

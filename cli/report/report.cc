@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/report/atomic_file.h"
+#include "lib/atomic_file.h"
 #include "cli/report/html_report.h"
 #include "cli/report/markdown_report.h"
 #include "cli/report/report_document.h"

@@ -35,6 +35,21 @@ NoiseModel GmWhite(double t_c) {
   return model;
 }
 
+// The REML -2 ln L of y ~ N(mu 1, Sigma) with mu unknown, by brute force:
+//   ln det Sigma + ln(1' Sigma^-1 1) + r' Sigma^-1 r,  r = y - mu_GLS 1.
+double DenseRestrictedNeg2LogLikelihood(const Eigen::MatrixXd& cov, const Eigen::VectorXd& yv) {
+  const Eigen::Index n = yv.size();
+  Eigen::LLT<Eigen::MatrixXd> llt(cov);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+  const Eigen::VectorXd si1 = llt.solve(ones), siy = llt.solve(yv);
+  const double mu = ones.dot(siy) / ones.dot(si1);
+  const Eigen::VectorXd r = yv - mu * ones;
+  const Eigen::MatrixXd L = llt.matrixL();
+  double logdet = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) logdet += 2.0 * std::log(L(i, i));
+  return logdet + std::log(ones.dot(si1)) + r.dot(llt.solve(r));
+}
+
 TEST(LikelihoodFit, MatchesTheDenseGaussianRestrictedLikelihood) {
   // Independent check: the REML -2 ln L of y ~ N(mu 1, Sigma) with mu unknown,
   //   ln det Sigma + ln(1' Sigma^-1 1) + r' Sigma^-1 r,  r = y - mu_GLS 1,
@@ -62,16 +77,7 @@ TEST(LikelihoodFit, MatchesTheDenseGaussianRestrictedLikelihood) {
         c += m.random_walk->value * m.random_walk->value * tau0 * std::min(i, j);
         cov(i, j) = c;
       }
-    Eigen::LLT<Eigen::MatrixXd> llt(cov);
-    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
-    const Eigen::VectorXd yv = Eigen::Map<const Eigen::VectorXd>(y.data(), n);
-    const Eigen::VectorXd si1 = llt.solve(ones), siy = llt.solve(yv);
-    const double mu = ones.dot(siy) / ones.dot(si1);
-    const Eigen::VectorXd r = yv - mu * ones;
-    const Eigen::MatrixXd L = llt.matrixL();
-    double logdet = 0.0;
-    for (int i = 0; i < n; ++i) logdet += 2.0 * std::log(L(i, i));
-    return logdet + std::log(ones.dot(si1)) + r.dot(llt.solve(r));
+    return DenseRestrictedNeg2LogLikelihood(cov, Eigen::Map<const Eigen::VectorXd>(y.data(), n));
   };
   const double kf_a = *GaussMarkovNeg2LogLikelihood(y, rate, a), kf_b = *GaussMarkovNeg2LogLikelihood(y, rate, b);
   EXPECT_NEAR(kf_a - kf_b, dense(a) - dense(b), 1e-8 * std::abs(dense(a)));
@@ -115,15 +121,7 @@ TEST(LikelihoodFit, BlockMeansMatchTheDenseGaussianRestrictedLikelihood) {
       for (int i = bi * m; i < (bi + 1) * m; ++i) acc += y[i];
       yv(bi) = acc / m;
     }
-    Eigen::LLT<Eigen::MatrixXd> llt(cov);
-    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(blocks);
-    const Eigen::VectorXd si1 = llt.solve(ones), siy = llt.solve(yv);
-    const double mu = ones.dot(siy) / ones.dot(si1);
-    const Eigen::VectorXd r = yv - mu * ones;
-    const Eigen::MatrixXd L = llt.matrixL();
-    double logdet = 0.0;
-    for (int i = 0; i < blocks; ++i) logdet += 2.0 * std::log(L(i, i));
-    return logdet + std::log(ones.dot(si1)) + r.dot(llt.solve(r));
+    return DenseRestrictedNeg2LogLikelihood(cov, yv);
   };
   const double kf_a = *GaussMarkovNeg2LogLikelihood(y, rate, a, m), kf_b = *GaussMarkovNeg2LogLikelihood(y, rate, b, m);
   EXPECT_NEAR(kf_a - kf_b, dense(a) - dense(b), 1e-8 * std::abs(dense(a)));
