@@ -1,18 +1,26 @@
 #include "cli/fit_json.h"
 
 #include <cmath>
+#include <optional>
 
 #include "cli/model_json.h"
+#include "lib/units.h"
 
 namespace sn::cli {
 namespace {
 
 nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-SensorKind KindOf(const std::string& units) {
-  if (units == "rad/s") return SensorKind::kGyro;
-  if (units == "m/s^2" || units == "m/s2") return SensorKind::kAccelerometer;
+// lib/units.h: the one classifier; the figures are converted from the signal's units to SI first.
+SensorKind KindOf(const UnitScale& unit) {
+  if (unit.quantity == Quantity::kAngularRate) return SensorKind::kGyro;
+  if (unit.quantity == Quantity::kAcceleration) return SensorKind::kAccelerometer;
   return SensorKind::kOther;
+}
+
+std::optional<double> Scaled(std::optional<double> v, double factor) {
+  if (v) *v *= factor;
+  return v;
 }
 
 }  // namespace
@@ -88,11 +96,13 @@ nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::str
   if (c.white_density) cl["N"] = *c.white_density, cl["N_tau_s"] = c.white_tau_s;
   if (c.bias_instability) cl["B"] = *c.bias_instability, cl["B_tau_s"] = c.bias_instability_tau_s;
   if (c.random_walk) cl["K"] = *c.random_walk, cl["K_tau_s"] = c.random_walk_tau_s;
-  const SensorKind kind = KindOf(units);
+  const UnitScale unit = ClassifyUnits(units);
+  const SensorKind kind = KindOf(unit);
   if (kind != SensorKind::kOther) {
     nlohmann::json conv = nlohmann::json::array();
-    for (const ConventionalFigure& fig :
-         ToConventionalUnits(c.white_density, c.bias_instability, c.random_walk, kind))
+    const double si = unit.to_si;
+    for (const ConventionalFigure& fig : ToConventionalUnits(Scaled(c.white_density, si), Scaled(c.bias_instability, si),
+                                                             Scaled(c.random_walk, si), kind))
       conv.push_back({{"name", fig.name}, {"value", Finite(fig.value)}, {"unit", fig.unit}, {"convention", fig.convention}});
     cl["conventional"] = conv;
   }

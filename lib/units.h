@@ -7,6 +7,24 @@
 #pragma once
 
 #include <numbers>
+#include <string_view>
+
+namespace sn {
+
+/// What a signal's unit string measures, and its factor to SI.
+enum class Quantity { kAngularRate, kAcceleration, kOther };
+struct UnitScale {
+  Quantity quantity = Quantity::kOther;
+  double to_si = 1.0;  ///< value [stored unit] * to_si = value [rad/s or m/s^2]
+};
+
+/// The one unit classifier of the project (report, exports, classical figures):
+/// rad/s, mrad/s, rad/h, deg/s (dps, °/s), deg/h (°/h), m/s^2 (m/s2, m/s², m/s/s),
+/// g, mg, ug (µg); case and spaces ignored. Anything else is kOther: callers
+/// print SI only or refuse, never guess.
+UnitScale ClassifyUnits(std::string_view units);
+
+}  // namespace sn
 
 namespace sn::units {
 

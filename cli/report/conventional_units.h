@@ -14,18 +14,14 @@
 #include <string_view>
 #include <vector>
 
+#include "lib/units.h"
+
 namespace sn::report {
 
-enum class SensorKind { kAngularRate, kAcceleration, kOther };
-
-/// The signal's stored unit and its factor to SI (rad/s or m/s^2).
-struct UnitFamily {
-  SensorKind kind = SensorKind::kOther;
-  double to_si = 1.0;  ///< value [stored unit] * to_si = value [rad/s or m/s^2]
-};
-
-/// Recognises rad/s, mrad/s, deg/s, deg/h, m/s^2 (m/s2, m/s²), g, mg, ug; others are kOther.
-UnitFamily ClassifyUnits(std::string_view units);
+/// The signal's quantity and factor to SI: lib/units.h ClassifyUnits.
+using SensorKind = Quantity;
+using UnitFamily = UnitScale;
+using sn::ClassifyUnits;
 
 /// What a noise-model parameter measures, which fixes its units.
 enum class ParameterKind {

@@ -165,7 +165,7 @@ Table ParameterTable(const ChannelResult& ch) {
                  "AV = 3Q²/τ²");
   }
   if (m.white) {
-    ParameterRow(t, family.kind == SensorKind::kAcceleration ? "white noise (VRW)" : "white noise (ARW)", "N",
+    ParameterRow(t, family.quantity == SensorKind::kAcceleration ? "white noise (VRW)" : "white noise (ARW)", "N",
                  *m.white, ParameterKind::kWhite, ch, family,
                  fmt::format("AV = N²/τ; N = √(two-sided PSD); one-sided PSD level 2N² = {} ({})²/Hz",
                              Number(2.0 * m.white->value * m.white->value), ch.units));

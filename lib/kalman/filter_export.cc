@@ -7,28 +7,10 @@
 #include <numbers>
 #include <string>
 
+#include "lib/units.h"
+
 namespace sn {
 namespace {
-
-// Unit table. Conversion constants belong in lib/units.h once it exists; until
-// then they live here, in one table. Standard gravity: CGPM 1901, 9.80665 m/s^2.
-struct UnitInfo {
-  std::string_view name;
-  double to_si;
-  ImuSensorKind kind;
-};
-constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kStandardGravity = 9.80665;
-constexpr std::array<UnitInfo, 8> kUnits = {{
-    {"rad/s", 1.0, ImuSensorKind::kGyroscope},
-    {"deg/s", kDegree, ImuSensorKind::kGyroscope},
-    {"deg/h", kDegree / 3600.0, ImuSensorKind::kGyroscope},
-    {"rad/h", 1.0 / 3600.0, ImuSensorKind::kGyroscope},
-    {"m/s^2", 1.0, ImuSensorKind::kAccelerometer},
-    {"m/s2", 1.0, ImuSensorKind::kAccelerometer},
-    {"g", kStandardGravity, ImuSensorKind::kAccelerometer},
-    {"mg", 1e-3 * kStandardGravity, ImuSensorKind::kAccelerometer},
-}};
 
 std::string Num(double v) {
   char buf[64];
@@ -141,10 +123,10 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
   std::vector<ReducedNoise> out;
   const double fs = o.sample_rate_hz;
   for (const ExportChannel& ch : channels) {
-    const auto unit = std::find_if(kUnits.begin(), kUnits.end(), [&](const UnitInfo& u) { return u.name == ch.units; });
-    if (unit == kUnits.end())
+    const UnitScale unit = ClassifyUnits(ch.units);
+    if (unit.quantity == Quantity::kOther)
       return InputError("export: channel " + ch.name + " has units '" + ch.units +
-                        "'; known: rad/s, deg/s, deg/h, rad/h, m/s^2, m/s2, g, mg (refusing to guess a conversion)");
+                        "'; known: rad/s, mrad/s, rad/h, deg/s, deg/h, m/s^2, g, mg, ug (refusing to guess a conversion)");
     const NoiseModel& m = ch.model;
     bool finite = std::isfinite(m.bias.value);
     for (const std::optional<Parameter>* p :
@@ -160,10 +142,10 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
       return InputError("export: channel " + ch.name + " has no white or quantization term: no noise density");
     ReducedNoise r;
     r.name = ch.name;
-    r.kind = unit->kind;
+    r.kind = unit.quantity == Quantity::kAngularRate ? ImuSensorKind::kGyroscope : ImuSensorKind::kAccelerometer;
     r.units_in = ch.units;
-    r.to_si = unit->to_si;
-    const double u = unit->to_si;
+    r.to_si = unit.to_si;
+    const double u = unit.to_si;
     const std::string si = SiRate(r.kind);
     double n2 = 0.0, k2 = 0.0, dominant_drive = 0.0;
     if (m.white) {

@@ -382,7 +382,7 @@ TEST(ConventionalUnits, GyroFiguresOfTable1) {
   // noise-models.md section 1: N = 0.01 rad/s/sqrt(Hz) "= 34 deg/sqrt(h)":
   // 0.01 * (180/pi) * 60 = 34.3775 deg/sqrt(h) (exact arithmetic, 1e-12 relative).
   const UnitFamily gyro = ClassifyUnits("rad/s");
-  ASSERT_EQ(gyro.kind, SensorKind::kAngularRate);
+  ASSERT_EQ(gyro.quantity, SensorKind::kAngularRate);
   const auto white = ConventionalUnits(ParameterKind::kWhite, gyro);
   ASSERT_EQ(white.size(), 1u);
   EXPECT_NEAR(0.01 * white[0].scale, 34.37746770784939, 1e-12 * 34.4);
