@@ -2,7 +2,7 @@
 # End-to-end timings of the real commands on long recordings, median of RUNS
 # runs, with peak memory (GNU time's maximum resident set size), then the
 # Google Benchmark targets. Needs a Release build in BUILD_DIR (default build).
-#   scripts/bench.sh [WORKDIR]      (default /tmp/sn-bench; needs ~5 GB free)
+#   scripts/bench.sh [WORKDIR]      (default /tmp/sn-bench; needs ~10 GB free)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$root/${BUILD_DIR:-build}/cli/sensornoise"
@@ -34,6 +34,16 @@ cat "$rec" >/dev/null  # warm page cache
 median_of "info (reads all 3 channels of 1e8)" "$bin" info "$rec"
 median_of "analyze all 3 channels (oadev octave, Welch, lines)" \
   "$bin" analyze "$rec" --force --quiet -o "$work/analysis.json"
+
+# Issue 6 section 5: six channels of 1e8 samples (MEMS preset: gyro + accel, white + bias instability
+# + random walk), the whole run with 2 threads (the budget --max-memory 2 holds one channel at a time).
+six="$work/mems_1e6s.h5"
+[ -f "$six" ] || "$bin" simulate --preset mems --duration 1000000 --no-truth --seed 3 --force --quiet -o "$six"
+cat "$six" >/dev/null  # warm page cache
+median_of "run 6 channels of 1e8 (--jobs 2, --max-memory 2)" \
+  "$bin" run "$six" --jobs 2 --force --quiet -o "$work/run6"
+median_of "run --demo (Table 1, 2e5 s at 100 Hz, 3 axes)" \
+  "$bin" run --demo --force --quiet -o "$work/demo"
 
 csv="$work/log.csv"
 if [ ! -f "$csv" ]; then
