@@ -123,7 +123,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   const double s = steady->s;
   const double k = steady->bias_gain;
   const double q = model.r_quantization / s;
-  out.expected_lag1 = -0.5 * q;
+  out.expected_lag1 = q > 0.0 ? -0.5 * q : 0.0;  // not -0 in the report when there is no quantization
 
   const bool judge_nees = truth.has_value() && options.judge_nees && !model.flicker.has_value();
   if (truth && !judge_nees)
