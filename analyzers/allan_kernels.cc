@@ -1,10 +1,11 @@
 #include "analyzers/allan_kernels.h"
 
+#include "lib/parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <thread>
 #include <vector>
 
 namespace sn {
@@ -165,15 +166,9 @@ void OverlappingFamily(int order, const double* x, long long n_pts, std::span<co
       }
     }
   };
-  const long long workers = std::clamp<long long>(threads, 1, std::max(1LL, blocks));
-  if (workers == 1) {
-    walk(0, blocks);
-  } else {
-    std::vector<std::jthread> pool;
-    for (long long t = 1; t < workers; ++t)
-      pool.emplace_back([&, t] { walk(blocks * t / workers, blocks * (t + 1) / workers); });
-    walk(0, blocks / workers);
-  }
+  ParallelRanges(static_cast<std::size_t>(blocks), threads, [&](std::size_t, std::size_t first, std::size_t last) {
+    walk(static_cast<long long>(first), static_cast<long long>(last));
+  });
   for (long long blk = 0; blk < blocks; ++blk)
     for (std::size_t k = 0; k < k_taus; ++k) total[k] += partial[static_cast<std::size_t>(blk) * k_taus + k];
   // [1] eq. (11): AVAR = sum / (2 m^2 tau0^2 (N - 2m)); eq. (19): HVAR = sum / (6 m^2 tau0^2 (N - 3m)).

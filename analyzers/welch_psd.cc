@@ -6,11 +6,11 @@
 #include <complex>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "analyzers/log_binning.h"
 #include "analyzers/welch_edf.h"
+#include "lib/parallel.h"
 
 namespace sn {
 namespace {
@@ -265,17 +265,11 @@ Expected<PsdEstimate> ComputeWelchPsd(std::span<const double> samples, double sa
   const long long threads = std::min<long long>(options.threads, segments);
   std::vector<std::vector<double>> partial(static_cast<std::size_t>(threads),
                                            std::vector<double>(static_cast<std::size_t>(half), 0.0));
-  {
-    std::vector<std::jthread> workers;
-    for (long long i = 1; i < threads; ++i) {
-      workers.emplace_back([&, i] {
-        AccumulateSegments(samples, window, hop, options.detrend, basis, **plan, segments * i / threads,
-                           segments * (i + 1) / threads, partial[static_cast<std::size_t>(i)]);
-      });
-    }
-    AccumulateSegments(samples, window, hop, options.detrend, basis, **plan, 0, segments / threads,
-                       partial[0]);
-  }
+  ParallelRanges(static_cast<std::size_t>(segments), static_cast<int>(threads),
+                 [&](std::size_t part, std::size_t first, std::size_t last) {
+                   AccumulateSegments(samples, window, hop, options.detrend, basis, **plan,
+                                      static_cast<long long>(first), static_cast<long long>(last), partial[part]);
+                 });
   for (long long i = 1; i < threads; ++i) {
     for (long long k = 0; k < half; ++k) {
       partial[0][static_cast<std::size_t>(k)] +=

@@ -21,4 +21,12 @@ Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, std::span<const 
   return fit;
 }
 
+NoiseModel FittedNoiseModel(const FitResult& fit, double bias) {
+  NoiseModel model = fit.model;
+  model.bias = Parameter{bias};
+  for (std::size_t i = 0; i < fit.gauss_markov.size() && i < model.gauss_markov.size(); ++i)
+    model.gauss_markov[i].identifiable = !fit.gauss_markov[i].random_walk_like && !fit.gauss_markov[i].white_like;
+  return model;
+}
+
 }  // namespace sn::cli

@@ -17,4 +17,9 @@ namespace sn::cli {
 Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, std::span<const double> samples,
                                const FitOptions& options, bool refine);
 
+/// The model that goes into params.yaml and the filter: the fit's terms, the
+/// record's mean as the turn-on bias, and each GM flagged identifiable unless
+/// it is random-walk-like or white-like.
+NoiseModel FittedNoiseModel(const FitResult& fit, double bias);
+
 }  // namespace sn::cli

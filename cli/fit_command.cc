@@ -104,14 +104,10 @@ Status Run(const FitCommandOptions& o, const CommonFlags& common) {
     ParamsChannel pc;
     pc.model.name = a.name;
     pc.model.units = a.units;
-    pc.model.model = fit.model;
-    pc.model.model.bias = Parameter{a.mean};
+    pc.model.model = FittedNoiseModel(fit, a.mean);
     const nlohmann::json j = FitResultToJson(fit, a.mean, a.units);
     pc.extra["fit"] = j["fit"];
     pc.extra["classical"] = j["classical"];
-    for (std::size_t i = 0; i < fit.gauss_markov.size() && i < pc.model.model.gauss_markov.size(); ++i)
-      pc.model.model.gauss_markov[i].identifiable =
-          !fit.gauss_markov[i].random_walk_like && !fit.gauss_markov[i].white_like;
     if (!fit.usable) unusable.push_back(a.name + " (" + fit.termination + ": " + fit.message + ")");
     doc.channels.push_back(std::move(pc));
   }

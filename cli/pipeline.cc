@@ -114,10 +114,7 @@ Status RunPipeline(const PipelineOptions& o) {
         auto fit = FitChannel(*analysis, buffers.samples.span(), *fit_options, o.fit.refine);
         if (!fit) return std::unexpected(fit.error().WithContext(where));
         out.seconds_fit = Since(t);
-        NoiseModel model = fit->model;
-        model.bias = Parameter{analysis->mean};
-        for (std::size_t i = 0; i < fit->gauss_markov.size() && i < model.gauss_markov.size(); ++i)
-          model.gauss_markov[i].identifiable = !fit->gauss_markov[i].random_walk_like && !fit->gauss_markov[i].white_like;
+        const NoiseModel model = FittedNoiseModel(*fit, analysis->mean);
 
         out.json = ChannelAnalysisToJson(*analysis);
         const nlohmann::json fj = FitResultToJson(*fit, analysis->mean, analysis->units);

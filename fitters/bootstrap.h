@@ -33,15 +33,10 @@ struct BootstrapReplicates {
 
 /// Runs the bootstrap of `fit` (its model and spec) for a record of `samples`
 /// samples at tau0_s, with the averaging factors `m`. Cost: B x (simulation +
-/// one O(n) pass per tau + one fit), ~0.6 s per replicate of 1e7 samples; memory
+/// the analysers' OADEV walk + one fit), ~0.6 s per replicate of 1e7 samples; memory
 /// 8 n bytes x 2 per thread. Input error on a model the simulator
 /// rejects; numerical error when no replicate succeeds.
 Expected<BootstrapReplicates> RunBootstrap(const SpecFit& fit, long long samples, double tau0_s,
                                            std::span<const long long> m, const BootstrapOptions& options);
-
-/// Overlapping Allan variance at each m of rate samples y (NIST SP 1065 eq. (11),
-/// p. 16), from the mean-removed cumulative sum: O(n) per m. For the bootstrap's
-/// refits only; the analysers own the user-facing curves.
-std::vector<double> OverlappingAllanVariances(std::span<const double> y, std::span<const long long> m);
 
 }  // namespace sn

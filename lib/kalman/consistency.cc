@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "lib/chi_square.h"
+#include "lib/parallel.h"
 
 namespace sn {
 namespace {
@@ -64,16 +64,7 @@ std::vector<double> LaggedProducts(std::span<const double> v, const std::vector<
       }
     }
   };
-  const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1,
-                                                      std::max<std::size_t>(1, blocks));
-  if (workers == 1) {
-    walk(0, blocks);
-  } else {
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 1; t < workers; ++t)
-      pool.emplace_back([&, t] { walk(blocks * t / workers, blocks * (t + 1) / workers); });
-    walk(0, blocks / workers);
-  }
+  ParallelRanges(blocks, threads, [&](std::size_t, std::size_t first, std::size_t last) { walk(first, last); });
   std::vector<long double> total(lags.size(), 0.0L);
   for (std::size_t blk = 0; blk < blocks; ++blk)
     for (std::size_t li = 0; li < lags.size(); ++li) total[li] += static_cast<long double>(partial[blk * lags.size() + li]);
