@@ -7,7 +7,7 @@ namespace sn::cli {
 Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, std::span<const double> samples,
                                const FitOptions& options, bool refine) {
   const PsdEstimate* psd = analysis.psd.binned_freq_hz.empty() ? nullptr : &analysis.psd;
-  auto fit = FitNoiseModel(analysis.allan[0], psd, options);
+  auto fit = FitNoiseModel(analysis.allan[0], psd, options, analysis.lines);
   if (!fit || !refine || !fit->usable) return fit;
   const double record_s = static_cast<double>(analysis.samples) / analysis.sample_rate_hz;
   if (!ShouldRefineByLikelihood(fit->model, record_s)) return fit;
@@ -18,6 +18,7 @@ Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, std::span<const 
   }
   auto refined = ApplyLikelihoodRefinement(samples, analysis.sample_rate_hz, *fit);
   if (!refined) return std::unexpected(refined.error());
+  if (*refined) fit->quality = AssessFitQuality(analysis.allan[0], fit->model);
   return fit;
 }
 

@@ -53,6 +53,31 @@ nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::str
   f["iterations"] = fit.iterations;
   f["objective"] = Finite(fit.objective);
   f["effective_points"] = Finite(fit.effective_points);
+  f["discrepancy"] = Finite(fit.discrepancy);
+  {
+    const FitQuality& q = fit.quality;
+    nlohmann::json adev = nlohmann::json::array();
+    for (double v : q.model_adev) adev.push_back(Finite(v));
+    f["model_adev"] = adev;
+    nlohmann::json ratio = nlohmann::json::array(), lo = nlohmann::json::array(), hi = nlohmann::json::array(),
+                   inside = nlohmann::json::array();
+    for (std::size_t j = 0; j < q.ratio.size(); ++j) {
+      ratio.push_back(Finite(q.ratio[j]));
+      lo.push_back(Finite(q.low[j]));
+      hi.push_back(Finite(q.high[j]));
+      inside.push_back(q.judged[j] ? nlohmann::json(static_cast<bool>(q.inside[j])) : nlohmann::json(nullptr));
+    }
+    f["quality"] = {{"ratio", ratio},
+                    {"accept_low", lo},
+                    {"accept_high", hi},
+                    {"inside", inside},
+                    {"confidence", q.confidence},
+                    {"floor", q.floor},
+                    {"judged", q.judged_count},
+                    {"outside", q.outside_count},
+                    {"worst_ratio", Finite(q.worst_ratio)},
+                    {"worst_tau_s", Finite(q.worst_tau_s)}};
+  }
   f["method"] = "weighted least squares of the overlapping Allan variance in linear space, weights from the "
                 "EDF at the current model, iteratively re-weighted";
   if (!fit.candidates.empty()) {

@@ -7,6 +7,7 @@ add_library(sn_fitters
   psd_fit.cc
   classical_figures.cc
   bootstrap.cc
+  fit_quality.cc
   noise_fit.cc
   likelihood_fit.cc
 )

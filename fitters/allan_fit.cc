@@ -22,10 +22,15 @@ namespace {
 constexpr double kLn2 = 0.69314718055994530942;
 // Log-parameter margin under which a solution counts as "at the bound".
 constexpr double kBoundTolerance = 1e-3;
+// Shortest GM correlation time, in sample periods.
+constexpr double kFrontEndMinSamples = 0.25;
+// Correlation time of the front-end starts, in sample periods.
+constexpr double kFrontEndStartSamples = 0.5;
 
 // sd_j of AV_hat_j at a model: AV sqrt(2/edf) (noise-models.md section 3), and
 // the correlation across taus (fitters/model_edf.h AllanCorrelationMatrix).
-Weighting ComputeWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated) {
+Weighting ComputeWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated,
+                           double discrepancy) {
   const std::size_t J = data.m.size();
   Weighting w;
   w.scale.resize(J);
@@ -33,7 +38,9 @@ Weighting ComputeWeighting(const AllanFitData& data, const NoiseModel& model, bo
   for (std::size_t j = 0; j < J; ++j) {
     const double av = theory::ModelAllanVariance(model, data.m[j], data.tau0_s);
     const double edf = ModelAllanEdf(model, data.m[j], data.tau0_s, data.samples);
-    double sd = av * std::sqrt(2.0 / edf);
+    // Sampling variance 2 AV^2/edf plus the model-discrepancy variance (eps AV)^2
+    // (docs/theory.md, "The fit": a relative misfit no closed-form term describes).
+    double sd = av * std::sqrt(2.0 / edf + discrepancy * discrepancy);
     // A degenerate model (all terms at their floor) must not produce infinite weights.
     if (!(sd > 0.0) || !std::isfinite(sd)) sd = data.av[j];
     w.scale[j] = (correlated ? 1.0 : std::sqrt(data.density_weight[j])) / sd;
@@ -73,12 +80,46 @@ std::vector<double> WeightedResiduals(const AllanFitData& data, const ParameterL
 
 // chi2_w at the model's own weighting, and ln det Sigma of that weighting.
 std::pair<double, double> Objective(const AllanFitData& data, const ParameterLayout& layout, std::span<const double> p,
-                                    bool correlated) {
-  const Weighting w = ComputeWeighting(data, layout.ToModel(p.data()), correlated);
+                                    bool correlated, double discrepancy) {
+  const Weighting w = ComputeWeighting(data, layout.ToModel(p.data()), correlated, discrepancy);
   const std::vector<double> r = WeightedResiduals(data, layout, p, w);
   double sum = 0.0;
   for (double v : r) sum += v * v;
   return {sum, w.log_det};
+}
+
+// The model-discrepancy floor eps at the parameters p: the value that minimises
+// the Gaussian -2 ln L = chi2_w + ln det Sigma over eps >= 0 (a profile
+// likelihood; one nuisance parameter shared by every candidate). A log grid
+// from 1e-4 to 1 (and 0), then golden-section refinement between the grid
+// neighbours of the best point.
+double ProfileDiscrepancy(const AllanFitData& data, const ParameterLayout& layout, std::span<const double> p,
+                          bool correlated) {
+  auto f = [&](double eps) {
+    const auto [chi2, log_det] = Objective(data, layout, p, correlated, eps);
+    const double v = chi2 + log_det;
+    return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
+  };
+  constexpr int kGrid = 41;  // 10 per decade over 1e-4 .. 1
+  auto grid = [](int k) { return std::pow(10.0, -4.0 + 0.1 * k); };
+  double best_eps = 0.0, best = f(0.0);
+  int best_k = -1;
+  for (int k = 0; k < kGrid; ++k) {
+    const double v = f(grid(k));
+    if (v < best) best = v, best_eps = grid(k), best_k = k;
+  }
+  if (best_k < 0) return 0.0;
+  double a = std::log(best_k > 0 ? grid(best_k - 1) : 0.5 * grid(0));
+  double b = std::log(grid(std::min(best_k + 1, kGrid - 1)));
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double fc = f(std::exp(c)), fd = f(std::exp(d));
+  for (int it = 0; it < 30; ++it) {
+    if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(std::exp(c));
+    else a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(std::exp(d));
+  }
+  const double eps = std::exp(0.5 * (a + b));
+  return f(eps) < best ? eps : best_eps;
 }
 
 struct PassResult {
@@ -90,14 +131,14 @@ struct PassResult {
 
 // One reweighting pass: weights from the current parameters, then solve.
 PassResult SolvePass(const AllanFitData& data, const ParameterLayout& layout, const ParameterBounds& bounds,
-                     std::vector<double>& p, int max_iterations, bool correlated,
+                     std::vector<double>& p, int max_iterations, bool correlated, double discrepancy,
                      ceres::Problem* keep_problem = nullptr) {
   auto functor = std::make_unique<AllanCostFunctor>();
   functor->layout = layout;
   functor->tau0_s = data.tau0_s;
   functor->m = data.m;
   functor->av_hat = data.av;
-  functor->weighting = ComputeWeighting(data, layout.ToModel(p.data()), correlated);
+  functor->weighting = ComputeWeighting(data, layout.ToModel(p.data()), correlated, discrepancy);
   auto* cost = new ceres::DynamicAutoDiffCostFunction<AllanCostFunctor, 4>(functor.release());
   cost->AddParameterBlock(layout.size);
   cost->SetNumResiduals(static_cast<int>(data.m.size()));
@@ -167,8 +208,8 @@ Envelopes TangentEnvelopes(const AllanFitData& data) {
 
 }  // namespace
 
-Weighting AllanWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated) {
-  return ComputeWeighting(data, model, correlated);
+Weighting AllanWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated, double discrepancy) {
+  return ComputeWeighting(data, model, correlated, discrepancy);
 }
 
 double AllanFitData::EffectivePoints() const {
@@ -260,9 +301,20 @@ ParameterBounds BoundsFor(const ParameterLayout& layout, const AllanFitData& dat
   set(layout.bias_instability, e.b2, theory::BiasInstabilityPlateauAllanVariance(1.0));
   set(layout.random_walk, e.k2, theory::RandomWalkAllanVariance(1.0, data.m.back(), data.tau0_s));
   set(layout.rate_ramp, e.r2, theory::RateRampAllanVariance(1.0, tau_max));
-  const double t_lo = 2.0 * data.tau0_s, t_hi = data.RecordLengthS();
+  // GM correlation times from a quarter sample period (phi = e^-4: a front-end
+  // term that colours the white noise over the first lags, e.g. an anti-alias
+  // or decimation filter) to the record length.
+  const double t_lo = kFrontEndMinSamples * data.tau0_s, t_hi = data.RecordLengthS();
   double gm_env = 0.0;
   for (int k = 0; k <= 24; ++k) gm_env = std::max(gm_env, GaussMarkovEnvelope(data, t_lo * std::pow(t_hi / t_lo, k / 24.0)));
+  for (std::size_t i = 0; i < layout.sinusoid_amplitude.size(); ++i) {
+    const double f0 = layout.sinusoid_freq_hz[i];
+    const double env = MinOver(data, [&](std::size_t j) {
+      const double unit = theory::SinusoidAllanVariance(1.0, f0, data.m[j], data.tau0_s);
+      return unit > 1e-12 ? data.av[j] / unit : std::numeric_limits<double>::infinity();
+    });
+    set(layout.sinusoid_amplitude[i], env, 0.525);  // peak of (sin^2 x / x)^2
+  }
   for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i) {
     set(layout.gm_sigma[i], gm_env, 0.381);  // peak AV of a GM: (0.6174 sigma)^2
     b.lower[layout.gm_time[i]] = std::log(t_lo);
@@ -281,10 +333,10 @@ NoiseModel TangentStart(const AllanFitData& data, const ModelSpec& spec, std::sp
   if (spec.bias_instability) model.bias_instability = half(e.b2);
   if (spec.random_walk) model.random_walk = half(e.k2);
   if (spec.rate_ramp) model.rate_ramp = half(e.r2);
-  const double t_lo = 2.0 * data.tau0_s, t_hi = data.RecordLengthS();
+  const double t_lo = kFrontEndMinSamples * data.tau0_s, t_hi = data.RecordLengthS();
   for (int i = 0; i < spec.gauss_markov_count; ++i) {
     double t = i < static_cast<int>(gm_times_s.size()) ? gm_times_s[i] : std::sqrt(t_lo * t_hi);
-    t = std::clamp(t, 1.5 * t_lo, 0.7 * t_hi);
+    t = std::clamp(t, 2.0 * t_lo, 0.7 * t_hi);
     model.gauss_markov.push_back(GaussMarkovTerm{Parameter{std::sqrt(0.5 * GaussMarkovEnvelope(data, t))},
                                                  Parameter{t}, true});
   }
@@ -316,13 +368,20 @@ std::vector<NoiseModel> DefaultStarts(const AllanFitData& data, const ModelSpec&
     ++idx[pos];
     for (int i = pos + 1; i < g; ++i) idx[i] = idx[i - 1] + 1;
   }
+  // Beside them, starts with one GM as a front-end term (T of half a sample
+  // period, lag-1 correlation ~0.14) and the others on the grid.
+  std::vector<double> t(static_cast<std::size_t>(g), kFrontEndStartSamples * data.tau0_s);
+  for (int k = 0; k < (g == 1 ? 1 : grid); ++k) {
+    for (int i = 1; i < g; ++i) t[static_cast<std::size_t>(i)] = times[static_cast<std::size_t>((k + i - 1) % grid)];
+    starts.push_back(TangentStart(data, spec, t));
+  }
   return starts;
 }
 
 std::vector<double> AllanResiduals(const AllanFitData& data, const ParameterLayout& layout,
                                    std::span<const double> log_params, const NoiseModel& weight_model,
-                                   bool correlated) {
-  return WeightedResiduals(data, layout, log_params, ComputeWeighting(data, weight_model, correlated));
+                                   bool correlated, double discrepancy) {
+  return WeightedResiduals(data, layout, log_params, ComputeWeighting(data, weight_model, correlated, discrepancy));
 }
 
 Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
@@ -330,7 +389,7 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
   if (Status s = options.Validate(); !s) return std::unexpected(s.error());
   if (spec.ParameterCount() == 0) return UsageError("FitAllanSpec: the model spec names no term");
   if (starts.empty()) return UsageError("FitAllanSpec: no start model");
-  const ParameterLayout layout = ParameterLayout::For(spec);
+  const ParameterLayout layout = ParameterLayout::ForModel(starts.front());
   const ParameterBounds bounds = BoundsFor(layout, data);
 
   auto clamp_into_bounds = [&](std::vector<double>& p) {
@@ -343,16 +402,21 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
   // Stage 1: every start, a few passes; keep the lowest self-consistent objective.
   std::vector<double> best;
   double best_objective = std::numeric_limits<double>::infinity();
+  double best_eps = 0.0;
   int iterations = 0;
   for (const NoiseModel& start : starts) {
     if (ModelSpec::Of(start) != spec) return UsageError("FitAllanSpec: a start model does not match the spec");
     std::vector<double> p = layout.FromModel(start);
     clamp_into_bounds(p);
-    for (int pass = 0; pass < options.start_passes; ++pass)
-      iterations += SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated).iterations;
-    const auto [chi2, log_det] = Objective(data, layout, p, options.correlated);
+    double eps = 0.0;
+    for (int pass = 0; pass < options.start_passes; ++pass) {
+      if (options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
+      iterations += SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated, eps).iterations;
+    }
+    if (options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
+    const auto [chi2, log_det] = Objective(data, layout, p, options.correlated, eps);
     const double obj = chi2 + log_det;  // Gaussian -2 ln L up to a constant
-    if (std::isfinite(obj) && obj < best_objective) best_objective = obj, best = p;
+    if (std::isfinite(obj) && obj < best_objective) best_objective = obj, best = p, best_eps = eps;
   }
   if (best.empty()) return NumericalError("Allan fit of '" + spec.ToString() + "': no start gave a finite objective");
 
@@ -361,14 +425,16 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
   fit.spec = spec;
   fit.converged = true;
   std::vector<double> p = best;
+  double eps = best_eps;
   const int remaining = std::max(1, options.reweight_passes - options.start_passes);
   ceres::Problem::Options problem_options;
   std::unique_ptr<ceres::Problem> last_problem;
   for (int pass = 0; pass < remaining; ++pass) {
     const bool last = pass + 1 == remaining;
     if (last) last_problem = std::make_unique<ceres::Problem>(problem_options);
-    const PassResult r =
-        SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated, last ? last_problem.get() : nullptr);
+    if (options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
+    const PassResult r = SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated, eps,
+                                   last ? last_problem.get() : nullptr);
     iterations += r.iterations;
     if (last) {
       fit.converged = r.converged;
@@ -380,7 +446,15 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
   for (double v : p)
     if (!std::isfinite(v)) return NumericalError("Allan fit of '" + spec.ToString() + "' produced a non-finite parameter");
   fit.log_params = p;
-  std::tie(fit.objective, fit.log_det) = Objective(data, layout, p, options.correlated);
+  // eps stays that of the last pass: the objective and the covariance belong to one weighting.
+  fit.discrepancy = eps;
+  {
+    const NoiseModel at = layout.ToModel(p.data());
+    double sum = 0.0;
+    for (long long m : data.m) sum += 1.0 / (1.0 / ModelAllanEdf(at, m, data.tau0_s, data.samples) + 0.5 * eps * eps);
+    fit.information_samples = std::min(sum, static_cast<double>(data.samples));
+  }
+  std::tie(fit.objective, fit.log_det) = Objective(data, layout, p, options.correlated, eps);
   fit.effective_points = data.EffectivePoints();
   if (!std::isfinite(fit.objective) || !std::isfinite(fit.log_det))
     return NumericalError("Allan fit of '" + spec.ToString() + "' produced a non-finite objective");
@@ -418,6 +492,8 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
       }
       if (layout.random_walk >= 0) fit.model.random_walk->stderr_ = se(layout.random_walk);
       if (layout.rate_ramp >= 0) fit.model.rate_ramp->stderr_ = se(layout.rate_ramp);
+      for (std::size_t i = 0; i < layout.sinusoid_amplitude.size(); ++i)
+        fit.model.sinusoids[i].amplitude.stderr_ = se(layout.sinusoid_amplitude[i]);
     }
   }
   return fit;

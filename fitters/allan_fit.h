@@ -26,6 +26,18 @@
 // its nearly redundant points as independent information; its standard errors
 // are then optimistic. The parametric bootstrap (fitters/bootstrap.h) is the
 // calibrated alternative in both modes.
+//
+// Model discrepancy. A real sensor is never exactly a sum of the closed-form
+// terms (anti-alias filtering, band-limited excess noise, tones, slow thermal
+// effects), and at short tau the EDF is 1e5-1e6, so intervals of 0.3 % would
+// let a 5 % systematic misfit there outweigh the whole curve. Each point's
+// variance is therefore (2/edf + eps^2) AV^2: the sampling variance plus a
+// relative discrepancy eps, the same at every tau, estimated at every pass by
+// maximising the Gaussian likelihood of the AV estimates over eps >= 0 (a
+// profile likelihood; Kennedy & O'Hagan's model-discrepancy term in its
+// simplest form). On data from the model family eps comes out at ~0 and the fit
+// is the plain EDF-weighted one; on real sensors it is the size of the misfit
+// the closed-form terms leave (measured: 1-5 % on the ADIS16405 gyros).
 #pragma once
 
 #include <span>
@@ -67,6 +79,9 @@ struct AllanFitOptions {
   int start_passes = 2;        ///< passes spent on each start before the best one is kept
   bool compute_covariance = true;  ///< ceres::Covariance at the solution
   bool correlated = true;          ///< full weighting matrix (true) or diagonal (see the file comment)
+  /// Estimate the model-discrepancy floor eps (see the file comment) at every
+  /// pass; off fits with the sampling variance alone.
+  bool estimate_discrepancy = true;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -105,6 +120,11 @@ struct SpecFit {
   /// over-predicts the noisy long-tau points, since it inflates their sd).
   double log_det = 0.0;
   double effective_points = 0.0;    ///< AllanFitData::EffectivePoints()
+  double discrepancy = 0.0;         ///< model-discrepancy floor eps of the final weighting (relative)
+  /// The information the curve carries, in samples: sum over taus of the
+  /// discrepancy-limited EDF, 1 / (1/edf_j + eps^2/2), at most the record's n
+  /// (= n when eps = 0). The selection's BIC takes its log per parameter.
+  double information_samples = 0.0;
   int iterations = 0;               ///< Ceres iterations, all passes
   bool converged = false;           ///< every pass ended with CONVERGENCE
   std::string termination;          ///< Ceres termination type of the last pass
@@ -121,13 +141,14 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
 
 /// The weighting (sd_j from the model EDF, whitening from the correlation model)
 /// the fit uses at `model`.
-Weighting AllanWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated = true);
+Weighting AllanWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated = true,
+                         double discrepancy = 0.0);
 
 /// The weighted residuals of the Ceres functor with the weighting fixed from
 /// `weight_model`: (AV_hat_j - AV(theta)) / sd_j whitened by L^-1 (correlated),
 /// or times sqrt(w_j) (diagonal). For tests and diagnostics.
 std::vector<double> AllanResiduals(const AllanFitData& data, const ParameterLayout& layout,
                                    std::span<const double> log_params, const NoiseModel& weight_model,
-                                   bool correlated = true);
+                                   bool correlated = true, double discrepancy = 0.0);
 
 }  // namespace sn

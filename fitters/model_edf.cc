@@ -30,6 +30,11 @@ double ModelAllanSlope(const NoiseModel& model, long long m, double tau0_s) {
   }
   if (model.random_walk) add(theory::RandomWalkAllanVariance(model.random_walk->value, m, tau0_s), 0.5);
   if (model.rate_ramp) add(theory::RateRampAllanVariance(model.rate_ramp->value, tau), 1.0);
+  // A tone: ADEV rises as tau below its peak (pi f0 tau = 1.166) and falls as
+  // 1/tau beyond it (the envelope of IEEE Std 952 C.6).
+  for (const SinusoidTerm& s : model.sinusoids)
+    add(theory::SinusoidAllanVariance(s.amplitude.value, s.frequency_hz, m, tau0_s),
+        3.14159265358979323846 * s.frequency_hz * tau < 1.166 ? 0.5 : -1.0);
   if (!(total > 0.0)) return 0.0;
   return std::clamp(weighted / total, -1.0, 0.5);
 }

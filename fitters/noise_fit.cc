@@ -7,6 +7,7 @@
 
 #include "fitters/bootstrap.h"
 #include "fitters/likelihood_fit.h"
+#include "lib/noise_theory.h"
 
 namespace sn {
 namespace {
@@ -21,8 +22,10 @@ AllanFitOptions SpecOptions(const FitOptions& o) {
 }
 
 // BIC_w (see noise_fit.h); `samples` is the record's sample count.
-double Criterion(const SpecFit& fit, const FitOptions& options, long long samples) {
-  double per_parameter = std::log(std::max(2.0, static_cast<double>(samples)));
+// BIC_w (see noise_fit.h); `samples` is the n of the penalty, the same for
+// every candidate of one selection.
+double Criterion(const SpecFit& fit, const FitOptions& options, double samples) {
+  double per_parameter = std::log(std::max(2.0, samples));
   if (options.penalty == SelectionPenalty::kHalfLogSamples) per_parameter *= 0.5;
   if (options.penalty == SelectionPenalty::kLogOctaves) per_parameter = std::log(std::max(2.0, fit.effective_points));
   return fit.objective + fit.log_det + fit.spec.ParameterCount() * per_parameter;
@@ -32,10 +35,13 @@ double Criterion(const SpecFit& fit, const FitOptions& options, long long sample
 std::string Unclean(const SpecFit& fit, const ParameterLayout& layout) {
   if (!fit.converged) return "solver: " + fit.termination;
   if (!fit.at_lower_bound.empty()) return fit.at_lower_bound.front() + " at its lower bound (term not supported)";
-  for (std::size_t i = 0; i < layout.gm_time.size(); ++i)
-    for (const auto& name : fit.at_upper_bound)
-      if (name == layout.Name(layout.gm_time[i])) return name + " at the record length (random-walk-like)";
-  if (!fit.at_upper_bound.empty()) return fit.at_upper_bound.front() + " at its upper bound";
+  // A GM whose T ends at the record length still describes the data (random-walk-
+  // like, flagged as such); the criterion, not this rule, weighs its extra parameter.
+  for (const auto& name : fit.at_upper_bound) {
+    bool is_time = false;
+    for (int idx : layout.gm_time) is_time = is_time || name == layout.Name(idx);
+    if (!is_time) return name + " at its upper bound";
+  }
   return {};
 }
 
@@ -85,6 +91,7 @@ std::vector<NoiseModel> StartsFrom(const AllanFitData& data, const ModelSpec& sp
       return out;
     };
     NoiseModel m;
+    m.sinusoids = base->sinusoids;
     m.quantization = pick(base->quantization, tangent.quantization, spec.quantization);
     m.white = pick(base->white, tangent.white, spec.white);
     m.bias_instability = pick(base->bias_instability, tangent.bias_instability, spec.bias_instability);
@@ -108,8 +115,22 @@ std::vector<NoiseModel> StartsFrom(const AllanFitData& data, const ModelSpec& sp
       starts.push_back(m);
     }
   }
-  std::vector<NoiseModel> fresh = DefaultStarts(data, spec, base != nullptr ? 3 : 10);
+  ModelSpec without_tones = spec;
+  without_tones.sinusoid_count = 0;
+  std::vector<NoiseModel> fresh = DefaultStarts(data, without_tones, base != nullptr ? 3 : 10);
   starts.insert(starts.end(), fresh.begin(), fresh.end());
+  return starts;
+}
+
+// The starts of a spec with the tones held: every start carries them (their
+// amplitudes from `base` when it has them).
+std::vector<NoiseModel> StartsWithTones(const AllanFitData& data, const ModelSpec& spec, const NoiseModel* base,
+                                        const std::vector<SinusoidTerm>& tones) {
+  ModelSpec without_tones = spec;
+  without_tones.sinusoid_count = 0;
+  std::vector<NoiseModel> starts = StartsFrom(data, without_tones, base);
+  for (NoiseModel& s : starts)
+    s.sinusoids = base != nullptr && base->sinusoids.size() == tones.size() ? base->sinusoids : tones;
   return starts;
 }
 
@@ -117,18 +138,39 @@ struct Selected {
   SpecFit fit;
   std::vector<Candidate> candidates;
   std::string reason;
+  std::vector<SpecFit> runners_up;  ///< the next best clean fits (at most 3), best first
 };
 
-Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& options) {
+// Fits already made, by spec text (shared by the passes of one channel's selection).
+using FitCache = std::vector<std::pair<std::string, std::optional<SpecFit>>>;
+
+// One beam search with the tones held and the BIC's n = penalty_n.
+Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& options,
+                               const std::vector<SinusoidTerm>& tones, double penalty_n, FitCache& cache) {
   Selected out;
   const AllanFitOptions fo = SpecOptions(options);
   std::optional<SpecFit> current;
   double current_criterion = std::numeric_limits<double>::infinity();
-  std::vector<std::pair<std::string, std::optional<SpecFit>>> cache;
   auto evaluate = [&](const ModelSpec& spec, const NoiseModel* base) -> std::optional<SpecFit> {
-    for (const auto& [key, value] : cache)
-      if (key == spec.ToString()) return value;
-    auto fit = FitAllanSpec(data, spec, StartsFrom(data, spec, base), fo);
+    // A spec met again from another parent is refitted from that parent: the
+    // better of the two fits stands (one start path can end in a local minimum
+    // that a nested model's parameters avoid).
+    std::optional<SpecFit>* cached = nullptr;
+    for (auto& [key, value] : cache)
+      if (key == spec.ToString()) cached = &value;
+    if (cached != nullptr && (base == nullptr || !cached->has_value())) return *cached;
+    if (cached != nullptr) {
+      auto again = FitAllanSpec(data, spec, StartsWithTones(data, spec, base, tones), fo);
+      if (again && again->converged && again->at_lower_bound.empty() &&
+          again->objective + again->log_det < (*cached)->objective + (*cached)->log_det - 1e-9 &&
+          Unclean(*again, ParameterLayout::For(spec)).empty()) {
+        for (Candidate& c : out.candidates)
+          if (c.spec == spec.ToString()) c.objective = again->objective, c.criterion = Criterion(*again, options, penalty_n);
+        *cached = *again;
+      }
+      return *cached;
+    }
+    auto fit = FitAllanSpec(data, spec, StartsWithTones(data, spec, base, tones), fo);
     Candidate c;
     c.spec = spec.ToString();
     c.parameters = spec.ParameterCount();
@@ -139,7 +181,7 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
       return std::nullopt;
     }
     c.objective = fit->objective;
-    c.criterion = Criterion(*fit, options, data.samples);
+    c.criterion = Criterion(*fit, options, penalty_n);
     c.note = Unclean(*fit, ParameterLayout::For(spec));
     c.clean = c.note.empty();
     out.candidates.push_back(c);
@@ -158,7 +200,7 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     if (out.candidates.size() == before) return std::nullopt;  // cached: already handled
     const Candidate& last = out.candidates.back();
     if (last.note.find("at its lower bound") == std::string::npos) return std::nullopt;
-    auto again = FitAllanSpec(data, spec, StartsFrom(data, spec, base), fo);
+    auto again = FitAllanSpec(data, spec, StartsWithTones(data, spec, base, tones), fo);
     if (!again) return std::nullopt;
     ModelSpec pruned = spec;
     const ParameterLayout layout = ParameterLayout::For(spec);
@@ -193,7 +235,8 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     std::vector<std::string> seen;
     const std::vector<SpecFit> parents = level == 1 ? std::vector<SpecFit>(1) : beam;
     for (const SpecFit& parent : parents) {
-      const ModelSpec base = level == 1 ? ModelSpec{} : parent.spec;
+      const ModelSpec base =
+          level == 1 ? ModelSpec{.sinusoid_count = static_cast<int>(tones.size())} : parent.spec;
       for (int term = 0; term < 6; ++term) {
         if (term == 3 ? base.gauss_markov_count >= options.max_gauss_markov : Has(base, term)) continue;
         const ModelSpec spec = Add(base, term);
@@ -208,8 +251,8 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     }
     if (next.empty()) break;
     std::sort(next.begin(), next.end(),
-              [&](const SpecFit& a, const SpecFit& b) { return Criterion(a, options, data.samples) < Criterion(b, options, data.samples); });
-    const double level_best = Criterion(next.front(), options, data.samples);
+              [&](const SpecFit& a, const SpecFit& b) { return Criterion(a, options, penalty_n) < Criterion(b, options, penalty_n); });
+    const double level_best = Criterion(next.front(), options, penalty_n);
     const bool improved = level_best < current_criterion;
     if (improved) {
       current = next.front();
@@ -228,11 +271,12 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     for (int term = 0; term < 6 && !improved; ++term) {
       if (!Has(current->spec, term)) continue;
       const ModelSpec spec = Remove(current->spec, term);
-      if (spec.ParameterCount() == 0) continue;
-      auto fit = evaluate(spec, nullptr);
-      if (fit && Criterion(*fit, options, data.samples) < current_criterion) {
+      if (spec.ParameterCount() - spec.sinusoid_count == 0) continue;
+      const NoiseModel from = current->model;
+      auto fit = evaluate(spec, &from);
+      if (fit && Criterion(*fit, options, penalty_n) < current_criterion) {
         current = std::move(fit);
-        current_criterion = Criterion(*current, options, data.samples);
+        current_criterion = Criterion(*current, options, penalty_n);
         improved = true;
       }
     }
@@ -251,9 +295,118 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
                " among the clean candidates";
   if (runner != nullptr)
     out.reason += "; runner-up '" + runner->spec + "' at +" + std::to_string(runner->criterion - current_criterion);
+  std::vector<SpecFit> clean;
+  for (const auto& [key, value] : cache)
+    if (value && key != winner) clean.push_back(*value);
+  std::sort(clean.begin(), clean.end(), [&](const SpecFit& a, const SpecFit& b) {
+    return Criterion(a, options, penalty_n) < Criterion(b, options, penalty_n);
+  });
+  if (clean.size() > 3) clean.resize(3);
+  out.runners_up = std::move(clean);
   out.fit = std::move(*current);
   return out;
 }
+
+// Tones (IEEE-952 sinusoidal terms) from the FFT lines: greedily, strongest SNR
+// first, a line whose tone would show on the curve's tau range is added to the
+// winner's spec (amplitude fitted, frequency held) and kept when the criterion
+// improves. A narrow band of excess noise gives a line too; its fitted
+// amplitude then stands for the band's power at that frequency.
+std::optional<SpecFit> AcceptTones(const AllanFitData& data, const std::vector<SpecFit>& bases,
+                                   std::span<const SpectralLine> lines, const FitOptions& options, double penalty_n) {
+  const SpecFit& winner = bases.front();
+  std::vector<SpectralLine> ranked(lines.begin(), lines.end());
+  // Tones only refine what the lines and bands say; they never replace the terms.
+  std::sort(ranked.begin(), ranked.end(), [](const SpectralLine& a, const SpectralLine& b) { return a.snr_db > b.snr_db; });
+  const double tau_min = static_cast<double>(data.m.front()) * data.tau0_s;
+  const double tau_max = static_cast<double>(data.m.back()) * data.tau0_s;
+  const double nyquist = 0.5 / data.tau0_s;
+  std::vector<SinusoidTerm> tones;
+  std::optional<SpecFit> improved;
+  SpecFit best = winner;
+  double best_criterion = Criterion(winner, options, penalty_n);
+  int tried = 0;
+  for (const SpectralLine& line : ranked) {
+    if (static_cast<int>(tones.size()) >= options.max_sinusoids || tried >= 2 * options.max_sinusoids) break;
+    // The tone's ADEV peaks at tau = 0.37 / f0; it must lie inside the curve.
+    const double tau_peak = 0.371 / line.freq_hz;
+    if (!(line.freq_hz > 0.0) || line.freq_hz >= nyquist || tau_peak > tau_max || tau_peak < 0.5 * tau_min) continue;
+    bool near = false;  // one tone per lobe: the curve cannot tell two closer than a factor 1.5
+    for (const SinusoidTerm& t : tones) near = near || std::abs(std::log(t.frequency_hz / line.freq_hz)) < std::log(1.5);
+    if (near) continue;
+    ++tried;
+    // Two amplitudes: the line's own, and one that lifts the curve at its peak by a third.
+    std::size_t j_peak = 0;
+    for (std::size_t j = 0; j < data.m.size(); ++j)
+      if (std::abs(std::log(static_cast<double>(data.m[j]) * data.tau0_s / tau_peak)) <
+          std::abs(std::log(static_cast<double>(data.m[j_peak]) * data.tau0_s / tau_peak)))
+        j_peak = j;
+    const double unit = theory::SinusoidAllanVariance(1.0, line.freq_hz, data.m[j_peak], data.tau0_s);
+    // The tone on the current best model and, until one is accepted, on the
+    // runners-up: a tone can make a model that lost to a simpler one the better.
+    std::vector<const SpecFit*> on{&best};
+    if (tones.empty())
+      for (std::size_t b = 1; b < bases.size(); ++b) on.push_back(&bases[b]);
+    std::optional<SpecFit> accepted;
+    for (const SpecFit* base : on) {
+      ModelSpec spec = base->spec;
+      ++spec.sinusoid_count;
+      std::vector<NoiseModel> starts;
+      for (double a : {line.amplitude, unit > 0.0 ? std::sqrt(0.33 * data.av[j_peak] / unit) : line.amplitude}) {
+        NoiseModel s = base->model;
+        s.sinusoids.push_back(SinusoidTerm{Parameter{std::max(a, 1e-300)}, line.freq_hz});
+        starts.push_back(s);
+      }
+      auto fit = FitAllanSpec(data, spec, starts, SpecOptions(options));
+      if (!fit || !Unclean(*fit, ParameterLayout::For(spec)).empty()) continue;
+      const double c = Criterion(*fit, options, penalty_n);
+      if (c < best_criterion) best_criterion = c, accepted = *fit;
+    }
+    if (accepted) {
+      best = *accepted;
+      tones = best.model.sinusoids;
+      improved = best;
+    }
+  }
+  return improved;
+}
+
+}  // namespace
+
+std::vector<SpectralLine> FindPsdBands(const PsdEstimate& psd, double min_ratio) {
+  std::vector<SpectralLine> out;
+  const std::size_t K = psd.binned_freq_hz.size();
+  if (K < 5 || psd.binned_density.size() != K) return out;
+  std::vector<double> excess(K, 0.0), floor(K, 0.0);
+  for (std::size_t k = 0; k < K; ++k) {
+    // Floor: the median of the bins within a factor 2 in frequency, i.e. a
+    // smooth background one octave either side.
+    std::vector<double> near;
+    for (std::size_t i = 0; i < K; ++i)
+      if (std::abs(std::log2(psd.binned_freq_hz[i] / psd.binned_freq_hz[k])) <= 1.0) near.push_back(psd.binned_density[i]);
+    std::nth_element(near.begin(), near.begin() + static_cast<long>(near.size() / 2), near.end());
+    floor[k] = near[near.size() / 2];
+    excess[k] = psd.binned_density[k] / floor[k];
+  }
+  for (std::size_t k = 1; k + 1 < K; ++k) {
+    if (!(excess[k] >= min_ratio) || excess[k] < excess[k - 1] || excess[k] < excess[k + 1]) continue;
+    // Excess power of the contiguous run of bins above the floor around k.
+    std::size_t a = k, b = k;
+    while (a > 0 && excess[a - 1] > 1.2) --a;
+    while (b + 1 < K && excess[b + 1] > 1.2) ++b;
+    double power = 0.0;
+    for (std::size_t i = a; i <= b; ++i) {
+      const double lo = i > 0 ? std::sqrt(psd.binned_freq_hz[i - 1] * psd.binned_freq_hz[i]) : psd.binned_freq_hz[i];
+      const double hi = i + 1 < K ? std::sqrt(psd.binned_freq_hz[i] * psd.binned_freq_hz[i + 1]) : psd.binned_freq_hz[i];
+      power += (psd.binned_density[i] - floor[i]) * (hi - lo);
+    }
+    if (power > 0.0)
+      out.push_back(SpectralLine{psd.binned_freq_hz[k], std::sqrt(2.0 * power), 10.0 * std::log10(excess[k])});
+  }
+  return out;
+}
+
+namespace {
 
 // Sort GM terms by correlation time (the fit's order is arbitrary) and keep the
 // raw fit's parameter order in step.
@@ -301,6 +454,8 @@ Status FitOptions::Validate() const {
     return UsageError("FitOptions::spec names no term and auto_select = false; give a spec or use auto");
   if (max_gauss_markov < 0 || max_gauss_markov > 3)
     return UsageError("FitOptions::max_gauss_markov = " + std::to_string(max_gauss_markov) + "; required in [0, 3]");
+  if (max_sinusoids < 0 || max_sinusoids > 4)
+    return UsageError("FitOptions::max_sinusoids = " + std::to_string(max_sinusoids) + "; required in [0, 4]");
   if (reweight_passes < 1)
     return UsageError("FitOptions::reweight_passes = " + std::to_string(reweight_passes) + "; required >= 1");
   if (max_iterations < 1)
@@ -319,7 +474,8 @@ Status FitOptions::Validate() const {
   return {};
 }
 
-Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options) {
+Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options,
+                                  std::span<const SpectralLine> lines) {
   if (Status s = options.Validate(); !s) return std::unexpected(s.error());
   auto data = PrepareAllanFitData(allan);
   if (!data) return std::unexpected(data.error());
@@ -327,8 +483,60 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
   FitResult result;
   SpecFit fit;
   if (options.auto_select) {
-    auto selected = SelectModel(*data, options);
+    FitCache cache;
+    double penalty_n = static_cast<double>(data->samples);
+    auto selected = SelectModel(*data, options, {}, penalty_n, cache);
     if (!selected) return std::unexpected(selected.error());
+    // When the winner's model discrepancy limits the information the curve
+    // carries (a real sensor), the BIC's n is that information, the same for
+    // every candidate, and the selection runs again with it (from the fits made).
+    if (selected->fit.information_samples < 0.5 * penalty_n) {
+      penalty_n = selected->fit.information_samples;
+      auto again = SelectModel(*data, options, {}, penalty_n, cache);
+      if (!again) return std::unexpected(again.error());
+      selected = std::move(again);
+    }
+    std::vector<SpecFit> bases{selected->fit};
+    bases.insert(bases.end(), selected->runners_up.begin(), selected->runners_up.end());
+    std::vector<SpectralLine> seeds(lines.begin(), lines.end());
+    if (psd != nullptr) {
+      const std::vector<SpectralLine> bands = FindPsdBands(*psd);
+      seeds.insert(seeds.end(), bands.begin(), bands.end());
+    }
+    if (auto toned = AcceptTones(*data, bases, seeds, options, penalty_n)) {
+      // The tones change what the other terms must describe: select again with them held,
+      // and keep the best of that selection and the toned model found.
+      const std::vector<SinusoidTerm> tones = toned->model.sinusoids;
+      auto with = SelectModel(*data, options, tones, penalty_n, cache);
+      if (!with || Criterion(toned.value(), options, penalty_n) < Criterion(with->fit, options, penalty_n)) {
+        Candidate c;
+        c.spec = toned->spec.ToString();
+        c.parameters = toned->spec.ParameterCount();
+        c.objective = toned->objective;
+        c.criterion = Criterion(*toned, options, penalty_n);
+        c.clean = true;
+        c.note = "selected";
+        Selected s;
+        s.fit = *toned;
+        s.candidates = with ? with->candidates : std::vector<Candidate>{};
+        s.candidates.push_back(c);
+        s.reason = "'" + c.spec + "': the best model with tones from the FFT lines and PSD bands, BIC_w = " +
+                   std::to_string(c.criterion);
+        with = std::move(s);
+      } else {
+        with->reason += "; with " + std::to_string(tones.size()) + " tone(s) from the FFT lines and PSD bands held";
+      }
+      if (Criterion(with->fit, options, penalty_n) < Criterion(selected->fit, options, penalty_n)) {
+        for (Candidate& c : selected->candidates)
+          if (c.note == "selected") c.note = "best without the tones";
+        with->candidates.insert(with->candidates.begin(), selected->candidates.begin(), selected->candidates.end());
+        selected = std::move(with);
+      }
+    }
+    if (penalty_n < static_cast<double>(data->samples))
+      selected->reason += "; BIC n = " + std::to_string(static_cast<long long>(penalty_n)) +
+                          " (the information the curve carries at the model discrepancy " +
+                          std::to_string(selected->fit.discrepancy) + ")";
     fit = std::move(selected->fit);
     result.candidates = std::move(selected->candidates);
     result.selection_reason = std::move(selected->reason);
@@ -346,6 +554,7 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
   result.iterations = fit.iterations;
   result.objective = fit.objective;
   result.effective_points = fit.effective_points;
+  result.discrepancy = fit.discrepancy;
   result.usable = fit.converged && fit.at_lower_bound.empty();
   std::string notes = fit.message;
   for (const auto& name : fit.at_lower_bound) notes += "; " + name + " ended at its lower bound (term not supported by the data)";
@@ -370,7 +579,7 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
     d.white_like = t < options.white_like_samples * data->tau0_s;
     gm.identifiable = !d.random_walk_like && !d.white_like;
     d.random_walk_equivalent.value = s * std::sqrt(2.0 / t);
-    d.white_equivalent.value = s * std::sqrt(2.0 * t);
+    d.white_equivalent.value = std::sqrt(WhiteEquivalentSquared(gm, data->tau0_s));
     if (!fit.log_covariance.empty()) {
       const int a = layout.gm_sigma[i], b = layout.gm_time[i], P = layout.size;
       const double vs = fit.log_covariance[a * P + a], vt = fit.log_covariance[b * P + b],
@@ -394,9 +603,13 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
     auto pdata = PreparePsdFitData(*psd);
     ModelSpec psd_spec = fit.spec;
     psd_spec.rate_ramp = false;
+    psd_spec.sinusoid_count = 0;  // a line has no density; the Welch ordinates near it are few
     if (pdata && psd_spec.ParameterCount() > 0) {
       AllanFitOptions po = SpecOptions(options);
-      auto pfit = FitPsdSpec(*pdata, fit.spec, fit.model, po);
+      SpecFit no_tones = fit;
+      no_tones.spec.sinusoid_count = 0;
+      no_tones.model.sinusoids.clear();
+      auto pfit = FitPsdSpec(*pdata, no_tones.spec, no_tones.model, po);
       if (pfit) {
         result.psd = CompareFits(fit, *pfit, options.agreement_z);
       } else {
@@ -438,18 +651,36 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
 
   result.message = notes;
   result.allan_fit = std::move(fit);
+  result.quality = AssessFitQuality(allan, result.model);
   return result;
 }
 
 }  // namespace sn
 
 namespace sn {
+namespace {
+// Largest model discrepancy eps at which the likelihood refinement still runs.
+constexpr double kRefineMaxDiscrepancy = 0.01;
+}  // namespace
 
 Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double sample_rate_hz, FitResult& result,
                                          bool force) {
   const double record = static_cast<double>(samples.size()) / sample_rate_hz;
   if (!SupportsLikelihoodRefinement(result.spec)) return false;
   if (!force && !ShouldRefineByLikelihood(result.model, record)) return false;
+  // The exact likelihood is exact only for data from the model family: with a
+  // front-end term or a model discrepancy above the Allan curve's resolution
+  // (a real sensor), it would trade the fit to the curve for the tau0-scale
+  // structure the closed-form terms do not describe.
+  if (!force && HasFrontEnd(result.model, 1.0 / sample_rate_hz)) {
+    result.message += "; not refined by the likelihood: the model has a front-end term (the Allan fit is kept)";
+    return false;
+  }
+  if (!force && result.discrepancy > kRefineMaxDiscrepancy) {
+    result.message += "; not refined by the likelihood: model discrepancy " + std::to_string(result.discrepancy) +
+                      " (the Allan fit is kept)";
+    return false;
+  }
   auto ml = RefineByLikelihood(samples, sample_rate_hz, result.model);
   if (!ml) return std::unexpected(ml.error().WithContext("likelihood refinement"));
   if (!ml->usable) {
@@ -464,7 +695,8 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     result.model.gauss_markov[i].identifiable = identifiable;
     const double s = ml->model.gauss_markov[i].sigma.value, t = ml->model.gauss_markov[i].correlation_time_s.value;
     result.gauss_markov[i].random_walk_equivalent.value = s * std::sqrt(2.0 / t);
-    result.gauss_markov[i].white_equivalent.value = s * std::sqrt(2.0 * t);
+    result.gauss_markov[i].white_equivalent.value =
+        std::sqrt(WhiteEquivalentSquared(result.model.gauss_markov[i], 1.0 / sample_rate_hz));
   }
   result.message += "; refined by the exact likelihood (record < 300 T; noise-models.md 8)";
   if (ml->block_size > 1)

@@ -60,6 +60,7 @@
 
 #include "fitters/allan_fit.h"
 #include "fitters/classical_figures.h"
+#include "fitters/fit_quality.h"
 #include "fitters/psd_fit.h"
 #include "lib/allan_curve.h"
 #include "lib/error.h"
@@ -80,6 +81,7 @@ struct FitOptions {
   ModelSpec spec;                 ///< terms to fit when auto_select is false
   bool auto_select = true;        ///< choose the terms by BIC_w (see the file comment)
   int max_gauss_markov = 3;       ///< auto selection: at most this many GM terms (0..3)
+  int max_sinusoids = 2;          ///< auto selection: at most this many tones from the FFT lines (0..4)
   SelectionPenalty penalty = SelectionPenalty::kLogSamples;  ///< BIC sample size
   int reweight_passes = 3;        ///< IRLS passes of each fit (noise-models.md 9: 2-3)
   bool correlated_weights = true; ///< full weighting matrix (see fitters/allan_fit.h) or diagonal
@@ -131,6 +133,8 @@ struct FitResult {
   int iterations = 0;            ///< Ceres iterations of the final model's fit
   double objective = 0.0;        ///< weighted chi-square of the final model
   double effective_points = 0.0; ///< J_eff
+  double discrepancy = 0.0;      ///< model-discrepancy floor eps of the final fit (fitters/allan_fit.h)
+  FitQuality quality;            ///< the final model against the measured curve (also after a refinement)
   std::vector<Candidate> candidates;   ///< auto selection: every model tried, in order
   std::string selection_reason;        ///< why the winner won
   std::vector<GaussMarkovDiagnostics> gauss_markov;  ///< parallel to model.gauss_markov
@@ -149,7 +153,17 @@ struct FitResult {
 /// with the termination and message (the CLI maps it to exit code 4).
 /// Never returns NaN values (stderr_ is NaN only when not available, by the
 /// Parameter convention; writers omit it then).
-Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options);
+/// Bands of excess noise in a binned Welch PSD: local maxima standing at least
+/// `min_ratio` above the median of the bins within an octave either side (a
+/// front end's resonance or an aliased vibration band, too broad to be a line).
+/// Returned as lines (centre frequency, amplitude of a tone of the band's excess
+/// power, excess in dB as snr_db) so that they seed tones like the FFT lines.
+std::vector<SpectralLine> FindPsdBands(const PsdEstimate& psd, double min_ratio = 1.5);
+
+/// `lines` (the FFT line search of the same record) seed the sinusoidal terms of
+/// the auto selection; empty: no tones.
+Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options,
+                                  std::span<const SpectralLine> lines = {});
 
 /// Second stage for short records (noise-models.md 8, fitters/likelihood_fit.h):
 /// when the fitted spec is white + GM(s) [+ random walk] and the record is

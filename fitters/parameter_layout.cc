@@ -17,7 +17,15 @@ ParameterLayout ParameterLayout::For(const ModelSpec& spec) {
   }
   if (spec.random_walk) layout.random_walk = next++;
   if (spec.rate_ramp) layout.rate_ramp = next++;
+  for (int i = 0; i < spec.sinusoid_count; ++i) layout.sinusoid_amplitude.push_back(next++);
+  layout.sinusoid_freq_hz.assign(static_cast<std::size_t>(spec.sinusoid_count), 0.0);
   layout.size = next;
+  return layout;
+}
+
+ParameterLayout ParameterLayout::ForModel(const NoiseModel& model) {
+  ParameterLayout layout = For(ModelSpec::Of(model));
+  for (std::size_t i = 0; i < model.sinusoids.size(); ++i) layout.sinusoid_freq_hz[i] = model.sinusoids[i].frequency_hz;
   return layout;
 }
 
@@ -32,6 +40,8 @@ std::vector<double> ParameterLayout::FromModel(const NoiseModel& model) const {
   }
   if (random_walk >= 0) p[random_walk] = std::log(model.random_walk->value);
   if (rate_ramp >= 0) p[rate_ramp] = std::log(model.rate_ramp->value);
+  for (std::size_t i = 0; i < sinusoid_amplitude.size(); ++i)
+    p[sinusoid_amplitude[i]] = std::log(model.sinusoids[i].amplitude.value);
   return p;
 }
 
@@ -45,6 +55,8 @@ NoiseModel ParameterLayout::ToModel(const double* log_params) const {
     model.gauss_markov.push_back(GaussMarkovTerm{value(gm_sigma[i]), value(gm_time[i]), true});
   if (random_walk >= 0) model.random_walk = value(random_walk);
   if (rate_ramp >= 0) model.rate_ramp = value(rate_ramp);
+  for (std::size_t i = 0; i < sinusoid_amplitude.size(); ++i)
+    model.sinusoids.push_back(SinusoidTerm{value(sinusoid_amplitude[i]), sinusoid_freq_hz[i]});
   return model;
 }
 
@@ -54,6 +66,8 @@ std::string ParameterLayout::Name(int index) const {
   if (index == bias_instability) return "bias_instability.b";
   if (index == random_walk) return "random_walk.density";
   if (index == rate_ramp) return "rate_ramp.r";
+  for (std::size_t i = 0; i < sinusoid_amplitude.size(); ++i)
+    if (index == sinusoid_amplitude[i]) return "sinusoid[" + std::to_string(i) + "].amplitude";
   for (std::size_t i = 0; i < gm_sigma.size(); ++i) {
     if (index == gm_sigma[i]) return "gauss_markov[" + std::to_string(i) + "].sigma";
     if (index == gm_time[i]) return "gauss_markov[" + std::to_string(i) + "].tau_c_s";

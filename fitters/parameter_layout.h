@@ -24,10 +24,14 @@ struct ParameterLayout {
   std::vector<int> gm_time;   ///< index of log T_i
   int random_walk = -1;
   int rate_ramp = -1;
+  std::vector<int> sinusoid_amplitude;    ///< index of log A_i
+  std::vector<double> sinusoid_freq_hz;   ///< f0_i, held (not fitted); set by WithFrequencies
   int size = 0;
 
   /// Indices for a spec, in the order documented above.
   [[nodiscard]] static ParameterLayout For(const ModelSpec& spec);
+  /// For(ModelSpec::Of(model)) with the model's sinusoid frequencies held.
+  [[nodiscard]] static ParameterLayout ForModel(const NoiseModel& model);
   /// Log-parameters of the layout's terms taken from a model (terms must be present, values > 0).
   [[nodiscard]] std::vector<double> FromModel(const NoiseModel& model) const;
   /// The model of the log-parameters (values only; standard errors NaN).
@@ -52,6 +56,8 @@ T LayoutAllanVariance(const ParameterLayout& layout, const T* log_p, long long m
                                            tau0_s);
   if (layout.random_walk >= 0) av += theory::RandomWalkAllanVariance(exp(log_p[layout.random_walk]), m, tau0_s);
   if (layout.rate_ramp >= 0) av += theory::RateRampAllanVariance(exp(log_p[layout.rate_ramp]), tau);
+  for (std::size_t i = 0; i < layout.sinusoid_amplitude.size(); ++i)
+    av += theory::SinusoidAllanVariance(exp(log_p[layout.sinusoid_amplitude[i]]), layout.sinusoid_freq_hz[i], m, tau0_s);
   return av;
 }
 

@@ -4,7 +4,7 @@ namespace sn {
 
 int ModelSpec::ParameterCount() const {
   return int{quantization} + int{white} + int{bias_instability} + 2 * gauss_markov_count +
-         int{random_walk} + int{rate_ramp};
+         int{random_walk} + int{rate_ramp} + sinusoid_count;
 }
 
 std::string ModelSpec::ToString() const {
@@ -19,6 +19,7 @@ std::string ModelSpec::ToString() const {
   for (int i = 0; i < gauss_markov_count; ++i) add("gm");
   if (random_walk) add("random_walk");
   if (rate_ramp) add("rate_ramp");
+  for (int i = 0; i < sinusoid_count; ++i) add("sinusoid");
   return out;
 }
 
@@ -30,6 +31,7 @@ ModelSpec ModelSpec::Of(const NoiseModel& model) {
   spec.gauss_markov_count = static_cast<int>(model.gauss_markov.size());
   spec.random_walk = model.random_walk.has_value();
   spec.rate_ramp = model.rate_ramp.has_value();
+  spec.sinusoid_count = static_cast<int>(model.sinusoids.size());
   return spec;
 }
 

@@ -1,5 +1,6 @@
 // A model SPEC names the terms to fit, joined by '+' (contract.md section 2):
-// quantization, white, bias_instability, gm (repeatable), random_walk, rate_ramp.
+// quantization, white, bias_instability, gm (repeatable), random_walk, rate_ramp,
+// sinusoid (repeatable; added by the fit from the FFT lines, not selectable by hand).
 #pragma once
 
 #include <string>
@@ -17,6 +18,7 @@ struct ModelSpec {
   int gauss_markov_count = 0;
   bool random_walk = false;
   bool rate_ramp = false;
+  int sinusoid_count = 0;  ///< tones (frequencies held from the FFT lines)
 
   /// Number of free noise parameters (GM terms have two each).
   [[nodiscard]] int ParameterCount() const;

@@ -142,6 +142,21 @@ T RateRampAllanVariance(const T& r, double tau_s) {
   return r * r * (tau_s * tau_s / 2.0);
 }
 
+/// Sinusoid of amplitude A [units] and frequency f0, sampled at tau0 with a
+/// random phase: the m-sample means are a sinusoid of amplitude
+/// A sin(pi f0 m tau0) / (m sin(pi f0 tau0)), their first difference at lag m
+/// multiplies that by 2 sin(pi f0 m tau0), and AV is half its mean square:
+///   AV(m) = A^2 sin^4(pi f0 m tau0) / (m sin(pi f0 tau0))^2,
+/// which tends to IEEE Std 952 C.6, A^2 (sin^2(pi f0 tau) / (pi f0 tau))^2, as tau0 -> 0.
+template <typename T>
+T SinusoidAllanVariance(const T& a, double f0_hz, long long m, double tau0_s) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double md = static_cast<double>(m);
+  const double s = std::sin(kPi * f0_hz * md * tau0_s);
+  const double d = md * std::sin(kPi * f0_hz * tau0_s);
+  return a * a * (s * s * s * s / (d * d));
+}
+
 /// Exact AV of the SAMPLED first-order Gauss-Markov (AR(1)) sequence of
 /// stationary std sigma [units] and correlation time T [s], averaged over m
 /// samples of tau0 (noise-models.md section 2.1):
@@ -309,6 +324,8 @@ inline double ModelAllanVariance(const NoiseModel& model, long long m, double ta
     av += GaussMarkovAllanVariance(gm.sigma.value, gm.correlation_time_s.value, m, tau0_s);
   if (model.random_walk) av += RandomWalkAllanVariance(model.random_walk->value, m, tau0_s);
   if (model.rate_ramp) av += RateRampAllanVariance(model.rate_ramp->value, tau);
+  for (const SinusoidTerm& s : model.sinusoids)
+    av += SinusoidAllanVariance(s.amplitude.value, s.frequency_hz, m, tau0_s);
   return av;
 }
 
