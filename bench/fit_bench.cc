@@ -265,10 +265,14 @@ void BM_SelectionComposite(benchmark::State& state) {
   d.white = Parameter{0.01};
   d.gauss_markov.push_back({Parameter{0.1}, Parameter{1.0e4}, true});
   cases.push_back({"white+gm", d, 20000000});
+  NoiseModel e;  // a GM hump well above the white line, L = 67 T (issue 10 section 2)
+  e.white = Parameter{5.9e-4};
+  e.gauss_markov.push_back({Parameter{1e-3}, Parameter{300.0}, true});
+  cases.push_back({"white+gm", e, 2000000});
   const Case& k = cases[static_cast<std::size_t>(state.range(0))];
   FitOptions options;
   options.penalty = static_cast<SelectionPenalty>(state.range(1));
-  int right = 0, seeds = k.samples > 5000000 ? 5 : 10;
+  int right = 0, seeds = k.samples > 5000000 ? 5 : 20;
   for (auto _ : state)
     for (int seed = 1; seed <= seeds; ++seed) {
       const auto y = Simulate(k.model, k.samples, 500 + seed);
@@ -281,7 +285,7 @@ void BM_SelectionComposite(benchmark::State& state) {
 }
 // Args: case, SelectionPenalty (0 ln n, 1 ln(n)/2, 2 ln octaves).
 BENCHMARK(BM_SelectionComposite)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -118,7 +118,7 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
       out << YAML::Key << it.key() << YAML::Value;
       EmitJson(out, it.value());
     }
-    if (m.white || m.quantization) {
+    if (doc.sample_rate_hz > 0 && HasMeasurementNoise(m, 1.0 / doc.sample_rate_hz)) {
       KalmanModelOptions ko;
       ko.sample_rate_hz = doc.sample_rate_hz;
       ko.record_duration_s = doc.sample_rate_hz > 0 ? static_cast<double>(doc.samples) / doc.sample_rate_hz : 0.0;

@@ -40,11 +40,13 @@ struct ChannelOutcome {
   std::string summary;
 };
 
-std::string Summary(const std::string& name, const std::string& units, const FitResult& fit, const std::string& verdict) {
+std::string Summary(const std::string& name, const std::string& units, const FitResult& fit, double tau0_s,
+                    const std::string& verdict) {
   char buf[512];
   std::string out = name + ":";
-  if (fit.model.white) {
-    std::snprintf(buf, sizeof buf, " N %.4g %s/sqrt(Hz)", fit.model.white->value, units.c_str());
+  // N is the effective white level (white + front end) at taus above the front end.
+  if (const double n = EffectiveWhiteDensity(fit.model, tau0_s); n > 0.0) {
+    std::snprintf(buf, sizeof buf, " N %.4g %s/sqrt(Hz)", n, units.c_str());
     out += buf;
   }
   if (fit.classical.bias_instability) {
@@ -54,6 +56,11 @@ std::string Summary(const std::string& name, const std::string& units, const Fit
   }
   for (std::size_t i = 0; i < fit.model.gauss_markov.size(); ++i) {
     const GaussMarkovTerm& gm = fit.model.gauss_markov[i];
+    if (IsFrontEnd(gm, tau0_s)) {
+      std::snprintf(buf, sizeof buf, ", front end T %.3g s", gm.correlation_time_s.value);
+      out += buf;
+      continue;
+    }
     std::snprintf(buf, sizeof buf, ", GM sigma %.4g %s T %.4g s%s", gm.sigma.value, units.c_str(),
                   gm.correlation_time_s.value,
                   i < fit.gauss_markov.size() && fit.gauss_markov[i].random_walk_like ? " (random-walk-like)" : "");
@@ -128,7 +135,7 @@ Status RunPipeline(const PipelineOptions& o) {
         if (!fit->usable) out.fit_problem = name + " (" + fit->termination + ": " + fit->message + ")";
 
         std::string verdict = "not validated";
-        if (fit->usable && (model.white || model.quantization)) {
+        if (fit->usable && HasMeasurementNoise(model, 1.0 / ref.signal->sample_rate_hz)) {
           Progress::Note(!o.quiet, "run " + name + ": validate");
           t = Clock::now();
           auto v = ValidateOneChannel(*rec, ref, model, buffers, o.smoother);
@@ -143,7 +150,7 @@ Status RunPipeline(const PipelineOptions& o) {
                                                                "measurement noise for the filter"
                                                              : "the fit is not usable"}}};
         }
-        out.summary = Summary(name, ref.signal->units, *fit, verdict);
+        out.summary = Summary(name, ref.signal->units, *fit, 1.0 / ref.signal->sample_rate_hz, verdict);
         out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
                                  {"validation", out.seconds_validation}};
         progress.Done(name, "done (" + verdict + ")");

@@ -11,7 +11,8 @@ nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 nlohmann::json Band(const AdevComparison& c) {
   nlohmann::json tau = nlohmann::json::array(), observed = nlohmann::json::array(), expected = nlohmann::json::array(),
-                 low = nlohmann::json::array(), high = nlohmann::json::array(), tested = nlohmann::json::array();
+                 low = nlohmann::json::array(), high = nlohmann::json::array(), tested = nlohmann::json::array(),
+                 apart = nlohmann::json::array();
   for (const AdevBandPoint& p : c.points) {
     tau.push_back(p.tau_s);
     observed.push_back(Finite(p.observed));
@@ -19,9 +20,10 @@ nlohmann::json Band(const AdevComparison& c) {
     low.push_back(Finite(p.low * p.expected));
     high.push_back(Finite(p.high * p.expected));
     tested.push_back(p.tested);
+    apart.push_back(p.apart);
   }
   return {{"name", c.name}, {"tau_s", tau},     {"adev", observed},  {"expected", expected},
-          {"accept_low", low}, {"accept_high", high}, {"tested", tested}, {"above", c.above}, {"below", c.below}};
+          {"accept_low", low}, {"accept_high", high}, {"tested", tested}, {"apart", apart}, {"above", c.above}, {"below", c.below}};
 }
 
 }  // namespace
@@ -32,6 +34,8 @@ nlohmann::json ValidationToJson(const ChannelValidation& v) {
   out["verdict"] = r.pass ? "pass" : "fail";
   out["reasons"] = r.reasons;
   out["notes"] = r.notes;
+  out["judged_from_tau_s"] = r.judged_from_tau_s;
+  if (r.judged_from_tau_s > 0.0) out["expected_nis"] = Finite(r.expected_nis);
   out["nis_mean"] = Finite(r.nis.mean);
   out["nis_low"] = Finite(r.nis.interval.lower);
   out["nis_high"] = Finite(r.nis.interval.upper);

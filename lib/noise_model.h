@@ -95,4 +95,9 @@ inline constexpr double kFrontEndSamples = 5.0;
   return false;
 }
 
+/// White, front-end or quantization noise: what the bias filter's R is made of.
+[[nodiscard]] inline bool HasMeasurementNoise(const NoiseModel& model, double tau0_s) {
+  return model.white || model.quantization || HasFrontEnd(model, tau0_s);
+}
+
 }  // namespace sn

@@ -1,5 +1,6 @@
 #include "lib/kalman/bias_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -90,9 +91,30 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
       return std::unexpected(ok.error());
     out.r_quantization = 2.0 * model.quantization->value * model.quantization->value / (dt * dt);
   }
-  out.r = out.r_white + out.r_quantization;
+  // Front-end GM terms (lib/noise_model.h IsFrontEnd) are measurement noise, not
+  // bias: their zero-frequency level N_eq^2 joins R, so the filter weighs the
+  // slow states against the white level the bias sees (docs/theory.md, "Front end").
+  for (const GaussMarkovTerm& gm : model.gauss_markov) {
+    if (!IsFrontEnd(gm, dt)) continue;
+    if (auto ok = CheckPositive("front-end gauss_markov sigma", gm.sigma.value); !ok) return std::unexpected(ok.error());
+    if (auto ok = CheckPositive("front-end gauss_markov tau_c_s", gm.correlation_time_s.value); !ok)
+      return std::unexpected(ok.error());
+    out.r_front_end += WhiteEquivalentSquared(gm, dt) / dt;
+    out.front_end_sample_variance += gm.sigma.value * gm.sigma.value;
+  }
+  out.r = out.r_white + out.r_front_end + out.r_quantization;
+  for (const GaussMarkovTerm& gm : model.gauss_markov)
+    if (IsFrontEnd(gm, dt))
+      out.unmodelled_below_tau_s = std::max(out.unmodelled_below_tau_s, 20.0 * std::max(gm.correlation_time_s.value, dt));
+  for (const SinusoidTerm& tone : model.sinusoids) {
+    if (auto ok = CheckPositive("sinusoid amplitude", tone.amplitude.value); !ok) return std::unexpected(ok.error());
+    if (auto ok = CheckPositive("sinusoid frequency_hz", tone.frequency_hz); !ok) return std::unexpected(ok.error());
+    out.tones.push_back(tone);
+    out.tone_power += 0.5 * tone.amplitude.value * tone.amplitude.value;
+    out.unmodelled_below_tau_s = std::max(out.unmodelled_below_tau_s, 3.0 / tone.frequency_hz);
+  }
   if (!(out.r > 0.0))
-    return InputError("noise model has neither white nor quantization noise: the bias filter needs R > 0");
+    return InputError("noise model has neither white, front-end nor quantization noise: the bias filter needs R > 0");
   out.r_continuous = out.r * dt;
 
   // Stochastic states: (sigma, T) for GMs; the random walk as (K, inf).
@@ -100,6 +122,7 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
   std::vector<Gm> gms;
   for (std::size_t i = 0; i < model.gauss_markov.size(); ++i) {
     const GaussMarkovTerm& gm = model.gauss_markov[i];
+    if (IsFrontEnd(gm, dt)) continue;
     const std::string label = "gauss_markov[" + std::to_string(i) + "]";
     if (auto ok = CheckPositive(label + " sigma", gm.sigma.value); !ok) return std::unexpected(ok.error());
     if (auto ok = CheckPositive(label + " tau_c_s", gm.correlation_time_s.value); !ok)

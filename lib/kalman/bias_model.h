@@ -11,6 +11,10 @@
 //                        Allan plateau over the recording's tau range (flicker_fit.h)
 //   constant bias        db/dt = 0, diffuse prior                Phi = 1, Qd = 0
 //   rate ramp            a slope state s, with the constant c:   c' = c + dt s (exact), diffuse
+// Front-end GM terms (T below 5 sample periods) are no states: their white
+// equivalent N_eq^2/dt joins R (the filter sees the measurement noise at its
+// zero-frequency level). Sinusoidal terms are no states either (a tone is not a
+// bias; the validation judges the taus it dominates apart).
 // Measurement y_k = H x_k + v_k, H = [1 ... 1], R = N^2/dt + 2 Q^2/dt^2:
 //   white rate noise N (AV N^2/tau) has per-sample variance N^2/dt [4 section 2];
 //   quantization Q is a white ANGLE error e_k of variance Q^2 whose rate effect
@@ -98,6 +102,20 @@ struct KalmanBiasModel {
   double r = 0.0;              ///< R = N^2/dt + 2 Q^2/dt^2 [units^2]
   double r_white = 0.0;        ///< the N^2/dt part of R
   double r_quantization = 0.0; ///< the 2 Q^2/dt^2 part of R
+  double r_front_end = 0.0;    ///< the front-end GM terms' N_eq^2/dt part of R
+  /// Per-sample variance of the front-end terms (sum sigma^2): below r_front_end
+  /// when they are positively correlated, so the NIS mean is below 1 by
+  /// (r_front_end - front_end_sample_variance) / S.
+  double front_end_sample_variance = 0.0;
+  /// Tones of the model (not states) and their mean power sum A^2/2 [units^2].
+  std::vector<SinusoidTerm> tones;
+  double tone_power = 0.0;
+  /// The short-tau range the filter does not describe sample by sample: up to
+  /// 20 max(T, dt) for each front-end GM (its AV is then within ~1 % of its
+  /// white equivalent) and 3 / f0 for each tone (past its Allan peak, where its
+  /// AV has fallen below 1 % of A^2). 0 without such terms. The validation
+  /// judges the statistics of this range apart (lib/kalman/verdict.h).
+  double unmodelled_below_tau_s = 0.0;
   Eigen::VectorXd x0;          ///< prior mean (zeros)
   Eigen::MatrixXd P0;          ///< prior covariance: stationary GM variances, diffuse values
   /// The bias-instability approximation, when the model has that term.

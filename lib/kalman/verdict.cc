@@ -23,7 +23,7 @@ double ExpectedInnovationAv(double q, long long m) {
 }
 
 AdevComparison Compare(const std::string& name, const AllanCurve& curve, double scale_av, double q,
-                       double level, double floor) {
+                       double level, double floor, double judge_from_tau_s) {
   AdevComparison out;
   out.name = name;
   for (std::size_t j = 0; j < curve.size(); ++j) {
@@ -35,8 +35,9 @@ AdevComparison Compare(const std::string& name, const AllanCurve& curve, double 
     p.expected = std::sqrt(scale_av * ExpectedInnovationAv(q, p.m));
     p.ratio = p.observed / p.expected;
     p.edf = WhiteFmEdf(curve.samples, p.m);
-    p.tested = p.edf >= 2.0 && std::isfinite(p.ratio);
-    if (p.tested) {
+    p.apart = p.tau_s < judge_from_tau_s;
+    p.tested = p.edf >= 2.0 && std::isfinite(p.ratio) && !p.apart;
+    if (p.edf >= 2.0 && std::isfinite(p.ratio)) {  // the band is shown for the points judged apart too
       // edf * AV_hat / AV ~ chi^2_edf  =>  ratio^2 in [chi2_{a/2}, chi2_{1-a/2}] / edf.
       const double lo = std::sqrt(ChiSquareQuantileOrNaN(0.5 * level, p.edf) / p.edf);
       const double hi = std::sqrt(ChiSquareQuantileOrNaN(1.0 - 0.5 * level, p.edf) / p.edf);
@@ -50,9 +51,10 @@ AdevComparison Compare(const std::string& name, const AllanCurve& curve, double 
   return out;
 }
 
-int CountTested(const AllanCurve& curve) {
+int CountTested(const AllanCurve& curve, double judge_from_tau_s) {
   int n = 0;
   for (std::size_t j = 0; j < curve.size(); ++j) {
+    if (curve.tau_s[j] < judge_from_tau_s) continue;
     const long long m = j < curve.m.size()
                             ? curve.m[j]
                             : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
@@ -88,6 +90,29 @@ std::string DescribeAdev(const AdevComparison& c, bool above, const std::string&
     s += "a dip below the band means the filter is over-tuned: the model's bias process noise is larger "
          "than the sensor's (a Gauss-Markov sigma too large or correlation time too short), so the "
          "filter follows the noise and removes power the bias does not have";
+  return s;
+}
+
+// One sentence for a curve that is outside its band in both directions: what
+// the pattern means, with both ranges.
+std::string DescribeBothWays(const AdevComparison& c, const std::string& line) {
+  double above_lo = 1e300, above_hi = 0.0, below_lo = 1e300, below_hi = 0.0;
+  for (const AdevBandPoint& p : c.points) {
+    if (p.above()) above_lo = std::min(above_lo, p.tau_s), above_hi = std::max(above_hi, p.tau_s);
+    if (p.below()) below_lo = std::min(below_lo, p.tau_s), below_hi = std::max(below_hi, p.tau_s);
+  }
+  std::string s = "Allan deviation of the " + c.name + " is above its band (the " + line + ") at tau = " +
+                  Num(above_lo) + " to " + Num(above_hi) + " s and below it at tau = " + Num(below_lo) + " to " +
+                  Num(below_hi) + " s: ";
+  if (above_hi < below_lo)
+    s += "the model gives too little noise to the short time scales and too much to the bias at long ones, so "
+         "the filter follows noise the bias does not have (white noise too small, bias terms too large or too fast)";
+  else if (below_hi < above_lo)
+    s += "the model gives too much noise to the short time scales and too little to the bias at long ones, so "
+         "the filter does not follow the bias (white noise too large, bias terms too small or too slow)";
+  else
+    s += "the misfit alternates across time scales: the model's terms have the wrong shape for this sensor "
+         "(a term missing, or a tone or resonance the model does not hold)";
   return s;
 }
 
@@ -136,14 +161,30 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
                         Num(model.flicker->tau_max_s) + " s; worst Allan-variance error " +
                         Num(100.0 * model.flicker->worst_relative_error, 2) + " % at tau = " +
                         Num(model.flicker->worst_error_tau_s) + " s");
+  // The range the filter does not describe sample by sample (front end, tones):
+  // its statistics are reported and judged apart, not by the verdict.
+  const double apart = model.unmodelled_below_tau_s > model.dt_s ? model.unmodelled_below_tau_s : 0.0;
+  out.judged_from_tau_s = apart;
+  if (apart > 0.0) {
+    out.expected_nis = 1.0 + (model.front_end_sample_variance - model.r_front_end + model.tone_power) / s;
+    out.notes.push_back(
+        "judged apart, tau < " + Num(apart) + " s (lags < " + std::to_string(std::llround(apart / model.dt_s)) +
+        " samples): the model's front end (a fast Gauss-Markov term that colours the white noise) and tones are "
+        "measurement noise the bias filter does not model sample by sample; the NIS (expected " +
+        Num(out.expected_nis, 3) + " from the model), the autocorrelation at those lags, the Ljung-Box test and the "
+        "ADEV points there are reported, not judged. The verdict rests on the taus where the bias matters");
+  }
   if (model.r_quantization > 0.0)
     out.notes.push_back("quantization enters R as 2 Q^2/dt^2 (" + Num(100.0 * q, 2) +
                         " % of the innovation variance); its lag-1 correlation " + Num(out.expected_lag1) +
                         " is expected and subtracted");
 
   // Bonferroni over every individual test.
-  out.tests = CountTested(corrected_adev) + CountTested(innovation_adev) + 1 /*NIS*/ +
-              static_cast<int>(options.whiteness.lags.size()) + 1 /*Ljung-Box*/ + (judge_nees ? 1 : 0);
+  int judged_lags = 0;
+  for (long long lag : options.whiteness.lags) judged_lags += static_cast<double>(lag) * model.dt_s >= apart ? 1 : 0;
+  const bool judge_short = apart == 0.0;  // NIS and Ljung-Box are statistics of the first lags
+  out.tests = CountTested(corrected_adev, apart) + CountTested(innovation_adev, apart) + (judge_short ? 2 : 0) +
+              judged_lags + (judge_nees ? 1 : 0);
   out.test_level = options.family_wise_level / out.tests;
   const double level = out.test_level;
 
@@ -154,7 +195,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   const ChiSquareInterval nis_band = MeanChiSquareInterval(static_cast<double>(nis->samples), 1.0 - level);
   out.nis_accept_low = std::min(nis_band.lower, 1.0 - options.nis_floor);
   out.nis_accept_high = std::max(nis_band.upper, 1.0 + options.nis_floor);
-  if (nis->mean < out.nis_accept_low || nis->mean > out.nis_accept_high) {
+  if (judge_short && (nis->mean < out.nis_accept_low || nis->mean > out.nis_accept_high)) {
     const bool high = nis->mean > out.nis_accept_high;
     out.reasons.push_back(
         "NIS mean " + Num(nis->mean, 4) + " is outside its accepted range [" + Num(out.nis_accept_low, 4) + ", " +
@@ -173,13 +214,19 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   if (!white) return std::unexpected(white.error());
   out.whiteness = *white;
   const double n = static_cast<double>(white->samples);
+  // A tone of power A^2/2 adds (A^2/2)/S cos(2 pi f0 k dt) to the lag-k
+  // correlation at every lag, a narrow band nearly so: up to its power share.
   out.autocorrelation_limit =
-      std::max(NormalQuantile(1.0 - 0.5 * level) / std::sqrt(n), options.autocorrelation_floor);
+      std::max({NormalQuantile(1.0 - 0.5 * level) / std::sqrt(n), options.autocorrelation_floor, model.tone_power / s});
+  if (model.tone_power > 0.0)
+    out.notes.push_back("the autocorrelation limit includes the tones' power share " + Num(model.tone_power / s) +
+                        " (a tone correlates the innovations at every lag by up to its share)");
   {
     int bad = 0;
     std::size_t worst = 0;
     double worst_dev = 0.0;
     for (std::size_t i = 0; i < white->lags.size(); ++i) {
+      if (static_cast<double>(white->lags[i]) * model.dt_s < apart) continue;
       const double dev = white->autocorrelation[i] - (white->lags[i] == 1 ? out.expected_lag1 : 0.0);
       if (std::abs(dev) > out.autocorrelation_limit) {
         ++bad;
@@ -199,7 +246,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
                        "noise such as quantization is not modelled"));
     }
     const double lb_threshold = ChiSquareQuantileOrNaN(1.0 - level, white->ljung_box_lags);
-    if (white->ljung_box > lb_threshold && white->ljung_box_rms > options.autocorrelation_floor) {
+    if (judge_short && white->ljung_box > lb_threshold && white->ljung_box_rms > options.autocorrelation_floor) {
       out.reasons.push_back("Ljung-Box statistic Q = " + Num(white->ljung_box, 4) + " over lags 1.." +
                             std::to_string(white->ljung_box_lags) + " exceeds its chi-square limit " +
                             Num(lb_threshold, 4) + " (p = " + Num(white->ljung_box_p_value, 2) +
@@ -209,12 +256,16 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   }
 
   // ADEV of the normalised innovations and of the corrected signal.
-  out.innovation_adev = Compare("normalised innovations", innovation_adev, 1.0, q, level, options.adev_floor);
+  out.innovation_adev = Compare("normalised innovations", innovation_adev, 1.0, q, level, options.adev_floor, apart);
   out.corrected_adev = Compare("corrected signal", corrected_adev, (1.0 - k) * (1.0 - k) * s, q, level,
-                               options.adev_floor);
+                               options.adev_floor, apart);
   for (const AdevComparison* c : {&out.innovation_adev, &out.corrected_adev}) {
     const std::string line = c == &out.innovation_adev ? "white line sqrt(tau0/tau)"
                                                        : "white line N sqrt(1-K)/sqrt(tau)";
+    if (c->above > 0 && c->below > 0) {
+      out.reasons.push_back(DescribeBothWays(*c, line));
+      continue;
+    }
     if (c->above > 0) out.reasons.push_back(DescribeAdev(*c, true, line));
     if (c->below > 0) out.reasons.push_back(DescribeAdev(*c, false, line));
   }

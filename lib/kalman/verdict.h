@@ -28,6 +28,15 @@
 // the innovation ADEV by factors of 2 to 10 and fail far beyond these floors.
 // Both the statistical bound and the floor are reported.
 //
+// Front end and tones. A front-end GM term enters R at its white equivalent and
+// a tone is no state, so over the short range they dominate
+// (KalmanBiasModel::unmodelled_below_tau_s) the innovations are not white by
+// construction: the NIS mean is 1 + (sum sigma_fe^2 - N_eq^2/dt + sum A^2/2)/S,
+// the first lags are correlated, the ADEV there departs from the white line.
+// Those statistics are reported with the range and the reason and judged apart;
+// the verdict is decided at the taus above it, where the bias estimate matters
+// (a filter time constant is seconds to hours).
+//
 // Expected values with quantization (the filter puts 2Q^2/dt^2 into R and
 // ignores its MA(1) correlation, bias_model.h): with q = (2Q^2/dt^2)/S the
 // quantization share of the innovation variance,
@@ -77,7 +86,8 @@ struct AdevBandPoint {
   double edf = 0.0;        ///< white-FM EDF (noise-models.md section 4) at (n, m)
   double low = 0.0;        ///< accepted ratio range: statistical band at the test level,
   double high = 0.0;       ///< widened to at least 1 -/+ adev_floor
-  bool tested = false;     ///< edf >= 2 (below, the point is shown but not judged)
+  bool tested = false;     ///< edf >= 2 and not apart (else the point is shown but not judged)
+  bool apart = false;      ///< inside the range the filter does not model (bias_model.h unmodelled_below_tau_s)
   [[nodiscard]] bool above() const { return tested && ratio > high; }
   [[nodiscard]] bool below() const { return tested && ratio < low; }
 };
@@ -106,6 +116,10 @@ struct ValidationResult {
   WhitenessResult whiteness;         ///< rho at the lags; bound at the display level
   double autocorrelation_limit = 0.0;  ///< the verdict's limit on |rho - expected|
   double expected_lag1 = 0.0;
+  /// Statistics below this tau (and the NIS and Ljung-Box test) are reported,
+  /// not judged: the front end and tones (KalmanBiasModel::unmodelled_below_tau_s).
+  double judged_from_tau_s = 0.0;
+  double expected_nis = 1.0;         ///< the NIS mean the model predicts with a front end or tones
 
   AdevComparison innovation_adev;    ///< against sqrt(tau0/tau) (AV_nu above)
   AdevComparison corrected_adev;     ///< against N sqrt(1-K)/sqrt(tau) (AV_corrected above)
