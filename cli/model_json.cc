@@ -29,6 +29,15 @@ nlohmann::json NoiseModelToJson(const NoiseModel& model) {
   }
   if (model.random_walk) Put(out["random_walk"], "density", *model.random_walk);
   if (model.rate_ramp) Put(out["rate_ramp"], "r", *model.rate_ramp);
+  if (!model.sinusoids.empty()) {
+    out["sinusoid"] = nlohmann::json::array();
+    for (const SinusoidTerm& s : model.sinusoids) {
+      nlohmann::json t;
+      Put(t, "amplitude", s.amplitude);
+      t["frequency_hz"] = s.frequency_hz;
+      out["sinusoid"].push_back(t);
+    }
+  }
   return out;
 }
 

@@ -114,6 +114,16 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
       EmitParameter(out, "r", *m.rate_ramp);
       out << YAML::EndMap;
     }
+    if (!m.sinusoids.empty()) {
+      out << YAML::Key << "sinusoid" << YAML::Value << YAML::BeginSeq;
+      for (const SinusoidTerm& s : m.sinusoids) {
+        out << YAML::Flow << YAML::BeginMap;
+        EmitParameter(out, "amplitude", s.amplitude);
+        out << YAML::Key << "frequency_hz" << YAML::Value << s.frequency_hz;
+        out << YAML::EndMap;
+      }
+      out << YAML::EndSeq;
+    }
     for (auto it = pc.extra.begin(); it != pc.extra.end(); ++it) {
       out << YAML::Key << it.key() << YAML::Value;
       EmitJson(out, it.value());

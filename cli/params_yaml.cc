@@ -109,10 +109,23 @@ Expected<ModelFile> ParseModelYaml(const std::string& text, const std::string& s
             if (g["identifiable"]) term_value.identifiable = g["identifiable"].as<bool>();
             m.gauss_markov.push_back(term_value);
           }
+        } else if (key == "sinusoid") {
+          if (!v.IsSequence()) return InputError(where + ".sinusoid: expected a list of {amplitude, frequency_hz}");
+          int index = 0;
+          for (const auto& g : v) {
+            const std::string gw = where + ".sinusoid[" + std::to_string(index++) + "]";
+            auto amplitude = Param(g, "amplitude", gw);
+            if (!amplitude) return std::unexpected(amplitude.error());
+            auto frequency = Param(g, "frequency_hz", gw);
+            if (!frequency) return std::unexpected(frequency.error());
+            if (!(frequency->value > 0.0) || !std::isfinite(frequency->value))
+              return InputError(gw + ".frequency_hz: required finite and > 0");
+            m.sinusoids.push_back(SinusoidTerm{*amplitude, frequency->value});
+          }
         } else {
           return InputError(where + ": unknown term '" + key +
                             "'; known: units, bias, quantization, white, bias_instability, gauss_markov, "
-                            "random_walk, rate_ramp, kalman");
+                            "random_walk, rate_ramp, sinusoid, kalman");
         }
         if (!p) return std::unexpected(p.error());
       }

@@ -206,6 +206,12 @@ std::vector<Component> Components(const NoiseModel& model) {
                    [k](long long m, double t0) { return th::RandomWalkAllanVariance(k, m, t0); },
                    [k](double f, double t0) { return th::RandomWalkSampledPsd(k, f, t0); }});
   }
+  for (std::size_t i = 0; i < model.sinusoids.size(); ++i) {
+    const double a = model.sinusoids[i].amplitude.value, f0 = model.sinusoids[i].frequency_hz;
+    out.push_back({fmt::format("tone {:.3g} Hz", f0), "(1,3)",
+                   [a, f0](long long m, double t0) { return th::SinusoidAllanVariance(a, f0, m, t0); },
+                   nullptr});  // a line, not a density
+  }
   if (model.rate_ramp) {
     const double r = model.rate_ramp->value;
     out.push_back({"rate ramp R", "(4,4,14,4)",
@@ -463,6 +469,50 @@ std::string PsdBody(const ReportData& data, const std::vector<const ChannelResul
   return body;
 }
 
+bool HasFitQuality(const std::vector<const ChannelResult*>& channels) {
+  return std::any_of(channels.begin(), channels.end(), [](const auto* c) { return c->fit_quality.has_value(); });
+}
+
+// measured / model ADEV per axis against tau (log x, linear y), each axis's
+// accepted range as thin dashed lines of its colour, and the line 1.
+std::string FitQualityBody(const std::vector<const ChannelResult*>& channels, Script& script) {
+  Range xr;
+  double ylo = 0.8, yhi = 1.2;
+  PlotList plot;
+  for (std::size_t a = 0; a < channels.size(); ++a) {
+    const ChannelResult& ch = *channels[a];
+    if (!ch.fit_quality) continue;
+    const FitQualityCurve& q = *ch.fit_quality;
+    for (std::size_t j = 0; j < q.tau_s.size(); ++j) {
+      if (!Positive(q.tau_s[j]) || !Positive(q.ratio[j])) continue;
+      xr.Include(q.tau_s[j]);
+      ylo = std::min(ylo, q.ratio[j]);
+      yhi = std::max(yhi, q.ratio[j]);
+    }
+    const char* colour = AxisColour(a);
+    const std::string band = script.Block({&q.tau_s, &q.low, &q.high});
+    if (!band.empty()) {
+      plot.Add(fmt::format("{} using 1:2 with lines lw 0.8 dt 2 lc rgb \"{}\" notitle", band, colour));
+      plot.Add(fmt::format("{} using 1:3 with lines lw 0.8 dt 2 lc rgb \"{}\" notitle", band, colour));
+    }
+    const std::string d = script.Block({&q.tau_s, &q.ratio});
+    if (!d.empty())
+      plot.Add(fmt::format("{} using 1:2 with linespoints pt 7 ps PS_DATA lw 1.4 lc rgb \"{}\" {}", d, colour,
+                           Title(ch.Axis() + " measured / model")));
+  }
+  plot.Add("1 with lines lw 1 lc rgb \"#000000\" notitle");
+  plot.Add("NaN with lines lw 0.8 dt 2 lc rgb \"#000000\" title \"accepted: 95 % interval or ±10 %, the wider\"");
+  std::string s;
+  s += "set logscale x\nset format x \"10^{%L}\"\nset xtics 10 nomirror out\nset mxtics 10\nset ytics nomirror out\n";
+  s += "set border 3 lw 1\nset grid xtics ytics mxtics lt 1 lc rgb \"#cfcfcf\" lw 0.6, lt 1 lc rgb \"#ececec\" lw 0.5\n";
+  s += "set xlabel \"averaging time τ [s]\" noenhanced\nset ylabel \"measured / model ADEV\" noenhanced\n";
+  s += "set xrange " + (xr.valid() ? xr.Gnuplot() : std::string("[0.1:10]")) + "\n";
+  s += fmt::format("set yrange [{:.3f}:{:.3f}]\n", std::max(0.0, ylo - 0.1), yhi + 0.1);
+  s += kKeyBelow;
+  s += plot.Command();
+  return s;
+}
+
 bool HasValidation(const std::vector<const ChannelResult*>& channels) {
   return std::any_of(channels.begin(), channels.end(),
                      [](const auto* c) { return c->validation && !c->validation->allan_after.empty(); });
@@ -707,6 +757,17 @@ Expected<std::vector<SignalFigures>> MakeFigures(const ReportData& data, const f
                       script, body, options.width_px, options.height_px, options, tmp->path(), outdir);
       if (!f) return std::unexpected(f.error());
       sf.psd = std::move(*f);
+    }
+    if (HasFitQuality(channels)) {
+      Script script;
+      const std::string body = FitQualityBody(channels, script);
+      auto f = Render("fitquality_" + stem, signal + ": how well the fitted model follows the measured curve",
+                      "Measured ADEV divided by the fitted model's ADEV at every tau of the curve (points), with "
+                      "the accepted range (dashed): the measured curve's 95 % interval or ±10 %, whichever is "
+                      "wider. Points inside the range are taus where the model describes the sensor.",
+                      script, body, options.width_px, options.height_px * 2 / 3, options, tmp->path(), outdir);
+      if (!f) return std::unexpected(f.error());
+      sf.fit_quality = std::move(*f);
     }
     if (HasValidation(channels)) {
       Script script;

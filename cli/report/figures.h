@@ -43,6 +43,7 @@ struct SignalFigures {
   std::optional<Figure> adev;        ///< always drawn (allan is required)
   std::optional<Figure> psd;         ///< when any channel has a PSD
   std::optional<Figure> validation;  ///< when any channel has allan_after
+  std::optional<Figure> fit_quality;  ///< when any channel has fit.quality
 };
 
 /// Draws every figure of `data` into `outdir`/figures/ (created if needed),

@@ -30,7 +30,7 @@ Expected<ReportSummary> WriteReport(const ReportData& data, const std::filesyste
   if (auto s = WriteFileAtomically(summary.html, RenderHtml(doc)); !s) return std::unexpected(s.error());
   if (auto s = WriteFileAtomically(summary.markdown, RenderMarkdown(doc)); !s) return std::unexpected(s.error());
   for (const SignalFigures& sf : *figures) {
-    for (const auto* f : {&sf.adev, &sf.psd, &sf.validation}) {
+    for (const auto* f : {&sf.adev, &sf.psd, &sf.fit_quality, &sf.validation}) {
       if (!f->has_value()) continue;
       summary.figures.push_back(outdir / (*f)->svg_file);
       summary.figures.push_back(outdir / (*f)->png_file);

@@ -430,6 +430,7 @@ void SignalSection(const ReportData& data, const std::string& signal, const Sign
   }
   doc.blocks.push_back(Heading(3, signal + ": Allan deviation", Anchor(signal + "-adev")));
   if (figs && figs->adev) doc.blocks.push_back(FigureBlock(*figs->adev));
+  if (figs && figs->fit_quality) doc.blocks.push_back(FigureBlock(*figs->fit_quality));
   if (std::any_of(channels.begin(), channels.end(), [](const auto* c) { return c->classical.has_value(); })) {
     doc.blocks.push_back(Heading(4, "IEEE-952 graphical read-off"));
     doc.blocks.push_back(TableBlock(ClassicalTable(channels)));

@@ -248,6 +248,21 @@ Expected<NoiseModel> ReadNoiseModel(const Reader& r, const json& m, const std::s
       model.gauss_markov.push_back(term);
     }
   }
+  if (const json* tones = Reader::Find(m, "sinusoid")) {
+    if (!tones->is_array()) return r.Fail(path + ".sinusoid", "expected an array");
+    for (std::size_t i = 0; i < tones->size(); ++i) {
+      const std::string p = fmt::format("{}.sinusoid[{}]", path, i);
+      const json& e = (*tones)[i];
+      if (!e.is_object()) return r.Fail(p, "expected an object");
+      auto amplitude = r.Param(e, "amplitude", p);
+      if (!amplitude) return std::unexpected(amplitude.error());
+      auto frequency = r.Number(e, "frequency_hz", p);
+      if (!frequency) return std::unexpected(frequency.error());
+      if (!amplitude->has_value()) return r.Fail(p + ".amplitude", "missing (required in this term)");
+      if (!frequency->has_value() || !(**frequency > 0.0)) return r.Fail(p + ".frequency_hz", "missing or not > 0");
+      model.sinusoids.push_back(SinusoidTerm{**amplitude, **frequency});
+    }
+  }
   return model;
 }
 
@@ -406,6 +421,31 @@ Expected<ChannelResult> ReadChannel(const Reader& r, const json& c, const std::s
     }
     val.other = WithoutLongArrays(Flattened(&rest));
     ch.validation = std::move(val);
+  }
+  if (const json* fit = Reader::Find(c, "fit"); fit != nullptr && fit->is_object()) {
+    if (const json* q = Reader::Find(*fit, "quality"); q != nullptr && q->is_object()) {
+      const std::string p = path + ".fit.quality";
+      FitQualityCurve fq;
+      auto ratio = r.Numbers(*q, "ratio", p, true);
+      if (!ratio) return std::unexpected(ratio.error());
+      auto low = r.Numbers(*q, "accept_low", p, true);
+      if (!low) return std::unexpected(low.error());
+      auto high = r.Numbers(*q, "accept_high", p, true);
+      if (!high) return std::unexpected(high.error());
+      if (ratio->size() != ch.allan.tau_s.size() || low->size() != ratio->size() || high->size() != ratio->size())
+        return r.Fail(p, "ratio, accept_low and accept_high must have one value per tau of allan.tau_s");
+      fq.tau_s = ch.allan.tau_s;
+      fq.ratio = std::move(*ratio);
+      fq.low = std::move(*low);
+      fq.high = std::move(*high);
+      for (auto [key, slot] : {std::pair{"worst_ratio", &fq.worst_ratio}, std::pair{"worst_tau_s", &fq.worst_tau_s},
+                               std::pair{"outside", &fq.outside}, std::pair{"judged", &fq.judged}}) {
+        auto v = r.Number(*q, key, p);
+        if (!v) return std::unexpected(v.error());
+        *slot = *v;
+      }
+      ch.fit_quality = std::move(fq);
+    }
   }
   return ch;
 }

@@ -38,6 +38,19 @@ struct DeviationCurve {
   [[nodiscard]] bool has_bounds() const { return !low.empty() && !high.empty(); }
 };
 
+/// The fitted model against the measured curve (results.json fit.quality):
+/// measured / model ADEV at every tau of the curve, with the accepted range.
+struct FitQualityCurve {
+  std::vector<double> tau_s;
+  std::vector<double> ratio;
+  std::vector<double> low;
+  std::vector<double> high;
+  std::optional<double> worst_ratio;
+  std::optional<double> worst_tau_s;
+  std::optional<double> outside;
+  std::optional<double> judged;
+};
+
 /// One-sided PSD, log-binned [units^2/Hz] against frequency [Hz].
 struct PsdCurve {
   std::vector<double> freq_hz;
@@ -92,6 +105,7 @@ struct ChannelResult {
   std::optional<NoiseModel> noise_model;
   std::optional<ClassicalReadOff> classical;
   std::optional<ValidationResult> validation;
+  std::optional<FitQualityCurve> fit_quality;  ///< when results.json has fit.quality
   std::vector<std::string> warnings;  ///< the analysers' warnings ("warnings": [...])
   /// "gyro" for "gyro/x": the prefix before the last '/', or the whole name.
   [[nodiscard]] std::string Signal() const;
