@@ -6,4 +6,5 @@ list(APPEND SN_SPECTRAL_SOURCES
   welch_psd.cc
   spectral_chi_square.cc
   spectral_lines.cc
+  sample_screening.cc
 )

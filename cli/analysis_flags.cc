@@ -27,6 +27,10 @@ void AnalysisFlags::Add(CLI::App& app) {
   app.add_option("--detrend", detrend, "per-segment detrend: none, mean, linear")->capture_default_str();
   app.add_flag("--no-lines", no_lines, "skip the FFT line search");
   app.add_flag("--phase", phase, "the samples are phase (angle, clock time error), not rate");
+  app.add_flag("--robust", robust,
+               "replace outliers (robust rule, docs/theory.md) before the analysis; on by default when a channel's "
+               "outlier fraction is far above Gaussian");
+  app.add_flag("--no-robust", no_robust, "never replace outliers (they are still counted and reported)");
 }
 
 Expected<AnalysisOptions> AnalysisFlags::ToOptions() const {
@@ -59,13 +63,16 @@ Expected<AnalysisOptions> AnalysisFlags::ToOptions() const {
   if (psd_segment_s < 0) return UsageError("--psd-segment must be > 0 s");
   if (auto ok = o.welch.Validate(); !ok) return UsageError("--psd-*: " + ok.error().message);
   o.find_lines = !no_lines;
+  if (robust && no_robust) return UsageError("--robust and --no-robust exclude each other");
+  o.robust = robust ? RobustMode::kOn : (no_robust ? RobustMode::kOff : RobustMode::kAuto);
   return o;
 }
 
 nlohmann::json AnalysisFlags::Describe() const {
   return {{"taus", taus},           {"stats", stats},           {"confidence", confidence},
           {"psd_segment_s", psd_segment_s}, {"psd_window", psd_window}, {"psd_overlap", psd_overlap},
-          {"detrend", detrend},     {"lines", !no_lines},       {"phase_input", phase}};
+          {"detrend", detrend},     {"lines", !no_lines},       {"phase_input", phase},
+          {"robust", robust ? "on" : (no_robust ? "off" : "auto")}};
 }
 
 }  // namespace sn::cli

@@ -32,6 +32,8 @@ struct AnalysisFlags {
   std::string detrend = "mean";
   bool no_lines = false;
   bool phase = false;
+  bool robust = false;
+  bool no_robust = false;
   void Add(CLI::App& app);
   /// Usage errors name the flag and the bad value.
   [[nodiscard]] Expected<AnalysisOptions> ToOptions() const;

@@ -1,19 +1,63 @@
 #include "cli/channel_analysis.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "cli/channel_runner.h"
 #include "cli/progress.h"
 
 namespace sn::cli {
+namespace {
 
-Expected<ChannelAnalysis> AnalyzeChannel(std::span<const double> samples, double sample_rate_hz,
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+}  // namespace
+
+void ScreenChannel(std::span<double> samples, double fs, RobustMode mode, ChannelAnalysis& out) {
+  constexpr std::size_t kResolutionSamples = std::size_t{1} << 20;
+  out.resolution = EstimateResolution(samples.first(std::min(samples.size(), kResolutionSamples)));
+  out.outliers = ScanOutliers(samples, out.resolution.quantized ? out.resolution.lsb : 0.0);
+  out.warmup = TestWarmupDrift(samples, fs);
+  const OutlierScan& o = out.outliers;
+  if (o.count > 0)
+    out.notes.push_back(std::to_string(o.count) + " outliers (" + Num(100.0 * o.fraction) + " %) beyond " +
+                        Num(o.threshold_sigma) + " robust sigma, largest " + Num(o.largest_sigma) + " sigma");
+  for (const Shock& s : o.shocks)
+    out.warnings.push_back("shock at t = " + Num(static_cast<double>(s.first) / fs) + " s for " +
+                           Num(static_cast<double>(s.samples) / fs) + " s (peak " + Num(s.peak_sigma) +
+                           " robust sigma): cut it out with --exclude T0:T1");
+  if (out.warmup.significant)
+    out.warnings.push_back("warm-up drift: the mean moves by " + Num(out.warmup.change) + " over the first " +
+                           Num(out.warmup.window_s) + " s (" + Num(std::abs(out.warmup.change) / out.warmup.change_sigma) +
+                           "x the scatter of later stretches); consider --skip-start");
+  const bool robust = mode == RobustMode::kOn || (mode == RobustMode::kAuto && o.far_above_gaussian());
+  if (robust && o.count > 0) {
+    out.outliers_replaced = CleanOutliers(samples, o);
+    out.notes.push_back("robust mode" + std::string(mode == RobustMode::kAuto ? " (on: the outlier fraction is far "
+                                                                                "above Gaussian)" : "") +
+                        ": " + std::to_string(out.outliers_replaced) +
+                        " outliers replaced by their block median plus Gaussian noise of the robust sigma before the "
+                        "analysis and the validation");
+  } else if (o.far_above_gaussian()) {
+    out.warnings.push_back("the outlier fraction is far above Gaussian and --no-robust keeps them: they count as "
+                           "white noise");
+  }
+}
+
+Expected<ChannelAnalysis> AnalyzeChannel(std::span<double> samples, double sample_rate_hz,
                                          const AnalysisOptions& options, SampleBuffer& workspace, int threads) {
   const auto start = std::chrono::steady_clock::now();
   ChannelAnalysis out;
   out.sample_rate_hz = sample_rate_hz;
   out.samples = static_cast<long long>(samples.size());
+  ScreenChannel(samples, sample_rate_hz, options.robust, out);
   long double sum = 0.0L;
   for (double v : samples) sum += v;
   out.mean = static_cast<double>(sum / static_cast<long double>(samples.size()));

@@ -8,6 +8,9 @@
 #include "cli/command.h"
 #include "lib/recording.h"
 
+#include "cli/channel_analysis.h"
+#include "cli/results_json.h"
+
 namespace sn::cli {
 namespace {
 
@@ -103,6 +106,34 @@ Status Run(const InfoOptions& o) {
                                   {"first_nan", scan->first_nan},
                                   {"inf", scan->inf_count},
                                   {"first_inf", scan->first_inf}});
+      if (scan->AllFinite()) {
+        ChannelAnalysis screened;
+        screened.sample_rate_hz = s.sample_rate_hz;
+        ScreenChannel(buffer.span(), s.sample_rate_hz, RobustMode::kOff, screened);
+        nlohmann::json sj = ScreeningToJson(screened);
+        sj["axis"] = s.axes[a];
+        js["resolution"].push_back(sj["resolution"]);
+        js["outliers"].push_back(sj["outliers"]);
+        js["shocks"].push_back(sj["shocks"]);
+        js["warmup"].push_back(sj["warmup"]);
+        for (const char* key : {"resolution", "outliers", "warmup"}) js[key].back()["axis"] = s.axes[a];
+        const Resolution& r = screened.resolution;
+        char line[512];
+        if (r.quantized)
+          std::snprintf(line, sizeof line, "  %-11s %lld distinct values, LSB %.6g %s\n", s.axes[a].c_str(), r.distinct,
+                        r.lsb, s.units.c_str());
+        else
+          std::snprintf(line, sizeof line, "  %-11s %s%lld distinct values (not quantized)\n", s.axes[a].c_str(),
+                        r.distinct_capped ? "more than " : "", r.distinct_capped ? r.distinct - 1 : r.distinct);
+        text += line;
+        const OutlierScan& o = screened.outliers;
+        std::snprintf(line, sizeof line,
+                      "  %-11s %lld outliers (%.3g %%) beyond %.3g robust sigma (%.4g %s), largest %.3g sigma%s\n", "",
+                      o.count, 100.0 * o.fraction, o.threshold_sigma, o.robust_sigma, s.units.c_str(), o.largest_sigma,
+                      o.far_above_gaussian() ? "; far above Gaussian: robust mode is on by default" : "");
+        text += line;
+        for (const std::string& w : screened.warnings) text += "  " + std::string(13, ' ') + w + "\n";
+      }
       if (!scan->AllFinite())
         text += "  " + s.axes[a] + ": " + std::to_string(scan->nan_count) + " NaN (first " + std::to_string(scan->first_nan) +
                 "), " + std::to_string(scan->inf_count) + " Inf (first " + std::to_string(scan->first_inf) + ")\n";

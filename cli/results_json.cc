@@ -139,6 +139,39 @@ Expected<PsdEstimate> PsdFromJson(const nlohmann::json& j, const std::string& wh
   return p;
 }
 
+nlohmann::json ScreeningToJson(const ChannelAnalysis& a) {
+  const OutlierScan& o = a.outliers;
+  nlohmann::json shocks = nlohmann::json::array();
+  for (const Shock& s : o.shocks)
+    shocks.push_back({{"first", s.first},
+                      {"t_s", static_cast<double>(s.first) / a.sample_rate_hz},
+                      {"duration_s", static_cast<double>(s.samples) / a.sample_rate_hz},
+                      {"peak_sigma", s.peak_sigma}});
+  nlohmann::json out = {
+      {"resolution",
+       {{"distinct_values", a.resolution.distinct},
+        {"distinct_capped", a.resolution.distinct_capped},
+        {"quantized", a.resolution.quantized},
+        {"lsb", a.resolution.lsb}}},
+      {"outliers",
+       {{"count", o.count},
+        {"fraction", o.fraction},
+        {"largest_sigma", o.largest_sigma},
+        {"threshold_sigma", o.threshold_sigma},
+        {"robust_sigma", o.robust_sigma},
+        {"expected_gaussian", o.expected_gaussian},
+        {"first_positions", o.first_positions},
+        {"far_above_gaussian", o.far_above_gaussian()},
+        {"replaced", a.outliers_replaced}}},
+      {"shocks", shocks},
+      {"warmup",
+       {{"window_s", a.warmup.window_s},
+        {"change", a.warmup.change},
+        {"change_sigma", a.warmup.change_sigma},
+        {"significant", a.warmup.significant}}}};
+  return out;
+}
+
 nlohmann::json ChannelAnalysisToJson(const ChannelAnalysis& a) {
   nlohmann::json out = {{"name", a.name},
                         {"units", a.units},
@@ -156,6 +189,7 @@ nlohmann::json ChannelAnalysisToJson(const ChannelAnalysis& a) {
   out["fft_lines"] = lines;
   out["warnings"] = a.warnings;
   out["notes"] = a.notes;
+  out["screening"] = ScreeningToJson(a);
   return out;
 }
 

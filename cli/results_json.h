@@ -25,6 +25,9 @@ Expected<PsdEstimate> PsdFromJson(const nlohmann::json& j, const std::string& wh
 
 /// One channel's analysis: name, units, sample rate, samples, mean, allan (the first
 /// statistic), allan_family (every statistic by name), psd, fft_lines, warnings.
+/// Resolution, outliers, shocks and warm-up of a channel ("screening" in results.json and info --json).
+nlohmann::json ScreeningToJson(const ChannelAnalysis& analysis);
+
 nlohmann::json ChannelAnalysisToJson(const ChannelAnalysis& analysis);
 Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const std::string& where);
 

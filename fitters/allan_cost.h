@@ -18,6 +18,12 @@ struct Weighting {
   std::vector<double> scale;  // 1/sd_j (x sqrt(w_j) in the diagonal mode)
   std::vector<double> linv;   // J x J lower-triangular L^-1, row-major; empty = diagonal
   double log_det = 0.0;       // ln det Sigma = sum_j 2 ln sd_j + ln det R
+  // What the scale was built from, so that the discrepancy eps can change
+  // without recomputing the model, its EDFs and the correlation's factor.
+  std::vector<double> model_av;     // AV(theta_prev; m_j)
+  std::vector<double> relative_var; // 2 / edf_j
+  std::vector<double> density;      // w_j (diagonal mode), 1 (correlated)
+  double log_det_r = 0.0;           // ln det R (0 in the diagonal mode)
 };
 
 /// The Ceres functor: data and the pass's weighting in members, the model AV from

@@ -24,40 +24,67 @@ constexpr double kLn2 = 0.69314718055994530942;
 constexpr double kBoundTolerance = 1e-3;
 // Shortest GM correlation time, in sample periods.
 constexpr double kFrontEndMinSamples = 0.25;
+// The likelihood-ratio threshold at which the discrepancy eps enters (see ProfileDiscrepancy).
+constexpr double kDiscrepancyTest = 9.0;
+// The largest model discrepancy eps.
+constexpr double kMaxDiscrepancy = 0.25;
 // Correlation time of the front-end starts, in sample periods.
 constexpr double kFrontEndStartSamples = 0.5;
 
 // sd_j of AV_hat_j at a model: AV sqrt(2/edf) (noise-models.md section 3), and
 // the correlation across taus (fitters/model_edf.h AllanCorrelationMatrix).
+// The scale and ln det of `w` at the discrepancy eps: sd_j^2 = AV_j^2 2/edf_j +
+// (eps AV_hat_j)^2, the sampling variance at the model plus the model-discrepancy
+// variance relative to the MEASURED point (docs/theory.md, "The fit": a relative
+// misfit no closed-form term describes). Relative to the model it would let a
+// model that shrinks lower ln det Sigma, a pathology of relative-error likelihoods;
+// the measured value is exact enough where eps matters (EDF >> 1/eps^2).
+void SetDiscrepancy(const AllanFitData& data, Weighting& w, double eps) {
+  const std::size_t J = w.model_av.size();
+  w.log_det = w.log_det_r;
+  for (std::size_t j = 0; j < J; ++j) {
+    const double floor = eps * data.av[j];
+    double sd = std::sqrt(w.model_av[j] * w.model_av[j] * w.relative_var[j] + floor * floor);
+    // A degenerate model (all terms at their floor) must not produce infinite weights.
+    if (!(sd > 0.0) || !std::isfinite(sd)) sd = data.av[j];
+    w.scale[j] = std::sqrt(w.density[j]) / sd;
+    w.log_det += 2.0 * std::log(sd / std::sqrt(w.density[j]));
+  }
+}
+
 Weighting ComputeWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated,
                            double discrepancy) {
   const std::size_t J = data.m.size();
   Weighting w;
   w.scale.resize(J);
+  w.model_av.resize(J);
+  w.relative_var.resize(J);
+  w.density.assign(J, 1.0);
   std::vector<double> slopes(J);
   for (std::size_t j = 0; j < J; ++j) {
-    const double av = theory::ModelAllanVariance(model, data.m[j], data.tau0_s);
-    const double edf = ModelAllanEdf(model, data.m[j], data.tau0_s, data.samples);
-    // Sampling variance 2 AV^2/edf plus the model-discrepancy variance (eps AV)^2
-    // (docs/theory.md, "The fit": a relative misfit no closed-form term describes).
-    double sd = av * std::sqrt(2.0 / edf + discrepancy * discrepancy);
-    // A degenerate model (all terms at their floor) must not produce infinite weights.
-    if (!(sd > 0.0) || !std::isfinite(sd)) sd = data.av[j];
-    w.scale[j] = (correlated ? 1.0 : std::sqrt(data.density_weight[j])) / sd;
-    w.log_det += 2.0 * std::log(sd / (correlated ? 1.0 : std::sqrt(data.density_weight[j])));
+    w.model_av[j] = theory::ModelAllanVariance(model, data.m[j], data.tau0_s);
+    w.relative_var[j] = 2.0 / ModelAllanEdf(model, data.m[j], data.tau0_s, data.samples);
+    if (!correlated) w.density[j] = data.density_weight[j];
     slopes[j] = ModelAllanSlope(model, data.m[j], data.tau0_s);
   }
-  if (!correlated) return w;
+  if (!correlated) {
+    SetDiscrepancy(data, w, discrepancy);
+    return w;
+  }
   const std::vector<double> r = AllanCorrelationMatrix(data.m, slopes);
   Eigen::MatrixXd R(J, J);
   for (std::size_t i = 0; i < J; ++i)
     for (std::size_t j = 0; j < J; ++j) R(i, j) = r[i * J + j];
   R.diagonal().array() += 1e-9;  // rounding guard; the kernel is positive definite
   Eigen::LLT<Eigen::MatrixXd> llt(R);
-  if (llt.info() != Eigen::Success) return w;  // fall back to the diagonal weighting
+  if (llt.info() != Eigen::Success) {  // fall back to the diagonal weighting
+    SetDiscrepancy(data, w, discrepancy);
+    return w;
+  }
   const Eigen::MatrixXd L = llt.matrixL();
   const Eigen::MatrixXd linv = L.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(J, J));
-  for (std::size_t j = 0; j < J; ++j) w.log_det += 2.0 * std::log(L(j, j));
+  for (std::size_t j = 0; j < J; ++j) w.log_det_r += 2.0 * std::log(L(j, j));
+  SetDiscrepancy(data, w, discrepancy);
   w.linv.assign(J * J, 0.0);
   for (std::size_t i = 0; i < J; ++i)
     for (std::size_t j = 0; j <= i; ++j) w.linv[i * J + j] = linv(i, j);
@@ -95,31 +122,55 @@ std::pair<double, double> Objective(const AllanFitData& data, const ParameterLay
 // neighbours of the best point.
 double ProfileDiscrepancy(const AllanFitData& data, const ParameterLayout& layout, std::span<const double> p,
                           bool correlated) {
+  // One model evaluation: the weighting's basis at p, then only the scale changes with eps.
+  Weighting w = ComputeWeighting(data, layout.ToModel(p.data()), correlated, 0.0);
+  const std::size_t J = data.m.size();
+  std::vector<double> r(J);
   auto f = [&](double eps) {
-    const auto [chi2, log_det] = Objective(data, layout, p, correlated, eps);
-    const double v = chi2 + log_det;
+    SetDiscrepancy(data, w, eps);
+    for (std::size_t j = 0; j < J; ++j) r[j] = (data.av[j] - w.model_av[j]) * w.scale[j];
+    double chi2 = 0.0;
+    if (w.linv.empty()) {
+      for (double v : r) chi2 += v * v;
+    } else {
+      for (std::size_t i = 0; i < J; ++i) {
+        double e = 0.0;
+        for (std::size_t k = 0; k <= i; ++k) e += w.linv[i * J + k] * r[k];
+        chi2 += e * e;
+      }
+    }
+    const double v = chi2 + w.log_det;
     return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
   };
-  constexpr int kGrid = 41;  // 10 per decade over 1e-4 .. 1
-  auto grid = [](int k) { return std::pow(10.0, -4.0 + 0.1 * k); };
-  double best_eps = 0.0, best = f(0.0);
+  // 6 per decade over 1e-4 .. kMaxDiscrepancy: a model off by more than that at
+  // every tau is no description, and a larger eps would flatten the criterion
+  // until any one term "fits".
+  constexpr int kGrid = 22;
+  auto grid = [](int k) { return std::pow(10.0, -4.0 + k / 6.0) * kMaxDiscrepancy / std::pow(10.0, -4.0 + 21.0 / 6.0); };
+  const double at_zero = f(0.0);
+  double best_eps = 0.0, best = at_zero;
   int best_k = -1;
   for (int k = 0; k < kGrid; ++k) {
     const double v = f(grid(k));
     if (v < best) best = v, best_eps = grid(k), best_k = k;
   }
-  if (best_k < 0) return 0.0;
+  // eps is a nuisance parameter on the boundary of its range: it enters only
+  // when the data demand it, by a likelihood-ratio test at ~0.1 % (the null
+  // distribution is half 0, half chi^2_1: P(chi^2_1 > 9) / 2 = 0.0013). Data from
+  // the model family then keep the plain EDF weights.
+  if (best_k < 0 || at_zero - best < kDiscrepancyTest) return 0.0;
   double a = std::log(best_k > 0 ? grid(best_k - 1) : 0.5 * grid(0));
   double b = std::log(grid(std::min(best_k + 1, kGrid - 1)));
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double c = b - g * (b - a), d = a + g * (b - a);
   double fc = f(std::exp(c)), fd = f(std::exp(d));
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < 20; ++it) {
     if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(std::exp(c));
     else a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(std::exp(d));
   }
   const double eps = std::exp(0.5 * (a + b));
-  return f(eps) < best ? eps : best_eps;
+  const double v = f(eps);
+  return v < best ? eps : best_eps;
 }
 
 struct PassResult {
@@ -410,7 +461,9 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
     clamp_into_bounds(p);
     double eps = 0.0;
     for (int pass = 0; pass < options.start_passes; ++pass) {
-      if (options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
+      // The first pass of a start is the plain EDF-weighted fit: eps profiled at a
+      // crude start would pull every start into the relative-error fit's basin.
+      if (pass > 0 && options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
       iterations += SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated, eps).iterations;
     }
     if (options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);

@@ -141,8 +141,14 @@ struct Selected {
   std::vector<SpecFit> runners_up;  ///< the next best clean fits (at most 3), best first
 };
 
-// Fits already made, by spec text (shared by the passes of one channel's selection).
-using FitCache = std::vector<std::pair<std::string, std::optional<SpecFit>>>;
+// Fits already made, by spec text, with their candidate record (shared by the
+// passes of one channel's selection; a pass lists every spec it met).
+struct CacheEntry {
+  std::string key;
+  std::optional<SpecFit> fit;  ///< empty when not clean
+  Candidate candidate;
+};
+using FitCache = std::vector<CacheEntry>;
 
 // One beam search with the tones held and the BIC's n = penalty_n.
 Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& options,
@@ -155,20 +161,27 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     // A spec met again from another parent is refitted from that parent: the
     // better of the two fits stands (one start path can end in a local minimum
     // that a nested model's parameters avoid).
-    std::optional<SpecFit>* cached = nullptr;
-    for (auto& [key, value] : cache)
-      if (key == spec.ToString()) cached = &value;
-    if (cached != nullptr && (base == nullptr || !cached->has_value())) return *cached;
-    if (cached != nullptr) {
-      auto again = FitAllanSpec(data, spec, StartsWithTones(data, spec, base, tones), fo);
-      if (again && again->converged && again->at_lower_bound.empty() &&
-          again->objective + again->log_det < (*cached)->objective + (*cached)->log_det - 1e-9 &&
-          Unclean(*again, ParameterLayout::For(spec)).empty()) {
-        for (Candidate& c : out.candidates)
-          if (c.spec == spec.ToString()) c.objective = again->objective, c.criterion = Criterion(*again, options, penalty_n);
-        *cached = *again;
+    CacheEntry* entry = nullptr;
+    for (CacheEntry& e : cache)
+      if (e.key == spec.ToString()) entry = &e;
+    if (entry != nullptr) {
+      std::optional<SpecFit>& cached = entry->fit;
+      if (base != nullptr && cached.has_value()) {
+        auto again = FitAllanSpec(data, spec, StartsWithTones(data, spec, base, tones), fo);
+        if (again && again->converged && again->at_lower_bound.empty() &&
+            again->objective + again->log_det < cached->objective + cached->log_det - 1e-9 &&
+            Unclean(*again, ParameterLayout::For(spec)).empty()) {
+          cached = *again;
+          entry->candidate.objective = again->objective;
+        }
       }
-      return *cached;
+      Candidate c = entry->candidate;
+      if (cached) c.criterion = Criterion(*cached, options, penalty_n);
+      bool listed = false;
+      for (Candidate& listed_c : out.candidates)
+        if (listed_c.spec == c.spec) listed_c = c, listed = true;
+      if (!listed) out.candidates.push_back(c);
+      return cached;
     }
     auto fit = FitAllanSpec(data, spec, StartsWithTones(data, spec, base, tones), fo);
     Candidate c;
@@ -186,18 +199,18 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     c.clean = c.note.empty();
     out.candidates.push_back(c);
     if (!c.clean) {
-      cache.emplace_back(spec.ToString(), std::nullopt);
+      cache.push_back({spec.ToString(), std::nullopt, c});
       return std::nullopt;
     }
-    cache.emplace_back(spec.ToString(), *fit);
+    cache.push_back({spec.ToString(), *fit, c});
     return *fit;
   };
   // A candidate whose only defect is terms at their lower bound is refitted
   // without them ("pruned"): the data say those terms are absent.
   auto evaluate_pruned = [&](const ModelSpec& spec, const NoiseModel* base) -> std::optional<SpecFit> {
-    const std::size_t before = out.candidates.size();
+    const std::size_t cached_before = cache.size();
     if (auto fit = evaluate(spec, base)) return fit;
-    if (out.candidates.size() == before) return std::nullopt;  // cached: already handled
+    if (cache.size() == cached_before) return std::nullopt;  // cached: already handled
     const Candidate& last = out.candidates.back();
     if (last.note.find("at its lower bound") == std::string::npos) return std::nullopt;
     auto again = FitAllanSpec(data, spec, StartsWithTones(data, spec, base, tones), fo);
@@ -296,8 +309,8 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
   if (runner != nullptr)
     out.reason += "; runner-up '" + runner->spec + "' at +" + std::to_string(runner->criterion - current_criterion);
   std::vector<SpecFit> clean;
-  for (const auto& [key, value] : cache)
-    if (value && key != winner) clean.push_back(*value);
+  for (const CacheEntry& e : cache)
+    if (e.fit && e.key != winner) clean.push_back(*e.fit);
   std::sort(clean.begin(), clean.end(), [&](const SpecFit& a, const SpecFit& b) {
     return Criterion(a, options, penalty_n) < Criterion(b, options, penalty_n);
   });

@@ -68,9 +68,9 @@ Candidate FitGivenTimes(const std::vector<double>& times, const std::vector<long
 }  // namespace
 
 Status FlickerFitOptions::Validate() const {
-  if (min_terms < 2 || max_terms > 4 || min_terms > max_terms)
+  if (min_terms < 2 || max_terms > 8 || min_terms > max_terms)
     return UsageError("FlickerFitOptions::min_terms = " + std::to_string(min_terms) +
-                      ", max_terms = " + std::to_string(max_terms) + "; required 2 <= min <= max <= 4");
+                      ", max_terms = " + std::to_string(max_terms) + "; required 2 <= min <= max <= 8");
   if (!(target_relative_error > 0.0))
     return UsageError("FlickerFitOptions::target_relative_error = " + std::to_string(target_relative_error) +
                       "; required > 0");

@@ -23,8 +23,8 @@ namespace sn {
 
 struct FlickerFitOptions {
   int min_terms = 2;                    ///< fewest GM terms tried
-  int max_terms = 4;                    ///< most GM terms tried
-  double target_relative_error = 0.10;  ///< stop adding terms below this worst |AV error| / AV
+  int max_terms = 6;                    ///< most GM terms tried
+  double target_relative_error = 0.05;  ///< stop adding terms below this worst |AV error| / AV (2.5 % in ADEV)
   [[nodiscard]] Status Validate() const;
 };
 

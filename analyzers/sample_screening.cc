@@ -1,0 +1,162 @@
+#include "analyzers/sample_screening.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+
+#include "lib/chi_square.h"
+#include "lib/random.h"
+
+namespace sn {
+namespace {
+
+constexpr std::size_t kBlock = 256;
+
+double MedianOf(std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// Median of each block of kBlock samples.
+std::vector<double> BlockMedians(std::span<const double> y) {
+  std::vector<double> medians;
+  std::vector<double> work;
+  for (std::size_t start = 0; start < y.size(); start += kBlock) {
+    const std::size_t end = std::min(y.size(), start + kBlock);
+    work.assign(y.begin() + static_cast<long>(start), y.begin() + static_cast<long>(end));
+    medians.push_back(MedianOf(work));
+  }
+  return medians;
+}
+
+// The change of a least-squares line through `parts` means of y over its span.
+double LinearChange(std::span<const double> y, int parts) {
+  const std::size_t len = y.size() / static_cast<std::size_t>(parts);
+  if (len == 0) return 0.0;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int p = 0; p < parts; ++p) {
+    double mean = 0.0;
+    for (std::size_t i = 0; i < len; ++i) mean += y[static_cast<std::size_t>(p) * len + i];
+    mean /= static_cast<double>(len);
+    const double x = (p + 0.5) / parts;
+    sx += x, sy += mean, sxx += x * x, sxy += x * mean;
+  }
+  const double n = parts;
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);  // slope per unit span = change over the span
+}
+
+}  // namespace
+
+Resolution EstimateResolution(std::span<const double> y, long long max_distinct) {
+  Resolution r;
+  std::unordered_set<double> values;
+  for (double v : y) {
+    if (!std::isfinite(v)) continue;
+    values.insert(v);
+    if (static_cast<long long>(values.size()) > max_distinct) {
+      r.distinct_capped = true;
+      break;
+    }
+  }
+  r.distinct = static_cast<long long>(values.size());
+  if (r.distinct_capped || r.distinct < 2) return r;
+  std::vector<double> sorted(values.begin(), values.end());
+  std::sort(sorted.begin(), sorted.end());
+  double step = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < sorted.size(); ++i) step = std::min(step, sorted[i] - sorted[i - 1]);
+  // Values converted from integer counts carry rounding of a few ulps: a gap is a
+  // whole multiple of the step to 1e-6 of the step.
+  bool whole = step > 0.0;
+  for (std::size_t i = 1; i < sorted.size() && whole; ++i) {
+    const double k = (sorted[i] - sorted[i - 1]) / step;
+    whole = std::abs(k - std::round(k)) < 1e-6 * std::max(1.0, k);
+  }
+  // Quantized: whole multiples and far fewer values than samples would give.
+  r.quantized = whole && static_cast<double>(r.distinct) < 0.1 * static_cast<double>(y.size());
+  if (r.quantized) {
+    // The mean step over the span refines the smallest one (rounding of the smallest gap).
+    const double span = sorted.back() - sorted.front();
+    r.lsb = span / std::round(span / step);
+  }
+  return r;
+}
+
+OutlierScan ScanOutliers(std::span<const double> y, double lsb) {
+  OutlierScan out;
+  const std::size_t n = y.size();
+  if (n < 2 * kBlock) return out;
+  const std::vector<double> medians = BlockMedians(y);
+  // Robust sigma from up to 1e6 residuals spread over the record.
+  const std::size_t stride = std::max<std::size_t>(1, n / 1000000);
+  std::vector<double> abs_r;
+  abs_r.reserve(n / stride + 1);
+  for (std::size_t i = 0; i < n; i += stride) abs_r.push_back(std::abs(y[i] - medians[i / kBlock]));
+  out.robust_sigma = std::max(1.4826 * MedianOf(abs_r), lsb / std::sqrt(12.0));
+  out.threshold_sigma = NormalQuantile(1.0 - 0.5 * out.expected_gaussian / static_cast<double>(n));
+  if (!(out.robust_sigma > 0.0)) return out;
+  const double limit = out.threshold_sigma * out.robust_sigma;
+  Shock run;
+  long long last = -1000;
+  auto close_run = [&] {
+    if (run.samples >= 5 && out.shocks.size() < 20) out.shocks.push_back(run);
+    run = Shock{};
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z = std::abs(y[i] - medians[i / kBlock]) / out.robust_sigma;
+    if (!std::isfinite(z)) continue;
+    out.largest_sigma = std::max(out.largest_sigma, z);
+    if (z * out.robust_sigma <= limit) continue;
+    ++out.count;
+    if (out.first_positions.size() < 10) out.first_positions.push_back(static_cast<long long>(i));
+    const auto at = static_cast<long long>(i);
+    if (at - last > 10) {
+      close_run();
+      run.first = at;
+    }
+    run.samples = at - run.first + 1;
+    run.peak_sigma = std::max(run.peak_sigma, z);
+    last = at;
+  }
+  close_run();
+  out.fraction = static_cast<double>(out.count) / static_cast<double>(n);
+  return out;
+}
+
+long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed) {
+  if (scan.count == 0 || !(scan.robust_sigma > 0.0)) return 0;
+  const std::vector<double> medians = BlockMedians(y);
+  const double limit = scan.threshold_sigma * scan.robust_sigma;
+  NormalStream normal(seed, 0x6f75746c69657273ULL);  // "outliers"
+  long long replaced = 0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const double base = medians[i / kBlock];
+    if (!(std::abs(y[i] - base) > limit)) continue;
+    y[i] = base + scan.robust_sigma * normal.Next();
+    ++replaced;
+  }
+  return replaced;
+}
+
+WarmupDrift TestWarmupDrift(std::span<const double> y, double sample_rate_hz) {
+  WarmupDrift out;
+  const double duration = static_cast<double>(y.size()) / sample_rate_hz;
+  out.window_s = std::min(duration / 10.0, 1800.0);
+  const auto window = static_cast<std::size_t>(out.window_s * sample_rate_hz);
+  if (window < 200 || y.size() < 4 * window) return out;
+  out.change = LinearChange(y.first(window), 20);
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t start = window; start + window <= y.size(); start += window, ++count) {
+    const double c = LinearChange(y.subspan(start, window), 20);
+    sum += c * c;
+  }
+  if (count < 3) return out;
+  out.change_sigma = std::sqrt(sum / count);
+  out.significant = std::abs(out.change) > 4.0 * out.change_sigma;
+  return out;
+}
+
+}  // namespace sn
