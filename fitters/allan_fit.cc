@@ -26,6 +26,8 @@ constexpr double kBoundTolerance = 1e-3;
 constexpr double kFrontEndMinSamples = 0.25;
 // The likelihood-ratio threshold at which the discrepancy eps enters (see ProfileDiscrepancy).
 constexpr double kDiscrepancyTest = 9.0;
+// ... and only when the plain fit's chi2 exceeds this many times the number of taus.
+constexpr double kDiscrepancyChi2PerPoint = 3.0;
 // The largest model discrepancy eps.
 constexpr double kMaxDiscrepancy = 0.25;
 // Correlation time of the front-end starts, in sample periods.
@@ -126,6 +128,7 @@ double ProfileDiscrepancy(const AllanFitData& data, const ParameterLayout& layou
   Weighting w = ComputeWeighting(data, layout.ToModel(p.data()), correlated, 0.0);
   const std::size_t J = data.m.size();
   std::vector<double> r(J);
+  double chi2_at = 0.0;
   auto f = [&](double eps) {
     SetDiscrepancy(data, w, eps);
     for (std::size_t j = 0; j < J; ++j) r[j] = (data.av[j] - w.model_av[j]) * w.scale[j];
@@ -139,6 +142,7 @@ double ProfileDiscrepancy(const AllanFitData& data, const ParameterLayout& layou
         chi2 += e * e;
       }
     }
+    chi2_at = chi2;
     const double v = chi2 + w.log_det;
     return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
   };
@@ -148,6 +152,11 @@ double ProfileDiscrepancy(const AllanFitData& data, const ParameterLayout& layou
   constexpr int kGrid = 22;
   auto grid = [](int k) { return std::pow(10.0, -4.0 + k / 6.0) * kMaxDiscrepancy / std::pow(10.0, -4.0 + 21.0 / 6.0); };
   const double at_zero = f(0.0);
+  // The EDFs and correlations of the weighting are approximations good to
+  // 10-20 %, which can inflate chi2 by a factor of ~1.5 on data from the model
+  // family; a misfit of 3x the sampling variance is beyond them (chi2_16 > 48
+  // has p = 3e-5), on real sensors chi2 / J is 1e2 - 1e4.
+  if (chi2_at < kDiscrepancyChi2PerPoint * static_cast<double>(J)) return 0.0;
   double best_eps = 0.0, best = at_zero;
   int best_k = -1;
   for (int k = 0; k < kGrid; ++k) {
@@ -422,7 +431,7 @@ std::vector<NoiseModel> DefaultStarts(const AllanFitData& data, const ModelSpec&
   // Beside them, starts with one GM as a front-end term (T of half a sample
   // period, lag-1 correlation ~0.14) and the others on the grid.
   std::vector<double> t(static_cast<std::size_t>(g), kFrontEndStartSamples * data.tau0_s);
-  for (int k = 0; k < (g == 1 ? 1 : grid); ++k) {
+  for (int k = 0; k < (g == 1 ? 0 : grid); ++k) {
     for (int i = 1; i < g; ++i) t[static_cast<std::size_t>(i)] = times[static_cast<std::size_t>((k + i - 1) % grid)];
     starts.push_back(TangentStart(data, spec, t));
   }
@@ -451,26 +460,34 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
   };
 
   // Stage 1: every start, a few passes; keep the lowest self-consistent objective.
+  // First with the plain EDF weighting; only when the best of those shows a
+  // model discrepancy are the starts run again with eps profiled at their later
+  // passes (their first pass is always plain: eps at a crude start would pull
+  // every start into the relative-error fit's basin), and the better profile
+  // objective stands. Data from the model family never take the second round.
   std::vector<double> best;
   double best_objective = std::numeric_limits<double>::infinity();
   double best_eps = 0.0;
   int iterations = 0;
-  for (const NoiseModel& start : starts) {
+  for (const NoiseModel& start : starts)
     if (ModelSpec::Of(start) != spec) return UsageError("FitAllanSpec: a start model does not match the spec");
-    std::vector<double> p = layout.FromModel(start);
-    clamp_into_bounds(p);
-    double eps = 0.0;
-    for (int pass = 0; pass < options.start_passes; ++pass) {
-      // The first pass of a start is the plain EDF-weighted fit: eps profiled at a
-      // crude start would pull every start into the relative-error fit's basin.
-      if (pass > 0 && options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
-      iterations += SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated, eps).iterations;
+  auto run_starts = [&](bool with_discrepancy) {
+    for (const NoiseModel& start : starts) {
+      std::vector<double> p = layout.FromModel(start);
+      clamp_into_bounds(p);
+      double eps = 0.0;
+      for (int pass = 0; pass < options.start_passes; ++pass) {
+        if (pass > 0 && with_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
+        iterations += SolvePass(data, layout, bounds, p, options.max_iterations, options.correlated, eps).iterations;
+      }
+      if (options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
+      const auto [chi2, log_det] = Objective(data, layout, p, options.correlated, eps);
+      const double obj = chi2 + log_det;  // Gaussian -2 ln L up to a constant
+      if (std::isfinite(obj) && obj < best_objective) best_objective = obj, best = p, best_eps = eps;
     }
-    if (options.estimate_discrepancy) eps = ProfileDiscrepancy(data, layout, p, options.correlated);
-    const auto [chi2, log_det] = Objective(data, layout, p, options.correlated, eps);
-    const double obj = chi2 + log_det;  // Gaussian -2 ln L up to a constant
-    if (std::isfinite(obj) && obj < best_objective) best_objective = obj, best = p, best_eps = eps;
-  }
+  };
+  run_starts(false);
+  if (options.estimate_discrepancy && best_eps > 0.0) run_starts(true);
   if (best.empty()) return NumericalError("Allan fit of '" + spec.ToString() + "': no start gave a finite objective");
 
   // Stage 2: the remaining reweighting passes on the best start, the last one kept for the covariance.

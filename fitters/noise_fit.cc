@@ -18,6 +18,7 @@ AllanFitOptions SpecOptions(const FitOptions& o) {
   a.max_iterations = o.max_iterations;
   a.start_passes = std::min(2, o.reweight_passes);
   a.correlated = o.correlated_weights;
+  a.estimate_discrepancy = o.model_discrepancy;
   return a;
 }
 

@@ -85,6 +85,7 @@ struct FitOptions {
   SelectionPenalty penalty = SelectionPenalty::kLogSamples;  ///< BIC sample size
   int reweight_passes = 3;        ///< IRLS passes of each fit (noise-models.md 9: 2-3)
   bool correlated_weights = true; ///< full weighting matrix (see fitters/allan_fit.h) or diagonal
+  bool model_discrepancy = true;  ///< estimate the model-discrepancy floor (fitters/allan_fit.h)
   int max_iterations = 200;       ///< Ceres iterations per pass
   bool fit_psd = true;            ///< also fit the PSD when one is given
   double agreement_z = 3.0;       ///< |z| above which Allan and PSD fits "disagree"

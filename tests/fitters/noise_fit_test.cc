@@ -233,6 +233,9 @@ TEST(PsdFit, SaysSoWhenTheFitsDisagree) {
   FitOptions options;
   options.auto_select = false;
   options.spec = *ParseModelSpec("white");
+  // The plain EDF weighting: with the model discrepancy the Allan fit of the
+  // wrong model is no longer pulled up by the long taus.
+  options.model_discrepancy = false;
   auto fit = FitNoiseModel(Curve(y), &*psd, options);
   ASSERT_TRUE(fit.has_value());
   ASSERT_TRUE(fit->psd.performed);

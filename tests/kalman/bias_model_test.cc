@@ -153,7 +153,7 @@ TEST(FlickerFit, ApproximatesThePlateauAndReportsItsWorstError) {
   auto fit = FitFlickerWithGaussMarkov(b, tau0, 0.1, 1e4);
   ASSERT_TRUE(fit) << fit.error().message;
   EXPECT_GE(fit->sigma.size(), 2u);
-  EXPECT_LE(fit->sigma.size(), 4u);
+  EXPECT_LE(fit->sigma.size(), static_cast<std::size_t>(FlickerFitOptions{}.max_terms));
   // Re-evaluate independently on a finer grid (20 per decade) than the fit's 8.
   const double plateau = 2.0 * std::numbers::ln2 / std::numbers::pi * b * b;
   double worst = 0.0;
