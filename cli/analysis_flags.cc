@@ -1,3 +1,5 @@
+#include <cmath>
+#include <cstdlib>
 #include "cli/analysis_flags.h"
 
 namespace sn::cli {
@@ -31,6 +33,10 @@ void AnalysisFlags::Add(CLI::App& app) {
                "replace outliers (robust rule, docs/theory.md) before the analysis; on by default when a channel's "
                "outlier fraction is far above Gaussian");
   app.add_flag("--no-robust", no_robust, "never replace outliers (they are still counted and reported)");
+  app.add_option("--skip-start", skip_start_s, "leave out the first S seconds (warm-up)")->check(CLI::NonNegativeNumber);
+  app.add_option("--exclude", exclude,
+                 "leave out the stretch T0:T1 [s from the first sample] (repeatable); the kept stretches are joined "
+                 "end to end (docs/commands.md)");
 }
 
 Expected<AnalysisOptions> AnalysisFlags::ToOptions() const {
@@ -65,6 +71,18 @@ Expected<AnalysisOptions> AnalysisFlags::ToOptions() const {
   o.find_lines = !no_lines;
   if (robust && no_robust) return UsageError("--robust and --no-robust exclude each other");
   o.robust = robust ? RobustMode::kOn : (no_robust ? RobustMode::kOff : RobustMode::kAuto);
+  if (skip_start_s > 0.0) o.cuts.push_back({0.0, skip_start_s});
+  for (const std::string& e : exclude) {
+    const std::size_t colon = e.find(':');
+    char* end0 = nullptr;
+    char* end1 = nullptr;
+    const double t0 = colon == std::string::npos ? 0.0 : std::strtod(e.c_str(), &end0);
+    const double t1 = colon == std::string::npos ? 0.0 : std::strtod(e.c_str() + colon + 1, &end1);
+    if (colon == std::string::npos || end0 != e.c_str() + colon || end1 == e.c_str() + colon + 1 || *end1 != '\0' ||
+        !std::isfinite(t0) || !std::isfinite(t1) || t0 < 0.0 || !(t1 > t0))
+      return UsageError("--exclude " + e + ": expected T0:T1 in seconds with 0 <= T0 < T1");
+    o.cuts.push_back({t0, t1});
+  }
   return o;
 }
 
@@ -72,7 +90,8 @@ nlohmann::json AnalysisFlags::Describe() const {
   return {{"taus", taus},           {"stats", stats},           {"confidence", confidence},
           {"psd_segment_s", psd_segment_s}, {"psd_window", psd_window}, {"psd_overlap", psd_overlap},
           {"detrend", detrend},     {"lines", !no_lines},       {"phase_input", phase},
-          {"robust", robust ? "on" : (no_robust ? "off" : "auto")}};
+          {"robust", robust ? "on" : (no_robust ? "off" : "auto")},
+          {"skip_start_s", skip_start_s}, {"exclude", exclude}};
 }
 
 }  // namespace sn::cli

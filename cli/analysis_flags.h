@@ -34,6 +34,8 @@ struct AnalysisFlags {
   bool phase = false;
   bool robust = false;
   bool no_robust = false;
+  double skip_start_s = 0.0;
+  std::vector<std::string> exclude;  ///< "T0:T1" in seconds from the first sample
   void Add(CLI::App& app);
   /// Usage errors name the flag and the bad value.
   [[nodiscard]] Expected<AnalysisOptions> ToOptions() const;

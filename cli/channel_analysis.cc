@@ -51,10 +51,35 @@ void ScreenChannel(std::span<double> samples, double fs, RobustMode mode, Channe
   }
 }
 
-Expected<ChannelAnalysis> AnalyzeChannel(std::span<double> samples, double sample_rate_hz,
+Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rate_hz,
                                          const AnalysisOptions& options, SampleBuffer& workspace, int threads) {
   const auto start = std::chrono::steady_clock::now();
   ChannelAnalysis out;
+  if (!options.cuts.empty()) {
+    const std::size_t before = buffer.size();
+    std::vector<char> drop(before, 0);
+    for (const auto& [t0, t1] : options.cuts) {
+      const auto i0 = static_cast<std::size_t>(std::clamp(std::ceil(t0 * sample_rate_hz), 0.0, static_cast<double>(before)));
+      const auto i1 = static_cast<std::size_t>(std::clamp(std::ceil(t1 * sample_rate_hz), 0.0, static_cast<double>(before)));
+      for (std::size_t i = i0; i < i1; ++i) drop[i] = 1;
+    }
+    std::span<double> all = buffer.span();
+    std::size_t kept = 0, joints = 0;
+    for (std::size_t i = 0; i < before; ++i) {
+      if (drop[i]) continue;
+      if (kept > 0 && i > 0 && drop[i - 1]) ++joints;
+      all[kept++] = all[i];
+    }
+    if (kept < 100)
+      return InputError("--skip-start/--exclude leave " + std::to_string(kept) + " of " + std::to_string(before) +
+                        " samples; at least 100 are needed");
+    buffer.Resize(kept);
+    out.notes.push_back("cut: " + std::to_string(before - kept) + " of " + std::to_string(before) +
+                        " samples left out (--skip-start/--exclude); the kept stretches are joined end to end at " +
+                        std::to_string(joints) + " joint(s), where averages that straddle a joint see the bias "
+                        "change across the cut");
+  }
+  std::span<double> samples = buffer.span();
   out.sample_rate_hz = sample_rate_hz;
   out.samples = static_cast<long long>(samples.size());
   ScreenChannel(samples, sample_rate_hz, options.robust, out);
@@ -101,7 +126,7 @@ Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& rec
   return ForEachChannel<ChannelAnalysis>(
       recording, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
         Progress::Note(!quiet, "analyze " + ref.name());
-        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, options, buffers.scratch,
+        auto a = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, options, buffers.scratch,
                                 buffers.threads);
         if (!a) return std::unexpected(a.error().WithContext(recording.path + ": " + ref.name()));
         a->name = ref.name();

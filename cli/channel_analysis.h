@@ -27,6 +27,9 @@ struct AnalysisOptions {
   bool find_lines = true;
   LineSearchOptions lines;
   RobustMode robust = RobustMode::kAuto;  ///< auto: on when the outlier fraction is far above Gaussian
+  /// Stretches [t0, t1) in seconds from the first sample left out (--skip-start,
+  /// --exclude); the kept stretches are joined end to end (docs/commands.md).
+  std::vector<std::pair<double, double>> cuts;
 };
 
 struct ChannelAnalysis {
@@ -59,7 +62,8 @@ void ScreenChannel(std::span<double> samples, double sample_rate_hz, RobustMode 
 /// cleaned record), then runs the analysers with `threads` inside the long
 /// passes (Allan walk, Welch segments; results do not depend on it beyond the
 /// Welch sum's rounding). The buffer `workspace` is reused across calls.
-Expected<ChannelAnalysis> AnalyzeChannel(std::span<double> samples, double sample_rate_hz,
+/// The cuts are applied first: `samples` is compacted and shortened in place.
+Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& samples, double sample_rate_hz,
                                          const AnalysisOptions& options, SampleBuffer& workspace, int threads = 1);
 
 /// Every channel of a recording, read once each, `jobs` at a time; progress

@@ -77,7 +77,7 @@ Expected<std::vector<FittedChannel>> FitRecording(const FitCommandOptions& o, co
       [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<FittedChannel> {
         const std::string where = rec->path + ": " + ref.name();
         Progress::Note(!common.quiet, "fit " + ref.name() + ": analyse");
-        auto a = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *options, buffers.scratch,
+        auto a = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, *options, buffers.scratch,
                                 buffers.threads);
         if (!a) return std::unexpected(a.error().WithContext(where));
         a->name = ref.name();

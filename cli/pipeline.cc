@@ -109,7 +109,7 @@ Status RunPipeline(const PipelineOptions& o) {
         ChannelOutcome out;
         Progress::Note(!o.quiet, "run " + name + ": analyse");
         auto t = Clock::now();
-        auto analysis = AnalyzeChannel(buffers.samples.span(), ref.signal->sample_rate_hz, *analysis_options,
+        auto analysis = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, *analysis_options,
                                        buffers.scratch, buffers.threads);
         if (!analysis) return std::unexpected(analysis.error().WithContext(where));
         analysis->name = name;

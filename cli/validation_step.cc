@@ -19,7 +19,8 @@ Expected<ChannelValidation> ValidateOneChannel(const RecordingInfo& recording, c
     return ComputeAllanCurve(x, fs, allan, nullptr, phase);
   };
   std::span<const double> truth_span;
-  if (truth->present) truth_span = buffers.truth.span();
+  // A cut record (--skip-start, --exclude) no longer lines up with its truth.
+  if (truth->present && buffers.truth.size() == buffers.samples.size()) truth_span = buffers.truth.span();
   // The last stage that needs the samples: without the smoother, validate in
   // the samples' buffer and the scratch only (memory: 2 n-sample buffers, not 4).
   if (!smoother)

@@ -8,3 +8,6 @@ sn_add_test(cli_pipeline_test SOURCES cli_pipeline_test.cc LIBS sensornoise::cor
   LABELS slow)
 target_include_directories(cli_pipeline_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 add_dependencies(cli_pipeline_test sensornoise)
+# Real recordings (found through SN_REAL_DATA_DIR; skipped with the reason when absent).
+sn_add_test(real_sensor_test SOURCES real_sensor_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json LABELS heavy)
+add_dependencies(real_sensor_test sensornoise)

@@ -12,3 +12,6 @@ sn_add_test(noise_fit_test
 sn_add_test(likelihood_fit_test
   SOURCES likelihood_fit_test.cc
   LIBS sensornoise::fitters)
+sn_add_test(robust_fit_test
+  SOURCES robust_fit_test.cc
+  LIBS sensornoise::fitters)
