@@ -66,7 +66,7 @@ Expected<std::vector<FittedChannel>> FitRecording(const FitCommandOptions& o, co
                                                   const CommonFlags& common, ParamsDocument& doc) {
   auto options = o.analysis.ToOptions();
   if (!options) return std::unexpected(options.error());
-  options->find_lines = false;
+  // The lines seed the fit's tones, as in `run` (from the PSD already computed: no extra pass).
   auto rec = InspectRecording(o.input, o.recording.ToOptions());
   if (!rec) return std::unexpected(rec.error());
   doc.recording_path = rec->path;

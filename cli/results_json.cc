@@ -211,6 +211,12 @@ Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const
     if (!psd) return std::unexpected(psd.error());
     a.psd = std::move(*psd);
   }
+  if (j.contains("fft_lines") && j["fft_lines"].is_array()) {
+    for (const auto& l : j["fft_lines"]) {
+      if (!l.is_object() || !l.contains("freq_hz") || !l["freq_hz"].is_number()) continue;
+      a.lines.push_back(SpectralLine{l["freq_hz"].get<double>(), l.value("amplitude", 0.0), l.value("snr_db", 0.0)});
+    }
+  }
   if (a.sample_rate_hz <= 0.0 && a.allan[0].sample_period_s > 0) a.sample_rate_hz = 1.0 / a.allan[0].sample_period_s;
   if (a.samples <= 0) a.samples = a.allan[0].samples;
   return a;

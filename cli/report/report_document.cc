@@ -155,7 +155,7 @@ void ParameterRow(Table& t, const std::string& term, const std::string& symbol, 
                     ConventionalText(p.value, p.stderr_, kind, family), std::move(note)});
 }
 
-Table ParameterTable(const ChannelResult& ch) {
+Table ParameterTable(const ChannelResult& ch, double tau0) {
   Table t;
   t.header = {"term", "parameter", "value ± 1σ", "unit", "conventional", "identifiable / notes"};
   const NoiseModel& m = *ch.noise_model;
@@ -170,12 +170,27 @@ Table ParameterTable(const ChannelResult& ch) {
                  fmt::format("AV = N²/τ; N = √(two-sided PSD); one-sided PSD level 2N² = {} ({})²/Hz",
                              Number(2.0 * m.white->value * m.white->value), ch.units));
   }
+  if (tau0 > 0.0 && HasFrontEnd(m, tau0)) {
+    Parameter n_eff;
+    n_eff.value = EffectiveWhiteDensity(m, tau0);
+    ParameterRow(t, family.quantity == SensorKind::kAcceleration ? "effective white noise (VRW)"
+                                                                 : "effective white noise (ARW)",
+                 "N_eff", n_eff, ParameterKind::kWhite, ch, family,
+                 "√(N² + front-end N_eq²): the white level at τ well above the front end (docs/theory.md)");
+  }
   if (m.bias_instability) {
     ParameterRow(t, "bias instability", "B", *m.bias_instability, ParameterKind::kRate, ch, family,
                  "flat AV floor (2 ln2/π)B², ADEV floor 0.664 B");
   }
   for (std::size_t i = 0; i < m.gauss_markov.size(); ++i) {
     const GaussMarkovTerm& gm = m.gauss_markov[i];
+    if (tau0 > 0.0 && IsFrontEnd(gm, tau0)) {
+      ParameterRow(t, "front end (fast Gauss-Markov)", "σ (stationary std)", gm.sigma, ParameterKind::kRate, ch,
+                   family, "colours the white noise over the first lags; part of N_eff");
+      ParameterRow(t, "front end (fast Gauss-Markov)", "T (correlation time)", gm.correlation_time_s,
+                   ParameterKind::kTime, ch, family, fmt::format("{:.2g} sample periods", gm.correlation_time_s.value / tau0));
+      continue;
+    }
     const std::string term = m.gauss_markov.size() == 1 ? "Gauss-Markov" : fmt::format("Gauss-Markov {}", i + 1);
     const double k_eq = std::sqrt(gm.DrivingPsd());
     const std::string ident =
@@ -194,6 +209,10 @@ Table ParameterTable(const ChannelResult& ch) {
   if (m.rate_ramp) {
     ParameterRow(t, "rate ramp", "R", *m.rate_ramp, ParameterKind::kRamp, ch, family, "AV = R²τ²/2");
   }
+  for (const SinusoidTerm& s : m.sinusoids) {
+    ParameterRow(t, fmt::format("tone {:.4g} Hz", s.frequency_hz), "A (amplitude)", s.amplitude, ParameterKind::kRate,
+                 ch, family, "IEEE-952 sinusoidal term, frequency from the FFT lines / PSD bands");
+  }
   ParameterRow(t, "bias (not a noise term)", "b₀", m.bias, ParameterKind::kRate, ch, family,
                "record mean (turn-on bias)");
   return t;
@@ -201,7 +220,12 @@ Table ParameterTable(const ChannelResult& ch) {
 
 // ---- summary ---------------------------------------------------------------
 
-std::string SummaryLine(const ChannelResult& ch) {
+double Tau0(const ReportData& data) {
+  return data.recording.sample_rate_hz && *data.recording.sample_rate_hz > 0.0 ? 1.0 / *data.recording.sample_rate_hz
+                                                                               : 0.0;
+}
+
+std::string SummaryLine(const ChannelResult& ch, double tau0) {
   std::vector<std::string> parts;
   const UnitFamily family = ClassifyUnits(ch.units);
   auto conv = [&](double v, ParameterKind kind) {
@@ -210,15 +234,18 @@ std::string SummaryLine(const ChannelResult& ch) {
   };
   if (ch.noise_model) {
     const NoiseModel& m = *ch.noise_model;
-    if (m.white) {
-      parts.push_back(fmt::format("N = {} {}{}", Number(m.white->value, 4), SiUnit(ParameterKind::kWhite, ch.units),
-                                  conv(m.white->value, ParameterKind::kWhite)));
+    // N is the effective white level (white + front end, docs/theory.md "Front end").
+    const double n = tau0 > 0.0 ? EffectiveWhiteDensity(m, tau0) : (m.white ? m.white->value : 0.0);
+    if (n > 0.0) {
+      parts.push_back(fmt::format("N = {} {}{}", Number(n, 4), SiUnit(ParameterKind::kWhite, ch.units),
+                                  conv(n, ParameterKind::kWhite)));
     }
     if (m.bias_instability) {
       parts.push_back(fmt::format("B = {} {}{}", Number(m.bias_instability->value, 4), ch.units,
                                   conv(m.bias_instability->value, ParameterKind::kRate)));
     }
     for (const GaussMarkovTerm& gm : m.gauss_markov) {
+      if (tau0 > 0.0 && IsFrontEnd(gm, tau0)) continue;
       parts.push_back(fmt::format("GM σ = {} {}, T = {} s{}", Number(gm.sigma.value, 4), ch.units,
                                   Number(gm.correlation_time_s.value, 4), gm.identifiable ? "" : " (not identifiable)"));
     }
@@ -466,7 +493,7 @@ void SignalSection(const ReportData& data, const std::string& signal, const Sign
     if (!ch->noise_model) continue;
     any_model = true;
     doc.blocks.push_back(Heading(4, ch->name + " [" + ch->units + "]"));
-    doc.blocks.push_back(TableBlock(ParameterTable(*ch)));
+    doc.blocks.push_back(TableBlock(ParameterTable(*ch, Tau0(data))));
   }
   if (!any_model) doc.blocks.push_back(Paragraph("No fitted noise model in results.json.", Tone::kNote));
   ValidationSection(channels, figs, signal, doc);
@@ -544,7 +571,7 @@ Document BuildDocument(const ReportData& data, const std::vector<SignalFigures>&
       Tone::kNote));
   doc.blocks.push_back(Heading(2, "Summary", "summary"));
   std::vector<std::string> summary;
-  for (const ChannelResult& ch : data.channels) summary.push_back(SummaryLine(ch));
+  for (const ChannelResult& ch : data.channels) summary.push_back(SummaryLine(ch, Tau0(data)));
   doc.blocks.push_back(List(std::move(summary)));
   RecordingSection(data, doc);
   ConventionsSection(doc);

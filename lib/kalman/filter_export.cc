@@ -138,8 +138,8 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
                std::isfinite(gm.correlation_time_s.value) && gm.correlation_time_s.value > 0.0;
     if (!finite)
       return InputError("export: channel " + ch.name + " has a non-finite or negative model parameter");
-    if (!m.white && !m.quantization)
-      return InputError("export: channel " + ch.name + " has no white or quantization term: no noise density");
+    if (!HasMeasurementNoise(m, 1.0 / fs))
+      return InputError("export: channel " + ch.name + " has no white, front-end or quantization term: no noise density");
     ReducedNoise r;
     r.name = ch.name;
     r.kind = unit.quantity == Quantity::kAngularRate ? ImuSensorKind::kGyroscope : ImuSensorKind::kAccelerometer;
@@ -174,9 +174,11 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
           r.bias_correlation_time_s = t;
         }
       } else {
-        n2 += 2.0 * sigma * sigma * t;
-        r.notes.push_back(gm + " -> white, N^2 += 2 sigma^2 T (T < " + Num(o.gm_random_walk_min_samples) +
-                          " samples: white-like for tau >> T)");
+        // The sampled AR(1)'s zero-frequency level (docs/theory.md, "Front end"): the
+        // effective white level every consumer's noise density stands for.
+        n2 += WhiteEquivalentSquared(m.gauss_markov[i], 1.0 / fs) * u * u;
+        r.notes.push_back(gm + " -> white, N^2 += tau0 sigma^2 (1 + phi)/(1 - phi) (T < " +
+                          Num(o.gm_random_walk_min_samples) + " samples: a front end, white for tau >> T)");
       }
     }
     if (m.random_walk) {
