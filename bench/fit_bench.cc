@@ -273,13 +273,16 @@ void BM_SelectionComposite(benchmark::State& state) {
   FitOptions options;
   options.penalty = static_cast<SelectionPenalty>(state.range(1));
   int right = 0, seeds = k.samples > 5000000 ? 5 : 20;
+  std::string wrong;
   for (auto _ : state)
     for (int seed = 1; seed <= seeds; ++seed) {
       const auto y = Simulate(k.model, k.samples, 500 + seed);
       auto fit = FitNoiseModel(Curve(y, false), nullptr, options);
-      right += fit && fit->spec.ToString() == k.spec;
+      const bool ok = fit && fit->spec.ToString() == k.spec;
+      right += ok;
+      if (!ok) wrong += " " + (fit ? fit->spec.ToString() : std::string("(failed)"));
     }
-  state.SetLabel(k.spec);
+  state.SetLabel(k.spec + (wrong.empty() ? "" : "; picked instead:" + wrong));
   state.counters["right"] = right;
   state.counters["seeds"] = seeds;
 }

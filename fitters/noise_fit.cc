@@ -295,6 +295,31 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
       }
     }
   }
+  // Descent from the best larger models: each spec one term smaller is refitted
+  // from the larger model's parameters (the better fit stands), so a nested model
+  // that ended in a local minimum on its own path (white+gm at 4x the objective
+  // of white+gm+random_walk) is reconsidered from where the data put it.
+  {
+    std::vector<SpecFit> larger;
+    for (const CacheEntry& e : cache)
+      if (e.fit && e.fit->spec.ParameterCount() > current->spec.ParameterCount()) larger.push_back(*e.fit);
+    std::sort(larger.begin(), larger.end(), [&](const SpecFit& a, const SpecFit& b) {
+      return Criterion(a, options, penalty_n) < Criterion(b, options, penalty_n);
+    });
+    if (larger.size() > 3) larger.resize(3);
+    for (const SpecFit& big : larger) {
+      for (int term = 0; term < 6; ++term) {
+        if (!Has(big.spec, term)) continue;
+        const ModelSpec spec = Remove(big.spec, term);
+        if (spec.ParameterCount() - spec.sinusoid_count == 0) continue;
+        auto fit = evaluate(spec, &big.model);
+        if (fit && Criterion(*fit, options, penalty_n) < current_criterion) {
+          current = std::move(fit);
+          current_criterion = Criterion(*current, options, penalty_n);
+        }
+      }
+    }
+  }
   // The same spec can appear several times in the list (refits from other
   // parents); the winner is the spec of the best one.
 
