@@ -1,6 +1,6 @@
 include(GoogleTest)
 # Reference data is read in place, never copied (its licences are not ours).
-set(SN_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH "shared/reference folder")
+set(SN_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/tests/data" CACHE PATH "reference data folder (tests/data: the allantools Stable32/NBS14 files, LGPL-3.0-or-later)")
 
 # sn_add_test(NAME SOURCES a.cc b.cc LIBS lib1 lib2 [LABELS slow])
 function(sn_add_test name)

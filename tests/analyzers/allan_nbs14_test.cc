@@ -1,6 +1,6 @@
 // The NBS14 test suite (NIST SP 1065 pp. 107-108; W. J. Riley, "The calculation
 // of time domain frequency stability", Table III; values in
-// shared/reference/README.md section 3, cross-checked there with independent
+// NIST SP 1065 (Riley 2008) test-suite tables, cross-checked with independent
 // 10-digit computations). The published values have 7 significant digits; the
 // upstream tolerance is 1e-4 relative, which we keep (it is loose only against
 // the rounding of the table itself).

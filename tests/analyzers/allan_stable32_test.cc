@@ -1,5 +1,5 @@
 // The Allan family against Stable32 result files (allantools' reference set,
-// read in place from SN_REFERENCE_DIR; see shared/reference/README.md for each
+// read from SN_REFERENCE_DIR (tests/data); see tests/data/allantools/README.md for each
 // file's meaning and the conventions used upstream).
 //
 // Tolerances: the files print 5 significant digits, so 1e-4 relative on the

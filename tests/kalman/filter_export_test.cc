@@ -144,8 +144,12 @@ TEST(FilterExport, FoldsQuantizationShortGmAndFlickerAsDocumented) {
   ExportOptions o = Options();  // fs = 200 Hz
   auto r = ReduceChannels({c}, o);
   ASSERT_TRUE(r);
-  // N^2 = 1e-6 + 2e-10 * 200 + 2 * 4e-6 * 0.01 = 1e-6 + 4e-8 + 8e-8 = 1.12e-6.
-  EXPECT_NEAR((*r)[0].noise_density / std::sqrt(1.12e-6), 1.0, 1e-12);
+  // N^2 = 1e-6 + 2e-10 * 200 + the GM's sampled white equivalent: the AR(1)
+  // sequence's zero-frequency level tau0 sigma^2 (1 + phi)/(1 - phi) =
+  // tau0 sigma^2 coth(tau0 / 2T) = 0.005 * 4e-6 * coth(0.25) = 8.16599e-8
+  // (2 sigma^2 T = 8e-8 is its continuous-time limit).
+  const double n2 = 1e-6 + 4e-8 + 0.005 * 4e-6 / std::tanh(0.25);
+  EXPECT_NEAR((*r)[0].noise_density / std::sqrt(n2), 1.0, 1e-12);
   // K^2 = 3 (2 ln2 / pi) B^2 / 100 = 3 * 0.4412712 * 1e-8 / 100 = 1.3238136e-10.
   EXPECT_NEAR((*r)[0].random_walk / std::sqrt(1.3238136e-10), 1.0, 1e-6);
   EXPECT_EQ((*r)[0].bias_correlation_time_s, 0.0);  // the only GM went to white
