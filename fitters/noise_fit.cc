@@ -142,6 +142,9 @@ struct Selected {
   std::vector<SpecFit> runners_up;  ///< the next best clean fits (at most 3), best first
 };
 
+// Criterion margin within which the fit quality decides between candidates.
+constexpr double kSelectionTieBand = 6.0;
+
 // Fits already made, by spec text, with their candidate record (shared by the
 // passes of one channel's selection; a pass lists every spec it met).
 struct CacheEntry {
@@ -576,6 +579,35 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
       selected->reason += "; BIC n = " + std::to_string(static_cast<long long>(penalty_n)) +
                           " (the information the curve carries at the model discrepancy " +
                           std::to_string(selected->fit.discrepancy) + ")";
+    // Among the models the criterion cannot tell apart (within 6: less than
+    // "strong" evidence on the Kass-Raftery scale), the one that misses the
+    // measured curve outside its band (fitters/fit_quality.h) at fewer taus is the
+    // better description of the data.
+    {
+      const double best_criterion = Criterion(selected->fit, options, penalty_n);
+      const int first_outside = AssessFitQuality(allan, selected->fit.model).outside_count;
+      int best_outside = first_outside;
+      const SpecFit* better = nullptr;
+      for (const SpecFit& r : selected->runners_up) {
+        if (best_outside == 0) break;
+        if (Criterion(r, options, penalty_n) - best_criterion > kSelectionTieBand) continue;
+        const int outside = AssessFitQuality(allan, r.model).outside_count;
+        if (outside < best_outside) best_outside = outside, better = &r;
+      }
+      if (better != nullptr) {
+        const std::string was = selected->fit.spec.ToString(), now = better->spec.ToString();
+        for (Candidate& c : selected->candidates) {
+          if (c.spec == was && c.note == "selected") c.note = "lowest criterion, but outside the curve's band at " +
+                                                              std::to_string(first_outside) + " taus";
+          if (c.spec == now && c.clean) c.note = "selected";
+        }
+        selected->reason = "'" + now + "' is within " + std::to_string(kSelectionTieBand) + " of the lowest BIC_w ('" +
+                           was + "', +" + std::to_string(Criterion(*better, options, penalty_n) - best_criterion) +
+                           ") and follows the measured curve at more taus (" + std::to_string(best_outside) + " vs " +
+                           std::to_string(first_outside) + " outside the band); " + selected->reason;
+        selected->fit = *better;
+      }
+    }
     fit = std::move(selected->fit);
     result.candidates = std::move(selected->candidates);
     result.selection_reason = std::move(selected->reason);
@@ -699,6 +731,7 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
 namespace sn {
 namespace {
 // Largest model discrepancy eps at which the likelihood refinement still runs.
+// (kSelectionTieBand is above, with the selection.)
 constexpr double kRefineMaxDiscrepancy = 0.01;
 }  // namespace
 

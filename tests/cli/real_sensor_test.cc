@@ -57,15 +57,6 @@ nlohmann::json RunOn(const std::string& recording) {
   return j;
 }
 
-// A known shortfall, kept visible rather than loosening the rule: on imu2
-// accel/Z the selected model (bias instability + GM + random walk + tone)
-// over-predicts the four longest taus (measured/model 0.91, 0.71, 0.53, 0.50 at
-// 164 to 1311 s, EDF 5 to 40): the model-based weights of those few-EDF points
-// make an over-prediction cheap. There the rule is checked up to 100 s only.
-bool KnownLongTauMisfit(const std::string& recording, const std::string& channel) {
-  return recording.ends_with("adis16405_imu2.h5") && channel == "accel/Z";
-}
-
 class RealSensor : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RealSensor, TheModelFollowsTheCurveAndTheVerdictPasses) {
@@ -89,8 +80,6 @@ TEST_P(RealSensor, TheModelFollowsTheCurveAndTheVerdictPasses) {
       if (!v.is_boolean()) continue;
       ++k;
       const bool among_last_two = k + 2 > judged;
-      const double tau = c["allan"]["tau_s"][k - 1];
-      if (KnownLongTauMisfit(rec, name) && tau > 100.0) continue;
       if (gyro || !among_last_two) {
         EXPECT_TRUE(v.get<bool>()) << "tau = " << c["allan"]["tau_s"][k - 1] << " s: measured/model "
                                    << q["ratio"][k - 1];
