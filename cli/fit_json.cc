@@ -103,7 +103,7 @@ nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::str
     nlohmann::json params = nlohmann::json::array();
     for (const ParameterAgreement& a : fit.psd.parameters)
       params.push_back({{"name", a.name}, {"allan", Finite(a.allan)}, {"psd", Finite(a.psd)}, {"z", Finite(a.z)},
-                        {"agree", a.agree}});
+                        {"agree", a.agree}, {"identifiable_from_psd", a.identifiable}});
     p["parameters"] = params;
     f["psd_fit"] = p;
   }

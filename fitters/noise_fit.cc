@@ -682,7 +682,8 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
       no_tones.model.sinusoids.clear();
       auto pfit = FitPsdSpec(*pdata, no_tones.spec, no_tones.model, po);
       if (pfit) {
-        result.psd = CompareFits(fit, *pfit, options.agreement_z);
+        result.psd = CompareFits(fit, *pfit, options.agreement_z,
+                                 psd->binned_freq_hz.empty() ? 0.0 : psd->binned_freq_hz.front());
       } else {
         result.psd.summary = "PSD fit failed: " + pfit.error().message;
       }

@@ -142,16 +142,34 @@ Expected<SpecFit> FitPsdSpec(const PsdFitData& data, const ModelSpec& spec_in, c
   return fit;
 }
 
-PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double threshold_z) {
+PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double threshold_z, double lowest_freq_hz) {
   PsdFitAgreement out;
   out.performed = true;
   out.threshold_z = threshold_z;
   out.model = psd.model;
   out.termination = psd.termination;
-  out.usable = psd.converged && psd.at_lower_bound.empty() && psd.at_upper_bound.empty();
   const ParameterLayout la = ParameterLayout::For(allan.spec);
   const ParameterLayout lp = ParameterLayout::For(psd.spec);
-  std::vector<std::string> bad;
+  std::vector<std::string> bad, hidden;
+  // GMs the PSD cannot resolve (by the Allan fit's T): their K_eq is compared instead.
+  std::vector<bool> gm_hidden(lp.gm_time.size(), false);
+  for (std::size_t g = 0; g < lp.gm_time.size() && g < la.gm_time.size(); ++g) {
+    const double corner = 1.0 / (2.0 * 3.14159265358979323846 * std::exp(allan.log_params[la.gm_time[g]]));
+    gm_hidden[g] = lowest_freq_hz > 0.0 && corner < 0.5 * lowest_freq_hz;
+  }
+  auto hidden_gm_of = [&](int index) {
+    for (std::size_t g = 0; g < lp.gm_time.size(); ++g)
+      if (gm_hidden[g] && (index == lp.gm_time[g] || index == lp.gm_sigma[g])) return true;
+    return false;
+  };
+  // A bound reached by an unresolved GM's sigma or T says nothing about the fit.
+  out.usable = psd.converged;
+  for (const auto* names : {&psd.at_lower_bound, &psd.at_upper_bound})
+    for (const std::string& n : *names) {
+      bool of_hidden = false;
+      for (int i = 0; i < lp.size; ++i) of_hidden = of_hidden || (lp.Name(i) == n && hidden_gm_of(i));
+      if (!of_hidden) out.usable = false;
+    }
   for (int i = 0; i < lp.size; ++i) {
     const std::string name = lp.Name(i);
     int j = -1;
@@ -166,7 +184,34 @@ PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double thr
     const double vp = psd.log_covariance.empty() ? 0.0 : psd.log_covariance[i * lp.size + i];
     if (va + vp > 0.0) a.z = (allan.log_params[j] - psd.log_params[i]) / std::sqrt(va + vp);
     a.agree = std::abs(a.z) <= threshold_z;
-    if (!a.agree) bad.push_back(name);
+    if (hidden_gm_of(i)) {
+      a.identifiable = false;
+      a.agree = true;
+    } else if (!a.agree) {
+      bad.push_back(name);
+    }
+    out.parameters.push_back(a);
+  }
+  for (std::size_t g = 0; g < gm_hidden.size(); ++g) {
+    if (!gm_hidden[g]) continue;
+    // ln K_eq = ln sigma - ln T / 2 (+ const): its variance from each fit's log covariance.
+    auto keq = [](const SpecFit& f, const ParameterLayout& l, std::size_t k, double& var) {
+      const int s = l.gm_sigma[k], t = l.gm_time[k], P = l.size;
+      var = f.log_covariance.empty() ? 0.0
+                                     : f.log_covariance[s * P + s] + 0.25 * f.log_covariance[t * P + t] -
+                                           f.log_covariance[s * P + t];
+      return f.log_params[s] - 0.5 * f.log_params[t];
+    };
+    double va = 0.0, vp = 0.0;
+    const double ka = keq(allan, la, g, va), kp = keq(psd, lp, g, vp);
+    ParameterAgreement a;
+    a.name = "gauss_markov[" + std::to_string(g) + "].random_walk_equivalent";
+    a.allan = std::exp(ka) * std::sqrt(2.0);
+    a.psd = std::exp(kp) * std::sqrt(2.0);
+    if (va + vp > 0.0) a.z = (ka - kp) / std::sqrt(va + vp);
+    a.agree = std::abs(a.z) <= threshold_z;
+    if (!a.agree) bad.push_back(a.name);
+    hidden.push_back("gauss_markov[" + std::to_string(g) + "]");
     out.parameters.push_back(a);
   }
   out.agree = bad.empty();
@@ -179,6 +224,10 @@ PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double thr
     for (const auto& b : bad) out.summary += " " + b;
     out.summary += ": usually a missing term or a record too short for that term";
   }
+  for (const std::string& h : hidden)
+    out.summary += "; " + h + ": sigma and T not identifiable from the PSD at this segment length (its corner "
+                   "1/(2 pi T) lies below the lowest PSD frequency " + std::to_string(lowest_freq_hz) +
+                   " Hz); the PSD determines K_eq = sigma sqrt(2/T), compared instead";
   return out;
 }
 

@@ -41,6 +41,9 @@ struct ParameterAgreement {
   double psd = 0.0;        ///< value from the PSD fit
   double z = 0.0;          ///< (ln allan - ln psd) / sqrt(var_ln_allan + var_ln_psd); 0 when no errors
   bool agree = true;       ///< |z| <= threshold
+  /// false when the PSD cannot determine this parameter (a GM whose corner
+  /// 1/(2 pi T) lies below the lowest PSD frequency): reported, not compared.
+  bool identifiable = true;
 };
 
 /// Both fits and their agreement (issue 4 section 3).
@@ -56,7 +59,12 @@ struct PsdFitAgreement {
 };
 
 /// Compares two fits of the same spec parameter by parameter in log space with
-/// their log-covariances (z-scores), and writes the summary.
-PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double threshold_z);
+/// their log-covariances (z-scores), and writes the summary. A GM whose corner
+/// frequency 1/(2 pi T) (T from the Allan fit) lies below half the lowest PSD
+/// frequency `lowest_freq_hz` shows in the PSD only as its random-walk part
+/// K_eq^2/(4 pi^2 f^2), K_eq = sigma sqrt(2/T): its sigma and T are marked not
+/// identifiable from the PSD and K_eq is compared instead.
+PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double threshold_z,
+                            double lowest_freq_hz = 0.0);
 
 }  // namespace sn

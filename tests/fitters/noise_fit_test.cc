@@ -274,3 +274,43 @@ TEST(NoiseFit, ValidatesItsOptions) {
 
 }  // namespace
 }  // namespace sn
+
+namespace sn {
+namespace {
+
+// The seed paper's sensor over 20 T at the default Welch segment (2^16 samples,
+// 655 s): the GM's corner 1/(2 pi T) = 1.6e-5 Hz lies two decades below the
+// lowest PSD frequency (1.5e-3 Hz), so the PSD sees only its random-walk part.
+// sigma and T are then reported as not identifiable from the PSD and K_eq is
+// compared: no false disagreement (issue 11 section 6).
+TEST(PsdFit, AGmBelowTheLowestPsdFrequencyIsComparedByItsRandomWalkEquivalent) {
+  NoiseModel model;
+  model.white = Parameter{0.01};
+  model.gauss_markov.push_back({Parameter{0.1}, Parameter{1.0e4}, true});
+  const auto y = Simulate(model, 2000000, 21);
+  auto psd = ComputeWelchPsd(y, kRate, WelchOptions{});
+  ASSERT_TRUE(psd.has_value());
+  FitOptions options;
+  options.auto_select = false;
+  options.spec = *ParseModelSpec("white+gm");
+  auto fit = FitNoiseModel(Curve(y), &*psd, options);
+  ASSERT_TRUE(fit.has_value()) << fit.error().message;
+  ASSERT_TRUE(fit->psd.performed);
+  EXPECT_TRUE(fit->psd.agree) << fit->psd.summary;
+  EXPECT_NE(fit->psd.summary.find("not identifiable from the PSD"), std::string::npos) << fit->psd.summary;
+  bool keq = false;
+  for (const ParameterAgreement& a : fit->psd.parameters) {
+    if (a.name == "gauss_markov[0].sigma" || a.name == "gauss_markov[0].tau_c_s") {
+      EXPECT_FALSE(a.identifiable);
+    }
+    if (a.name == "gauss_markov[0].random_walk_equivalent") {
+      keq = true;
+      // K_eq = sigma sqrt(2/T) = 0.1 * sqrt(2e-4) = 1.414e-3; the Allan fit's within its spread.
+      EXPECT_NEAR(a.allan / 1.414e-3, 1.0, 0.3);
+    }
+  }
+  EXPECT_TRUE(keq);
+}
+
+}  // namespace
+}  // namespace sn
