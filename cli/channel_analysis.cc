@@ -104,16 +104,26 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
 
   WelchOptions welch = options.welch;
   welch.threads = std::max(1, threads);
+  // A stage the record is too short for is skipped with a note; the rest is
+  // delivered (only a usage error, a wrong option, stops the analysis).
   auto psd = ComputeWelchPsd(samples, sample_rate_hz, welch);
-  if (!psd) return std::unexpected(psd.error());
-  out.psd = std::move(*psd);
+  if (!psd && psd.error().code == ErrorCode::kUsage) return std::unexpected(psd.error());
+  if (psd) {
+    out.psd = std::move(*psd);
+  } else {
+    out.notes.push_back("PSD skipped: " + psd.error().message);
+  }
 
-  if (options.find_lines) {
+  if (options.find_lines && psd) {
     // Lines from the Welch PSD already computed: no second pass over the samples
     // (resolution fs / segment instead of a longer dedicated FFT).
     auto lines = FindSpectralLinesInPsd(out.psd, options.welch.overlap, options.lines.detection);
-    if (!lines) return std::unexpected(lines.error());
-    out.lines = std::move(*lines);
+    if (!lines && lines.error().code == ErrorCode::kUsage) return std::unexpected(lines.error());
+    if (lines) {
+      out.lines = std::move(*lines);
+    } else {
+      out.notes.push_back("spectral lines skipped: " + lines.error().message);
+    }
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

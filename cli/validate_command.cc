@@ -57,6 +57,12 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
           out["validation"] = {{"verdict", "not validated"}, {"reasons", {"no model for this channel in " + o.params}}};
           return out;
         }
+        if (!HasMeasurementNoise(cm->model, 1.0 / ref.signal->sample_rate_hz)) {
+          out["validation"] = {{"verdict", "not validated"},
+                               {"reasons", {"the model has no white, front-end or quantization noise, so no "
+                                            "measurement noise for the filter"}}};
+          return out;
+        }
         Progress::Note(!common.quiet, "validate " + ref.name());
         auto v = ValidateOneChannel(*rec, ref, cm->model, buffers, o.smoother);
         if (!v) return std::unexpected(v.error().WithContext(o.input + ": " + ref.name()));

@@ -180,8 +180,23 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
                         " is expected and subtracted");
 
   // Bonferroni over every individual test.
+  // A short record keeps the lags it can estimate (fewer than half its length)
+  // and a shorter portmanteau: the whiteness degrades, it does not fail.
+  WhitenessOptions wo = options.whiteness;
+  {
+    const auto n_nu = static_cast<long long>(nu.size());
+    std::vector<long long> usable;
+    for (long long lag : wo.lags)
+      if (2 * lag < n_nu) usable.push_back(lag);
+    if (usable.size() < wo.lags.size())
+      out.notes.push_back("whiteness: " + std::to_string(wo.lags.size() - usable.size()) +
+                          " lags left out (a record of " + std::to_string(n_nu) +
+                          " innovations estimates lags below half its length)");
+    wo.lags = usable;
+    wo.ljung_box_lags = static_cast<int>(std::min<long long>(wo.ljung_box_lags, std::max<long long>(1, n_nu / 4)));
+  }
   int judged_lags = 0;
-  for (long long lag : options.whiteness.lags) judged_lags += static_cast<double>(lag) * model.dt_s >= apart ? 1 : 0;
+  for (long long lag : wo.lags) judged_lags += static_cast<double>(lag) * model.dt_s >= apart ? 1 : 0;
   const bool judge_short = apart == 0.0;  // NIS and Ljung-Box are statistics of the first lags
   out.tests = CountTested(corrected_adev, apart) + CountTested(innovation_adev, apart) + (judge_short ? 2 : 0) +
               judged_lags + (judge_nees ? 1 : 0);
@@ -207,7 +222,6 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   }
 
   // Whiteness.
-  WhitenessOptions wo = options.whiteness;
   wo.confidence = options.display_confidence;
   wo.expected_lag1 = out.expected_lag1;
   auto white = ComputeWhiteness(nu, wo);

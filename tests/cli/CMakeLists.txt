@@ -11,3 +11,5 @@ add_dependencies(cli_pipeline_test sensornoise)
 # Real recordings (found through SN_REAL_DATA_DIR; skipped with the reason when absent).
 sn_add_test(real_sensor_test SOURCES real_sensor_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json LABELS heavy)
 add_dependencies(real_sensor_test sensornoise)
+sn_add_test(short_record_test SOURCES short_record_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json)
+add_dependencies(short_record_test sensornoise)
