@@ -11,7 +11,7 @@
 //      finite differences", Proc. 35th PTTI (2003), eqs. (7)-(13), Tables 1-3
 //      (the algorithm Stable32 and allantools' edf_greenhall implement).
 //  [2] NIST SP 1065 (2008), sec. 5.3.3 Table 5 (simple OAVAR EDF), Table 7 (TOTVAR).
-//  [3] noise-models.md section 4 (exact Gaussian EDF of the overlapping AV).
+//  [3] docs/theory.md, EDF and confidence intervals (exact Gaussian EDF of the overlapping AV).
 #pragma once
 
 #include <span>
@@ -41,7 +41,7 @@ namespace sn {
                                             bool overlapping, bool modified);
 
 /// The simple EDF approximations for the overlapping Allan variance [2, Table 5]
-/// (noise-models.md section 4), N = n_phase phase points:
+/// (docs/theory.md, EDF and confidence intervals), N = n_phase phase points:
 ///  alpha  2: (N+1)(N-2m) / (2(N-m))
 ///  alpha  1: exp( sqrt( ln((N-1)/(2m)) ln((2m+1)(N-1)/4) ) )
 ///  alpha  0: [3(N-1)/(2m) - 2(N-2)/N] 4m^2 / (4m^2+5)
@@ -73,7 +73,7 @@ enum class EdfMethod {
 /// differences are g * w with the triangle g_j = j/m (1 <= j < m),
 /// (2m - j)/m (m <= j < 2m), so c(h) = sum_j g_j g_{j+h} and the variance sum
 /// of ExactOverlappingAllanEdf applies (AV = c(0)/2 = (2m^2 + 1)/(6m), the
-/// sampled RRW form of noise-models.md section 2). O(m^2): intended for
+/// sampled RRW form of docs/theory.md, Conventions). O(m^2): intended for
 /// m <= 256; beyond, it equals Greenhall's EDF to < 1e-3 (edf_test).
 /// Usage error on m < 1 or M = n + 1 - 2m < 1.
 [[nodiscard]] Expected<double> SampledRandomWalkOverlappingAllanEdf(long long m, long long n_rate);

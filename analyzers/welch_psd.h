@@ -7,7 +7,7 @@
 // detrended, multiplied by the window w, transformed (X_k, FFTW r2c), and
 //   G(f_k) = (2 / (fs * sum_t w_t^2)) * mean over segments of |X_k|^2,
 //   f_k = k fs / N, k = 1 .. N/2
-// This is the one-sided density of noise-models.md section 2: white noise with
+// This is the one-sided density of docs/theory.md, Conventions: white noise with
 // coefficient N_w (AV = N_w^2/tau) has G = 2 N_w^2 at every ordinate, the
 // Nyquist one included, and the trapezoidal sum_k G(f_k) fs/N (half weight at
 // k = N/2) equals the variance of the detrended, windowed segments (Parseval).

@@ -3,7 +3,7 @@
 //    (target < 1 s); a fixed-spec fit; the likelihood refinement; the parametric
 //    bootstrap with B = 100 on a 1e7-sample record (target < 1 min).
 //  * accuracy study (Iterations(1), counters): 50 seeds of GM + white at fs =
-//    100 Hz, T = 100 s, L = 20T / 100T / 300T (noise-models.md 8.1 model): q95 of
+//    100 Hz, T = 100 s, L = 20T / 100T / 300T (docs/theory.md, Likelihood refinement model): q95 of
 //    |relative error| of N, sigma, T for the weighted Allan fit, and for the
 //    likelihood refinement at 20T; the ratio of the mean reported stderr to
 //    the Monte-Carlo spread; and model selection on the composite cases over 10 seeds.

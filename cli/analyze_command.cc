@@ -1,6 +1,6 @@
 // sensornoise analyze REC.h5 [--dataset PATH]... [--taus octave|decade|all|K] [--psd-segment S] -o analysis.json
 //
-// The `allan` and `psd` parts of results.json (contract.md section 4), the
+// The `allan` and `psd` parts of results.json (docs/results.md), the
 // other Allan-family statistics asked for with --stats, and the FFT lines.
 #include <cstdio>
 #include <sstream>

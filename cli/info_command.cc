@@ -143,7 +143,7 @@ Status Run(const InfoOptions& o) {
   const std::string out = o.json ? json.dump(2) + "\n" : text;
   std::fwrite(out.data(), 1, out.size(), stdout);
   std::fflush(stdout);
-  // Facts first, then the verdict on the timestamps (contract.md section 1).
+  // Facts first, then the verdict on the timestamps (docs/formats.md, Recordings).
   return CheckTimestamps(*rec, o.allow_gaps);
 }
 

@@ -1,6 +1,6 @@
 // sensornoise: characterise the stochastic errors of inertial sensors.
 // main() parses, dispatches to one subcommand, and maps errors to the
-// contract's exit codes (contract.md section 2): 0 ok, 2 usage, 3 input,
+// contract's exit codes (docs/formats.md, Model spec): 0 ok, 2 usage, 3 input,
 // 4 numerical, 5 strict validation failed. One line on stderr per failure.
 #include <cstdio>
 #include <exception>

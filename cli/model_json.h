@@ -1,4 +1,4 @@
-// The noise model in JSON (contract.md section 3 schema, as `noise_model` in
+// The noise model in JSON (docs/formats.md, params.yaml schema, as `noise_model` in
 // results.json and the /truth `model` attribute of simulated files).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Writes params.yaml (contract.md section 3): per channel the noise model with
+// Writes params.yaml (docs/formats.md, params.yaml): per channel the noise model with
 // standard errors and identifiability, the fit summary, and the Kalman
 // bias-estimator configuration derived from the model (continuous F, G, Q, R
 // and its exact discretisation Phi, Qd, R at the recording's sample period).

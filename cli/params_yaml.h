@@ -1,4 +1,4 @@
-// params.yaml and model files (contract.md section 3): per channel noise model in
+// params.yaml and model files (docs/formats.md, params.yaml): per channel noise model in
 // the signal's own units. The same schema serves `simulate --model`, `fit -o`,
 // `validate --params` and `export`.
 #pragma once

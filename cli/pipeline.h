@@ -1,4 +1,4 @@
-// The whole job (contract.md section 2, `run`): each channel is read once and
+// The whole job (docs/formats.md, Model spec, `run`): each channel is read once and
 // flows recording -> analysers -> fitter -> Kalman validation; then the
 // parameter files, the exports and the report. Only this file knows the chain.
 #pragma once

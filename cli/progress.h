@@ -1,5 +1,5 @@
 // Progress on stderr, only when stderr is a terminal and --quiet is not given
-// (contract.md section 2): never on stdout, never into files.
+// (docs/formats.md, Model spec): never on stdout, never into files.
 #pragma once
 
 #include <unistd.h>

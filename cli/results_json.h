@@ -1,4 +1,4 @@
-// results.json (contract.md section 4): the parts each command owns, written
+// results.json (docs/results.md): the parts each command owns, written
 // and read back (so `fit analysis.json` and `report OUTDIR` need no recording).
 #pragma once
 

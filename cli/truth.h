@@ -1,4 +1,4 @@
-// Simulated recordings carry their truth (contract.md section 1): the bias
+// Simulated recordings carry their truth (docs/formats.md, Recordings): the bias
 // variation per signal in /truth/<signal>_bias and the model as JSON in the
 // /truth attribute `model`. Used to check the filter against what was simulated.
 #pragma once

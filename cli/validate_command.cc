@@ -1,7 +1,7 @@
 // sensornoise validate REC.h5 --params params.yaml [-o validation.json] [--strict]
 //
 // Runs the Kalman bias estimator configured from each channel's noise model
-// over the recording and judges the model (contract.md section 4, the
+// over the recording and judges the model (docs/results.md, the
 // verdict). Prints one line per channel; --strict exits 5 when any fails.
 #include <cstdio>
 

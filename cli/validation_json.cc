@@ -42,7 +42,7 @@ nlohmann::json ValidationToJson(const ChannelValidation& v) {
   out["nis_confidence"] = r.nis.interval.confidence;
   out["nis_accept"] = {Finite(r.nis_accept_low), Finite(r.nis_accept_high)};
   out["tests"] = r.tests;
-  // The verdict's levels and practical floors (contract.md section 4: stated in the results).
+  // The verdict's levels and practical floors (docs/results.md: stated in the results).
   out["levels"] = {{"family_wise_level", r.options.family_wise_level},
                    {"nis_floor", r.options.nis_floor},
                    {"adev_floor", r.options.adev_floor},

@@ -1,4 +1,4 @@
-// The `validation` block of results.json (contract.md section 4): verdict,
+// The `validation` block of results.json (docs/results.md): verdict,
 // reasons, NIS, whiteness, the ADEV after correction with the predicted white
 // line, the ADEV of the normalised innovations and, on simulated records, the
 // comparison with the truth.

@@ -27,7 +27,7 @@ struct Weighting {
 };
 
 /// The Ceres functor: data and the pass's weighting in members, the model AV from
-// the shared template (style.md example 6).
+// the shared template in fitters/parameter_layout.h.
 struct AllanCostFunctor {
   ParameterLayout layout;
   double tau0_s = 0.0;

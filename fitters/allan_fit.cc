@@ -33,7 +33,7 @@ constexpr double kMaxDiscrepancy = 0.25;
 // Correlation time of the front-end starts, in sample periods.
 constexpr double kFrontEndStartSamples = 0.5;
 
-// sd_j of AV_hat_j at a model: AV sqrt(2/edf) (noise-models.md section 3), and
+// sd_j of AV_hat_j at a model: AV sqrt(2/edf) (docs/theory.md, The fit), and
 // the correlation across taus (fitters/model_edf.h AllanCorrelationMatrix).
 // The scale and ln det of `w` at the discrepancy eps: sd_j^2 = AV_j^2 2/edf_j +
 // (eps AV_hat_j)^2, the sampling variance at the model plus the model-discrepancy

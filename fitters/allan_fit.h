@@ -3,7 +3,7 @@
 // (fitters/noise_fit.h), which adds model selection, the PSD fit and the
 // report-level flags; exposed for tests, benchmarks and the bootstrap.
 //
-// Estimator (noise-models.md sections 3, 4, 9):
+// Estimator (docs/theory.md, The fit / EDF and confidence intervals):
 //   minimise sum_j w_j [(AV_hat_j - AV(theta; m_j)) / sd_j]^2,
 //   sd_j = AV(theta_prev; m_j) sqrt(2 / edf(theta_prev; m_j)),
 // in LINEAR space (a log-space fit is biased by E log chi^2_nu/nu = -1/nu), with

@@ -3,7 +3,7 @@
 // and their conversion to conventional units (only at this edge).
 //
 // References: IEEE Std 952-1997, Annex C (slope lines C.1-C.5, Fig. C.2);
-// noise-models.md section 2 (the 0.664 factor, the one-/two-sided convention).
+// docs/theory.md, Conventions (the 0.664 factor, the one-/two-sided convention).
 #pragma once
 
 #include <optional>

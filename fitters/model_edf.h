@@ -1,5 +1,5 @@
 // Equivalent degrees of freedom of the overlapping Allan variance AT A MODEL,
-// for the weights of the Allan fit (noise-models.md sections 3 and 4).
+// for the weights of the Allan fit (docs/theory.md, The fit / EDF and confidence intervals).
 #pragma once
 
 #include <span>
@@ -21,11 +21,11 @@ namespace sn {
 /// interpolated linearly in mu (clipped outside [-1, 1/2]).
 ///
 /// This is a documented approximation to the exact Gaussian EDF of a mixture
-/// (noise-models.md section 4): it is exact for each pure power law, follows a GM
+/// (docs/theory.md, EDF and confidence intervals): it is exact for each pure power law, follows a GM
 /// from its random-walk-like side (tau << T) through its peak (flicker-like) to its
 /// white side (tau >> T), and treats a mixture by its dominant local behaviour.
 /// The fitter needs the EDF only to ~10-20 % (it sets weights), which this meets
-/// on the noise-models.md table (see tests/fitters). Always >= 1.
+/// on the docs/theory.md table (see tests/fitters). Always >= 1.
 double ModelAllanEdf(const NoiseModel& model, long long m, double tau0_s, long long n);
 
 /// Local ADEV slope mu of the model at m: the terms' nominal slopes (quantization

@@ -640,7 +640,7 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
     }
   }
 
-  // Identifiability of each GM (noise-models.md 8.1).
+  // Identifiability of each GM (docs/theory.md, Likelihood refinement).
   const double record = data->RecordLengthS();
   for (std::size_t i = 0; i < result.model.gauss_markov.size(); ++i) {
     GaussMarkovTerm& gm = result.model.gauss_markov[i];
@@ -771,7 +771,7 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     result.gauss_markov[i].white_equivalent.value =
         std::sqrt(WhiteEquivalentSquared(result.model.gauss_markov[i], 1.0 / sample_rate_hz));
   }
-  result.message += "; refined by the exact likelihood (record < 300 T; noise-models.md 8)";
+  result.message += "; refined by the exact likelihood (record < 300 T; docs/theory.md 8)";
   if (ml->block_size > 1)
     result.message += " of the means of blocks of " + std::to_string(ml->block_size) + " samples, N kept from the Allan fit";
   return true;

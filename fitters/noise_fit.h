@@ -13,7 +13,7 @@
 // always up to three terms), then one backward sweep
 // removing terms whose removal lowers it. The criterion is Schwarz's BIC on the
 // weighted objective: the GMWM-style chi-square of the Allan fit with the full
-// weighting matrix (noise-models.md section 3) plus ln det of that model-based
+// weighting matrix (docs/theory.md, The fit) plus ln det of that model-based
 // covariance, i.e. the Gaussian -2 ln L of the AV estimates up to a constant
 // (without the ln det term a wrong model that over-predicts the few-dof
 // long-tau points would look good, since it inflates their sd):
@@ -46,7 +46,7 @@
 // parameters), or the solver did not converge. Every fitted candidate is listed
 // with its criterion.
 //
-// Identifiability (noise-models.md 8.1): a GM with T > identifiable_max_fraction *
+// Identifiability (docs/theory.md, Likelihood refinement): a GM with T > identifiable_max_fraction *
 // L cannot be told from a random walk; it is reported identifiable = false with
 // the well-determined random-walk equivalent K = sigma sqrt(2/T). A GM with T
 // below white_like_samples sample periods is white-like (identifiable = false,
@@ -83,7 +83,7 @@ struct FitOptions {
   int max_gauss_markov = 3;       ///< auto selection: at most this many GM terms (0..3)
   int max_sinusoids = 2;          ///< auto selection: at most this many tones from the FFT lines (0..4)
   SelectionPenalty penalty = SelectionPenalty::kLogSamples;  ///< BIC sample size
-  int reweight_passes = 3;        ///< IRLS passes of each fit (noise-models.md 9: 2-3)
+  int reweight_passes = 3;        ///< IRLS passes of each fit (docs/theory.md 9: 2-3)
   bool correlated_weights = true; ///< full weighting matrix (see fitters/allan_fit.h) or diagonal
   bool model_discrepancy = true;  ///< estimate the model-discrepancy floor (fitters/allan_fit.h)
   int max_iterations = 200;       ///< Ceres iterations per pass
@@ -166,7 +166,7 @@ std::vector<SpectralLine> FindPsdBands(const PsdEstimate& psd, double min_ratio 
 Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options,
                                   std::span<const SpectralLine> lines = {});
 
-/// Second stage for short records (noise-models.md 8, fitters/likelihood_fit.h):
+/// Second stage for short records (docs/theory.md 8, fitters/likelihood_fit.h):
 /// when the fitted spec is white + GM(s) [+ random walk] and the record is
 /// shorter than 300 x the longest T (ShouldRefineByLikelihood; or `force`), refines the white, GM and
 /// random-walk values and standard errors in `result` by the exact Gaussian

@@ -3,7 +3,7 @@
 //
 // All parameters are fitted as natural logarithms (positivity, and because the
 // amplitudes span decades): log Q, log N, log B, (log sigma_i, log T_i) per GM,
-// log K, log R, in this order (the ModelSpec order of contract.md section 2).
+// log K, log R, in this order (the ModelSpec order of docs/formats.md, Model spec).
 #pragma once
 
 #include <string>
@@ -40,7 +40,7 @@ struct ParameterLayout {
   [[nodiscard]] std::string Name(int index) const;
 };
 
-/// AV [units^2] of the layout's model at averaging factor m (noise-models.md
+/// AV [units^2] of the layout's model at averaging factor m (docs/theory.md
 /// section 2, sampled forms; bias instability as the contract's plateau).
 template <typename T>
 T LayoutAllanVariance(const ParameterLayout& layout, const T* log_p, long long m, double tau0_s) {
@@ -62,7 +62,7 @@ T LayoutAllanVariance(const ParameterLayout& layout, const T* log_p, long long m
 }
 
 /// One-sided PSD [units^2/Hz] of the layout's model at 0 < f <= fs/2, sampled
-/// forms (noise-models.md section 2). The rate ramp has no stationary PSD and
+/// forms (docs/theory.md, Conventions). The rate ramp has no stationary PSD and
 /// contributes nothing (Welch removes the mean; the PSD fit leaves it out).
 template <typename T>
 T LayoutPsd(const ParameterLayout& layout, const T* log_p, double f_hz, double tau0_s) {

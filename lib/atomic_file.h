@@ -1,4 +1,4 @@
-// Atomic output files (contract.md section 2): the content goes to a temporary
+// Atomic output files (docs/formats.md, Model spec): the content goes to a temporary
 // name in the destination's own directory, is flushed to disk, then renamed over
 // the destination, so a reader never sees a half-written file and a failed write
 // leaves the previous file in place. Shared by every command and the report.

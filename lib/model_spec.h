@@ -1,4 +1,4 @@
-// A model SPEC names the terms to fit, joined by '+' (contract.md section 2):
+// A model SPEC names the terms to fit, joined by '+' (docs/formats.md, Model spec):
 // quantization, white, bias_instability, gm (repeatable), random_walk, rate_ramp,
 // sinusoid (repeatable; added by the fit from the FFT lines, not selectable by hand).
 #pragma once

@@ -1,5 +1,5 @@
 // The noise-model vocabulary shared by the simulator, the fitters, the Kalman
-// estimator and the writers (contract.md section 3). Values are in the signal's
+// estimator and the writers (docs/formats.md, params.yaml). Values are in the signal's
 // own units and seconds; only the report converts to conventional units.
 #pragma once
 
@@ -18,7 +18,7 @@ struct Parameter {
   [[nodiscard]] bool has_stderr() const { return std::isfinite(stderr_); }
 };
 
-/// First-order Gauss-Markov term (noise-models.md section 1):
+/// First-order Gauss-Markov term (docs/theory.md, Conventions):
 /// db/dt = -b/T + sqrt(2 sigma^2 / T) w(t); sigma^2 is the *stationary* variance.
 struct GaussMarkovTerm {
   Parameter sigma;               ///< stationary std [units]
@@ -27,7 +27,7 @@ struct GaussMarkovTerm {
   /// like; or T of a few samples: white-like). Only the equivalent is then meaningful.
   bool identifiable = true;
   /// Driving intensity q = 2 sigma^2 / T [units^2/s]; also the random-walk
-  /// equivalent K^2 for tau << T (noise-models.md section 2.1).
+  /// equivalent K^2 for tau << T (docs/theory.md, Conventions).
   [[nodiscard]] double DrivingPsd() const {
     return 2.0 * sigma.value * sigma.value / correlation_time_s.value;
   }

@@ -3,7 +3,7 @@
 // differentiate through them). Header-only, no Ceres dependency: the Jet
 // overloads of exp/expm1/sqrt are found by argument-dependent lookup.
 //
-// Conventions (noise-models.md section 2): parameters in SI (signal units and
+// Conventions (docs/theory.md, Conventions): parameters in SI (signal units and
 // seconds); tau = m * tau0; the PSD is ONE-sided, G(f) [units^2/Hz], with
 // AV(tau) = 2 * integral_0^inf G(f) sin^4(pi f tau) / (pi f tau)^2 df.
 // White noise of coefficient N (AV = N^2/tau) has G = 2 N^2.
@@ -17,7 +17,7 @@
 //  [1] IEEE Std 952-1997, Annex C (Allan variance of the noise terms, C.1-C.5).
 //  [2] W. J. Riley, Handbook of Frequency Stability Analysis, NIST SP 1065 (2008).
 //  [3] N. El-Sheimy, H. Hou, X. Niu, IEEE TIM 57(1), 2008, eq. (22) (GM AV).
-//  [4] noise-models.md sections 2 and 2.1 (project design note; numeric checks).
+//  [4] docs/theory.md, Conventions (project design note; numeric checks).
 #pragma once
 
 #include <cmath>
@@ -104,7 +104,7 @@ T BiasInstabilityPlateauAllanVariance(const T& b) {
 /// PSD S2 = B^2 / (2 pi f) on 0 < f <= f0 (zero above) [1, eq. C.19]:
 ///   AV / B^2 = (2/pi) [ln2 - sin^3 x / (2 x^2) (sin x + 4 x cos x) + Ci(2x) - Ci(4x)],
 /// x = pi f0 tau. Tends to (2 ln2 / pi) for x -> inf; matches the PSD integral
-/// to 1.5e-9 (noise-models.md section 2).
+/// to 1.5e-9 (docs/theory.md, Conventions).
 inline double BiasInstabilityShape(double tau_s, double cutoff_hz) {
   const double x = std::numbers::pi * cutoff_hz * tau_s;
   const double s = std::sin(x);
@@ -123,7 +123,7 @@ T BiasInstabilityAllanVariance(const T& b, double tau_s, double cutoff_hz) {
 
 /// Rate random walk K [units/sqrt(s)], sampled (discrete random walk with
 /// per-step variance K^2 tau0): AV = K^2 tau0 (2 m^2 + 1) / (6 m)
-/// (noise-models.md section 2; -> K^2 tau / 3, the continuous form [1, C.4]).
+/// (docs/theory.md, Conventions; -> K^2 tau / 3, the continuous form [1, C.4]).
 template <typename T>
 T RandomWalkAllanVariance(const T& k, long long m, double tau0_s) {
   const double md = static_cast<double>(m);
@@ -159,7 +159,7 @@ T SinusoidAllanVariance(const T& a, double f0_hz, long long m, double tau0_s) {
 
 /// Exact AV of the SAMPLED first-order Gauss-Markov (AR(1)) sequence of
 /// stationary std sigma [units] and correlation time T [s], averaged over m
-/// samples of tau0 (noise-models.md section 2.1):
+/// samples of tau0 (docs/theory.md, Conventions):
 ///   AV(m) = sigma^2 [m (1 - phi^2) - 3 phi + 4 phi^{m+1} - phi^{2m+1}] / [m^2 (1 - phi)^2],
 /// phi = exp(-a), a = tau0 / T, evaluated as
 ///   num = -m expm1(-2a) - 3 expm1(-a) + 4 expm1(-(m+1)a) - expm1(-(2m+1)a),
@@ -312,7 +312,7 @@ T GaussMarkovSampledPsd(const T& sigma, const T& correlation_time_s, double f_hz
 /// Allan variance [units^2] of a composite NoiseModel at averaging factor m
 /// (tau = m tau0): the sum of the terms' AVs (independent processes add),
 /// sampled forms for GM and random walk, the plateau for bias instability
-/// (the contract's "flat floor", contract.md section 3). The constant bias does
+/// (the contract's "flat floor", docs/formats.md, params.yaml). The constant bias does
 /// not enter. Parameters are taken from `.value`.
 inline double ModelAllanVariance(const NoiseModel& model, long long m, double tau0_s) {
   const double tau = static_cast<double>(m) * tau0_s;

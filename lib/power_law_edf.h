@@ -1,6 +1,6 @@
 // Equivalent degrees of freedom of the overlapping Allan variance for the
 // power-law noises, the simple closed forms of NIST SP 1065 (2008) section 5.3
-// table (Howe, Allan & Barnes 1981), noise-models.md section 4. N = n + 1 phase
+// table (Howe, Allan & Barnes 1981), docs/theory.md, EDF and confidence intervals. N = n + 1 phase
 // points for n rate samples, averaging factor m. One definition, shared by the
 // analysers, the fitters' weights and the Kalman verdict.
 #pragma once

@@ -1,4 +1,4 @@
-// What a recording holds (contract.md section 1), as found by the reader, and
+// What a recording holds (docs/formats.md, Recordings), as found by the reader, and
 // how to read one channel of it.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Reading recordings (contract.md section 1) with the HDF5 C API.
+// Reading recordings (docs/formats.md, Recordings) with the HDF5 C API.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -22,7 +22,7 @@ namespace {
 
 using hdf5::Handle;
 
-constexpr std::size_t kMaxAxes = 16;            // contract.md section 1
+constexpr std::size_t kMaxAxes = 16;            // docs/formats.md, Recordings
 constexpr hsize_t kBlockElements = 1u << 20;    // read block: 8 MiB of float64
 
 std::string Fmt(double v) {
@@ -288,7 +288,7 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   }
   if (info.samples == 0 || k == 0) return InputError(where + ": dataset has zero samples");
 
-  // Integer counts need their scale (contract.md section 1).
+  // Integer counts need their scale (docs/formats.md, Recordings).
   if (info.is_integer) {
     const auto scale = ReadNumericAttribute(ds.get(), "scale_factor");
     if (!scale) return InputError(where + ": integer dataset without a scale_factor attribute");

@@ -1,4 +1,4 @@
-// Writing recordings in the contract's layout (contract.md section 1), for
+// Writing recordings in the contract's layout (docs/formats.md, Recordings), for
 // `simulate` and `import`. The file is written under a temporary name in the
 // target folder and renamed into place by Commit(): an interrupted or failed
 // write never leaves a half-written file where a good one was.

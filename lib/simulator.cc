@@ -15,7 +15,7 @@ namespace {
 constexpr std::uint64_t kTermStreams = 64;  // stream id = channel * 64 + term slot
 
 // A first-order Gauss-Markov (AR(1)) state with the exact discretisation of seed
-// eq. (1) / noise-models.md section 1: x' = phi x + sqrt(sigma^2 (1 - phi^2)) w.
+// eq. (1) / docs/theory.md, Conventions: x' = phi x + sqrt(sigma^2 (1 - phi^2)) w.
 struct Ar1 {
   double phi = 0.0;
   double drive = 0.0;  // sqrt(Qd)
@@ -71,7 +71,7 @@ struct ChannelSimulator::State {
   // (Keshner, "1/f noise", Proc. IEEE 70(3), 1982), two per decade from one
   // sample period to SimulatorOptions::flicker_max_time_s, each of variance
   // c = B^2 ln(10) / (2 pi): the one-sided PSD is then B^2/(pi f)
-  // (noise-models.md section 2) between about 1/(2 pi T_max) and fs/(2 pi), and
+  // (docs/theory.md, Conventions) between about 1/(2 pi T_max) and fs/(2 pi), and
   // flat below 1/(2 pi T_max), the low-frequency limit. In the Allan domain the
   // floor (2 ln2/pi) B^2 holds within 2 % from tau = 30 tau0 to T_max/10 (the
   // sampled-AR(1) AV sum gives 0.982 at m = 30, 0.9995 at 1000, 0.9975 at
@@ -182,7 +182,7 @@ void ChannelSimulator::Generate(std::span<double> out, std::span<double> bias_va
   }
   if (s.quantization) {
     // Rate error of a white angle error e: (e_{k+1} - e_k)/dt, so AV = 3 Q^2/tau^2
-    // (white PM, noise-models.md section 2).
+    // (white PM, docs/theory.md, Conventions).
     double previous = s.previous_angle_error;
     for (std::size_t i = 0; i < n; ++i) {
       const double e = (2.0 * s.quantization->Uniform() - 1.0) * s.quantization_half_step;

@@ -1,6 +1,6 @@
 // Seeded, chunked simulation of one channel of a composite noise model.
 //
-// Terms (noise-models.md section 2): white, quantization (white angle error,
+// Terms (docs/theory.md, Conventions): white, quantization (white angle error,
 // differenced), any number of first-order Gauss-Markov terms with the exact
 // discretisation of seed eq. (1), rate random walk, bias instability as a 1/f
 // process, constant bias and a deterministic rate ramp. The stream is

@@ -5,7 +5,7 @@
 // from lib/units.h only.
 //
 // Convention stated in every report: the white-noise coefficient N is the sqrt
-// of the TWO-sided PSD (AV = N^2 / tau, noise-models.md section 2); the
+// of the TWO-sided PSD (AV = N^2 / tau, docs/theory.md, Conventions); the
 // one-sided PSD level is 2 N^2.
 #pragma once
 

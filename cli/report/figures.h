@@ -48,7 +48,7 @@ struct SignalFigures {
 
 /// Draws every figure of `data` into `outdir`/figures/ (created if needed),
 /// using a private temporary directory inside `outdir` that is removed again.
-/// The model curves are the closed forms of lib/noise_theory.h (noise-models.md
+/// The model curves are the closed forms of lib/noise_theory.h (docs/theory.md
 /// sections 2 and 2.1: sampled GM and random-walk forms, the bias-instability
 /// floor) evaluated at tau = m / sample_rate_hz.
 /// Fails with an input error when gnuplot is missing or fails, or a file cannot

@@ -1,6 +1,6 @@
 // `sensornoise report OUTDIR` and the last stage of `sensornoise run`: rebuilds
 // OUTDIR/report.html, OUTDIR/report.md and OUTDIR/figures/ (SVG + PNG) from
-// OUTDIR/results.json alone (issue 6 section 2; contract.md sections 2 and 4).
+// OUTDIR/results.json alone (issue 6 section 2; docs/formats.md, Model spec and docs/results.md).
 #pragma once
 
 #include <filesystem>

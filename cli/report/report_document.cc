@@ -338,7 +338,7 @@ void ConventionsSection(Document& doc) {
       "Bias instability B: the flat AV floor (2 ln2/π)B², i.e. ADEV floor 0.664 B. Random walk K: AV = K²τ/3. "
       "Rate ramp R: AV = R²τ²/2. Quantization Q: AV = 3Q²/τ².",
       "Gauss-Markov: σ is the stationary standard deviation and T the correlation time (db/dt = −b/T + √(2σ²/T) w); "
-      "its AV is the exact sampled form (noise-models.md §2.1). For τ ≪ T it looks like a random walk with "
+      "its AV is the exact sampled form (docs/theory.md, Conventions). For τ ≪ T it looks like a random walk with "
       "K_eq = σ√(2/T); a term is flagged not identifiable when the record cannot separate σ from T.",
       "IEEE-952 read-off points (figures: open symbols; tables: 'read-off'): N on the −1/2 line at τ = 1 s, "
       "B = ADEV minimum / 0.664, K on the +1/2 line at τ = 3 s.",

@@ -1,4 +1,4 @@
-// The report's input: a plain value read from OUTDIR/results.json (contract.md
+// The report's input: a plain value read from OUTDIR/results.json (docs/formats.md
 // section 4, with the extensions of issue 6: PSD, FFT lines, the fitted noise
 // model, the IEEE-952 read-off values, the validation and the provenance).
 //
@@ -86,7 +86,7 @@ struct ValidationResult {
   std::optional<double> nis_accept_high;
   std::vector<std::string> notes;    ///< remarks that are not reasons for the verdict
   DeviationCurve allan_after;        ///< ADEV of the Kalman-corrected signal
-  DeviationCurve predicted_white;    ///< N sqrt(1-K)/sqrt(tau) (noise-models.md section 5)
+  DeviationCurve predicted_white;    ///< N sqrt(1-K)/sqrt(tau) (docs/theory.md, The Kalman bias estimator)
   /// The verdict's acceptance band for allan_after ("corrected_band": tau_s,
   /// accept_low, accept_high [units]); deviation empty. Empty when absent.
   DeviationCurve corrected_band;

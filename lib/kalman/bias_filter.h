@@ -1,4 +1,4 @@
-// The per-axis Kalman bias estimator (seed eqs. 3-4; noise-models.md section 5)
+// The per-axis Kalman bias estimator (seed eqs. 3-4; docs/theory.md, The Kalman bias estimator)
 // and its optional Rauch-Tung-Striebel smoother.
 //
 //   predict:  x- = Phi x+,           P- = Phi P+ Phi^T + Qd
@@ -19,7 +19,7 @@
 // of the bias states, so corrected = y - b_hat is the bias-free signal.
 //
 // References
-//  [1] seed paper eqs. (3)-(4); noise-models.md section 5.
+//  [1] seed paper eqs. (3)-(4); docs/theory.md, The Kalman bias estimator.
 //  [2] H. E. Rauch, F. Tung, C. T. Striebel, "Maximum likelihood estimates of
 //      linear dynamic systems", AIAA J. 3(8), 1965, 1445-1450 (smoother).
 //  [3] Bar-Shalom, Li, Kirubarajan (2001), section 8.6 (fixed-interval smoother).

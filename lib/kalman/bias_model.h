@@ -1,7 +1,7 @@
 // The state-space model of a channel's slowly varying bias, built from a
 // NoiseModel alone (it never sees the fitters), in continuous time and in its
 // exact discretisation at the recording's sample period. This is the `kalman`
-// block of params.yaml (contract.md section 3).
+// block of params.yaml (docs/formats.md, params.yaml).
 //
 // States (each a component of the bias; the measurement is their sum plus R):
 //   Gauss-Markov term i  db/dt = -b/T + sqrt(2 sigma^2/T) w    Phi = e^{-dt/T},
@@ -32,7 +32,7 @@
 //  [2] R. G. Brown, P. Y. C. Hwang, Introduction to Random Signals and Applied
 //      Kalman Filtering, 3rd ed. (1997), section 5.3 (discretisation, Van Loan).
 //  [3] IEEE Std 952-1997, Annex C.
-//  [4] noise-models.md sections 1, 2 and 5.
+//  [4] docs/theory.md, Conventions / The Kalman bias estimator.
 #pragma once
 
 #include <optional>
@@ -70,7 +70,7 @@ struct BiasStateInfo {
 struct KalmanModelOptions {
   double sample_rate_hz = 0.0;  ///< fs [Hz]; dt = 1/fs
   /// Carry the constant (turn-on) bias as a state with a diffuse prior
-  /// (contract.md section 3). Off reproduces the seed paper's filter. A model
+  /// (docs/formats.md, params.yaml). Off reproduces the seed paper's filter. A model
   /// with a random walk needs no extra state: the walk's diffuse start is the
   /// constant bias.
   bool constant_bias_state = true;
@@ -149,7 +149,7 @@ struct SteadyState {
 
 /// Solves the discrete algebraic Riccati equation
 ///   P = Phi P Phi^T + Qd - Phi P H^T (H P H^T + R)^{-1} H P Phi^T
-/// for the driven states. One state: the closed form of noise-models.md
+/// for the driven states. One state: the closed form of docs/theory.md
 /// section 5, P- = (beta + sqrt(beta^2 + 4 Qd R))/2, beta = Qd - (1 - phi^2) R,
 /// with 1 - phi^2 = -expm1(-2 dt/T). Several: the structured doubling
 /// algorithm (E. K.-W. Chu, H.-Y. Fan, W.-W. Lin, Linear Algebra Appl. 396,

@@ -183,7 +183,7 @@ Expected<TruthComparison> TruthAccumulator::Finish(double tau0_s, double tau_f_s
   out.bias_rmse = std::sqrt(sum_squared_error / n);
   out.predicted_rms = std::sqrt(sum_variance / n);
   out.nees_mean = sum_nees / n;
-  // noise-models.md section 6; never more than n, never fewer than 1.
+  // docs/theory.md, The verdict; never more than n, never fewer than 1.
   out.effective_samples = std::clamp(n * tau0_s / (2.0 * tau_f_s), 1.0, n);
   out.interval = MeanChiSquareInterval(out.effective_samples, confidence);
   return out;

@@ -1,4 +1,4 @@
-// Consistency statistics of a Kalman bias-filter run (noise-models.md section 6;
+// Consistency statistics of a Kalman bias-filter run (docs/theory.md, The verdict;
 // Bar-Shalom, Li, Kirubarajan 2001, sections 5.4 and 11.2): the normalised
 // innovation squared (NIS), innovation whiteness (autocorrelation and the
 // Ljung-Box portmanteau), and with simulated truth the bias RMSE and the
@@ -14,7 +14,7 @@
 //      and Navigation (2001), section 5.4.2 (NIS, NEES and their chi-square bounds).
 //  [2] G. M. Ljung, G. E. P. Box, "On a measure of lack of fit in time series
 //      models", Biometrika 65(2), 1978, 297-303, eq. (2.2).
-//  [3] noise-models.md section 6 (lags, bounds, n_eff of the NEES).
+//  [3] docs/theory.md, The verdict (lags, bounds, n_eff of the NEES).
 #pragma once
 
 #include <span>

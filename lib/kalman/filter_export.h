@@ -8,7 +8,7 @@
 //             (quantization folded into the white density with the same
 //              per-sample variance 2 Q^2/dt^2, bias_model.h; a GM much shorter
 //              than the filter's horizon is white-like, AV -> 2 sigma^2 T/tau,
-//              noise-models.md section 2.1)
+//              docs/theory.md, Conventions)
 //   K_eff^2 = K^2 + sum_{GM: T >= that} 2 sigma^2 / T + 3 (2 ln2/pi) B^2 / tau_B
 //             (a GM with T >> 1/fs is a random walk of K = sigma sqrt(2/T) for
 //              tau << T, section 2.1; bias instability B, which no consumer can

@@ -9,7 +9,7 @@
 // T_1 < ... < T_n (log-spaced between T_lo and T_hi) the variances follow from
 // a non-negative linear least-squares problem in the relative error
 //   min_s sum_j (sum_i s_i A_i(tau_j) / A_B - 1)^2,  s_i = sigma_i^2 >= 0,
-// with A_i the sampled GM AV (noise-models.md section 2.1, lib/noise_theory.h)
+// with A_i the sampled GM AV (docs/theory.md, Conventions, lib/noise_theory.h)
 // on 8 taus per decade. T_lo and T_hi are chosen by a grid search minimising
 // the worst relative error; the smallest n in [min_terms, max_terms] whose
 // worst error is below target_relative_error wins (else max_terms).

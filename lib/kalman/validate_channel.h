@@ -41,7 +41,7 @@ struct ChannelValidationOptions {
   bool keep_smoothed_bias = false;   ///< return the smoothed bias series (n doubles)
   bool keep_corrected = false;       ///< return y - b_hat (n doubles), e.g. for plots
   /// Added to `truth` before comparing: the simulation's constant bias (the
-  /// /truth dataset holds only the bias VARIATION, contract.md section 1).
+  /// /truth dataset holds only the bias VARIATION, docs/formats.md, Recordings).
   double truth_constant_bias = 0.0;
   std::size_t chunk_samples = std::size_t{1} << 20;  ///< filter chunk (bounds the scratch memory)
 };

@@ -1,5 +1,5 @@
-// The verdict of `sensornoise validate` (contract.md section 4 "The verdict";
-// noise-models.md sections 5-6): does the noise model explain the recording?
+// The verdict of `sensornoise validate` (docs/results.md "The verdict";
+// docs/theory.md, The Kalman bias estimator / The verdict): does the noise model explain the recording?
 //
 // A filter built from the right model has normalised innovations that are
 // white N(0, 1), so (i) their overlapping Allan deviation follows
@@ -7,7 +7,7 @@
 // is 1 within chi-square bounds, (iii) their autocorrelation is 0 within
 // +/- z/sqrt(n) and the Ljung-Box statistic is chi-square(L); and the
 // corrected signal y - b_hat has the ADEV N sqrt(1-K)/sqrt(tau)
-// (noise-models.md section 5; generalised below for quantization). With
+// (docs/theory.md, The Kalman bias estimator; generalised below for quantization). With
 // simulated truth, (iv) the NEES mean is 1 within bounds at n_eff.
 //
 // Levels. One record tests ~2x(number of taus) ADEV points, 1 NIS, |lags|
@@ -83,7 +83,7 @@ struct AdevBandPoint {
   double observed = 0.0;   ///< ADEV of the curve [units of the curve]
   double expected = 0.0;   ///< the model's line at this tau
   double ratio = 0.0;      ///< observed / expected
-  double edf = 0.0;        ///< white-FM EDF (noise-models.md section 4) at (n, m)
+  double edf = 0.0;        ///< white-FM EDF (docs/theory.md, EDF and confidence intervals) at (n, m)
   double low = 0.0;        ///< accepted ratio range: statistical band at the test level,
   double high = 0.0;       ///< widened to at least 1 -/+ adev_floor
   bool tested = false;     ///< edf >= 2 and not apart (else the point is shown but not judged)

@@ -101,7 +101,7 @@ TEST(RegularizedGamma, MatchesSpecialCases) {
 }
 
 TEST(ChiSquareDeviationInterval, ReproducesTheNoiseModelsExample) {
-  // noise-models.md section 4: nu = 10, 95 %: ADEV in [0.699, 1.755] x ADEV_hat (3 digits).
+  // docs/theory.md, EDF and confidence intervals: nu = 10, 95 %: ADEV in [0.699, 1.755] x ADEV_hat (3 digits).
   auto ci = ChiSquareDeviationInterval(1.0, 10.0, 0.95);
   ASSERT_TRUE(ci.has_value());
   EXPECT_NEAR(ci->low, 0.699, 5e-4);

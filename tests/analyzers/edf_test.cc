@@ -1,5 +1,5 @@
 // EDF of the Allan-family estimators: the simple table and the exact Gaussian
-// EDF against noise-models.md section 4 (independently computed there), and
+// EDF against docs/theory.md, EDF and confidence intervals (independently computed there), and
 // Greenhall's algorithm against the exact Gaussian EDF where both are exact.
 // (Greenhall's EDF against Stable32 is in allan_stable32_test.cc.)
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 namespace sn {
 namespace {
 
-constexpr long long kN = 20000;  // rate samples of the noise-models.md table
+constexpr long long kN = 20000;  // rate samples of the docs/theory.md table
 
 // The table prints 2-5 significant digits (rounded or truncated): one unit of the last digit.
 void ExpectRounded(double value, double printed, double last_digit) {
@@ -53,7 +53,7 @@ TEST(ExactOverlappingAllanEdf, MatchesTheNoiseModelsTableForWhiteFm) {
 }
 
 TEST(ExactOverlappingAllanEdf, MatchesTheNoiseModelsTableForGaussMarkovPlusWhite) {
-  // noise-models.md section 4, row "GM(T=200)+white", exact column 13506 / 1464 /
+  // docs/theory.md, EDF and confidence intervals, row "GM(T=200)+white", exact column 13506 / 1464 /
   // 77 / 10.2. The table does not print the mixture; GM variance = 4 x the white
   // per-sample variance, T = 200 samples, reproduces all four printed values
   // (the m = 1 value fixes the ratio; m = 16, 256, 2048 then follow).

@@ -1,7 +1,7 @@
 // Seeded test signals for the spectral tests (independent of the project's
 // simulator, so a simulator bug cannot hide a PSD bug and vice versa):
 // white, first-order Gauss-Markov (exact AR(1) discretisation,
-// noise-models.md section 1) and random walk, from std::mt19937_64 and
+// docs/theory.md, Conventions) and random walk, from std::mt19937_64 and
 // std::normal_distribution (deterministic with libstdc++).
 #pragma once
 

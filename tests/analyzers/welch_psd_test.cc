@@ -31,7 +31,7 @@ double SampleVariance(const std::vector<double>& x) {
 }
 
 TEST(WelchPsd, WhiteNoiseHasOneSidedLevelTwoNSquared) {
-  // noise-models.md section 2: white coefficient N -> one-sided G = 2 N^2.
+  // docs/theory.md, Conventions: white coefficient N -> one-sided G = 2 N^2.
   const double fs = 100.0;
   const double density = 0.01;
   const auto x = testing::WhiteNoise(1 << 20, density, fs, /*seed=*/11);
@@ -154,7 +154,7 @@ TEST(WelchPsd, GaussMarkovMatchesSampledAr1Spectrum) {
 
 TEST(WelchPsd, RandomWalkMatchesClosedFormAwayFromDc) {
   // Sampled random walk, steps K sqrt(tau0): G(f) = K^2 tau0^2 / (2 sin^2(pi f tau0)),
-  // -> K^2 / (2 pi^2 f^2) for f << fs (noise-models.md section 2). Mean of 8
+  // -> K^2 / (2 pi^2 f^2) for f << fs (docs/theory.md, Conventions). Mean of 8
   // records (edf 8x a bin's), linear detrend per segment. Leakage: the Hann
   // power kernel has second moment 1/3 bin^2, so the curvature of an f^-2
   // spectrum (G''/G = 6/k^2) biases ordinate k by about +1/k^2; allowed for.
@@ -195,14 +195,14 @@ TEST(WelchPsd, RandomWalkMatchesClosedFormAwayFromDc) {
     ++tested;
   }
   EXPECT_GT(tested, 30);
-  // Closed form of noise-models.md at 0.5 Hz: within 0.1 % of the sampled form.
+  // Closed form of docs/theory.md at 0.5 Hz: within 0.1 % of the sampled form.
   EXPECT_NEAR(sampled(0.5) / (k_rw * k_rw / (2 * pi * pi * 0.25)), 1.0, 1e-3);
 }
 
 TEST(WelchPsd, MatchesClosedFormOnTheProjectSimulator) {
   // Cross-check with the foundation simulator (lib/simulator.h): white N = 0.01
   // plus GM sigma = 0.1, T = 2 s at 100 Hz. Expected one-sided density: 2 N^2
-  // plus the sampled AR(1) form (noise-models.md sections 1-2). Bins from the
+  // plus the sampled AR(1) form (docs/theory.md, Conventions-2). Bins from the
   // 3rd ordinate on. Leakage: the Hann power kernel has second moment 1/3
   // bin^2, so curvature biases an ordinate by about G''/(6 G) (G'' per bin^2);
   // allowed for at the bin's worst ordinate.

@@ -1,6 +1,6 @@
 // The pipeline through the command line as a user runs it: simulate ->
 // analyze -> fit -> validate -> export, and run -> report, with checks against
-// the simulated truth (tolerances from noise-models.md section 8.1).
+// the simulated truth (tolerances from docs/theory.md, Likelihood refinement).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,7 +65,7 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
     ASSERT_TRUE(m.contains("white")) << c["name"];
     ASSERT_TRUE(m.contains("gauss_markov")) << "auto selection must find the GM: " << c["fit"]["selection_reason"];
     ASSERT_EQ(m["gauss_markov"].size(), 1u) << c["fit"]["selection_reason"];
-    // Tolerances of noise-models.md 8.1: N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L) for L >= 100 T.
+    // Tolerances of docs/theory.md, Likelihood refinement: N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L) for L >= 100 T.
     const double rel = std::sqrt(kT / kL);
     EXPECT_NEAR(m["white"]["density"].get<double>() / kN, 1.0, 0.01) << c["name"];
     EXPECT_NEAR(m["gauss_markov"][0]["sigma"].get<double>() / kSigma, 1.0, 2 * rel) << c["name"];
@@ -109,7 +109,7 @@ TEST_F(Pipeline, FitRefinesAShortRecordByTheLikelihoodUnlessToldNot) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(Slurp(Path("from_json.yaml")).find("not refined by the likelihood"), std::string::npos);
   // The refined values through run (same FitChannel), against the truth with
-  // noise-models.md 8.1 tolerances below 100 T: sigma 2 sqrt(T/L), T 5 sqrt(T/L).
+  // docs/theory.md, Likelihood refinement tolerances below 100 T: sigma 2 sqrt(T/L), T 5 sqrt(T/L).
   r = RunSensornoise("run " + Path("short.h5") + " --model white+gm -o " + Path("short_run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = nlohmann::json::parse(Slurp(Path("short_run/results.json")));
@@ -196,11 +196,11 @@ TEST(SeedPaper, Table1ThroughTheCommandLine) {
   const auto r = RunSensornoise("validate " + rec + " --params " + (dir / "true.yaml").string() + " -o " + v);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(Slurp(v));
-  const double gains[] = {1.4122e-3, 1.7296e-3, 1.9970e-3};  // noise-models.md section 5, Table 1
+  const double gains[] = {1.4122e-3, 1.7296e-3, 1.9970e-3};  // docs/theory.md, The Kalman bias estimator, Table 1
   const auto a = RunSensornoise("analyze " + rec + " --no-lines -o " + (dir / "a.json").string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const auto before = nlohmann::json::parse(Slurp(dir / "a.json"));
-  const double minimum_tau[] = {12.3, 9.2, 9.2};  // noise-models.md section 7, simulation
+  const double minimum_tau[] = {12.3, 9.2, 9.2};  // docs/theory.md, The seed paper's sensor, simulation
   for (int axis = 0; axis < 3; ++axis) {
     const auto& val = j["channels"][axis]["validation"];
     // The gains are given to 5 digits: 1e-4 relative is their rounding.

@@ -2,7 +2,7 @@
 // OUTDIR` rebuilds report.html, report.md and figures/ from results.json alone.
 //
 // Input: tests/cli/data/table1_results.json, a results.json of the seed
-// paper's Table 1 sensor computed from the closed forms of noise-models.md by
+// paper's Table 1 sensor computed from the closed forms of docs/theory.md by
 // tests/cli/data/make_table1_results.py (no pipeline needed).
 #include <cctype>
 #include <cmath>
@@ -379,7 +379,7 @@ TEST(ReportModel, ReadsTheExampleWithItsOptionalParts) {
 }
 
 TEST(ConventionalUnits, GyroFiguresOfTable1) {
-  // noise-models.md section 1: N = 0.01 rad/s/sqrt(Hz) "= 34 deg/sqrt(h)":
+  // docs/theory.md, Conventions: N = 0.01 rad/s/sqrt(Hz) "= 34 deg/sqrt(h)":
   // 0.01 * (180/pi) * 60 = 34.3775 deg/sqrt(h) (exact arithmetic, 1e-12 relative).
   const UnitFamily gyro = ClassifyUnits("rad/s");
   ASSERT_EQ(gyro.quantity, SensorKind::kAngularRate);

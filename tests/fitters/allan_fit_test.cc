@@ -40,7 +40,7 @@ AllanFitData OctaveData(std::span<const double> y, double rate_hz) {
   return *data;
 }
 
-// noise-models.md 8.1 model: N = 8.727e-5 rad/s/sqrt(Hz), sigma = 8.727e-5 rad/s, fs = 100 Hz.
+// docs/theory.md, Likelihood refinement model: N = 8.727e-5 rad/s/sqrt(Hz), sigma = 8.727e-5 rad/s, fs = 100 Hz.
 constexpr double kN = 8.727e-5, kSigma = 8.727e-5, kRate = 100.0;
 
 NoiseModel GmWhite(double t_c) {
@@ -103,11 +103,11 @@ TEST(AllanCostFunctor, MatchesNumericDifferentiationForEveryTerm) {
 }
 
 TEST(ModelEdf, FollowsTheExactGaussianEdfOfGaussMarkovPlusWhite) {
-  // The exact Gaussian EDF (noise-models.md section 4, analyzers/edf.h) of GM(T = 200 samples) + white,
+  // The exact Gaussian EDF (docs/theory.md, EDF and confidence intervals, analyzers/edf.h) of GM(T = 200 samples) + white,
   // n = 20000: the local-power-law approximation must be good enough for weights.
   const long long n = 20000;
   const double tau0 = 1.0, t_c = 200.0;
-  for (double snr : {0.1, 1.0, 10.0}) {  // sigma^2 T / N^2 in samples, as noise-models.md's SNR
+  for (double snr : {0.1, 1.0, 10.0}) {  // sigma^2 T / N^2 in samples, as docs/theory.md's SNR
     NoiseModel model;
     model.white = Parameter{1.0};
     model.gauss_markov.push_back({Parameter{std::sqrt(snr / t_c)}, Parameter{t_c}, true});
@@ -119,7 +119,7 @@ TEST(ModelEdf, FollowsTheExactGaussianEdfOfGaussMarkovPlusWhite) {
       ASSERT_TRUE(exact.has_value()) << exact.error().message;
       const double approx = ModelAllanEdf(model, m, tau0, n);
       // 35 %: the EDF only sets weights; a 35 % weight error costs under 5 % efficiency,
-      // and noise-models.md's own Monte-Carlo EDFs scatter by +/-15 %.
+      // and docs/theory.md's own Monte-Carlo EDFs scatter by +/-15 %.
       EXPECT_NEAR(approx / *exact, 1.0, 0.35) << "snr " << snr << " m " << m << " exact " << *exact;
     }
   }
@@ -137,7 +137,7 @@ TEST(ModelEdf, IsExactForPurePowerLaws) {
 }
 
 // Accuracy on simulated GM + white records (issue 4 section 7): per seed, the
-// noise-models.md 8.1 recommended tolerances (~1.3 x the Monte-Carlo q95 of a
+// docs/theory.md, Likelihood refinement recommended tolerances (~1.3 x the Monte-Carlo q95 of a
 // weighted Allan fit): N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L). The many-seed
 // q95 study is bench/fit_bench.cc. T = 100 s gives the note's SNR sigma^2 T / N^2 = 100.
 void ExpectGmWhiteRecovered(double t_c, double ratio, std::uint64_t first_seed, int seeds) {

@@ -115,7 +115,7 @@ TEST(ModelSelection, TrueParametersFallInsideTheBootstrapIntervals) {
 }
 
 TEST(Identifiability, FlagsAGaussMarkovLongerThanAThirdOfTheRecord) {
-  // noise-models.md 8.1: at L = 4T sigma and T are not separable, K_eq = sigma sqrt(2/T)
+  // docs/theory.md, Likelihood refinement: at L = 4T sigma and T are not separable, K_eq = sigma sqrt(2/T)
   // is (AV-WLS q95 3.8 %; 10 % here for one seed and a shorter record).
   NoiseModel model;
   model.white = Parameter{1e-2};
@@ -150,7 +150,7 @@ TEST(Identifiability, FlagsAGaussMarkovOfAFewSamplesAsWhiteLike) {
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
   EXPECT_TRUE(fit->gauss_markov[0].white_like);
   EXPECT_FALSE(fit->model.gauss_markov[0].identifiable);
-  // White equivalent N_eq^2 = 2 sigma^2 T (noise-models.md 2.1) plus the white term: the total
+  // White equivalent N_eq^2 = 2 sigma^2 T (docs/theory.md 2.1) plus the white term: the total
   // white level N^2 + N_eq^2 is what the curve determines.
   const double total = std::hypot(fit->model.white->value, fit->gauss_markov[0].white_equivalent.value);
   EXPECT_NEAR(total / std::hypot(1e-3, 2e-2 * std::sqrt(0.06)), 1.0, 0.03);
@@ -182,7 +182,7 @@ TEST(ClassicalFigures, ReadTheIeeeLinesOffATheoreticalCurve) {
   EXPECT_LT(*f.bias_instability / 1e-4, 1.25);
   EXPECT_GT(f.bias_instability_tau_s, 230.0);
   EXPECT_LT(f.bias_instability_tau_s, 13000.0);
-  // Conventional units: ARW [deg/sqrt(h)] = 60 x N [deg/sqrt(s)] (noise-models.md section 2).
+  // Conventional units: ARW [deg/sqrt(h)] = 60 x N [deg/sqrt(s)] (docs/theory.md, Conventions).
   const auto conv = ToConventionalUnits(f.white_density, f.bias_instability, f.random_walk, SensorKind::kGyro);
   ASSERT_EQ(conv.size(), 3u);
   EXPECT_EQ(conv[0].unit, "deg/sqrt(h)");

@@ -16,7 +16,7 @@ using testing::Simulate;
 using testing::WhiteGm;
 
 // Textbook Kalman filter with dense Eigen matrices, the reference for the
-// fast paths (noise-models.md section 5 equations, no shortcuts).
+// fast paths (docs/theory.md, The Kalman bias estimator equations, no shortcuts).
 struct Reference {
   std::vector<double> bias, var, nu;
   std::vector<Eigen::VectorXd> x_plus;

@@ -16,7 +16,7 @@ namespace {
 
 using testing::WhiteGm;
 
-// Table 1 of the seed paper (contract.md --preset table1): T = 1e4 s, GM
+// Table 1 of the seed paper (docs/formats.md --preset table1): T = 1e4 s, GM
 // variances 0.01 / 0.015 / 0.02 (rad/s)^2, white variance 0.01 (rad/s)^2 per
 // 100 Hz sample, i.e. N = 0.1 * sqrt(0.01) = 0.01 rad/s/sqrt(Hz).
 NoiseModel Table1Axis(double gm_variance) { return WhiteGm(0.01, std::sqrt(gm_variance), 1.0e4); }
@@ -93,7 +93,7 @@ TEST(KalmanBiasModel, RefusesModelsWithoutMeasurementNoise) {
   EXPECT_EQ(BuildKalmanBiasModel(WhiteGm(0.01, 0.1, 10.0), o).error().code, ErrorCode::kUsage);
 }
 
-// Issue 5 section 3 / noise-models.md section 5: the seed paper's steady-state
+// Issue 5 section 3 / docs/theory.md, The Kalman bias estimator: the seed paper's steady-state
 // gains for Table 1. Tolerance 1e-4 relative (the issue's); the published
 // values have 5 significant digits, so their own rounding is <= 3.5e-5.
 TEST(SteadyState, ReproducesSeedPaperGainsForTable1) {

@@ -28,7 +28,7 @@ std::string Reasons(const ValidationResult& r) {
 // Issue 5 section 3 at library level, x axis of Table 1 over the paper's
 // 2e5 s at 100 Hz: the filter's steady-state gain, the verdict, and the
 // corrected ADEV at tau = 1000 s on the white line N sqrt(1-K)/sqrt(tau) =
-// 3.160e-4 rad/s (noise-models.md section 7). Tolerance: the 99.9 % chi-square
+// 3.160e-4 rad/s (docs/theory.md, The seed paper's sensor). Tolerance: the 99.9 % chi-square
 // band of the white-FM EDF at m = 1e5, n = 2e7 (EDF ~ 298: about +/-20 %);
 // the issue's 3.1e-4..3.4e-4 is narrower than one record's sampling spread
 // (the design note's own x-axis run gave 3.097e-4).

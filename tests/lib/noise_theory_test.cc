@@ -44,7 +44,7 @@ double Integrate(const std::function<double(double)>& f, double lo, double hi, d
   return total;
 }
 
-// AV = 2 int_0^inf G(f) sin^4(pi f tau)/(pi f tau)^2 df (noise-models.md section 2),
+// AV = 2 int_0^inf G(f) sin^4(pi f tau)/(pi f tau)^2 df (docs/theory.md, Conventions),
 // integrated to f = 4000/tau; the tail beyond is added with the mean sin^4 = 3/8,
 // which is exact to O(G'/G) for the smooth G used here.
 double ContinuousAllanIntegral(const std::function<double(double)>& g, double tau, double lo_scale,
@@ -77,7 +77,7 @@ double SampledAllanIntegral(const std::function<double(double)>& g, long long m,
   return Integrate(integrand, 1e-300, 0.5 / tau0, lo_scale, 0.25 / (md * tau0));
 }
 
-// Quadrature + tail error is far below this; 1e-6 is the accuracy noise-models.md
+// Quadrature + tail error is far below this; 1e-6 is the accuracy docs/theory.md
 // quotes for its own PSD-integral check of the GM form.
 constexpr double kQuadratureTolerance = 2e-6;
 
@@ -140,7 +140,7 @@ TEST(NoiseTheory, SampledFormsMatchTheDiscretePsdIntegral) {
 }
 
 TEST(NoiseTheory, SampledGaussMarkovHasTheDiscreteToContinuousRatio) {
-  // noise-models.md 2.1: ratio 1 + 1/(2 m^2) for T >> tau (1.5 at m = 1, 1.005 at m = 10).
+  // docs/theory.md 2.1: ratio 1 + 1/(2 m^2) for T >> tau (1.5 at m = 1, 1.005 at m = 10).
   const double tau0 = 0.01, sigma = 0.1, t_c = 1e4;  // phi = 1 - 1e-6 (Table 1)
   for (long long m : {1LL, 10LL, 100LL}) {
     const double ratio = GaussMarkovAllanVariance(sigma, t_c, m, tau0) /
@@ -176,7 +176,7 @@ TEST(NoiseTheory, SampledGaussMarkovSeriesAndExpm1BranchesAgree) {
 }
 
 TEST(NoiseTheory, GaussMarkovPeakIsAtTheQuotedTau) {
-  // noise-models.md 2.1: ADEV peak 0.6174 sigma at tau = 1.8926 T (continuous form).
+  // docs/theory.md 2.1: ADEV peak 0.6174 sigma at tau = 1.8926 T (continuous form).
   double best = 0.0, best_tau = 0.0;
   for (double u = 1.5; u < 2.3; u += 1e-4) {
     const double adev = std::sqrt(GaussMarkovContinuousAllanVariance(1.0, 1.0, u));
@@ -213,7 +213,7 @@ std::vector<double> Simulate(const NoiseModel& model, long long n, double rate_h
   return y;
 }
 
-// Relative sd of an AV estimate is sqrt(2/edf) (noise-models.md section 4); 4 sd
+// Relative sd of an AV estimate is sqrt(2/edf) (docs/theory.md, EDF and confidence intervals); 4 sd
 // keeps the chance of a false failure over all points of this file below 1e-3.
 // `edf` is the smallest power-law EDF the term can have at m (conservative).
 void ExpectWithinChiSquareBand(double estimate, double theory, double edf, double systematic = 0.0) {
@@ -270,7 +270,7 @@ TEST(NoiseTheorySimulated, SampledGaussMarkovAndRandomWalkMatchAndContinuousForm
     ExpectWithinChiSquareBand(sn::testing::OverlappingAllanVariance(yk, m, ck), RandomWalkAllanVariance(1e-3, m, kTau0),
                               edf);
   }
-  // At m = 1 the continuous forms are 1/1.5 of the truth (noise-models.md 2.1); the record resolves that.
+  // At m = 1 the continuous forms are 1/1.5 of the truth (docs/theory.md 2.1); the record resolves that.
   const double av1 = sn::testing::OverlappingAllanVariance(yg, 1, cg);
   EXPECT_GT(std::abs(av1 / GaussMarkovContinuousAllanVariance(0.05, 0.5, kTau0) - 1.0),
             4.0 * std::sqrt(2.0 / RandomWalkEdf(kSimSamples, 1)));
@@ -286,7 +286,7 @@ TEST(NoiseTheorySimulated, FlickerReachesThePlateau) {
   const auto c = sn::testing::CumulativeSum(y);
   for (long long m : {64LL, 256LL, 1024LL}) {
     SCOPED_TRACE(m);
-    // The simulator's 1/f synthesis has +/-1 % PSD ripple and noise-models.md
+    // The simulator's 1/f synthesis has +/-1 % PSD ripple and docs/theory.md
     // quotes AV/plateau = 0.97-1.005 for synthesised 1/f noise: 3 % systematic.
     ExpectWithinChiSquareBand(sn::testing::OverlappingAllanVariance(y, m, c), BiasInstabilityPlateauAllanVariance(1e-3),
                               RandomWalkEdf(kSimSamples, m), 0.03);

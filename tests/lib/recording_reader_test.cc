@@ -1,5 +1,5 @@
 // The reader against hand-made files of every layout and failure in
-// contract.md section 1 (written with the raw HDF5 API, not our writer).
+// docs/formats.md, Recordings (written with the raw HDF5 API, not our writer).
 #include "lib/recording.h"
 
 #include <gtest/gtest.h>

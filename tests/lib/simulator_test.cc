@@ -1,5 +1,5 @@
 // Statistical tests of the simulator against the closed forms of
-// noise-models.md, with bounds from each estimator's own sampling distribution.
+// docs/theory.md, with bounds from each estimator's own sampling distribution.
 #include "lib/simulator.h"
 
 #include <gtest/gtest.h>
@@ -66,7 +66,7 @@ TEST(Simulator, WhiteNoiseHasVarianceNSquaredTimesRate) {
   model.white = Parameter{0.01};
   const std::size_t n = 1'000'000;
   const auto y = Simulate(model, n, 11);
-  const double expected = 0.01 * 0.01 * kFs;  // N^2 fs (noise-models.md section 2, white)
+  const double expected = 0.01 * 0.01 * kFs;  // N^2 fs (docs/theory.md, Conventions, white)
   // Relative std of a Gaussian sample variance: sqrt(2/(n-1)).
   EXPECT_NEAR(Variance(y) / expected, 1.0, kZ * std::sqrt(2.0 / n));
   EXPECT_NEAR(Mean(y), 0.0, kZ * std::sqrt(expected / n));
@@ -134,7 +134,7 @@ TEST(Simulator, QuantizationIsDifferencedWhiteAngleError) {
   // about (2.4 - 1 + 2 * 2 * 0.25)/n = 2.4/n (MA(1) with rho_1 = -1/2).
   EXPECT_NEAR(Variance(y) / (2 * q * q / (kDt * kDt)), 1.0, kZ * std::sqrt(2.4 / n));
   EXPECT_NEAR(Autocorrelation(y, 1), -0.5, kZ * std::sqrt(1.0 / n));
-  // Allan variance of white PM: 3 Q^2 / tau^2 (noise-models.md section 2).
+  // Allan variance of white PM: 3 Q^2 / tau^2 (docs/theory.md, Conventions).
   for (std::size_t m : {1u, 10u, 100u}) {
     const double tau = m * kDt;
     EXPECT_NEAR(DirectOverlappingAvar(y, m) / (3 * q * q / (tau * tau)), 1.0, 0.02) << "m " << m;
@@ -149,7 +149,7 @@ TEST(Simulator, FlickerHasAllanFloorOf0664B) {
   const auto y = Simulate(model, n, 16, nullptr, 1e6);
   const double floor = 2.0 * std::numbers::ln2 / std::numbers::pi * b * b;  // IEEE 952, plateau
   for (std::size_t m : {100u, 1000u}) {
-    // Flicker-FM EDF about 1.25 n/m (noise-models.md section 4): relative sd of
+    // Flicker-FM EDF about 1.25 n/m (docs/theory.md, EDF and confidence intervals): relative sd of
     // AV = sqrt(2/edf); plus 2 % synthesis ripple documented in simulator.cc.
     const double edf = 1.25 * static_cast<double>(n) / static_cast<double>(m);
     EXPECT_NEAR(DirectOverlappingAvar(y, m) / floor, 1.0, 0.02 + 4.0 * std::sqrt(2.0 / edf)) << "m " << m;
