@@ -25,7 +25,7 @@ struct FitFlags {
     app.add_option("--seed", seed, "seed of the bootstrap simulations");
     app.add_flag("--refine,!--no-refine", refine,
                  "refine white+gm[+gm][+random_walk] fits of records shorter than 300 T by the exact likelihood of "
-                 "block means (docs/theory.md 8; default on; --no-refine keeps the Allan fit)");
+                 "block means (docs/theory.md, Likelihood refinement; default on; --no-refine keeps the Allan fit)");
   }
   [[nodiscard]] Expected<FitOptions> ToOptions() const {
     FitOptions o;

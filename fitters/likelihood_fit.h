@@ -20,7 +20,7 @@
 // evaluation with a few operations per sample.
 //
 // Long records: the likelihood of BLOCK MEANS. The time-domain likelihood costs
-// O(n) per evaluation (~1 s per 1e6 samples with derivatives); docs/theory.md 8
+// O(n) per evaluation (~1 s per 1e6 samples with derivatives); docs/theory.md, Likelihood refinement
 // suggests the debiased Whittle likelihood for n >= 1e7. We use instead the
 // exact Gaussian likelihood of the means of blocks of m samples, which is as
 // cheap (O(n/m + m) per evaluation after one O(n) pass) and exact, not an

@@ -771,7 +771,7 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     result.gauss_markov[i].white_equivalent.value =
         std::sqrt(WhiteEquivalentSquared(result.model.gauss_markov[i], 1.0 / sample_rate_hz));
   }
-  result.message += "; refined by the exact likelihood (record < 300 T; docs/theory.md 8)";
+  result.message += "; refined by the exact likelihood (record < 300 T; docs/theory.md, Likelihood refinement)";
   if (ml->block_size > 1)
     result.message += " of the means of blocks of " + std::to_string(ml->block_size) + " samples, N kept from the Allan fit";
   return true;

@@ -83,7 +83,7 @@ struct FitOptions {
   int max_gauss_markov = 3;       ///< auto selection: at most this many GM terms (0..3)
   int max_sinusoids = 2;          ///< auto selection: at most this many tones from the FFT lines (0..4)
   SelectionPenalty penalty = SelectionPenalty::kLogSamples;  ///< BIC sample size
-  int reweight_passes = 3;        ///< IRLS passes of each fit (docs/theory.md 9: 2-3)
+  int reweight_passes = 3;        ///< IRLS passes of each fit (docs/theory.md, The fit: 2-3)
   bool correlated_weights = true; ///< full weighting matrix (see fitters/allan_fit.h) or diagonal
   bool model_discrepancy = true;  ///< estimate the model-discrepancy floor (fitters/allan_fit.h)
   int max_iterations = 200;       ///< Ceres iterations per pass
@@ -166,7 +166,7 @@ std::vector<SpectralLine> FindPsdBands(const PsdEstimate& psd, double min_ratio 
 Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options,
                                   std::span<const SpectralLine> lines = {});
 
-/// Second stage for short records (docs/theory.md 8, fitters/likelihood_fit.h):
+/// Second stage for short records (docs/theory.md, Likelihood refinement, fitters/likelihood_fit.h):
 /// when the fitted spec is white + GM(s) [+ random walk] and the record is
 /// shorter than 300 x the longest T (ShouldRefineByLikelihood; or `force`), refines the white, GM and
 /// random-walk values and standard errors in `result` by the exact Gaussian

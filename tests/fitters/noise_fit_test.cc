@@ -150,7 +150,7 @@ TEST(Identifiability, FlagsAGaussMarkovOfAFewSamplesAsWhiteLike) {
   ASSERT_TRUE(fit.has_value()) << fit.error().message;
   EXPECT_TRUE(fit->gauss_markov[0].white_like);
   EXPECT_FALSE(fit->model.gauss_markov[0].identifiable);
-  // White equivalent N_eq^2 = 2 sigma^2 T (docs/theory.md 2.1) plus the white term: the total
+  // White equivalent N_eq^2 = 2 sigma^2 T (docs/theory.md, Conventions) plus the white term: the total
   // white level N^2 + N_eq^2 is what the curve determines.
   const double total = std::hypot(fit->model.white->value, fit->gauss_markov[0].white_equivalent.value);
   EXPECT_NEAR(total / std::hypot(1e-3, 2e-2 * std::sqrt(0.06)), 1.0, 0.03);

@@ -140,7 +140,7 @@ TEST(NoiseTheory, SampledFormsMatchTheDiscretePsdIntegral) {
 }
 
 TEST(NoiseTheory, SampledGaussMarkovHasTheDiscreteToContinuousRatio) {
-  // docs/theory.md 2.1: ratio 1 + 1/(2 m^2) for T >> tau (1.5 at m = 1, 1.005 at m = 10).
+  // docs/theory.md, Conventions: ratio 1 + 1/(2 m^2) for T >> tau (1.5 at m = 1, 1.005 at m = 10).
   const double tau0 = 0.01, sigma = 0.1, t_c = 1e4;  // phi = 1 - 1e-6 (Table 1)
   for (long long m : {1LL, 10LL, 100LL}) {
     const double ratio = GaussMarkovAllanVariance(sigma, t_c, m, tau0) /
@@ -176,7 +176,7 @@ TEST(NoiseTheory, SampledGaussMarkovSeriesAndExpm1BranchesAgree) {
 }
 
 TEST(NoiseTheory, GaussMarkovPeakIsAtTheQuotedTau) {
-  // docs/theory.md 2.1: ADEV peak 0.6174 sigma at tau = 1.8926 T (continuous form).
+  // docs/theory.md, Conventions: ADEV peak 0.6174 sigma at tau = 1.8926 T (continuous form).
   double best = 0.0, best_tau = 0.0;
   for (double u = 1.5; u < 2.3; u += 1e-4) {
     const double adev = std::sqrt(GaussMarkovContinuousAllanVariance(1.0, 1.0, u));
@@ -270,7 +270,7 @@ TEST(NoiseTheorySimulated, SampledGaussMarkovAndRandomWalkMatchAndContinuousForm
     ExpectWithinChiSquareBand(sn::testing::OverlappingAllanVariance(yk, m, ck), RandomWalkAllanVariance(1e-3, m, kTau0),
                               edf);
   }
-  // At m = 1 the continuous forms are 1/1.5 of the truth (docs/theory.md 2.1); the record resolves that.
+  // At m = 1 the continuous forms are 1/1.5 of the truth (docs/theory.md, Conventions); the record resolves that.
   const double av1 = sn::testing::OverlappingAllanVariance(yg, 1, cg);
   EXPECT_GT(std::abs(av1 / GaussMarkovContinuousAllanVariance(0.05, 0.5, kTau0) - 1.0),
             4.0 * std::sqrt(2.0 / RandomWalkEdf(kSimSamples, 1)));
