@@ -105,9 +105,11 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
   WelchOptions welch = options.welch;
   welch.threads = std::max(1, threads);
   // A stage the record is too short for is skipped with a note; the rest is
-  // delivered (only a usage error, a wrong option, stops the analysis).
+  // delivered. A wrong option stops the analysis, and so does a PSD segment the
+  // user asked for that the record cannot give (an explicit request not met).
   auto psd = ComputeWelchPsd(samples, sample_rate_hz, welch);
-  if (!psd && psd.error().code == ErrorCode::kUsage) return std::unexpected(psd.error());
+  if (!psd && (psd.error().code == ErrorCode::kUsage || options.welch.segment_s > 0.0))
+    return std::unexpected(psd.error());
   if (psd) {
     out.psd = std::move(*psd);
   } else {
