@@ -18,8 +18,9 @@ packages=(build-essential cmake pkg-config ccache
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
 if [ "$mode" = "test" ]; then
-  # The report is rendered in a real browser and its screenshot checked.
-  packages+=(chromium imagemagick fonts-dejavu-core)
+  # The report is rendered in a real browser and its screenshot checked; results.json is
+  # validated against docs/results.schema.json with Debian's python3-jsonschema.
+  packages+=(chromium imagemagick fonts-dejavu-core python3-jsonschema)
 fi
 
 missing=()

@@ -13,3 +13,11 @@ sn_add_test(real_sensor_test SOURCES real_sensor_test.cc LIBS sensornoise::core 
 add_dependencies(real_sensor_test sensornoise)
 sn_add_test(short_record_test SOURCES short_record_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json)
 add_dependencies(short_record_test sensornoise)
+# results.json against its JSON Schema (docs/results.schema.json), with Debian's python3 and python3-jsonschema.
+find_program(SN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SN_SYSTEM_PYTHON)
+  add_test(NAME ResultsSchema.RunOutputsValidate
+           COMMAND ${SN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validate_results_schema.py
+                   $<TARGET_FILE:sensornoise> ${PROJECT_SOURCE_DIR}/docs/results.schema.json)
+  set_tests_properties(ResultsSchema.RunOutputsValidate PROPERTIES SKIP_RETURN_CODE 77 LABELS slow)
+endif()
