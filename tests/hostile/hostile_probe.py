@@ -74,10 +74,13 @@ class Case:
         self.deadline = time.monotonic() + budget
         self.tag = f"SN_HOSTILE_{os.getpid()}_{name}"
         self._n = 0
+        self.cwd_before = self.files_matching(r"PWNED", os.getcwd())
 
     # -- reporting ------------------------------------------------------------------------------
     def check(self, cond, what, expected, got):
         self.checks += 1
+        if isinstance(got, str) and "\n" in got:
+            got = repr(got)
         if not cond:
             self.failures.append(f"{what}: expected {expected}; got {got}")
             print(f"  FAIL {what}: expected {expected}; got {got}", flush=True)
@@ -217,10 +220,14 @@ class Case:
         self.check(not left, f"temporaries{(' ' + when) if when else ''}",
                    "no leftover .*.tmp-* files or .report-tmp-* folders", left[:5])
 
-    def expect_no_file_matching(self, pattern, what, extra_dirs=()):
-        found = [p for top in (self.w,) + tuple(extra_dirs) if os.path.isdir(top)
-                 for p, n, _ in self.walk(top) if re.match(pattern, n)]
-        self.check(not found, what, f"no file matching {pattern}", found[:5])
+    def files_matching(self, pattern, top):
+        return {p for p, n, _ in self.walk(top) if re.match(pattern, n)} if os.path.isdir(top) else set()
+
+    def expect_no_file_matching(self, pattern, what):
+        """None in W; none new in the harness's own working directory (other cases' kept
+        folders may sit there, so only files that appeared during this case count)."""
+        found = self.files_matching(pattern, self.w) | (self.files_matching(pattern, os.getcwd()) - self.cwd_before)
+        self.check(not found, what, f"no file matching {pattern}", sorted(found)[:5])
 
     def listing(self, top=None):
         top = top or self.w
@@ -324,7 +331,7 @@ def case_backquote_units(c):
         out = f"{outdir}_{label}" if label != "outdir" else outdir
         c.expect_ok(c.run(["run", f"rec_{label}.h5", "-o", out, "--quiet"]), f"{label}: run")
         c.expect_ok(c.run(["report", out, "--quiet"]), f"{label}: report")
-    c.expect_no_file_matching(r"PWNED", "command injection", extra_dirs=(os.getcwd(),))
+    c.expect_no_file_matching(r"PWNED", "command injection")
     c.expect_no_temporaries()
 
 
@@ -339,7 +346,7 @@ def case_demo_outdir_quote(c):
         c.check(not outside, f"demo -o {outdir!r}: files outside OUTDIR", "nothing new outside OUTDIR", outside[:5])
         stray = [p for p, n, _ in c.walk() if n.endswith(".h5")]
         c.check(not stray, f"demo -o {outdir!r}: recording", "no .h5 left without --keep-recording", stray[:5])
-    c.expect_no_file_matching(r"PWNED", "command injection", extra_dirs=(os.getcwd(),))
+    c.expect_no_file_matching(r"PWNED", "command injection")
     c.expect_no_temporaries()
 
 
@@ -445,30 +452,47 @@ def case_output_is_input(c):
     c.simulate("rec.h5")
     c.fit_params("rec.h5", "p.yaml")
     model_yaml(c.p("m.yaml"))
-    os.link(c.p("rec.h5"), c.p("hard.h5"))
-    os.symlink("rec.h5", c.p("soft.h5"))
-    digest = {n: sha(c.p(n)) for n in ("rec.h5", "p.yaml", "m.yaml")}
+    pristine = {n: open(c.p(n), "rb").read() for n in ("rec.h5", "p.yaml", "m.yaml")}
+
+    def reset():
+        """Every step starts from the original inputs (a failed step may have replaced one)."""
+        for n in ("hard.h5", "soft.h5"):
+            if os.path.lexists(c.p(n)):
+                os.remove(c.p(n))
+        for n, data in pristine.items():
+            if os.path.lexists(c.p(n)):
+                os.remove(c.p(n))
+            open(c.p(n), "wb").write(data)
+        os.link(c.p("rec.h5"), c.p("hard.h5"))
+        os.symlink("rec.h5", c.p("soft.h5"))
 
     def same(n, label):
-        c.check(sha(c.p(n)) == digest[n], f"{label}: {n}", "byte-identical to before", "changed")
+        now = open(c.p(n), "rb").read() if os.path.exists(c.p(n)) else None
+        c.check(now == pristine[n], f"{label}: {n}", "byte-identical to before",
+                "missing" if now is None else f"changed ({len(now)} bytes, was {len(pristine[n])}, starts {now[:20]!r})")
 
     for out in ("rec.h5", "./rec.h5", "hard.h5", "soft.h5", c.p("rec.h5")):
+        reset()
         r = c.run(["analyze", "rec.h5", "-o", out, "--force", "--quiet"])
         c.expect(r, 3, f"analyze rec.h5 -o {out}")
         same("rec.h5", f"analyze -o {out}")
     for out, n in (("rec.h5", "rec.h5"), ("./rec.h5", "rec.h5"), ("hard.h5", "rec.h5"), ("p.yaml", "p.yaml"),
                    ("./p.yaml", "p.yaml")):
+        reset()
         r = c.run(["validate", "rec.h5", "--params", "p.yaml", "-o", out, "--force", "--quiet"])
         c.expect(r, 3, f"validate -o {out}")
         same(n, f"validate -o {out}")
     for out in ("p.yaml", "./p.yaml"):
+        reset()
         r = c.run(["export", "p.yaml", "--format", "json", "-o", out, "--force", "--quiet"])
         c.expect(r, 3, f"export -o {out}")
         same("p.yaml", f"export -o {out}")
     for out in ("m.yaml", "./m.yaml"):
+        reset()
         r = c.run(["simulate", "--model", "m.yaml", "--duration", 100, "-o", out, "--force", "--quiet"])
         c.expect(r, 3, f"simulate --model m.yaml -o {out}")
         same("m.yaml", f"simulate -o {out}")
+    reset()
     os.makedirs(c.p("out"))
     mine = {"params.yaml": "# my own hand-written parameters\nchannels: {}\n",
             "report.html": "<html><body>my own report</body></html>\n"}
