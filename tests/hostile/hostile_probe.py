@@ -735,12 +735,16 @@ def case_one_stderr_line(c):
 
 def case_messages(c):
     data = 0.01 * np.random.default_rng(3).standard_normal((20000, 3))
-    for label, t in (("constant", np.zeros(20000)), ("decreasing", np.arange(20000)[::-1] / 100.0)):
+    for label, t in (("increasing", np.arange(20000) / 100.0), ("constant", np.zeros(20000)),
+                     ("decreasing", np.arange(20000)[::-1] / 100.0)):
         name = f"time_{label}.h5"
         write_rec(c.p(name), data=data, rate=None)
         with h5py.File(c.p(name), "r+") as f:
             f.create_dataset("time", data=t).attrs["units"] = "s"
         r = c.run(["info", name, "--quiet"])
+        if label == "increasing":
+            c.require_ok(r, "control: info on a recording with an increasing /time")
+            continue
         c.expect(r, 3, f"info, {label} /time")
         c.expect_message(r, r"increas|monoton", "the line says the time is not increasing")
         c.expect_no_message(r, r"no time dataset", "not 'no time dataset'")
