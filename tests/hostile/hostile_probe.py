@@ -385,10 +385,13 @@ def case_worker_bad_alloc(c):
     r = c.run(["simulate", "--preset", "table1", "--rate", 1000, "--duration", 20000, "--no-truth",
                "-o", "big.h5", "--quiet"], timeout=50)
     c.require_ok(r, "simulate 3 x 2e7 samples")
+    # The brief's 1.5 GB is not enough to make today's build run out of memory (it completes with a
+    # peak RSS of ~720 MB in 30 s), so the limit is 0.75 GB: the two workers' buffers (2 x 320 MB)
+    # plus the rest cannot fit, and a worker's allocation fails.
     r = c.run(["run", "big.h5", "--jobs", 2, "--max-memory", 16, "-o", "out", "--quiet"],
-              as_limit=int(1.5 * (1 << 30)), timeout=50)
-    c.check(r.rc not in (134, 139), "run under RLIMIT_AS 1.5 GB: abort", "never 134/139", r.describe())
-    c.expect(r, 3, "run under RLIMIT_AS 1.5 GB")
+              as_limit=int(0.75 * (1 << 30)), timeout=50)
+    c.check(r.rc not in (134, 139), "run under RLIMIT_AS 0.75 GB: abort", "never 134/139", r.describe())
+    c.expect(r, 3, "run under RLIMIT_AS 0.75 GB")
     c.expect_message(r, r"memory|alloc", "a clean out-of-memory message")
     c.expect_message(r, r"big\.h5", "the message names the file")
     c.expect_no_temporaries()
