@@ -416,14 +416,16 @@ def case_concurrent_outputs(c):
             if r.rc == 3:
                 c.check(len(r.stderr_lines) == 1, f"simulate race {k}: loser stderr", "one line", repr(r.stderr[:300]))
         winners = [s for s, r in zip(seeds, rs) if r.rc == 0]
-        if len(winners) == 1 and os.path.exists(c.p(name)):
+        if winners and os.path.exists(c.p(name)):
+            # With one winner the file must be its; if both claimed success, at least one whole run's.
             try:
                 with h5py.File(c.p(name), "r") as f:
                     seed_attr = f.attrs.get("seed")
-                    same = np.array_equal(f["gyro"][...], solo[winners[0]])
-                c.check(seed_attr == winners[0] and same, f"simulate race {k}: file content",
-                        f"the file written by the winner (seed {winners[0]})",
-                        f"seed attribute {seed_attr}, data equal to the winner's solo run: {same}")
+                    data = f["gyro"][...]
+                same = {s: bool(np.array_equal(data, solo[s])) for s in winners}
+                c.check(any(seed_attr == s and same[s] for s in winners), f"simulate race {k}: file content",
+                        f"the file written by the winner ({' or '.join(f'seed {s}' for s in winners)})",
+                        f"seed attribute {seed_attr}, data equal to the solo run of seed: {same}")
             except Exception as e:  # noqa: BLE001 - a damaged file is a finding
                 c.check(False, f"simulate race {k}: file content", "a readable recording", repr(e))
     for s in ("A", "B"):
@@ -733,6 +735,13 @@ def case_one_stderr_line(c):
     write_csv(c.p("log.csv"), n=2000)
     r = c.run(["import", "log.csv", "--units", "furlong/fortnight\nFAKE second line", "-o", "l.h5", "--quiet"])
     c.expect(r, {0, 2, 3}, "import --units with \\n")
+    # export names a channel's unknown units in its error line
+    with open(c.p("nl.yaml"), "w") as f:
+        f.write(MODEL_YAML.format(rate=100, white="0.01", tau="100", tau_key="tau_c_s")
+                .replace("units: rad/s", 'units: "furlong/fortnight\\nFAKE second line"'))
+    c.expect(c.run(["export", "nl.yaml", "--format", "px4", "--quiet"]), 3, "export, unknown units with \\n")
+    write_rec(c.p("nl_units2.h5"), units="furlong/fortnight\nFAKE second line")
+    c.expect(c.run(["run", "nl_units2.h5", "-o", "out_nl", "--quiet"]), {0, 3}, "run, unknown units with \\n")
     c.expect_no_temporaries()
 
 
