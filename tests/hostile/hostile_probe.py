@@ -512,21 +512,30 @@ def case_output_is_input(c):
 
 
 def case_full_disk_figures(c):
+    """A report cut short by a full disk leaves no empty or truncated figure."""
     c.simulate("rec.h5")
     c.require_ok(c.run(["run", "rec.h5", "-o", "out", "--quiet"]), "run rec.h5 -o out")
-    r = c.run(["report", "out", "--quiet"], fsize=200 * 1000)
-    c.expect(r, 3, "report under RLIMIT_FSIZE 200 KB")
     figs = c.p("out", "figures")
-    names = sorted(os.listdir(figs)) if os.path.isdir(figs) else []
-    bad = []
-    for n in names:
-        data = open(os.path.join(figs, n), "rb").read()
-        if n.endswith(".png") and (len(data) == 0 or not data.endswith(b"IEND\xaeB`\x82")):
-            bad.append(f"{n} ({len(data)} bytes, no IEND)")
-        if n.endswith(".svg") and (len(data) == 0 or not data.rstrip().endswith(b"</svg>")):
-            bad.append(f"{n} ({len(data)} bytes, no </svg>)")
-    c.check(not bad, "figures after the failed report", "no empty or truncated .png/.svg", bad[:6])
-    c.expect_no_temporaries()
+    sizes = sorted(os.path.getsize(os.path.join(figs, n)) for n in os.listdir(figs))
+    c.note(f"figure sizes {sizes[0] // 1000}-{sizes[-1] // 1000} KB")
+    # 200 KB (the brief's figure) lands after the figures of this recording; 100 KB lands inside
+    # the larger ones. The last step starts without figures/, so every figure is written anew.
+    for limit, fresh in ((200 * 1000, False), (100 * 1000, False), (100 * 1000, True)):
+        label = f"report under RLIMIT_FSIZE {limit // 1000} KB{' without figures/' if fresh else ''}"
+        if fresh:
+            shutil.rmtree(figs, ignore_errors=True)
+        r = c.run(["report", "out", "--quiet"], fsize=limit)
+        c.expect(r, 3, label)
+        names = sorted(os.listdir(figs)) if os.path.isdir(figs) else []
+        bad = []
+        for n in names:
+            data = open(os.path.join(figs, n), "rb").read()
+            if n.endswith(".png") and (len(data) == 0 or not data.endswith(b"IEND\xaeB`\x82")):
+                bad.append(f"{n} ({len(data)} bytes, no IEND)")
+            if n.endswith(".svg") and (len(data) == 0 or not data.rstrip().endswith(b"</svg>")):
+                bad.append(f"{n} ({len(data)} bytes, no </svg>)")
+        c.check(not bad, f"figures after the {label}", "no empty or truncated .png/.svg", bad[:6])
+        c.expect_no_temporaries(f"after the {label}")
 
 
 def case_stdout_errors(c):
@@ -812,6 +821,13 @@ def case_names_with_newlines(c):
     files = [p for p, n, d in c.walk(c.p("out")) if not d and n.endswith((".yaml", ".yml"))] \
         if os.path.isdir(c.p("out")) else []
     c.check(files, "YAML outputs", "at least one YAML file in out/", files)
+    if yaml is not None and os.path.exists(c.p("out", "params.yaml")):
+        try:
+            keys = list((yaml.safe_load(open(c.p("out", "params.yaml"))) or {}).get("channels", {}))
+            c.check(any(k.startswith("imu#1: gyro\nrate/") for k in keys), "params.yaml channel names",
+                    "the dataset name 'imu#1: gyro\\nrate' kept intact in the channel names", keys[:3])
+        except (yaml.YAMLError, AttributeError):
+            pass  # reported below
     for p in files:
         rel = os.path.relpath(p, c.w)
         if yaml is not None:
