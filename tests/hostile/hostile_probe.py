@@ -706,6 +706,8 @@ def case_data_exit_codes(c):
     model_yaml(c.p("good.yaml"))
     c.require_ok(c.run(["simulate", "--model", "good.yaml", "--duration", 100, "-o", "good.h5", "--quiet"]),
                  "control: simulate --model with tau_c_s 100")
+    c.require_ok(c.run(["validate", "rec.h5", "--params", "good.yaml", "--quiet"]),
+                 "control: validate --params with tau_c_s 100")
     model_yaml(c.p("tau.yaml"), tau="1e308")
     c.expect(c.run(["validate", "rec.h5", "--params", "tau.yaml", "--quiet"]), 3, "validate --params tau_c_s 1e308")
     c.expect(c.run(["simulate", "--model", "tau.yaml", "--duration", 100, "-o", "t.h5", "--quiet"]), 3,
