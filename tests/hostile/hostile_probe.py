@@ -64,7 +64,7 @@ class Result:
 
 class Case:
     def __init__(self, name, exe, root, budget):
-        self.name, self.exe = name, exe
+        self.name, self.exe, self.root = name, exe, root
         self.w = os.path.join(root, "w")      # the commands' working directory
         self.io = os.path.join(root, "io")    # harness captures, outside W
         os.makedirs(self.w)
@@ -221,7 +221,13 @@ class Case:
                    "no leftover .*.tmp-* files or .report-tmp-* folders", left[:5])
 
     def files_matching(self, pattern, top):
-        return {p for p, n, _ in self.walk(top) if re.match(pattern, n)} if os.path.isdir(top) else set()
+        """Files under top whose name matches; other cases' folders (hostile-*) are not searched,
+        so cases running side by side under ctest -j do not see each other's findings."""
+        found = set()
+        for d, dirs, files in os.walk(top):
+            dirs[:] = [n for n in dirs if not n.startswith("hostile-") or os.path.join(d, n) == self.root]
+            found |= {os.path.join(d, n) for n in dirs + files if re.match(pattern, n)}
+        return found
 
     def expect_no_file_matching(self, pattern, what):
         """None in W; none new in the harness's own working directory (other cases' kept
@@ -931,6 +937,10 @@ def main():
         return 1
     if a.workdir:
         os.makedirs(a.workdir, exist_ok=True)
+    if a.workdir:  # folders kept by earlier failed runs of this case
+        for old in os.listdir(a.workdir):
+            if old.startswith(f"hostile-{a.case}-"):
+                shutil.rmtree(os.path.join(a.workdir, old), ignore_errors=True)
     root = tempfile.mkdtemp(prefix=f"hostile-{a.case}-", dir=a.workdir)
     c = Case(a.case, exe, root, BUDGET.get(a.case, 58))
     print(f"case {a.case}: {CASES[a.case].__doc__ or ''}".strip() + f"\n  folder {c.w}", flush=True)
@@ -942,6 +952,10 @@ def main():
         print(f"  ABORT {e}")
     elapsed = time.monotonic() - t0
     if c.failures:
+        for p, n, isdir in list(c.walk(root)):  # keep the evidence, not the bulk
+            if not isdir and not os.path.islink(p) and os.path.getsize(p) > 20 * MB:
+                os.remove(p)
+                c.note(f"removed the large file {os.path.relpath(p, root)} from the kept folder")
         print(f"FAIL {a.case}: {len(c.failures)} of {c.checks} checks failed in {elapsed:.1f} s (folder kept: {root})")
         return 1
     print(f"PASS {a.case}: {c.checks} checks in {elapsed:.1f} s")
