@@ -38,6 +38,7 @@ GLOG_RE = re.compile(r"^[WEIF]\d{4}")
 TEMP_FILE_RE = re.compile(r"^\..*\.tmp-")
 TEMP_DIR_RE = re.compile(r"^\.report-tmp-")
 MB = 1 << 20
+VERBOSE = False
 
 
 # ----------------------------------------------------------------------------------------------
@@ -153,6 +154,8 @@ class Case:
         read = lambda p: open(p, "rb").read().decode("utf-8", "replace") if os.path.exists(p) else ""
         r = Result(h["argv"], rc, read(h["out"]) if h["stdout"] == "capture" else "", read(h["err"]),
                    elapsed, ru.ru_maxrss, timed_out, signaled)
+        if VERBOSE:
+            print(f"  $ {self.cmd(r)}\n      {r.describe()}", flush=True)
         self._common_checks(r, timeout)
         if timed_out and remaining < timeout:
             self.check(False, "case budget", "the case to finish within its budget",
@@ -925,7 +928,10 @@ def main():
     ap.add_argument("--workdir", help="folder for the case's fresh temporary folder (default: the system temp)")
     ap.add_argument("--keep", action="store_true", help="keep the temporary folder even when the case passes")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--verbose", action="store_true", help="print every command with its outcome")
     a = ap.parse_args()
+    global VERBOSE
+    VERBOSE = a.verbose
     if a.list:
         print("\n".join(CASES))
         return 0
