@@ -665,21 +665,34 @@ def live_tagged_processes(tag):
 
 
 def case_signals(c):
-    c.simulate("rec.h5", duration=3000)
-    t0 = time.monotonic()
-    r = c.run(["run", "rec.h5", "-o", "calib", "--quiet"])
-    c.note(f"an uninterrupted run takes {time.monotonic() - t0:.1f} s")
-    for sig, after, code in ((signal.SIGINT, 1, 130), (signal.SIGINT, 2, 130), (signal.SIGINT, 3, 130),
-                             (signal.SIGTERM, 2, 143), (signal.SIGHUP, 2, 129)):
-        label = f"{signal.Signals(sig).name} after {after} s"
-        out = f"out_{signal.Signals(sig).name}_{after}"
+    """SIGINT/SIGTERM/SIGHUP during run and simulate: right code, one line, nothing left behind."""
+    # The run must last ~5 s for the signals to land inside it: calibrate the recording's length.
+    duration, took = 3000, 0.0
+    for attempt in range(3):
+        c.simulate("rec.h5", duration=duration, extra=["--force"])
+        t0 = time.monotonic()
+        c.require_ok(c.run(["run", "rec.h5", "-o", f"calib_{attempt}", "--quiet"]), "calibration run")
+        took = time.monotonic() - t0
+        c.note(f"an uninterrupted run on {duration} s of data takes {took:.1f} s")
+        if took >= 4.5 or duration >= 40000:
+            break
+        duration = min(40000, int(duration * 5.5 / max(took, 0.3)))
+    for sig, frac, code in ((signal.SIGINT, 0.2, 130), (signal.SIGINT, 0.4, 130), (signal.SIGINT, 0.6, 130),
+                            (signal.SIGTERM, 0.4, 143), (signal.SIGHUP, 0.4, 129)):
+        after = frac * took
+        label = f"{signal.Signals(sig).name} after {after:.1f} s"
+        out = f"out_{signal.Signals(sig).name}_{int(frac * 100)}"
         h = c.start(["run", "rec.h5", "-o", out, "--quiet"])
         time.sleep(after)
+        # WNOWAIT: only look; wait() reaps it and takes its rusage
+        ended_before = os.waitid(os.P_PID, h["proc"].pid, os.WEXITED | os.WNOHANG | os.WNOWAIT) is not None
         try:
             os.kill(h["proc"].pid, sig)
         except ProcessLookupError:
             pass
         r = c.wait(h)
+        if ended_before:
+            c.note(f"the run had already ended when {label} was due (the machine is faster than calibrated)")
         c.expect(r, code, f"run, {label}")
         c.expect_no_temporaries(f"after {label}")
         time.sleep(1)
