@@ -24,6 +24,7 @@ add_subdirectory(report)
 
 add_executable(sensornoise
   main.cc
+  process_setup.cc
   simulate_command.cc
   info_command.cc
   import_command.cc

@@ -28,7 +28,7 @@ struct AnalyzeOptions {
 Status Run(const AnalyzeOptions& o, const CommonFlags& common) {
   auto analysis_options = o.analysis.ToOptions();
   if (!analysis_options) return std::unexpected(analysis_options.error());
-  if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
+  if (auto ok = CheckOutputPath(o.output, o.force, {o.input}); !ok) return ok;
   auto rec = InspectRecording(o.input, o.recording.ToOptions());
   if (!rec) return std::unexpected(rec.error());
   auto results = AnalyzeRecording(*rec, *analysis_options, o.resources.Plan(*rec), common.quiet);
@@ -40,7 +40,7 @@ Status Run(const AnalyzeOptions& o, const CommonFlags& common) {
       if (!common.quiet) std::fprintf(stderr, "sensornoise analyze: warning: %s: %s\n", a.name.c_str(), w.c_str());
   }
   out["options"] = o.analysis.Describe();
-  return WriteFileAtomically(o.output, out.dump(1) + "\n");
+  return WriteFileAtomically(o.output, out.dump(1) + "\n", o.force ? Replace::kYes : Replace::kNo);
 }
 
 }  // namespace

@@ -8,8 +8,11 @@
 #include <cmath>
 #include <functional>
 #include <mutex>
+#include <new>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "lib/error.h"
 #include "lib/kalman/validate_channel.h"
@@ -49,6 +52,7 @@ struct ChannelPlan {
   int workers = 1;
   int threads_per_channel = 1;
   double bytes_per_channel = 0.0;  ///< the estimate the plan used
+  double memory_limit_bytes = 0.0; ///< --max-memory
 };
 
 /// As many channels at once as `jobs` allows and `memory_limit_bytes` holds,
@@ -63,6 +67,7 @@ inline ChannelPlan PlanChannels(const RecordingInfo& recording, int jobs, double
   const int channels = static_cast<int>(ListChannels(recording).size());
   ChannelPlan plan;
   plan.bytes_per_channel = (has_truth ? 3.0 : 2.0) * 8.0 * static_cast<double>(longest + 1);
+  plan.memory_limit_bytes = memory_limit_bytes;
   const double fit = std::floor(memory_limit_bytes / std::max(plan.bytes_per_channel, 1.0));
   plan.workers = std::max(1, std::min({jobs, channels, static_cast<int>(std::min(fit, 1e6))}));
   plan.threads_per_channel = std::max(1, jobs / plan.workers);
@@ -74,6 +79,12 @@ Expected<std::vector<Result>> ForEachChannel(
     const RecordingInfo& recording, const ChannelPlan& plan,
     const std::function<Expected<Result>(const ChannelRef&, WorkerBuffers&)>& work) {
   const std::vector<ChannelRef> channels = ListChannels(recording);
+  // Whole channels are held in memory: refuse one that does not fit before
+  // reading anything, with the numbers.
+  if (plan.memory_limit_bytes > 0.0 && plan.bytes_per_channel > plan.memory_limit_bytes)
+    return InputError(fmt::format("{}: one channel needs {:.3g} GB of buffers, more than --max-memory {:.3g} GB "
+                                  "(raise --max-memory if the machine has it)",
+                                  recording.path, plan.bytes_per_channel / 1e9, plan.memory_limit_bytes / 1e9));
   const int workers = std::max(1, std::min<int>(plan.workers, static_cast<int>(channels.size())));
   std::vector<WorkerBuffers> pool(static_cast<std::size_t>(workers));
   for (WorkerBuffers& b : pool) b.threads = std::max(1, plan.threads_per_channel);
@@ -92,9 +103,17 @@ Expected<std::vector<Result>> ForEachChannel(
     }
     WorkerBuffers& buffers = pool[static_cast<std::size_t>(slot)];
     Expected<Result> result = [&]() -> Expected<Result> {
-      if (auto ok = ReadFiniteChannel(recording, *channels[i].signal, channels[i].axis, buffers.samples); !ok)
-        return std::unexpected(ok.error());
-      return work(channels[i], buffers);
+      // An allocation that fails on a worker thread (a memory limit such as
+      // ulimit -v below what --max-memory promised) becomes this channel's error.
+      try {
+        if (auto ok = ReadFiniteChannel(recording, *channels[i].signal, channels[i].axis, buffers.samples); !ok)
+          return std::unexpected(ok.error());
+        return work(channels[i], buffers);
+      } catch (const std::bad_alloc&) {
+        return InputError(fmt::format("{}: {}: out of memory ({:.3g} GB per channel planned, {} at once; lower "
+                                      "--max-memory or --jobs)",
+                                      recording.path, channels[i].name(), plan.bytes_per_channel / 1e9, workers));
+      }
     }();
     std::lock_guard lock(mutex);
     free_slots.push_back(slot);

@@ -2,13 +2,16 @@
 // main() parses, dispatches to one subcommand, and maps errors to the
 // contract's exit codes (docs/formats.md, Model spec): 0 ok, 2 usage, 3 input,
 // 4 numerical, 5 strict validation failed. One line on stderr per failure.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <new>
 #include <string>
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/process_setup.h"
 
 namespace sn::cli {
 const char* Version() { return SN_VERSION; }
@@ -23,10 +26,45 @@ void SetCommandLine(int argc, char** argv) {
   std::string& text = CommandLineStorage();
   for (int i = 0; i < argc; ++i) text += (i ? " " : "") + std::string(argv[i]);
 }
+// One line, and a readable one: control characters of file contents or names
+// (a units attribute with a newline) are shown escaped, and a message that
+// quotes a huge field is cut.
+std::string OneLine(const std::string& message) {
+  constexpr std::size_t kMaxBytes = 1000;
+  std::string out;
+  for (char c : message) {
+    if (out.size() >= kMaxBytes) {
+      out += " [...]";
+      break;
+    }
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (u < 0x20 || u == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// The input a failed command was working on, for messages that have no file
+// of their own (out of memory): its positional argument.
+std::string InputOf(CLI::App* app) {
+  for (const CLI::Option* option : app->get_options()) {
+    if (option->get_positional() && option->count() > 0) return option->as<std::string>();
+  }
+  return "";
+}
+
 }  // namespace sn::cli
 
 int main(int argc, char** argv) {
   using namespace sn::cli;
+  SetUpProcess(argc > 0 ? argv[0] : "sensornoise");
   CLI::App app{"sensornoise: characterise inertial-sensor noise (Allan variance, PSD, noise-model fit, "
                "Kalman validation, reports)",
                "sensornoise"};
@@ -47,14 +85,20 @@ int main(int argc, char** argv) {
   for (Command& c : commands) c.app->add_flag("--quiet,-q", common.quiet, "no progress text on stderr");
 
   int exit_code = 0;
+  CLI::App* running = &app;
   try {
     app.parse(argc, argv);
     for (Command& c : commands) {
       if (!c.app->parsed()) continue;
+      running = c.app;
       const sn::Status status = c.run();
       if (!status) {
-        std::fprintf(stderr, "sensornoise %s: %s\n", c.app->get_name().c_str(), status.error().message.c_str());
+        std::fprintf(stderr, "sensornoise %s: %s\n", c.app->get_name().c_str(), OneLine(status.error().message).c_str());
         exit_code = static_cast<int>(status.error().code);
+      } else if (!StandardOutputWritten()) {
+        std::fprintf(stderr, "sensornoise %s: cannot write to standard output: %s\n", c.app->get_name().c_str(),
+                     std::strerror(errno));
+        exit_code = static_cast<int>(sn::ErrorCode::kInput);
       }
       break;
     }
@@ -65,13 +109,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     exit_code = app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "sensornoise: usage error: %s (see sensornoise --help)\n", e.what());
+    std::fprintf(stderr, "sensornoise: usage error: %s (see sensornoise --help)\n", OneLine(e.what()).c_str());
     exit_code = static_cast<int>(sn::ErrorCode::kUsage);
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "sensornoise: out of memory\n");
+    const std::string input = running != &app ? InputOf(running) : "";
+    std::fprintf(stderr, "sensornoise %s: %sout of memory (lower --max-memory or --jobs, or raise the memory limit)\n",
+                 running->get_name().c_str(), input.empty() ? "" : OneLine(input + ": ").c_str());
     exit_code = static_cast<int>(sn::ErrorCode::kInput);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sensornoise: internal error: %s\n", e.what());
+    std::fprintf(stderr, "sensornoise: internal error: %s\n", OneLine(e.what()).c_str());
     exit_code = 1;
   }
   return exit_code;

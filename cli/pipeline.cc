@@ -17,6 +17,7 @@
 #include "cli/params_writer.h"
 #include "cli/progress.h"
 #include "cli/report/report.h"
+#include <fmt/format.h>
 #include "cli/results_json.h"
 #include "cli/truth.h"
 #include "cli/validation_json.h"
@@ -83,7 +84,11 @@ bool IsInertial(const std::vector<ChannelModel>& channels) {
 
 }  // namespace
 
-Status RunPipeline(const PipelineOptions& o) {
+std::vector<std::string> PipelineOutputNames() {
+  return {"results.json", "params.yaml", "kalibr_imu.yaml", "report.html", "report.md"};
+}
+
+Status RunPipeline(const PipelineOptions& o, OutputFolder& output) {
   const auto start = Clock::now();
   namespace fs = std::filesystem;
   auto analysis_options = o.analysis.ToOptions();
@@ -92,9 +97,6 @@ Status RunPipeline(const PipelineOptions& o) {
   if (!fit_options) return std::unexpected(fit_options.error());
   auto rec = InspectRecording(o.recording, o.recording_flags.ToOptions());
   if (!rec) return std::unexpected(rec.error());
-  std::error_code ec;
-  fs::create_directories(o.outdir, ec);
-  if (!fs::is_directory(o.outdir)) return InputError(o.outdir + ": cannot create the output folder");
 
   // The digest of a long file costs seconds: it runs beside the analysis.
   auto digest = std::async(std::launch::async, [&] { return Sha256OfFile(o.recording); });
@@ -160,10 +162,11 @@ Status RunPipeline(const PipelineOptions& o) {
 
   // Results, parameter files and exports.
   nlohmann::json results = ResultsSkeleton(*rec);
+  if (!o.recording_display.empty()) results["recording"]["path"] = o.recording_display;
   auto sha = digest.get();
   if (sha) results["recording"]["sha256"] = *sha;
   ParamsDocument params;
-  params.recording_path = rec->path;
+  params.recording_path = o.recording_display.empty() ? rec->path : o.recording_display;
   params.sample_rate_hz = rec->signals[0].sample_rate_hz;
   params.samples = rec->signals[0].samples;
   std::vector<std::string> unusable;
@@ -213,20 +216,21 @@ Status RunPipeline(const PipelineOptions& o) {
                                         {"threads_per_channel", plan.threads_per_channel},
                                         {"smoother", o.smoother}}},
                            {"timings_s", timings}};
-  const fs::path dir(o.outdir);
+  const fs::path dir = output.staging();
   if (auto ok = WriteFileAtomically((dir / "results.json").string(), results.dump(1) + "\n"); !ok) return ok;
   if (auto ok = WriteFileAtomically((dir / "params.yaml").string(), *yaml); !ok) return ok;
   if (!kalibr.empty())
     if (auto ok = WriteFileAtomically((dir / "kalibr_imu.yaml").string(), kalibr); !ok) return ok;
   Progress::Note(!o.quiet, "run: report");
+  std::error_code ec;
   auto report = report::WriteReport(dir);
   if (!report) return std::unexpected(report.error().WithContext(o.outdir));
+  if (o.remove_recording_before_publish) fs::remove(o.recording, ec);
+  if (auto published = output.Publish(); !published) return published;
 
   std::string summary;
   for (const ChannelOutcome& c : *outcomes) summary += c.summary + "\n";
-  char total[96];
-  std::snprintf(total, sizeof total, "wrote %s/report.html in %.1f s\n", o.outdir.c_str(), Since(start));
-  summary += total;
+  summary += fmt::format("wrote {}/report.html in {:.1f} s\n", o.outdir, Since(start));
   std::fwrite(summary.data(), 1, summary.size(), stdout);
   std::fflush(stdout);
   if (!unusable.empty()) {

@@ -10,12 +10,17 @@
 #include "cli/fit_options.h"
 #include "cli/resource_flags.h"
 #include "lib/error.h"
+#include "lib/output_folder.h"
 
 namespace sn::cli {
 
 struct PipelineOptions {
   std::string recording;     ///< input REC.h5
   std::string outdir;        ///< OUTDIR
+  /// The recording's name in results.json when it differs from `recording`
+  /// (the demo's, simulated into the staging folder).
+  std::string recording_display;
+  bool remove_recording_before_publish = false;  ///< the demo's simulated recording, unless kept
   RecordingFlags recording_flags;
   AnalysisFlags analysis;
   FitFlags fit;
@@ -27,8 +32,13 @@ struct PipelineOptions {
   std::vector<std::pair<std::string, double>> extra_timings_s;  ///< e.g. the demo's simulation
 };
 
-/// Runs everything and writes OUTDIR/{results.json, params.yaml, kalibr_imu.yaml,
-/// report.html, report.md, figures/}. Prints a one-line summary per channel on stdout.
-Status RunPipeline(const PipelineOptions& options);
+/// The names `run` writes in OUTDIR besides figures/ (checked before any work).
+std::vector<std::string> PipelineOutputNames();
+
+/// Runs everything, writes {results.json, params.yaml, kalibr_imu.yaml,
+/// report.html, report.md, figures/} into the output's staging folder and
+/// publishes them into OUTDIR (lib/output_folder.h). Prints a one-line summary
+/// per channel on stdout.
+Status RunPipeline(const PipelineOptions& options, OutputFolder& output);
 
 }  // namespace sn::cli

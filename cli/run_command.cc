@@ -7,8 +7,12 @@
 #include <chrono>
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "cli/command.h"
 #include "cli/pipeline.h"
+#include "lib/child_process.h"
+#include "lib/output_folder.h"
 
 namespace sn::cli {
 namespace {
@@ -29,31 +33,40 @@ Status Run(RunOptions o, const CommonFlags& common, const std::string& command_l
   p.quiet = common.quiet;
   p.command_line = command_line;
   if (o.demo == !p.recording.empty()) return UsageError("give a recording, or --demo");
-  std::error_code ec;
-  if (fs::exists(fs::path(p.outdir) / "results.json", ec) && !o.force)
-    return InputError(p.outdir + ": holds results already; not overwritten (use --force)");
-  if (fs::exists(p.outdir, ec) && !fs::is_directory(p.outdir, ec))
-    return InputError(p.outdir + ": exists and is not a folder");
-  fs::create_directories(p.outdir, ec);
+  if (p.outdir.empty()) return UsageError("-o: the output folder name is empty");
+  const std::string demo_name = "table1_demo.h5";
+  OutputFolderOptions folder_options;
+  folder_options.force = o.force;
+  folder_options.names = PipelineOutputNames();
+  if (o.demo && o.keep_recording) folder_options.names.push_back(demo_name);
+  if (!o.demo) folder_options.inputs.push_back(p.recording);
+  auto output = OutputFolder::Open(p.outdir, folder_options);
+  if (!output) return std::unexpected(output.error());
   std::string demo_recording;
   if (o.demo) {
-    demo_recording = (fs::path(p.outdir) / "table1_demo.h5").string();
+    demo_recording = (output->staging() / demo_name).string();
     const auto t = std::chrono::steady_clock::now();
+    std::error_code ec;
     const std::string self = fs::read_symlink("/proc/self/exe", ec).string();
-    // The demo uses the same simulate command a user would run.
-    const std::string cmd = "'" + self + "' simulate --preset table1 --duration " + std::to_string(o.demo_duration_s) +
-                            " --seed " + std::to_string(o.seed) + " --force --quiet -o '" + demo_recording + "'";
-    if (std::system(cmd.c_str()) != 0) return InputError(demo_recording + ": the demo simulation failed");
+    if (self.empty()) return InputError("cannot find the sensornoise executable (/proc/self/exe) for the demo");
+    // The demo uses the same simulate command a user would run, started with an
+    // argument vector: the folder name is never parsed by a shell.
+    auto simulated = RunChildProcess({self, "simulate", "--preset", "table1", "--duration",
+                                      fmt::format("{}", o.demo_duration_s), "--seed", std::to_string(o.seed),
+                                      "--quiet", "-o", demo_recording});
+    if (!simulated) return std::unexpected(simulated.error());
+    if (!simulated->ok()) return InputError(p.outdir + ": the demo simulation failed");
     p.extra_timings_s.emplace_back("demo_simulation", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
     p.recording = demo_recording;
+    p.recording_display = (fs::path(p.outdir) / demo_name).string();
     // The paper's model structure (wide-band noise + one first-order GM) unless the
     // user asks otherwise: on 20 correlation times the automatic selection prefers
     // the random-walk approximation of the GM by BIC (both pass validation).
     if (!o.model_given) p.fit.model = "white+gm";
+    // Without --keep-recording the simulated file is removed before publishing.
+    if (!o.keep_recording) p.remove_recording_before_publish = true;
   }
-  Status status = RunPipeline(p);
-  if (o.demo && !o.keep_recording) fs::remove(demo_recording, ec);
-  return status;
+  return RunPipeline(p, *output);
 }
 
 }  // namespace
@@ -64,7 +77,7 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   app->add_option("input", options->pipeline.recording, "recording (.h5)");
   app->add_flag("--demo", options->demo, "simulate the seed paper's Table 1 sensor (2e5 s, 100 Hz) and run on it");
   app->add_option("-o,--output", options->pipeline.outdir, "output folder")->required();
-  app->add_flag("--force", options->force, "replace the results of an earlier run in OUTDIR");
+  app->add_flag("--force", options->force, "replace the files of an earlier run in OUTDIR");
   options->pipeline.resources.Add(*app);
   app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
   app->add_flag("--strict", options->pipeline.strict, "exit 5 when the verdict of any channel is fail");

@@ -85,7 +85,7 @@ Status Run(const SimulateOptions& o, const CommonFlags& common) {
     simulators.push_back(std::move(*sim));
   }
 
-  auto writer = RecordingWriter::Create(o.output, o.force);
+  auto writer = RecordingWriter::Create(o.output, o.force, {o.model_path});
   if (!writer) return std::unexpected(writer.error());
   std::vector<int> data_ids, truth_ids;
   for (const SignalGroup& g : groups) {

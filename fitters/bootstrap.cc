@@ -4,9 +4,9 @@
 #include <atomic>
 #include <cmath>
 #include <optional>
-#include <thread>
 
 #include "analyzers/allan_deviation.h"
+#include "lib/parallel.h"
 #include "lib/sample_buffer.h"
 #include "lib/simulator.h"
 
@@ -60,10 +60,9 @@ Expected<BootstrapReplicates> RunBootstrap(const SpecFit& fit, long long samples
     }
   };
   const int threads = std::clamp(options.threads, 1, B);
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  // Each worker holds its own n-sample buffers: run them as ParallelFor items so
+  // an allocation failure on any thread comes back here as an exception.
+  ParallelFor(static_cast<std::size_t>(threads), threads, [&](std::size_t) { worker(); });
 
   BootstrapReplicates out;
   for (auto& r : results) {

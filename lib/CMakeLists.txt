@@ -10,6 +10,10 @@ add_library(sn_core
   recording_reader.cc
   recording_writer.cc
   atomic_file.cc
+  cleanup_registry.cc
+  child_process.cc
+  temporary_folder.cc
+  output_folder.cc
   units.cc
   fft_plan.cc
 )

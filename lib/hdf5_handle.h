@@ -47,7 +47,8 @@ inline Handle Group(hid_t id) { return {id, H5Gclose}; }
 inline Handle Plist(hid_t id) { return {id, H5Pclose}; }
 inline Handle Object(hid_t id) { return {id, H5Oclose}; }
 
-/// Turns off HDF5's automatic error stack printing (once per process).
-void SilenceErrorPrinting();
+/// Before the first HDF5 call of a thread: turns off HDF5's automatic error
+/// stack printing for the thread and, once, the library's exit handler.
+void PrepareThread();
 
 }  // namespace sn::hdf5

@@ -1,12 +1,17 @@
 // A minimal parallel-for over independent work items (channels), with at most
 // `jobs` threads: items are taken from a shared counter, so uneven items
 // balance; the caller's thread works too. And contiguous ranges of one long
-// pass (blocks of a record) split over threads.
+// pass (blocks of a record) split over threads. An exception thrown by any item
+// (std::bad_alloc when a memory limit is reached) stops the remaining items and
+// is rethrown on the caller's thread after every thread has joined: a worker
+// never ends the process through std::terminate.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <exception>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -14,6 +19,30 @@ namespace sn {
 
 /// Hardware threads, at least 1.
 inline int DefaultJobs() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+/// The first exception of a group of threads, kept for the caller.
+class FirstException {
+ public:
+  template <typename Fn>
+  void Run(Fn&& fn) noexcept {
+    try {
+      fn();
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+      failed_.store(true, std::memory_order_relaxed);
+    }
+  }
+  [[nodiscard]] bool failed() const { return failed_.load(std::memory_order_relaxed); }
+  void Rethrow() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::exception_ptr error_;
+  std::atomic<bool> failed_{false};
+};
 
 template <typename Fn>
 void ParallelFor(std::size_t count, int jobs, Fn&& fn) {
@@ -23,13 +52,21 @@ void ParallelFor(std::size_t count, int jobs, Fn&& fn) {
     return;
   }
   std::atomic<std::size_t> next{0};
+  FirstException error;
   auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) fn(i);
+    error.Run([&] {
+      for (std::size_t i = next++; i < count && !error.failed(); i = next++) fn(i);
+    });
   };
-  std::vector<std::jthread> pool;
-  pool.reserve(threads - 1);
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
+  {
+    std::vector<std::jthread> pool;
+    error.Run([&] {
+      pool.reserve(threads - 1);
+      for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+    });
+    worker();
+  }  // joins
+  error.Rethrow();
 }
 
 /// Splits [0, count) into `parts` contiguous ranges (at least 1, at most count)
@@ -40,10 +77,17 @@ template <typename Fn>
 void ParallelRanges(std::size_t count, int parts, Fn&& fn) {
   const std::size_t p = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, parts)), 1,
                                                 std::max<std::size_t>(1, count));
-  std::vector<std::jthread> pool;
-  pool.reserve(p - 1);
-  for (std::size_t t = 1; t < p; ++t) pool.emplace_back([&, t] { fn(t, count * t / p, count * (t + 1) / p); });
-  fn(std::size_t{0}, std::size_t{0}, count / p);
+  FirstException error;
+  {
+    std::vector<std::jthread> pool;
+    error.Run([&] {
+      pool.reserve(p - 1);
+      for (std::size_t t = 1; t < p; ++t)
+        pool.emplace_back([&, t] { error.Run([&] { fn(t, count * t / p, count * (t + 1) / p); }); });
+    });
+    error.Run([&] { fn(std::size_t{0}, std::size_t{0}, count / p); });
+  }  // joins
+  error.Rethrow();
 }
 
 }  // namespace sn

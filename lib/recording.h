@@ -56,6 +56,7 @@ struct SignalInfo {
   TimestampQuality time;
   std::string storage;              ///< "contiguous", "chunked", "chunked, deflate level 9, shuffle"
   bool compressed = false;
+  bool checksummed = false;         ///< Fletcher-32 per chunk, verified on every read
 
   [[nodiscard]] int axis_count() const { return static_cast<int>(axes.size()); }
   [[nodiscard]] std::string ChannelName(int axis) const { return name + "/" + axes[axis]; }
@@ -65,6 +66,7 @@ struct SignalInfo {
 struct RecordingInfo {
   std::string path;
   std::uint64_t file_size_bytes = 0;
+  bool metadata_checksummed = false;  ///< superblock v2+: superblock and object headers carry checksums
   std::vector<SignalInfo> signals;
 };
 
@@ -82,8 +84,9 @@ struct RecordingOptions {
 /// shape, type, scale, rate, units, axes and timestamp quality for each.
 /// Input errors name the file, the dataset and the problem: missing file, not
 /// HDF5, corrupted, missing dataset, strings, rank 3, zero samples, integers
-/// without scale_factor, no sample rate, non-increasing time, gaps (unless
-/// allowed).
+/// without scale_factor, non-numeric scale_factor/offset/sample_rate_hz, no
+/// sample rate or one outside 1e-6 .. 1e9 Hz, non-increasing time, gaps (unless
+/// allowed), text attributes over 4 KiB, a declared size the file does not store.
 Expected<RecordingInfo> InspectRecording(const std::string& path, const RecordingOptions& options = {});
 
 /// A string attribute of an object in the file (e.g. the /truth `model` JSON of a

@@ -12,9 +12,19 @@
 
 namespace sn {
 namespace hdf5 {
-void SilenceErrorPrinting() {
+void PrepareThread() {
+  // HDF5's exit handler closes what is still open, and crashes on a file whose
+  // flush failed (a full disk): every identifier is closed by its Handle, so
+  // the handler is not needed. Effective only before the library starts.
   static std::once_flag once;
-  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+  std::call_once(once, [] { H5dont_atexit(); });
+  // The error stack and its printing are per thread in thread-safe HDF5: every
+  // thread that calls the library silences it for itself.
+  thread_local bool silenced = false;
+  if (!silenced) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    silenced = true;
+  }
 }
 }  // namespace hdf5
 
@@ -23,6 +33,9 @@ namespace {
 using hdf5::Handle;
 
 constexpr std::size_t kMaxAxes = 16;            // docs/formats.md, Recordings
+// Text attributes (units, axes, layout) are short names; a longer one is a
+// damaged or hostile file, refused before it reaches labels and messages.
+constexpr std::size_t kMaxTextAttributeBytes = 4096;
 constexpr hsize_t kBlockElements = 1u << 20;    // read block: 8 MiB of float64
 
 std::string Fmt(double v) {
@@ -75,6 +88,26 @@ std::optional<std::string> ReadStringAttribute(hid_t object, const char* name) {
   out.resize(std::strlen(out.c_str()));  // fixed-length strings may be NUL padded
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
+}
+
+// A text attribute of a signal (units, axes, layout), refused when implausibly long.
+Expected<std::optional<std::string>> ReadTextAttribute(hid_t object, const char* name, const std::string& where) {
+  if (!HasAttribute(object, name)) return std::optional<std::string>();
+  Handle attr = hdf5::Attribute(H5Aopen(object, name, H5P_DEFAULT));
+  if (!attr.valid()) return InputError(where + ": cannot read attribute " + name + " (corrupted file?)");
+  Handle type = hdf5::Datatype(H5Aget_type(attr.get()));
+  // A fixed-length string is refused before it is read; a variable-length one
+  // (whose size only reading tells) right after.
+  const bool fixed = H5Tget_class(type.get()) == H5T_STRING && H5Tis_variable_str(type.get()) <= 0;
+  const std::size_t bytes = fixed ? H5Tget_size(type.get()) : 0;
+  if (bytes > kMaxTextAttributeBytes)
+    return InputError(where + ": attribute " + name + " holds " + std::to_string(bytes) + " bytes; at most " +
+                      std::to_string(kMaxTextAttributeBytes) + " are accepted");
+  auto text = ReadStringAttribute(object, name);
+  if (text && text->size() > kMaxTextAttributeBytes)
+    return InputError(where + ": attribute " + name + " holds " + std::to_string(text->size()) + " bytes; at most " +
+                      std::to_string(kMaxTextAttributeBytes) + " are accepted");
+  return text;
 }
 
 std::vector<std::string> SplitAxes(const std::string& text) {
@@ -137,8 +170,11 @@ bool Exists(hid_t file, const std::string& path) {
 
 // --- time dataset -------------------------------------------------------------
 
+Status CheckStoredSize(hid_t ds, const std::string& where, const std::string& shape, double declared_bytes,
+                       bool compressed, std::uint64_t file_size_bytes);
+
 Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path, long long samples,
-                                       const std::string& where) {
+                                       const std::string& where, std::uint64_t file_size_bytes) {
   TimestampQuality q;
   q.present = true;
   q.path = time_path;
@@ -160,6 +196,21 @@ Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path,
     return InputError(where + ": time dataset " + time_path + " has " + std::to_string(n) +
                       " samples, the signal " + std::to_string(samples));
   if (n < 2) return q;
+  {
+    Handle plist = hdf5::Plist(H5Dget_create_plist(ds.get()));
+    bool compressed = false;
+    for (int i = 0, filters = H5Pget_nfilters(plist.get()); i < filters; ++i) {
+      unsigned flags = 0;
+      std::size_t ncd = 0;
+      const H5Z_filter_t f = H5Pget_filter2(plist.get(), static_cast<unsigned>(i), &flags, &ncd, nullptr, 0, nullptr, nullptr);
+      compressed = compressed || (f != H5Z_FILTER_FLETCHER32 && f != H5Z_FILTER_SHUFFLE);
+    }
+    const double declared = static_cast<double>(n) * static_cast<double>(H5Tget_size(type.get()));
+    if (auto ok = CheckStoredSize(ds.get(), where + ": " + time_path, "(" + std::to_string(n) + ")", declared, compressed,
+                                  file_size_bytes);
+        !ok)
+      return std::unexpected(ok.error());
+  }
   // Stream the time stamps block by block; keep a thinned copy of the steps for the median.
   std::vector<double> block;
   std::vector<double> thinned;
@@ -254,8 +305,43 @@ Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path,
 
 // --- one signal ------------------------------------------------------------------
 
+Status CheckTimeQuality(const SignalInfo& s, const std::string& file_path, bool allow_gaps);
+
+// The physical range of sample rates (docs/formats.md, Recordings): from one
+// sample in 11.6 days to 1 GHz. Outside it the analysers' time scales
+// overflow or underflow double precision; a value there is a damaged file.
+constexpr double kMinSampleRateHz = 1e-6;
+constexpr double kMaxSampleRateHz = 1e9;
+
+std::string ShapeText(const hsize_t* dims, int rank) {
+  std::string s = "(";
+  for (int i = 0; i < rank; ++i) s += (i ? ", " : "") + std::to_string(dims[i]);
+  return s + ")";
+}
+
+// A dataset's declared size must be stored in the file, unless a filter may
+// legitimately shrink it (compression), in which case it must at least be
+// within what deflate can reach (about 1000:1).
+Status CheckStoredSize(hid_t ds, const std::string& where, const std::string& shape, double declared_bytes,
+                       bool compressed, std::uint64_t file_size_bytes) {
+  const double stored = static_cast<double>(H5Dget_storage_size(ds));
+  const std::string declared = shape + " of " + Fmt(declared_bytes) + " bytes";
+  if (stored <= 0.0)
+    return InputError(where + ": dataset declares " + declared + " but stores no data (never written)");
+  if (!compressed && stored < declared_bytes)
+    return InputError(where + ": dataset declares " + declared + " but the file stores " + Fmt(stored) +
+                      " bytes of it (sparse or truncated)");
+  if (compressed && stored * 1100.0 < declared_bytes)
+    return InputError(where + ": dataset declares " + declared + " but stores only " + Fmt(stored) +
+                      " compressed bytes, more than deflate can reach (sparse or corrupted)");
+  const haddr_t offset = H5Dget_offset(ds);  // contiguous layout only
+  if (offset != HADDR_UNDEF && static_cast<double>(offset) + stored > static_cast<double>(file_size_bytes))
+    return InputError(where + ": the file ends before the dataset's data (truncated file)");
+  return {};
+}
+
 Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, const std::string& path,
-                                   const RecordingOptions& options) {
+                                   const RecordingOptions& options, std::uint64_t file_size_bytes) {
   const std::string where = file_path + ": " + path;
   SignalInfo info;
   info.path = path;
@@ -275,20 +361,29 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   info.shape.assign(dims, dims + rank);
+  const std::string shape = ShapeText(dims, rank);
   std::size_t k = 1;
   if (rank == 1) {
     info.samples = static_cast<long long>(dims[0]);
   } else {
-    const auto layout = ReadStringAttribute(ds.get(), "layout");
-    info.axes_first = (layout && *layout == "axes_first") || (dims[0] <= kMaxAxes && dims[1] > dims[0]);
+    auto layout = ReadTextAttribute(ds.get(), "layout", where);
+    if (!layout) return std::unexpected(layout.error());
+    info.axes_first = (*layout && **layout == "axes_first") || (dims[0] <= kMaxAxes && dims[1] > dims[0]);
     k = info.axes_first ? dims[0] : dims[1];
     info.samples = static_cast<long long>(info.axes_first ? dims[1] : dims[0]);
     if (k > kMaxAxes)
-      return InputError(where + ": dataset has " + std::to_string(k) + " axes; at most 16 are supported");
+      return InputError(where + ": dataset of shape " + shape + " has no dimension of at most " +
+                        std::to_string(kMaxAxes) + " axes; expected (N), (N,k) or (k,N) with k <= 16");
   }
-  if (info.samples == 0 || k == 0) return InputError(where + ": dataset has zero samples");
+  if (info.samples == 0 || k == 0) return InputError(where + ": dataset of shape " + shape + " has zero samples");
+  if (info.samples < 0 || dims[0] > (hsize_t{1} << 62) / std::max<hsize_t>(1, rank == 2 ? dims[1] : 1))
+    return InputError(where + ": dataset of shape " + shape + " is beyond any file (corrupted?)");
 
   // Integer counts need their scale (docs/formats.md, Recordings).
+  for (const char* numeric : {"scale_factor", "offset", "sample_rate_hz"}) {
+    if (HasAttribute(ds.get(), numeric) && !ReadNumericAttribute(ds.get(), numeric))
+      return InputError(where + ": attribute " + numeric + " is not a number");
+  }
   if (info.is_integer) {
     const auto scale = ReadNumericAttribute(ds.get(), "scale_factor");
     if (!scale) return InputError(where + ": integer dataset without a scale_factor attribute");
@@ -296,6 +391,7 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
       return InputError(where + ": scale_factor = " + Fmt(*scale) + "; required finite and non-zero");
     info.scale_factor = *scale;
     info.offset = ReadNumericAttribute(ds.get(), "offset").value_or(0.0);
+    if (!std::isfinite(info.offset)) return InputError(where + ": offset = " + Fmt(info.offset) + "; required finite");
   } else {
     // Floats may carry them too; apply when present.
     info.scale_factor = ReadNumericAttribute(ds.get(), "scale_factor").value_or(1.0);
@@ -303,18 +399,22 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   }
 
   // Axis names.
-  if (const auto axes = ReadStringAttribute(ds.get(), "axes")) {
+  auto axes_text = ReadTextAttribute(ds.get(), "axes", where);
+  if (!axes_text) return std::unexpected(axes_text.error());
+  if (const auto& axes = *axes_text) {
     info.axes = SplitAxes(*axes);
     if (info.axes.size() != k)
-      return InputError(where + ": attribute axes = \"" + *axes + "\" names " + std::to_string(info.axes.size()) +
-                        " axes, the dataset has " + std::to_string(k));
+      return InputError(where + ": attribute axes = \"" + axes->substr(0, 60) + "\" names " +
+                        std::to_string(info.axes.size()) + " axes, the dataset has " + std::to_string(k));
   } else {
     static const char* kDefault[] = {"x", "y", "z"};
     for (std::size_t i = 0; i < k; ++i)
       info.axes.push_back(i < 3 ? kDefault[i] : "a" + std::to_string(i));
     if (rank == 1) info.axes = {"x"};
   }
-  info.units = ReadStringAttribute(ds.get(), "units").value_or("");
+  auto units = ReadTextAttribute(ds.get(), "units", where);
+  if (!units) return std::unexpected(units.error());
+  info.units = units->value_or("");
 
   // Storage.
   Handle plist = hdf5::Plist(H5Dget_create_plist(ds.get()));
@@ -331,11 +431,18 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
       info.compressed = true;
     } else if (f == H5Z_FILTER_SHUFFLE) {
       info.storage += ", shuffle";
+    } else if (f == H5Z_FILTER_FLETCHER32) {
+      info.storage += ", fletcher32";
     } else {
       info.storage += std::string(", filter ") + name;
       info.compressed = true;
     }
+    if (f == H5Z_FILTER_FLETCHER32) info.checksummed = true;
   }
+  const double declared_bytes = static_cast<double>(info.samples) * static_cast<double>(k) *
+                                static_cast<double>(H5Tget_size(type.get()));
+  if (auto stored = CheckStoredSize(ds.get(), where, shape, declared_bytes, info.compressed, file_size_bytes); !stored)
+    return std::unexpected(stored.error());
 
   // Sample rate: dataset, parent group, root attribute; then a sibling `time`; then --rate.
   const std::string parent = ParentPath(path);
@@ -353,7 +460,7 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   }
   const std::string time_path = (parent == "/" ? "" : parent) + "/time";
   if (time_path != path && Exists(file, time_path)) {
-    auto quality = AnalyseTime(file, time_path, info.samples, file_path);
+    auto quality = AnalyseTime(file, time_path, info.samples, file_path, file_size_bytes);
     if (!quality) return std::unexpected(quality.error());
     info.time = *quality;
     if (!rate && info.time.nominal_period_s > 0.0) {
@@ -365,9 +472,15 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
     rate = *options.rate_hz;
     info.rate_source = "--rate";
   }
+  if (!rate && info.time.present) {
+    // A time dataset that gives no rate is not increasing: say so, not "no time".
+    if (auto ok = CheckTimeQuality(info, file_path, true); !ok) return std::unexpected(ok.error());
+    return InputError(where + ": time dataset " + time_path + " has no positive step, so no sample rate");
+  }
   if (!rate) return InputError(where + ": no sample rate (no sample_rate_hz attribute, no time dataset, no --rate)");
-  if (!std::isfinite(*rate) || *rate <= 0.0)
-    return InputError(where + ": sample rate " + Fmt(*rate) + " Hz from " + info.rate_source + "; required > 0");
+  if (!std::isfinite(*rate) || *rate < kMinSampleRateHz || *rate > kMaxSampleRateHz)
+    return InputError(where + ": sample rate " + Fmt(*rate) + " Hz from " + info.rate_source + "; required between " +
+                      Fmt(kMinSampleRateHz) + " and " + Fmt(kMaxSampleRateHz) + " Hz");
   info.sample_rate_hz = *rate;
   return info;
 }
@@ -393,7 +506,7 @@ Status CheckTimeQuality(const SignalInfo& s, const std::string& file_path, bool 
 
 std::optional<std::string> ReadStringAttribute(const std::string& file_path, const std::string& object_path,
                                                const std::string& name) {
-  hdf5::SilenceErrorPrinting();
+  hdf5::PrepareThread();
   Handle file = hdf5::File(H5Fopen(file_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!file.valid() || !Exists(file.get(), object_path)) return std::nullopt;
   Handle object = hdf5::Object(H5Oopen(file.get(), object_path.c_str(), H5P_DEFAULT));
@@ -408,7 +521,7 @@ Status CheckTimestamps(const RecordingInfo& recording, bool allow_gaps) {
 }
 
 Expected<RecordingInfo> InspectRecording(const std::string& path, const RecordingOptions& options) {
-  hdf5::SilenceErrorPrinting();
+  hdf5::PrepareThread();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return InputError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) return InputError(path + ": is a directory, not an HDF5 file");
@@ -417,7 +530,13 @@ Expected<RecordingInfo> InspectRecording(const std::string& path, const Recordin
   rec.file_size_bytes = std::filesystem::file_size(path, ec);
   if (H5Fis_hdf5(path.c_str()) <= 0) return InputError(path + ": not an HDF5 file");
   Handle file = hdf5::File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!file.valid()) return InputError(path + ": cannot open as HDF5 (truncated or corrupted file)");
+  if (!file.valid())
+    return InputError(path + ": cannot open as HDF5 (truncated or corrupted file, or a metadata checksum mismatch)");
+  {
+    // Superblock version 2 and later checksum the superblock and the object headers.
+    H5F_info2_t finfo;
+    if (H5Fget_info2(file.get(), &finfo) >= 0) rec.metadata_checksummed = finfo.super.version >= 2;
+  }
 
   std::vector<std::string> selected;
   if (!options.datasets.empty()) {
@@ -451,7 +570,7 @@ Expected<RecordingInfo> InspectRecording(const std::string& path, const Recordin
                         "use --dataset PATH");
   }
   for (const std::string& d : selected) {
-    auto signal = InspectSignal(file.get(), path, d, options);
+    auto signal = InspectSignal(file.get(), path, d, options, rec.file_size_bytes);
     if (!signal) return std::unexpected(signal.error());
     rec.signals.push_back(std::move(*signal));
   }
@@ -462,7 +581,7 @@ Expected<RecordingInfo> InspectRecording(const std::string& path, const Recordin
 
 Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis,
                                  SampleBuffer& out) {
-  hdf5::SilenceErrorPrinting();
+  hdf5::PrepareThread();
   const std::string where = recording.path + ": " + signal.path + " axis " +
                             (axis >= 0 && axis < signal.axis_count() ? signal.axes[axis] : std::to_string(axis));
   if (axis < 0 || axis >= signal.axis_count()) return InputError(where + ": no such axis");
@@ -521,7 +640,9 @@ Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInf
     Handle mem_space = rank == 1 ? hdf5::Dataspace(H5Screate_simple(1, &mem_count, nullptr))
                                  : hdf5::Dataspace(H5Screate_simple(2, cnt, nullptr));
     if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, target) < 0)
-      return InputError(where + ": read failed at sample " + std::to_string(start) + " (truncated or corrupted file)");
+      return InputError(where + ": read failed at sample " + std::to_string(start) +
+                        (signal.checksummed ? " (Fletcher-32 checksum mismatch or corrupted file: the data are damaged)"
+                                            : " (truncated or corrupted file)"));
     if (target != out.data() + start) {
       double* dst = out.data() + start;
       for (hsize_t i = 0; i < count; ++i) dst[i] = interleaved[i * k + static_cast<std::size_t>(axis)];

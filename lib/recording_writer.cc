@@ -4,8 +4,9 @@
 
 #include <array>
 #include <filesystem>
-#include <random>
 
+#include "lib/atomic_file.h"
+#include "lib/cleanup_registry.h"
 #include "lib/hdf5_handle.h"
 
 namespace sn {
@@ -13,16 +14,13 @@ namespace sn {
 namespace {
 constexpr hsize_t kChunkRows = 1u << 16;  // 64 Ki rows per chunk: large sequential I/O
 
-std::string TempNameFor(const std::filesystem::path& target) {
-  std::random_device rd;
-  const auto tag = std::to_string(static_cast<unsigned long>(getpid())) + "-" + std::to_string(rd() % 1000000);
-  return (target.parent_path() / ("." + target.filename().string() + ".tmp-" + tag)).string();
-}
 }  // namespace
 
 struct RecordingWriter::State {
   std::string target;
   std::string temp;
+  RegisteredTemporary registered;
+  bool overwrite = false;
   hdf5::Handle file;
   struct Signal {
     hdf5::Handle dataset;
@@ -47,18 +45,25 @@ RecordingWriter::RecordingWriter(RecordingWriter&&) noexcept = default;
 RecordingWriter& RecordingWriter::operator=(RecordingWriter&&) noexcept = default;
 RecordingWriter::~RecordingWriter() = default;
 
-Expected<RecordingWriter> RecordingWriter::Create(const std::string& path, bool overwrite) {
-  hdf5::SilenceErrorPrinting();
+Expected<RecordingWriter> RecordingWriter::Create(const std::string& path, bool overwrite,
+                                                  std::initializer_list<std::filesystem::path> inputs) {
+  hdf5::PrepareThread();
   std::error_code ec;
   const std::filesystem::path target(path);
-  if (std::filesystem::exists(target, ec) && !overwrite)
-    return InputError(path + ": exists; not overwritten (use --force to replace it)");
+  if (auto ok = CheckOutputPath(target, overwrite, inputs); !ok) return std::unexpected(ok.error());
   const auto folder = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
   if (!std::filesystem::is_directory(folder, ec)) return InputError(path + ": folder " + folder.string() + " does not exist");
   auto state = std::make_unique<State>();
   state->target = path;
-  state->temp = TempNameFor(target);
-  state->file = hdf5::File(H5Fcreate(state->temp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT));
+  state->overwrite = overwrite;
+  state->temp = TemporarySibling(target).string();
+  state->registered = RegisteredTemporary(state->temp);
+  // The newest format this HDF5 can write from 1.8 on: superblock v2 and
+  // version-2 object headers carry checksums of all metadata (HDF5 File Format
+  // Specification, "Disk Format: Level 0A/2A"); readers built on 1.8+ read it.
+  hdf5::Handle fapl = hdf5::Plist(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  state->file = hdf5::File(H5Fcreate(state->temp.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get()));
   if (!state->file.valid()) return InputError(path + ": cannot create a file in " + folder.string());
   return RecordingWriter(std::move(state));
 }
@@ -113,6 +118,9 @@ Expected<int> RecordingWriter::AddSignal(const std::string& dataset_path, long l
   hdf5::Handle space = hdf5::Dataspace(H5Screate_simple(rank, dims.data(), max_dims.data()));
   hdf5::Handle dcpl = hdf5::Plist(H5Pcreate(H5P_DATASET_CREATE));
   H5Pset_chunk(dcpl.get(), rank, chunk.data());
+  // A Fletcher-32 checksum per chunk: HDF5 verifies it on every read, so a
+  // flipped bit in the samples fails the read instead of changing a result.
+  H5Pset_fletcher32(dcpl.get());
   hdf5::Handle lcpl = hdf5::Plist(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   signal.dataset = hdf5::Dataset(H5Dcreate2(state_->file.get(), dataset_path.c_str(), H5T_IEEE_F64LE, space.get(),
@@ -153,12 +161,16 @@ Status RecordingWriter::WriteRows(int index, long long first_row, std::span<cons
 
 Status RecordingWriter::Commit() {
   state_->signals.clear();
-  if (H5Fflush(state_->file.get(), H5F_SCOPE_GLOBAL) < 0) return InputError(state_->target + ": flush failed (disk full?)");
-  state_->file.Reset();
-  std::error_code ec;
-  std::filesystem::rename(state_->temp, state_->target, ec);
-  if (ec) return InputError(state_->target + ": cannot rename the finished file into place: " + ec.message());
+  const bool flushed = H5Fflush(state_->file.get(), H5F_SCOPE_GLOBAL) >= 0;
+  const bool closed = H5Fclose(state_->file.get()) >= 0;
+  // The identifier is gone either way; never close it a second time.
+  state_->file = hdf5::Handle();
+  if (!flushed || !closed) return InputError(state_->target + ": flush failed (disk full?)");
+  if (auto moved = MoveFileAtomically(state_->temp, state_->target, state_->overwrite ? Replace::kYes : Replace::kNo);
+      !moved)
+    return moved;
   state_->committed = true;
+  state_->registered.Release();
   return {};
 }
 

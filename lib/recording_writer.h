@@ -4,6 +4,8 @@
 // write never leaves a half-written file where a good one was.
 #pragma once
 
+#include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <span>
 #include <string>
@@ -15,8 +17,12 @@ namespace sn {
 
 class RecordingWriter {
  public:
-  /// Fails when `path` exists and `overwrite` is false, or the folder is not writable.
-  static Expected<RecordingWriter> Create(const std::string& path, bool overwrite);
+  /// Fails when `path` exists and `overwrite` is false, when it is one of
+  /// `inputs` (by identity, lib/atomic_file.h CheckOutputPath), or the folder is
+  /// not writable. Without `overwrite`, Commit() also fails when another process
+  /// created `path` meanwhile.
+  static Expected<RecordingWriter> Create(const std::string& path, bool overwrite,
+                                          std::initializer_list<std::filesystem::path> inputs = {});
   RecordingWriter(RecordingWriter&&) noexcept;
   RecordingWriter& operator=(RecordingWriter&&) noexcept;
   /// Without Commit(), removes the temporary file.

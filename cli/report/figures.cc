@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "lib/atomic_file.h"
+#include "lib/temporary_folder.h"
 #include "lib/noise_theory.h"
 
 namespace sn::report {
@@ -295,8 +296,11 @@ void NoteComponent(const Component& c, std::vector<std::string>& names, std::vec
 }
 
 std::string SafeStem(std::string_view signal) {
+  // Only [A-Za-z0-9_-], and short enough that "validation_" + stem + ".svg" and
+  // its temporary name stay far below NAME_MAX.
   std::string s;
   for (char c : signal) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  if (s.size() > 96) s.resize(96);
   return s.empty() ? "signal" : s;
 }
 
@@ -619,32 +623,6 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
   return body;
 }
 
-// Private temporary directory inside OUTDIR (same file system, so rename(2) is
-// atomic), removed with its content when the guard goes out of scope.
-class TempDir {
- public:
-  static Expected<TempDir> Create(const fs::path& parent) {
-    std::string templ = (parent / ".report-tmp-XXXXXX").string();
-    if (::mkdtemp(templ.data()) == nullptr) {
-      return InputError(fmt::format("{}: cannot create a temporary directory: {}", parent.string(),
-                                    std::strerror(errno)));
-    }
-    return TempDir(templ);
-  }
-  TempDir(TempDir&& other) noexcept : path_(std::exchange(other.path_, {})) {}
-  TempDir& operator=(TempDir&&) = delete;
-  ~TempDir() {
-    if (!path_.empty()) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  [[nodiscard]] const fs::path& path() const { return path_; }
-
- private:
-  explicit TempDir(fs::path p) : path_(std::move(p)) {}
-  fs::path path_;
-};
 
 Expected<std::string> ReadText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -654,19 +632,40 @@ Expected<std::string> ReadText(const fs::path& path) {
   return s.str();
 }
 
+// gnuplot exits 0 even when its output could not be written (a full disk, a file
+// size limit): a figure is taken only when it is complete, i.e. an SVG closes
+// its root element and a PNG ends with its IEND chunk (PNG specification, 5.6).
+Status CheckComplete(const fs::path& svg, const std::string& svg_text, const fs::path& png) {
+  const auto close = svg_text.rfind("</svg>");
+  if (close == std::string::npos || svg_text.find_first_not_of(" \t\r\n", close + 6) != std::string::npos)
+    return InputError(fmt::format("{}: gnuplot wrote an incomplete figure (disk full?)", svg.string()));
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static constexpr unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::ifstream in(png, std::ios::binary);
+  unsigned char head[8] = {0}, tail[12] = {0};
+  const bool ok = in.read(reinterpret_cast<char*>(head), 8) && in.seekg(-12, std::ios::end) &&
+                  in.read(reinterpret_cast<char*>(tail), 12) && std::memcmp(head, kSignature, 8) == 0 &&
+                  std::memcmp(tail, kIend, 12) == 0;
+  if (!ok) return InputError(fmt::format("{}: gnuplot wrote an incomplete figure (disk full?)", png.string()));
+  return {};
+}
+
 Expected<Figure> Render(const std::string& id, const std::string& title, const std::string& caption,
                         const Script& script, const std::string& body, int width, int height,
                         const FigureOptions& options, const fs::path& tmp, const fs::path& outdir) {
   const fs::path svg = tmp / (id + ".svg");
   const fs::path png = tmp / (id + ".png");
   const fs::path gp = tmp / (id + ".gp");
-  auto written = WriteFileAtomically(gp, script.Text(svg, png, width, height, options.png_scale, body));
+  // gnuplot runs inside `tmp`: the script names its outputs without a folder.
+  auto written = WriteFileAtomically(gp, script.Text(svg.filename(), png.filename(), width, height,
+                                                     options.png_scale, body));
   if (!written) return std::unexpected(written.error());
   auto ran = RunGnuplot(gp, tmp / (id + ".log"), options.gnuplot);
   if (!ran) return std::unexpected(ran.error().WithContext(id));
   auto text = ReadText(svg);
   if (!text) return std::unexpected(text.error());
   if (!fs::exists(png)) return InputError(fmt::format("{}: gnuplot wrote no file", png.string()));
+  if (auto complete = CheckComplete(svg, *text, png); !complete) return std::unexpected(complete.error());
   Figure f;
   f.id = id;
   f.title = title;
@@ -728,7 +727,7 @@ Expected<std::vector<SignalFigures>> MakeFigures(const ReportData& data, const f
   std::error_code ec;
   fs::create_directories(outdir / "figures", ec);
   if (ec) return InputError(fmt::format("{}: cannot create: {}", (outdir / "figures").string(), ec.message()));
-  auto tmp = TempDir::Create(outdir);
+  auto tmp = TemporaryFolder::Create(outdir, "report-tmp");
   if (!tmp) return std::unexpected(tmp.error());
 
   std::vector<SignalFigures> out;

@@ -1,18 +1,12 @@
 #include "cli/report/gnuplot_runner.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
 
-extern char** environ;
+#include "lib/child_process.h"
 
 namespace sn::report {
 namespace {
@@ -37,64 +31,46 @@ std::string Tail(const std::filesystem::path& log, std::size_t lines) {
 
 Status RunGnuplot(const std::filesystem::path& script, const std::filesystem::path& log,
                   const GnuplotOptions& options) {
-  posix_spawn_file_actions_t actions;
-  if (posix_spawn_file_actions_init(&actions) != 0) {
-    return InputError("gnuplot: cannot set up the child process");
+  // The script runs in its own folder and names its outputs relative to it, so
+  // no path a user chose is ever part of gnuplot's input.
+  ChildOptions child;
+  child.working_directory = script.parent_path();
+  child.output_log = log;
+  auto ended = RunChildProcess({options.executable, script.filename().string()}, child);
+  if (!ended) {
+    return InputError(fmt::format("{}; the report's figures need gnuplot (Debian package gnuplot-nox)",
+                                  ended.error().message));
   }
-  const std::string log_path = log.string();
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-
-  std::string exe = options.executable;
-  std::string script_path = script.string();
-  char* argv[] = {exe.data(), script_path.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, exe.c_str(), &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    return InputError(fmt::format(
-        "cannot run '{}' ({}); the report's figures need gnuplot (Debian package gnuplot-nox)", exe,
-        std::strerror(rc)));
+  if (ended->signaled) {
+    return InputError(fmt::format("gnuplot killed by signal {} on {}: {}", ended->code, script.string(), Tail(log, 4)));
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      return InputError(fmt::format("gnuplot: waitpid failed: {}", std::strerror(errno)));
-    }
-  }
-  if (WIFSIGNALED(status)) {
-    return InputError(fmt::format("gnuplot killed by signal {} on {}: {}", WTERMSIG(status),
-                                  script.string(), Tail(log, 4)));
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (ended->code != 0) {
     // 127: the shell convention for "not found" that posix_spawnp's child reports.
-    if (code == 127) {
+    if (ended->code == 127) {
       return InputError(fmt::format(
-          "cannot run '{}'; the report's figures need gnuplot (Debian package gnuplot-nox)", exe));
+          "cannot run '{}'; the report's figures need gnuplot (Debian package gnuplot-nox)", options.executable));
     }
     return InputError(
-        fmt::format("gnuplot exited with status {} on {}: {}", code, script.string(), Tail(log, 4)));
+        fmt::format("gnuplot exited with status {} on {}: {}", ended->code, script.string(), Tail(log, 4)));
   }
   return {};
 }
 
 std::string GnuplotQuoted(std::string_view text) {
-  std::string out = "\"";
+  // Single quotes: gnuplot substitutes backquoted commands inside double-quoted
+  // strings but takes single-quoted ones literally; the only escape there is ''
+  // for a quote. Line breaks cannot occur in such a string: they become spaces.
+  std::string out = "'";
   for (char c : text) {
-    switch (c) {
-      case '\\': out += "\\\\"; break;
-      case '"': out += "\\\""; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += ' '; break;
-      case '\r': break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) break;  // other controls dropped
-        out += c;
+    if (c == '\'') {
+      out += "''";
+    } else if (c == '\n' || c == '\t' || c == '\r') {
+      out += ' ';
+    } else if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
+      out += c;
     }
   }
-  out += '"';
+  out += '\'';
   return out;
 }
 

@@ -14,7 +14,8 @@ struct GnuplotOptions {
   std::string executable = "gnuplot";
 };
 
-/// Runs `executable script` with stdin from /dev/null and stdout+stderr into
+/// Runs `executable script` in the script's folder (the script names its
+/// outputs relative to it), with stdin from /dev/null and stdout+stderr into
 /// `log` (a file, created or truncated), waits for it, and checks the exit status.
 /// Fails with an input error when gnuplot cannot be started (not installed),
 /// is killed by a signal, or exits non-zero; the message carries the last lines
@@ -22,8 +23,9 @@ struct GnuplotOptions {
 Status RunGnuplot(const std::filesystem::path& script, const std::filesystem::path& log,
                   const GnuplotOptions& options = {});
 
-/// Quotes text for a gnuplot double-quoted string: backslash, double quote and
-/// control characters escaped. Use with `noenhanced` for text from the JSON.
+/// Quotes text as a gnuplot single-quoted string (no command substitution, no
+/// escapes but '' for a quote; control characters become spaces or are dropped).
+/// Use with `noenhanced` for text from the JSON.
 std::string GnuplotQuoted(std::string_view text);
 
 }  // namespace sn::report
