@@ -48,6 +48,17 @@ Status Run(const InfoOptions& o) {
   json["signals"] = nlohmann::json::array();
   SampleBuffer buffer;
   std::string text = "recording " + rec->path + " (" + std::to_string(rec->file_size_bytes) + " bytes)\n";
+  bool samples_checksummed = true;
+  for (const SignalInfo& s : rec->signals) samples_checksummed = samples_checksummed && s.checksummed;
+  json["checksums"] = {{"metadata", rec->metadata_checksummed}, {"samples", samples_checksummed}};
+  if (rec->metadata_checksummed && samples_checksummed) {
+    text += "checksums   metadata and samples checksummed: corruption is detected when read\n";
+  } else {
+    text += std::string("checksums   note: ") +
+            (rec->metadata_checksummed ? "samples" : samples_checksummed ? "metadata" : "metadata and samples") +
+            " not checksummed (an older or foreign writer): corruption there goes undetected; "
+            "`sensornoise import` or `simulate` write checksummed files\n";
+  }
   for (const SignalInfo& s : rec->signals) {
     nlohmann::json js;
     js["path"] = s.path;
