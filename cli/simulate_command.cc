@@ -12,6 +12,7 @@
 #include "cli/model_json.h"
 #include "cli/presets.h"
 #include "cli/progress.h"
+#include "lib/atomic_file.h"
 #include "lib/parallel.h"
 #include "lib/recording_writer.h"
 #include "lib/simulator.h"
@@ -57,6 +58,7 @@ std::vector<SignalGroup> GroupBySignal(const ModelFile& file) {
 
 Status Run(const SimulateOptions& o, const CommonFlags& common) {
   if (o.preset.empty() == o.model_path.empty()) return UsageError("give exactly one of --preset NAME or --model MODEL.yaml");
+  if (auto ok = CheckOutputPath(o.output, o.force, {o.model_path}); !ok) return ok;
   Expected<ModelFile> model = o.preset.empty() ? ReadModelFile(o.model_path) : PresetModel(o.preset);
   if (!model) return std::unexpected(model.error());
   const double rate = o.rate_hz.value_or(model->sample_rate_hz.value_or(100.0));
