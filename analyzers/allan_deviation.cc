@@ -7,6 +7,7 @@
 
 #include "analyzers/allan_kernels.h"
 #include "lib/chi_square.h"
+#include "lib/message_text.h"
 #include "analyzers/edf.h"
 #include "analyzers/noise_identification.h"
 
@@ -112,7 +113,7 @@ Status AllanOptions::Validate() const {
                       "; required > 0");
   }
   if (!(confidence > 0.0 && confidence < 1.0)) {
-    return UsageError("AllanOptions::confidence = " + std::to_string(confidence) +
+    return UsageError("AllanOptions::confidence = " + FormatNumber(confidence) +
                       "; required 0 < confidence < 1");
   }
   for (long long m : averaging_factors) {
@@ -139,7 +140,8 @@ Expected<std::vector<AllanCurve>> ComputeAllanCurves(std::span<const double> sam
                                                      SampleBuffer* workspace) {
   if (auto valid = options.Validate(); !valid) return std::unexpected(valid.error());
   if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz)) {
-    return UsageError("sample_rate_hz = " + std::to_string(sample_rate_hz) + "; required > 0");
+    // The rate is the recording's (or a results file's): an input error.
+    return InputError("sample_rate_hz = " + FormatNumber(sample_rate_hz) + "; required finite and > 0");
   }
   const double tau0 = 1.0 / sample_rate_hz;
   const double mean = AccurateMean(samples);

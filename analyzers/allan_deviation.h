@@ -72,7 +72,7 @@ struct AllanSummary {
 /// `workspace` itself (samples.data() == workspace->data(), capacity >= n + 1)
 /// the phase is built over them in place: no second n-sample buffer, and the
 /// samples are destroyed (rate input only).
-/// Fails: usage error on invalid options or rate; input error on a non-finite
+/// Fails: usage error on invalid options; input error on a bad rate, a non-finite
 /// sample, too few samples for m = 1, or an explicit factor list with nothing
 /// left after clipping.
 [[nodiscard]] Expected<AllanCurve> ComputeAllanCurve(std::span<const double> samples,

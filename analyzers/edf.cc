@@ -133,8 +133,10 @@ std::string Describe(int alpha, int d, long long m, long long n) {
 
 Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase, bool overlapping,
                               bool modified) {
+  // Input errors throughout: m, N and alpha come from the record (its length,
+  // the tau grid over it, the identified noise type), never from a flag directly.
   if (d < 1 || d > 3 || alpha < -4 || alpha > 2 || alpha + 2 * d <= 1 || m < 1) {
-    return UsageError("Greenhall EDF undefined for " + Describe(alpha, d, m, n_phase) +
+    return InputError("Greenhall EDF undefined for " + Describe(alpha, d, m, n_phase) +
                       " (required 1 <= d <= 3, -4 <= alpha <= 2, alpha + 2d > 1, m >= 1)");
   }
   const double md = static_cast<double>(m);
@@ -143,7 +145,7 @@ Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase, 
   const double filter_length = md / f + md * d;  // L
   const double big_m = 1.0 + std::floor(s * (static_cast<double>(n_phase) - filter_length) / md);
   if (big_m < 1.0) {
-    return UsageError("Greenhall EDF: no estimator term for " + Describe(alpha, d, m, n_phase));
+    return InputError("Greenhall EDF: no estimator term for " + Describe(alpha, d, m, n_phase));
   }
   const double j_count = std::min(big_m, (d + 1) * s);
   const double r = big_m / s;
@@ -199,7 +201,7 @@ Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase, 
     inv = sum / big_m;
   }
   if (!(inv > 0.0) || !std::isfinite(inv)) {
-    return UsageError("Greenhall EDF: non-positive result for " + Describe(alpha, d, m, n_phase));
+    return InputError("Greenhall EDF: non-positive result for " + Describe(alpha, d, m, n_phase));
   }
   return 1.0 / inv;
 }
@@ -222,11 +224,11 @@ Expected<double> SimpleOverlappingAllanEdf(int alpha, long long m, long long n_p
     case -1: edf = FlickerFmEdf(n_rate, m); break;
     case -2: edf = RandomWalkFmEdf(n_rate, m); break;
     default:
-      return UsageError("simple OAVAR EDF: alpha = " + std::to_string(alpha) +
+      return InputError("simple OAVAR EDF: alpha = " + std::to_string(alpha) +
                         "; required -2 <= alpha <= 2");
   }
   if (!(edf > 0.0) || !std::isfinite(edf)) {
-    return UsageError("simple OAVAR EDF: no positive value for " + Describe(alpha, 2, m, n_phase));
+    return InputError("simple OAVAR EDF: no positive value for " + Describe(alpha, 2, m, n_phase));
   }
   return edf;
 }
@@ -242,16 +244,16 @@ Expected<double> TotalVarianceEdf(int alpha, long long m, long long n_phase) {
   }
   const double edf = b * static_cast<double>(n_phase) / static_cast<double>(m) - c;
   if (!(edf > 0.0)) {
-    return UsageError("TOTVAR EDF: no positive value for " + Describe(alpha, 2, m, n_phase));
+    return InputError("TOTVAR EDF: no positive value for " + Describe(alpha, 2, m, n_phase));
   }
   return edf;
 }
 
 Expected<double> SampledRandomWalkOverlappingAllanEdf(long long m, long long n_rate) {
-  if (m < 1) return UsageError("RW EDF: m = " + std::to_string(m) + "; required >= 1");
+  if (m < 1) return InputError("RW EDF: m = " + std::to_string(m) + "; required >= 1");
   const long long big_m = n_rate + 1 - 2 * m;
   if (big_m < 1) {
-    return UsageError("RW EDF: M = n + 1 - 2m = " + std::to_string(big_m) + "; required >= 1");
+    return InputError("RW EDF: M = n + 1 - 2m = " + std::to_string(big_m) + "; required >= 1");
   }
   const long double mm = static_cast<long double>(m);
   auto g = [&](long long j) -> long double {
@@ -297,16 +299,16 @@ Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m, 
     case AllanStatistic::kOverlappingHadamard: return GreenhallEdf(alpha, 3, m, n_phase, true, false);
     case AllanStatistic::kTotal: return TotalVarianceEdf(alpha, m, n_phase);
   }
-  return UsageError("unknown statistic");
+  return InputError("unknown statistic");
 }
 
 Expected<double> ExactOverlappingAllanEdf(std::span<const double> autocovariance, long long m,
                                           long long n_rate) {
-  if (autocovariance.empty()) return UsageError("exact EDF: empty autocovariance");
-  if (m < 1) return UsageError("exact EDF: m = " + std::to_string(m) + "; required >= 1");
+  if (autocovariance.empty()) return InputError("exact EDF: empty autocovariance");
+  if (m < 1) return InputError("exact EDF: m = " + std::to_string(m) + "; required >= 1");
   const long long big_m = n_rate + 1 - 2 * m;
   if (big_m < 1) {
-    return UsageError("exact EDF: M = n + 1 - 2m = " + std::to_string(big_m) + "; required >= 1");
+    return InputError("exact EDF: M = n + 1 - 2m = " + std::to_string(big_m) + "; required >= 1");
   }
   const long long span = static_cast<long long>(autocovariance.size());  // gamma(k), 0 <= k < span
   // Prefix sums over k >= 0: q0[k] = sum_{i<k} gamma(i), q1[k] = sum_{i<k} i gamma(i).

@@ -35,7 +35,7 @@ namespace sn {
 /// rho_l the normalised autocorrelation of the binomial filter (for r > d this is
 /// [1]'s a0 - a1/r with a0 = C(4d,2d)/C(2d,d)^2, a1 = d/2).
 /// The t^2 ln|t| kernel (flicker PM) is evaluated in a cancellation-free form, so
-/// large m (10^7) is accurate. Usage error on arguments outside these ranges or
+/// large m (10^7) is accurate. Input error on arguments outside these ranges or
 /// when no estimator term exists (M < 1).
 [[nodiscard]] Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase,
                                             bool overlapping, bool modified);
@@ -47,7 +47,7 @@ namespace sn {
 ///  alpha  0: [3(N-1)/(2m) - 2(N-2)/N] 4m^2 / (4m^2+5)
 ///  alpha -1: m = 1: 2(N-2)^2/(2.3N-4.9); m >= 2: 5N^2 / (4m(N+3m))
 ///  alpha -2: (N-2)/m ((N-1)^2 - 3m(N-1) + 4m^2) / (N-3)^2
-/// Usage error for other alpha.
+/// Input error for other alpha.
 [[nodiscard]] Expected<double> SimpleOverlappingAllanEdf(int alpha, long long m, long long n_phase);
 
 /// EDF of the total variance [2, Table 7]: b N/m - c with (b, c) = (1.50, 0) for
@@ -75,7 +75,7 @@ enum class EdfMethod {
 /// of ExactOverlappingAllanEdf applies (AV = c(0)/2 = (2m^2 + 1)/(6m), the
 /// sampled RRW form of docs/theory.md, Conventions). O(m^2): intended for
 /// m <= 256; beyond, it equals Greenhall's EDF to < 1e-3 (edf_test).
-/// Usage error on m < 1 or M = n + 1 - 2m < 1.
+/// Input error on m < 1 or M = n + 1 - 2m < 1.
 [[nodiscard]] Expected<double> SampledRandomWalkOverlappingAllanEdf(long long m, long long n_rate);
 
 /// EDF of `statistic` at factor m for noise alpha on N phase points: Greenhall's
@@ -102,7 +102,7 @@ enum class EdfMethod {
 ///   Var(AV_hat) = (1/(2M^2)) sum_{|h|<M} (M-|h|) c(h)^2,  EDF = 2 AV^2 / Var(AV_hat),
 ///   AV = c(0)/2.
 /// c(h) is evaluated in O(1) per lag from prefix sums of gamma and j gamma (r is
-/// piecewise linear), so the cost is O(span + m) time and memory. Usage error on
+/// piecewise linear), so the cost is O(span + m) time and memory. Input error on
 /// an empty autocovariance, m < 1 or M < 1; numerical error when AV <= 0.
 [[nodiscard]] Expected<double> ExactOverlappingAllanEdf(std::span<const double> autocovariance,
                                                         long long m, long long n_rate);

@@ -6,6 +6,7 @@
 
 #include "lib/atomic_file.h"
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "cli/params_yaml.h"
 #include "lib/kalman/filter_export.h"
 
@@ -25,9 +26,9 @@ struct ExportCommandOptions {
 
 Status Run(const ExportCommandOptions& o) {
   auto format = ParseExportFormat(o.format);
-  if (!format) return UsageError("--format " + o.format + ": " + format.error().message);
+  if (!format) return std::unexpected(format.error());
   auto policy = ParseAxisPolicy(o.axis_policy);
-  if (!policy) return UsageError("--axis-policy " + o.axis_policy + ": " + policy.error().message);
+  if (!policy) return UsageError("--axis-policy: " + policy.error().message);
   if (!o.output.empty())
     if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
   auto file = ReadModelFile(o.params);
@@ -43,7 +44,9 @@ Status Run(const ExportCommandOptions& o) {
   options.rostopic = o.rostopic;
   options.source = o.params;
   options.tool_version = Version();
-  if (auto ok = options.Validate(); !ok) return UsageError(ok.error().message);
+  // The flags were checked when parsed and the file's rate when read: what
+  // fails here keeps its own code.
+  if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error().WithContext(o.params));
   auto text = RenderFilterExport(*format, channels, options);
   if (!text) return std::unexpected(text.error().WithContext(o.params));
   if (o.output.empty()) {
@@ -65,8 +68,9 @@ void RegisterExportCommand(CLI::App& root, std::vector<Command>& commands, const
   app->add_option("--axis-policy", options->axis_policy, "one value per sensor: worst or mean axis (per-axis in json)")
       ->capture_default_str();
   app->add_option("--filter-rate", options->filter_rate_hz, "EKF prediction rate [Hz] for px4/ardupilot")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  app->add_option("--rate", options->rate_hz, "IMU sample rate [Hz] when params.yaml has none")->check(CLI::PositiveNumber);
+      ->check(FiniteNumber(FlagBound::kPositive))->capture_default_str();
+  app->add_option("--rate", options->rate_hz, "IMU sample rate [Hz] when params.yaml has none")
+      ->check(FiniteNumber(FlagBound::kPositive));
   app->add_option("--rostopic", options->rostopic, "kalibr: the IMU topic")->capture_default_str();
   app->add_flag("--force", options->force, "replace an existing output file");
   commands.push_back({app, [options] { return Run(*options); }});

@@ -17,6 +17,7 @@
 #include "cli/params_writer.h"
 #include "cli/progress.h"
 #include "cli/results_json.h"
+#include "lib/message_text.h"
 
 namespace sn::cli {
 namespace {
@@ -51,10 +52,13 @@ Expected<std::vector<FittedChannel>> FitAnalysisFile(const FitCommandOptions& o,
     if (!a) return std::unexpected(a.error());
     Progress::Note(!common.quiet, "fit " + a->name);
     auto fit = FitChannel(*a, {}, fit_options, o.fit.refine);
-    if (!fit) return std::unexpected(fit.error().WithContext(o.input + ": " + a->name));
+    if (!fit) return std::unexpected(fit.error().WithContext(o.input + ": " + Clip(a->name)));
     out.push_back({std::move(*a), std::move(*fit)});
   }
-  doc.recording_path = j->value("/recording/path"_json_pointer, std::string());
+  // Informational only: a missing or mistyped path leaves it empty.
+  if (const auto rec = j->find("recording"); rec != j->end() && rec->is_object())
+    if (const auto path = rec->find("path"); path != rec->end() && path->is_string())
+      doc.recording_path = path->get<std::string>();
   doc.sample_rate_hz = out[0].analysis.sample_rate_hz;
   doc.samples = out[0].analysis.samples;
   return out;
@@ -75,7 +79,7 @@ Expected<std::vector<FittedChannel>> FitRecording(const FitCommandOptions& o, co
   return ForEachChannel<FittedChannel>(
       *rec, o.resources.Plan(*rec),
       [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<FittedChannel> {
-        const std::string where = rec->path + ": " + ref.name();
+        const std::string where = rec->path + ": " + Clip(ref.name());
         Progress::Note(!common.quiet, "fit " + ref.name() + ": analyse");
         auto a = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, *options, buffers.scratch,
                                 buffers.threads);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "cli/flag_checks.h"
 #include "fitters/noise_fit.h"
 #include "lib/parallel.h"
 
@@ -21,7 +22,7 @@ struct FitFlags {
                                      "random_walk, rate_ramp (gm repeatable)")->capture_default_str();
     app.add_option("--max-gm", max_gm, "auto selection: at most this many Gauss-Markov terms (0-3)")
         ->check(CLI::Range(0, 3))->capture_default_str();
-    app.add_option("--bootstrap", bootstrap, "parametric bootstrap replicates (0 = off)")->check(CLI::NonNegativeNumber);
+    app.add_option("--bootstrap", bootstrap, "parametric bootstrap replicates (0 = off)")->check(NonNegativeInteger());
     app.add_option("--seed", seed, "seed of the bootstrap simulations");
     app.add_flag("--refine,!--no-refine", refine,
                  "refine white+gm[+gm][+random_walk] fits of records shorter than 300 T by the exact likelihood of "

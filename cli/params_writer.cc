@@ -6,6 +6,7 @@
 
 #include "cli/command.h"
 #include "lib/kalman/bias_model.h"
+#include "lib/message_text.h"
 
 namespace sn::cli {
 namespace {
@@ -133,7 +134,7 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
       ko.sample_rate_hz = doc.sample_rate_hz;
       ko.record_duration_s = doc.sample_rate_hz > 0 ? static_cast<double>(doc.samples) / doc.sample_rate_hz : 0.0;
       auto km = BuildKalmanBiasModel(m, ko);
-      if (!km) return std::unexpected(km.error().WithContext(pc.model.name));
+      if (!km) return std::unexpected(km.error().WithContext(Clip(pc.model.name)));
       out << YAML::Key << "kalman" << YAML::Value << YAML::BeginMap;
       out << YAML::Key << "states" << YAML::Value << YAML::Flow << YAML::BeginSeq;
       for (const BiasStateInfo& s : km->states) out << s.label;

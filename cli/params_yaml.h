@@ -25,8 +25,11 @@ struct ModelFile {
   std::vector<ChannelModel> channels;    ///< in file order
 };
 
-/// Reads a model / params file. Errors name the file, the channel and the key.
-/// The `kalman` block, if any, is ignored: it is recomputed from the terms.
+/// Reads a model / params file. Input errors (naming the file, the line, the
+/// channel and the key) on a duplicate key at any level, an unknown key of the
+/// schema, or a value outside its range (docs/formats.md, params.yaml). The
+/// metadata blocks `fit`, `classical`, `notes` and `kalman` are accepted and
+/// not read: the kalman block is recomputed from the terms.
 Expected<ModelFile> ReadModelFile(const std::string& path);
 
 /// Parses the same schema from text (`source` names it in errors).

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/channel_runner.h"
+#include "cli/flag_checks.h"
 #include "lib/parallel.h"
 #include "lib/recording.h"
 
@@ -17,10 +18,10 @@ struct ResourceFlags {
   void Add(CLI::App& app) {
     app.add_option("--jobs", jobs, "threads (default: all cores); channels run in parallel as far as "
                                    "--max-memory allows, the rest of the threads work inside each channel")
-        ->check(CLI::NonNegativeNumber);
+        ->check(NonNegativeInteger());
     app.add_option("--max-memory", max_memory_gb, "GB of channel buffers at once (16 bytes per sample and "
                                                   "channel; at least one channel is always held)")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(FiniteNumber(FlagBound::kPositive))->capture_default_str();
   }
   [[nodiscard]] int Jobs() const { return jobs > 0 ? jobs : DefaultJobs(); }
   /// `has_truth`: the channels' simulated truth is read too (validate, run).

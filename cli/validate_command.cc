@@ -17,6 +17,7 @@
 #include "cli/truth.h"
 #include "cli/validation_json.h"
 #include "cli/validation_step.h"
+#include "lib/message_text.h"
 
 namespace sn::cli {
 namespace {
@@ -65,7 +66,7 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
         }
         Progress::Note(!common.quiet, "validate " + ref.name());
         auto v = ValidateOneChannel(*rec, ref, cm->model, buffers, o.smoother);
-        if (!v) return std::unexpected(v.error().WithContext(o.input + ": " + ref.name()));
+        if (!v) return std::unexpected(v.error().WithContext(o.input + ": " + Clip(ref.name())));
         out["validation"] = ValidationToJson(*v);
         return out;
       });

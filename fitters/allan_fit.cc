@@ -1,4 +1,5 @@
 #include "fitters/allan_fit.h"
+#include "lib/message_text.h"
 
 #include <ceres/ceres.h>
 
@@ -290,7 +291,7 @@ Status AllanFitOptions::Validate() const {
 
 Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve) {
   if (!(curve.sample_period_s > 0.0) || !std::isfinite(curve.sample_period_s))
-    return InputError("AllanCurve::sample_period_s = " + std::to_string(curve.sample_period_s) + "; required > 0");
+    return InputError("AllanCurve::sample_period_s = " + FormatNumber(curve.sample_period_s) + "; required > 0");
   if (curve.samples < 8)
     return InputError("AllanCurve::samples = " + std::to_string(curve.samples) + "; required >= 8");
   if (!curve.statistic.empty() && curve.statistic != "oadev" && curve.statistic != "adev")

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fitters/parameter_layout.h"
+#include "lib/message_text.h"
 
 namespace sn {
 namespace {
@@ -298,13 +299,16 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   if (!SupportsLikelihoodRefinement(spec))
     return UsageError("likelihood refinement: model '" + spec.ToString() +
                       "' is not white + gm [+ gm ...] [+ random_walk]");
-  if (y.size() < 16) return UsageError("likelihood refinement: " + std::to_string(y.size()) + " samples; need >= 16");
-  if (!(sample_rate_hz > 0.0)) return UsageError("likelihood refinement: sample rate must be > 0");
+  // The samples and the rate are the recording's, the start model the Allan
+  // fit's: their problems are input and numerical errors, not usage ones.
+  if (y.size() < 16) return InputError("likelihood refinement: " + std::to_string(y.size()) + " samples; need >= 16");
+  if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz))
+    return InputError("likelihood refinement: sample rate " + FormatNumber(sample_rate_hz) + " Hz; required finite and > 0");
   const ParameterLayout layout = ParameterLayout::For(spec);
   const double tau0 = 1.0 / sample_rate_hz;
   const std::vector<double> p_start = layout.FromModel(start);
   for (double v : p_start)
-    if (!std::isfinite(v)) return UsageError("likelihood refinement: start model has a non-positive parameter");
+    if (!std::isfinite(v)) return NumericalError("likelihood refinement: the start model has a non-positive parameter");
   const long long n = static_cast<long long>(y.size());
   const long long m = options.block_size > 0 ? std::min<long long>(options.block_size, n / 16)
                                              : LikelihoodBlockSize(start, sample_rate_hz, n);

@@ -1,4 +1,5 @@
 #include "fitters/noise_fit.h"
+#include "lib/message_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -333,10 +334,10 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     if (c.clean && c.spec != winner && (runner == nullptr || c.criterion < runner->criterion)) runner = &c;
   for (Candidate& c : out.candidates)
     if (c.spec == winner && c.clean) c.note = "selected";
-  out.reason = "'" + winner + "' has the lowest BIC_w = chi2_w + ln det Sigma + k ln(n) = " + std::to_string(current_criterion) +
+  out.reason = "'" + winner + "' has the lowest BIC_w = chi2_w + ln det Sigma + k ln(n) = " + FormatNumber(current_criterion) +
                " among the clean candidates";
   if (runner != nullptr)
-    out.reason += "; runner-up '" + runner->spec + "' at +" + std::to_string(runner->criterion - current_criterion);
+    out.reason += "; runner-up '" + runner->spec + "' at +" + FormatNumber(runner->criterion - current_criterion);
   std::vector<SpecFit> clean;
   for (const CacheEntry& e : cache)
     if (e.fit && e.key != winner) clean.push_back(*e.fit);
@@ -507,12 +508,12 @@ Status FitOptions::Validate() const {
   if (bootstrap_threads < 1)
     return UsageError("FitOptions::bootstrap_threads = " + std::to_string(bootstrap_threads) + "; required >= 1");
   if (!(agreement_z > 0.0))
-    return UsageError("FitOptions::agreement_z = " + std::to_string(agreement_z) + "; required > 0");
+    return UsageError("FitOptions::agreement_z = " + FormatNumber(agreement_z) + "; required > 0");
   if (!(identifiable_max_fraction > 0.0) || identifiable_max_fraction > 1.0)
-    return UsageError("FitOptions::identifiable_max_fraction = " + std::to_string(identifiable_max_fraction) +
+    return UsageError("FitOptions::identifiable_max_fraction = " + FormatNumber(identifiable_max_fraction) +
                       "; required in (0, 1]");
   if (!(white_like_samples >= 0.0))
-    return UsageError("FitOptions::white_like_samples = " + std::to_string(white_like_samples) + "; required >= 0");
+    return UsageError("FitOptions::white_like_samples = " + FormatNumber(white_like_samples) + "; required >= 0");
   return {};
 }
 
@@ -563,7 +564,7 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
         s.candidates = with ? with->candidates : std::vector<Candidate>{};
         s.candidates.push_back(c);
         s.reason = "'" + c.spec + "': the best model with tones from the FFT lines and PSD bands, BIC_w = " +
-                   std::to_string(c.criterion);
+                   FormatNumber(c.criterion);
         with = std::move(s);
       } else {
         with->reason += "; with " + std::to_string(tones.size()) + " tone(s) from the FFT lines and PSD bands held";
@@ -578,7 +579,7 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
     if (penalty_n < static_cast<double>(data->samples))
       selected->reason += "; BIC n = " + std::to_string(static_cast<long long>(penalty_n)) +
                           " (the information the curve carries at the model discrepancy " +
-                          std::to_string(selected->fit.discrepancy) + ")";
+                          FormatNumber(selected->fit.discrepancy) + ")";
     // Among the models the criterion cannot tell apart (within 6: less than
     // "strong" evidence on the Kass-Raftery scale), the one that misses the
     // measured curve outside its band (fitters/fit_quality.h) at fewer taus is the
@@ -601,8 +602,8 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
                                                               std::to_string(first_outside) + " taus";
           if (c.spec == now && c.clean) c.note = "selected";
         }
-        selected->reason = "'" + now + "' is within " + std::to_string(kSelectionTieBand) + " of the lowest BIC_w ('" +
-                           was + "', +" + std::to_string(Criterion(*better, options, penalty_n) - best_criterion) +
+        selected->reason = "'" + now + "' is within " + FormatNumber(kSelectionTieBand) + " of the lowest BIC_w ('" +
+                           was + "', +" + FormatNumber(Criterion(*better, options, penalty_n) - best_criterion) +
                            ") and follows the measured curve at more taus (" + std::to_string(best_outside) + " vs " +
                            std::to_string(first_outside) + " outside the band); " + selected->reason;
         selected->fit = *better;
@@ -661,10 +662,10 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
     }
     if (d.random_walk_like)
       notes += "; gauss_markov[" + std::to_string(i) + "]: T > L/3, sigma and T not identifiable, K_eq = " +
-               std::to_string(d.random_walk_equivalent.value);
+               FormatNumber(d.random_walk_equivalent.value);
     if (d.white_like)
       notes += "; gauss_markov[" + std::to_string(i) + "]: T of a few samples, white-like, N_eq = " +
-               std::to_string(d.white_equivalent.value);
+               FormatNumber(d.white_equivalent.value);
     result.gauss_markov.push_back(d);
   }
 
@@ -750,7 +751,7 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     return false;
   }
   if (!force && result.discrepancy > kRefineMaxDiscrepancy) {
-    result.message += "; not refined by the likelihood: model discrepancy " + std::to_string(result.discrepancy) +
+    result.message += "; not refined by the likelihood: model discrepancy " + FormatNumber(result.discrepancy) +
                       " (the Allan fit is kept)";
     return false;
   }

@@ -1,4 +1,5 @@
 #include "fitters/psd_fit.h"
+#include "lib/message_text.h"
 
 #include <ceres/ceres.h>
 
@@ -35,7 +36,7 @@ std::vector<double> Scales(const PsdFitData& d, const ParameterLayout& layout, c
 
 Expected<PsdFitData> PreparePsdFitData(const PsdEstimate& psd) {
   if (!(psd.sample_rate_hz > 0.0))
-    return InputError("PsdEstimate::sample_rate_hz = " + std::to_string(psd.sample_rate_hz) + "; required > 0");
+    return InputError("PsdEstimate::sample_rate_hz = " + FormatNumber(psd.sample_rate_hz) + "; required > 0");
   if (psd.binned_freq_hz.size() != psd.binned_density.size())
     return InputError("PsdEstimate: binned_freq_hz has " + std::to_string(psd.binned_freq_hz.size()) +
                       " entries but binned_density has " + std::to_string(psd.binned_density.size()));
@@ -218,15 +219,15 @@ PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double thr
   if (!out.usable) {
     out.summary = "PSD fit not usable (" + psd.termination + "); no comparison";
   } else if (out.agree) {
-    out.summary = "Allan and PSD fits agree within " + std::to_string(threshold_z).substr(0, 3) + " sigma";
+    out.summary = "Allan and PSD fits agree within " + FormatNumber(threshold_z) + " sigma";
   } else {
-    out.summary = "Allan and PSD fits disagree beyond " + std::to_string(threshold_z).substr(0, 3) + " sigma in";
+    out.summary = "Allan and PSD fits disagree beyond " + FormatNumber(threshold_z) + " sigma in";
     for (const auto& b : bad) out.summary += " " + b;
     out.summary += ": usually a missing term or a record too short for that term";
   }
   for (const std::string& h : hidden)
     out.summary += "; " + h + ": sigma and T not identifiable from the PSD at this segment length (its corner "
-                   "1/(2 pi T) lies below the lowest PSD frequency " + std::to_string(lowest_freq_hz) +
+                   "1/(2 pi T) lies below the lowest PSD frequency " + FormatNumber(lowest_freq_hz) +
                    " Hz); the PSD determines K_eq = sigma sqrt(2/T), compared instead";
   return out;
 }

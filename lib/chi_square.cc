@@ -5,6 +5,8 @@
 #include <numbers>
 #include <string>
 
+#include "lib/message_text.h"
+
 namespace sn {
 namespace {
 
@@ -121,11 +123,13 @@ double ChiSquareCdf(double x, double dof) {
 }
 
 Expected<double> ChiSquareQuantile(double p, double dof) {
+  // p is a confidence the flags checked; a bad dof comes from the data (an EDF
+  // of a record too short for the tau): both are input errors, not usage.
   if (!(p > 0.0 && p < 1.0)) {
-    return UsageError("chi-square quantile: p = " + std::to_string(p) + "; required 0 < p < 1");
+    return InputError("chi-square quantile: p = " + FormatNumber(p) + "; required 0 < p < 1");
   }
   if (!(dof > 0.0) || !std::isfinite(dof)) {
-    return UsageError("chi-square quantile: dof = " + std::to_string(dof) + "; required > 0");
+    return InputError("chi-square quantile: dof = " + FormatNumber(dof) + "; required finite and > 0");
   }
   const double a = 0.5 * dof;  // work with the gamma variable g = x / 2
   const bool lower = p < 0.5;  // iterate on the smaller tail: no cancellation
@@ -169,9 +173,11 @@ Expected<double> ChiSquareQuantile(double p, double dof) {
 Expected<DeviationInterval> ChiSquareDeviationInterval(double deviation, double edf,
                                                        double confidence) {
   if (!(confidence > 0.0 && confidence < 1.0)) {
-    return UsageError("confidence = " + std::to_string(confidence) + "; required 0 < c < 1");
+    return InputError("confidence = " + FormatNumber(confidence) + "; required 0 < c < 1");
   }
-  if (!std::isfinite(deviation)) return UsageError("deviation is not finite");
+  // Samples near the double range overflow the variance sums: a data problem.
+  if (!std::isfinite(deviation))
+    return InputError("the deviation is not finite: the samples overflow double arithmetic (squares of |x| > 1e154)");
   const double tail = 0.5 * (1.0 - confidence);
   auto chi_low = ChiSquareQuantile(tail, edf);
   if (!chi_low) return std::unexpected(chi_low.error());

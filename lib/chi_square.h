@@ -40,7 +40,7 @@ namespace sn {
 /// Quantile x with ChiSquareCdf(x, dof) = p, for 0 < p < 1 and dof > 0 (not
 /// necessarily integer: EDFs are real). Wilson-Hilferty (or the small-x series)
 /// start, then safeguarded Halley iterations on P or Q (whichever is the smaller
-/// tail) to ~1e-13 relative. Usage error on p outside (0, 1) or dof <= 0.
+/// tail) to ~1e-13 relative. Input error on p outside (0, 1) or dof <= 0.
 [[nodiscard]] Expected<double> ChiSquareQuantile(double p, double dof);
 
 /// ChiSquareQuantile for callers whose p and dof are valid by construction; NaN
@@ -49,7 +49,7 @@ namespace sn {
 
 /// Two-sided chi-square interval of a deviation [1, eq. (45)]:
 /// low = dev sqrt(edf / chi2_{(1+c)/2}(edf)), high = dev sqrt(edf / chi2_{(1-c)/2}(edf)),
-/// c = confidence (0.683 = "1 sigma" as in Stable32). Usage error on c outside
+/// c = confidence (0.683 = "1 sigma" as in Stable32). Input error on c outside
 /// (0, 1), edf <= 0 or a non-finite deviation.
 struct DeviationInterval {
   double low = 0.0;

@@ -95,9 +95,11 @@ inline constexpr double kFrontEndSamples = 5.0;
   return false;
 }
 
-/// White, front-end or quantization noise: what the bias filter's R is made of.
+/// Non-zero white, front-end or quantization noise: what the bias filter's R is
+/// made of. A term present with a zero value does not count: a filter with
+/// R = 0 is singular (its innovation variance can reach 0).
 [[nodiscard]] inline bool HasMeasurementNoise(const NoiseModel& model, double tau0_s) {
-  return model.white || model.quantization || HasFrontEnd(model, tau0_s);
+  return EffectiveWhiteDensity(model, tau0_s) > 0.0 || (model.quantization && model.quantization->value > 0.0);
 }
 
 }  // namespace sn

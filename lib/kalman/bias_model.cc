@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "lib/message_text.h"
 #include "lib/noise_theory.h"
 
 namespace sn {
@@ -16,7 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Status CheckPositive(const std::string& what, double value) {
   if (!std::isfinite(value) || value <= 0.0)
-    return InputError("noise model: " + what + " = " + std::to_string(value) + "; required finite and > 0");
+    return InputError("noise model: " + what + " = " + FormatNumber(value) + "; required finite and > 0");
   return {};
 }
 
@@ -63,15 +64,15 @@ int KalmanBiasModel::diffuse_count() const {
 }
 
 Status KalmanModelOptions::Validate() const {
+  // The rate and the duration come from a recording or a params file: input
+  // errors. The prior scale is the program's own choice.
   if (!std::isfinite(sample_rate_hz) || sample_rate_hz <= 0.0)
-    return UsageError("KalmanModelOptions::sample_rate_hz = " + std::to_string(sample_rate_hz) +
-                      "; required finite and > 0");
+    return InputError("sample rate = " + FormatNumber(sample_rate_hz) + " Hz; required finite and > 0");
   if (!std::isfinite(diffuse_prior_scale) || diffuse_prior_scale < 1.0)
-    return UsageError("KalmanModelOptions::diffuse_prior_scale = " + std::to_string(diffuse_prior_scale) +
+    return UsageError("KalmanModelOptions::diffuse_prior_scale = " + FormatNumber(diffuse_prior_scale) +
                       "; required >= 1");
   if (!std::isfinite(record_duration_s) || record_duration_s < 0.0)
-    return UsageError("KalmanModelOptions::record_duration_s = " + std::to_string(record_duration_s) +
-                      "; required finite and >= 0");
+    return InputError("record duration = " + FormatNumber(record_duration_s) + " s; required finite and >= 0");
   return flicker.Validate();
 }
 
@@ -133,8 +134,8 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
     if (auto ok = CheckPositive("bias_instability b", model.bias_instability->value); !ok)
       return std::unexpected(ok.error());
     if (!(options.record_duration_s > 2.0 * dt))
-      return UsageError("KalmanModelOptions::record_duration_s = " + std::to_string(options.record_duration_s) +
-                        "; required > 2 sample periods when the model has bias_instability "
+      return InputError("record duration = " + FormatNumber(options.record_duration_s) +
+                        " s; required > 2 sample periods when the model has bias_instability "
                         "(it sets the tau range of the GM approximation)");
     const auto [lo, hi] = FlickerRange(model, dt, options.record_duration_s);
     auto fit = FitFlickerWithGaussMarkov(model.bias_instability->value, dt, lo, hi, options.flicker);

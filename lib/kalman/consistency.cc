@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lib/chi_square.h"
+#include "lib/message_text.h"
 #include "lib/parallel.h"
 
 namespace sn {
@@ -176,7 +177,9 @@ Status TruthAccumulator::Add(std::span<const double> b_hat, std::span<const doub
 Expected<TruthComparison> TruthAccumulator::Finish(double tau0_s, double tau_f_s, double confidence) const {
   if (samples < 2) return InputError("truth comparison: fewer than 2 samples");
   if (!(tau0_s > 0.0) || !(tau_f_s > 0.0))
-    return UsageError("truth comparison: tau0 and the filter time constant must be > 0");
+    // tau0 is the recording's, the time constant the model's: input, not usage.
+    return InputError("truth comparison: tau0 = " + FormatNumber(tau0_s) + " s, filter time constant = " +
+                      FormatNumber(tau_f_s) + " s; both required > 0");
   TruthComparison out;
   const double n = static_cast<double>(samples);
   out.samples = samples;

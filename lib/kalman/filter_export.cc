@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "lib/message_text.h"
 #include "lib/units.h"
 
 namespace sn {
@@ -39,6 +40,44 @@ std::string JsonString(std::string_view s) {
   return out + "\"";
 }
 
+// User text (channel names, units, the source path, the topic) in the written
+// files. A comment ends at a newline, so a name holding one would start a line
+// the consumer parses: control characters are escaped in comments, an XML
+// comment also may not hold "--", and a YAML value is quoted when not plain.
+std::string CommentText(std::string_view s) { return EscapeControl(s); }
+
+std::string XmlCommentText(std::string_view s) {
+  std::string t = EscapeControl(s);
+  for (std::size_t at = t.find("--"); at != std::string::npos; at = t.find("--", at)) t.replace(at, 2, "- -");
+  return t;
+}
+
+std::string YamlScalar(std::string_view s) {
+  auto plain_char = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '/' || c == '_' ||
+           c == '.' || c == '-';
+  };
+  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), plain_char) &&
+                     ((s.front() >= 'a' && s.front() <= 'z') || (s.front() >= 'A' && s.front() <= 'Z') ||
+                      s.front() == '/' || s.front() == '_');
+  if (plain) return std::string(s);
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 const ReducedNoise* Find(const std::vector<ReducedNoise>& v, ImuSensorKind k) {
   for (const ReducedNoise& r : v)
     if (r.kind == k) return &r;
@@ -47,9 +86,10 @@ const ReducedNoise* Find(const std::vector<ReducedNoise>& v, ImuSensorKind k) {
 
 std::string Header(const std::string& comment, const ExportOptions& o, std::string_view what,
                    const std::string& close = "") {
+  auto text = [&](std::string_view s) { return comment == "<!--" ? XmlCommentText(s) : CommentText(s); };
   std::string h = comment + " " + std::string(what) + " written by sensornoise";
-  if (!o.tool_version.empty()) h += " " + o.tool_version;
-  if (!o.source.empty()) h += " from " + o.source;
+  if (!o.tool_version.empty()) h += " " + text(o.tool_version);
+  if (!o.source.empty()) h += " from " + text(o.source);
   h += close + "\n";
   h += comment + " Axis policy: " + AxisPolicyName(o.axis_policy) +
        (o.axis_policy == AxisPolicy::kWorst ? " (largest value over the axes of each sensor)"
@@ -60,7 +100,7 @@ std::string Header(const std::string& comment, const ExportOptions& o, std::stri
 std::string Notes(const std::string& comment, const std::vector<ReducedNoise>& channels) {
   std::string s = comment + " How the fitted terms were mapped (per channel):\n";
   for (const ReducedNoise& r : channels)
-    for (const std::string& n : r.notes) s += comment + "   " + r.name + ": " + n + "\n";
+    for (const std::string& n : r.notes) s += comment + "   " + CommentText(r.name) + ": " + CommentText(n) + "\n";
   return s;
 }
 
@@ -72,7 +112,7 @@ Expected<ExportFormat> ParseExportFormat(std::string_view t) {
   if (t == "ardupilot") return ExportFormat::kArduPilot;
   if (t == "gazebo") return ExportFormat::kGazebo;
   if (t == "json") return ExportFormat::kJson;
-  return UsageError("--format '" + std::string(t) + "' unknown; expected kalibr, px4, ardupilot, gazebo or json");
+  return UsageError("--format " + Quote(t) + " unknown; expected kalibr, px4, ardupilot, gazebo or json");
 }
 
 const char* ExportFormatName(ExportFormat f) {
@@ -90,7 +130,7 @@ Expected<AxisPolicy> ParseAxisPolicy(std::string_view t) {
   if (t == "per_axis") return AxisPolicy::kPerAxis;
   if (t == "worst") return AxisPolicy::kWorst;
   if (t == "mean") return AxisPolicy::kMean;
-  return UsageError("axis policy '" + std::string(t) + "' unknown; expected per_axis, worst or mean");
+  return UsageError("axis policy " + Quote(t) + " unknown; expected per_axis, worst or mean");
 }
 
 const char* AxisPolicyName(AxisPolicy p) {
@@ -104,14 +144,14 @@ const char* AxisPolicyName(AxisPolicy p) {
 
 Status ExportOptions::Validate() const {
   if (!std::isfinite(sample_rate_hz) || sample_rate_hz <= 0.0)
-    return UsageError("ExportOptions::sample_rate_hz = " + std::to_string(sample_rate_hz) + "; required > 0");
+    return InputError("sample rate = " + Num(sample_rate_hz) + " Hz; required finite and > 0");
   if (!std::isfinite(filter_rate_hz) || filter_rate_hz <= 0.0)
-    return UsageError("ExportOptions::filter_rate_hz = " + std::to_string(filter_rate_hz) + "; required > 0");
+    return UsageError("ExportOptions::filter_rate_hz = " + Num(filter_rate_hz) + "; required > 0");
   if (!std::isfinite(gm_random_walk_min_samples) || gm_random_walk_min_samples <= 0.0)
-    return UsageError("ExportOptions::gm_random_walk_min_samples = " + std::to_string(gm_random_walk_min_samples) +
+    return UsageError("ExportOptions::gm_random_walk_min_samples = " + Num(gm_random_walk_min_samples) +
                       "; required > 0");
   if (!std::isfinite(flicker_match_tau_s) || flicker_match_tau_s <= 0.0)
-    return UsageError("ExportOptions::flicker_match_tau_s = " + std::to_string(flicker_match_tau_s) +
+    return UsageError("ExportOptions::flicker_match_tau_s = " + Num(flicker_match_tau_s) +
                       "; required > 0");
   return {};
 }
@@ -125,8 +165,8 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
   for (const ExportChannel& ch : channels) {
     const UnitScale unit = ClassifyUnits(ch.units);
     if (unit.quantity == Quantity::kOther)
-      return InputError("export: channel " + ch.name + " has units '" + ch.units +
-                        "'; known: rad/s, mrad/s, rad/h, deg/s, deg/h, m/s^2, g, mg, ug (refusing to guess a conversion)");
+      return InputError("export: channel " + Quote(ch.name) + " has units " + Quote(ch.units) +
+                        "; known: rad/s, mrad/s, rad/h, deg/s, deg/h, m/s^2, g, mg, ug (refusing to guess a conversion)");
     const NoiseModel& m = ch.model;
     bool finite = std::isfinite(m.bias.value);
     for (const std::optional<Parameter>* p :
@@ -137,9 +177,13 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
       finite = finite && std::isfinite(gm.sigma.value) && gm.sigma.value >= 0.0 &&
                std::isfinite(gm.correlation_time_s.value) && gm.correlation_time_s.value > 0.0;
     if (!finite)
-      return InputError("export: channel " + ch.name + " has a non-finite or negative model parameter");
+      return InputError("export: channel " + Quote(ch.name) + " has a non-finite or negative model parameter");
+    // Every consumer's measurement noise is the noise density: zero makes its
+    // filter singular (innovation variance 0), so a zero or absent white level is refused.
     if (!HasMeasurementNoise(m, 1.0 / fs))
-      return InputError("export: channel " + ch.name + " has no white, front-end or quantization term: no noise density");
+      return InputError("export: channel " + Quote(ch.name) +
+                        " has no non-zero white, front-end or quantization noise: a noise density of 0 makes a "
+                        "consumer's filter singular");
     ReducedNoise r;
     r.name = ch.name;
     r.kind = unit.quantity == Quantity::kAngularRate ? ImuSensorKind::kGyroscope : ImuSensorKind::kAccelerometer;
@@ -197,7 +241,15 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
     }
     if (m.rate_ramp) r.notes.push_back("rate ramp (deterministic) not exported");
     r.noise_density = std::sqrt(n2);
+    if (!(r.noise_density > 0.0) || !std::isfinite(r.noise_density))
+      return InputError("export: channel " + Quote(ch.name) + " has noise density " + Num(r.noise_density) +
+                        "; required finite and > 0 (a consumer's filter is singular without measurement noise)");
+    // A random walk of 0 is legitimate (no bias drift modelled): consumers take
+    // it as a constant bias, and their filters stay regular.
     r.random_walk = std::sqrt(k2);
+    if (!std::isfinite(r.random_walk))
+      return InputError("export: channel " + Quote(ch.name) + " has random walk " + Num(r.random_walk) +
+                        "; required finite");
     r.gazebo_random_walk = r.random_walk;
     r.turn_on_bias = std::abs(m.bias.value * u);
     out.push_back(std::move(r));
@@ -288,7 +340,7 @@ Expected<std::string> RenderFilterExport(ExportFormat format, const std::vector<
       } else {
         s += "# no gyroscope channel: gyroscope_noise_density / gyroscope_random_walk not written\n";
       }
-      s += "rostopic: " + o.rostopic + "\n";
+      s += "rostopic: " + YamlScalar(o.rostopic) + "\n";
       s += "update_rate: " + Num(o.sample_rate_hz) + "  # Hz\n";
       break;
     }
@@ -331,7 +383,7 @@ Expected<std::string> RenderFilterExport(ExportFormat format, const std::vector<
            "     density random_walk K (stationary std K*sqrt(T/2)): for our GM (sigma, T), K = sigma*sqrt(2/T) exactly.\n"
            "     Other slow terms are added to K in quadrature; turn_on_bias_sigma is |bias| of this one recording. -->\n";
       for (const ReducedNoise& r : *reduced)
-        for (const std::string& n : r.notes) s += "<!--   " + r.name + ": " + n + " -->\n";
+        for (const std::string& n : r.notes) s += "<!--   " + XmlCommentText(r.name) + ": " + XmlCommentText(n) + " -->\n";
       s += "<plugin name=\"imu_plugin\" filename=\"librotors_gazebo_imu_plugin.so\">\n";
       auto block = [&](const ReducedNoise* r, const char* prefix, const char* snake) {
         if (!r) {

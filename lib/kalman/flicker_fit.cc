@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include "lib/message_text.h"
 #include "lib/noise_theory.h"
 
 namespace sn {
@@ -71,9 +72,9 @@ Status FlickerFitOptions::Validate() const {
   if (min_terms < 2 || max_terms > 8 || min_terms > max_terms)
     return UsageError("FlickerFitOptions::min_terms = " + std::to_string(min_terms) +
                       ", max_terms = " + std::to_string(max_terms) + "; required 2 <= min <= max <= 8");
-  if (!(target_relative_error > 0.0))
-    return UsageError("FlickerFitOptions::target_relative_error = " + std::to_string(target_relative_error) +
-                      "; required > 0");
+  if (!(target_relative_error > 0.0) || !std::isfinite(target_relative_error))
+    return UsageError("FlickerFitOptions::target_relative_error = " + FormatNumber(target_relative_error) +
+                      "; required finite and > 0");
   return {};
 }
 
@@ -81,11 +82,11 @@ Expected<FlickerFit> FitFlickerWithGaussMarkov(double b, double tau0_s, double t
                                                const FlickerFitOptions& options) {
   if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
   if (!(b > 0.0) || !std::isfinite(b))
-    return InputError("bias_instability b = " + std::to_string(b) + "; required finite and > 0");
+    return InputError("bias_instability b = " + FormatNumber(b) + "; required finite and > 0");
   if (!(tau0_s > 0.0) || !(tau_min_s >= tau0_s * (1.0 - 1e-12)) || !(tau_max_s > tau_min_s) ||
       !std::isfinite(tau_max_s))
-    return InputError("bias-instability approximation range [" + std::to_string(tau_min_s) + ", " +
-                      std::to_string(tau_max_s) + "] s with tau0 = " + std::to_string(tau0_s) +
+    return InputError("bias-instability approximation range [" + FormatNumber(tau_min_s) + ", " +
+                      FormatNumber(tau_max_s) + "] s with tau0 = " + FormatNumber(tau0_s) +
                       " s; required tau0 <= tau_min < tau_max < inf");
   // 8 log-spaced averaging factors per decade over the range (distinct integers).
   std::vector<long long> m;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "lib/chi_square.h"
@@ -114,7 +115,20 @@ TEST(ChiSquareQuantile, RejectsInvalidArguments) {
   EXPECT_FALSE(ChiSquareQuantile(0.5, 0.0).has_value());
   EXPECT_FALSE(ChiSquareQuantile(0.5, std::nan("")).has_value());
   EXPECT_FALSE(ChiSquareDeviationInterval(1.0, 5.0, 1.5).has_value());
-  EXPECT_EQ(ChiSquareQuantile(0.0, 3.0).error().code, ErrorCode::kUsage);
+  // Reached from data (an EDF of a short record), so input errors, never usage ones.
+  EXPECT_EQ(ChiSquareQuantile(0.0, 3.0).error().code, ErrorCode::kInput);
+  EXPECT_EQ(ChiSquareQuantile(0.5, 0.0).error().code, ErrorCode::kInput);
+  EXPECT_EQ(ChiSquareDeviationInterval(1.0, 5.0, 1.5).error().code, ErrorCode::kInput);
+}
+
+TEST(ChiSquareDeviationInterval, ANonFiniteDeviationIsAnInputErrorWithAShortNumber) {
+  const auto r = ChiSquareDeviationInterval(std::numeric_limits<double>::infinity(), 5.0, 0.683);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().code, ErrorCode::kInput);
+  const auto q = ChiSquareQuantile(0.5, -1e308);
+  ASSERT_FALSE(q.has_value());
+  EXPECT_NE(q.error().message.find("-1e+308"), std::string::npos) << q.error().message;
+  EXPECT_LT(q.error().message.size(), 120u) << q.error().message;
 }
 
 }  // namespace

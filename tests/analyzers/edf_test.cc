@@ -150,6 +150,15 @@ TEST(GreenhallEdf, RejectsUndefinedCombinations) {
   EXPECT_FALSE(GreenhallEdf(0, 2, 600, 1000, true, false).has_value());  // no term
 }
 
+TEST(GreenhallEdf, ARecordTooShortForTheTauIsAnInputError) {
+  // m and N come from the record, never from a flag: exit 3, not 2.
+  EXPECT_EQ(GreenhallEdf(0, 2, 600, 1000, true, false).error().code, ErrorCode::kInput);
+  EXPECT_EQ(TotalVarianceEdf(-1, 1000, 10).error().code, ErrorCode::kInput);
+  EXPECT_EQ(SampledRandomWalkOverlappingAllanEdf(600, 1000).error().code, ErrorCode::kInput);
+  const double white[1] = {1.0};
+  EXPECT_EQ(ExactOverlappingAllanEdf(white, 600, 1000).error().code, ErrorCode::kInput);
+}
+
 TEST(TotalVarianceEdf, UsesTheSp1065Table) {
   // SP 1065 Table 7: b N/m - c.
   EXPECT_NEAR(*TotalVarianceEdf(0, 10, 1001), 1.50 * 100.1, 1e-12);

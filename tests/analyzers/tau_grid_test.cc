@@ -118,7 +118,7 @@ TEST(AllanCurve, ReportsClippingAndRejectsBadInput) {
   ASSERT_FALSE(nan.has_value());
   EXPECT_EQ(nan.error().code, ErrorCode::kInput);
   y[500] = 0.5;
-  EXPECT_EQ(ComputeAllanCurve(y, 0.0, options).error().code, ErrorCode::kUsage);
+  EXPECT_EQ(ComputeAllanCurve(y, 0.0, options).error().code, ErrorCode::kInput);  // the rate is data
   options.confidence = 1.0;
   EXPECT_EQ(ComputeAllanCurve(y, 10.0, options).error().code, ErrorCode::kUsage);
   options.confidence = 0.683;

@@ -93,9 +93,9 @@ TEST_F(Cli, SimulatesFromAModelFileWithSeveralSignals) {
   EXPECT_EQ(info->signals[1].units, "m/s^2");
   EXPECT_EQ(info->signals[0].samples, 1000);
   std::ofstream(Path("bad.yaml")) << "channels:\n  gyro/x: {white: {density: -1}}\n";
-  ExpectInputError("simulate --model " + Path("bad.yaml") + " --duration 20 -o " + Path("b.h5"), "white", "> 0");
+  ExpectInputError("simulate --model " + Path("bad.yaml") + " --duration 20 -o " + Path("b.h5"), "white", ">= 0");
   std::ofstream(Path("bad2.yaml")) << "channels:\n  gyro/x: {whit: {density: 1}}\n";
-  ExpectInputError("simulate --model " + Path("bad2.yaml") + " --duration 20 -o " + Path("b.h5"), "bad2.yaml", "unknown term");
+  ExpectInputError("simulate --model " + Path("bad2.yaml") + " --duration 20 -o " + Path("b.h5"), "bad2.yaml", "unknown key");
 }
 
 TEST_F(Cli, InfoDescribesSignalsInTextAndJson) {

@@ -218,5 +218,17 @@ TEST(LikelihoodFit, RefusesModelsItCannotRepresent) {
   EXPECT_FALSE(SupportsLikelihoodRefinement(ModelSpec::Of(m)));
 }
 
+TEST(LikelihoodFit, DataProblemsAreNeverUsageErrors) {
+  NoiseModel m;
+  m.white = Parameter{1.0};
+  m.gauss_markov.push_back({Parameter{1.0}, Parameter{10.0}, true});
+  const std::vector<double> few(8, 0.0);
+  EXPECT_EQ(RefineByLikelihood(few, 1.0, m).error().code, ErrorCode::kInput);
+  const std::vector<double> y(100, 0.0);
+  EXPECT_EQ(RefineByLikelihood(y, std::nan(""), m).error().code, ErrorCode::kInput);
+  m.white = Parameter{0.0};  // a start model from an Allan fit that pinned a term at 0
+  EXPECT_EQ(RefineByLikelihood(y, 1.0, m).error().code, ErrorCode::kNumerical);
+}
+
 }  // namespace
 }  // namespace sn

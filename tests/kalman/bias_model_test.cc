@@ -89,8 +89,8 @@ TEST(KalmanBiasModel, RefusesModelsWithoutMeasurementNoise) {
   EXPECT_EQ(km.error().code, ErrorCode::kInput);
   NoiseModel bad = WhiteGm(0.01, -0.1, 10.0);
   EXPECT_FALSE(BuildKalmanBiasModel(bad, Options(100.0)));
-  KalmanModelOptions o;  // sample rate 0
-  EXPECT_EQ(BuildKalmanBiasModel(WhiteGm(0.01, 0.1, 10.0), o).error().code, ErrorCode::kUsage);
+  KalmanModelOptions o;  // sample rate 0: from a file, so an input error
+  EXPECT_EQ(BuildKalmanBiasModel(WhiteGm(0.01, 0.1, 10.0), o).error().code, ErrorCode::kInput);
 }
 
 // Issue 5 section 3 / docs/theory.md, The Kalman bias estimator: the seed paper's steady-state
@@ -175,7 +175,7 @@ TEST(KalmanBiasModel, ReplacesBiasInstabilityByGaussMarkovStates) {
   m.white = Parameter{1e-3};
   m.bias_instability = Parameter{1e-4};
   KalmanModelOptions o = Options(100.0);
-  EXPECT_EQ(BuildKalmanBiasModel(m, o).error().code, ErrorCode::kUsage);  // needs the duration
+  EXPECT_EQ(BuildKalmanBiasModel(m, o).error().code, ErrorCode::kInput);  // needs the duration
   o.record_duration_s = 1e5;
   auto km = BuildKalmanBiasModel(m, o);
   ASSERT_TRUE(km) << km.error().message;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -167,8 +169,46 @@ TEST(FilterExport, RefusesUnknownUnitsAndFormats) {
   EXPECT_EQ(ParseExportFormat("matlab").error().code, ErrorCode::kUsage);
   EXPECT_EQ(*ParseExportFormat("ardupilot"), ExportFormat::kArduPilot);
   EXPECT_EQ(*ParseAxisPolicy("per_axis"), AxisPolicy::kPerAxis);
-  ExportOptions o;  // no sample rate
-  EXPECT_EQ(RenderFilterExport(ExportFormat::kJson, Imu(), o).error().code, ErrorCode::kUsage);
+  ExportOptions o;  // no sample rate: the params file's, so an input error
+  EXPECT_EQ(RenderFilterExport(ExportFormat::kJson, Imu(), o).error().code, ErrorCode::kInput);
+}
+
+// A noise density of 0 is every consumer's measurement noise of 0: a singular filter.
+TEST(FilterExport, RefusesAZeroWhiteNoiseInEveryFormat) {
+  for (const bool absent : {false, true}) {
+    std::vector<ExportChannel> ch = Imu();
+    ch[1].model.white = absent ? std::nullopt : std::optional<Parameter>(Parameter{0.0});
+    ch[1].model.gauss_markov.clear();
+    ch[1].model.random_walk = Parameter{1e-4};
+    for (ExportFormat f : {ExportFormat::kKalibr, ExportFormat::kPx4, ExportFormat::kArduPilot, ExportFormat::kGazebo,
+                           ExportFormat::kJson}) {
+      auto text = RenderFilterExport(f, ch, Options());
+      ASSERT_FALSE(text) << ExportFormatName(f);
+      EXPECT_EQ(text.error().code, ErrorCode::kInput);
+      EXPECT_NE(text.error().message.find(ch[1].name), std::string::npos) << text.error().message;
+    }
+  }
+}
+
+// Comments end at a newline, so a name holding one must not start a new line.
+TEST(FilterExport, EscapesControlCharactersOfNamesInComments) {
+  std::vector<ExportChannel> ch = Imu();
+  ch[0].name = "gyro/x\nrostopic: /evil --";
+  ExportOptions o = Options();
+  o.source = "p.yaml\n# x";
+  o.rostopic = "/imu0: #x";
+  for (ExportFormat f : {ExportFormat::kKalibr, ExportFormat::kPx4, ExportFormat::kArduPilot, ExportFormat::kGazebo}) {
+    auto text = RenderFilterExport(f, ch, o);
+    ASSERT_TRUE(text) << text.error().message;
+    EXPECT_EQ(text->find("\nrostopic: /evil"), std::string::npos) << *text;
+    EXPECT_NE(text->find("gyro/x\\nrostopic"), std::string::npos) << *text;
+    if (f == ExportFormat::kGazebo) {
+      EXPECT_EQ(text->find("/evil --"), std::string::npos) << *text;
+    }
+    if (f == ExportFormat::kKalibr) {
+      EXPECT_NE(text->find("rostopic: \"/imu0: #x\"\n"), std::string::npos) << *text;
+    }
+  }
 }
 
 }  // namespace
