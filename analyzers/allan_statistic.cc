@@ -1,4 +1,5 @@
 #include "analyzers/allan_statistic.h"
+#include "lib/message_text.h"
 
 #include <array>
 #include <string>
@@ -32,8 +33,8 @@ Expected<AllanStatistic> ParseAllanStatistic(std::string_view name) {
   for (const auto& [value, known] : kNames) {
     if (known == name) return value;
   }
-  return UsageError("unknown Allan statistic '" + std::string(name) +
-                    "'; expected one of oadev, adev, mdev, ohdev, totdev");
+  return UsageError("unknown Allan statistic " + Quote(name) +
+                    "; expected one of oadev, adev, mdev, ohdev, totdev");
 }
 
 std::span<const AllanStatistic> AllAllanStatistics() { return kAll; }

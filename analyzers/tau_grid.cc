@@ -1,4 +1,5 @@
 #include "analyzers/tau_grid.h"
+#include "lib/message_text.h"
 
 #include <algorithm>
 #include <charconv>
@@ -27,8 +28,8 @@ Expected<TauGridKind> ParseTauGrid(std::string_view text, int* taus_per_decade) 
     if (taus_per_decade != nullptr) *taus_per_decade = k;
     return TauGridKind::kPerDecade;
   }
-  return UsageError("--taus '" + std::string(text) +
-                    "': expected octave, decade, all or an integer K in [1, 1000] (K per decade)");
+  return UsageError("--taus " + Quote(text) +
+                    ": expected octave, decade, all or an integer K in [1, 1000] (K per decade)");
 }
 
 long long MaxAveragingFactor(AllanStatistic statistic, long long rate_samples) {

@@ -1,4 +1,5 @@
 #include "analyzers/welch_psd.h"
+#include "lib/message_text.h"
 
 #include <algorithm>
 #include <array>
@@ -186,7 +187,7 @@ Expected<Detrend> ParseDetrend(std::string_view name) {
     if (row.name == name) return row.detrend;
     accepted += (accepted.empty() ? "" : ", ") + std::string(row.name);
   }
-  return UsageError("unknown detrend '" + std::string(name) + "'; expected one of " + accepted);
+  return UsageError("unknown detrend " + Quote(name) + "; expected one of " + accepted);
 }
 
 long long DefaultWelchSegmentSamples(long long record_samples) {

@@ -1,4 +1,5 @@
 #include "analyzers/window.h"
+#include "lib/message_text.h"
 
 #include <array>
 #include <cmath>
@@ -52,7 +53,7 @@ Expected<WindowKind> ParseWindowKind(std::string_view name) {
     if (row.name == normalised) return row.kind;
     accepted += (accepted.empty() ? "" : ", ") + std::string(row.name);
   }
-  return UsageError("unknown window '" + std::string(name) + "'; expected one of " + accepted);
+  return UsageError("unknown window " + Quote(name) + "; expected one of " + accepted);
 }
 
 std::vector<double> MakeWindow(WindowKind kind, long long n) {

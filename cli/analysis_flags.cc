@@ -50,7 +50,7 @@ Expected<AnalysisOptions> AnalysisFlags::ToOptions() const {
   AnalysisOptions o;
   int per_decade = 0;
   auto grid = ParseTauGrid(taus, &per_decade);
-  if (!grid) return UsageError("--taus " + taus + ": " + grid.error().message);
+  if (!grid) return UsageError(grid.error().message);
   o.allan.grid = *grid;
   if (per_decade > 0) o.allan.taus_per_decade = per_decade;
   o.allan.confidence = confidence;
@@ -61,14 +61,14 @@ Expected<AnalysisOptions> AnalysisFlags::ToOptions() const {
   while (start <= stats.size()) {
     const std::size_t end = std::min(stats.find(',', start), stats.size());
     auto s = ParseAllanStatistic(stats.substr(start, end - start));
-    if (!s) return UsageError("--stats " + stats + ": " + s.error().message);
+    if (!s) return UsageError("--stats " + Quote(stats) + ": " + s.error().message);
     o.statistics.push_back(*s);
     start = end + 1;
   }
   auto window = ParseWindowKind(psd_window);
-  if (!window) return UsageError("--psd-window " + psd_window + ": " + window.error().message);
+  if (!window) return UsageError("--psd-window: " + window.error().message);
   auto d = ParseDetrend(detrend);
-  if (!d) return UsageError("--detrend " + detrend + ": " + d.error().message);
+  if (!d) return UsageError("--detrend: " + d.error().message);
   o.welch.window = *window;
   o.welch.overlap = psd_overlap;
   o.welch.detrend = *d;
@@ -87,7 +87,7 @@ Expected<AnalysisOptions> AnalysisFlags::ToOptions() const {
     const double t1 = colon == std::string::npos ? 0.0 : std::strtod(e.c_str() + colon + 1, &end1);
     if (colon == std::string::npos || end0 != e.c_str() + colon || end1 == e.c_str() + colon + 1 || *end1 != '\0' ||
         !std::isfinite(t0) || !std::isfinite(t1) || t0 < 0.0 || !(t1 > t0))
-      return UsageError("--exclude " + e + ": expected T0:T1 in seconds with 0 <= T0 < T1");
+      return UsageError("--exclude " + Quote(e) + ": expected T0:T1 in seconds with 0 <= T0 < T1");
     o.cuts.push_back({t0, t1});
   }
   return o;

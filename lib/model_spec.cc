@@ -1,4 +1,5 @@
 #include "lib/model_spec.h"
+#include "lib/message_text.h"
 
 namespace sn {
 
@@ -43,7 +44,7 @@ Expected<ModelSpec> ParseModelSpec(std::string_view text) {
     const std::size_t end = std::min(text.find('+', start), text.size());
     const std::string_view term = text.substr(start, end - start);
     auto once = [&](bool& flag) -> Status {
-      if (flag) return UsageError("model spec '" + std::string(text) + "' names '" + std::string(term) + "' twice");
+      if (flag) return UsageError("model spec " + Quote(text) + " names " + Quote(term) + " twice");
       flag = true;
       return {};
     };
@@ -55,12 +56,12 @@ Expected<ModelSpec> ParseModelSpec(std::string_view text) {
     else if (term == "random_walk") status = once(spec.random_walk);
     else if (term == "rate_ramp") status = once(spec.rate_ramp);
     else
-      return UsageError("model spec '" + std::string(text) + "': unknown term '" + std::string(term) +
-                        "'; known: quantization, white, bias_instability, gm, random_walk, rate_ramp");
+      return UsageError("model spec " + Quote(text) + ": unknown term " + Quote(term) +
+                        "; known: quantization, white, bias_instability, gm, random_walk, rate_ramp");
     if (!status) return std::unexpected(status.error());
     start = end + 1;
   }
-  if (spec.ParameterCount() == 0) return UsageError("model spec '" + std::string(text) + "' names no term");
+  if (spec.ParameterCount() == 0) return UsageError("model spec " + Quote(text) + " names no term");
   return spec;
 }
 

@@ -87,7 +87,7 @@ ChiSquareInterval MeanChiSquareInterval(double dof, double confidence) {
 Expected<NisResult> ComputeNis(std::span<const double> nu, double confidence) {
   if (nu.size() < 2) return InputError("NIS: fewer than 2 innovations");
   if (!(confidence > 0.0 && confidence < 1.0))
-    return UsageError("NIS: confidence = " + std::to_string(confidence) + "; required in (0, 1)");
+    return UsageError("NIS: confidence = " + FormatNumber(confidence) + "; required in (0, 1)");
   NisResult out;
   out.samples = static_cast<long long>(nu.size());
   out.mean = LaggedProduct(nu, 0) / static_cast<double>(nu.size());
@@ -101,7 +101,7 @@ Status WhitenessOptions::Validate() const {
   for (long long l : lags)
     if (l < 1) return UsageError("WhitenessOptions::lags holds " + std::to_string(l) + "; required >= 1");
   if (!(confidence > 0.0 && confidence < 1.0))
-    return UsageError("WhitenessOptions::confidence = " + std::to_string(confidence) + "; required in (0, 1)");
+    return UsageError("WhitenessOptions::confidence = " + FormatNumber(confidence) + "; required in (0, 1)");
   if (threads < 1) return UsageError("WhitenessOptions::threads = " + std::to_string(threads) + "; required >= 1");
   return {};
 }

@@ -1,4 +1,5 @@
 #include "lib/kalman/verdict.h"
+#include "lib/message_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -122,10 +123,10 @@ std::string DescribeBothWays(const AdevComparison& c, const std::string& line) {
 Status ValidationOptions::Validate() const {
   auto in01 = [](double v) { return v > 0.0 && v < 1.0; };
   if (!in01(family_wise_level))
-    return UsageError("ValidationOptions::family_wise_level = " + std::to_string(family_wise_level) +
+    return UsageError("ValidationOptions::family_wise_level = " + FormatNumber(family_wise_level) +
                       "; required in (0, 1)");
   if (!in01(display_confidence))
-    return UsageError("ValidationOptions::display_confidence = " + std::to_string(display_confidence) +
+    return UsageError("ValidationOptions::display_confidence = " + FormatNumber(display_confidence) +
                       "; required in (0, 1)");
   if (!(nis_floor >= 0.0) || !(adev_floor >= 0.0) || !(autocorrelation_floor >= 0.0) || !(nees_floor >= 0.0))
     return UsageError("ValidationOptions: the floors must be >= 0");

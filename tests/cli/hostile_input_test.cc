@@ -36,8 +36,10 @@ class Hostile : public ::testing::Test {
   static void Expect(const test::CommandResult& r, int code, std::initializer_list<std::string> words,
                      const std::string& args) {
     EXPECT_EQ(r.exit_code, code) << args << "\n" << r.err;
-    EXPECT_EQ(r.ErrLines(), 1) << args << "\n" << r.err;
-    EXPECT_LT(r.err.size(), 400u) << args << "\n" << r.err;
+    if (code != 0) {
+      EXPECT_EQ(r.ErrLines(), 1) << args << "\n" << r.err;
+      EXPECT_LT(r.err.size(), 400u) << args << "\n" << r.err;
+    }
     for (const std::string& w : words) EXPECT_NE(r.err.find(w), std::string::npos) << "'" << w << "' in " << r.err;
   }
   void ExpectCode(const std::string& args, int code, std::initializer_list<std::string> words = {}) {
@@ -135,10 +137,13 @@ TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
         if (std::string(format) == "px4" || std::string(format) == "ardupilot") {
           EXPECT_TRUE(line.rfind("#", 0) == 0 || line.rfind("param set ", 0) == 0 || line.rfind("EK", 0) == 0) << line;
         }
-        if (std::string(format) == "gazebo" && line.find("<!--") != std::string::npos) {
-          const std::string body = line.substr(line.find("<!--") + 4, line.rfind("-->") - line.find("<!--") - 4);
-          EXPECT_EQ(body.find("--"), std::string::npos) << line;
-          EXPECT_NE(line.rfind("-->"), std::string::npos) << line;
+      }
+      if (std::string(format) == "gazebo") {
+        // XML: no "--" inside a comment, and every comment closed.
+        for (std::size_t open = r.out.find("<!--"); open != std::string::npos; open = r.out.find("<!--", open + 4)) {
+          const std::size_t close = r.out.find("-->", open + 4);
+          ASSERT_NE(close, std::string::npos) << r.out.substr(open);
+          EXPECT_EQ(r.out.substr(open + 4, close - open - 4).find("--"), std::string::npos) << r.out.substr(open, close - open);
         }
       }
       std::string values;
@@ -234,6 +239,13 @@ TEST_F(Hostile, NaNAndInfFlagsAreUsageErrorsWithShortMessages) {
   }
   const auto r = RunSensornoise("fit " + rec + " -o " + Path("f.yaml") + " --jobs -5");
   EXPECT_EQ(r.err.find("17976931348623157"), std::string::npos) << r.err;
+  // Quoted flag text is cut: the message stays one short line.
+  const std::string long_text(500, 'w');
+  ExpectCode("fit " + rec + " -o " + Path("f.yaml") + " --model " + long_text, 2, {"--model", "..."});
+  ExpectCode("analyze " + rec + " -o " + Path("a.json") + " --taus " + long_text, 2, {"--taus", "..."});
+  ExpectCode("analyze " + rec + " -o " + Path("a.json") + " --stats " + long_text, 2, {"--stats", "..."});
+  ExpectCode("analyze " + rec + " -o " + Path("a.json") + " --psd-window " + long_text, 2, {"--psd-window", "..."});
+  ExpectCode("export " + p + " --format " + long_text, 2, {"--format", "..."});
 }
 
 }  // namespace
