@@ -57,7 +57,12 @@ std::string YamlScalar(std::string_view s) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '/' || c == '_' ||
            c == '.' || c == '-';
   };
-  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), plain_char) &&
+  // YAML 1.1 reads these plain words as booleans or null, not as the string.
+  std::string lower(s);
+  for (char& c : lower) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  bool special = false;
+  for (const char* w : {"true", "false", "yes", "no", "on", "off", "y", "n", "null"}) special = special || lower == w;
+  const bool plain = !s.empty() && !special && std::all_of(s.begin(), s.end(), plain_char) &&
                      ((s.front() >= 'a' && s.front() <= 'z') || (s.front() >= 'A' && s.front() <= 'Z') ||
                       s.front() == '/' || s.front() == '_');
   if (plain) return std::string(s);

@@ -95,7 +95,9 @@ struct ReducedNoise {
 
 /// Reduces every channel (see the header comment). Input error when a
 /// channel's units are unknown (known: rad/s, deg/s, deg/h, rad/h; m/s^2, m/s2,
-/// g, mg) or its model has no white/quantization term, or there is no channel.
+/// g, mg), its model has no non-zero white, front-end or quantization noise (a
+/// noise density of 0 makes every consumer's filter singular), or there is no
+/// channel. Names and other user text are escaped in the files' comments.
 Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChannel>& channels,
                                                    const ExportOptions& options);
 

@@ -209,6 +209,11 @@ TEST(FilterExport, EscapesControlCharactersOfNamesInComments) {
       EXPECT_NE(text->find("rostopic: \"/imu0: #x\"\n"), std::string::npos) << *text;
     }
   }
+  // A topic YAML would read as a boolean or null is quoted; a plain one is not.
+  o.rostopic = "Null";
+  EXPECT_NE(RenderFilterExport(ExportFormat::kKalibr, ch, o)->find("rostopic: \"Null\"\n"), std::string::npos);
+  o.rostopic = "/imu0";
+  EXPECT_NE(RenderFilterExport(ExportFormat::kKalibr, ch, o)->find("rostopic: /imu0\n"), std::string::npos);
 }
 
 }  // namespace
