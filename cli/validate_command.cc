@@ -60,8 +60,8 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
         }
         if (!HasMeasurementNoise(cm->model, 1.0 / ref.signal->sample_rate_hz)) {
           out["validation"] = {{"verdict", "not validated"},
-                               {"reasons", {"the model has no white, front-end or quantization noise, so no "
-                                            "measurement noise for the filter"}}};
+                               {"reasons", {"the model has no non-zero white, front-end or quantization noise, so "
+                                            "no measurement noise for the filter (R = 0 is singular)"}}};
           return out;
         }
         Progress::Note(!common.quiet, "validate " + ref.name());

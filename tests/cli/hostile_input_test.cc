@@ -118,6 +118,17 @@ TEST_F(Hostile, ExportRefusesAZeroWhiteNoiseInEveryFormat) {
   }
 }
 
+// R = 0 is no filter: the channel is reported, not run.
+TEST_F(Hostile, ValidateDoesNotRunAFilterWithZeroWhiteNoise) {
+  const std::string rec = Recording();
+  const std::string p = Write("p.yaml", "channels:\n  gyro/x: {units: rad/s, white: {density: 0}, random_walk: {density: 1e-4}}\n");
+  const auto r = RunSensornoise("validate --quiet " + rec + " --params " + p + " -o " + Path("v.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json v = nlohmann::json::parse(Slurp(Path("v.json")));
+  EXPECT_EQ(v["channels"][0]["validation"]["verdict"], "not validated") << v.dump();
+  EXPECT_NE(v["channels"][0]["validation"]["reasons"][0].get<std::string>().find("non-zero"), std::string::npos);
+}
+
 // A channel name with a newline, ": " and "#" must not leak into the file's syntax.
 TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
   auto params = [&](const std::string& name) {
