@@ -17,6 +17,7 @@
 #include "cli/truth.h"
 #include "cli/validation_json.h"
 #include "cli/validation_step.h"
+#include "lib/message_text.h"
 
 namespace sn::cli {
 namespace {
@@ -59,13 +60,13 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
         }
         if (!HasMeasurementNoise(cm->model, 1.0 / ref.signal->sample_rate_hz)) {
           out["validation"] = {{"verdict", "not validated"},
-                               {"reasons", {"the model has no white, front-end or quantization noise, so no "
-                                            "measurement noise for the filter"}}};
+                               {"reasons", {"the model has no non-zero white, front-end or quantization noise, so "
+                                            "no measurement noise for the filter (R = 0 is singular)"}}};
           return out;
         }
         Progress::Note(!common.quiet, "validate " + ref.name());
         auto v = ValidateOneChannel(*rec, ref, cm->model, buffers, o.smoother);
-        if (!v) return std::unexpected(v.error().WithContext(o.input + ": " + ref.name()));
+        if (!v) return std::unexpected(v.error().WithContext(o.input + ": " + Clip(ref.name())));
         out["validation"] = ValidationToJson(*v);
         return out;
       });

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lib/chi_square.h"
+#include "lib/message_text.h"
 #include "lib/parallel.h"
 
 namespace sn {
@@ -86,7 +87,7 @@ ChiSquareInterval MeanChiSquareInterval(double dof, double confidence) {
 Expected<NisResult> ComputeNis(std::span<const double> nu, double confidence) {
   if (nu.size() < 2) return InputError("NIS: fewer than 2 innovations");
   if (!(confidence > 0.0 && confidence < 1.0))
-    return UsageError("NIS: confidence = " + std::to_string(confidence) + "; required in (0, 1)");
+    return UsageError("NIS: confidence = " + FormatNumber(confidence) + "; required in (0, 1)");
   NisResult out;
   out.samples = static_cast<long long>(nu.size());
   out.mean = LaggedProduct(nu, 0) / static_cast<double>(nu.size());
@@ -100,7 +101,7 @@ Status WhitenessOptions::Validate() const {
   for (long long l : lags)
     if (l < 1) return UsageError("WhitenessOptions::lags holds " + std::to_string(l) + "; required >= 1");
   if (!(confidence > 0.0 && confidence < 1.0))
-    return UsageError("WhitenessOptions::confidence = " + std::to_string(confidence) + "; required in (0, 1)");
+    return UsageError("WhitenessOptions::confidence = " + FormatNumber(confidence) + "; required in (0, 1)");
   if (threads < 1) return UsageError("WhitenessOptions::threads = " + std::to_string(threads) + "; required >= 1");
   return {};
 }
@@ -176,7 +177,9 @@ Status TruthAccumulator::Add(std::span<const double> b_hat, std::span<const doub
 Expected<TruthComparison> TruthAccumulator::Finish(double tau0_s, double tau_f_s, double confidence) const {
   if (samples < 2) return InputError("truth comparison: fewer than 2 samples");
   if (!(tau0_s > 0.0) || !(tau_f_s > 0.0))
-    return UsageError("truth comparison: tau0 and the filter time constant must be > 0");
+    // tau0 is the recording's, the time constant the model's: input, not usage.
+    return InputError("truth comparison: tau0 = " + FormatNumber(tau0_s) + " s, filter time constant = " +
+                      FormatNumber(tau_f_s) + " s; both required > 0");
   TruthComparison out;
   const double n = static_cast<double>(samples);
   out.samples = samples;
