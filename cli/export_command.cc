@@ -30,7 +30,7 @@ Status Run(const ExportCommandOptions& o) {
   auto policy = ParseAxisPolicy(o.axis_policy);
   if (!policy) return UsageError("--axis-policy: " + policy.error().message);
   if (!o.output.empty())
-    if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
+    if (auto ok = CheckOutputPath(o.output, o.force, {o.params}); !ok) return ok;
   auto file = ReadModelFile(o.params);
   if (!file) return std::unexpected(file.error());
   const double rate = o.rate_hz.value_or(file->sample_rate_hz.value_or(0.0));
@@ -54,7 +54,7 @@ Status Run(const ExportCommandOptions& o) {
     std::fflush(stdout);
     return {};
   }
-  return WriteFileAtomically(o.output, *text);
+  return WriteFileAtomically(o.output, *text, o.force ? Replace::kYes : Replace::kNo);
 }
 
 }  // namespace

@@ -96,7 +96,7 @@ Expected<std::vector<FittedChannel>> FitRecording(const FitCommandOptions& o, co
 Status Run(const FitCommandOptions& o, const CommonFlags& common) {
   auto fit_options = o.fit.ToOptions();
   if (!fit_options) return std::unexpected(fit_options.error());
-  if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
+  if (auto ok = CheckOutputPath(o.output, o.force, {o.input}); !ok) return ok;
   ParamsDocument doc;
   auto fitted = IsJson(o.input) ? FitAnalysisFile(o, *fit_options, common, doc)
                                 : FitRecording(o, *fit_options, common, doc);
@@ -117,7 +117,7 @@ Status Run(const FitCommandOptions& o, const CommonFlags& common) {
   }
   auto yaml = ParamsToYaml(doc);
   if (!yaml) return std::unexpected(yaml.error());
-  if (auto ok = WriteFileAtomically(o.output, *yaml); !ok) return ok;
+  if (auto ok = WriteFileAtomically(o.output, *yaml, o.force ? Replace::kYes : Replace::kNo); !ok) return ok;
   if (!unusable.empty()) {
     std::string list;
     for (const auto& u : unusable) list += (list.empty() ? "" : "; ") + u;

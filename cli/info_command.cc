@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "lib/recording.h"
 
 #include "cli/channel_analysis.h"
@@ -165,7 +166,7 @@ void RegisterInfoCommand(CLI::App& root, std::vector<Command>& commands, const C
   CLI::App* app = root.add_subcommand("info", "describe the signals of a recording");
   app->add_option("input", options->input, "recording (.h5)")->required();
   app->add_option("--dataset", options->datasets, "dataset path to describe (repeatable)");
-  app->add_option("--rate", options->rate_hz, "sample rate [Hz] when the file has none")->check(CLI::PositiveNumber);
+  app->add_option("--rate", options->rate_hz, "sample rate [Hz] when the file has none")->check(FiniteNumber(FlagBound::kPositive));
   app->add_flag("--json", options->json, "machine-readable output");
   app->add_flag("--allow-gaps", options->allow_gaps, "do not fail on time gaps");
   commands.push_back({app, [options] { return Run(*options); }});

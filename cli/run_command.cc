@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "cli/pipeline.h"
 #include "lib/child_process.h"
 #include "lib/output_folder.h"
@@ -82,7 +83,7 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
   app->add_flag("--strict", options->pipeline.strict, "exit 5 when the verdict of any channel is fail");
   app->add_flag("--keep-recording", options->keep_recording, "--demo: keep the simulated recording in OUTDIR");
-  app->add_option("--demo-duration", options->demo_duration_s, "--demo: simulated duration [s]")->check(CLI::PositiveNumber);
+  app->add_option("--demo-duration", options->demo_duration_s, "--demo: simulated duration [s]")->check(FiniteNumber(FlagBound::kPositive));
   app->add_option("--demo-seed", options->seed, "--demo: simulation seed");
   options->pipeline.recording_flags.Add(*app);
   options->pipeline.analysis.Add(*app);

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "cli/command.h"
+#include "cli/flag_checks.h"
 #include "cli/model_json.h"
 #include "cli/presets.h"
 #include "cli/progress.h"
@@ -62,7 +65,12 @@ Status Run(const SimulateOptions& o, const CommonFlags& common) {
   Expected<ModelFile> model = o.preset.empty() ? ReadModelFile(o.model_path) : PresetModel(o.preset);
   if (!model) return std::unexpected(model.error());
   const double rate = o.rate_hz.value_or(model->sample_rate_hz.value_or(100.0));
-  if (!std::isfinite(rate) || rate <= 0.0) return UsageError("--rate must be > 0 Hz");
+  // The reader's physical range (docs/formats.md, Recordings): a file outside it could not be read back.
+  if (!std::isfinite(rate) || rate < 1e-6 || rate > 1e9) {
+    const std::string what = fmt::format("sample rate {:g} Hz; required between 1e-06 and 1e+09 Hz", rate);
+    if (o.rate_hz) return UsageError("--rate: " + what);
+    return InputError(o.model_path + ": " + what);
+  }
   if (!std::isfinite(o.duration_s) || o.duration_s <= 0.0) return UsageError("--duration must be > 0 s");
   const double samples_real = std::round(o.duration_s * rate);
   if (samples_real < 2.0) return UsageError("--duration x --rate gives fewer than 2 samples");
@@ -143,12 +151,12 @@ void RegisterSimulateCommand(CLI::App& root, std::vector<Command>& commands, con
   CLI::App* app = root.add_subcommand("simulate", "simulate a recording of a noise model (seeded, reproducible)");
   app->add_option("--preset", options->preset, std::string("built-in sensor: ") + PresetNames());
   app->add_option("--model", options->model_path, "noise model YAML (params.yaml schema)")->check(CLI::ExistingFile);
-  app->add_option("--duration", options->duration_s, "record length [s]")->required();
-  app->add_option("--rate", options->rate_hz, "sample rate [Hz] (default: the model's, else 100)");
+  app->add_option("--duration", options->duration_s, "record length [s]")->required()->check(FiniteNumber(FlagBound::kPositive));
+  app->add_option("--rate", options->rate_hz, "sample rate [Hz] (default: the model's, else 100)")->check(FiniteNumber(FlagBound::kPositive));
   app->add_option("--seed", options->seed, "random seed (default 1)");
   app->add_option("-o,--output", options->output, "output recording (.h5)")->required();
   app->add_flag("--force", options->force, "replace an existing output file");
-  app->add_option("--jobs", options->jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  app->add_option("--jobs", options->jobs, "threads (default: all cores)")->check(NonNegativeInteger());
   app->add_flag("--no-truth", options->no_truth, "do not write /truth (the simulated bias variation and model)");
   commands.push_back({app, [options, &common] { return Run(*options, common); }});
 }

@@ -35,7 +35,7 @@ struct ValidateOptions {
 
 Status Run(const ValidateOptions& o, const CommonFlags& common) {
   if (!o.output.empty())
-    if (auto ok = CheckNotOverwriting(o.output, o.force); !ok) return ok;
+    if (auto ok = CheckOutputPath(o.output, o.force, {o.input, o.params}); !ok) return ok;
   auto params = ReadModelFile(o.params);
   if (!params) return std::unexpected(params.error());
   auto rec = InspectRecording(o.input, o.recording.ToOptions());
@@ -92,7 +92,7 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
   std::fwrite(summary.data(), 1, summary.size(), stdout);
   std::fflush(stdout);
   if (!o.output.empty())
-    if (auto ok = WriteFileAtomically(o.output, doc.dump(1) + "\n"); !ok) return ok;
+    if (auto ok = WriteFileAtomically(o.output, doc.dump(1) + "\n", o.force ? Replace::kYes : Replace::kNo); !ok) return ok;
   if (o.strict && !all_pass)
     return std::unexpected(Error{ErrorCode::kVerdictFail, o.input + ": the model fails validation on at least one channel (--strict)"});
   return {};
