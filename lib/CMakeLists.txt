@@ -10,6 +10,7 @@ add_library(sn_core
   recording_reader.cc
   recording_writer.cc
   atomic_file.cc
+  csv_import.cc
   units.cc
   fft_plan.cc
 )
