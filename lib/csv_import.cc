@@ -357,9 +357,8 @@ Status ParseCsv(std::istream& in, const std::string& source_name, const CsvImpor
   if (auto ok = sink.Begin(layout); !ok) return ok;
 
   const std::size_t k = selected.size();
+  // Grown as rows come (short logs stay small), flushed at kBlockRows rows.
   std::vector<double> rows, times;
-  rows.reserve(kBlockRows * k);
-  if (time_index >= 0) times.reserve(kBlockRows);
   long long row_count = 0;
   auto flush = [&]() -> Status {
     if (auto ok = sink.Rows(rows, times); !ok) return ok;
