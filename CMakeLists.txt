@@ -12,6 +12,7 @@ endif()
 option(SN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SN_BUILD_TESTS "Build the test suite" ON)
 option(SN_BUILD_BENCH "Build the benchmarks" ON)
+option(SN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -35,6 +36,20 @@ if(SN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(SN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR CMAKE_CXX_COMPILER_VERSION VERSION_LESS 16)
+    message(FATAL_ERROR "SN_FUZZ needs clang >= 16 (CC=clang-16 CXX=clang++-16); scripts/fuzz.sh configures it")
+  endif()
+  # Coverage for libFuzzer on every object; libFuzzer's main only in the fuzz targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined -g)
+  # libstdc++ 12 offers <expected> only when __cpp_concepts >= 202002L; clang 16 has
+  # what it uses (P0848, conditionally trivial special members) but still says 201907L.
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-U__cpp_concepts> $<$<COMPILE_LANGUAGE:CXX>:-D__cpp_concepts=202002L>)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as for SN_SANITIZE
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -51,6 +66,9 @@ add_subdirectory(lib/kalman)
 add_subdirectory(analyzers)
 add_subdirectory(fitters)
 add_subdirectory(cli)
+if(SN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SN_BUILD_TESTS)
   enable_testing()

@@ -5,6 +5,8 @@
 #                           paper's Table 1 sensor), writing into ./demo-out
 #   scripts/setup.sh test   runs the whole test suite through ctest
 #   scripts/setup.sh build  only installs and builds
+#   scripts/setup.sh fuzz   installs clang and libFuzzer, then runs scripts/fuzz.sh
+#                           (its own clang build in build-fuzz; FUZZ_SECONDS per target)
 # Environment: BUILD_DIR (default build), JOBS (default nproc).
 set -euo pipefail
 mode="${1:-demo}"
@@ -22,6 +24,11 @@ if [ "$mode" = "test" ]; then
   # validated against docs/results.schema.json with Debian's python3-jsonschema.
   packages+=(chromium imagemagick fonts-dejavu-core python3-jsonschema)
 fi
+if [ "$mode" = "fuzz" ]; then
+  # clang with libFuzzer's runtime (libclang_rt.fuzzer-x86_64.a) for tests/fuzz; 16, as
+  # Debian 12's default clang 14 cannot compile libstdc++ 12's <expected>.
+  packages+=(clang-16 libclang-rt-16-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -34,6 +41,11 @@ if [ "${#missing[@]}" -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   $sudo apt-get update -q </dev/null
   $sudo apt-get install -y -q --no-install-recommends "${missing[@]}" </dev/null
+fi
+
+# The fuzz targets have their own clang build; the Release build is not needed.
+if [ "$mode" = "fuzz" ]; then
+  exec scripts/fuzz.sh
 fi
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} </dev/null
@@ -55,7 +67,7 @@ case "$mode" in
     ;;
   build) ;;
   *)
-    echo "usage: scripts/setup.sh [demo|test|build]" >&2
+    echo "usage: scripts/setup.sh [demo|test|build|fuzz]" >&2
     exit 2
     ;;
 esac

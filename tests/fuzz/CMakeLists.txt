@@ -1,0 +1,24 @@
+# libFuzzer targets (SN_FUZZ=ON with clang >= 16, in their own build folder;
+# scripts/fuzz.sh builds and runs them). Every object is built with
+# -fsanitize=fuzzer-no-link (coverage) plus ASan/UBSan; only these link libFuzzer's main.
+function(sn_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_link_libraries(${name} PRIVATE ${F_LIBS} sn_warnings)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+sn_add_fuzzer(fuzz_recording_reader SOURCES recording_reader_fuzzer.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
+target_include_directories(fuzz_recording_reader SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+sn_add_fuzzer(fuzz_csv_import SOURCES csv_import_fuzzer.cc LIBS sensornoise::core)
+# The two readers of cli/ are compiled in directly: they need nothing else of
+# sn_cli_support, which would bring the fitters, the Kalman layer and Ceres
+# into this build for nothing.
+sn_add_fuzzer(fuzz_params_yaml SOURCES params_yaml_fuzzer.cc ${PROJECT_SOURCE_DIR}/cli/params_yaml.cc
+  LIBS sensornoise::core yaml-cpp)
+sn_add_fuzzer(fuzz_analysis_json SOURCES analysis_json_fuzzer.cc ${PROJECT_SOURCE_DIR}/cli/results_json.cc
+  LIBS sensornoise::core nlohmann_json::nlohmann_json)
+target_include_directories(fuzz_analysis_json SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+
+# All four: `cmake --build build-fuzz --target sn_fuzzers`.
+add_custom_target(sn_fuzzers DEPENDS fuzz_recording_reader fuzz_csv_import fuzz_params_yaml fuzz_analysis_json)

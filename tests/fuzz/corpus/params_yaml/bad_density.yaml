@@ -1,0 +1,2 @@
+channels:
+  gyro/x: {white: {density: -1}}
