@@ -56,7 +56,8 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t: ok, $runs executions" >&2
   else
     reproducer=$(grep -o 'Test unit written to .*' "$work/$t/fuzz.log" | tail -1 | sed 's/Test unit written to //')
-    echo "fuzz: $t: FAILED; reproducer: ${reproducer:-none written} (log: $work/$t/fuzz.log)" >&2
+    runs=$(grep -E '^#[0-9]+' "$work/$t/fuzz.log" | tail -1 | cut -d' ' -f1 | tr -d '#')
+    echo "fuzz: $t: FAILED after ${runs:-?} executions; reproducer: ${reproducer:-none written} (log: $work/$t/fuzz.log)" >&2
     grep -m3 -E "ERROR: |SUMMARY: |fuzz invariant" "$work/$t/fuzz.log" >&2 || true
     failures+=("$t: ${reproducer:-$work/$t/fuzz.log}")
   fi
