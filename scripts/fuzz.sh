@@ -43,7 +43,7 @@ for t in "${targets[@]}"; do
       [ -f "$input" ] || continue
       if ! "$exe" "${limits[@]}" -runs=1 "$input" >"$work/$t/regression.log" 2>&1; then
         echo "fuzz: $t: regression input fails: $input" >&2
-        grep -m3 -E "ERROR: |SUMMARY: |fuzz invariant" "$work/$t/regression.log" >&2 || true
+        grep -a -m3 -E "ERROR: |SUMMARY: |fuzz invariant" "$work/$t/regression.log" >&2 || true
         failures+=("$t: $input")
       fi
     done
@@ -56,9 +56,9 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t: ok, $runs executions" >&2
   else
     reproducer=$(grep -o 'Test unit written to .*' "$work/$t/fuzz.log" | tail -1 | sed 's/Test unit written to //')
-    runs=$(grep -E '^#[0-9]+' "$work/$t/fuzz.log" | tail -1 | cut -d' ' -f1 | tr -d '#')
+    runs=$(grep -aoE '^#[0-9]+' "$work/$t/fuzz.log" | tail -1 | tr -d '#')
     echo "fuzz: $t: FAILED after ${runs:-?} executions; reproducer: ${reproducer:-none written} (log: $work/$t/fuzz.log)" >&2
-    grep -m3 -E "ERROR: |SUMMARY: |fuzz invariant" "$work/$t/fuzz.log" >&2 || true
+    grep -a -m3 -E "ERROR: |SUMMARY: |fuzz invariant" "$work/$t/fuzz.log" >&2 || true
     failures+=("$t: ${reproducer:-$work/$t/fuzz.log}")
   fi
 done
