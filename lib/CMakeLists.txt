@@ -14,6 +14,7 @@ add_library(sn_core
   child_process.cc
   temporary_folder.cc
   output_folder.cc
+  csv_import.cc
   units.cc
   fft_plan.cc
 )

@@ -6,3 +6,5 @@ target_include_directories(recording_reader_test SYSTEM PRIVATE ${HDF5_INCLUDE_D
 include(noise_theory_tests.cmake OPTIONAL)
 sn_add_test(output_files_test SOURCES output_files_test.cc LIBS sensornoise::core)
 sn_add_test(parallel_test SOURCES parallel_test.cc LIBS sensornoise::core)
+sn_add_test(csv_import_test SOURCES csv_import_test.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
+target_include_directories(csv_import_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
