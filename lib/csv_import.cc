@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string_view>
 
+#include "lib/atomic_file.h"
 #include "lib/recording_writer.h"
 
 namespace sn {
@@ -234,7 +235,7 @@ class WriterSink final : public CsvSink {
       : input_(std::move(input)), output_(std::move(output)), overwrite_(overwrite), rate_hz_(rate_hz) {}
 
   Status Begin(const CsvLayout& layout) override {
-    auto writer = RecordingWriter::Create(output_, overwrite_);
+    auto writer = RecordingWriter::Create(output_, overwrite_, {input_});
     if (!writer) return std::unexpected(writer.error());
     writer_.emplace(std::move(*writer));
     axes_ = layout.axes.size();
@@ -408,6 +409,8 @@ Status ImportCsv(const std::string& input, const std::string& output, bool overw
   if (std::filesystem::is_directory(input, ec)) return InputError(Printable(input) + ": is a directory, not a text log");
   std::ifstream in(input, std::ios::binary);
   if (!in) return InputError(Printable(input) + ": cannot open");
+  // Before reading a line: an empty name, an existing file, the log itself.
+  if (auto ok = CheckOutputPath(output, overwrite, {input}); !ok) return ok;
   WriterSink sink(input, output, overwrite, options.rate_hz);
   if (auto ok = ParseCsv(in, input, options, sink); !ok) return ok;
   return sink.Commit();

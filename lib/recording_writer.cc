@@ -89,13 +89,15 @@ Status RecordingWriter::SetAttribute(const std::string& object_path, const std::
 Status RecordingWriter::SetAttribute(const std::string& object_path, const std::string& name, const std::string& value) {
   auto obj = OpenObject(state_->file.get(), object_path);
   if (!obj) return std::unexpected(obj.error());
+  // Fixed-length strings live in the (checksummed) object header; variable-length
+  // ones would live in the global heap, which carries no checksum.
   hdf5::Handle type = hdf5::Datatype(H5Tcopy(H5T_C_S1));
-  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_size(type.get(), value.size() + 1);
+  H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
   hdf5::Handle space = hdf5::Dataspace(H5Screate(H5S_SCALAR));
   hdf5::Handle attr = hdf5::Attribute(H5Acreate2(obj->get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
-  const char* text = value.c_str();
-  if (!attr.valid() || H5Awrite(attr.get(), type.get(), &text) < 0)
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), value.c_str()) < 0)
     return InputError(state_->target + ": cannot write attribute " + name + " of " + object_path);
   return {};
 }

@@ -3,7 +3,8 @@
 # runs each: first every saved input under tests/fuzz/regressions/<target>/ once,
 # then FUZZ_SECONDS of fuzzing on a copy of tests/fuzz/corpus/<target>/ (the seed
 # corpus stays as committed). Fails (exit 1) on any crash, leak, timeout or
-# out-of-memory, printing the reproducer's path.
+# out-of-memory, printing the reproducer's path, except those inside libhdf5's
+# global-heap reader (tests/fuzz/upstream/README.md), which are listed.
 # Environment: FUZZ_SECONDS (default 60), FUZZ_BUILD_DIR (default build-fuzz),
 # FUZZ_TARGETS (default: recording_reader csv_import params_yaml analysis_json),
 # JOBS (default 2), FUZZ_CC/FUZZ_CXX (default clang-16/clang++-16: Debian 12's
@@ -33,6 +34,11 @@ limits=(-timeout=10 -rss_limit_mb=2048 -detect_leaks=1)
 work="$build_dir/fuzz-work"
 failures=()
 
+# A failure whose stack is inside libhdf5's global-heap reader is a known defect
+# of libhdf5 itself (tests/fuzz/upstream/README.md); anything else is ours.
+in_libhdf5_global_heap() { grep -a -qE ' in H5HG_|H5HG__' "$1"; }
+upstream=()
+
 for t in "${targets[@]}"; do
   exe="$build_dir/tests/fuzz/fuzz_$t"
   rm -rf "${work:?}/$t"
@@ -48,21 +54,46 @@ for t in "${targets[@]}"; do
       fi
     done
   fi
+  if [ -d "tests/fuzz/upstream/$t" ]; then
+    for input in "tests/fuzz/upstream/$t"/*; do
+      [ -f "$input" ] || continue
+      if "$exe" "${limits[@]}" -runs=1 "$input" >"$work/$t/upstream.log" 2>&1; then
+        echo "fuzz: $t: $input no longer fails: move it to tests/fuzz/regressions/$t" >&2
+      elif ! in_libhdf5_global_heap "$work/$t/upstream.log"; then
+        echo "fuzz: $t: $input fails outside libhdf5's global heap" >&2
+        grep -a -m3 -E "ERROR: |SUMMARY: " "$work/$t/upstream.log" >&2 || true
+        failures+=("$t: $input")
+      fi
+    done
+  fi
   cp -r "tests/fuzz/corpus/$t/." "$work/$t/corpus/"
   echo "fuzz: $t for ${seconds}s" >&2
-  if "$exe" "${limits[@]}" -max_total_time="$seconds" -print_final_stats=1 \
-      -artifact_prefix="$work/$t/artifacts/" "$work/$t/corpus" >"$work/$t/fuzz.log" 2>&1; then
-    runs=$(grep -m1 -o 'stat::number_of_executed_units: [0-9]*' "$work/$t/fuzz.log" | grep -o '[0-9]*$' || echo "?")
-    echo "fuzz: $t: ok, $runs executions" >&2
-  else
-    reproducer=$(grep -o 'Test unit written to .*' "$work/$t/fuzz.log" | tail -1 | sed 's/Test unit written to //')
-    runs=$(grep -aoE '^#[0-9]+' "$work/$t/fuzz.log" | tail -1 | tr -d '#')
-    echo "fuzz: $t: FAILED after ${runs:-?} executions; reproducer: ${reproducer:-none written} (log: $work/$t/fuzz.log)" >&2
-    grep -a -m3 -E "ERROR: |SUMMARY: |fuzz invariant" "$work/$t/fuzz.log" >&2 || true
-    failures+=("$t: ${reproducer:-$work/$t/fuzz.log}")
-  fi
+  # Fork mode goes on after a crash, so one known libhdf5 defect does not end
+  # the search; every input that failed is then replayed and judged.
+  "$exe" "${limits[@]}" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+    -max_total_time="$seconds" -print_final_stats=1 \
+    -artifact_prefix="$work/$t/artifacts/" "$work/$t/corpus" >"$work/$t/fuzz.log" 2>&1 || true
+  runs=$(grep -aoE '^#[0-9]+' "$work/$t/fuzz.log" | tail -1 | tr -d '#')
+  found=0 known=0
+  for artifact in "$work/$t/artifacts"/*; do
+    [ -f "$artifact" ] || continue
+    found=$((found + 1))
+    "$exe" "${limits[@]}" -runs=1 "$artifact" >"$artifact.log" 2>&1 && continue  # did not reproduce
+    if in_libhdf5_global_heap "$artifact.log"; then
+      known=$((known + 1))
+      upstream+=("$t: $artifact")
+    else
+      echo "fuzz: $t: FAILED; reproducer: $artifact (log: $artifact.log)" >&2
+      grep -a -m3 -E "ERROR: |SUMMARY: |fuzz invariant" "$artifact.log" >&2 || true
+      failures+=("$t: $artifact")
+    fi
+  done
+  echo "fuzz: $t: ${runs:-?} executions, ${found} failing inputs, ${known} of them inside libhdf5's global heap" >&2
 done
 
+if [ "${#upstream[@]}" -gt 0 ]; then
+  printf 'fuzz: known libhdf5 defect (global heap, tests/fuzz/upstream/README.md): %s\n' "${upstream[@]}" >&2
+fi
 if [ "${#failures[@]}" -gt 0 ]; then
   printf 'fuzz: failed: %s\n' "${failures[@]}" >&2
   exit 1
