@@ -42,7 +42,7 @@ Status CheckKeys(const YAML::Node& node, const std::string& source, const std::s
     std::map<std::string, int> seen;
     for (const auto& kv : node) {
       if (!kv.first.IsScalar())
-        return InputError(source + ": " + Line(kv.first) + "a key in " + (path.empty() ? "the top level" : path) +
+        return InputError(source + ": " + Line(kv.first) + "a key in " + (path.empty() ? "the top level" : Clip(path)) +
                           " is not a plain scalar");
       const std::string& key = kv.first.Scalar();
       const int line = kv.first.Mark().line + 1;
@@ -76,7 +76,7 @@ struct Place {
     return path.empty() ? scope : scope + " " + path;
   }
   [[nodiscard]] std::unexpected<Error> Fail(const YAML::Node& node, const std::string& problem) const {
-    return InputError(source + ": " + Line(node) + Name() + problem);
+    return InputError(source + ": " + Line(node) + Clip(Name(), 120) + problem);
   }
 };
 

@@ -3,8 +3,8 @@
 # runs each: first every saved input under tests/fuzz/regressions/<target>/ once,
 # then FUZZ_SECONDS of fuzzing on a copy of tests/fuzz/corpus/<target>/ (the seed
 # corpus stays as committed). Fails (exit 1) on any crash, leak, timeout or
-# out-of-memory, printing the reproducer's path, except those inside libhdf5's
-# global-heap reader (tests/fuzz/upstream/README.md), which are listed.
+# out-of-memory, printing the reproducer's path, except those inside libhdf5
+# (tests/fuzz/upstream/README.md), which are listed.
 # Environment: FUZZ_SECONDS (default 60), FUZZ_BUILD_DIR (default build-fuzz),
 # FUZZ_TARGETS (default: recording_reader csv_import params_yaml analysis_json),
 # JOBS (default 2), FUZZ_CC/FUZZ_CXX (default clang-16/clang++-16: Debian 12's
@@ -34,9 +34,14 @@ limits=(-timeout=10 -rss_limit_mb=2048 -detect_leaks=1)
 work="$build_dir/fuzz-work"
 failures=()
 
-# A failure whose stack is inside libhdf5's global-heap reader is a known defect
-# of libhdf5 itself (tests/fuzz/upstream/README.md); anything else is ours.
-in_libhdf5_global_heap() { grep -a -qE ' in H5HG_|H5HG__' "$1"; }
+# A failure whose innermost frame (past the sanitizer's and libc's memory
+# functions) is inside libhdf5 is a defect of libhdf5 itself on corrupted
+# metadata (tests/fuzz/upstream/README.md); anything else is ours.
+in_libhdf5() {
+  grep -a -E '^ +#[0-9]+ ' "$1" |
+    grep -a -v -E '__interceptor_|__asan|__sanitizer|__lsan|fuzzer::|libc\.so|memmove-vec|/libc-|in (malloc|calloc|realloc|operator new)' |
+    head -1 | grep -a -q 'libhdf5'
+}
 upstream=()
 
 for t in "${targets[@]}"; do
@@ -59,8 +64,8 @@ for t in "${targets[@]}"; do
       [ -f "$input" ] || continue
       if "$exe" "${limits[@]}" -runs=1 "$input" >"$work/$t/upstream.log" 2>&1; then
         echo "fuzz: $t: $input no longer fails: move it to tests/fuzz/regressions/$t" >&2
-      elif ! in_libhdf5_global_heap "$work/$t/upstream.log"; then
-        echo "fuzz: $t: $input fails outside libhdf5's global heap" >&2
+      elif ! in_libhdf5 "$work/$t/upstream.log"; then
+        echo "fuzz: $t: $input fails outside libhdf5" >&2
         grep -a -m3 -E "ERROR: |SUMMARY: " "$work/$t/upstream.log" >&2 || true
         failures+=("$t: $input")
       fi
@@ -79,7 +84,7 @@ for t in "${targets[@]}"; do
     [ -f "$artifact" ] || continue
     found=$((found + 1))
     "$exe" "${limits[@]}" -runs=1 "$artifact" >"$artifact.log" 2>&1 && continue  # did not reproduce
-    if in_libhdf5_global_heap "$artifact.log"; then
+    if in_libhdf5 "$artifact.log"; then
       known=$((known + 1))
       upstream+=("$t: $artifact")
     else
@@ -88,11 +93,11 @@ for t in "${targets[@]}"; do
       failures+=("$t: $artifact")
     fi
   done
-  echo "fuzz: $t: ${runs:-?} executions, ${found} failing inputs, ${known} of them inside libhdf5's global heap" >&2
+  echo "fuzz: $t: ${runs:-?} executions, ${found} failing inputs, ${known} of them inside libhdf5" >&2
 done
 
 if [ "${#upstream[@]}" -gt 0 ]; then
-  printf 'fuzz: known libhdf5 defect (global heap, tests/fuzz/upstream/README.md): %s\n' "${upstream[@]}" >&2
+  printf 'fuzz: known libhdf5 defect (tests/fuzz/upstream/README.md): %s\n' "${upstream[@]}" >&2
 fi
 if [ "${#failures[@]}" -gt 0 ]; then
   printf 'fuzz: failed: %s\n' "${failures[@]}" >&2
