@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "lib/cleanup_registry.h"
+#include "lib/hdf5_parse_guard.h"
 
 namespace sn::cli {
 namespace {
@@ -34,6 +35,25 @@ const char* SignalName(int sig) {
   }
 }
 
+// libhdf5 can crash on corrupted metadata of a file without checksums
+// (tests/fuzz/upstream/README.md). A crash while the reader has handed a file
+// to libhdf5 is that file's fault: one line, the temporaries removed, exit 3.
+// Any other crash is ours and stays a crash (default action, core dump).
+void OnCrash(int sig) {
+  if (const char* file = FileBeingParsedByHdf5()) {
+    TryRemoveTemporariesAndStopChildren();
+    const char* parts[] = {"sensornoise: ", file,
+                           ": libhdf5 crashed parsing this file (corrupted metadata without checksums); "
+                           "nothing was written\n"};
+    for (const char* p : parts) {
+      [[maybe_unused]] const auto ignored = ::write(2, p, std::strlen(p));
+    }
+    ::_exit(3);
+  }
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
 }  // namespace
 
 void SetUpProcess(const char* program) {
@@ -44,6 +64,11 @@ void SetUpProcess(const char* program) {
   ::signal(SIGPIPE, SIG_IGN);
   // A file-size limit (RLIMIT_FSIZE) is a full disk to us: a write error, not a kill.
   ::signal(SIGXFSZ, SIG_IGN);
+  struct sigaction crash {};
+  crash.sa_handler = OnCrash;
+  sigemptyset(&crash.sa_mask);
+  crash.sa_flags = SA_RESETHAND;
+  for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) sigaction(s, &crash, nullptr);
 
   // glog (through Ceres) would print warnings of numerical trouble that our
   // error values already report; only a fatal message may reach stderr.

@@ -15,6 +15,8 @@ namespace sn::cli {
 ///    watcher thread, which stops the registered children, removes the
 ///    registered temporaries (lib/cleanup_registry.h), prints one line and ends
 ///    the process with 128 + the signal number (130, 143, 129).
+///  * A crash inside libhdf5 while it parses a recording (a corrupted file
+///    without checksums) is an input error: one line naming the file, exit 3.
 void SetUpProcess(const char* program);
 
 /// Flushes stdout and reports whether everything written to it arrived

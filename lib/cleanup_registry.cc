@@ -67,9 +67,8 @@ RegisteredChild::~RegisteredChild() {
   r.children.erase(pid_);
 }
 
-void RemoveTemporariesAndStopChildren() {
-  Registry& r = TheRegistry();
-  std::lock_guard lock(r.mutex);
+namespace {
+void RemoveAndStop(Registry& r) {
   // Children first, and with SIGKILL: a gnuplot still writing into a
   // temporary folder would otherwise recreate files in it. Removal runs twice,
   // the second time after the children have certainly stopped.
@@ -82,6 +81,19 @@ void RemoveTemporariesAndStopChildren() {
     }
   }
   r.temporaries.clear();
+}
+}  // namespace
+
+void RemoveTemporariesAndStopChildren() {
+  Registry& r = TheRegistry();
+  std::lock_guard lock(r.mutex);
+  RemoveAndStop(r);
+}
+
+void TryRemoveTemporariesAndStopChildren() {
+  Registry& r = TheRegistry();
+  std::unique_lock lock(r.mutex, std::try_to_lock);
+  if (lock.owns_lock()) RemoveAndStop(r);
 }
 
 }  // namespace sn

@@ -47,4 +47,8 @@ class RegisteredChild {
 /// and SIGHUP, which then ends the process; safe to call from any thread.
 void RemoveTemporariesAndStopChildren();
 
+/// The same from a crash handler: does nothing when another thread holds the
+/// registry at that moment (it must never wait there).
+void TryRemoveTemporariesAndStopChildren();
+
 }  // namespace sn

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lib/hdf5_handle.h"
+#include "lib/hdf5_parse_guard.h"
 #include "lib/recording.h"
 
 namespace sn {
@@ -82,8 +83,11 @@ std::optional<std::string> ReadStringAttribute(hid_t object, const char* name) {
   }
   const std::size_t size = H5Tget_size(type.get());
   std::string out(size, '\0');
+  // The memory type has the file's character set: HDF5 does not convert
+  // between ASCII and UTF-8 strings.
   Handle mem = hdf5::Datatype(H5Tcopy(H5T_C_S1));
   H5Tset_size(mem.get(), size);
+  H5Tset_cset(mem.get(), H5Tget_cset(type.get()));
   if (H5Aread(attr.get(), mem.get(), out.data()) < 0) return std::nullopt;
   out.resize(std::strlen(out.c_str()));  // fixed-length strings may be NUL padded
   while (!out.empty() && out.back() == ' ') out.pop_back();
@@ -507,6 +511,7 @@ Status CheckTimeQuality(const SignalInfo& s, const std::string& file_path, bool 
 std::optional<std::string> ReadStringAttribute(const std::string& file_path, const std::string& object_path,
                                                const std::string& name) {
   hdf5::PrepareThread();
+  Hdf5ParseScope parsing(file_path.c_str());
   Handle file = hdf5::File(H5Fopen(file_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!file.valid() || !Exists(file.get(), object_path)) return std::nullopt;
   Handle object = hdf5::Object(H5Oopen(file.get(), object_path.c_str(), H5P_DEFAULT));
@@ -522,6 +527,7 @@ Status CheckTimestamps(const RecordingInfo& recording, bool allow_gaps) {
 
 Expected<RecordingInfo> InspectRecording(const std::string& path, const RecordingOptions& options) {
   hdf5::PrepareThread();
+  Hdf5ParseScope parsing(path.c_str());
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return InputError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) return InputError(path + ": is a directory, not an HDF5 file");
@@ -582,6 +588,7 @@ Expected<RecordingInfo> InspectRecording(const std::string& path, const Recordin
 Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis,
                                  SampleBuffer& out) {
   hdf5::PrepareThread();
+  Hdf5ParseScope parsing(recording.path.c_str());
   const std::string where = recording.path + ": " + signal.path + " axis " +
                             (axis >= 0 && axis < signal.axis_count() ? signal.axes[axis] : std::to_string(axis));
   if (axis < 0 || axis >= signal.axis_count()) return InputError(where + ": no such axis");

@@ -915,6 +915,20 @@ def case_accepted_but_wrong(c):
     c.expect_no_temporaries()
 
 
+def case_libhdf5_crash(c):
+    """A foreign file whose unchecksummed metadata makes libhdf5 itself crash
+    (tests/fuzz/upstream): an input error naming the file, not a crash."""
+    upstream = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "upstream", "recording_reader")
+    for name in ["h5hg-read-segv-6eb2be00", "libhdf5-f123d084"]:
+        shutil.copy(os.path.join(upstream, name), c.p("damaged.h5"))
+        for args in (["info", "damaged.h5"], ["analyze", "damaged.h5", "-o", "a.json"]):
+            r = c.run(args, timeout=20)
+            c.expect(r, 3, f"{args[0]} {name}")
+            c.check("damaged.h5" in r.stderr, f"{args[0]} {name}: message", "the file named", r.stderr[:200])
+        c.check(not os.path.exists(c.p("a.json")), "no output", "no a.json", "a.json exists")
+    c.expect_no_temporaries()
+
+
 def case_long_names(c):
     name = "r" * 250 + ".h5"
     r = c.run(["simulate", "--preset", "table1", "--duration", 500, "-o", name, "--quiet"])
