@@ -1,43 +1,33 @@
 #include "cli/file_digest.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <vector>
 
-extern char** environ;
+#include "lib/child_process.h"
 
 namespace sn::cli {
 
 Expected<std::string> Sha256OfFile(const std::string& path) {
   int pipe_fds[2];
-  if (pipe(pipe_fds) != 0) return InputError(path + ": cannot compute SHA-256 (pipe)");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", 0, 0);
-  std::string program = "sha256sum", dashes = "--", file = path;
-  std::vector<char*> argv{program.data(), dashes.data(), file.data(), nullptr};
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, "sha256sum", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(pipe_fds[1]);
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) return InputError(path + ": cannot compute SHA-256 (pipe)");
+  // coreutils' sha256sum, started like every child (lib/child_process.h): an
+  // argument vector, and stopped with us when we are interrupted. Its 64 hex
+  // digits and the name fit in the pipe's buffer.
+  ChildOptions child;
+  child.stdout_fd = pipe_fds[1];
+  auto ended = RunChildProcess({"sha256sum", "--", path}, child);
+  ::close(pipe_fds[1]);
   std::string output;
-  if (spawned == 0) {
-    std::array<char, 256> buffer{};
-    ssize_t got = 0;
-    while ((got = read(pipe_fds[0], buffer.data(), buffer.size())) > 0) output.append(buffer.data(), static_cast<std::size_t>(got));
-  }
-  close(pipe_fds[0]);
-  if (spawned != 0) return InputError(path + ": cannot compute SHA-256 (sha256sum not found)");
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || output.size() < 64)
-    return InputError(path + ": sha256sum failed");
+  std::array<char, 256> buffer{};
+  ssize_t got = 0;
+  while ((got = ::read(pipe_fds[0], buffer.data(), buffer.size())) > 0) output.append(buffer.data(), static_cast<std::size_t>(got));
+  ::close(pipe_fds[0]);
+  if (!ended) return InputError(path + ": cannot compute SHA-256 (sha256sum not found)");
+  if (!ended->ok() || output.size() < 64) return InputError(path + ": sha256sum failed");
   return output.substr(0, 64);
 }
 

@@ -12,6 +12,7 @@
 
 #include "cli/command.h"
 #include "cli/process_setup.h"
+#include "lib/message_text.h"
 
 namespace sn::cli {
 const char* Version() { return SN_VERSION; }
@@ -31,23 +32,8 @@ void SetCommandLine(int argc, char** argv) {
 // quotes a huge field is cut.
 std::string OneLine(const std::string& message) {
   constexpr std::size_t kMaxBytes = 1000;
-  std::string out;
-  for (char c : message) {
-    if (out.size() >= kMaxBytes) {
-      out += " [...]";
-      break;
-    }
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (u < 0x20 || u == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", u);
-      out += hex;
-    } else {
-      out += c;
-    }
-  }
+  std::string out = sn::EscapeControl(message);
+  if (out.size() > kMaxBytes) out = out.substr(0, kMaxBytes) + " [...]";
   return out;
 }
 

@@ -23,6 +23,7 @@
 #include "cli/validation_json.h"
 #include "cli/validation_step.h"
 #include "lib/kalman/filter_export.h"
+#include "lib/message_text.h"
 
 namespace sn::cli {
 namespace {
@@ -152,7 +153,7 @@ Status RunPipeline(const PipelineOptions& o, OutputFolder& output) {
                                                                "measurement noise for the filter"
                                                              : "the fit is not usable"}}};
         }
-        out.summary = Summary(name, ref.signal->units, *fit, 1.0 / ref.signal->sample_rate_hz, verdict);
+        out.summary = Summary(EscapeControl(name), EscapeControl(ref.signal->units), *fit, 1.0 / ref.signal->sample_rate_hz, verdict);
         out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
                                  {"validation", out.seconds_validation}};
         progress.Done(name, "done (" + verdict + ")");

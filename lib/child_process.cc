@@ -37,7 +37,10 @@ Expected<ChildExit> RunChildProcess(const std::vector<std::string>& argv, const 
   const std::string log = options.output_log.string();
   const std::string cwd = options.working_directory.string();
   posix_spawn_file_actions_addopen(&setup.actions, 0, "/dev/null", O_RDONLY, 0);
-  if (!log.empty()) {
+  if (options.stdout_fd >= 0) {
+    posix_spawn_file_actions_adddup2(&setup.actions, options.stdout_fd, 1);
+    posix_spawn_file_actions_addopen(&setup.actions, 2, "/dev/null", O_WRONLY, 0);
+  } else if (!log.empty()) {
     posix_spawn_file_actions_addopen(&setup.actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&setup.actions, 1, 2);
   }

@@ -17,6 +17,9 @@ struct ChildOptions {
   /// The child's stdout and stderr go into this file (created or truncated);
   /// empty = ours. Its stdin is always /dev/null.
   std::filesystem::path output_log;
+  /// When >= 0, the child's stdout is this descriptor (a pipe with room for all
+  /// it writes: the call returns only after the child ended); stderr /dev/null.
+  int stdout_fd = -1;
 };
 
 struct ChildExit {

@@ -17,14 +17,63 @@ inline std::string FormatNumber(double value) {
   return buf;
 }
 
-/// The text with every control character (C0 and DEL) written as an escape:
-/// \n, \r, \t, or \xNN. Other bytes (UTF-8 included) pass unchanged.
+/// Length of the well-formed UTF-8 sequence at the start of `text` (RFC 3629:
+/// no overlong forms, no surrogates, at most U+10FFFF), or 0 when there is none.
+inline std::size_t Utf8SequenceLength(std::string_view text) {
+  if (text.empty()) return 0;
+  const auto b0 = static_cast<unsigned char>(text[0]);
+  if (b0 < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    n = 2;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    n = 3;
+    if (b0 == 0xE0) lo = 0xA0;
+    if (b0 == 0xED) hi = 0x9F;
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    n = 4;
+    if (b0 == 0xF0) lo = 0x90;
+    if (b0 == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  if (text.size() < n) return 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b < (i == 1 ? lo : 0x80) || b > (i == 1 ? hi : 0xBF)) return 0;
+  }
+  return n;
+}
+
+/// Whether `text` is well-formed UTF-8 (what JSON, YAML and a terminal take).
+inline bool IsValidUtf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = Utf8SequenceLength(text.substr(i));
+    if (n == 0) return false;
+    i += n;
+  }
+  return true;
+}
+
+/// The text with every control character (C0 and DEL) and every byte that is
+/// not part of well-formed UTF-8 written as an escape: \n, \r, \t, or \xNN.
+/// Well-formed UTF-8 passes unchanged.
 inline std::string EscapeControl(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (const char c : text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
     const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) {
+    if (u >= 0x80) {
+      if (const std::size_t n = Utf8SequenceLength(text.substr(i)); n > 0) {
+        out.append(text.substr(i, n));
+        i += n;
+        continue;
+      }
+    }
+    ++i;
+    if (u >= 0x20 && u < 0x7f) {
       out += c;
     } else if (c == '\n') {
       out += "\\n";

@@ -9,6 +9,7 @@
 
 #include "lib/hdf5_handle.h"
 #include "lib/hdf5_parse_guard.h"
+#include "lib/message_text.h"
 #include "lib/recording.h"
 
 namespace sn {
@@ -56,11 +57,12 @@ std::optional<double> ReadNumericAttribute(hid_t object, const char* name) {
   Handle type = hdf5::Datatype(H5Aget_type(attr.get()));
   const H5T_class_t cls = H5Tget_class(type.get());
   if (cls != H5T_FLOAT && cls != H5T_INTEGER) return std::nullopt;
+  // One number: an array is not a rate or a scale, whatever its first element.
   Handle space = hdf5::Dataspace(H5Aget_space(attr.get()));
-  if (H5Sget_simple_extent_npoints(space.get()) < 1) return std::nullopt;
-  std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get())));
-  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()) < 0) return std::nullopt;
-  return values.front();
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) return std::nullopt;
+  double value = 0.0;
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) return std::nullopt;
+  return value;
 }
 
 std::optional<std::string> ReadStringAttribute(hid_t object, const char* name) {
@@ -111,6 +113,8 @@ Expected<std::optional<std::string>> ReadTextAttribute(hid_t object, const char*
   if (text && text->size() > kMaxTextAttributeBytes)
     return InputError(where + ": attribute " + name + " holds " + std::to_string(text->size()) + " bytes; at most " +
                       std::to_string(kMaxTextAttributeBytes) + " are accepted");
+  // Names and units go into JSON, YAML and the report, which take UTF-8 only.
+  if (text && !IsValidUtf8(*text)) return InputError(where + ": attribute " + name + " is not UTF-8 text");
   return text;
 }
 
@@ -347,6 +351,7 @@ Status CheckStoredSize(hid_t ds, const std::string& where, const std::string& sh
 Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, const std::string& path,
                                    const RecordingOptions& options, std::uint64_t file_size_bytes) {
   const std::string where = file_path + ": " + path;
+  if (!IsValidUtf8(path)) return InputError(where + ": the dataset's name is not UTF-8 text");
   SignalInfo info;
   info.path = path;
   info.name = path.substr(path.rfind('/') + 1);
@@ -386,7 +391,7 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   // Integer counts need their scale (docs/formats.md, Recordings).
   for (const char* numeric : {"scale_factor", "offset", "sample_rate_hz"}) {
     if (HasAttribute(ds.get(), numeric) && !ReadNumericAttribute(ds.get(), numeric))
-      return InputError(where + ": attribute " + numeric + " is not a number");
+      return InputError(where + ": attribute " + numeric + " is not a single number");
   }
   if (info.is_integer) {
     const auto scale = ReadNumericAttribute(ds.get(), "scale_factor");
@@ -452,15 +457,15 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   const std::string parent = ParentPath(path);
   std::optional<double> rate = ReadNumericAttribute(ds.get(), "sample_rate_hz");
   if (rate) info.rate_source = "attribute sample_rate_hz of " + path;
-  if (!rate) {
-    Handle group = hdf5::Object(H5Oopen(file, parent.c_str(), H5P_DEFAULT));
-    if (group.valid()) rate = ReadNumericAttribute(group.get(), "sample_rate_hz");
-    if (rate) info.rate_source = "attribute sample_rate_hz of " + parent;
-  }
-  if (!rate && parent != "/") {
-    Handle root = hdf5::Object(H5Oopen(file, "/", H5P_DEFAULT));
-    rate = ReadNumericAttribute(root.get(), "sample_rate_hz");
-    if (rate) info.rate_source = "attribute sample_rate_hz of /";
+  const std::vector<std::string> holders = parent == "/" ? std::vector<std::string>{"/"}
+                                                         : std::vector<std::string>{parent, "/"};
+  for (const std::string& holder : holders) {
+    if (rate) break;
+    Handle group = hdf5::Object(H5Oopen(file, holder.c_str(), H5P_DEFAULT));
+    if (!group.valid() || !HasAttribute(group.get(), "sample_rate_hz")) continue;
+    rate = ReadNumericAttribute(group.get(), "sample_rate_hz");
+    if (!rate) return InputError(file_path + ": attribute sample_rate_hz of " + holder + " is not a single number");
+    info.rate_source = "attribute sample_rate_hz of " + holder;
   }
   const std::string time_path = (parent == "/" ? "" : parent) + "/time";
   if (time_path != path && Exists(file, time_path)) {

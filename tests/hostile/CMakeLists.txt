@@ -18,7 +18,7 @@ set(SN_HOSTILE_CASES
   worker_bad_alloc concurrent_outputs output_is_input full_disk_figures stdout_errors
   checksums huge_attribute declared_size csv_no_newlines corrupted_metadata_cost
   signals rerun_after_interrupt data_exit_codes one_stderr_line messages
-  import_default_units names_with_newlines accepted_but_wrong long_names libhdf5_crash)
+  import_default_units names_with_newlines accepted_but_wrong long_names libhdf5_crash campaign_findings)
 
 foreach(case IN LISTS SN_HOSTILE_CASES)
   add_test(NAME Hostile.${case}

@@ -929,6 +929,27 @@ def case_libhdf5_crash(c):
     c.expect_no_temporaries()
 
 
+def case_campaign_findings(c):
+    """What the probing campaign (campaign.py) found after the 23 items were fixed."""
+    # Non-UTF-8 text attributes: an input error, not an internal error of the JSON writer.
+    write_rec(c.p("utf8.h5"), axes=np.bytes_(b"\xc0,y,z"))
+    for args in (["info", "utf8.h5"], ["analyze", "utf8.h5", "-o", "a.json"]):
+        c.expect(c.run(args, timeout=30), 3, f"{args[0]} with a non-UTF-8 axes attribute")
+    # An array where one sample rate belongs is refused, not read as its first element.
+    write_rec(c.p("array.h5"), rate=np.array([100.0, 5.0]))
+    r = c.run(["info", "array.h5"], timeout=30)
+    c.expect(r, 3, "info with sample_rate_hz = [100, 5]")
+    c.check("single number" in r.stderr, "array rate message", "says it is not a single number", r.stderr[:200])
+    # A raw non-UTF-8 byte of a YAML file never reaches stderr unescaped.
+    with open(c.p("p.yaml"), "wb") as f:
+        f.write(b'channels: "\\\xf4"\n')
+    r = c.run(["export", "p.yaml", "--format", "json"], timeout=30)
+    c.expect(r, 3, "export of a YAML with a raw 0xF4 byte")
+    c.check("\ufffd" not in r.stderr and "\\xf4" in r.stderr, "escaped byte", "the byte shown as \\xf4",
+            r.stderr[:200])
+    c.expect_no_temporaries()
+
+
 def case_long_names(c):
     name = "r" * 250 + ".h5"
     r = c.run(["simulate", "--preset", "table1", "--duration", 500, "-o", name, "--quiet"])
