@@ -22,7 +22,8 @@ packages=(build-essential cmake pkg-config ccache
 if [ "$mode" = "test" ]; then
   # The report is rendered in a real browser and its screenshot checked; results.json is
   # validated against docs/results.schema.json with Debian's python3-jsonschema.
-  packages+=(chromium imagemagick fonts-dejavu-core python3-jsonschema)
+  # The hostile-input probes (tests/hostile) craft recordings with python3-h5py.
+  packages+=(chromium imagemagick fonts-dejavu-core python3-jsonschema python3-numpy python3-h5py)
 fi
 if [ "$mode" = "fuzz" ]; then
   # clang with libFuzzer's runtime (libclang_rt.fuzzer-x86_64.a) for tests/fuzz; 16, as
