@@ -106,6 +106,14 @@ Expected<double> Scalar(const nlohmann::json& j, const char* key, double fallbac
   return v.get<double>();
 }
 
+// The optional "samples" count; a value beyond long long is clamped (converting
+// it unclamped is undefined behaviour).
+Expected<long long> SampleCount(const nlohmann::json& j, const std::string& where) {
+  auto samples = Scalar(j, "samples", 0.0, where);
+  if (!samples) return std::unexpected(samples.error());
+  return static_cast<long long>(std::min(*samples, 9e18));
+}
+
 }  // namespace
 
 nlohmann::json ResultsSkeleton(const RecordingInfo& recording) {
@@ -158,9 +166,9 @@ Expected<AllanCurve> AllanCurveFromJson(const nlohmann::json& j, const std::stri
     auto period = Scalar(j, "sample_period_s", 0.0, where);
     if (!period) return std::unexpected(period.error());
     c.sample_period_s = *period;
-    auto samples = Scalar(j, "samples", 0.0, where);
+    auto samples = SampleCount(j, where);
     if (!samples) return std::unexpected(samples.error());
-    c.samples = static_cast<long long>(std::min(*samples, 9e18));
+    c.samples = *samples;
     c.confidence = j.value("confidence", 0.683);
     if (!(c.confidence > 0.0 && c.confidence < 1.0))
       return InputError(where + ": confidence = " + FormatNumber(c.confidence) + "; required 0 < c < 1");
@@ -317,9 +325,9 @@ Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const
     auto rate = Scalar(j, "sample_rate_hz", 0.0, w);
     if (!rate) return std::unexpected(rate.error());
     a.sample_rate_hz = *rate;
-    auto samples = Scalar(j, "samples", 0.0, w);
+    auto samples = SampleCount(j, w);
     if (!samples) return std::unexpected(samples.error());
-    a.samples = static_cast<long long>(std::min(*samples, 9e18));
+    a.samples = *samples;
     a.mean = j.value("mean", 0.0);
     if (!std::isfinite(a.mean)) return InputError(w + ": 'mean' is not finite");
     if (!j.contains("allan")) return InputError(w + ": no 'allan' curve");

@@ -95,6 +95,4 @@ Status CheckOutputPath(const std::filesystem::path& path, bool force,
   return {};
 }
 
-Status CheckNotOverwriting(const std::filesystem::path& path, bool force) { return CheckOutputPath(path, force); }
-
 }  // namespace sn

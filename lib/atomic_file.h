@@ -46,8 +46,4 @@ Status CheckOutputPath(const std::filesystem::path& path, bool force,
 /// Whether two names are the same file (device and inode); false when either is absent.
 bool SameFile(const std::filesystem::path& a, const std::filesystem::path& b);
 
-/// Input error when `path` exists and `force` is false: nothing a user had is
-/// replaced unless they asked. (CheckOutputPath without inputs.)
-Status CheckNotOverwriting(const std::filesystem::path& path, bool force);
-
 }  // namespace sn

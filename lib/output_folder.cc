@@ -38,9 +38,20 @@ bool IsLeftover(const std::string& name) {
   return name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos;
 }
 
-Status Refusal(const fs::path& folder, const std::string& name) {
-  return InputError(folder.string() + ": holds " + name +
-                    " already (an earlier run's, or yours); not overwritten (use --force to replace it)");
+// Whether `name` in `folder` may be written: absent, or neither an input nor
+// (without force) anything but a file an interrupted publication left.
+Status CheckReplaceable(const fs::path& folder, const std::string& name, const OutputFolderOptions& options,
+                        const std::set<std::string>& ours) {
+  const fs::path target = folder / name;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(target, ec))) return {};
+  for (const fs::path& input : options.inputs)
+    if (SameFile(target, input))
+      return InputError(target.string() + ": is the input " + input.string() + "; write the output elsewhere");
+  if (!options.force && !ours.contains(name))
+    return InputError(folder.string() + ": holds " + name +
+                      " already (an earlier run's, or yours); not overwritten (use --force to replace it)");
+  return {};
 }
 
 }  // namespace
@@ -62,7 +73,7 @@ Expected<OutputFolder> OutputFolder::Open(const fs::path& folder, const OutputFo
       return InputError(folder.string() + ": in use by another sensornoise process; not written (wait for it)");
     return InputError(folder.string() + ": cannot lock the output folder: " + std::strerror(err));
   }
-  // Everything below fails through `cleanup`, which releases the lock and
+  // Everything below fails through `fail`, which releases the lock and
   // removes a folder that we created.
   auto fail = [&](Status why) -> Expected<OutputFolder> {
     ::close(fd);
@@ -74,14 +85,8 @@ Expected<OutputFolder> OutputFolder::Open(const fs::path& folder, const OutputFo
     return std::unexpected(why.error());
   };
   const std::set<std::string> ours = InterruptedPublication(folder);
-  for (const std::string& name : options.names) {
-    const fs::path p = folder / name;
-    if (!fs::exists(fs::symlink_status(p, ec))) continue;
-    for (const fs::path& input : options.inputs)
-      if (SameFile(p, input))
-        return fail(InputError(p.string() + ": is the input " + input.string() + "; write the output elsewhere"));
-    if (!options.force && !ours.contains(name)) return fail(Refusal(folder, name));
-  }
+  for (const std::string& name : options.names)
+    if (auto ok = CheckReplaceable(folder, name, options, ours); !ok) return fail(ok);
   for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
     if (IsLeftover(e.path().filename().string())) fs::remove_all(e.path(), ec);
   }
@@ -131,14 +136,8 @@ Status OutputFolder::Publish() {
   std::stable_partition(files.begin(), files.end(),
                         [&](const fs::path& f) { return f.string() != options_.completion_name; });
   const std::set<std::string> ours = InterruptedPublication(folder_);
-  for (const fs::path& f : files) {
-    const fs::path target = folder_ / f;
-    if (!fs::exists(fs::symlink_status(target, ec))) continue;
-    for (const fs::path& input : options_.inputs)
-      if (SameFile(target, input))
-        return InputError(target.string() + ": is the input " + input.string() + "; write the output elsewhere");
-    if (!options_.force && !ours.contains(f.string())) return Refusal(folder_, f.string());
-  }
+  for (const fs::path& f : files)
+    if (auto ok = CheckReplaceable(folder_, f.string(), options_, ours); !ok) return ok;
   std::string list;
   for (const fs::path& f : files) list += f.string() + "\n";
   if (auto marked = WriteFileAtomically(folder_ / kPublishingName, list); !marked) return marked;

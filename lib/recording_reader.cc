@@ -181,6 +181,42 @@ bool Exists(hid_t file, const std::string& path) {
 Status CheckStoredSize(hid_t ds, const std::string& where, const std::string& shape, double declared_bytes,
                        bool compressed, std::uint64_t file_size_bytes);
 
+// A dataset's layout and filters: "chunked, deflate level 9, shuffle"; whether a
+// filter shrinks the data (anything but shuffle and Fletcher-32) and whether
+// each chunk carries a Fletcher-32 checksum.
+struct StorageFilters {
+  std::string text;
+  bool compressed = false;
+  bool checksummed = false;
+};
+
+StorageFilters DescribeStorage(hid_t ds) {
+  StorageFilters out;
+  Handle plist = hdf5::Plist(H5Dget_create_plist(ds));
+  const H5D_layout_t layout = H5Pget_layout(plist.get());
+  out.text = layout == H5D_CHUNKED ? "chunked" : layout == H5D_COMPACT ? "compact" : "contiguous";
+  const int filters = H5Pget_nfilters(plist.get());
+  for (int i = 0; i < filters; ++i) {
+    unsigned flags = 0, cd[8];
+    std::size_t ncd = 8;
+    char name[64] = {0};
+    const H5Z_filter_t f = H5Pget_filter2(plist.get(), static_cast<unsigned>(i), &flags, &ncd, cd, sizeof name, name, nullptr);
+    if (f == H5Z_FILTER_DEFLATE) {
+      out.text += ", deflate level " + std::to_string(ncd > 0 ? cd[0] : 0);
+      out.compressed = true;
+    } else if (f == H5Z_FILTER_SHUFFLE) {
+      out.text += ", shuffle";
+    } else if (f == H5Z_FILTER_FLETCHER32) {
+      out.text += ", fletcher32";
+      out.checksummed = true;
+    } else {
+      out.text += std::string(", filter ") + name;
+      out.compressed = true;
+    }
+  }
+  return out;
+}
+
 Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path, long long samples,
                                        const std::string& where, std::uint64_t file_size_bytes) {
   TimestampQuality q;
@@ -205,17 +241,10 @@ Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path,
                       " samples, the signal " + std::to_string(samples));
   if (n < 2) return q;
   {
-    Handle plist = hdf5::Plist(H5Dget_create_plist(ds.get()));
-    bool compressed = false;
-    for (int i = 0, filters = H5Pget_nfilters(plist.get()); i < filters; ++i) {
-      unsigned flags = 0;
-      std::size_t ncd = 0;
-      const H5Z_filter_t f = H5Pget_filter2(plist.get(), static_cast<unsigned>(i), &flags, &ncd, nullptr, 0, nullptr, nullptr);
-      compressed = compressed || (f != H5Z_FILTER_FLETCHER32 && f != H5Z_FILTER_SHUFFLE);
-    }
+    const StorageFilters filters = DescribeStorage(ds.get());
     const double declared = static_cast<double>(n) * static_cast<double>(H5Tget_size(type.get()));
-    if (auto ok = CheckStoredSize(ds.get(), where + ": " + time_path, "(" + std::to_string(n) + ")", declared, compressed,
-                                  file_size_bytes);
+    if (auto ok = CheckStoredSize(ds.get(), where + ": " + time_path, "(" + std::to_string(n) + ")", declared,
+                                  filters.compressed, file_size_bytes);
         !ok)
       return std::unexpected(ok.error());
   }
@@ -426,28 +455,10 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   info.units = units->value_or("");
 
   // Storage.
-  Handle plist = hdf5::Plist(H5Dget_create_plist(ds.get()));
-  const H5D_layout_t layout = H5Pget_layout(plist.get());
-  info.storage = layout == H5D_CHUNKED ? "chunked" : layout == H5D_COMPACT ? "compact" : "contiguous";
-  const int filters = H5Pget_nfilters(plist.get());
-  for (int i = 0; i < filters; ++i) {
-    unsigned flags = 0, cd[8];
-    std::size_t ncd = 8;
-    char name[64] = {0};
-    const H5Z_filter_t f = H5Pget_filter2(plist.get(), static_cast<unsigned>(i), &flags, &ncd, cd, sizeof name, name, nullptr);
-    if (f == H5Z_FILTER_DEFLATE) {
-      info.storage += ", deflate level " + std::to_string(ncd > 0 ? cd[0] : 0);
-      info.compressed = true;
-    } else if (f == H5Z_FILTER_SHUFFLE) {
-      info.storage += ", shuffle";
-    } else if (f == H5Z_FILTER_FLETCHER32) {
-      info.storage += ", fletcher32";
-    } else {
-      info.storage += std::string(", filter ") + name;
-      info.compressed = true;
-    }
-    if (f == H5Z_FILTER_FLETCHER32) info.checksummed = true;
-  }
+  const StorageFilters storage = DescribeStorage(ds.get());
+  info.storage = storage.text;
+  info.compressed = storage.compressed;
+  info.checksummed = storage.checksummed;
   const double declared_bytes = static_cast<double>(info.samples) * static_cast<double>(k) *
                                 static_cast<double>(H5Tget_size(type.get()));
   if (auto stored = CheckStoredSize(ds.get(), where, shape, declared_bytes, info.compressed, file_size_bytes); !stored)

@@ -1,10 +1,7 @@
 #include "cli/report/figures.h"
 
-#include <stdlib.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>

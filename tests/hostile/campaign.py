@@ -867,6 +867,17 @@ class Campaign:
 
     # ==========================================================================================
     # 5. signals and concurrency
+    def interrupt(self, argv, cwd, sig, delay):
+        """Runs argv, sends `sig` after `delay` s unless it ended, and waits for it."""
+        p = self.start(argv, cwd)
+        time.sleep(delay)
+        if p.poll() is None:
+            try:
+                os.kill(p.pid, sig)
+            except ProcessLookupError:
+                pass
+        return self.finish(p, sent=sig)
+
     def t_signals(self):
         rng = self.rng
         kind = rng.choice(["sig_run", "sig_run", "sig_simulate", "pair_simulate", "pair_run"])
@@ -877,14 +888,7 @@ class Campaign:
             sig = rng.choice([signal.SIGINT, signal.SIGTERM, signal.SIGHUP])
             delay = rng.uniform(0.05, 6.0)
             argv = ["run", "big.h5", "-o", "out", "--jobs", "1"]
-            p = self.start(argv, w)
-            time.sleep(delay)
-            if p.poll() is None:
-                try:
-                    os.kill(p.pid, sig)
-                except ProcessLookupError:
-                    pass
-            c = self.finish(p, sent=sig)
+            c = self.interrupt(argv, w, sig, delay)
             time.sleep(0.3)  # children must be gone too
             sub = f"sig_run:{signal.Signals(sig).name}@{delay:.1f}s"
             extra = ("[ -e big.h5 ] || \"$EXE\" simulate --preset table1 --duration 200000 --no-truth -q -o big.h5\n"
@@ -898,14 +902,7 @@ class Campaign:
             sig = rng.choice([signal.SIGINT, signal.SIGTERM])
             delay = rng.uniform(0.02, 1.5)
             argv = ["simulate", "--preset", "table1", "--duration", "200000", "--jobs", "1", "-q", "-o", "s.h5"]
-            p = self.start(argv, w)
-            time.sleep(delay)
-            if p.poll() is None:
-                try:
-                    os.kill(p.pid, sig)
-                except ProcessLookupError:
-                    pass
-            c = self.finish(p, sent=sig)
+            c = self.interrupt(argv, w, sig, delay)
             sub = f"sig_simulate:{signal.Signals(sig).name}@{delay:.2f}s"
             self.check("signals", sub, c, w, [], ("s.h5",), allow_signal=True,
                        repro_extra=f"( sleep {delay:.2f}; pkill -{signal.Signals(sig).name[3:]} -n -x sensornoise ) &")
