@@ -63,6 +63,7 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(lib/kalman)
+add_subdirectory(lib/bag)
 add_subdirectory(analyzers)
 add_subdirectory(fitters)
 add_subdirectory(cli)
