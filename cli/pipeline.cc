@@ -194,13 +194,14 @@ Status RunPipeline(const PipelineOptions& o, OutputFolder& output) {
   nlohmann::json exports = nlohmann::json::object();
   std::string kalibr;
   if (IsInertial(models) && unusable.empty()) {
-    for (ExportFormat f : {ExportFormat::kKalibr, ExportFormat::kPx4, ExportFormat::kArduPilot, ExportFormat::kGazebo}) {
-      auto text = RenderFilterExport(f, export_channels, export_options);
-      if (text) {
-        exports[ExportFormatName(f)] = *text;
-        if (f == ExportFormat::kKalibr) kalibr = *text;
+    for (ExportFormat f : {ExportFormat::kKalibr, ExportFormat::kOpenVins, ExportFormat::kPx4, ExportFormat::kArduPilot,
+                           ExportFormat::kGazebo, ExportFormat::kSdf}) {
+      auto doc = RenderFilterExport(f, export_channels, export_options);
+      if (doc) {
+        exports[ExportFormatName(f)] = doc->text;
+        if (f == ExportFormat::kKalibr) kalibr = doc->text;
       } else {
-        exports[ExportFormatName(f)] = "not written: " + text.error().message;
+        exports[ExportFormatName(f)] = "not written: " + doc.error().message;
       }
     }
   }

@@ -8,6 +8,12 @@ add_library(sn_kalman STATIC
   verdict.cc
   validate_channel.cc
   filter_export.cc
+  export_text.cc
+  autopilot_ranges.cc
+  export_kalibr.cc
+  export_autopilot.cc
+  export_gazebo.cc
+  export_json.cc
 )
 add_library(sensornoise::kalman ALIAS sn_kalman)
 target_link_libraries(sn_kalman PUBLIC sensornoise::core PRIVATE sn_warnings)

@@ -83,10 +83,18 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
   EXPECT_NE(r.out.find("over-tuned"), std::string::npos) << r.out;
   EXPECT_EQ(r.ErrLines(), 1);
 
-  for (const char* format : {"kalibr", "px4", "ardupilot", "gazebo", "json"}) {
+  for (const char* format : {"px4", "ardupilot", "gazebo", "sdf", "json"}) {
     r = RunSensornoise(std::string("export ") + Path("out/params.yaml") + " --format " + format);
     EXPECT_EQ(r.exit_code, 0) << format << ": " << r.err;
     EXPECT_FALSE(r.out.empty()) << format;
+  }
+  // A gyro-only model is refused for Kalibr and OpenVINS, which need both sensors.
+  for (const char* format : {"kalibr", "openvins"}) {
+    r = RunSensornoise(std::string("export ") + Path("out/params.yaml") + " --format " + format);
+    EXPECT_EQ(r.exit_code, 3) << format << ": " << r.out;
+    EXPECT_NE(r.err.find("--accel-from"), std::string::npos) << r.err;
+    EXPECT_EQ(r.ErrLines(), 1) << r.err;
+    EXPECT_TRUE(r.out.empty());
   }
   EXPECT_EQ(RunSensornoise("export " + Path("out/params.yaml") + " --format nosuch").exit_code, 2);
 }
@@ -127,8 +135,11 @@ TEST_F(Pipeline, RunWritesEveryFileAndASelfContainedReport) {
   const std::string out = Path("run2");
   auto r = RunSensornoise("run " + Path("rec.h5") + " --model white+gm -o " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"results.json", "params.yaml", "kalibr_imu.yaml", "report.html", "report.md"})
+  for (const char* f : {"results.json", "params.yaml", "report.html", "report.md"})
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  // Gyro-only: no kalibr_imu.yaml, which Kalibr would refuse, and results.json says why.
+  EXPECT_FALSE(fs::exists(fs::path(out) / "kalibr_imu.yaml"));
+  EXPECT_EQ(nlohmann::json::parse(Slurp(out + "/results.json"))["exports"]["kalibr"].get<std::string>().rfind("not written", 0), 0u);
   int svg = 0, png = 0;
   for (const auto& e : fs::directory_iterator(fs::path(out) / "figures")) {
     svg += e.path().extension() == ".svg";

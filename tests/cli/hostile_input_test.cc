@@ -134,22 +134,22 @@ TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
   auto params = [&](const std::string& name) {
     return Write("p.yaml", "recording: {sample_rate_hz: 100}\nchannels:\n"
                            "  \"" + name + "\": {units: rad/s, white: {density: 0.01}, random_walk: {density: 1e-4}}\n"
-                           "  accel/z: {units: m/s^2, white: {density: 0.002}}\n");
+                           "  accel/z: {units: m/s^2, white: {density: 0.002}, random_walk: {density: 1e-4}}\n");
   };
   std::map<std::string, std::string> reference;
   for (const std::string& name : {std::string("gyro/x"), std::string("gyro/x\\n: evil # -- \\x01 \\\"q\\\"")}) {
     const std::string p = params(name);
-    for (const char* format : {"kalibr", "px4", "ardupilot", "gazebo", "json"}) {
+    for (const char* format : {"kalibr", "openvins", "px4", "ardupilot", "gazebo", "sdf", "json"}) {
       const auto r = RunSensornoise("export " + p + " --rostopic '/imu0: #x' --format " + format);
       ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
       // Every line is a comment, or the format's own syntax.
       std::istringstream lines(r.out);
       for (std::string line; std::getline(lines, line);) {
         if (std::string(format) == "px4" || std::string(format) == "ardupilot") {
-          EXPECT_TRUE(line.rfind("#", 0) == 0 || line.rfind("param set ", 0) == 0 || line.rfind("EK", 0) == 0) << line;
+          EXPECT_TRUE(line.rfind("#", 0) == 0 || line.rfind("EKF2_", 0) == 0 || line.rfind("EK3_", 0) == 0) << line;
         }
       }
-      if (std::string(format) == "gazebo") {
+      if (std::string(format) == "gazebo" || std::string(format) == "sdf") {
         // XML: no "--" inside a comment, and every comment closed.
         for (std::size_t open = r.out.find("<!--"); open != std::string::npos; open = r.out.find("<!--", open + 4)) {
           const std::size_t close = r.out.find("-->", open + 4);
@@ -158,7 +158,10 @@ TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
         }
       }
       std::string values;
-      if (std::string(format) == "kalibr") {
+      if (std::string(format) == "openvins") {
+        EXPECT_EQ(r.out.rfind("%YAML:1.0\n", 0), 0u);
+        values = r.out.substr(r.out.find("\nimu0:"));
+      } else if (std::string(format) == "kalibr") {
         YAML::Node doc;
         ASSERT_NO_THROW(doc = YAML::Load(r.out)) << r.out;
         EXPECT_EQ(doc["rostopic"].as<std::string>(), "/imu0: #x");
@@ -194,8 +197,10 @@ TEST_F(Hostile, EveryFileRunAndFitWriteReadsBack) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = RunSensornoise("run --quiet " + rec + " -o " + Path("out"));
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 5) << r.err;
-  ASSERT_TRUE(std::filesystem::exists(Path("out/kalibr_imu.yaml")));
-  EXPECT_NO_THROW(YAML::Load(Slurp(Path("out/kalibr_imu.yaml"))));
+  // kalibr_imu.yaml only when Kalibr would take it: the accelerometer's fit may find no random walk.
+  if (std::filesystem::exists(Path("out/kalibr_imu.yaml"))) {
+    EXPECT_NO_THROW(YAML::Load(Slurp(Path("out/kalibr_imu.yaml"))));
+  }
   EXPECT_NO_THROW(YAML::Load(Slurp(Path("out/params.yaml"))));
   ExpectCode("validate --quiet " + rec + " --params " + Path("out/params.yaml") + " -o " + Path("v.json"), 0);
   ExpectCode("export " + Path("out/params.yaml") + " --format json -o " + Path("e.json"), 0);
@@ -204,8 +209,13 @@ TEST_F(Hostile, EveryFileRunAndFitWriteReadsBack) {
   ExpectCode("fit --quiet " + rec + " --bootstrap 2 -o " + Path("fr.yaml"), 0);
   for (const char* p : {"fa.yaml", "fr.yaml"}) {
     ExpectCode("validate --quiet " + rec + " --params " + Path(p), 0);
-    ExpectCode("export " + Path(p) + " --format kalibr -o " + Path(std::string(p) + ".kalibr"), 0);
-    EXPECT_NO_THROW(YAML::Load(Slurp(Path(std::string(p) + ".kalibr"))));
+    const auto k = RunSensornoise("export " + Path(p) + " --format kalibr -o " + Path(std::string(p) + ".kalibr"));
+    if (k.exit_code == 0) {
+      EXPECT_NO_THROW(YAML::Load(Slurp(Path(std::string(p) + ".kalibr"))));
+    } else {
+      EXPECT_EQ(k.exit_code, 3);
+      EXPECT_NE(k.err.find("random walk is 0"), std::string::npos) << k.err;
+    }
   }
 }
 
