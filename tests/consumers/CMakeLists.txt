@@ -1,0 +1,19 @@
+# A ROS 1 bag made here goes through import -> run -> export for every format,
+# and each file is read back by its consumer's own parser: PyYAML safe_load
+# (Kalibr), OpenCV cv::FileStorage (OpenVINS), libsdformat 12 (gz-sim SDF and
+# the RotorS plugin block), and the ground stations' line grammar (PX4, ArduPilot).
+find_library(SN_OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+find_path(SN_OPENCV_INCLUDE_DIR opencv2/core/persistence.hpp PATH_SUFFIXES opencv4 REQUIRED)
+# sdformat12.pc adds -std=c++17, which would override ours: the paths are found one by one.
+find_library(SN_SDFORMAT_LIBRARY sdformat12 REQUIRED)
+find_path(SN_SDFORMAT_INCLUDE_DIR sdf/Root.hh PATH_SUFFIXES sdformat-12.3 sdformat-12 REQUIRED)
+find_path(SN_IGNITION_MATH_INCLUDE_DIR ignition/math/Pose3.hh PATH_SUFFIXES ignition/math6 REQUIRED)
+find_path(SN_IGNITION_UTILS_INCLUDE_DIR ignition/utils/ImplPtr.hh PATH_SUFFIXES ignition/utils1 REQUIRED)
+find_program(SN_CONSUMER_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+
+sn_add_test(consumer_round_trip_test SOURCES consumer_round_trip_test.cc
+  LIBS ${SN_OPENCV_CORE_LIBRARY} ${SN_SDFORMAT_LIBRARY} sn_ros1 LABELS slow)
+target_include_directories(consumer_round_trip_test SYSTEM PRIVATE ${SN_OPENCV_INCLUDE_DIR} ${SN_SDFORMAT_INCLUDE_DIR}
+  ${SN_IGNITION_MATH_INCLUDE_DIR} ${SN_IGNITION_UTILS_INCLUDE_DIR})
+target_compile_definitions(consumer_round_trip_test PRIVATE SN_PYTHON="${SN_CONSUMER_PYTHON}")
+add_dependencies(consumer_round_trip_test sensornoise)
