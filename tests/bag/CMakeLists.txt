@@ -1,2 +1,5 @@
 # ROS 2 readers: the CDR decoder, the sqlite3 (.db3) and the MCAP storage.
 sn_add_test(cdr_imu_test SOURCES cdr_imu_test.cc LIBS sensornoise::bag)
+# The sqlite3 test writes its bags with libsqlite3.
+pkg_check_modules(SN_TEST_SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+sn_add_test(ros2_sqlite_test SOURCES ros2_sqlite_test.cc LIBS sensornoise::bag PkgConfig::SN_TEST_SQLITE3)
