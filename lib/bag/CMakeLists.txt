@@ -11,6 +11,7 @@ add_library(sn_bag STATIC
   imu_recording_sink.cc
   cdr_imu.cc
   ros2_sqlite_reader.cc
+  mcap_bag_reader.cc
 )
 add_library(sensornoise::bag ALIAS sn_bag)
 target_include_directories(sn_bag SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)

@@ -3,3 +3,7 @@ sn_add_test(cdr_imu_test SOURCES cdr_imu_test.cc LIBS sensornoise::bag)
 # The sqlite3 test writes its bags with libsqlite3.
 pkg_check_modules(SN_TEST_SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 sn_add_test(ros2_sqlite_test SOURCES ros2_sqlite_test.cc LIBS sensornoise::bag PkgConfig::SN_TEST_SQLITE3)
+# The MCAP test writes its bags with the vendored library's writer (its
+# implementation is compiled into sn_bag, in mcap_bag_reader.cc).
+sn_add_test(mcap_bag_test SOURCES mcap_bag_test.cc LIBS sensornoise::bag)
+target_include_directories(mcap_bag_test SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)

@@ -1,0 +1,351 @@
+// The one translation unit of the program that holds the MCAP library's
+// implementation (reader and writer: the tests write their MCAP fixtures with
+// the library's own writer and link it from here).
+#define MCAP_IMPLEMENTATION
+#include <mcap/mcap.hpp>
+
+#include "lib/bag/mcap_bag_reader.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <span>
+
+#include "lib/bag/cdr_imu.h"
+#include "lib/message_text.h"
+
+namespace sn {
+namespace {
+
+// What a ROS 2 bag writes (rosbag2_storage_mcap): channels of message encoding
+// "cdr" whose schema is named after the ROS 2 type.
+constexpr std::string_view kImuSchema = "sensor_msgs/msg/Imu";
+constexpr std::string_view kCdr = "cdr";
+
+std::string Where(const std::string& path) { return EscapeControl(path) + ": "; }
+
+std::unexpected<Error> McapError(const std::string& path, const mcap::Status& status) {
+  const std::string why = EscapeControl(status.message);
+  switch (status.code) {
+    case mcap::StatusCode::UnrecognizedCompression:
+    case mcap::StatusCode::UnsupportedCompression:
+      return InputError(Where(path) + "unknown chunk compression (MCAP reads \"\", lz4 and zstd): " + why);
+    case mcap::StatusCode::OpenFailed:
+      return InputError(Where(path) + "cannot open: " + why);
+    default:
+      return InputError(Where(path) + "a truncated or corrupt MCAP file: " + why);
+  }
+}
+
+struct FileClose {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+// The CRC-32 that MCAP uses (the MCAP specification, "Footer" and "Chunk":
+// CRC-32 of ISO-HDLC / zlib, 0 meaning "not computed"), over `size` bytes of
+// `source` from `offset`, read in blocks.
+std::optional<std::uint32_t> Crc32Of(mcap::IReadable& source, std::uint64_t offset, std::uint64_t size) {
+  constexpr std::uint64_t kBlock = 1 << 20;
+  std::uint32_t crc = mcap::internal::CRC32_INIT;
+  while (size > 0) {
+    std::byte* data = nullptr;
+    const std::uint64_t n = std::min(size, kBlock);
+    if (source.read(&data, offset, n) != n) return std::nullopt;
+    crc = mcap::internal::crc32Update(crc, data, n);
+    offset += n;
+    size -= n;
+  }
+  return mcap::internal::crc32Final(crc);
+}
+
+std::int64_t Nanoseconds(mcap::Timestamp t) {
+  return t > static_cast<mcap::Timestamp>(std::numeric_limits<std::int64_t>::max())
+             ? std::numeric_limits<std::int64_t>::max()
+             : static_cast<std::int64_t>(t);
+}
+
+// An open MCAP file with its summary: from the Summary section when the file
+// has one with a Statistics record, else from a scan of the Data section (the
+// library's AllowFallbackScan).
+class McapBag {
+ public:
+  Status Open(const std::string& path) {
+    path_ = path;
+    if (auto s = reader_.open(path); !s.ok()) return McapError(path, s);
+    mcap::IReadable& source = *reader_.dataSource();
+    // Every MCAP file ends in a Footer record and the magic (the MCAP
+    // specification, "File structure"); without them the file was cut.
+    mcap::Footer footer;
+    if (auto s = mcap::McapReader::ReadFooter(source, source.size() - mcap::internal::FooterLength, &footer);
+        !s.ok())
+      return InputError(Where(path) + "a truncated or corrupt MCAP file (no footer at its end: " +
+                        EscapeControl(s.message) + ")");
+    if (auto ok = CheckSummaryCrc(footer); !ok) return ok;
+    std::optional<mcap::Status> problem;
+    const auto on_problem = [&problem](const mcap::Status& s) {
+      if (!problem) problem = s;
+    };
+    if (auto s = reader_.readSummary(mcap::ReadSummaryMethod::AllowFallbackScan, on_problem); !s.ok())
+      return McapError(path, s);
+    if (problem) return McapError(path, *problem);
+    // Message indexes exist only when they come from the Summary section's
+    // Chunk Index records; a scan leaves messageIndexLength at 0.
+    const auto& chunks = reader_.chunkIndexes();
+    indexed_ = std::any_of(chunks.begin(), chunks.end(),
+                           [](const mcap::ChunkIndex& c) { return c.messageIndexLength > 0; });
+    return {};
+  }
+
+  // Channels by id, with the schema name ("" for a channel without schema).
+  std::map<mcap::ChannelId, std::pair<mcap::ChannelPtr, std::string>> Channels() const {
+    std::map<mcap::ChannelId, std::pair<mcap::ChannelPtr, std::string>> out;
+    for (const auto& [id, channel] : reader_.channels()) {
+      const mcap::SchemaPtr schema = channel->schemaId == 0 ? nullptr : reader_.schema(channel->schemaId);
+      out.emplace(id, std::make_pair(channel, schema ? schema->name : std::string()));
+    }
+    return out;
+  }
+
+  // The MCAP specification, "Chunk": uncompressed_crc is the CRC-32 of the
+  // decompressed records, 0 when the writer did not compute it. The library
+  // does not check it, so a damaged uncompressed chunk would read as other
+  // numbers; each chunk is checked once, through its own file handle so the
+  // library's buffers stay as they are.
+  Status CheckChunkCrc(mcap::ByteOffset offset) {
+    if (!checked_chunks_.insert(offset).second) return {};
+    if (!crc_file_) {
+      crc_file_.reset(std::fopen(path_.c_str(), "rb"));
+      if (!crc_file_) return InputError(Where(path_) + "cannot open a second time to check chunk CRCs");
+      crc_reader_.emplace(crc_file_.get());
+    }
+    const std::string where = Where(path_) + "chunk at byte " + std::to_string(offset) + ": ";
+    if (offset >= crc_reader_->size()) return InputError(where + "past the end of the file");
+    mcap::Record record;
+    if (auto s = mcap::McapReader::ReadRecord(*crc_reader_, offset, &record); !s.ok()) return McapError(path_, s);
+    mcap::Chunk chunk;
+    if (record.opcode != mcap::OpCode::Chunk) return InputError(where + "not a Chunk record");
+    if (auto s = mcap::McapReader::ParseChunk(record, &chunk); !s.ok()) return McapError(path_, s);
+    if (chunk.uncompressedCrc == 0) return {};
+    const std::byte* data = chunk.records;
+    std::unique_ptr<mcap::ICompressedReader> decompressor;
+    if (chunk.compression == "lz4") {
+      decompressor = std::make_unique<mcap::LZ4Reader>();
+    } else if (chunk.compression == "zstd") {
+      decompressor = std::make_unique<mcap::ZStdReader>();
+    } else if (!chunk.compression.empty()) {
+      return InputError(where + "unknown compression " + Quote(chunk.compression) + " (MCAP reads \"\", lz4 and zstd)");
+    }
+    if (decompressor) {
+      decompressor->reset(chunk.records, chunk.compressedSize, chunk.uncompressedSize);
+      if (auto s = decompressor->status(); !s.ok()) return McapError(path_, s);
+      std::byte* out = nullptr;
+      if (decompressor->read(&out, 0, chunk.uncompressedSize) != chunk.uncompressedSize)
+        return InputError(where + "decompressed records shorter than the chunk's uncompressed_size");
+      data = out;
+    } else if (chunk.compressedSize != chunk.uncompressedSize) {
+      return InputError(where + "uncompressed, but its compressed and uncompressed sizes differ");
+    }
+    const std::uint32_t crc =
+        mcap::internal::crc32Final(mcap::internal::crc32Update(mcap::internal::CRC32_INIT, data, chunk.uncompressedSize));
+    if (crc != chunk.uncompressedCrc) {
+      char got[24];
+      std::snprintf(got, sizeof got, "0x%08x", crc);
+      char want[24];
+      std::snprintf(want, sizeof want, "0x%08x", chunk.uncompressedCrc);
+      return InputError(where + "CRC " + got + " of its records, the chunk says " + want + " (corrupt file)");
+    }
+    return {};
+  }
+
+  mcap::McapReader& reader() { return reader_; }
+  bool indexed() const { return indexed_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  // The MCAP specification, "Footer": summary_crc covers the bytes from
+  // summary_start through the footer's summary_offset_start field; 0 = not
+  // computed. The library does not check it.
+  Status CheckSummaryCrc(const mcap::Footer& footer) {
+    if (footer.summaryStart == 0 || footer.summaryCrc == 0) return {};
+    mcap::IReadable& source = *reader_.dataSource();
+    const std::uint64_t footer_start = source.size() - mcap::internal::FooterLength;
+    if (footer.summaryStart > footer_start)
+      return InputError(Where(path_) + "a corrupt MCAP file: summary_start past the footer");
+    const std::uint64_t end = footer_start + 1 + 8 + 8 + 8;  // opcode, length, summary_start, summary_offset_start
+    const auto crc = Crc32Of(source, footer.summaryStart, end - footer.summaryStart);
+    if (!crc) return InputError(Where(path_) + "cannot read the summary section");
+    if (*crc != footer.summaryCrc)
+      return InputError(Where(path_) + "a corrupt MCAP file: the summary section's CRC does not match the footer's");
+    return {};
+  }
+
+  std::string path_;
+  mcap::McapReader reader_;
+  bool indexed_ = false;
+  std::unique_ptr<std::FILE, FileClose> crc_file_;
+  std::optional<mcap::FileReader> crc_reader_;
+  std::set<mcap::ByteOffset> checked_chunks_;
+};
+
+std::string ImuTopicList(const McapBag& bag) {
+  std::set<std::string> names;
+  for (const auto& [id, channel] : bag.Channels())
+    if (channel.second == kImuSchema) names.insert(channel.first->topic);
+  if (names.empty()) return "the bag has no sensor_msgs/msg/Imu topic";
+  std::string text = "its sensor_msgs/msg/Imu topics: ";
+  std::size_t i = 0;
+  for (const std::string& name : names) {
+    if (i == 8) {
+      text += ", ...";
+      break;
+    }
+    text += (i++ ? ", " : "") + Quote(name);
+  }
+  return text;
+}
+
+struct ChannelSpan {
+  long long count = 0;
+  mcap::Timestamp first = std::numeric_limits<mcap::Timestamp>::max(), last = 0;
+  void Add(mcap::Timestamp t, long long n = 1) {
+    count += n;
+    first = std::min(first, t);
+    last = std::max(last, t);
+  }
+};
+
+// Per channel: count and first/last log time. From the Message Index records
+// that the Chunk Indexes point at when the file has them (log times without
+// decompressing a chunk), else from reading every message.
+Expected<std::map<mcap::ChannelId, ChannelSpan>> ChannelSpans(McapBag& bag) {
+  std::map<mcap::ChannelId, ChannelSpan> spans;
+  mcap::McapReader& reader = bag.reader();
+  if (bag.indexed()) {
+    mcap::IReadable& source = *reader.dataSource();
+    for (const mcap::ChunkIndex& chunk : reader.chunkIndexes()) {
+      for (const auto& [channel, offset] : chunk.messageIndexOffsets) {
+        if (offset >= source.size())
+          return InputError(Where(bag.path()) + "a corrupt MCAP file: a message index past the end of the file");
+        mcap::Record record;
+        if (auto s = mcap::McapReader::ReadRecord(source, offset, &record); !s.ok()) return McapError(bag.path(), s);
+        if (record.opcode != mcap::OpCode::MessageIndex)
+          return InputError(Where(bag.path()) + "a corrupt MCAP file: no Message Index record at byte " +
+                            std::to_string(offset));
+        mcap::MessageIndex index;
+        if (auto s = mcap::McapReader::ParseMessageIndex(record, &index); !s.ok()) return McapError(bag.path(), s);
+        ChannelSpan& span = spans[index.channelId];
+        for (const auto& [log_time, message_offset] : index.records) span.Add(log_time);
+      }
+    }
+    return spans;
+  }
+  std::optional<mcap::Status> problem;
+  const auto on_problem = [&problem](const mcap::Status& s) {
+    if (!problem) problem = s;
+  };
+  mcap::ReadMessageOptions options;
+  options.readOrder = mcap::ReadMessageOptions::ReadOrder::FileOrder;
+  auto view = reader.readMessages(on_problem, options);
+  for (auto it = view.begin(); it != view.end() && !problem; ++it) spans[it->channel->id].Add(it->message.logTime);
+  if (problem) return McapError(bag.path(), *problem);
+  return spans;
+}
+
+}  // namespace
+
+Expected<std::vector<BagTopic>> ListMcapTopics(const std::string& path) {
+  McapBag bag;
+  if (auto ok = bag.Open(path); !ok) return std::unexpected(ok.error());
+  auto spans = ChannelSpans(bag);
+  if (!spans) return std::unexpected(spans.error());
+  const auto& statistics = bag.reader().statistics();
+
+  // A topic may have several channels (one per publisher): their counts add up
+  // and their spans join; the type is the schema of its first channel.
+  std::map<std::string, std::pair<std::string, ChannelSpan>> topics;
+  for (const auto& [id, channel] : bag.Channels()) {
+    auto [it, added] = topics.try_emplace(channel.first->topic, channel.second, ChannelSpan{});
+    ChannelSpan& topic = it->second.second;
+    const auto span = spans->find(id);
+    long long count = span == spans->end() ? 0 : span->second.count;
+    // The Statistics record's per-channel count, where the writer gave one.
+    if (statistics) {
+      if (const auto c = statistics->channelMessageCounts.find(id); c != statistics->channelMessageCounts.end())
+        count = static_cast<long long>(c->second);
+    }
+    if (span != spans->end() && span->second.count > 0) {
+      topic.Add(span->second.first, count);
+      topic.Add(span->second.last, 0);
+    } else {
+      topic.count += count;
+    }
+  }
+  std::vector<BagTopic> out;
+  for (const auto& [name, entry] : topics) {
+    const ChannelSpan& span = entry.second;
+    BagTopic topic{name, entry.first, span.count, 0.0};
+    if (span.count >= 2 && span.last > span.first)
+      topic.rate_hz = static_cast<double>(span.count - 1) / (static_cast<double>(span.last - span.first) * 1e-9);
+    out.push_back(std::move(topic));
+  }
+  return out;  // std::map keeps them sorted by name
+}
+
+Status ReadMcapImu(const std::string& path, const std::string& topic, ImuMessageSink& sink) {
+  McapBag bag;
+  if (auto ok = bag.Open(path); !ok) return ok;
+  bool found = false;
+  for (const auto& [id, channel] : bag.Channels()) {
+    if (channel.first->topic != topic) continue;
+    found = true;
+    if (channel.second != kImuSchema)
+      return InputError(Where(path) + "topic " + Quote(topic) + " is of type " +
+                        (channel.second.empty() ? std::string("(no schema)") : Quote(channel.second)) +
+                        ", not sensor_msgs/msg/Imu");
+    if (channel.first->messageEncoding != kCdr)
+      return InputError(Where(path) + "topic " + Quote(topic) + " has message encoding " +
+                        Quote(channel.first->messageEncoding) + "; only cdr is read");
+  }
+  if (!found) return InputError(Where(path) + "no topic " + Quote(topic) + " (" + ImuTopicList(bag) + ")");
+
+  std::optional<mcap::Status> problem;
+  const auto on_problem = [&problem](const mcap::Status& s) {
+    if (!problem) problem = s;
+  };
+  mcap::ReadMessageOptions options;
+  options.topicFilter = [&topic](std::string_view t) { return t == topic; };
+  // Log-time order through the message indexes; a file without them (written
+  // unchunked, or without a summary) is read in its own order, which is the
+  // order of arrival for a recorder.
+  options.readOrder = bag.indexed() ? mcap::ReadMessageOptions::ReadOrder::LogTimeOrder
+                                    : mcap::ReadMessageOptions::ReadOrder::FileOrder;
+  const std::string where = Where(path) + "topic " + Quote(topic) + " message ";
+  long long number = 0;  // from 1, in reading order
+  auto view = bag.reader().readMessages(on_problem, options);
+  for (auto it = view.begin(); it != view.end(); ++it) {
+    if (problem) break;
+    ++number;
+    // The chunk's file offset: MCAP C++ 2.1.3 gives it as chunkOffset when it
+    // reads through the message indexes, but in file order as offset (with
+    // chunkOffset then the message's place inside the chunk).
+    if (const auto& at = it->messageOffset; at.chunkOffset)
+      if (auto ok = bag.CheckChunkCrc(bag.indexed() ? *at.chunkOffset : at.offset); !ok) return ok;
+    const mcap::Message& m = it->message;
+    ImuMessage message;
+    const auto* data = reinterpret_cast<const std::uint8_t*>(m.data);
+    if (auto ok = DecodeCdrImu(std::span<const std::uint8_t>(data, data ? m.dataSize : 0), message); !ok)
+      return InputError(where + std::to_string(number) + ": " + ok.error().message);
+    // rosbag2_storage_mcap writes the time the recorder received the message
+    // as log_time (ns since the epoch).
+    message.receive_stamp_ns = Nanoseconds(m.logTime);
+    if (auto ok = sink.Add(message); !ok) return ok;
+  }
+  if (problem) return McapError(path, *problem);
+  return {};
+}
+
+}  // namespace sn
