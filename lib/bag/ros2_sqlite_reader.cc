@@ -276,8 +276,8 @@ Status ReadRos2SqliteImu(const std::string& path, const std::string& topic, ImuM
     ImuMessage message;
     if (auto ok = DecodeCdrImu(std::span<const std::uint8_t>(data, data ? size : 0), message); !ok)
       return InputError(where + std::to_string(number) + ": " + ok.error().message);
-    // rosbag2 writes the time the recorder received the message, in ns since
-    // the epoch (rosbag2_storage::SerializedBagMessage::recv_timestamp).
+    // messages.timestamp is the time the recorder received the message, in ns
+    // since the epoch (rosbag2's record time, which its player replays by).
     message.receive_stamp_ns = sqlite3_column_int64(stmt->get(), 0);
     if (auto ok = sink.Add(message); !ok) return ok;
   }
