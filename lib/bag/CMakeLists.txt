@@ -1,15 +1,34 @@
 # sensornoise::bag — ROS bags in: ROS 1 through Debian's librosbag, ROS 2
 # sqlite3 (.db3) through libsqlite3 and MCAP through the vendored MCAP library
 # (third_party/mcap, which needs liblz4 and libzstd for compressed chunks).
-# Debian's rosbag.pc requires pluginlib.pc, which pluginlib-dev does not ship:
-# the libraries are found one by one instead.
-find_library(SN_ROSBAG_LIBRARY rosbag REQUIRED)
+# Debian's rosbag.pc requires pluginlib.pc, which pluginlib-dev does not ship,
+# and its Cflags are escaped ("-I\${prefix}/include"): the ROS 1 pieces are
+# found one by one instead. rosbag::Bag and rosbag::View live in
+# librosbag_storage (librosbag is the recorder and player, which pull roscpp).
+# rosbag/bag.h includes pluginlib/class_loader.hpp (its encryptor plugins),
+# which Debian installs one level down (/usr/include/pluginlib/pluginlib) and
+# which includes class_loader, ament_index_cpp, rcpputils and rcutils headers
+# installed the same way.
 find_library(SN_ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)
 find_library(SN_ROSTIME_LIBRARY rostime REQUIRED)
 find_library(SN_CPP_COMMON_LIBRARY cpp_common REQUIRED)
 find_library(SN_ROSCPP_SERIALIZATION_LIBRARY roscpp_serialization REQUIRED)
+find_library(SN_CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
 find_path(SN_ROSBAG_INCLUDE_DIR rosbag/bag.h REQUIRED)
 find_path(SN_SENSOR_MSGS_INCLUDE_DIR sensor_msgs/Imu.h REQUIRED)
+find_path(SN_PLUGINLIB_INCLUDE_DIR pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib REQUIRED)
+find_path(SN_CLASS_LOADER_INCLUDE_DIR class_loader/class_loader.hpp PATH_SUFFIXES class_loader REQUIRED)
+find_path(SN_AMENT_INDEX_INCLUDE_DIR ament_index_cpp/get_resource.hpp PATH_SUFFIXES ament_index_cpp REQUIRED)
+find_path(SN_RCPPUTILS_INCLUDE_DIR rcpputils/shared_library.hpp PATH_SUFFIXES rcpputils REQUIRED)
+find_path(SN_RCUTILS_INCLUDE_DIR rcutils/logging_macros.h PATH_SUFFIXES rcutils REQUIRED)
+# What code that includes rosbag and the ROS 1 messages needs (sn_bag, and the
+# tests that write bags). SYSTEM: warnings inside ROS headers are not ours.
+add_library(sn_ros1 INTERFACE)
+target_include_directories(sn_ros1 SYSTEM INTERFACE ${SN_ROSBAG_INCLUDE_DIR} ${SN_SENSOR_MSGS_INCLUDE_DIR}
+  ${SN_PLUGINLIB_INCLUDE_DIR} ${SN_CLASS_LOADER_INCLUDE_DIR} ${SN_AMENT_INDEX_INCLUDE_DIR}
+  ${SN_RCPPUTILS_INCLUDE_DIR} ${SN_RCUTILS_INCLUDE_DIR})
+target_link_libraries(sn_ros1 INTERFACE ${SN_ROSBAG_STORAGE_LIBRARY} ${SN_ROSCPP_SERIALIZATION_LIBRARY}
+  ${SN_ROSTIME_LIBRARY} ${SN_CPP_COMMON_LIBRARY} ${SN_CONSOLE_BRIDGE_LIBRARY})
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
@@ -22,7 +41,6 @@ add_library(sn_bag STATIC
   mcap_bag_reader.cc
 )
 add_library(sensornoise::bag ALIAS sn_bag)
-target_include_directories(sn_bag SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include
-  ${SN_ROSBAG_INCLUDE_DIR} ${SN_SENSOR_MSGS_INCLUDE_DIR})
+target_include_directories(sn_bag SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
 target_link_libraries(sn_bag PUBLIC sensornoise::core
-  PRIVATE sn_warnings ${SN_ROSBAG_LIBRARY} ${SN_ROSBAG_STORAGE_LIBRARY} ${SN_ROSCPP_SERIALIZATION_LIBRARY} ${SN_ROSTIME_LIBRARY} ${SN_CPP_COMMON_LIBRARY} PkgConfig::SQLITE3 PkgConfig::LZ4 PkgConfig::ZSTD)
+  PRIVATE sn_warnings sn_ros1 PkgConfig::SQLITE3 PkgConfig::LZ4 PkgConfig::ZSTD)
