@@ -39,6 +39,7 @@ add_library(sn_bag STATIC
   cdr_imu.cc
   ros2_sqlite_reader.cc
   mcap_bag_reader.cc
+  ros1_bag_reader.cc
 )
 add_library(sensornoise::bag ALIAS sn_bag)
 target_include_directories(sn_bag SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
