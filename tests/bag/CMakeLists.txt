@@ -1,4 +1,4 @@
-# ROS 2 readers: the CDR decoder, the sqlite3 (.db3) and the MCAP storage.
+# Bag readers: the ROS 2 CDR decoder, the sqlite3 (.db3) and MCAP storage, and ROS 1 bags.
 sn_add_test(cdr_imu_test SOURCES cdr_imu_test.cc LIBS sensornoise::bag)
 # The sqlite3 test writes its bags with libsqlite3.
 pkg_check_modules(SN_TEST_SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
@@ -7,3 +7,6 @@ sn_add_test(ros2_sqlite_test SOURCES ros2_sqlite_test.cc LIBS sensornoise::bag P
 # implementation is compiled into sn_bag, in mcap_bag_reader.cc).
 sn_add_test(mcap_bag_test SOURCES mcap_bag_test.cc LIBS sensornoise::bag)
 target_include_directories(mcap_bag_test SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
+# ROS 1: the test writes its bags with rosbag::Bag (sn_ros1: rosbag and the
+# message headers, included as SYSTEM).
+sn_add_test(ros1_bag_test SOURCES ros1_bag_test.cc LIBS sensornoise::bag sn_ros1)
