@@ -81,7 +81,7 @@ auto Guarded(const std::string& path, Body&& body) -> decltype(body()) {
                         " (ROS 1 bags know none, bz2 and lz4)");
     return InputError(FileText(path) + ": not a readable ROS 1 bag (truncated or corrupt): " + What(e));
   } catch (const std::bad_alloc&) {
-    return InputError(FileText(path) + ": a corrupt ROS 1 bag (a record size beyond the memory there is)");
+    return InputError(FileText(path) + ": a corrupt ROS 1 bag (a record larger than the memory available)");
   } catch (const std::exception& e) {
     return InputError(FileText(path) + ": a corrupt ROS 1 bag: " + What(e));
   }
@@ -97,6 +97,13 @@ Status CheckFile(const std::string& path) {
   if (std::filesystem::is_directory(status)) return InputError(FileText(path) + ": a folder, not a ROS 1 bag");
   return {};
 }
+
+// Opened after construction, not through Bag(path): a constructor that throws
+// runs no destructor, and by the time a truncated index makes Bag::openRead
+// throw it has new'd a ConnectionInfo for each connection record read, which
+// only Bag::close (called by ~Bag) deletes. A Bag that exists before open is
+// destroyed, and its connections freed, whatever open throws.
+void OpenForReading(rosbag::Bag& bag, const std::string& path) { bag.open(path, rosbag::bagmode::Read); }
 
 // The Imu topics of the bag, sorted by name, for "no such topic" messages.
 std::vector<std::string> ImuTopics(const rosbag::Bag& bag) {
@@ -116,7 +123,8 @@ Expected<std::vector<BagTopic>> ListRos1Topics(const std::string& path) {
     // Bag::open reads the connection records, the chunk infos and every
     // chunk's index records (format 2.0, "Index data"); no message is read or
     // deserialised below: View::size and the begin/end times come from that index.
-    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    rosbag::Bag bag;
+    OpenForReading(bag, path);
     rosbag::View all(bag);
     // One topic may have several connections (several publishers, or a type
     // that changed midway): they are one entry, with every type they carry.
@@ -147,11 +155,13 @@ Status ReadRos1Imu(const std::string& path, const std::string& topic, ImuMessage
   SilenceRosbagLog();
   if (Status ok = CheckFile(path); !ok) return ok;
   return Guarded(path, [&]() -> Status {
-    // Memory: Bag keeps the index (one entry per message, no message data)
-    // and one decompressed chunk at a time; the View iterator holds one
+    // Memory: Bag::open loads the whole index, one std::multiset<IndexEntry>
+    // node per message (about 64 bytes, no message data), and Bag keeps one
+    // decompressed chunk at a time; the View iterator holds one
     // MessageInstance, and each message is deserialised, handed on and
     // dropped before the next.
-    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    rosbag::Bag bag;
+    OpenForReading(bag, path);
     rosbag::View view(bag, rosbag::TopicQuery(topic));
     const std::vector<const rosbag::ConnectionInfo*> connections = view.getConnections();
     if (connections.empty()) {
