@@ -543,6 +543,25 @@ TEST_F(Ros1BagTest, AnEncryptorPluginThatDoesNotExistIsAnInputError) {
   ExpectInputError(read.error(), p);
 }
 
+TEST_F(Ros1BagTest, ABagWithoutIndexIsAnInputError) {
+  // The recorder writes index_pos = 0 into the file header until it closes
+  // the bag (format 2.0, "Bag header"); a recording that was killed keeps it.
+  const fs::path p = WriteStandardBag("a.bag", rosbag::compression::LZ4);
+  std::vector<char> bytes = ReadBytes(p);
+  const std::vector<std::size_t> at = Find(bytes, "index_pos=");
+  ASSERT_EQ(at.size(), 1u);
+  std::fill(bytes.begin() + static_cast<long>(at[0] + 10), bytes.begin() + static_cast<long>(at[0] + 18), '\0');
+  WriteBytes(p, bytes, bytes.size());
+  auto list = ListRos1Topics(p.string());
+  ASSERT_FALSE(list);
+  ExpectInputError(list.error(), p);
+  EXPECT_NE(list.error().message.find("without its index"), std::string::npos) << list.error().message;
+  Collect sink;
+  auto read = ReadRos1Imu(p.string(), "/imu0", sink);
+  ASSERT_FALSE(read);
+  ExpectInputError(read.error(), p);
+}
+
 TEST_F(Ros1BagTest, ControlCharactersInTheFileNameAreEscaped) {
   const fs::path p = dir_ / "a\nb.bag";
   std::ofstream(p) << "no bag";
