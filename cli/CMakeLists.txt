@@ -37,5 +37,5 @@ add_executable(sensornoise
   pipeline.cc
 )
 target_compile_definitions(sensornoise PRIVATE SN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::report sensornoise::core sn_warnings fmt::fmt)
+target_link_libraries(sensornoise PRIVATE sn_cli_support sensornoise::bag sensornoise::report sensornoise::core sn_warnings fmt::fmt)
 target_include_directories(sensornoise SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})

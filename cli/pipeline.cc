@@ -229,6 +229,9 @@ Status RunPipeline(const PipelineOptions& o, OutputFolder& output) {
   if (!report) return std::unexpected(report.error().WithContext(o.outdir));
   if (o.remove_recording_before_publish) fs::remove(o.recording, ec);
   if (auto published = output.Publish(); !published) return published;
+  // A kalibr_imu.yaml of an earlier run (replaceable: Open checked it) must not
+  // stand beside results that say Kalibr would refuse this model.
+  if (kalibr.empty()) fs::remove(output.folder() / "kalibr_imu.yaml", ec);
 
   std::string summary;
   for (const ChannelOutcome& c : *outcomes) summary += c.summary + "\n";

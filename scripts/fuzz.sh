@@ -15,7 +15,7 @@ cd "$root"
 build_dir="${FUZZ_BUILD_DIR:-build-fuzz}"
 seconds="${FUZZ_SECONDS:-60}"
 jobs="${JOBS:-2}"
-read -r -a targets <<<"${FUZZ_TARGETS:-recording_reader csv_import params_yaml analysis_json}"
+read -r -a targets <<<"${FUZZ_TARGETS:-recording_reader csv_import params_yaml analysis_json bag_reader}"
 
 CC="${FUZZ_CC:-clang-16}" CXX="${FUZZ_CXX:-clang++-16}" cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSN_FUZZ=ON \
   -DSN_BUILD_TESTS=OFF -DSN_BUILD_BENCH=OFF </dev/null >/dev/null

@@ -12,7 +12,7 @@ find_path(SN_IGNITION_UTILS_INCLUDE_DIR ignition/utils/ImplPtr.hh PATH_SUFFIXES 
 find_program(SN_CONSUMER_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 sn_add_test(consumer_round_trip_test SOURCES consumer_round_trip_test.cc
-  LIBS ${SN_OPENCV_CORE_LIBRARY} ${SN_SDFORMAT_LIBRARY} sn_ros1 LABELS slow)
+  LIBS sensornoise::core ${SN_OPENCV_CORE_LIBRARY} ${SN_SDFORMAT_LIBRARY} sn_ros1 LABELS slow)
 target_include_directories(consumer_round_trip_test SYSTEM PRIVATE ${SN_OPENCV_INCLUDE_DIR} ${SN_SDFORMAT_INCLUDE_DIR}
   ${SN_IGNITION_MATH_INCLUDE_DIR} ${SN_IGNITION_UTILS_INCLUDE_DIR})
 target_compile_definitions(consumer_round_trip_test PRIVATE SN_PYTHON="${SN_CONSUMER_PYTHON}")

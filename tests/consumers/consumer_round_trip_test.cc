@@ -5,7 +5,6 @@
 // consumers' documented conventions, never from our own output.
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
-#include <sensor_msgs/Imu.h>
 
 #include <opencv2/core/persistence.hpp>
 #include <sdf/Imu.hh>
@@ -23,6 +22,7 @@
 #include <sstream>
 #include <string>
 
+#include "lib/bag/ros1_message_types.h"
 #include "tests/support/run_command.h"
 
 namespace sn {
@@ -35,9 +35,9 @@ using test::Slurp;
 // Truth of the simulated IMU, SI units, fs = 200 Hz.
 constexpr double kRate = 200.0;
 constexpr double kGyroN = 2e-3;    // rad/s/sqrt(Hz)
-constexpr double kGyroK = 2e-5;    // rad/s^2/sqrt(Hz)
+constexpr double kGyroK = 2e-4;    // rad/s^2/sqrt(Hz): crosses the white level at tau = sqrt(3) N/K = 17 s
 constexpr double kAccelN = 4e-3;   // m/s^2/sqrt(Hz)
-constexpr double kAccelK = 4e-4;   // m/s^3/sqrt(Hz)
+constexpr double kAccelK = 4e-4;   // m/s^3/sqrt(Hz): crossing at 17 s too
 constexpr double kGravity = 9.81;  // m/s^2 on z; the bias of z rides on it
 constexpr double kAccelBias[3] = {0.05, -0.03, 0.04};
 constexpr int kMessages = 200 * 600;  // ten minutes
@@ -61,7 +61,7 @@ class ConsumerRoundTrip : public ::testing::Test {
     double gyro_walk[3] = {0, 0, 0}, accel_walk[3] = {0, 0, 0};
     const double dt = 1.0 / kRate;
     for (int k = 0; k < kMessages; ++k) {
-      sensor_msgs::Imu m;
+      ros1::Imu m;
       const std::int64_t stamp_ns = 1'700'000'000'000'000'000LL + static_cast<std::int64_t>(k) * 5'000'000LL;
       m.header.stamp.fromNSec(static_cast<std::uint64_t>(stamp_ns));
       m.header.frame_id = "imu_link";

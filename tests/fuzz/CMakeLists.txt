@@ -20,5 +20,9 @@ sn_add_fuzzer(fuzz_analysis_json SOURCES analysis_json_fuzzer.cc ${PROJECT_SOURC
   LIBS sensornoise::core nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_analysis_json SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 
-# All four: `cmake --build build-fuzz --target sn_fuzzers`.
-add_custom_target(sn_fuzzers DEPENDS fuzz_recording_reader fuzz_csv_import fuzz_params_yaml fuzz_analysis_json)
+# The ROS bag readers, every format behind one input (detection by content).
+sn_add_fuzzer(fuzz_bag_reader SOURCES bag_reader_fuzzer.cc LIBS sensornoise::bag)
+
+# All five: `cmake --build build-fuzz --target sn_fuzzers`.
+add_custom_target(sn_fuzzers DEPENDS fuzz_recording_reader fuzz_csv_import fuzz_params_yaml fuzz_analysis_json
+  fuzz_bag_reader)
