@@ -1,0 +1,96 @@
+// `export` through the command line: the flags the consumers need
+// (--accel-from, --strict, --rotors-fork, --link-name, the per-consumer filter
+// rate named in the file), one-line errors, and nothing written on refusal.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/support/h5_fixture.h"
+#include "tests/support/run_command.h"
+
+namespace sn {
+namespace {
+
+using test::RunSensornoise;
+using test::Slurp;
+
+class Export : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::ScratchDir(std::string("export-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    // Hand-written models: a gyro-only file and an accelerometer-only file (SI units).
+    Write("gyro.yaml", "recording: {sample_rate_hz: 200}\nchannels:\n"
+                       "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, random_walk: {density: 1.0e-5}}\n");
+    Write("accel.yaml", "recording: {sample_rate_hz: 200}\nchannels:\n"
+                        "  accel/x: {units: m/s^2, white: {density: 2.0e-3}, random_walk: {density: 3.0e-4}}\n");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string Write(const std::string& name, const std::string& text) const {
+    std::ofstream(Path(name)) << text;
+    return Path(name);
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(Export, AGyroOnlyModelIsRefusedForKalibrUnlessAccelFromCompletesIt) {
+  auto r = RunSensornoise("export " + Path("gyro.yaml") + " --format kalibr -o " + Path("imu.yaml"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("--accel-from"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(Path("imu.yaml")));
+  r = RunSensornoise("export " + Path("gyro.yaml") + " --format kalibr --accel-from " + Path("accel.yaml") + " -o " +
+                     Path("imu.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = Slurp(Path("imu.yaml"));
+  EXPECT_NE(text.find("accelerometer_noise_density: 0.002 "), std::string::npos) << text;
+  EXPECT_NE(text.find("gyroscope_random_walk: 1.0e-05 "), std::string::npos) << text;
+  // --accel-from on a model that has an accelerometer already: a usage error.
+  r = RunSensornoise("export " + Path("accel.yaml") + " --format kalibr --accel-from " + Path("accel.yaml"));
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(Export, StrictRefusesAValueOutsideTheDocumentedRange) {
+  // K = 1e-5 rad/s^2/sqrt(Hz) at EKF3's 83.3 Hz: 9.1e-5, inside EK3_GBIAS_P_NSE's 1e-5..1e-3;
+  // N = 1e-3 -> 0.0091 rad/s inside EK3_GYRO_P_NSE's 1e-4..0.1. No warning:
+  auto r = RunSensornoise("export " + Path("gyro.yaml") + " --format ardupilot --strict");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("EKF_TARGET_DT = 0.012 s"), std::string::npos);
+  // A random walk 100x larger: 9.1e-3 rad/s^2, above the 1e-3 maximum.
+  Write("drifty.yaml", "recording: {sample_rate_hz: 200}\nchannels:\n"
+                       "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, random_walk: {density: 1.0e-3}}\n");
+  r = RunSensornoise("export " + Path("drifty.yaml") + " --format ardupilot -o " + Path("ap.param"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("warning: EK3_GBIAS_P_NSE", 0), 0u) << r.err;
+  EXPECT_NE(Slurp(Path("ap.param")).find("# WARNING: EK3_GBIAS_P_NSE"), std::string::npos);
+  r = RunSensornoise("export " + Path("drifty.yaml") + " --format ardupilot --strict -o " + Path("strict.param"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("--strict"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(Path("strict.param")));
+  // An explicit --filter-rate is named as such; 400 Hz: sqrt(400) = 20 -> 1e-3 * 20 = 0.02.
+  r = RunSensornoise("export " + Path("gyro.yaml") + " --format px4 --filter-rate 400");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nEKF2_GYR_NOISE 0.02\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("from --filter-rate"), std::string::npos);
+}
+
+TEST_F(Export, GazeboNamesFollowTheForkAndTheLinkIsFilled) {
+  auto r = RunSensornoise("export " + Path("gyro.yaml") + " --format gazebo --rotors-fork px4 --link-name base_imu "
+                          "--robot-namespace 'uav<1>'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("<gyroscopeRandomWalk>1.0e-05</gyroscopeRandomWalk>"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("<linkName>base_imu</linkName>"), std::string::npos);
+  EXPECT_NE(r.out.find("<robotNamespace>uav&lt;1&gt;</robotNamespace>"), std::string::npos);
+  r = RunSensornoise("export " + Path("gyro.yaml") + " --format gazebo --rotors-fork nosuch");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+}
+
+}  // namespace
+}  // namespace sn
