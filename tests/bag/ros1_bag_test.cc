@@ -1,9 +1,10 @@
 // The ROS 1 bag reader (lib/bag/ros1_bag_reader.h) on bags this test writes
 // with rosbag::Bag itself (uncompressed, BZ2 and LZ4 chunks, several chunks
 // each): the topic list from the index, the stamps, values, frame_id and
-// covariance flags of every message, and bad inputs (truncated at every byte,
-// an unknown chunk compression, a topic of another type or definition, a
-// missing topic, a file that is no bag), none of which may print.
+// covariance flags of every message, and bad inputs (truncated anywhere, an
+// unknown chunk compression, a topic of another type or definition, a missing
+// topic, no index, an unknown encryptor plugin, a file that is no bag), none
+// of which may print.
 //
 // Truncation: the index of a format 2.0 bag (connection and chunk-info
 // records) is the file's tail and the file header points at it, so every
