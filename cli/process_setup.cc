@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "lib/cleanup_registry.h"
-#include "lib/hdf5_parse_guard.h"
+#include "lib/upstream_parse_guard.h"
 
 namespace sn::cli {
 namespace {
@@ -35,16 +35,17 @@ const char* SignalName(int sig) {
   }
 }
 
-// libhdf5 can crash on corrupted metadata of a file without checksums
-// (tests/fuzz/upstream/README.md). A crash while the reader has handed a file
-// to libhdf5 is that file's fault: one line, the temporaries removed, exit 3.
+// libhdf5 can crash on corrupted metadata of a file without checksums, and
+// librosbag on corrupted offsets inside a bag's chunks
+// (tests/fuzz/upstream/README.md). A crash while a reader has handed a file to
+// one of them is that file's fault: one line, the temporaries removed, exit 3.
 // Any other crash is ours and stays a crash (default action, core dump).
 void OnCrash(int sig) {
-  if (const char* file = FileBeingParsedByHdf5()) {
+  if (const char* file = FileBeingParsedUpstream()) {
     TryRemoveTemporariesAndStopChildren();
-    const char* parts[] = {"sensornoise: ", file,
-                           ": libhdf5 crashed parsing this file (corrupted metadata without checksums); "
-                           "nothing was written\n"};
+    const char* library = LibraryParsingUpstream();
+    const char* parts[] = {"sensornoise: ", file, ": ", library != nullptr ? library : "a parser library",
+                           " crashed parsing this file (corrupted data it does not check); nothing was written\n"};
     for (const char* p : parts) {
       [[maybe_unused]] const auto ignored = ::write(2, p, std::strlen(p));
     }

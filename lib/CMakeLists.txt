@@ -8,7 +8,7 @@ add_library(sn_core
   chi_square.cc
   simulator.cc
   recording_reader.cc
-  hdf5_parse_guard.cc
+  upstream_parse_guard.cc
   recording_writer.cc
   atomic_file.cc
   cleanup_registry.cc

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lib/hdf5_handle.h"
-#include "lib/hdf5_parse_guard.h"
+#include "lib/upstream_parse_guard.h"
 #include "lib/message_text.h"
 #include "lib/recording.h"
 
@@ -527,7 +527,7 @@ Status CheckTimeQuality(const SignalInfo& s, const std::string& file_path, bool 
 std::optional<std::string> ReadStringAttribute(const std::string& file_path, const std::string& object_path,
                                                const std::string& name) {
   hdf5::PrepareThread();
-  Hdf5ParseScope parsing(file_path.c_str());
+  UpstreamParseScope parsing("libhdf5", file_path.c_str());
   Handle file = hdf5::File(H5Fopen(file_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!file.valid() || !Exists(file.get(), object_path)) return std::nullopt;
   Handle object = hdf5::Object(H5Oopen(file.get(), object_path.c_str(), H5P_DEFAULT));
@@ -543,7 +543,7 @@ Status CheckTimestamps(const RecordingInfo& recording, bool allow_gaps) {
 
 Expected<RecordingInfo> InspectRecording(const std::string& path, const RecordingOptions& options) {
   hdf5::PrepareThread();
-  Hdf5ParseScope parsing(path.c_str());
+  UpstreamParseScope parsing("libhdf5", path.c_str());
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return InputError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) return InputError(path + ": is a directory, not an HDF5 file");
@@ -604,7 +604,7 @@ Expected<RecordingInfo> InspectRecording(const std::string& path, const Recordin
 Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis,
                                  SampleBuffer& out) {
   hdf5::PrepareThread();
-  Hdf5ParseScope parsing(recording.path.c_str());
+  UpstreamParseScope parsing("libhdf5", recording.path.c_str());
   const std::string where = recording.path + ": " + signal.path + " axis " +
                             (axis >= 0 && axis < signal.axis_count() ? signal.axes[axis] : std::to_string(axis));
   if (axis < 0 || axis >= signal.axis_count()) return InputError(where + ": no such axis");

@@ -35,12 +35,13 @@ work="$build_dir/fuzz-work"
 failures=()
 
 # A failure whose innermost frame (past the sanitizer's and libc's memory
-# functions) is inside libhdf5 is a defect of libhdf5 itself on corrupted
-# metadata (tests/fuzz/upstream/README.md); anything else is ours.
+# functions) is inside libhdf5, or inside librosbag and the decompressors it
+# calls, is a defect of that library on corrupted input
+# (tests/fuzz/upstream/README.md); anything else is ours.
 in_libhdf5() {
   grep -a -E '^ +#[0-9]+ ' "$1" |
     grep -a -v -E '__interceptor_|__asan|__sanitizer|__lsan|fuzzer::|libc\.so|memmove-vec|/libc-|in (malloc|calloc|realloc|operator new)' |
-    head -1 | grep -a -q 'libhdf5'
+    head -1 | grep -a -q -E 'libhdf5|librosbag_storage|libroslz4|libbz2|liblz4'
 }
 upstream=()
 

@@ -19,7 +19,7 @@ packages=(build-essential cmake pkg-config ccache
   libeigen3-dev libfftw3-dev libceres-dev libhdf5-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
-  librosbag-dev libsensor-msgs-dev libsqlite3-dev liblz4-dev libzstd-dev
+  librosbag-dev libsensor-msgs-dev libstd-msgs-dev libsqlite3-dev liblz4-dev libzstd-dev
   libsdformat-dev libopencv-core-dev python3-yaml)
 # ROS bags in (lib/bag): ROS 1 through librosbag with sensor_msgs, ROS 2 sqlite3
 # through libsqlite3, MCAP through third_party/mcap with lz4 and zstd. The

@@ -40,6 +40,7 @@ add_library(sn_bag STATIC
   ros2_sqlite_reader.cc
   mcap_bag_reader.cc
   ros1_bag_reader.cc
+  ros1_bag_structure.cc
 )
 add_library(sensornoise::bag ALIAS sn_bag)
 target_include_directories(sn_bag SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)

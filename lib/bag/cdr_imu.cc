@@ -16,7 +16,7 @@ namespace {
 constexpr std::size_t kEncapsulationSize = 4;
 
 // The fields after the header, with their CDR sizes (float64 = 8 bytes).
-constexpr std::size_t kQuaternion = 4, kVector3 = 3, kCovariance = 9;
+constexpr std::size_t kQuaternion = 4, kCovariance = 9;
 
 // Reads primitives from the bytes after the encapsulation header. CDR aligns a
 // primitive of size n to a multiple of n (CORBA 3.0, 15.3.1.1), the origin

@@ -16,8 +16,10 @@
 #include <rosbag/query.h>
 #include <rosbag/view.h>
 
+#include "lib/bag/ros1_bag_structure.h"
 #include "lib/bag/ros1_message_types.h"
 #include "lib/message_text.h"
+#include "lib/upstream_parse_guard.h"
 
 namespace sn {
 namespace {
@@ -61,6 +63,10 @@ std::string What(const std::exception& e) { return Clip(e.what(), 120); }
 // and become input errors that name the file.
 template <class Body>
 auto Guarded(const std::string& path, Body&& body) -> decltype(body()) {
+  // librosbag trusts the offsets and sizes inside a bag's chunks: a crash
+  // inside it on a corrupt file is reported as that file's input error
+  // (lib/upstream_parse_guard.h).
+  UpstreamParseScope parsing("librosbag", path.c_str());
   try {
     return body();
   } catch (const rosbag::BagUnindexedException&) {
@@ -119,6 +125,7 @@ std::vector<std::string> ImuTopics(const rosbag::Bag& bag) {
 Expected<std::vector<BagTopic>> ListRos1Topics(const std::string& path) {
   SilenceRosbagLog();
   if (Status ok = CheckFile(path); !ok) return std::unexpected(ok.error());
+  if (Status ok = CheckRos1BagStructure(path); !ok) return std::unexpected(ok.error());
   return Guarded(path, [&]() -> Expected<std::vector<BagTopic>> {
     // Bag::open reads the connection records, the chunk infos and every
     // chunk's index records (format 2.0, "Index data"); no message is read or
@@ -154,6 +161,7 @@ Expected<std::vector<BagTopic>> ListRos1Topics(const std::string& path) {
 Status ReadRos1Imu(const std::string& path, const std::string& topic, ImuMessageSink& sink) {
   SilenceRosbagLog();
   if (Status ok = CheckFile(path); !ok) return ok;
+  if (Status ok = CheckRos1BagStructure(path); !ok) return ok;
   return Guarded(path, [&]() -> Status {
     // Memory: Bag::open loads the whole index, one std::multiset<IndexEntry>
     // node per message (about 64 bytes, no message data), and Bag keeps one
@@ -209,7 +217,12 @@ Status ReadRos1Imu(const std::string& path, const std::string& topic, ImuMessage
       // please set element 0 of the associated covariance matrix to -1".
       message.has_angular_velocity = imu->angular_velocity_covariance[0] != -1.0;
       message.has_linear_acceleration = imu->linear_acceleration_covariance[0] != -1.0;
-      if (Status added = sink.Add(message); !added) return added;
+      // The sink is our code: a crash there is ours, not librosbag's.
+      Status added = [&] {
+        UpstreamParseScope ours(nullptr, nullptr);
+        return sink.Add(message);
+      }();
+      if (!added) return added;
       ++index;
     }
     return {};

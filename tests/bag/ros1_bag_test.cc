@@ -305,10 +305,11 @@ TEST_P(Ros1BagCompressionTest, UnknownChunkCompressionIsAnInputErrorNamingIt) {
   const std::string unknown = "\x01" + std::string(std::string_view(GetParam().field).size() - 1, 'z');
   for (std::size_t a : at) std::copy(unknown.begin(), unknown.end(), bytes.begin() + static_cast<long>(a + 12));
   WriteBytes(p, bytes, bytes.size());
-  // The listing comes from the index and does not open a chunk.
+  // The structure check (ros1_bag_structure.h) sees every chunk header: the
+  // listing is refused too, before librosbag opens the file.
   auto topics = ListRos1Topics(p.string());
-  ASSERT_TRUE(topics) << topics.error().message;
-  EXPECT_EQ((*topics)[0].count, 40);
+  ASSERT_FALSE(topics);
+  EXPECT_NE(topics.error().message.find("unknown compression"), std::string::npos) << topics.error().message;
   Collect sink;
   testing::internal::CaptureStderr();
   auto read = ReadRos1Imu(p.string(), "/imu0", sink);
@@ -542,6 +543,47 @@ TEST_F(Ros1BagTest, AnEncryptorPluginThatDoesNotExistIsAnInputError) {
   EXPECT_NE(list.error().message.find("sn_test/NoSuchEncryptor"), std::string::npos) << list.error().message;
   ASSERT_FALSE(read);
   ExpectInputError(read.error(), p);
+}
+
+// What librosbag does not check, and would read past its buffers on
+// (ros1_bag_structure.h), is refused before it opens the file: a header field
+// longer than its header, a record longer than the file, a chunk info that
+// points at no chunk, an index entry outside its chunk.
+TEST_F(Ros1BagTest, TheStructureCheckRefusesLengthsAndOffsetsLibrosbagTrusts) {
+  const fs::path p = WriteStandardBag("a.bag", rosbag::compression::Uncompressed);
+  const std::vector<char> good = ReadBytes(p);
+  auto patched = [&](std::size_t at, std::uint32_t value) {
+    std::vector<char> bytes = good;
+    for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<char>((value >> (8 * i)) & 0xff);
+    WriteBytes(p, bytes, bytes.size());
+  };
+  auto expect_refused = [&](const std::string& words) {
+    auto list = ListRos1Topics(p.string());
+    ASSERT_FALSE(list);
+    ExpectInputError(list.error(), p);
+    EXPECT_NE(list.error().message.find(words), std::string::npos) << list.error().message;
+    Collect sink;
+    auto read = ReadRos1Imu(p.string(), "/imu0", sink);
+    ASSERT_FALSE(read);
+    EXPECT_TRUE(sink.got.empty());
+  };
+  // The bag header's first field ("index_pos=" + 8 bytes is 18 bytes long): its
+  // length word sits 4 bytes before the name.
+  const std::vector<std::size_t> index_pos = Find(good, "index_pos=");
+  ASSERT_EQ(index_pos.size(), 1u);
+  patched(index_pos[0] - 4, 0x7fffffffu);
+  expect_refused("a header field runs past its header");
+  // The bag header record's header_len, right after the 13-byte version line.
+  patched(13, 0xfffffff0u);
+  expect_refused("runs past the file");
+  // A chunk info's chunk_pos (8 bytes after "chunk_pos=") moved onto the version line.
+  const std::vector<std::size_t> chunk_pos = Find(good, "chunk_pos=");
+  ASSERT_FALSE(chunk_pos.empty());
+  patched(chunk_pos[0] + 10, 1u);
+  expect_refused("a chunk info points at no chunk");
+  // The intact bag still reads.
+  WriteBytes(p, good, good.size());
+  EXPECT_TRUE(ListRos1Topics(p.string()));
 }
 
 TEST_F(Ros1BagTest, ABagWithoutIndexIsAnInputError) {

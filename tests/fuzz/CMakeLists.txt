@@ -22,6 +22,13 @@ target_include_directories(fuzz_analysis_json SYSTEM PRIVATE ${CLI11_INCLUDE_DIR
 
 # The ROS bag readers, every format behind one input (detection by content).
 sn_add_fuzzer(fuzz_bag_reader SOURCES bag_reader_fuzzer.cc LIBS sensornoise::bag)
+# Writes that target's seed corpus (corpus/bag_reader/README.md); the MCAP
+# writer's implementation comes with sn_bag.
+pkg_check_modules(SN_SEED_SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+add_executable(make_bag_seeds make_bag_seeds.cc)
+target_link_libraries(make_bag_seeds PRIVATE sensornoise::bag sn_ros1 PkgConfig::SN_SEED_SQLITE3)
+target_include_directories(make_bag_seeds SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
+target_compile_definitions(make_bag_seeds PRIVATE SN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # All five: `cmake --build build-fuzz --target sn_fuzzers`.
 add_custom_target(sn_fuzzers DEPENDS fuzz_recording_reader fuzz_csv_import fuzz_params_yaml fuzz_analysis_json
