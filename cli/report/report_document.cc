@@ -502,11 +502,13 @@ void SignalSection(const ReportData& data, const std::string& signal, const Sign
 void ExportsSection(const ReportData& data, Document& doc) {
   if (data.exports.empty()) return;
   doc.blocks.push_back(Heading(2, "Filter-parameter exports", "exports"));
-  doc.blocks.push_back(Paragraph("The same parameters in the formats of common estimators (files beside this report)."));
+  doc.blocks.push_back(Paragraph("The same parameters in the formats of common estimators and simulators "
+                                 "(kalibr_imu.yaml is beside this report; `sensornoise export` writes the others)."));
   for (const auto& [format, text] : data.exports) {
     doc.blocks.push_back(Heading(3, format));
-    const bool yaml = format == "kalibr" || format == "gazebo" || text.find(": ") != std::string::npos;
-    doc.blocks.push_back(Code(text, format == "json" ? "json" : yaml ? "yaml" : ""));
+    const bool xml = format == "gazebo" || format == "sdf";
+    const bool yaml = format == "kalibr" || format == "openvins";
+    doc.blocks.push_back(Code(text, format == "json" ? "json" : xml ? "xml" : yaml ? "yaml" : ""));
   }
 }
 
