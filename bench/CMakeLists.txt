@@ -9,3 +9,10 @@ foreach(stage allan spectral fit kalman)
     include(${stage}.cmake)
   endif()
 endforeach()
+
+# Inputs of the bag-import benchmark (bench/make_imu_bags.cc): N Imu messages
+# as ROS 1 (plain, lz4), MCAP (zstd, uncompressed), rosbag2 .db3 and CSV.
+pkg_check_modules(SN_BENCH_SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+add_executable(make_imu_bags make_imu_bags.cc)
+target_link_libraries(make_imu_bags PRIVATE sensornoise::bag sn_ros1 PkgConfig::SN_BENCH_SQLITE3)
+target_include_directories(make_imu_bags SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
