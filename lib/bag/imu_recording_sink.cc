@@ -87,8 +87,11 @@ Status ImuRecordingSink::Add(const ImuMessage& m) {
   if (gyro_) gyro_rows_.insert(gyro_rows_.end(), m.angular_velocity.begin(), m.angular_velocity.end());
   if (accel_) accel_rows_.insert(accel_rows_.end(), m.linear_acceleration.begin(), m.linear_acceleration.end());
   // Seconds from the first stamp: exact to the nanosecond in int64, and far
-  // from the 2^53 ns (104 days) where a double would start to round.
-  times_.push_back(static_cast<double>(stamp - origin_ns_) * 1e-9);
+  // from the 2^53 ns (104 days) where a double would start to round. Divided
+  // by 1e9, not multiplied by 1e-9 (which no double holds exactly): IEEE 754
+  // division of two exact operands rounds once, to the nearest double, as
+  // docs/formats.md promises.
+  times_.push_back(static_cast<double>(stamp - origin_ns_) / 1e9);
   if (times_.size() >= kBlockRows) return Flush();
   return {};
 }
