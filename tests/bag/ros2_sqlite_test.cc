@@ -1,7 +1,6 @@
-// ListRos2SqliteTopics / ReadRos2SqliteImu on .db3 files written here with
-// libsqlite3 in the rosbag2 sqlite3 schema (rosbag2_storage_sqlite3,
-// sqlite_storage.cpp: tables schema, topics, messages and the timestamp
-// index), holding the CDR fixtures of tests/data/ros2.
+// ListRos2SqliteTopics / ReadRos2SqliteImu on .db3 files written with
+// libsqlite3 in the rosbag2 sqlite3 schema (tests/bag/bag_writers.h), holding
+// the CDR fixtures of tests/data/ros2.
 #include "lib/bag/ros2_sqlite_reader.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +12,7 @@
 #include <optional>
 
 #include "lib/temporary_folder.h"
+#include "tests/bag/bag_writers.h"
 #include "tests/bag/ros2_fixtures.h"
 
 namespace sn {
@@ -21,59 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::CollectingSink;
 using test::ImuFixture;
-
-struct TopicSpec {
-  int id;
-  std::string name, type, format;
-};
-struct MessageSpec {
-  int topic_id;
-  std::int64_t timestamp;
-  std::vector<std::uint8_t> data;
-};
-
-void Exec(sqlite3* db, const std::string& sql) {
-  char* error = nullptr;
-  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error), SQLITE_OK) << (error ? error : "") << "\n" << sql;
-}
-
-void WriteBag(const fs::path& path, const std::vector<TopicSpec>& topics, const std::vector<MessageSpec>& messages) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  // One transaction without fsync: the tests' files need no durability.
-  Exec(db, "PRAGMA synchronous = OFF; BEGIN;");
-  Exec(db, "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);"
-           "INSERT INTO schema VALUES (3, 'humble');"
-           "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL, "
-           "serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
-           "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT NULL, "
-           "data BLOB NOT NULL);"
-           "CREATE INDEX timestamp_idx ON messages (timestamp ASC);");
-  sqlite3_stmt* stmt = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db, "INSERT INTO topics VALUES (?1, ?2, ?3, ?4, '')", -1, &stmt, nullptr), SQLITE_OK);
-  for (const TopicSpec& t : topics) {
-    sqlite3_bind_int(stmt, 1, t.id);
-    sqlite3_bind_text(stmt, 2, t.name.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(stmt, 3, t.type.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(stmt, 4, t.format.c_str(), -1, SQLITE_TRANSIENT);
-    ASSERT_EQ(sqlite3_step(stmt), SQLITE_DONE);
-    sqlite3_reset(stmt);
-  }
-  sqlite3_finalize(stmt);
-  ASSERT_EQ(sqlite3_prepare_v2(db, "INSERT INTO messages (topic_id, timestamp, data) VALUES (?1, ?2, ?3)", -1, &stmt,
-                               nullptr),
-            SQLITE_OK);
-  for (const MessageSpec& m : messages) {
-    sqlite3_bind_int(stmt, 1, m.topic_id);
-    sqlite3_bind_int64(stmt, 2, m.timestamp);
-    sqlite3_bind_blob(stmt, 3, m.data.data(), static_cast<int>(m.data.size()), SQLITE_TRANSIENT);
-    ASSERT_EQ(sqlite3_step(stmt), SQLITE_DONE);
-    sqlite3_reset(stmt);
-  }
-  sqlite3_finalize(stmt);
-  Exec(db, "COMMIT;");
-  ASSERT_EQ(sqlite3_close(db), SQLITE_OK);
-}
+using test::Exec;
+using test::MessageSpec;
+using test::TopicSpec;
 
 constexpr std::int64_t kStart = 1'700'000'000'000'000'000;  // ns
 constexpr std::int64_t kStep = 10'000'000;                   // 10 ms: 100 Hz
@@ -97,7 +47,7 @@ class Ros2Sqlite : public ::testing::Test {
   }
   std::string Path(const std::string& name) const { return (folder_->path() / name).string(); }
   std::string WriteDefault(const std::string& name = "bag.db3") {
-    WriteBag(Path(name), topics_, messages_);
+    test::WriteSqliteBag(Path(name), topics_, messages_);
     return Path(name);
   }
 
@@ -175,7 +125,7 @@ TEST_F(Ros2Sqlite, MissingTopicNamesTheImuTopics) {
   EXPECT_NE(why.find("'/imu', '/quiet'"), std::string::npos) << why;
   EXPECT_EQ(why.find("/chatter"), std::string::npos) << why;
 
-  WriteBag(Path("no_imu.db3"), {{2, "/chatter", "std_msgs/msg/String", "cdr"}}, {});
+  test::WriteSqliteBag(Path("no_imu.db3"), {{2, "/chatter", "std_msgs/msg/String", "cdr"}}, {});
   const Status none = ReadRos2SqliteImu(Path("no_imu.db3"), "/imu", sink);
   ASSERT_FALSE(none);
   EXPECT_NE(none.error().message.find("no sensor_msgs/msg/Imu topic"), std::string::npos) << none.error().message;
