@@ -42,7 +42,7 @@ class Checker {
   Checker(std::string path, std::uint64_t file_size) : path_(std::move(path)), file_size_(file_size) {}
 
   Status Fail(std::uint64_t at, const std::string& what) const {
-    return InputError(EscapeControl(path_) + ": a corrupt ROS 1 bag: " + what + " (byte " + std::to_string(at) + ")");
+    return InputError(EscapeControl(path_) + ": a truncated or corrupt ROS 1 bag: " + what + " (byte " + std::to_string(at) + ")");
   }
 
   // Parses a header (or a connection record's data: the same field list).
