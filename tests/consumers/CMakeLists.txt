@@ -16,4 +16,8 @@ sn_add_test(consumer_round_trip_test SOURCES consumer_round_trip_test.cc
 target_include_directories(consumer_round_trip_test SYSTEM PRIVATE ${SN_OPENCV_INCLUDE_DIR} ${SN_SDFORMAT_INCLUDE_DIR}
   ${SN_IGNITION_MATH_INCLUDE_DIR} ${SN_IGNITION_UTILS_INCLUDE_DIR})
 target_compile_definitions(consumer_round_trip_test PRIVATE SN_PYTHON="${SN_CONSUMER_PYTHON}")
+# libsdformat's headers pull in <regex>, where GCC 12 with -fsanitize reports a
+# false -Wmaybe-uninitialized inside libstdc++ (std::function in the regex NFA,
+# GCC bug 105562); every other warning stays an error.
+target_compile_options(consumer_round_trip_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 add_dependencies(consumer_round_trip_test sensornoise)
