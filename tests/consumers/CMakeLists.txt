@@ -6,13 +6,16 @@ find_library(SN_OPENCV_CORE_LIBRARY opencv_core REQUIRED)
 find_path(SN_OPENCV_INCLUDE_DIR opencv2/core/persistence.hpp PATH_SUFFIXES opencv4 REQUIRED)
 # sdformat12.pc adds -std=c++17, which would override ours: the paths are found one by one.
 find_library(SN_SDFORMAT_LIBRARY sdformat12 REQUIRED)
+# Named directly: the sanitizers' vptr checks reference ignition::math type
+# information from our object, not only through libsdformat.
+find_library(SN_IGNITION_MATH_LIBRARY ignition-math6 REQUIRED)
 find_path(SN_SDFORMAT_INCLUDE_DIR sdf/Root.hh PATH_SUFFIXES sdformat-12.3 sdformat-12 REQUIRED)
 find_path(SN_IGNITION_MATH_INCLUDE_DIR ignition/math/Pose3.hh PATH_SUFFIXES ignition/math6 REQUIRED)
 find_path(SN_IGNITION_UTILS_INCLUDE_DIR ignition/utils/ImplPtr.hh PATH_SUFFIXES ignition/utils1 REQUIRED)
 find_program(SN_CONSUMER_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 sn_add_test(consumer_round_trip_test SOURCES consumer_round_trip_test.cc
-  LIBS sensornoise::core ${SN_OPENCV_CORE_LIBRARY} ${SN_SDFORMAT_LIBRARY} sn_ros1 LABELS slow)
+  LIBS sensornoise::core ${SN_OPENCV_CORE_LIBRARY} ${SN_SDFORMAT_LIBRARY} ${SN_IGNITION_MATH_LIBRARY} sn_ros1 LABELS slow)
 target_include_directories(consumer_round_trip_test SYSTEM PRIVATE ${SN_OPENCV_INCLUDE_DIR} ${SN_SDFORMAT_INCLUDE_DIR}
   ${SN_IGNITION_MATH_INCLUDE_DIR} ${SN_IGNITION_UTILS_INCLUDE_DIR})
 target_compile_definitions(consumer_round_trip_test PRIVATE SN_PYTHON="${SN_CONSUMER_PYTHON}")
