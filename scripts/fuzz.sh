@@ -34,13 +34,13 @@ limits=(-timeout=10 -rss_limit_mb=2048 -detect_leaks=1)
 work="$build_dir/fuzz-work"
 failures=()
 
-# A failure whose innermost frame (past the sanitizer's and libc's memory
-# functions) is inside libhdf5, or inside librosbag and the decompressors it
+# A failure whose innermost frame (past the sanitizer's and libc's memory and
+# string functions, which ASan intercepts under their own names) is inside libhdf5, or inside librosbag and the decompressors it
 # calls, is a defect of that library on corrupted input
 # (tests/fuzz/upstream/README.md); anything else is ours.
 in_libhdf5() {
   grep -a -E '^ +#[0-9]+ ' "$1" |
-    grep -a -v -E '__interceptor_|__asan|__sanitizer|__lsan|fuzzer::|libc\.so|memmove-vec|/libc-|in (malloc|calloc|realloc|operator new)' |
+    grep -a -v -E '__interceptor_|__asan|__sanitizer|__lsan|fuzzer::|libc\.so|memmove-vec|/libc-|in (malloc|calloc|realloc|operator new|strdup|strndup|strlen|strnlen|memcpy|memmove|memcmp|memset|strcmp|strncmp|strcpy|strncpy)' |
     head -1 | grep -a -q -E 'libhdf5|librosbag_storage|libroslz4|libbz2|liblz4'
 }
 upstream=()
