@@ -101,6 +101,15 @@ Expected<std::vector<BagTopic>> ListBagTopics(const std::string& path) {
   return InputError(EscapeControl(*file) + ": unknown bag format");
 }
 
+Status ReadBagImu(BagFormat format, const std::string& storage_file, const std::string& topic, ImuMessageSink& sink) {
+  switch (format) {
+    case BagFormat::kRos1: return ReadRos1Imu(storage_file, topic, sink);
+    case BagFormat::kRos2Sqlite: return ReadRos2SqliteImu(storage_file, topic, sink);
+    case BagFormat::kMcap: return ReadMcapImu(storage_file, topic, sink);
+  }
+  return InputError(EscapeControl(storage_file) + ": unknown bag format");
+}
+
 Status ImportBag(const std::string& input, const std::string& output, bool overwrite,
                  const BagImportOptions& options) {
   auto file = BagStorageFile(input);
@@ -127,15 +136,7 @@ Status ImportBag(const std::string& input, const std::string& output, bool overw
     topic = imu.front();
   }
   ImuRecordingSink sink(*file, output, overwrite, topic, options.stamps);
-  Status read = [&]() -> Status {
-    switch (**format) {
-      case BagFormat::kRos1: return ReadRos1Imu(*file, topic, sink);
-      case BagFormat::kRos2Sqlite: return ReadRos2SqliteImu(*file, topic, sink);
-      case BagFormat::kMcap: return ReadMcapImu(*file, topic, sink);
-    }
-    return InputError(EscapeControl(*file) + ": unknown bag format");
-  }();
-  if (!read) return read;
+  if (Status read = ReadBagImu(**format, *file, topic, sink); !read) return read;
   return sink.Commit();
 }
 

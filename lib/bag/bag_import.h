@@ -29,6 +29,10 @@ Expected<std::string> BagStorageFile(const std::string& path);
 /// Every topic of the bag, sorted by name.
 Expected<std::vector<BagTopic>> ListBagTopics(const std::string& path);
 
+/// Streams the messages of `topic` of a bag storage file of `format` to
+/// `sink` through that format's reader (the errors of ReadRos1Imu and its twins).
+Status ReadBagImu(BagFormat format, const std::string& storage_file, const std::string& topic, ImuMessageSink& sink);
+
 enum class StampSource {
   kHeader,   ///< header.stamp: the sensor's sampling time (the default)
   kReceive,  ///< the bag's record time: when the message reached the recorder

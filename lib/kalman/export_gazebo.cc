@@ -18,6 +18,12 @@ using export_text::Number;
 // over any simulated run.
 constexpr double kRandomWalkCorrelationTimeS = 1.0e7;
 
+// The bias correlation time both simulators take: the dominant slow
+// Gauss-Markov term's, or a very long one for a pure random walk.
+double CorrelationTime(const ReducedNoise& r) {
+  return r.bias_correlation_time_s > 0.0 ? r.bias_correlation_time_s : kRandomWalkCorrelationTimeS;
+}
+
 const char* TurnOnNote() {
   return "turn-on bias: the bias of THIS record, one power-up: one draw of the turn-on distribution, "
          "not its sigma, which needs the biases of several power-ups (their standard deviation); "
@@ -54,7 +60,7 @@ ExportDocument Rotors(const Inputs& in) {
       return;
     }
     const bool has_t = r->bias_correlation_time_s > 0.0;
-    const double t = has_t ? r->bias_correlation_time_s : kRandomWalkCorrelationTimeS;
+    const double t = CorrelationTime(*r);
     const std::string p = prefix;
     s += "  <" + p + "NoiseDensity>" + Number(r->noise_density) + "</" + p + "NoiseDensity>\n";
     s += "  <" + std::string(walk_element) + ">" + Number(r->gazebo_random_walk) + "</" + walk_element + ">\n";
@@ -99,8 +105,7 @@ ExportDocument Sdf(const Inputs& in) {
       doc.warnings.push_back(std::string("no ") + name + " channel: gz-sim simulates it without noise");
       return;
     }
-    const bool has_t = r->bias_correlation_time_s > 0.0;
-    const double t = has_t ? r->bias_correlation_time_s : kRandomWalkCorrelationTimeS;
+    const double t = CorrelationTime(*r);
     s += std::string("    <") + element + ">\n";
     for (const char* axis : {"x", "y", "z"}) {
       s += std::string("      <") + axis + ">\n";

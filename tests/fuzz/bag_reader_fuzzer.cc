@@ -12,9 +12,6 @@
 #include <string>
 
 #include "lib/bag/bag_import.h"
-#include "lib/bag/mcap_bag_reader.h"
-#include "lib/bag/ros1_bag_reader.h"
-#include "lib/bag/ros2_sqlite_reader.h"
 #include "tests/fuzz/fuzz_check.h"
 
 namespace {
@@ -66,15 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     sn::fuzz::Check(t.count >= 0 && t.rate_hz >= 0.0, "a topic with a negative count or rate", t.name);
     if (!sn::IsImuType(t.type)) continue;
     CountingSink sink;
-    sn::Status read = [&]() -> sn::Status {
-      switch (**format) {
-        case sn::BagFormat::kRos1: return sn::ReadRos1Imu(path, t.name, sink);
-        case sn::BagFormat::kRos2Sqlite: return sn::ReadRos2SqliteImu(path, t.name, sink);
-        case sn::BagFormat::kMcap: return sn::ReadMcapImu(path, t.name, sink);
-      }
-      return {};
-    }();
-    if (!read) sn::fuzz::CheckOneLine(read.error().message);
+    if (sn::Status read = sn::ReadBagImu(**format, path, t.name, sink); !read) sn::fuzz::CheckOneLine(read.error().message);
   }
   return 0;
 }
