@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/channel_analysis.h"
+#include "lib/workbench/analysis_settings.h"
 #include "lib/recording.h"
 
 namespace sn::cli {
@@ -22,24 +22,8 @@ struct RecordingFlags {
   [[nodiscard]] RecordingOptions ToOptions() const;
 };
 
-struct AnalysisFlags {
-  std::string taus = "octave";
-  std::string stats = "oadev";
-  double confidence = 0.683;
-  double psd_segment_s = 0.0;
-  std::string psd_window = "hann";
-  double psd_overlap = 0.5;
-  std::string detrend = "mean";
-  bool no_lines = false;
-  bool phase = false;
-  bool robust = false;
-  bool no_robust = false;
-  double skip_start_s = 0.0;
-  std::vector<std::string> exclude;  ///< "T0:T1" in seconds from the first sample
+struct AnalysisFlags : AnalysisSettings {
   void Add(CLI::App& app);
-  /// Usage errors name the flag and the bad value.
-  [[nodiscard]] Expected<AnalysisOptions> ToOptions() const;
-  [[nodiscard]] nlohmann::json Describe() const;
 };
 
 }  // namespace sn::cli

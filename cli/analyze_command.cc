@@ -7,11 +7,11 @@
 
 #include "cli/analysis_flags.h"
 #include "lib/atomic_file.h"
-#include "cli/channel_runner.h"
+#include "lib/workbench/channel_runner.h"
 #include "cli/resource_flags.h"
 #include "cli/command.h"
 #include "cli/progress.h"
-#include "cli/results_json.h"
+#include "lib/workbench/results_json.h"
 
 namespace sn::cli {
 namespace {
@@ -31,7 +31,7 @@ Status Run(const AnalyzeOptions& o, const CommonFlags& common) {
   if (auto ok = CheckOutputPath(o.output, o.force, {o.input}); !ok) return ok;
   auto rec = InspectRecording(o.input, o.recording.ToOptions());
   if (!rec) return std::unexpected(rec.error());
-  auto results = AnalyzeRecording(*rec, *analysis_options, o.resources.Plan(*rec), common.quiet);
+  auto results = AnalyzeRecording(*rec, *analysis_options, o.resources.Plan(*rec), TerminalNotes(!common.quiet));
   if (!results) return std::unexpected(results.error());
   nlohmann::json out = ResultsSkeleton(*rec);
   for (const ChannelAnalysis& a : *results) {

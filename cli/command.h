@@ -31,9 +31,6 @@ void RegisterValidateCommand(CLI::App& root, std::vector<Command>& commands, con
 void RegisterExportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 void RegisterReportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 
-/// The program's version string (from CMake).
-const char* Version();
-
 /// The command line as typed (for provenance), set once by main().
 const std::string& CommandLine();
 void SetCommandLine(int argc, char** argv);

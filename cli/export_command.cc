@@ -7,8 +7,9 @@
 #include <cstdio>
 
 #include "cli/command.h"
+#include "lib/workbench/tool_version.h"
 #include "cli/flag_checks.h"
-#include "cli/params_yaml.h"
+#include "lib/workbench/params_yaml.h"
 #include "lib/atomic_file.h"
 #include "lib/kalman/filter_export.h"
 #include "lib/message_text.h"
@@ -84,7 +85,7 @@ Status Run(const ExportCommandOptions& o) {
   options.link_name = o.link_name;
   options.robot_namespace = o.robot_namespace;
   options.source = o.params;
-  options.tool_version = Version();
+  options.tool_version = ToolVersion();
   // The flags were checked when parsed and the file's rate when read: what
   // fails here keeps its own code.
   if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error().WithContext(o.params));

@@ -8,15 +8,15 @@
 
 #include "cli/analysis_flags.h"
 #include "lib/atomic_file.h"
-#include "cli/channel_fit.h"
-#include "cli/channel_runner.h"
+#include "lib/workbench/channel_fit.h"
+#include "lib/workbench/channel_runner.h"
 #include "cli/resource_flags.h"
 #include "cli/command.h"
-#include "cli/fit_json.h"
+#include "lib/workbench/fit_json.h"
 #include "cli/fit_options.h"
-#include "cli/params_writer.h"
+#include "lib/workbench/params_writer.h"
 #include "cli/progress.h"
-#include "cli/results_json.h"
+#include "lib/workbench/results_json.h"
 #include "lib/message_text.h"
 
 namespace sn::cli {

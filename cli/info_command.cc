@@ -9,8 +9,8 @@
 #include "cli/flag_checks.h"
 #include "lib/recording.h"
 
-#include "cli/channel_analysis.h"
-#include "cli/results_json.h"
+#include "lib/workbench/channel_analysis.h"
+#include "lib/workbench/results_json.h"
 
 namespace sn::cli {
 namespace {

@@ -12,10 +12,10 @@
 
 #include "cli/command.h"
 #include "cli/process_setup.h"
+#include "lib/workbench/tool_version.h"
 #include "lib/message_text.h"
 
 namespace sn::cli {
-const char* Version() { return SN_VERSION; }
 namespace {
 std::string& CommandLineStorage() {
   static std::string text;
@@ -27,16 +27,6 @@ void SetCommandLine(int argc, char** argv) {
   std::string& text = CommandLineStorage();
   for (int i = 0; i < argc; ++i) text += (i ? " " : "") + std::string(argv[i]);
 }
-// One line, and a readable one: control characters of file contents or names
-// (a units attribute with a newline) are shown escaped, and a message that
-// quotes a huge field is cut.
-std::string OneLine(const std::string& message) {
-  constexpr std::size_t kMaxBytes = 1000;
-  std::string out = sn::EscapeControl(message);
-  if (out.size() > kMaxBytes) out = out.substr(0, kMaxBytes) + " [...]";
-  return out;
-}
-
 // The input a failed command was working on, for messages that have no file
 // of their own (out of memory): its positional argument.
 std::string InputOf(CLI::App* app) {
@@ -54,7 +44,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sensornoise: characterise inertial-sensor noise (Allan variance, PSD, noise-model fit, "
                "Kalman validation, reports)",
                "sensornoise"};
-  app.set_version_flag("--version", Version());
+  app.set_version_flag("--version", sn::ToolVersion());
   app.require_subcommand(1);
   SetCommandLine(argc, argv);
   CommonFlags common;
@@ -79,7 +69,7 @@ int main(int argc, char** argv) {
       running = c.app;
       const sn::Status status = c.run();
       if (!status) {
-        std::fprintf(stderr, "sensornoise %s: %s\n", c.app->get_name().c_str(), OneLine(status.error().message).c_str());
+        std::fprintf(stderr, "sensornoise %s: %s\n", c.app->get_name().c_str(), sn::OneLine(status.error().message).c_str());
         exit_code = static_cast<int>(status.error().code);
       } else if (!StandardOutputWritten()) {
         std::fprintf(stderr, "sensornoise %s: cannot write to standard output: %s\n", c.app->get_name().c_str(),
@@ -95,15 +85,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     exit_code = app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "sensornoise: usage error: %s (see sensornoise --help)\n", OneLine(e.what()).c_str());
+    std::fprintf(stderr, "sensornoise: usage error: %s (see sensornoise --help)\n", sn::OneLine(e.what()).c_str());
     exit_code = static_cast<int>(sn::ErrorCode::kUsage);
   } catch (const std::bad_alloc&) {
     const std::string input = running != &app ? InputOf(running) : "";
     std::fprintf(stderr, "sensornoise %s: %sout of memory (lower --max-memory or --jobs, or raise the memory limit)\n",
-                 running->get_name().c_str(), input.empty() ? "" : OneLine(input + ": ").c_str());
+                 running->get_name().c_str(), input.empty() ? "" : sn::OneLine(input + ": ").c_str());
     exit_code = static_cast<int>(sn::ErrorCode::kInput);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "sensornoise: internal error: %s\n", OneLine(e.what()).c_str());
+    std::fprintf(stderr, "sensornoise: internal error: %s\n", sn::OneLine(e.what()).c_str());
     exit_code = 1;
   }
   return exit_code;

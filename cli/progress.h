@@ -9,6 +9,8 @@
 #include <mutex>
 #include <string>
 
+#include "lib/workbench/progress_note.h"
+
 namespace sn::cli {
 
 class Progress {
@@ -48,33 +50,11 @@ class Progress {
   double last_print_ = -1.0;
 };
 
-/// Channels finished out of all, with the sample rate so far and the ETA of
-/// the rest: one line per finished channel (thread-safe; terminal only).
-class ChannelProgress {
- public:
-  ChannelProgress(std::string label, int channels, long long samples_per_channel, bool enabled)
-      : label_(std::move(label)), channels_(channels), per_channel_(samples_per_channel),
-        enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
-  void Done(const std::string& channel, const std::string& what) {
-    std::lock_guard lock(mutex_);
-    ++done_;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = elapsed > 0 ? static_cast<double>(done_) * static_cast<double>(per_channel_) / elapsed : 0.0;
-    const double eta = elapsed * static_cast<double>(channels_ - done_) / static_cast<double>(done_);
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s %s: %s  [%d/%d channels, %.3g samples/s, %.0f s elapsed, ETA %.0f s]",
-                  label_.c_str(), channel.c_str(), what.c_str(), done_, channels_, rate, elapsed, eta);
-    Progress::Note(enabled_, buf);
-  }
-
- private:
-  std::string label_;
-  int channels_ = 0;
-  long long per_channel_ = 0;
-  bool enabled_ = false;
-  std::chrono::steady_clock::time_point start_;
-  std::mutex mutex_;
-  int done_ = 0;
-};
+/// Progress notes for the libraries (lib/workbench/progress_note.h): printed
+/// on stderr when `enabled` and stderr is a terminal.
+inline ProgressNote TerminalNotes(bool enabled) {
+  if (!enabled || isatty(STDERR_FILENO) != 1) return {};
+  return [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); };
+}
 
 }  // namespace sn::cli

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "cli/command.h"
-#include "cli/report/report.h"
+#include "lib/report/report.h"
 #include "lib/output_folder.h"
 
 namespace sn::cli {

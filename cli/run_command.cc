@@ -1,17 +1,22 @@
 // sensornoise run REC.h5 -o OUTDIR [--model auto|SPEC] [--jobs N]
 // sensornoise run --demo -o OUTDIR
 //
-// The whole job in one command (cli/pipeline.h). --demo first simulates the
+// The whole job in one command (lib/workbench/pipeline.h). --demo first simulates the
 // seed paper's Table 1 sensor (2e5 s at 100 Hz) into OUTDIR and fits the
 // paper's model (white + gm) unless --model says otherwise.
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "cli/analysis_flags.h"
+#include "cli/fit_options.h"
 #include "cli/flag_checks.h"
-#include "cli/pipeline.h"
+#include "cli/progress.h"
+#include "cli/resource_flags.h"
+#include "lib/workbench/pipeline.h"
 #include "lib/child_process.h"
 #include "lib/output_folder.h"
 
@@ -20,6 +25,11 @@ namespace {
 
 struct RunOptions {
   PipelineOptions pipeline;
+  RecordingFlags recording_flags;
+  AnalysisFlags analysis;
+  FitFlags fit;
+  ResourceFlags resources;  ///< --jobs, --max-memory
+  bool strict = false;      ///< exit 5 when a verdict is fail
   bool demo = false;
   bool force = false;
   bool keep_recording = false;
@@ -31,7 +41,7 @@ struct RunOptions {
 Status Run(RunOptions o, const CommonFlags& common, const std::string& command_line) {
   namespace fs = std::filesystem;
   PipelineOptions& p = o.pipeline;
-  p.quiet = common.quiet;
+  p.progress = TerminalNotes(!common.quiet);
   p.command_line = command_line;
   if (o.demo == !p.recording.empty()) return UsageError("give a recording, or --demo");
   if (p.outdir.empty()) return UsageError("-o: the output folder name is empty");
@@ -63,11 +73,30 @@ Status Run(RunOptions o, const CommonFlags& common, const std::string& command_l
     // The paper's model structure (wide-band noise + one first-order GM) unless the
     // user asks otherwise: on 20 correlation times the automatic selection prefers
     // the random-walk approximation of the GM by BIC (both pass validation).
-    if (!o.model_given) p.fit.model = "white+gm";
+    if (!o.model_given) o.fit.model = "white+gm";
     // Without --keep-recording the simulated file is removed before publishing.
     if (!o.keep_recording) p.remove_recording_before_publish = true;
   }
-  return RunPipeline(p, *output);
+  auto analysis = o.analysis.ToOptions();
+  if (!analysis) return std::unexpected(analysis.error());
+  auto fit = o.fit.ToOptions();
+  if (!fit) return std::unexpected(fit.error());
+  p.recording_options = o.recording_flags.ToOptions();
+  p.analysis = *analysis;
+  p.analysis_description = o.analysis.Describe();
+  p.fit = *fit;
+  p.refine = o.fit.refine;
+  p.jobs = o.resources.Jobs();
+  p.max_memory_gb = o.resources.max_memory_gb;
+  const std::string shown_recording = p.recording;
+  auto summary = RunPipeline(p, *output);
+  if (!summary) return std::unexpected(summary.error());
+  std::string text;
+  for (const std::string& line : summary->channel_lines) text += line + "\n";
+  text += fmt::format("wrote {}/report.html in {:.1f} s\n", p.outdir, summary->seconds);
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  std::fflush(stdout);
+  return PipelineStatus(*summary, shown_recording, o.strict);
 }
 
 }  // namespace
@@ -79,15 +108,15 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   app->add_flag("--demo", options->demo, "simulate the seed paper's Table 1 sensor (2e5 s, 100 Hz) and run on it");
   app->add_option("-o,--output", options->pipeline.outdir, "output folder")->required();
   app->add_flag("--force", options->force, "replace the files of an earlier run in OUTDIR");
-  options->pipeline.resources.Add(*app);
+  options->resources.Add(*app);
   app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
-  app->add_flag("--strict", options->pipeline.strict, "exit 5 when the verdict of any channel is fail");
+  app->add_flag("--strict", options->strict, "exit 5 when the verdict of any channel is fail");
   app->add_flag("--keep-recording", options->keep_recording, "--demo: keep the simulated recording in OUTDIR");
   app->add_option("--demo-duration", options->demo_duration_s, "--demo: simulated duration [s]")->check(FiniteNumber(FlagBound::kPositive));
   app->add_option("--demo-seed", options->seed, "--demo: simulation seed");
-  options->pipeline.recording_flags.Add(*app);
-  options->pipeline.analysis.Add(*app);
-  options->pipeline.fit.Add(*app);
+  options->recording_flags.Add(*app);
+  options->analysis.Add(*app);
+  options->fit.Add(*app);
   commands.push_back({app, [options, &common, app] {
                         options->model_given = app->get_option("--model")->count() > 0;
                         return Run(*options, common, CommandLine());

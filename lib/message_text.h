@@ -106,4 +106,15 @@ inline std::string Quote(std::string_view text, std::size_t max_chars = 60) {
   return "'" + Clip(text, max_chars) + "'";
 }
 
+/// An error message as one readable line, the way the command line prints it
+/// and the Python module raises it: control characters of file contents or
+/// names (a units attribute with a newline) escaped, a message that quotes a
+/// huge field cut.
+inline std::string OneLine(const std::string& message) {
+  constexpr std::size_t kMaxBytes = 1000;
+  std::string out = EscapeControl(message);
+  if (out.size() > kMaxBytes) out = out.substr(0, kMaxBytes) + " [...]";
+  return out;
+}
+
 }  // namespace sn

@@ -22,7 +22,7 @@ if(SN_SYSTEM_PYTHON)
   set_tests_properties(ResultsSchema.RunOutputsValidate PROPERTIES SKIP_RETURN_CODE 77 LABELS slow)
 endif()
 # The readers of user files (params.yaml, analysis.json) and hostile input through the command line.
-sn_add_test(params_file_test SOURCES params_file_test.cc LIBS sn_cli_support)
+sn_add_test(params_file_test SOURCES params_file_test.cc LIBS sensornoise::workbench)
 sn_add_test(hostile_input_test SOURCES hostile_input_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json yaml-cpp ${HDF5_C_LIBRARIES})
 target_include_directories(hostile_input_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 add_dependencies(hostile_input_test sensornoise)

@@ -7,14 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli/params_writer.h"
-#include "cli/params_yaml.h"
-#include "cli/results_json.h"
+#include "lib/workbench/params_writer.h"
+#include "lib/workbench/params_yaml.h"
+#include "lib/workbench/results_json.h"
 
-namespace sn::cli {
-
-// Defined by the executable's main.cc, which the test does not link.
-const char* Version() { return "test"; }
+namespace sn {
 
 namespace {
 
@@ -260,4 +257,4 @@ TEST(ResultsJson, ATypeErrorIsAnInputErrorNeverAnException) {
 }
 
 }  // namespace
-}  // namespace sn::cli
+}  // namespace sn

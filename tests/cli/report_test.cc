@@ -17,13 +17,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/report/conventional_units.h"
-#include "cli/report/figures.h"
-#include "cli/report/html_report.h"
-#include "cli/report/markdown_report.h"
-#include "cli/report/report.h"
-#include "cli/report/report_document.h"
-#include "cli/report/report_model.h"
+#include "lib/report/conventional_units.h"
+#include "lib/report/figures.h"
+#include "lib/report/html_report.h"
+#include "lib/report/markdown_report.h"
+#include "lib/report/report.h"
+#include "lib/report/report_document.h"
+#include "lib/report/report_model.h"
 
 namespace sn::report {
 namespace {

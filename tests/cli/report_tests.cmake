@@ -1,4 +1,4 @@
-# Tests of the report writer (cli/report). Included from tests/cli/CMakeLists.txt.
+# Tests of the report writer (lib/report). Included from tests/cli/CMakeLists.txt.
 # The browser check inside report_test renders report.html with headless
 # Chromium (scripts/render_report_screenshot.sh); it skips when Chromium is
 # absent, except under CI=true where it must run.

@@ -11,14 +11,14 @@ endfunction()
 sn_add_fuzzer(fuzz_recording_reader SOURCES recording_reader_fuzzer.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
 target_include_directories(fuzz_recording_reader SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 sn_add_fuzzer(fuzz_csv_import SOURCES csv_import_fuzzer.cc LIBS sensornoise::core)
-# The two readers of cli/ are compiled in directly: they need nothing else of
-# sn_cli_support, which would bring the fitters, the Kalman layer and Ceres
+# The two readers of lib/workbench are compiled in directly: they need nothing
+# else of sensornoise::workbench, which would bring the fitters, the Kalman layer and Ceres
 # into this build for nothing.
-sn_add_fuzzer(fuzz_params_yaml SOURCES params_yaml_fuzzer.cc ${PROJECT_SOURCE_DIR}/cli/params_yaml.cc
+sn_add_fuzzer(fuzz_params_yaml SOURCES params_yaml_fuzzer.cc ${PROJECT_SOURCE_DIR}/lib/workbench/params_yaml.cc
   LIBS sensornoise::core yaml-cpp)
-sn_add_fuzzer(fuzz_analysis_json SOURCES analysis_json_fuzzer.cc ${PROJECT_SOURCE_DIR}/cli/results_json.cc
-  LIBS sensornoise::core nlohmann_json::nlohmann_json)
-target_include_directories(fuzz_analysis_json SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+sn_add_fuzzer(fuzz_analysis_json SOURCES analysis_json_fuzzer.cc ${PROJECT_SOURCE_DIR}/lib/workbench/results_json.cc
+  ${PROJECT_SOURCE_DIR}/lib/workbench/tool_version.cc LIBS sensornoise::core nlohmann_json::nlohmann_json)
+target_compile_definitions(fuzz_analysis_json PRIVATE SN_VERSION="fuzz")
 
 # The ROS bag readers, every format behind one input (detection by content).
 sn_add_fuzzer(fuzz_bag_reader SOURCES bag_reader_fuzzer.cc LIBS sensornoise::bag)

@@ -1,15 +1,15 @@
-// libFuzzer target: the params/model YAML reader (cli/params_yaml.h), as
+// libFuzzer target: the params/model YAML reader (lib/workbench/params_yaml.h), as
 // `simulate --model`, `validate --params` and `export` call it.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "cli/params_yaml.h"
+#include "lib/workbench/params_yaml.h"
 #include "tests/fuzz/fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  auto model = sn::cli::ParseModelYaml(text, "fuzz.yaml");
+  auto model = sn::ParseModelYaml(text, "fuzz.yaml");
   if (!model) sn::fuzz::CheckOneLine(model.error().message);
   return 0;
 }

@@ -245,7 +245,7 @@ def main():
             "sample_rate_hz": FS,
             "samples": N_SAMPLES,
             "duration_s": DURATION,
-            # The shape cli/results_json.cc writes for each signal.
+            # The shape lib/workbench/results_json.cc writes for each signal.
             "signals": [{"path": "/gyro", "shape": [N_SAMPLES, 3], "type": "float64", "units": "rad/s",
                          "axes": "x,y,z", "samples": N_SAMPLES, "sample_rate_hz": FS,
                          "rate_source": "root attribute sample_rate_hz", "storage": "contiguous"}],

@@ -1,0 +1,38 @@
+// params.yaml and model files (docs/formats.md, params.yaml): per channel noise model in
+// the signal's own units. The same schema serves `simulate --model`, `fit -o`,
+// `validate --params` and `export`.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/error.h"
+#include "lib/noise_model.h"
+
+namespace sn {
+
+struct ChannelModel {
+  std::string name;   ///< "gyro/x"
+  std::string units;  ///< "rad/s"
+  NoiseModel model;
+};
+
+struct ModelFile {
+  std::optional<double> sample_rate_hz;  ///< recording.sample_rate_hz (or top-level sample_rate_hz)
+  std::string recording_path;
+  long long samples = 0;
+  std::vector<ChannelModel> channels;    ///< in file order
+};
+
+/// Reads a model / params file. Input errors (naming the file, the line, the
+/// channel and the key) on a duplicate key at any level, an unknown key of the
+/// schema, or a value outside its range (docs/formats.md, params.yaml). The
+/// metadata blocks `fit`, `classical`, `notes` and `kalman` are accepted and
+/// not read: the kalman block is recomputed from the terms.
+Expected<ModelFile> ReadModelFile(const std::string& path);
+
+/// Parses the same schema from text (`source` names it in errors).
+Expected<ModelFile> ParseModelYaml(const std::string& text, const std::string& source);
+
+}  // namespace sn

@@ -1,0 +1,68 @@
+// The whole job (docs/formats.md, Model spec, `run`): each channel is read once and
+// flows recording -> analysers -> fitter -> Kalman validation; then the
+// parameter files, the exports and the report. Only this file knows the chain.
+// The command line and the Python module both call it, so `run` writes the same
+// files from either.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "fitters/noise_fit.h"
+#include "lib/error.h"
+#include "lib/output_folder.h"
+#include "lib/recording.h"
+#include "lib/workbench/channel_analysis.h"
+#include "lib/workbench/progress_note.h"
+
+namespace sn {
+
+struct PipelineOptions {
+  std::string recording;     ///< input REC.h5
+  std::string outdir;        ///< OUTDIR, as the user named it (for messages and the exports' source)
+  /// The recording's name in results.json when it differs from `recording`
+  /// (the demo's, simulated into the staging folder).
+  std::string recording_display;
+  bool remove_recording_before_publish = false;  ///< the demo's simulated recording, unless kept
+  RecordingOptions recording_options;
+  AnalysisOptions analysis;
+  /// The analysis options as the user gave them, for the provenance block.
+  nlohmann::json analysis_description = nlohmann::json::object();
+  FitOptions fit;
+  bool refine = true;        ///< likelihood refinement of short records (channel_fit.h)
+  int jobs = 0;              ///< threads in all (0: all cores)
+  double max_memory_gb = 2.0;
+  bool smoother = false;
+  std::string command_line;  ///< for the provenance block
+  std::vector<std::pair<std::string, double>> extra_timings_s;  ///< e.g. the demo's simulation
+  ProgressNote progress;     ///< status notes while it runs
+};
+
+/// What a finished run leaves besides its files.
+struct PipelineSummary {
+  /// One line per channel: effective white level, bias instability, GM terms,
+  /// model and verdict (what `run` prints).
+  std::vector<std::string> channel_lines;
+  std::vector<std::string> unusable;  ///< "gyro/x (reason)" for each channel whose fit is not usable
+  bool all_pass = true;               ///< every validated channel passes
+  double seconds = 0.0;
+};
+
+/// The names `run` writes in OUTDIR besides figures/ (checked before any work).
+std::vector<std::string> PipelineOutputNames();
+
+/// Runs everything, writes {results.json, params.yaml, kalibr_imu.yaml,
+/// report.html, report.md, figures/} into the output's staging folder and
+/// publishes them into OUTDIR (lib/output_folder.h). The files are written
+/// also when a fit is not usable (see PipelineStatus).
+Expected<PipelineSummary> RunPipeline(const PipelineOptions& options, OutputFolder& output);
+
+/// The outcome as an error once the files are out: a numerical error naming
+/// the channels whose fit is not usable; with `strict`, a verdict failure when
+/// any channel fails validation.
+Status PipelineStatus(const PipelineSummary& summary, const std::string& recording, bool strict);
+
+}  // namespace sn

@@ -1,0 +1,36 @@
+#include "lib/workbench/truth.h"
+
+#include <nlohmann/json.hpp>
+
+namespace sn {
+
+bool RecordingHasTruth(const std::string& path) { return ReadStringAttribute(path, "/truth", "model").has_value(); }
+
+Expected<ChannelTruth> ReadChannelTruth(const RecordingInfo& recording, const SignalInfo& signal, int axis,
+                                        SampleBuffer& out) {
+  ChannelTruth truth;
+  const std::string path = "/truth/" + signal.name + "_bias";
+  RecordingOptions options;
+  options.datasets = {path};
+  options.rate_hz = signal.sample_rate_hz;
+  options.check_timestamps = false;
+  auto info = InspectRecording(recording.path, options);
+  if (!info) return truth;  // no truth: an ordinary recording
+  const SignalInfo& t = info->signals[0];
+  if (t.samples != signal.samples || t.axis_count() != signal.axis_count()) return truth;
+  if (auto ok = ReadFiniteChannel(*info, t, axis, out); !ok) return std::unexpected(ok.error());
+  truth.present = true;
+  if (auto model = ReadStringAttribute(recording.path, "/truth", "model")) {
+    try {
+      const auto j = nlohmann::json::parse(*model);
+      const std::string name = signal.ChannelName(axis);
+      if (j.contains("channels") && j["channels"].contains(name) && j["channels"][name].contains("bias"))
+        truth.constant_bias = j["channels"][name]["bias"].value("value", 0.0);
+    } catch (const nlohmann::json::exception&) {
+      return InputError(recording.path + ": /truth attribute 'model' is not valid JSON");
+    }
+  }
+  return truth;
+}
+
+}  // namespace sn
