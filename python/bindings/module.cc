@@ -1,0 +1,32 @@
+// The compiled half of the Python package `sensornoise` (python/sensornoise):
+// thin functions over the workbench's libraries. The public API, its defaults
+// and docstrings are in sensornoise/__init__.py; docs/python.md describes it.
+#include <pybind11/pybind11.h>
+
+#include "lib/workbench/tool_version.h"
+#include "python/bindings/python_errors.h"
+
+namespace sn::python {
+void RegisterAnalysis(pybind11::module_& m);
+void RegisterRecordings(pybind11::module_& m);
+void RegisterModels(pybind11::module_& m);
+void RegisterFit(pybind11::module_& m);
+void RegisterValidation(pybind11::module_& m);
+void RegisterExport(pybind11::module_& m);
+void RegisterSimulation(pybind11::module_& m);
+void RegisterRun(pybind11::module_& m);
+}  // namespace sn::python
+
+PYBIND11_MODULE(_sensornoise, m) {
+  m.doc() = "sensornoise's compiled core; use the package sensornoise.";
+  sn::python::LoadExceptionClasses();
+  sn::python::RegisterAnalysis(m);
+  sn::python::RegisterRecordings(m);
+  sn::python::RegisterModels(m);
+  sn::python::RegisterFit(m);
+  sn::python::RegisterValidation(m);
+  sn::python::RegisterExport(m);
+  sn::python::RegisterSimulation(m);
+  sn::python::RegisterRun(m);
+  m.attr("version") = sn::ToolVersion();
+}
