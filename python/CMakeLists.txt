@@ -8,6 +8,11 @@ if(SN_SANITIZE OR SN_FUZZ)
   # interpreter; the sanitizer builds test the libraries through the C++ tests.
   return()
 endif()
+# Debian's interpreter by default: its numpy comes with the set-up's packages
+# (another python3 on PATH, e.g. pyenv's, may have none). -DPython3_EXECUTABLE chooses.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
 if(NOT pybind11_FOUND OR NOT Python3_FOUND)
@@ -15,8 +20,9 @@ if(NOT pybind11_FOUND OR NOT Python3_FOUND)
   return()
 endif()
 message(STATUS "sensornoise: Python module for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+set(SN_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for (tests/python)")
 
-pybind11_add_module(sn_python MODULE
+pybind11_add_module(sn_python MODULE NO_EXTRAS
   bindings/module.cc
   bindings/python_errors.cc
   bindings/python_values.cc

@@ -131,7 +131,8 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
       out << YAML::Key << it.key() << YAML::Value;
       EmitJson(out, it.value());
     }
-    if (doc.sample_rate_hz > 0 && HasMeasurementNoise(m, 1.0 / doc.sample_rate_hz)) {
+    // The Kalman block needs the record duration: a model without a recording has none.
+    if (doc.sample_rate_hz > 0 && doc.samples > 0 && HasMeasurementNoise(m, 1.0 / doc.sample_rate_hz)) {
       KalmanModelOptions ko;
       ko.sample_rate_hz = doc.sample_rate_hz;
       ko.record_duration_s = doc.sample_rate_hz > 0 ? static_cast<double>(doc.samples) / doc.sample_rate_hz : 0.0;

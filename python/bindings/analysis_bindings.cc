@@ -11,6 +11,7 @@
 #include "analyzers/welch_psd.h"
 #include "analyzers/window.h"
 #include "python/bindings/python_errors.h"
+#include "python/bindings/without_gil.h"
 #include "python/bindings/python_values.h"
 
 namespace sn::python {
@@ -36,11 +37,7 @@ py::dict Allan(const SampleArray& y, double rate, const std::string& statistic, 
     Raise(Error{ErrorCode::kUsage, "edf: '" + edf + "' is not one of sampled, greenhall-riley"});
   }
   Check(options.Validate());
-  Expected<AllanCurve> curve;
-  {
-    py::gil_scoped_release release;
-    curve = ComputeAllanCurve(samples, rate, options);
-  }
+  auto curve = WithoutGil([&] { return ComputeAllanCurve(samples, rate, options); });
   return CurveToDict(Unwrap(std::move(curve)));
 }
 
@@ -63,11 +60,7 @@ py::dict Welch(const SampleArray& y, double rate, double segment_s, long long se
                int threads) {
   const std::span<const double> samples = Samples1D(y, "y");
   const WelchOptions o = MakeWelchOptions(segment_s, segment_samples, window, overlap, detrend, bins_per_decade, threads);
-  Expected<PsdEstimate> psd;
-  {
-    py::gil_scoped_release release;
-    psd = ComputeWelchPsd(samples, rate, o);
-  }
+  auto psd = WithoutGil([&] { return ComputeWelchPsd(samples, rate, o); });
   return PsdToDict(Unwrap(std::move(psd)));
 }
 
@@ -99,12 +92,11 @@ py::list LinesInPsd(const py::dict& psd_dict, double overlap, double false_alarm
                     int max_lines) {
   const PsdEstimate psd = PsdFromDict(psd_dict);
   const LineDetectionOptions d = MakeDetection(false_alarm, min_freq, max_freq, max_lines);
-  Expected<std::vector<SpectralLine>> lines;
-  {
-    py::gil_scoped_release release;
-    lines = FindSpectralLinesInPsd(psd, overlap, d);
-  }
-  return LinesToList(Unwrap(std::move(lines)));
+  auto lines = WithoutGil([&] { return FindSpectralLinesInPsd(psd, overlap, d); });
+  // Read in place, not moved out: GCC 12 reports a false -Wmaybe-uninitialized
+  // on moving a vector out of std::expected here.
+  if (!lines) Raise(lines.error());
+  return LinesToList(*lines);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "lib/workbench/params_writer.h"
 #include "lib/workbench/results_json.h"
 #include "python/bindings/python_errors.h"
+#include "python/bindings/without_gil.h"
 #include "python/bindings/python_settings.h"
 #include "python/bindings/python_values.h"
 
@@ -51,24 +52,22 @@ py::dict FitSamples(const SampleArray& y, double rate, const std::string& name, 
   const AnalysisOptions analysis_options = Unwrap(ToAnalysisSettings(analysis_settings).ToOptions());
   const FitSettings fit_settings_parsed = ToFitSettings(fit_settings);
   const FitOptions fit_options = Unwrap(fit_settings_parsed.ToOptions());
-  Expected<ChannelAnalysis> analysis;
-  Expected<FitResult> fit;
-  {
-    py::gil_scoped_release release;
+  auto fitted = WithoutGil([&]() -> Expected<std::pair<ChannelAnalysis, FitResult>> {
     // The analysis screens and may clean the samples in place: it works on a copy.
     SampleBuffer buffer;
     buffer.Resize(samples.size());
     std::copy(samples.begin(), samples.end(), buffer.data());
     SampleBuffer workspace;
-    analysis = AnalyzeChannel(buffer, rate, analysis_options, workspace, std::max(1, threads));
-    if (analysis) {
-      analysis->name = name;
-      analysis->units = units;
-      fit = FitChannel(*analysis, buffer.span(), fit_options, fit_settings_parsed.refine);
-    }
-  }
-  const ChannelAnalysis a = Unwrap(std::move(analysis));
-  return FitToDict(a, Unwrap(std::move(fit)));
+    auto analysis = AnalyzeChannel(buffer, rate, analysis_options, workspace, std::max(1, threads));
+    if (!analysis) return std::unexpected(analysis.error());
+    analysis->name = name;
+    analysis->units = units;
+    auto fit = FitChannel(*analysis, buffer.span(), fit_options, fit_settings_parsed.refine);
+    if (!fit) return std::unexpected(fit.error());
+    return std::pair{std::move(*analysis), std::move(*fit)};
+  });
+  const auto result = Unwrap(std::move(fitted));
+  return FitToDict(result.first, result.second);
 }
 
 // From a curve alone (and a PSD when given): no samples, so no likelihood
@@ -85,11 +84,7 @@ py::dict FitCurve(const py::dict& curve, const py::object& psd, const std::strin
   if (!psd.is_none()) a.psd = PsdFromDict(psd.cast<py::dict>());
   const FitSettings settings = ToFitSettings(fit_settings);
   const FitOptions options = Unwrap(settings.ToOptions());
-  Expected<FitResult> fit;
-  {
-    py::gil_scoped_release release;
-    fit = FitChannel(a, {}, options, settings.refine);
-  }
+  auto fit = WithoutGil([&] { return FitChannel(a, {}, options, settings.refine); });
   return FitToDict(a, Unwrap(std::move(fit)));
 }
 

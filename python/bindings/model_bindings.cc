@@ -5,7 +5,12 @@
 
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include "lib/noise_model.h"
+#include "lib/noise_theory.h"
 #include "lib/workbench/model_json.h"
 #include "lib/workbench/params_writer.h"
 #include "lib/workbench/presets.h"
@@ -32,7 +37,8 @@ namespace {
 /// {"yaml": canonical text, "model": the model as JSON-like dict}
 py::dict Describe(const ModelFile& file) {
   py::dict out;
-  out["yaml"] = ModelFileToYaml(file);
+  out["yaml"] = ModelFileToYaml(file);  // for people: 10 significant digits, as params.yaml
+  out["json"] = ModelFileToJson(file).dump();  // for the libraries: every digit
   out["model"] = ToPython(ModelFileToJson(file));
   // The ARW a user reads: the white level at taus well above a fast front end
   // (lib/noise_model.h EffectiveWhiteDensity); without a rate, the white term alone.
@@ -41,6 +47,71 @@ py::dict Describe(const ModelFile& file) {
     effective[py::str(c.name)] = file.sample_rate_hz ? EffectiveWhiteDensity(c.model, 1.0 / *file.sample_rate_hz)
                                                      : (c.model.white ? c.model.white->value : 0.0);
   out["effective_white"] = effective;
+  return out;
+}
+
+const ChannelModel& FindChannel(const ModelFile& file, const std::string& channel, const std::string& source) {
+  if (channel.empty() && file.channels.size() == 1) return file.channels[0];
+  for (const ChannelModel& c : file.channels)
+    if (c.name == channel) return c;
+  Raise(Error{ErrorCode::kUsage, source + ": " + (channel.empty() ? std::string("give channel=, the model has several")
+                                                                  : "no channel '" + channel + "' in the model")});
+}
+
+/// The model's terms one by one (and "total"), each as a one-term model, so a
+/// user can plot what each contributes.
+std::vector<std::pair<std::string, NoiseModel>> Components(const NoiseModel& model) {
+  std::vector<std::pair<std::string, NoiseModel>> out;
+  NoiseModel one;
+  if (model.quantization) { one = {}; one.quantization = model.quantization; out.emplace_back("quantization", one); }
+  if (model.white) { one = {}; one.white = model.white; out.emplace_back("white", one); }
+  if (model.bias_instability) {
+    one = {};
+    one.bias_instability = model.bias_instability;
+    out.emplace_back("bias_instability", one);
+  }
+  for (std::size_t i = 0; i < model.gauss_markov.size(); ++i) {
+    one = {};
+    one.gauss_markov = {model.gauss_markov[i]};
+    out.emplace_back("gauss_markov[" + std::to_string(i) + "]", one);
+  }
+  if (model.random_walk) { one = {}; one.random_walk = model.random_walk; out.emplace_back("random_walk", one); }
+  if (model.rate_ramp) { one = {}; one.rate_ramp = model.rate_ramp; out.emplace_back("rate_ramp", one); }
+  for (std::size_t i = 0; i < model.sinusoids.size(); ++i) {
+    one = {};
+    one.sinusoids = {model.sinusoids[i]};
+    out.emplace_back("sinusoid[" + std::to_string(i) + "]", one);
+  }
+  out.emplace_back("total", model);
+  return out;
+}
+
+// Closed-form Allan deviation (lib/noise_theory.h ModelAllanVariance: sampled
+// GM and random walk, the bias-instability plateau) at factors m of tau0.
+py::dict ModelAdev(const std::string& text, const std::string& source, const std::string& channel,
+                   const std::vector<long long>& m, double tau0_s) {
+  const ModelFile file = ParseModelText(text, source);
+  const NoiseModel& model = FindChannel(file, channel, source).model;
+  py::dict out;
+  for (const auto& [name, term] : Components(model)) {
+    std::vector<double> dev(m.size());
+    for (std::size_t i = 0; i < m.size(); ++i) dev[i] = std::sqrt(theory::ModelAllanVariance(term, m[i], tau0_s));
+    out[py::str(name)] = ToArray(dev);
+  }
+  return out;
+}
+
+// Closed-form one-sided PSD [units^2/Hz] (lib/noise_theory.h ModelPsd).
+py::dict ModelPsdCurves(const std::string& text, const std::string& source, const std::string& channel,
+                        const std::vector<double>& freq_hz, double tau0_s) {
+  const ModelFile file = ParseModelText(text, source);
+  const NoiseModel& model = FindChannel(file, channel, source).model;
+  py::dict out;
+  for (const auto& [name, term] : Components(model)) {
+    std::vector<double> g(freq_hz.size());
+    for (std::size_t i = 0; i < freq_hz.size(); ++i) g[i] = theory::ModelPsd(term, freq_hz[i], tau0_s);
+    out[py::str(name)] = ToArray(g);
+  }
   return out;
 }
 
@@ -55,6 +126,10 @@ void RegisterModels(py::module_& m) {
   }, py::arg("path"));
   m.def("_preset", [](const std::string& name) { return Describe(Unwrap(PresetModel(name))); }, py::arg("name"));
   m.def("_preset_names", [] { return std::string(PresetNames()); });
+  m.def("_model_adev", &ModelAdev, py::arg("model"), py::arg("source"), py::arg("channel"), py::arg("m"),
+        py::arg("tau0"));
+  m.def("_model_psd", &ModelPsdCurves, py::arg("model"), py::arg("source"), py::arg("channel"), py::arg("freq"),
+        py::arg("tau0"));
 }
 
 }  // namespace sn::python

@@ -10,6 +10,7 @@
 #include "lib/recording_writer.h"
 #include "lib/sample_buffer.h"
 #include "python/bindings/python_errors.h"
+#include "python/bindings/without_gil.h"
 #include "python/bindings/python_values.h"
 
 namespace sn::python {
@@ -37,11 +38,7 @@ py::list Read(const std::string& path, const std::vector<std::string>& datasets,
   options.datasets = datasets;
   options.rate_hz = rate;
   options.allow_gaps = allow_gaps;
-  Expected<RecordingInfo> info;
-  {
-    py::gil_scoped_release release;
-    info = InspectRecording(path, options);
-  }
+  auto info = WithoutGil([&] { return InspectRecording(path, options); });
   const RecordingInfo recording = Unwrap(std::move(info), InputKind::kFile);
   py::list out;
   SampleBuffer buffer;
@@ -50,15 +47,14 @@ py::list Read(const std::string& path, const std::vector<std::string>& datasets,
     py::array_t<double> data({static_cast<py::ssize_t>(s.samples), static_cast<py::ssize_t>(k)});
     double* dst = data.mutable_data();
     for (std::size_t a = 0; a < k; ++a) {
-      Expected<SampleScan> scan;
-      {
-        py::gil_scoped_release release;
-        scan = ReadChannel(recording, s, static_cast<int>(a), buffer);
-        if (scan) {
+      auto scan = WithoutGil([&] {
+        auto read = ReadChannel(recording, s, static_cast<int>(a), buffer);
+        if (read) {
           const double* src = buffer.data();
           for (std::size_t i = 0; i < buffer.size(); ++i) dst[i * k + a] = src[i];
         }
-      }
+        return read;
+      });
       Unwrap(std::move(scan), InputKind::kFile);
     }
     py::dict d;
@@ -104,11 +100,7 @@ void Write(const std::string& path, const std::vector<py::tuple>& signals, doubl
   for (const SignalToWrite& s : parsed) {
     const auto rows = static_cast<long long>(s.data.shape(0));
     const int id = Unwrap(writer.AddSignal(s.dataset, rows, s.axes, s.units, s.data.ndim() == 1), InputKind::kFile);
-    Status ok;
-    {
-      py::gil_scoped_release release;
-      ok = writer.WriteRows(id, 0, std::span<const double>(s.data.data(), static_cast<std::size_t>(s.data.size())));
-    }
+    Status ok = WithoutGil([&] { return writer.WriteRows(id, 0, std::span<const double>(s.data.data(), static_cast<std::size_t>(s.data.size()))); });
     Check(ok, InputKind::kFile);
   }
   // After the signals: an attribute may sit on a group they created (/truth).

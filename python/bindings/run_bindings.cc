@@ -9,6 +9,7 @@
 #include "lib/parallel.h"
 #include "lib/workbench/pipeline.h"
 #include "python/bindings/python_errors.h"
+#include "python/bindings/without_gil.h"
 #include "python/bindings/python_settings.h"
 
 namespace sn::python {
@@ -41,16 +42,11 @@ py::dict Run(const std::string& recording, const std::string& outdir, bool force
   folder_options.force = force;
   folder_options.names = PipelineOutputNames();
   folder_options.inputs.push_back(recording);
-  Expected<PipelineSummary> summary;
-  {
-    py::gil_scoped_release release;
+  auto summary = WithoutGil([&]() -> Expected<PipelineSummary> {
     auto output = OutputFolder::Open(outdir, folder_options);
-    if (output) {
-      summary = RunPipeline(p, *output);
-    } else {
-      summary = std::unexpected(output.error());
-    }
-  }
+    if (!output) return std::unexpected(output.error());
+    return RunPipeline(p, *output);
+  });
   const PipelineSummary s = Unwrap(std::move(summary), InputKind::kFile);
   // As the command line: the files are written, then an unusable fit is an error.
   Check(PipelineStatus(s, recording, false));

@@ -12,6 +12,7 @@
 #include "lib/workbench/model_simulation.h"
 #include "python/bindings/model_bindings.h"
 #include "python/bindings/python_errors.h"
+#include "python/bindings/without_gil.h"
 #include "python/bindings/python_values.h"
 
 namespace sn::python {
@@ -42,8 +43,7 @@ py::dict Simulate(const std::string& model_yaml, const std::string& source, doub
       width[c] = k;
     }
   }
-  {
-    py::gil_scoped_release release;
+  WithoutGil([&] {
     constexpr std::size_t kChunk = std::size_t{1} << 18;
     std::vector<std::vector<double>> chunk(channels, std::vector<double>(kChunk)),
         chunk_truth(with_truth ? channels : 0, std::vector<double>(kChunk));
@@ -61,7 +61,7 @@ py::dict Simulate(const std::string& model_yaml, const std::string& source, doub
           if (with_truth) truth_ptr[c][(start + i) * width[c] + column[c]] = chunk_truth[c][i];
         }
     }
-  }
+  });
   py::list signals;
   for (std::size_t g = 0; g < simulation.signals().size(); ++g) {
     const SimulatedSignal& s = simulation.signals()[g];
@@ -91,11 +91,7 @@ void SimulateToFile(const std::string& model_yaml, const std::string& source, do
                     bool with_truth, int threads) {
   ModelSimulation simulation =
       Unwrap(ModelSimulation::Create(ParseModelText(model_yaml, source), duration_s, rate, seed, source));
-  Status ok;
-  {
-    py::gil_scoped_release release;
-    ok = WriteSimulatedRecording(simulation, path, overwrite, "", !with_truth, Jobs(threads));
-  }
+  Status ok = WithoutGil([&] { return WriteSimulatedRecording(simulation, path, overwrite, "", !with_truth, Jobs(threads)); });
   Check(ok, InputKind::kFile);
 }
 

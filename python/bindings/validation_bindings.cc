@@ -12,6 +12,7 @@
 #include "lib/workbench/validation_step.h"
 #include "python/bindings/model_bindings.h"
 #include "python/bindings/python_errors.h"
+#include "python/bindings/without_gil.h"
 #include "python/bindings/python_values.h"
 
 namespace sn::python {
@@ -54,11 +55,7 @@ py::dict Validate(const SampleArray& y, double rate, const std::string& model_ya
   ChannelValidationOptions options = StandardValidationOptions(std::max(1, threads), smoother, truth_bias);
   options.keep_corrected = keep_series;
   options.keep_smoothed_bias = keep_series && smoother;
-  Expected<ChannelValidation> v;
-  {
-    py::gil_scoped_release release;
-    v = ValidateChannel(samples, rate, cm.model, StandardValidationAllan(std::max(1, threads)), options, truth_span);
-  }
+  auto v = WithoutGil([&] { return ValidateChannel(samples, rate, cm.model, StandardValidationAllan(std::max(1, threads)), options, truth_span); });
   const ChannelValidation validation = Unwrap(std::move(v));
   out["json"] = ToPython(ValidationToJson(validation));
   out["after"] = CurveToDict(validation.corrected_adev);

@@ -344,7 +344,7 @@ def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bia
     if isinstance(samples, list):
         raise UsageError("validate: give one channel (a 1-D array)")
     truth_array = None if truth is None else _np.ascontiguousarray(truth, dtype=_np.float64)
-    result = _core._validate(samples, _rate(rate), m.to_yaml(), m._source, channel or "", bool(smoother),
+    result = _core._validate(samples, _rate(rate), m._text, m._source, channel or "", bool(smoother),
                              truth_array, float(truth_bias), int(threads), bool(keep_series))
     return Validation(result, _np.asarray(samples, dtype=_np.float64) if keep_series else None)
 
@@ -368,7 +368,7 @@ def export(model, format, rate=None, filter_rate=None, axis_policy="worst", rost
     Returns the file's text.
     """
     m = _as_model(model)
-    text, problems = _core._export(m.to_yaml(), m._source, format, None if rate is None else float(rate),
+    text, problems = _core._export(m._text, m._source, format, None if rate is None else float(rate),
                                    None if filter_rate is None else float(filter_rate), axis_policy, rostopic,
                                    rotors_fork, link_name, robot_namespace)
     if strict and problems:
@@ -396,7 +396,7 @@ def simulate(model, duration, rate=None, seed=1, truth=True, threads=0):
     the bias variation, sim.model the model with its rate.
     """
     m = _as_model(model)
-    return Simulation(_core._simulate(m.to_yaml(), m._source, float(duration), None if rate is None else float(rate),
+    return Simulation(_core._simulate(m._text, m._source, float(duration), None if rate is None else float(rate),
                                       int(seed), bool(truth), int(threads)))
 
 
@@ -404,7 +404,7 @@ def simulate_file(model, duration, path, rate=None, seed=1, truth=True, overwrit
     """Simulates a model straight into a recording, in bounded memory, exactly
     as `sensornoise simulate` writes it."""
     m = _as_model(model)
-    _core._simulate_to_file(m.to_yaml(), m._source, float(duration), None if rate is None else float(rate), int(seed),
+    _core._simulate_to_file(m._text, m._source, float(duration), None if rate is None else float(rate), int(seed),
                             _os.fspath(path), bool(overwrite), bool(truth), int(threads))
 
 

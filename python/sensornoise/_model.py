@@ -4,6 +4,8 @@ writes, validate and export read, and simulate draws from."""
 import json
 import os
 
+import numpy as np
+
 from . import _sensornoise as _core
 
 
@@ -26,18 +28,22 @@ class Model:
 
     def __init__(self, yaml_text, source="<model>"):
         described = _core._parse_model(yaml_text, source)
-        self._init(described, yaml_text, source)
+        self._init(described, yaml_text, yaml_text, source)
 
-    def _init(self, described, yaml_text, source):
+    def _init(self, described, text, yaml_text, source):
+        # `_text` is what the libraries parse: the user's own params.yaml, or the
+        # model as JSON with every digit (params.yaml keeps 10 significant digits,
+        # which would move a simulated stream off the command line's).
+        self._text = text
         self._yaml = yaml_text
         self._source = source
         self._dict = described["model"]
         self.effective_white = dict(described["effective_white"])
 
     @classmethod
-    def _from_described(cls, described, source, yaml_text=None):
+    def _from_described(cls, described, source, text=None):
         model = cls.__new__(cls)
-        model._init(described, yaml_text if yaml_text is not None else described["yaml"], source)
+        model._init(described, text if text is not None else described["json"], described["yaml"], source)
         return model
 
     @classmethod
@@ -49,7 +55,12 @@ class Model:
     def load(cls, path):
         """A model from a params.yaml file (as written by `sensornoise fit`)."""
         path = os.fspath(path)
-        return cls._from_described(_core._read_model(path), path)
+        described = _core._read_model(path)
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+        model = cls.__new__(cls)
+        model._init(described, text, text, path)
+        return model
 
     @classmethod
     def preset(cls, name):
@@ -61,8 +72,8 @@ class Model:
         """A model from a mapping in the params.yaml schema, e.g.
         {"sample_rate_hz": 100, "channels": {"gyro/x": {"units": "rad/s",
         "white": {"density": 0.01}, "gauss_markov": [{"sigma": 0.1, "tau_c_s": 1e4}]}}}."""
-        described = _core._parse_model(json.dumps(mapping), source)
-        return cls._from_described(described, source)
+        text = json.dumps(mapping)
+        return cls._from_described(_core._parse_model(text, source), source, text)
 
     @property
     def channels(self):
@@ -75,6 +86,29 @@ class Model:
     def __getitem__(self, channel):
         """The terms of one channel as a dict (values and standard errors)."""
         return self._dict["channels"][channel]
+
+    def _channel_and_tau0(self, channel, rate):
+        rate = self.rate if rate is None else rate
+        if rate is None:
+            raise ValueError("the model has no sample rate: give rate=")
+        return channel or "", 1.0 / float(rate)
+
+    def adev(self, taus, channel=None, rate=None, components=False):
+        """The model's Allan deviation at `taus` [s] (rounded to whole samples
+        of 1/rate), in closed form (docs/theory.md): the sampled forms of GM
+        and random walk, the bias-instability plateau. With components=True, a
+        dict of each term's deviation and the "total"."""
+        channel, tau0 = self._channel_and_tau0(channel, rate)
+        m = [max(1, int(round(float(t) / tau0))) for t in np.atleast_1d(taus)]
+        curves = _core._model_adev(self._text, self._source, channel, m, tau0)
+        return dict(curves) if components else curves["total"]
+
+    def psd(self, freq, channel=None, rate=None, components=False):
+        """The model's one-sided PSD [units^2/Hz] at `freq` [Hz] (sampled forms;
+        white noise N has the level 2 N^2). components=True: per term and "total"."""
+        channel, tau0 = self._channel_and_tau0(channel, rate)
+        curves = _core._model_psd(self._text, self._source, channel, [float(f) for f in np.atleast_1d(freq)], tau0)
+        return dict(curves) if components else curves["total"]
 
     def to_yaml(self):
         """The params.yaml text."""

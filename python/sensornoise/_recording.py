@@ -1,5 +1,6 @@
 """Recordings as arrays: what read() and simulate() return."""
 
+from . import _sensornoise as _core
 from ._model import Model
 
 
@@ -67,7 +68,7 @@ class Simulation:
         self.rate = result["rate"]
         self.samples = result["samples"]
         self.seed = result["seed"]
-        self.model = Model.from_yaml(result["yaml"], "simulation")
+        self.model = Model._from_described(_core._parse_model(result["model_json"], "simulation"), "simulation")
         self._model_json = result["model_json"]
         self._signals = {s["name"]: s for s in result["signals"]}
         self.truth = {name: s["truth"] for name, s in self._signals.items() if s["truth"] is not None}

@@ -1,0 +1,91 @@
+"""Errors: the exception classes, and the message the command line prints for
+the same failure; nothing on stdout."""
+import numpy as np
+import pytest
+
+import sensornoise as sn
+from conftest import run_cli
+
+
+def test_missing_file_is_an_oserror_with_the_cli_message(tmp_path):
+    path = tmp_path / "missing.h5"
+    with pytest.raises(OSError) as caught:
+        sn.read(path)
+    assert isinstance(caught.value, sn.RecordingError) and isinstance(caught.value, ValueError)
+    code, _, stderr = run_cli("info", path, check=False)
+    assert code == 3
+    assert stderr.strip() == f"sensornoise info: {caught.value}"
+
+
+def test_not_hdf5_is_a_recording_error(tmp_path):
+    path = tmp_path / "text.h5"
+    path.write_text("not hdf5\n")
+    with pytest.raises(sn.RecordingError) as caught:
+        sn.run(path, tmp_path / "out")
+    code, _, stderr = run_cli("run", path, "-o", tmp_path / "out2", check=False)
+    assert code == 3 and stderr.strip() == f"sensornoise run: {caught.value}"
+    assert not (tmp_path / "out").exists()
+
+
+def test_nan_samples_name_the_first_index():
+    y = np.ones(1000)
+    y[17] = np.nan
+    y[40] = np.inf
+    with pytest.raises(sn.InputError, match="1 NaN and 1 Inf samples, first at index 17"):
+        sn.oadev(y, 100)
+
+
+def test_bad_arguments_are_value_errors():
+    y = np.random.default_rng(1).standard_normal(1000)
+    with pytest.raises(ValueError, match="statistic|taus|grid"):
+        sn.oadev(y, 100, taus="weekly")
+    with pytest.raises(sn.UsageError, match="rate"):
+        sn.oadev(y, -1)
+    with pytest.raises(sn.UsageError, match="window"):
+        sn.welch(y, 100, window="triangle")
+    with pytest.raises(sn.UsageError, match="--model"):
+        sn.fit(y, 100, model="white+pink")
+    with pytest.raises(sn.UsageError):
+        sn.export(sn.Model.preset("mems"), "ros3")
+    with pytest.raises(sn.UsageError, match="3 dimensions"):
+        sn.oadev(np.zeros((10, 10, 10)), 100)
+
+
+def test_too_short_is_an_input_error():
+    with pytest.raises(sn.InputError):
+        sn.oadev(np.ones(3), 100)
+    with pytest.raises(sn.InputError):
+        sn.validate(np.ones(50), sn.Model.preset("table1"), 100, channel="gyro/x")
+
+
+def test_an_unusable_fit_is_returned_with_its_reason():
+    # Pure white noise fitted with a GM: the GM has nothing to fit.
+    y = np.random.default_rng(3).standard_normal(20000)
+    fit = sn.fit(y, 100, model="white+gm+gm+gm")
+    assert isinstance(fit.usable, bool) and isinstance(fit.message, str)
+
+
+def test_export_warning_and_strict():
+    model = sn.Model.from_dict({"sample_rate_hz": 100, "channels": {
+        "gyro/x": {"units": "rad/s", "white": {"density": 5.0}, "random_walk": {"density": 1e-5}},
+        "accel/x": {"units": "m/s^2", "white": {"density": 0.001}, "random_walk": {"density": 1e-4}}}})
+    with pytest.warns(sn.ExportWarning):
+        sn.export(model, "px4")
+    with pytest.raises(sn.InputError, match="strict"):
+        sn.export(model, "px4", strict=True)
+
+
+def test_nothing_is_printed(capfd, table1_recording, tmp_path):
+    y = sn.read(table1_recording)["gyro"][:, 0]
+    fit = sn.fit(y, 100, model="white+gm", name="gyro/x", units="rad/s")
+    sn.validate(y, fit, 100)
+    sn.run(table1_recording, tmp_path / "out")
+    out, err = capfd.readouterr()
+    assert out == "" and err == ""
+
+
+def test_unknown_model_text_and_channel():
+    with pytest.raises(FileNotFoundError):
+        sn.simulate("no-such-preset", 10, 100)
+    with pytest.raises(sn.UsageError, match="several channels"):
+        sn.validate(np.ones(1000), sn.Model.preset("table1"), 100)
