@@ -7,6 +7,8 @@
 #   scripts/setup.sh build  only installs and builds
 #   scripts/setup.sh fuzz   installs clang and libFuzzer, then runs scripts/fuzz.sh
 #                           (its own clang build in build-fuzz; FUZZ_SECONDS per target)
+# demo, test and build also install the Python module where python3 finds it
+# (scripts/install_python_module.sh; docs/python.md).
 # Environment: BUILD_DIR (default build), JOBS (default nproc).
 set -euo pipefail
 mode="${1:-demo}"
@@ -20,16 +22,23 @@ packages=(build-essential cmake pkg-config ccache
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
   librosbag-dev libsensor-msgs-dev libstd-msgs-dev libsqlite3-dev liblz4-dev libzstd-dev
-  libsdformat-dev libopencv-core-dev python3-yaml)
+  libsdformat-dev libopencv-core-dev python3-yaml
+  pybind11-dev python3-dev python3-numpy)
 # ROS bags in (lib/bag): ROS 1 through librosbag with sensor_msgs, ROS 2 sqlite3
 # through libsqlite3, MCAP through third_party/mcap with lz4 and zstd. The
 # export round trip (tests/consumers) reads our files with the consumers' own
 # parsers: libsdformat (gz-sim), OpenCV's FileStorage (OpenVINS), PyYAML (Kalibr).
+# The Python module (python/) is built with Debian's pybind11 for Debian's python3,
+# whose numpy it uses.
 if [ "$mode" = "test" ]; then
   # The report is rendered in a real browser and its screenshot checked; results.json is
   # validated against docs/results.schema.json with Debian's python3-jsonschema.
   # The hostile-input probes (tests/hostile) craft recordings with python3-h5py.
   packages+=(chromium imagemagick fonts-dejavu-core python3-jsonschema python3-numpy python3-h5py)
+  # The Python module's tests (tests/python, pytest with scipy's chi-square) and
+  # the quickstart notebook, executed by nbconvert with its matplotlib figures.
+  packages+=(python3-pytest python3-scipy python3-matplotlib python3-ipykernel jupyter-nbconvert jupyter-core
+    python3-nbformat)
 fi
 if [ "$mode" = "fuzz" ]; then
   # clang with libFuzzer's runtime (libclang_rt.fuzzer-x86_64.a) for tests/fuzz; 16, as
@@ -57,6 +66,7 @@ fi
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} </dev/null
 cmake --build "$build_dir" -j "$jobs" </dev/null
+BUILD_DIR="$build_dir" bash scripts/install_python_module.sh </dev/null
 
 case "$mode" in
   demo)
