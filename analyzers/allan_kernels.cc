@@ -339,25 +339,57 @@ double AccurateMean(std::span<const double> samples) {
 
 double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase) {
   const double mean = AccurateMean(rate);
-  const long double mean_ld = static_cast<long double>(mean);
   const std::size_t n = rate.size();
   const double* y = rate.data();
   double* x = phase.data();
-  // Each rate sample is read before the phase value that may overwrite it is
-  // written, so `phase` may start at `rate` (the phase then replaces the rate
-  // in one buffer of n + 1).
-  long double acc = 0.0L;
-  double next = n > 0 ? y[0] : 0.0;
+  double carried = n > 0 ? y[0] : 0.0;  // before x[0] is written over it (in place)
   x[0] = 0.0;
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double current = next;
-    next = y[i + 1];
-    acc += static_cast<long double>(current) - mean_ld;
-    x[i + 1] = static_cast<double>(acc);
-  }
-  if (n > 0) {
-    acc += static_cast<long double>(next) - mean_ld;
-    x[n] = static_cast<double>(acc);
+  // Blocks of kPhaseBlock samples: within a block the prefix sums of y - mean
+  // run in double, four independent segments at a time (no long dependency
+  // chain: ~4x faster than one long double sum per sample); the block's start
+  // is carried in long double and added as a double-double (hi + (lo + p)),
+  // so a phase value is still rounded once from its long double start plus a
+  // local sum of |p| ~ sqrt(kPhaseBlock) sigma: the extra error, ~sqrt(1024)
+  // eps sigma, is far below the rounding of x itself (eps sqrt(n) sigma).
+  // y - mean is exact to eps |y - mean| (a correctly rounded difference).
+  // In place (phase.data() == rate.data()): a block's samples are read before
+  // its phase values are written, and the first sample of the next block,
+  // which the last of them overwrites, is kept aside.
+  constexpr std::size_t kPhaseBlock = 1024;
+  constexpr std::size_t kSegment = kPhaseBlock / 4;
+  double v[kPhaseBlock];
+  long double acc = 0.0L;
+  for (std::size_t b = 0; b < n; b += kPhaseBlock) {
+    const std::size_t len = std::min(kPhaseBlock, n - b);
+    v[0] = carried - mean;
+    for (std::size_t j = 1; j < len; ++j) v[j] = y[b + j] - mean;
+    if (b + len < n) carried = y[b + len];
+    if (len == kPhaseBlock) {
+      double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+      for (std::size_t j = 0; j < kSegment; ++j) {
+        s0 += v[j];
+        v[j] = s0;
+        s1 += v[kSegment + j];
+        v[kSegment + j] = s1;
+        s2 += v[2 * kSegment + j];
+        v[2 * kSegment + j] = s2;
+        s3 += v[3 * kSegment + j];
+        v[3 * kSegment + j] = s3;
+      }
+      const double o1 = s0, o2 = s0 + s1, o3 = (s0 + s1) + s2;
+      for (std::size_t j = 0; j < kSegment; ++j) {
+        v[kSegment + j] += o1;
+        v[2 * kSegment + j] += o2;
+        v[3 * kSegment + j] += o3;
+      }
+    } else {
+      double s = 0.0;
+      for (std::size_t j = 0; j < len; ++j) v[j] = (s += v[j]);
+    }
+    const double hi = static_cast<double>(acc);
+    const double lo = static_cast<double>(acc - static_cast<long double>(hi));
+    for (std::size_t j = 0; j < len; ++j) x[b + 1 + j] = hi + (lo + v[j]);
+    acc += static_cast<long double>(v[len - 1]);
   }
   return mean;
 }

@@ -26,7 +26,6 @@ def rss_kb():
         for line in f:
             if line.startswith("VmRSS:"):
                 return int(line.split()[1])
-base = rss_kb()
 rate = 100.0
 m = [2 ** k for k in range(64) if 2 ** k <= n // 4]
 
@@ -41,11 +40,13 @@ def numpy_oadev(y, rate, m):
         out.append(np.sqrt(np.sum(d * d) / (2.0 * d.size)) / (mj * tau0))
     return np.array(out)
 
+if method != "numpy":
+    import sensornoise as sn  # loaded before the clock starts, as in a session
+base = rss_kb()
 t = time.perf_counter()
 if method == "numpy":
     dev = numpy_oadev(y, rate, m)
 else:
-    import sensornoise as sn
     dev = sn.oadev(y, rate, threads=threads).dev
 seconds = time.perf_counter() - t
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
@@ -69,17 +70,19 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sizes", nargs="+", default=["1e7", "1e8"])
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--threads", type=int, nargs="+", default=[1, 0],
+                        help="sensornoise threads= values to measure (0: all cores, the default)")
     args = parser.parse_args()
     print(f"{'n':>8} {'method':<22} {'median s':>9} {'added MB':>9} {'input MB':>9} {'speed-up':>9}")
     for size in args.sizes:
         n = int(float(size))
-        ref = measure("numpy", n, args.threads, args.repeats)
-        for method in ("numpy", "sensornoise"):
-            r = ref if method == "numpy" else measure(method, n, args.threads, args.repeats)
+        ref = measure("numpy", n, 1, args.repeats)
+        for method, threads in [("numpy", 1)] + [("sensornoise", t) for t in args.threads]:
+            r = ref if method == "numpy" else measure(method, n, threads, args.repeats)
             if abs(r["dev0"] - ref["dev0"]) > 1e-9 * ref["dev0"] or r["taus"] != ref["taus"]:
                 raise SystemExit(f"{method}: the deviations differ from numpy's ({r['dev0']} vs {ref['dev0']})")
-            print(f"{n:>8.0e} {method:<22} {r['seconds']:>9.3f} {r['added_mb']:>9.0f} {r['input_mb']:>9.0f} "
+            label = method if method == "numpy" else f"{method} threads={threads}"
+            print(f"{n:>8.0e} {label:<22} {r['seconds']:>9.3f} {r['added_mb']:>9.0f} {r['input_mb']:>9.0f} "
                   f"{ref['seconds'] / r['seconds']:>8.1f}x", flush=True)
 
 

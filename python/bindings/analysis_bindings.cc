@@ -30,7 +30,7 @@ py::dict Allan(const SampleArray& y, double rate, const std::string& statistic, 
   }
   options.confidence = confidence;
   options.phase_input = phase;
-  options.threads = std::max(1, threads);
+  options.threads = Threads(threads);
   if (edf == "greenhall-riley") {
     options.edf_method = EdfMethod::kGreenhallRiley;
   } else if (edf != "sampled") {
@@ -50,7 +50,7 @@ WelchOptions MakeWelchOptions(double segment_s, long long segment_samples, const
   o.overlap = overlap;
   o.detrend = Unwrap(ParseDetrend(detrend));
   o.bins_per_decade = bins_per_decade;
-  o.threads = std::max(1, threads);
+  o.threads = Threads(threads);
   Check(o.Validate());
   return o;
 }

@@ -58,7 +58,7 @@ py::dict FitSamples(const SampleArray& y, double rate, const std::string& name, 
     buffer.Resize(samples.size());
     std::copy(samples.begin(), samples.end(), buffer.data());
     SampleBuffer workspace;
-    auto analysis = AnalyzeChannel(buffer, rate, analysis_options, workspace, std::max(1, threads));
+    auto analysis = AnalyzeChannel(buffer, rate, analysis_options, workspace, Threads(threads));
     if (!analysis) return std::unexpected(analysis.error());
     analysis->name = name;
     analysis->units = units;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lib/parallel.h"
 #include "python/bindings/python_errors.h"
 
 namespace sn::python {
@@ -46,6 +47,8 @@ std::span<const double> Samples1D(const SampleArray& array, const char* what, st
                                        " Inf samples, first at index " + std::to_string(first)});
   return values;
 }
+
+int Threads(int threads) { return threads > 0 ? threads : DefaultJobs(); }
 
 py::array_t<double> ToArray(const std::vector<double>& values) { return Copy(values); }
 py::array_t<long long> ToArray(const std::vector<long long>& values) { return Copy(values); }

@@ -28,6 +28,9 @@ using SampleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 /// (with the count and the first index).
 std::span<const double> Samples1D(const SampleArray& array, const char* what, std::size_t min_size = 1);
 
+/// The `threads=` of a call: 0 means all cores (as the command line's --jobs).
+int Threads(int threads);
+
 py::array_t<double> ToArray(const std::vector<double>& values);
 py::array_t<long long> ToArray(const std::vector<long long>& values);
 py::array_t<int> ToArray(const std::vector<int>& values);

@@ -52,10 +52,10 @@ py::dict Validate(const SampleArray& y, double rate, const std::string& model_ya
       Raise(Error{ErrorCode::kUsage, "truth has " + std::to_string(truth_span.size()) + " values, y " +
                                          std::to_string(samples.size())});
   }
-  ChannelValidationOptions options = StandardValidationOptions(std::max(1, threads), smoother, truth_bias);
+  ChannelValidationOptions options = StandardValidationOptions(Threads(threads), smoother, truth_bias);
   options.keep_corrected = keep_series;
   options.keep_smoothed_bias = keep_series && smoother;
-  auto v = WithoutGil([&] { return ValidateChannel(samples, rate, cm.model, StandardValidationAllan(std::max(1, threads)), options, truth_span); });
+  auto v = WithoutGil([&] { return ValidateChannel(samples, rate, cm.model, StandardValidationAllan(Threads(threads)), options, truth_span); });
   const ChannelValidation validation = Unwrap(std::move(v));
   out["json"] = ToPython(ValidationToJson(validation));
   out["after"] = CurveToDict(validation.corrected_adev);

@@ -177,7 +177,7 @@ _ALLAN_DOC = """{title} of y (NIST SP 1065 eq. {equation}).
             (n/{stop} samples) are dropped.
         confidence: two-sided level of [low, high] (0.683 = 1 sigma).
         phase: the samples are phase, not rate.
-        threads: threads of the pass over the samples (results do not depend on it).
+        threads: threads of the pass over the samples; 0: all cores (results do not depend on it).
         edf: "sampled" (exact EDF of the sampled white and random-walk rate
             noise, Greenhall-Riley otherwise) or "greenhall-riley" (as Stable32).
 
@@ -186,23 +186,23 @@ _ALLAN_DOC = """{title} of y (NIST SP 1065 eq. {equation}).
     """
 
 
-def oadev(y, rate, taus="octave", confidence=0.683, phase=False, threads=1, edf="sampled"):
+def oadev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf="sampled"):
     return _allan("oadev", y, rate, taus, confidence, phase, threads, edf)
 
 
-def adev(y, rate, taus="octave", confidence=0.683, phase=False, threads=1, edf="sampled"):
+def adev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf="sampled"):
     return _allan("adev", y, rate, taus, confidence, phase, threads, edf)
 
 
-def mdev(y, rate, taus="octave", confidence=0.683, phase=False, threads=1, edf="sampled"):
+def mdev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf="sampled"):
     return _allan("mdev", y, rate, taus, confidence, phase, threads, edf)
 
 
-def ohdev(y, rate, taus="octave", confidence=0.683, phase=False, threads=1, edf="sampled"):
+def ohdev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf="sampled"):
     return _allan("ohdev", y, rate, taus, confidence, phase, threads, edf)
 
 
-def totdev(y, rate, taus="octave", confidence=0.683, phase=False, threads=1, edf="sampled"):
+def totdev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf="sampled"):
     return _allan("totdev", y, rate, taus, confidence, phase, threads, edf)
 
 
@@ -214,7 +214,7 @@ ohdev.__doc__ = _ALLAN_DOC.format(title="Overlapping Hadamard deviation (insensi
 totdev.__doc__ = _ALLAN_DOC.format(title="Total deviation", equation="(25)", stop=2)
 
 
-def welch(y, rate, segment=None, window="hann", overlap=0.5, detrend="mean", bins_per_decade=20, threads=1):
+def welch(y, rate, segment=None, window="hann", overlap=0.5, detrend="mean", bins_per_decade=20, threads=0):
     """One-sided Welch power spectral density of y [units^2/Hz] (Welch 1967).
 
     White noise of coefficient N has the level 2 N^2 (docs/theory.md).
@@ -228,7 +228,7 @@ def welch(y, rate, segment=None, window="hann", overlap=0.5, detrend="mean", bin
         overlap: fraction shared by consecutive segments, in [0, 1).
         detrend: per-segment "none", "mean" or "linear".
         bins_per_decade: log-frequency bins of the binned spectrum (0: none).
-        threads: threads over the segments.
+        threads: threads over the segments (0: all cores).
 
     Returns a Psd (freq, density, binned_freq, binned_density, binned_edf, ...).
     """
@@ -241,7 +241,7 @@ def welch(y, rate, segment=None, window="hann", overlap=0.5, detrend="mean", bin
 
 
 def fft_lines(y, rate=None, segment=None, window="hann", overlap=0.5, detrend="mean", false_alarm=1e-3,
-              min_freq=0.0, max_freq=None, max_lines=64, threads=1):
+              min_freq=0.0, max_freq=None, max_lines=64, threads=0):
     """Spectral lines (tones: vibration, mains hum, dither) above the local
     noise floor of the Welch spectrum, the search `sensornoise analyze` makes.
 
@@ -277,7 +277,7 @@ def _analysis_settings(taus, stats, confidence, robust, lines, psd_segment, psd_
 
 def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=True, taus="octave",
         confidence=0.683, robust="auto", lines=True, psd_segment=None, psd_window="hann", psd_overlap=0.5,
-        detrend="mean", skip_start=0.0, exclude=(), name="signal/x", units="", psd=None, mean=0.0, threads=1):
+        detrend="mean", skip_start=0.0, exclude=(), name="signal/x", units="", psd=None, mean=0.0, threads=0):
     """Fits the noise model of one channel, as `sensornoise fit` does.
 
     From samples: the channel is screened (resolution, outliers, warm-up),
@@ -300,7 +300,7 @@ def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=Tru
         name, units: the channel's name ("gyro/x": <signal>/<axis>) and units
             ("rad/s") in the result's params.yaml; export() needs known units.
         psd, mean: with a Deviation, the Psd to check against and the record mean.
-        threads: threads of the analysis passes and the bootstrap.
+        threads: threads of the analysis passes and the bootstrap (0: all cores).
 
     Returns a Fit: model, spec, usable, terms, stderr, arw, candidates,
     identifiability, classical, quality, curve, psd; to_yaml() gives params.yaml.
@@ -320,7 +320,7 @@ def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=Tru
     return Fit(_core._fit_samples(samples, _rate(rate), name, units, settings, fit_settings, int(threads)))
 
 
-def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bias=0.0, threads=1, keep_series=False):
+def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bias=0.0, threads=0, keep_series=False):
     """Validates a noise model by the Kalman bias estimator it configures, as
     `sensornoise validate` does: the filter runs over y, and the verdict
     judges the innovations (NIS, whiteness) and the Allan deviation of the
@@ -334,7 +334,7 @@ def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bia
         smoother: also run the RTS smoother.
         truth, truth_bias: a simulation's bias variation and constant bias, to
             compare the estimate with (NEES).
-        threads: threads of the whiteness products and Allan passes.
+        threads: threads of the whiteness products and Allan passes (0: all cores).
         keep_series: return the corrected signal and the bias estimate.
 
     Returns a Validation: verdict, passed, reasons, tests, after, innovations, ...
