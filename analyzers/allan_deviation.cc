@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
 #include "analyzers/allan_kernels.h"
+#include "analyzers/blocked_phase.h"
 #include "lib/chi_square.h"
 #include "lib/message_text.h"
 #include "analyzers/edf.h"
@@ -22,9 +24,57 @@ std::string FormatSeconds(double s) {
   return buf;
 }
 
-Expected<AllanCurve> CurveFromPhase(std::span<const double> x, double tau0, AllanStatistic statistic,
+// What a curve needs of the phase: its variances at the factors, and the noise
+// identification at a factor; from a phase buffer, or from a BlockedPhase.
+struct PhaseAccess {
+  long long points = 0;
+  std::function<void(AllanStatistic, std::span<const long long>, std::span<double>)> variances;
+  std::function<Expected<NoiseIdentification>(long long m, AllanStatistic, std::vector<double>&)> identify;
+};
+
+PhaseAccess BufferAccess(std::span<const double> x, const AllanOptions& options) {
+  PhaseAccess a;
+  a.points = static_cast<long long>(x.size());
+  a.variances = [x, threads = options.threads](AllanStatistic s, std::span<const long long> m, std::span<double> v) {
+    AllanVariances(s, x, m, v, threads);
+  };
+  a.identify = [x, phase = options.phase_input](long long m, AllanStatistic s, std::vector<double>& scratch) {
+    return IdentifyNoiseAtFactor(x, m, phase, s, scratch);
+  };
+  return a;
+}
+
+// The overlapping statistic of rate samples in the samples' memory: the
+// variances from the blocked phase, the identification from its m-sample
+// sums, and R(n) = MVAR/OAVAR (the B1 ratio's white/flicker PM test) from it too.
+PhaseAccess BlockedAccess(const BlockedPhase& phase, const AllanOptions& options) {
+  PhaseAccess a;
+  a.points = phase.points();
+  a.variances = [&phase, threads = options.threads](AllanStatistic, std::span<const long long> m,
+                                                     std::span<double> v) {
+    OverlappingAllanVariances(phase, m, v, threads);
+  };
+  a.identify = [&phase](long long m, AllanStatistic s, std::vector<double>& scratch) {
+    const long long n_pts = phase.points();
+    const auto modified_ratio = [&]() -> double {
+      const long long ms[1] = {m};
+      double oavar[1];
+      OverlappingAllanVariances(phase, ms, oavar);
+      return ModifiedAllanVariance(phase, m) / oavar[0];
+    };
+    if (m < 1 || n_pts < 2 * m + 1)
+      return Expected<NoiseIdentification>(InputError("noise identification: m = " + std::to_string(m) +
+                                                      " needs more than " + std::to_string(2 * m) +
+                                                      " phase points, got " + std::to_string(n_pts)));
+    return IdentifyNoiseFromSums(phase.Sums(m, AveragesForIdentification(n_pts, m)), n_pts, m, s, modified_ratio,
+                                 scratch);
+  };
+  return a;
+}
+
+Expected<AllanCurve> CurveFromPhase(const PhaseAccess& x, double tau0, AllanStatistic statistic,
                                     const AllanOptions& options, AllanSummary* summary) {
-  const long long n_pts = static_cast<long long>(x.size());
+  const long long n_pts = x.points;
   const long long n_rate = n_pts - 1;
   Expected<TauGrid> grid = options.averaging_factors.empty()
                                ? MakeTauGrid(options.grid, options.taus_per_decade, statistic, n_rate)
@@ -52,7 +102,7 @@ Expected<AllanCurve> CurveFromPhase(std::span<const double> x, double tau0, Alla
   curve.alpha.assign(k_taus, 0);
 
   std::vector<double> variance(k_taus);
-  AllanVariances(statistic, x, curve.m, variance, options.threads);
+  x.variances(statistic, curve.m, variance);
   // Phase data in seconds: the differences are tau0 times rate differences.
   const double scale = options.phase_input ? 1.0 / tau0 : 1.0;
   std::vector<double> scratch;
@@ -68,7 +118,7 @@ Expected<AllanCurve> CurveFromPhase(std::span<const double> x, double tau0, Alla
     } else if (!options.alpha_override.empty()) {
       alpha = options.alpha_override[k];
     } else {
-      auto id = IdentifyNoiseAtFactor(x, m, options.phase_input, statistic, scratch);
+      auto id = x.identify(m, statistic, scratch);
       if (!id) return std::unexpected(id.error().WithContext(curve.statistic));
       alpha = id->alpha;
       // With fewer than 30 averages the B1 ratio separates noise types poorly;
@@ -151,6 +201,27 @@ Expected<std::vector<AllanCurve>> ComputeAllanCurves(std::span<const double> sam
   if (samples.size() < 2) {
     return InputError(std::to_string(samples.size()) + " samples; the Allan analysis needs more");
   }
+  if (options.bounded_memory) {
+    // No phase buffer: the overlapping statistic of rate samples only.
+    if (options.phase_input)
+      return UsageError("AllanOptions::bounded_memory is for rate samples; phase input is its own phase");
+    for (AllanStatistic s : statistics)
+      if (s != AllanStatistic::kOverlapping)
+        return UsageError("AllanOptions::bounded_memory computes oadev only, not " +
+                          std::string(AllanStatisticName(s)));
+    const BlockedPhase phase(samples);
+    const PhaseAccess access = BlockedAccess(phase, options);
+    std::vector<AllanCurve> curves;
+    if (summaries != nullptr) summaries->assign(statistics.size(), AllanSummary{});
+    for (std::size_t s = 0; s < statistics.size(); ++s) {
+      AllanSummary* summary = summaries != nullptr ? &(*summaries)[s] : nullptr;
+      auto curve = CurveFromPhase(access, tau0, statistics[s], options, summary);
+      if (!curve) return std::unexpected(curve.error());
+      if (summary != nullptr) summary->removed_mean = phase.mean();
+      curves.push_back(std::move(*curve));
+    }
+    return curves;
+  }
   std::span<const double> x;
   SampleBuffer local;
   double removed_mean = 0.0;
@@ -171,7 +242,7 @@ Expected<std::vector<AllanCurve>> ComputeAllanCurves(std::span<const double> sam
   if (summaries != nullptr) summaries->assign(statistics.size(), AllanSummary{});
   for (std::size_t s = 0; s < statistics.size(); ++s) {
     AllanSummary* summary = summaries != nullptr ? &(*summaries)[s] : nullptr;
-    auto curve = CurveFromPhase(x, tau0, statistics[s], options, summary);
+    auto curve = CurveFromPhase(BufferAccess(x, options), tau0, statistics[s], options, summary);
     if (!curve) return std::unexpected(curve.error());
     if (summary != nullptr) summary->removed_mean = removed_mean;
     curves.push_back(std::move(*curve));

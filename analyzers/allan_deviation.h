@@ -49,6 +49,12 @@ struct AllanOptions {
   /// tau; one value = that alpha at every tau; one per tau = as given (the
   /// Stable32 'Alpha' column, for reproducing its intervals).
   std::vector<int> alpha_override;
+  /// Compute without a phase buffer of n + 1 doubles (analyzers/blocked_phase.h):
+  /// memory ~3 % of the samples' instead of 100 %, for a caller who cannot
+  /// give its samples up to an in-place phase (the Python module). The
+  /// overlapping statistic of rate samples only (usage error otherwise); the
+  /// deviations agree with the buffered computation to rounding (~1e-15).
+  bool bounded_memory = false;
 
   /// Usage error naming the field, its value and the rule.
   [[nodiscard]] Status Validate() const;

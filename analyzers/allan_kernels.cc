@@ -1,5 +1,7 @@
 #include "analyzers/allan_kernels.h"
 
+#include "analyzers/blocked_phase.h"
+
 #include "lib/parallel.h"
 
 #include <algorithm>
@@ -35,9 +37,12 @@ using Double4 = double __attribute__((vector_size(32)));
 // access through this type legal on a double array).
 using Double4Unaligned = double __attribute__((vector_size(32), aligned(8), may_alias));
 #define SN_LOAD4(p) (*reinterpret_cast<const Double4Unaligned*>(p))
-SN_HOT_LOOP double SecondDifferenceSquares(const double* x, long long begin, long long end, long long m) {
-  const double* x1 = x + m;
-  const double* x2 = x + 2 * m;
+// Sum over i in [0, len) of (x2[i] - 2 x1[i] + x0[i])^2: the three phase
+// streams of one factor, from one array (x + b, x + b + m, x + b + 2m) or from
+// three windows of a phase that is not held whole (BlockedPhase).
+SN_HOT_LOOP double SecondDifferenceSquares3(const double* x, const double* x1, const double* x2, long long len) {
+  const long long begin = 0;
+  const long long end = len;
   const Double4 two = {2.0, 2.0, 2.0, 2.0};
   Double4 a0 = {0.0, 0.0, 0.0, 0.0};
   Double4 a1 = a0;
@@ -62,6 +67,10 @@ SN_HOT_LOOP double SecondDifferenceSquares(const double* x, long long begin, lon
   }
   return s;
 }
+double SecondDifferenceSquares(const double* x, long long begin, long long end, long long m) {
+  return SecondDifferenceSquares3(x + begin, x + begin + m, x + begin + 2 * m, end - begin);
+}
+
 // The same sums for four factors at once: out[g] += sum over [begin, end) for
 // m[g], g = 0..3. x[i] is loaded once for the four (9 loads per 4 terms instead
 // of 12); two accumulators per factor hide the addition latency. ~25 % faster
@@ -117,17 +126,24 @@ SN_HOT_LOOP double ThirdDifferenceSquares(const double* x, long long begin, long
   return s;
 }
 
+// The factors in ascending order, and where each came from (m[k] = ms[order_of[k]]).
+std::vector<long long> Ascending(std::span<const long long> ms, std::vector<std::size_t>& order_of) {
+  order_of.resize(ms.size());
+  for (std::size_t k = 0; k < ms.size(); ++k) order_of[k] = k;
+  std::sort(order_of.begin(), order_of.end(), [&](std::size_t a, std::size_t b) { return ms[a] < ms[b]; });
+  std::vector<long long> m(ms.size());
+  for (std::size_t k = 0; k < ms.size(); ++k) m[k] = ms[order_of[k]];
+  return m;
+}
+
 // OADEV / OHDEV: one walk over the record in blocks; inside a block every m
 // reads x[b..b+kBlock) (hot in L1/L2) and its shifted copies.
 void OverlappingFamily(int order, const double* x, long long n_pts, std::span<const long long> ms,
                        std::span<double> out, int threads) {
   const std::size_t k_taus = ms.size();
   // Ascending m, so that in each group of four the last has the fewest terms.
-  std::vector<long long> m(ms.begin(), ms.end());
-  std::vector<std::size_t> order_of(k_taus);
-  for (std::size_t k = 0; k < k_taus; ++k) order_of[k] = k;
-  std::sort(order_of.begin(), order_of.end(), [&](std::size_t a, std::size_t b) { return ms[a] < ms[b]; });
-  for (std::size_t k = 0; k < k_taus; ++k) m[k] = ms[order_of[k]];
+  std::vector<std::size_t> order_of;
+  const std::vector<long long> m = Ascending(ms, order_of);
   std::vector<long double> total(k_taus, 0.0L);
   std::vector<long long> count(k_taus, 0);
   long long longest = 0;
@@ -320,6 +336,117 @@ double Total(const double* x, long long n_pts, long long m) {
   return static_cast<double>(total / (2.0L * mm * mm * (n_pts - 2)));
 }
 
+// OADEV from a phase that is not held whole: the same walk in blocks of
+// kBlock terms, each block's three streams rebuilt as windows (the shared
+// window x[b .. b + kBlock + 2m) for m <= kBlock / 2, and x[b+m ..), x[b+2m ..)
+// for larger m, kept for the block so that 2m of one octave factor serves as m
+// of the next). The same per-block double sums added in block order in long
+// double: independent of the thread count.
+void OverlappingBlocked(const BlockedPhase& phase, std::span<const long long> ms, std::span<double> out, int threads) {
+  const long long n_pts = phase.points();
+  const std::size_t k_taus = ms.size();
+  std::vector<std::size_t> order_of;
+  const std::vector<long long> m = Ascending(ms, order_of);
+  std::vector<long long> count(k_taus);
+  long long longest = 0;
+  long long small_max = 0;
+  for (std::size_t k = 0; k < k_taus; ++k) {
+    count[k] = n_pts - 2 * m[k];
+    longest = std::max(longest, count[k]);
+    if (2 * m[k] <= kBlock) small_max = m[k];
+  }
+  const long long blocks = (std::max(longest, 0LL) + kBlock - 1) / kBlock;
+  std::vector<long double> partial(static_cast<std::size_t>(blocks) * k_taus, 0.0L);
+  ParallelRanges(static_cast<std::size_t>(blocks), threads, [&](std::size_t, std::size_t first, std::size_t last) {
+    std::vector<double> base;
+    struct Window {
+      long long offset = -1;
+      std::vector<double> x;
+    };
+    std::vector<Window> windows;
+    for (auto blk = static_cast<long long>(first); blk < static_cast<long long>(last); ++blk) {
+      long double* slot = partial.data() + static_cast<std::size_t>(blk) * k_taus;
+      const long long b = blk * kBlock;
+      base.resize(static_cast<std::size_t>(std::min(n_pts - b, kBlock + 2 * small_max)));
+      phase.Values(b, base);
+      for (Window& w : windows) w.offset = -1;
+      const auto window = [&](long long offset) -> const double* {
+        for (Window& w : windows)
+          if (w.offset == offset) return w.x.data();
+        Window* slot_w = nullptr;
+        for (Window& w : windows)
+          if (w.offset < 0) slot_w = &w;
+        if (slot_w == nullptr) slot_w = &windows.emplace_back();
+        slot_w->offset = offset;
+        slot_w->x.resize(static_cast<std::size_t>(std::min(kBlock, n_pts - b - offset)));
+        phase.Values(b + offset, slot_w->x);
+        return slot_w->x.data();
+      };
+      for (std::size_t k = 0; k < k_taus; ++k) {
+        if (b >= count[k]) continue;
+        const long long len = std::min(count[k], b + kBlock) - b;
+        if (2 * m[k] <= kBlock) {
+          slot[k] += SecondDifferenceSquares3(base.data(), base.data() + m[k], base.data() + 2 * m[k], len);
+        } else {
+          const double* x1 = window(m[k]);
+          const double* x2 = window(2 * m[k]);
+          slot[k] += SecondDifferenceSquares3(base.data(), x1, x2, len);
+        }
+      }
+    }
+  });
+  std::vector<long double> total(k_taus, 0.0L);
+  for (long long blk = 0; blk < blocks; ++blk)
+    for (std::size_t k = 0; k < k_taus; ++k) total[k] += partial[static_cast<std::size_t>(blk) * k_taus + k];
+  for (std::size_t k = 0; k < k_taus; ++k) {
+    const long double mm = static_cast<long double>(m[k]);
+    out[order_of[k]] = count[k] >= 1 ? static_cast<double>(total[k] / (2.0L * mm * mm * count[k])) : kNaN;
+  }
+}
+
+// MVAR at one factor from a phase not held whole: the running sum s_j of m
+// second differences (as Modified), advanced by the third differences
+// e_j = x[j+3m] - 3x[j+2m] + 3x[j+m] - x[j] taken from four windows per block.
+double ModifiedBlocked(const BlockedPhase& phase, long long m) {
+  const long long n_pts = phase.points();
+  const long long count = n_pts - 3 * m + 1;
+  if (count < 1) return kNaN;
+  std::vector<double> w0, w1, w2, w3;
+  long double first = 0.0L;  // s_0 = sum_{i<m} (x[i+2m] - 2 x[i+m] + x[i])
+  for (long long b = 0; b < m; b += kBlock) {
+    const long long len = std::min(kBlock, m - b);
+    w0.resize(static_cast<std::size_t>(len));
+    w1.resize(static_cast<std::size_t>(len));
+    w2.resize(static_cast<std::size_t>(len));
+    phase.Values(b, w0);
+    phase.Values(b + m, w1);
+    phase.Values(b + 2 * m, w2);
+    double s = 0.0;
+    for (long long i = 0; i < len; ++i) s += w2[i] - 2.0 * w1[i] + w0[i];
+    first += s;
+  }
+  long double inner = first;
+  long double total = 0.0L;
+  for (long long b = 0; b < count; b += kBlock) {
+    const long long len = std::min(kBlock, count - b);
+    // The last s (j = count - 1) has no successor: its e would read past the record.
+    const long long steps = (b + len == count) ? len - 1 : len;
+    for (auto* w : {&w0, &w1, &w2, &w3}) w->resize(static_cast<std::size_t>(std::max(steps, 0LL)));
+    if (steps > 0) {
+      phase.Values(b, w0);
+      phase.Values(b + m, w1);
+      phase.Values(b + 2 * m, w2);
+      phase.Values(b + 3 * m, w3);
+    }
+    for (long long t = 0; t < len; ++t) {
+      total += inner * inner;
+      if (t < steps) inner += w3[t] - 3.0 * w2[t] + 3.0 * w1[t] - w0[t];
+    }
+  }
+  const long double mm = static_cast<long double>(m);
+  return static_cast<double>(total / (2.0L * mm * mm * mm * mm * count));
+}
+
 }  // namespace
 
 double AccurateMean(std::span<const double> samples) {
@@ -393,6 +520,13 @@ double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase)
   }
   return mean;
 }
+
+void OverlappingAllanVariances(const BlockedPhase& phase, std::span<const long long> m,
+                               std::span<double> variance, int threads) {
+  OverlappingBlocked(phase, m, variance, threads);
+}
+
+double ModifiedAllanVariance(const BlockedPhase& phase, long long m) { return ModifiedBlocked(phase, m); }
 
 void AllanVariances(AllanStatistic statistic, std::span<const double> x,
                     std::span<const long long> m, std::span<double> variance, int threads) {

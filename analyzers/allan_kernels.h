@@ -46,4 +46,19 @@ double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase)
 void AllanVariances(AllanStatistic statistic, std::span<const double> x,
                     std::span<const long long> m, std::span<double> variance, int threads = 1);
 
+class BlockedPhase;
+
+/// The overlapping Allan variances (as AllanVariances with kOverlapping, tau0
+/// = 1) of a phase not held whole (blocked_phase.h): the phase windows of each
+/// block of terms are rebuilt from its checkpoints. Memory: a few windows of
+/// 16384 points per thread. Every m must have at least one term.
+void OverlappingAllanVariances(const BlockedPhase& phase, std::span<const long long> m,
+                               std::span<double> variance, int threads = 1);
+
+/// The modified Allan variance at one factor (as AllanVariances with
+/// kModified, tau0 = 1) of a phase not held whole; NaN without a term. One
+/// pass of four windows per block: for the noise identification's R(n) at few
+/// averages, not for whole curves.
+double ModifiedAllanVariance(const BlockedPhase& phase, long long m);
+
 }  // namespace sn

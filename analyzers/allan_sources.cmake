@@ -3,6 +3,7 @@ set(SN_ALLAN_OWN_SOURCES
   allan_statistic.cc
   tau_grid.cc
   allan_kernels.cc
+  blocked_phase.cc
   edf.cc
   noise_identification.cc
   allan_deviation.cc

@@ -125,6 +125,11 @@ double B1Theory(double n, int mu) {
 
 int B1Mu(int alpha) { return alpha >= 1 ? -2 : -1 - alpha; }
 
+long long AveragesForIdentification(long long n_pts, long long m) {
+  const long long averages = (n_pts - 1) / m;
+  return averages >= kMinLag1Points ? std::min(averages, kMaxLag1Points) : averages;
+}
+
 Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x, long long m,
                                                     bool phase_input, AllanStatistic statistic,
                                                     std::vector<double>& scratch) {
@@ -133,23 +138,38 @@ Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x, l
     return InputError("noise identification: m = " + std::to_string(m) + " needs more than " +
                       std::to_string(2 * m) + " phase points, got " + std::to_string(n_pts));
   }
-  const int dmax = DifferenceOrder(statistic);
   // The lag-1 method runs on the m-sample frequency averages for both input
   // kinds (for phase data: the differences of the m-decimated phase). On the
   // reference sets this reproduces Stable32's Alpha column wherever the method
   // applies, including Cs 5071A at m = 10^4 where the decimated-phase variant
   // (quadratic detrend of 56 points) reads white PM instead of white FM.
   (void)phase_input;
+  const long long used = AveragesForIdentification(n_pts, m);
+  std::vector<double> sums(static_cast<std::size_t>(used));
+  for (long long k = 0; k < used; ++k) sums[k] = x[(k + 1) * m] - x[k * m];
+  const auto modified_ratio = [&]() -> double {
+    const long long ms[1] = {m};
+    double mvar[1];
+    double oavar[1];
+    AllanVariances(AllanStatistic::kModified, x, ms, mvar);
+    AllanVariances(AllanStatistic::kOverlapping, x, ms, oavar);
+    return mvar[0] / oavar[0];
+  };
+  return IdentifyNoiseFromSums(std::move(sums), n_pts, m, statistic, modified_ratio, scratch);
+}
+
+Expected<NoiseIdentification> IdentifyNoiseFromSums(std::vector<double> sums, long long n_pts, long long m,
+                                                    AllanStatistic statistic,
+                                                    const std::function<double()>& modified_ratio,
+                                                    std::vector<double>& scratch) {
+  const int dmax = DifferenceOrder(statistic);
   const long long averages = (n_pts - 1) / m;
   if (averages >= kMinLag1Points) {
-    const long long used = std::min(averages, kMaxLag1Points);
-    scratch.resize(static_cast<std::size_t>(used));
-    for (long long k = 0; k < used; ++k) scratch[k] = x[(k + 1) * m] - x[k * m];
+    scratch = std::move(sums);
     return IdentifyNoiseLag1(std::span<double>(scratch.data(), scratch.size()), false, dmax);
   }
   // B1 ratio on the m-sample averages: standard variance / Allan variance.
-  scratch.resize(static_cast<std::size_t>(averages));
-  for (long long k = 0; k < averages; ++k) scratch[k] = x[(k + 1) * m] - x[k * m];
+  scratch = std::move(sums);
   long double mean = 0.0L;
   for (double v : scratch) mean += v;
   mean /= static_cast<long double>(averages);
@@ -191,12 +211,7 @@ Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x, l
   // mu = -2: white or flicker PM, told apart by R(n) = MVAR / AVAR.
   id.alpha = 2;
   if (TermCount(AllanStatistic::kModified, n_pts, m) >= 1) {
-    const long long ms[1] = {m};
-    double mvar[1];
-    double oavar[1];
-    AllanVariances(AllanStatistic::kModified, x, ms, mvar);
-    AllanVariances(AllanStatistic::kOverlapping, x, ms, oavar);
-    const double rn = mvar[0] / oavar[0];
+    const double rn = modified_ratio();
     const double boundary = std::sqrt(RnTheoryWhitePm(m) * RnTheoryFlickerPm(m));
     id.alpha = rn > boundary ? 1 : 2;
   }

@@ -19,6 +19,8 @@
 //      Hadamard deviation", IEEE UFFC 52 (2005) (B1 theory, Table 3).
 #pragma once
 
+#include <functional>
+
 #include <span>
 #include <vector>
 
@@ -72,6 +74,19 @@ struct NoiseIdentification {
 [[nodiscard]] Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x,
                                                                   long long m, bool phase_input,
                                                                   AllanStatistic statistic,
+                                                                  std::vector<double>& scratch);
+
+/// How many m-sample sums the identification at m uses on N phase points:
+/// min((N-1)/m, kMaxLag1Points) for the lag-1 method, all (N-1)/m for B1.
+[[nodiscard]] long long AveragesForIdentification(long long n_pts, long long m);
+
+/// The same identification from those sums, x[(k+1)m] - x[km] for k <
+/// AveragesForIdentification(n_pts, m), for a caller that holds no phase
+/// buffer; `modified_ratio` gives R(n) = MVAR/OAVAR at m, asked for only when
+/// the B1 ratio reads phase noise (white or flicker PM).
+[[nodiscard]] Expected<NoiseIdentification> IdentifyNoiseFromSums(std::vector<double> sums, long long n_pts,
+                                                                  long long m, AllanStatistic statistic,
+                                                                  const std::function<double()>& modified_ratio,
                                                                   std::vector<double>& scratch);
 
 }  // namespace sn

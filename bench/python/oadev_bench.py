@@ -47,7 +47,7 @@ t = time.perf_counter()
 if method == "numpy":
     dev = numpy_oadev(y, rate, m)
 else:
-    dev = sn.oadev(y, rate, threads=threads).dev
+    dev = sn.oadev(y, rate, threads=threads, low_memory=(method == "sensornoise")).dev
 seconds = time.perf_counter() - t
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 print(json.dumps({"seconds": seconds, "added_mb": (peak - base) / 1024.0, "input_mb": y.nbytes / 2**20,
@@ -73,16 +73,18 @@ def main():
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 0],
                         help="sensornoise threads= values to measure (0: all cores, the default)")
     args = parser.parse_args()
-    print(f"{'n':>8} {'method':<22} {'median s':>9} {'added MB':>9} {'input MB':>9} {'speed-up':>9}")
+    print(f"{'n':>8} {'method':<32} {'median s':>9} {'added MB':>9} {'input MB':>9} {'speed-up':>9}")
     for size in args.sizes:
         n = int(float(size))
         ref = measure("numpy", n, 1, args.repeats)
-        for method, threads in [("numpy", 1)] + [("sensornoise", t) for t in args.threads]:
+        runs = [("numpy", 1)] + [(method, t) for method in ("sensornoise", "sensornoise-buffered") for t in args.threads]
+        for method, threads in runs:
             r = ref if method == "numpy" else measure(method, n, threads, args.repeats)
             if abs(r["dev0"] - ref["dev0"]) > 1e-9 * ref["dev0"] or r["taus"] != ref["taus"]:
                 raise SystemExit(f"{method}: the deviations differ from numpy's ({r['dev0']} vs {ref['dev0']})")
             label = method if method == "numpy" else f"{method} threads={threads}"
-            print(f"{n:>8.0e} {label:<22} {r['seconds']:>9.3f} {r['added_mb']:>9.0f} {r['input_mb']:>9.0f} "
+            label = label.replace("sensornoise ", "sensornoise low_memory ")
+            print(f"{n:>8.0e} {label:<32} {r['seconds']:>9.3f} {r['added_mb']:>9.0f} {r['input_mb']:>9.0f} "
                   f"{ref['seconds'] / r['seconds']:>8.1f}x", flush=True)
 
 

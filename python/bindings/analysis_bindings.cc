@@ -19,7 +19,7 @@ namespace {
 
 py::dict Allan(const SampleArray& y, double rate, const std::string& statistic, const std::string& grid,
                const std::optional<std::vector<long long>>& factors, double confidence, bool phase, int threads,
-               const std::string& edf) {
+               const std::string& edf, bool low_memory) {
   const std::span<const double> samples = Samples1D(y, "y");
   AllanOptions options;
   options.statistic = Unwrap(ParseAllanStatistic(statistic));
@@ -36,6 +36,10 @@ py::dict Allan(const SampleArray& y, double rate, const std::string& statistic, 
   } else if (edf != "sampled") {
     Raise(Error{ErrorCode::kUsage, "edf: '" + edf + "' is not one of sampled, greenhall-riley"});
   }
+  // The caller keeps its array: by default OADEV of rate samples without a
+  // phase buffer (memory ~3 % of the array instead of 100 %, the same curve
+  // to rounding, ~1.5x the time).
+  options.bounded_memory = low_memory && options.statistic == AllanStatistic::kOverlapping && !phase;
   Check(options.Validate());
   auto curve = WithoutGil([&] { return ComputeAllanCurve(samples, rate, options); });
   return CurveToDict(Unwrap(std::move(curve)));
@@ -103,7 +107,7 @@ py::list LinesInPsd(const py::dict& psd_dict, double overlap, double false_alarm
 
 void RegisterAnalysis(py::module_& m) {
   m.def("_allan", &Allan, py::arg("y"), py::arg("rate"), py::arg("statistic"), py::arg("grid"), py::arg("factors"),
-        py::arg("confidence"), py::arg("phase"), py::arg("threads"), py::arg("edf"));
+        py::arg("confidence"), py::arg("phase"), py::arg("threads"), py::arg("edf"), py::arg("low_memory"));
   m.def("_welch", &Welch, py::arg("y"), py::arg("rate"), py::arg("segment_s"), py::arg("segment_samples"),
         py::arg("window"), py::arg("overlap"), py::arg("detrend"), py::arg("bins_per_decade"), py::arg("threads"));
   m.def("_lines_in_psd", &LinesInPsd, py::arg("psd"), py::arg("overlap"), py::arg("false_alarm"),

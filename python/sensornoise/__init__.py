@@ -144,7 +144,7 @@ def write(path, signals, rate=None, units=None, axes=None, overwrite=False):
 
 # ---------------------------------------------------------------- analysers
 
-def _allan(statistic, y, rate, taus, confidence, phase, threads, edf):
+def _allan(statistic, y, rate, taus, confidence, phase, threads, edf, low_memory=False):
     rate = _rate(rate)
     grid, factors = "octave", None
     if isinstance(taus, str):
@@ -159,9 +159,9 @@ def _allan(statistic, y, rate, taus, confidence, phase, threads, edf):
     data = _samples(y)
     if isinstance(data, list):
         return [Deviation(_core._allan(c, rate, statistic, grid, factors, float(confidence), bool(phase),
-                                       int(threads), edf)) for c in data]
+                                       int(threads), edf, bool(low_memory))) for c in data]
     return Deviation(_core._allan(data, rate, statistic, grid, factors, float(confidence), bool(phase), int(threads),
-                                  edf))
+                                  edf, bool(low_memory)))
 
 
 _ALLAN_DOC = """{title} of y (NIST SP 1065 eq. {equation}).
@@ -186,8 +186,8 @@ _ALLAN_DOC = """{title} of y (NIST SP 1065 eq. {equation}).
     """
 
 
-def oadev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf="sampled"):
-    return _allan("oadev", y, rate, taus, confidence, phase, threads, edf)
+def oadev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf="sampled", low_memory=True):
+    return _allan("oadev", y, rate, taus, confidence, phase, threads, edf, low_memory)
 
 
 def adev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf="sampled"):
@@ -206,7 +206,11 @@ def totdev(y, rate, taus="octave", confidence=0.683, phase=False, threads=0, edf
     return _allan("totdev", y, rate, taus, confidence, phase, threads, edf)
 
 
-oadev.__doc__ = _ALLAN_DOC.format(title="Overlapping Allan deviation", equation="(11)", stop=4)
+oadev.__doc__ = _ALLAN_DOC.format(title="Overlapping Allan deviation", equation="(11)", stop=4) + """
+    low_memory: (rate input) compute without a phase buffer: memory ~3 % of
+        y's instead of 100 %, the same curve to rounding (1e-12), about 1.5x
+        the time; False holds the phase (n + 1 doubles) for the fastest walk.
+    """
 adev.__doc__ = _ALLAN_DOC.format(title="Non-overlapping Allan deviation", equation="(7)", stop=5)
 mdev.__doc__ = _ALLAN_DOC.format(title="Modified Allan deviation", equation="(14)", stop=4)
 ohdev.__doc__ = _ALLAN_DOC.format(title="Overlapping Hadamard deviation (insensitive to a linear rate drift)",

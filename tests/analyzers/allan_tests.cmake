@@ -18,6 +18,9 @@ sn_add_test(noise_identification_test
 sn_add_test(allan_precision_test
   SOURCES allan_precision_test.cc
   LIBS sensornoise::analyzers)
+sn_add_test(allan_bounded_memory_test
+  SOURCES allan_bounded_memory_test.cc
+  LIBS sensornoise::analyzers)
 # Monte Carlo (800 simulated records): 'heavy' = run in Release only, not again under ASan.
 sn_add_test(allan_coverage_test
   SOURCES allan_coverage_test.cc

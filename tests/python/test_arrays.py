@@ -85,3 +85,28 @@ def test_recording_round_trip(tmp_path, y):
         sn.write(tmp_path / "r.h5", {"accel": block}, rate=RATE, units="m/s^2")
     sn.write(tmp_path / "r.h5", rec, overwrite=True)
     np.testing.assert_array_equal(sn.read(tmp_path / "r.h5", dataset="accel")["accel"], block)
+
+
+def test_low_memory_oadev_equals_the_buffered_one(y):
+    low = sn.oadev(y, RATE)
+    fast = sn.oadev(y, RATE, low_memory=False)
+    np.testing.assert_allclose(low.dev, fast.dev, rtol=1e-12)
+    np.testing.assert_array_equal(low.alpha, fast.alpha)
+    np.testing.assert_allclose(low.edf, fast.edf, rtol=1e-12)
+
+
+def test_low_memory_oadev_adds_under_ten_percent_of_the_input():
+    # In a fresh interpreter, so that its peak RSS is this call's: 2e7 samples
+    # (160 MB); the checkpoints are 1/32 of the input, the windows a few MB.
+    import subprocess
+    import sys
+    child = (
+        "import resource, numpy as np, sensornoise as sn\n"
+        "y = np.random.default_rng(1).standard_normal(2 * 10**7)\n"
+        "base = int([l for l in open('/proc/self/status') if l.startswith('VmRSS')][0].split()[1])\n"
+        "sn.oadev(y, 100.0)\n"
+        "peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss\n"
+        "print((peak - base) / (y.nbytes / 1024))\n")
+    done = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, check=True)
+    added = float(done.stdout)
+    assert added < 0.10, f"oadev added {100 * added:.1f} % of the input"
