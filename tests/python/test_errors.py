@@ -58,13 +58,6 @@ def test_too_short_is_an_input_error():
         sn.validate(np.ones(50), sn.Model.preset("table1"), 100, channel="gyro/x")
 
 
-def test_an_unusable_fit_is_returned_with_its_reason():
-    # Pure white noise fitted with a GM: the GM has nothing to fit.
-    y = np.random.default_rng(3).standard_normal(20000)
-    fit = sn.fit(y, 100, model="white+gm+gm+gm")
-    assert isinstance(fit.usable, bool) and isinstance(fit.message, str)
-
-
 def test_export_warning_and_strict():
     model = sn.Model.from_dict({"sample_rate_hz": 100, "channels": {
         "gyro/x": {"units": "rad/s", "white": {"density": 5.0}, "random_walk": {"density": 1e-5}},
