@@ -62,10 +62,8 @@ PhaseAccess BlockedAccess(const BlockedPhase& phase, const AllanOptions& options
       OverlappingAllanVariances(phase, ms, oavar);
       return ModifiedAllanVariance(phase, m) / oavar[0];
     };
-    if (m < 1 || n_pts < 2 * m + 1)
-      return Expected<NoiseIdentification>(InputError("noise identification: m = " + std::to_string(m) +
-                                                      " needs more than " + std::to_string(2 * m) +
-                                                      " phase points, got " + std::to_string(n_pts)));
+    // An m without enough phase points is refused before the sums are taken.
+    if (m < 1 || n_pts < 2 * m + 1) return IdentifyNoiseFromSums({}, n_pts, m, s, modified_ratio, scratch);
     return IdentifyNoiseFromSums(phase.Sums(m, AveragesForIdentification(n_pts, m)), n_pts, m, s, modified_ratio,
                                  scratch);
   };

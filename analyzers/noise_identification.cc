@@ -125,6 +125,17 @@ double B1Theory(double n, int mu) {
 
 int B1Mu(int alpha) { return alpha >= 1 ? -2 : -1 - alpha; }
 
+namespace {
+
+Status CheckFactor(long long n_pts, long long m) {
+  if (m < 1 || n_pts < 2 * m + 1)
+    return InputError("noise identification: m = " + std::to_string(m) + " needs more than " +
+                      std::to_string(2 * m) + " phase points, got " + std::to_string(n_pts));
+  return {};
+}
+
+}  // namespace
+
 long long AveragesForIdentification(long long n_pts, long long m) {
   const long long averages = (n_pts - 1) / m;
   return averages >= kMinLag1Points ? std::min(averages, kMaxLag1Points) : averages;
@@ -134,10 +145,7 @@ Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x, l
                                                     bool phase_input, AllanStatistic statistic,
                                                     std::vector<double>& scratch) {
   const long long n_pts = static_cast<long long>(x.size());
-  if (m < 1 || n_pts < 2 * m + 1) {
-    return InputError("noise identification: m = " + std::to_string(m) + " needs more than " +
-                      std::to_string(2 * m) + " phase points, got " + std::to_string(n_pts));
-  }
+  if (auto ok = CheckFactor(n_pts, m); !ok) return std::unexpected(ok.error());
   // The lag-1 method runs on the m-sample frequency averages for both input
   // kinds (for phase data: the differences of the m-decimated phase). On the
   // reference sets this reproduces Stable32's Alpha column wherever the method
@@ -162,6 +170,7 @@ Expected<NoiseIdentification> IdentifyNoiseFromSums(std::vector<double> sums, lo
                                                     AllanStatistic statistic,
                                                     const std::function<double()>& modified_ratio,
                                                     std::vector<double>& scratch) {
+  if (auto ok = CheckFactor(n_pts, m); !ok) return std::unexpected(ok.error());
   const int dmax = DifferenceOrder(statistic);
   const long long averages = (n_pts - 1) / m;
   if (averages >= kMinLag1Points) {

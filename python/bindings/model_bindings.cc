@@ -32,6 +32,19 @@ ModelFile ParseModelText(const std::string& text, const std::string& source) {
   return Unwrap(ParseModelYaml(text, source));
 }
 
+const ChannelModel& PickChannel(const ModelFile& file, const std::string& channel, const std::string& source) {
+  if (channel.empty() && file.channels.size() == 1) return file.channels[0];
+  std::string names;
+  for (const ChannelModel& c : file.channels) {
+    if (c.name == channel) return c;
+    names += (names.empty() ? "" : ", ") + c.name;
+  }
+  Raise(Error{ErrorCode::kUsage, source + ": " +
+                                     (channel.empty() ? "the model has several channels; give channel= one of "
+                                                      : "no channel '" + channel + "'; the model has ") +
+                                     names});
+}
+
 namespace {
 
 /// {"yaml": canonical text, "model": the model as JSON-like dict}
@@ -48,14 +61,6 @@ py::dict Describe(const ModelFile& file) {
                                                      : (c.model.white ? c.model.white->value : 0.0);
   out["effective_white"] = effective;
   return out;
-}
-
-const ChannelModel& FindChannel(const ModelFile& file, const std::string& channel, const std::string& source) {
-  if (channel.empty() && file.channels.size() == 1) return file.channels[0];
-  for (const ChannelModel& c : file.channels)
-    if (c.name == channel) return c;
-  Raise(Error{ErrorCode::kUsage, source + ": " + (channel.empty() ? std::string("give channel=, the model has several")
-                                                                  : "no channel '" + channel + "' in the model")});
 }
 
 /// The model's terms one by one (and "total"), each as a one-term model, so a
@@ -91,7 +96,7 @@ std::vector<std::pair<std::string, NoiseModel>> Components(const NoiseModel& mod
 py::dict ModelAdev(const std::string& text, const std::string& source, const std::string& channel,
                    const std::vector<long long>& m, double tau0_s) {
   const ModelFile file = ParseModelText(text, source);
-  const NoiseModel& model = FindChannel(file, channel, source).model;
+  const NoiseModel& model = PickChannel(file, channel, source).model;
   py::dict out;
   for (const auto& [name, term] : Components(model)) {
     std::vector<double> dev(m.size());
@@ -105,7 +110,7 @@ py::dict ModelAdev(const std::string& text, const std::string& source, const std
 py::dict ModelPsdCurves(const std::string& text, const std::string& source, const std::string& channel,
                         const std::vector<double>& freq_hz, double tau0_s) {
   const ModelFile file = ParseModelText(text, source);
-  const NoiseModel& model = FindChannel(file, channel, source).model;
+  const NoiseModel& model = PickChannel(file, channel, source).model;
   py::dict out;
   for (const auto& [name, term] : Components(model)) {
     std::vector<double> g(freq_hz.size());

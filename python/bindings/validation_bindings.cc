@@ -18,19 +18,6 @@
 namespace sn::python {
 namespace {
 
-const ChannelModel& PickChannel(const ModelFile& file, const std::string& channel, const std::string& source) {
-  if (channel.empty() && file.channels.size() == 1) return file.channels[0];
-  std::string names;
-  for (const ChannelModel& c : file.channels) {
-    if (c.name == channel) return c;
-    names += (names.empty() ? "" : ", ") + c.name;
-  }
-  Raise(Error{ErrorCode::kUsage, source + ": " +
-                                     (channel.empty() ? "the model has several channels; give channel= one of "
-                                                      : "no channel '" + channel + "'; the model has ") +
-                                     names});
-}
-
 py::dict Validate(const SampleArray& y, double rate, const std::string& model_yaml, const std::string& source,
                   const std::string& channel, bool smoother, const std::optional<SampleArray>& truth,
                   double truth_bias, int threads, bool keep_series) {
