@@ -18,7 +18,12 @@ add_executable(sensornoise
   export_command.cc
   report_command.cc
   run_command.cc
+  fleet_command.cc
 )
 target_link_libraries(sensornoise PRIVATE sn_cli_flags sensornoise::workbench sensornoise::bag sensornoise::report
   sensornoise::core sn_warnings fmt::fmt)
 target_include_directories(sensornoise SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+if(SN_MPI)
+  target_link_libraries(sensornoise PRIVATE sensornoise::mpi_fleet)
+  target_compile_definitions(sensornoise PRIVATE SN_WITH_MPI)
+endif()

@@ -35,5 +35,6 @@ void RegisterReportCommand(CLI::App& root, std::vector<Command>& commands, const
 const std::string& CommandLine();
 void SetCommandLine(int argc, char** argv);
 void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterFleetCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 
 }  // namespace sn::cli

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   RegisterExportCommand(app, commands, common);
   RegisterReportCommand(app, commands, common);
   RegisterRunCommand(app, commands, common);
+  RegisterFleetCommand(app, commands, common);
   for (Command& c : commands) c.app->add_flag("--quiet,-q", common.quiet, "no progress text on stderr");
 
   int exit_code = 0;
@@ -69,7 +70,9 @@ int main(int argc, char** argv) {
       running = c.app;
       const sn::Status status = c.run();
       if (!status) {
-        std::fprintf(stderr, "sensornoise %s: %s\n", c.app->get_name().c_str(), sn::OneLine(status.error().message).c_str());
+        // An empty message: the line was printed elsewhere (an MPI rank other than 0).
+        if (!status.error().message.empty())
+          std::fprintf(stderr, "sensornoise %s: %s\n", c.app->get_name().c_str(), sn::OneLine(status.error().message).c_str());
         exit_code = static_cast<int>(status.error().code);
       } else if (!StandardOutputWritten()) {
         std::fprintf(stderr, "sensornoise %s: cannot write to standard output: %s\n", c.app->get_name().c_str(),

@@ -34,6 +34,7 @@ struct RunOptions {
   bool force = false;
   bool keep_recording = false;
   bool model_given = false;  ///< --model on the command line
+  std::string spec_path;     ///< --spec SPEC.yaml
   double demo_duration_s = 200000.0;
   std::uint64_t seed = 1;
 };
@@ -51,6 +52,12 @@ Status Run(RunOptions o, const CommonFlags& common, const std::string& command_l
   folder_options.names = PipelineOutputNames();
   if (o.demo && o.keep_recording) folder_options.names.push_back(demo_name);
   if (!o.demo) folder_options.inputs.push_back(p.recording);
+  if (!o.spec_path.empty()) {
+    folder_options.inputs.push_back(o.spec_path);
+    auto spec = ReadSpecFile(o.spec_path);
+    if (!spec) return std::unexpected(spec.error());
+    p.spec = std::move(*spec);
+  }
   auto output = OutputFolder::Open(p.outdir, folder_options);
   if (!output) return std::unexpected(output.error());
   std::string demo_recording;
@@ -111,6 +118,8 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   options->resources.Add(*app);
   app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
   app->add_flag("--strict", options->strict, "exit 5 when the verdict of any channel is fail");
+  app->add_option("--spec", options->spec_path, "datasheet limits (docs/screening.md); exit 6 when a figure fails")
+      ->check(CLI::ExistingFile);
   app->add_flag("--keep-recording", options->keep_recording, "--demo: keep the simulated recording in OUTDIR");
   app->add_option("--demo-duration", options->demo_duration_s, "--demo: simulated duration [s]")->check(FiniteNumber(FlagBound::kPositive));
   app->add_option("--demo-seed", options->seed, "--demo: simulation seed");

@@ -14,7 +14,8 @@ enum class ErrorCode : int {
   kUsage = 2,      ///< bad flag, missing argument, bad number
   kInput = 3,      ///< unreadable file, missing dataset, NaN/Inf, gaps, too short
   kNumerical = 4,  ///< a fit that did not converge
-  kVerdictFail = 5 ///< validate --strict whose verdict is fail
+  kVerdictFail = 5, ///< validate --strict whose verdict is fail
+  kSpecFail = 6     ///< --spec: a figure of a channel (a unit) fails its datasheet limit
 };
 
 struct Error {

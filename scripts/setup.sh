@@ -39,6 +39,8 @@ if [ "$mode" = "test" ]; then
   # the quickstart notebook, executed by nbconvert with its matplotlib figures.
   packages+=(python3-pytest python3-scipy python3-matplotlib python3-ipykernel jupyter-nbconvert jupyter-core
     python3-nbformat)
+  # The fleet on MPI ranks (-DSN_MPI=ON, lib/mpi; docs/fleet.md), tested with mpirun -n 2.
+  packages+=(libopenmpi-dev openmpi-bin)
 fi
 if [ "$mode" = "fuzz" ]; then
   # clang with libFuzzer's runtime (libclang_rt.fuzzer-x86_64.a) for tests/fuzz; 16, as
@@ -64,7 +66,9 @@ if [ "$mode" = "fuzz" ]; then
   exec scripts/fuzz.sh
 fi
 
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} </dev/null
+mpi_args=""
+[ "$mode" = "test" ] && mpi_args="-DSN_MPI=ON"
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release $mpi_args ${CMAKE_ARGS:-} </dev/null
 cmake --build "$build_dir" -j "$jobs" </dev/null
 BUILD_DIR="$build_dir" bash scripts/install_python_module.sh </dev/null
 

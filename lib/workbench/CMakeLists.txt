@@ -19,6 +19,10 @@ add_library(sn_workbench STATIC
   validation_step.cc
   truth.cc
   file_digest.cc
+  spec_screening.cc
+  fleet_simulation.cc
+  fleet.cc
+  fleet_summary.cc
   pipeline.cc
 )
 add_library(sensornoise::workbench ALIAS sn_workbench)

@@ -38,6 +38,7 @@ struct ChannelOutcome {
   bool fit_usable = true;
   std::string fit_problem;
   bool pass = true;
+  std::vector<SpecCheck> spec;
   double seconds_analysis = 0.0, seconds_fit = 0.0, seconds_validation = 0.0;
   std::string summary;
 };
@@ -153,6 +154,21 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
                                                              : "the fit is not usable"}}};
         }
         out.summary = Summary(EscapeControl(name), EscapeControl(ref.signal->units), *fit, 1.0 / ref.signal->sample_rate_hz, verdict);
+        if (o.spec) {
+          SpecChannelInput input{name, ref.signal->units, 1.0 / ref.signal->sample_rate_hz, fit->model,
+                                 analysis->allan.empty() ? nullptr : &analysis->allan[0], fit->classical};
+          auto checks = CheckAgainstSpec(*o.spec, input);
+          if (!checks) return std::unexpected(checks.error());
+          // A fit that is not usable decides nothing.
+          if (!fit->usable)
+            for (SpecCheck& c : *checks) {
+              c.verdict = SpecVerdict::kInconclusive;
+              c.basis = "fit not usable; " + c.basis;
+            }
+          out.spec = std::move(*checks);
+          out.json["spec"] = SpecChecksToJson(out.spec);
+          if (!out.spec.empty()) out.summary += "; spec " + SpecChecksSummary(out.spec);
+        }
         out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
                                  {"validation", out.seconds_validation}};
         progress.Done(name, "done (" + verdict + ")");
@@ -205,6 +221,27 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
     }
   }
   results["exports"] = exports;
+  bool spec_fail = false;
+  std::vector<std::string> spec_failures;
+  if (o.spec) {
+    std::vector<std::string> signals;
+    for (const SignalInfo& sig : rec->signals) signals.push_back(sig.name);
+    std::string overall = "pass";
+    for (const ChannelOutcome& c : *outcomes)
+      for (const SpecCheck& check : c.spec) {
+        if (check.verdict == SpecVerdict::kFail) {
+          overall = "fail";
+          spec_failures.push_back(c.params.model.name + " " + check.key);
+        } else if (check.verdict == SpecVerdict::kInconclusive && overall == "pass") {
+          overall = "inconclusive";
+        }
+      }
+    spec_fail = !spec_failures.empty();
+    results["spec"] = {{"path", o.spec->path},
+                       {"confidence", o.spec->confidence},
+                       {"verdict", overall},
+                       {"signals_missing", SpecSignalsMissing(*o.spec, signals)}};
+  }
   timings["total_before_report"] = Since(start);
   results["provenance"] = {{"command_line", o.command_line},
                            {"options", {{"analysis", o.analysis_description},
@@ -236,6 +273,8 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   for (const ChannelOutcome& c : *outcomes) summary.channel_lines.push_back(c.summary);
   summary.unusable = std::move(unusable);
   summary.all_pass = all_pass;
+  summary.spec_fail = spec_fail;
+  summary.spec_failures = std::move(spec_failures);
   summary.seconds = Since(start);
   return summary;
 }
@@ -245,6 +284,11 @@ Status PipelineStatus(const PipelineSummary& summary, const std::string& recordi
     std::string list;
     for (const auto& u : summary.unusable) list += (list.empty() ? "" : "; ") + u;
     return NumericalError(recording + ": fit not usable for " + list);
+  }
+  if (summary.spec_fail) {
+    std::string list;
+    for (const auto& f : summary.spec_failures) list += (list.empty() ? "" : ", ") + f;
+    return std::unexpected(Error{ErrorCode::kSpecFail, recording + ": outside the spec: " + list});
   }
   if (strict && !summary.all_pass)
     return std::unexpected(

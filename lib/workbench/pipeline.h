@@ -5,6 +5,7 @@
 // files from either.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "lib/recording.h"
 #include "lib/workbench/channel_analysis.h"
 #include "lib/workbench/progress_note.h"
+#include "lib/workbench/spec_screening.h"
 
 namespace sn {
 
@@ -36,6 +38,9 @@ struct PipelineOptions {
   int jobs = 0;              ///< threads in all (0: all cores)
   double max_memory_gb = 2.0;
   bool smoother = false;
+  /// --spec: datasheet limits checked per channel (spec_screening.h) into
+  /// results.json (`spec` per channel and at the top).
+  std::optional<SpecFile> spec;
   std::string command_line;  ///< for the provenance block
   std::vector<std::pair<std::string, double>> extra_timings_s;  ///< e.g. the demo's simulation
   ProgressNote progress;     ///< status notes while it runs
@@ -48,6 +53,8 @@ struct PipelineSummary {
   std::vector<std::string> channel_lines;
   std::vector<std::string> unusable;  ///< "gyro/x (reason)" for each channel whose fit is not usable
   bool all_pass = true;               ///< every validated channel passes
+  bool spec_fail = false;             ///< --spec: a figure of some channel fails its limit
+  std::vector<std::string> spec_failures;  ///< "gyro/x arw" per failed check
   double seconds = 0.0;
 };
 
@@ -61,8 +68,9 @@ std::vector<std::string> PipelineOutputNames();
 Expected<PipelineSummary> RunPipeline(const PipelineOptions& options, OutputFolder& output);
 
 /// The outcome as an error once the files are out: a numerical error naming
-/// the channels whose fit is not usable; with `strict`, a verdict failure when
-/// any channel fails validation.
+/// the channels whose fit is not usable (exit 4); then a spec failure when a
+/// figure fails its --spec limit (exit 6); then with `strict`, a verdict
+/// failure when any channel fails validation (exit 5).
 Status PipelineStatus(const PipelineSummary& summary, const std::string& recording, bool strict);
 
 }  // namespace sn

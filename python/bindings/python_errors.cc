@@ -8,7 +8,7 @@ namespace {
 namespace py = pybind11;
 
 struct ExceptionClasses {
-  py::handle usage, input, recording, numerical, verdict;
+  py::handle usage, input, recording, numerical, verdict, spec;
 };
 
 ExceptionClasses& Classes() {
@@ -27,6 +27,7 @@ void LoadExceptionClasses() {
   c.recording = py::object(errors.attr("RecordingError")).release();
   c.numerical = py::object(errors.attr("NumericalError")).release();
   c.verdict = py::object(errors.attr("VerdictFailure")).release();
+  c.spec = py::object(errors.attr("SpecFailure")).release();
 }
 
 void Raise(const Error& error, InputKind kind) {
@@ -37,6 +38,7 @@ void Raise(const Error& error, InputKind kind) {
     case ErrorCode::kInput: type = kind == InputKind::kFile ? c.recording : c.input; break;
     case ErrorCode::kNumerical: type = c.numerical; break;
     case ErrorCode::kVerdictFail: type = c.verdict; break;
+    case ErrorCode::kSpecFail: type = c.spec; break;
   }
   PyErr_SetString(type.ptr(), OneLine(error.message).c_str());
   throw py::error_already_set();

@@ -21,7 +21,7 @@ void LoadExceptionClasses();
 /// Raises the Python exception for `error`: UsageError (ValueError) for kUsage,
 /// InputError (ValueError) or RecordingError (InputError and OSError) for
 /// kInput, NumericalError (RuntimeError) for kNumerical, VerdictFailure for
-/// kVerdictFail.
+/// kVerdictFail, SpecFailure for kSpecFail.
 [[noreturn]] void Raise(const Error& error, InputKind kind = InputKind::kValues);
 
 template <typename T>

@@ -28,7 +28,7 @@ import warnings as _warnings
 import numpy as _np
 
 from ._errors import (InputError, NumericalError, RecordingError, SensornoiseError, UsageError,  # noqa: F401
-                      VerdictFailure)
+                      VerdictFailure, SpecFailure)
 from . import _sensornoise as _core
 from ._curves import Deviation, Line, Psd
 from ._fit import Fit
@@ -41,7 +41,8 @@ __version__ = _core.version
 __all__ = ["read", "write", "oadev", "adev", "mdev", "ohdev", "totdev", "welch", "fft_lines", "fit", "validate",
            "export", "simulate", "simulate_file", "run", "presets", "export_formats", "Deviation", "Psd", "Line",
            "Fit", "Model", "Validation", "Recording", "Signal", "Simulation", "RunResult", "ExportWarning",
-           "SensornoiseError", "UsageError", "InputError", "RecordingError", "NumericalError", "VerdictFailure"]
+           "SensornoiseError", "UsageError", "InputError", "RecordingError", "NumericalError", "VerdictFailure",
+           "SpecFailure"]
 
 
 class ExportWarning(UserWarning):

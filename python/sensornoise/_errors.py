@@ -24,3 +24,7 @@ class NumericalError(SensornoiseError, RuntimeError):
 
 class VerdictFailure(SensornoiseError, RuntimeError):
     """A model that fails validation where a pass was required (exit 5)."""
+
+
+class SpecFailure(SensornoiseError, RuntimeError):
+    """A fitted figure outside its datasheet limit where a pass was required (exit 6)."""

@@ -32,3 +32,13 @@ add_dependencies(export_cli_test sensornoise)
 sn_add_test(import_cli_test SOURCES import_cli_test.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
 target_include_directories(import_cli_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 add_dependencies(import_cli_test sensornoise)
+# Spec screening (--spec) and the fleet command, in one process and on MPI ranks.
+# The fleet test runs 20 units four times over and checks verdicts against the
+# truth statistically: heavy (Release speed; not repeated under the sanitizers).
+sn_add_test(spec_screening_test SOURCES spec_screening_test.cc LIBS sensornoise::workbench)
+sn_add_test(fleet_cli_test SOURCES fleet_cli_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json yaml-cpp
+  LABELS heavy)
+add_dependencies(fleet_cli_test sensornoise)
+if(SN_MPI)
+  target_compile_definitions(fleet_cli_test PRIVATE SN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
