@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "lib/chi_square.h"
+#include "lib/parallel.h"
 #include "lib/random.h"
 
 namespace sn {
@@ -20,15 +21,19 @@ double MedianOf(std::vector<double>& v) {
   return *mid;
 }
 
-// Median of each block of kBlock samples.
-std::vector<double> BlockMedians(std::span<const double> y) {
-  std::vector<double> medians;
-  std::vector<double> work;
-  for (std::size_t start = 0; start < y.size(); start += kBlock) {
-    const std::size_t end = std::min(y.size(), start + kBlock);
-    work.assign(y.begin() + static_cast<long>(start), y.begin() + static_cast<long>(end));
-    medians.push_back(MedianOf(work));
-  }
+// Median of each block of kBlock samples; the blocks are independent, so
+// `threads` split them without changing a bit.
+std::vector<double> BlockMedians(std::span<const double> y, int threads) {
+  const std::size_t blocks = (y.size() + kBlock - 1) / kBlock;
+  std::vector<double> medians(blocks);
+  ParallelRanges(blocks, threads, [&](std::size_t, std::size_t first, std::size_t last) {
+    std::vector<double> work;
+    for (std::size_t b = first; b < last; ++b) {
+      const std::size_t start = b * kBlock, end = std::min(y.size(), start + kBlock);
+      work.assign(y.begin() + static_cast<long>(start), y.begin() + static_cast<long>(end));
+      medians[b] = MedianOf(work);
+    }
+  });
   return medians;
 }
 
@@ -84,11 +89,11 @@ Resolution EstimateResolution(std::span<const double> y, long long max_distinct)
   return r;
 }
 
-OutlierScan ScanOutliers(std::span<const double> y, double lsb) {
+OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
   OutlierScan out;
   const std::size_t n = y.size();
   if (n < 2 * kBlock) return out;
-  const std::vector<double> medians = BlockMedians(y);
+  const std::vector<double> medians = BlockMedians(y, threads);
   // Robust sigma from up to 1e6 residuals spread over the record.
   const std::size_t stride = std::max<std::size_t>(1, n / 1000000);
   std::vector<double> abs_r;
@@ -125,9 +130,9 @@ OutlierScan ScanOutliers(std::span<const double> y, double lsb) {
   return out;
 }
 
-long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed) {
+long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed, int threads) {
   if (scan.count == 0 || !(scan.robust_sigma > 0.0)) return 0;
-  const std::vector<double> medians = BlockMedians(y);
+  const std::vector<double> medians = BlockMedians(y, threads);
   const double limit = scan.threshold_sigma * scan.robust_sigma;
   NormalStream normal(seed, 0x6f75746c69657273ULL);  // "outliers"
   long long replaced = 0;

@@ -53,11 +53,12 @@ struct OutlierScan {
   [[nodiscard]] bool far_above_gaussian() const { return count >= 10 && fraction >= 1e-4; }
 };
 
-OutlierScan ScanOutliers(std::span<const double> y, double lsb = 0.0);
+/// `threads` split the block medians (the result does not depend on them).
+OutlierScan ScanOutliers(std::span<const double> y, double lsb = 0.0, int threads = 1);
 
 /// Replaces the outliers of `scan`'s rule in place (see the file comment);
 /// returns how many were replaced.
-long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed = 1);
+long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed = 1, int threads = 1);
 
 struct WarmupDrift {
   double window_s = 0.0;      ///< the first part tested (a tenth of the record, at most 30 min)

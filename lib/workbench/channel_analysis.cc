@@ -20,10 +20,10 @@ std::string Num(double v) {
 
 }  // namespace
 
-void ScreenChannel(std::span<double> samples, double fs, RobustMode mode, ChannelAnalysis& out) {
+void ScreenChannel(std::span<double> samples, double fs, RobustMode mode, ChannelAnalysis& out, int threads) {
   constexpr std::size_t kResolutionSamples = std::size_t{1} << 20;
   out.resolution = EstimateResolution(samples.first(std::min(samples.size(), kResolutionSamples)));
-  out.outliers = ScanOutliers(samples, out.resolution.quantized ? out.resolution.lsb : 0.0);
+  out.outliers = ScanOutliers(samples, out.resolution.quantized ? out.resolution.lsb : 0.0, threads);
   out.warmup = TestWarmupDrift(samples, fs);
   const OutlierScan& o = out.outliers;
   if (o.count > 0)
@@ -39,7 +39,7 @@ void ScreenChannel(std::span<double> samples, double fs, RobustMode mode, Channe
                            "x the scatter of later stretches); consider --skip-start");
   const bool robust = mode == RobustMode::kOn || (mode == RobustMode::kAuto && o.far_above_gaussian());
   if (robust && o.count > 0) {
-    out.outliers_replaced = CleanOutliers(samples, o);
+    out.outliers_replaced = CleanOutliers(samples, o, 1, threads);
     out.notes.push_back("robust mode" + std::string(mode == RobustMode::kAuto ? " (on: the outlier fraction is far "
                                                                                 "above Gaussian)" : "") +
                         ": " + std::to_string(out.outliers_replaced) +
@@ -82,7 +82,7 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
   std::span<double> samples = buffer.span();
   out.sample_rate_hz = sample_rate_hz;
   out.samples = static_cast<long long>(samples.size());
-  ScreenChannel(samples, sample_rate_hz, options.robust, out);
+  ScreenChannel(samples, sample_rate_hz, options.robust, out, std::max(1, threads));
   long double sum = 0.0L;
   for (double v : samples) sum += v;
   out.mean = static_cast<double>(sum / static_cast<long double>(samples.size()));
@@ -96,6 +96,12 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
   std::vector<AllanSummary> summaries;
   AllanOptions allan = options.allan;
   allan.threads = std::max(1, threads);
+  // OADEV of rate samples needs no phase buffer: the phase is kept every 64
+  // samples and rebuilt window by window (analyzers/blocked_phase.h), equal to
+  // the buffered curve within 1e-12, n * 8 bytes less per channel.
+  allan.bounded_memory = !allan.phase_input &&
+                         std::all_of(options.statistics.begin(), options.statistics.end(),
+                                     [](AllanStatistic s) { return s == AllanStatistic::kOverlapping; });
   auto curves = ComputeAllanCurves(samples, sample_rate_hz, options.statistics, allan, &summaries, &workspace);
   if (!curves) return std::unexpected(curves.error());
   out.allan = std::move(*curves);

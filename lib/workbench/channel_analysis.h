@@ -56,7 +56,8 @@ struct ChannelAnalysis {
 /// Resolution, outliers (replaced in place in robust mode: kOn, or kAuto when
 /// the fraction is far above Gaussian), shocks and warm-up drift into `out`,
 /// with what the user should know in its notes and warnings.
-void ScreenChannel(std::span<double> samples, double sample_rate_hz, RobustMode mode, ChannelAnalysis& out);
+void ScreenChannel(std::span<double> samples, double sample_rate_hz, RobustMode mode, ChannelAnalysis& out,
+                   int threads = 1);
 
 /// Screens `samples` (resolution, outliers, shocks, warm-up; in robust mode the
 /// outliers are replaced IN PLACE, so a validation that follows sees the same

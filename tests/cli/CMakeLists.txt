@@ -36,8 +36,13 @@ add_dependencies(import_cli_test sensornoise)
 # The fleet test runs 20 units four times over and checks verdicts against the
 # truth statistically: heavy (Release speed; not repeated under the sanitizers).
 sn_add_test(spec_screening_test SOURCES spec_screening_test.cc LIBS sensornoise::workbench)
-sn_add_test(fleet_cli_test SOURCES fleet_cli_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json yaml-cpp
-  LABELS heavy)
+# One ctest entry for the whole suite: its fixture simulates and runs the
+# reference fleet once for all five tests (per-test discovery would redo it).
+add_executable(fleet_cli_test fleet_cli_test.cc)
+target_link_libraries(fleet_cli_test PRIVATE sensornoise::core nlohmann_json::nlohmann_json GTest::gtest_main sn_warnings)
+target_compile_definitions(fleet_cli_test PRIVATE SN_EXECUTABLE="$<TARGET_FILE:sensornoise>")
+add_test(NAME Fleet.EndToEnd COMMAND fleet_cli_test)
+set_tests_properties(Fleet.EndToEnd PROPERTIES LABELS heavy)
 add_dependencies(fleet_cli_test sensornoise)
 if(SN_MPI)
   target_compile_definitions(fleet_cli_test PRIVATE SN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
