@@ -97,7 +97,8 @@ std::string Axis(const std::string& channel) {
 }
 
 /// One strip plot per signal and figure: units as points per axis (outliers
-/// red), the median as a bar, the spec limit as a dashed line.
+/// red), the median as a bar, the spec limit as a dashed line; a log scale when
+/// the values span more than a factor 20.
 Status WriteFigure(const fs::path& dir, const std::string& name, const std::string& title,
                    const std::vector<const Distribution*>& axes) {
   std::ostringstream data, medians;
@@ -128,9 +129,10 @@ Status WriteFigure(const fs::path& dir, const std::string& name, const std::stri
   gp << "set terminal svg size 520,360 dynamic font 'DejaVu Sans,11'\n"
      << "set output " << report::GnuplotQuoted(name + ".svg") << "\n"
      << "set title " << report::GnuplotQuoted(title) << " noenhanced\n"
-     << "set logscale y\nset grid ytics\nset key off\n"
+     << (hi > 20.0 * lo ? "set logscale y\n" : "") << "set format y '%g'\nset grid ytics\nset key off\n"
      << "set xrange [-0.6:" << static_cast<double>(axes.size()) - 0.4 << "]\n"
-     << "set yrange [" << lo / 1.25 << ":" << hi * 1.25 << "]\n"
+     << "set yrange [" << (hi > 20.0 * lo ? lo / 1.25 : lo - 0.1 * (hi - lo)) << ":"
+     << (hi > 20.0 * lo ? hi * 1.25 : hi + 0.1 * (hi - lo)) << "]\n"
      << "set xtics (" << xtics << ")\n";
   if (limit)
     gp << "set arrow from graph 0, first " << *limit << " to graph 1, first " << *limit
@@ -140,7 +142,7 @@ Status WriteFigure(const fs::path& dir, const std::string& name, const std::stri
      << report::GnuplotQuoted(name + ".dat")
      << " using 1:($3 == 1 ? $2 : 1/0) with points pointtype 7 pointsize 0.9 linecolor rgb '#c0392b', "
      << report::GnuplotQuoted(name + "_median.dat")
-     << " using 1:2:(0.3):(0) with xerrorbars pointtype -1 linewidth 2 linecolor rgb 'black'\n";
+     << " using 1:2:(0.3) with xerrorbars pointtype -1 linewidth 2 linecolor rgb 'black'\n";
   const fs::path script = dir / (name + ".gp");
   if (auto ok = WriteFileAtomically(script, gp.str()); !ok) return ok;
   auto ok = report::RunGnuplot(script, dir / (name + ".log"));
@@ -314,7 +316,8 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Fleet report</title>"
        << "<style>body{font-family:DejaVu Sans,sans-serif;max-width:1100px;margin:2em auto;}"
        << "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;font-size:90%}"
-       << ".fail{color:#c0392b;font-weight:bold}.figs{display:flex;flex-wrap:wrap;gap:8px}</style></head><body>\n"
+       << ".fail{color:#c0392b;font-weight:bold}.figs{display:flex;flex-wrap:wrap;gap:8px}"
+       << "figure{margin:0}svg.figure{width:520px;max-width:100%;height:auto}</style></head><body>\n"
        << "<h1>Fleet report</h1>\n<p>" << summary.units << " units: " << summary.done << " characterised, "
        << summary.failed << " failed";
   if (o.unit.spec)
