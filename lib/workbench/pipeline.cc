@@ -98,6 +98,9 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   if (auto ok = o.fit.Validate(); !ok) return UsageError(ok.error().message);
   auto rec = InspectRecording(o.recording, o.recording_options);
   if (!rec) return std::unexpected(rec.error());
+  if (o.spec)
+    for (const SignalInfo& s : rec->signals)
+      if (auto ok = CheckSpecUnits(*o.spec, s.name, s.units); !ok) return std::unexpected(ok.error());
 
   // The digest of a long file costs seconds: it runs beside the analysis.
   auto digest = std::async(std::launch::async, [&] { return Sha256OfFile(o.recording); });

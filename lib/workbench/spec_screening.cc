@@ -309,13 +309,10 @@ const char* SpecVerdictName(SpecVerdict v) {
 Expected<std::vector<SpecCheck>> CheckAgainstSpec(const SpecFile& spec, const SpecChannelInput& channel) {
   const std::string signal = channel.name.substr(0, channel.name.find('/'));
   std::vector<SpecCheck> out;
+  if (auto ok = CheckSpecUnits(spec, signal, channel.units); !ok) return std::unexpected(ok.error());
+  const UnitScale scale = ClassifyUnits(channel.units);
   for (const SpecLimit& limit : spec.limits) {
     if (limit.signal != signal) continue;
-    const UnitScale scale = ClassifyUnits(channel.units);
-    if (scale.quantity != limit.quantity)
-      return InputError(fmt::format("{}: {}: the limit {}.{} is in {}, which the channel's units {} do not measure",
-                                    spec.path, Clip(channel.name), Clip(limit.signal), Clip(limit.key),
-                                    Clip(limit.unit), Quote(channel.units)));
     auto e = EstimateFigure(limit.figure, channel, spec.confidence);
     if (!e) return std::unexpected(e.error().WithContext(spec.path + ": " + Clip(channel.name) + ": " + limit.key));
     // Channel units -> SI -> the limit's unit.
@@ -339,6 +336,16 @@ Expected<std::vector<SpecCheck>> CheckAgainstSpec(const SpecFile& spec, const Sp
     out.push_back(check);
   }
   return out;
+}
+
+Status CheckSpecUnits(const SpecFile& spec, const std::string& signal, const std::string& units) {
+  const UnitScale scale = ClassifyUnits(units);
+  for (const SpecLimit& limit : spec.limits)
+    if (limit.signal == signal && scale.quantity != limit.quantity)
+      return InputError(fmt::format("{}: {}: the limit {}.{} is in {}, which the signal's units {} do not measure",
+                                    spec.path, Clip(signal), Clip(limit.signal), Clip(limit.key), Clip(limit.unit),
+                                    Quote(units)));
+  return {};
 }
 
 std::vector<std::string> SpecSignalsMissing(const SpecFile& spec, const std::vector<std::string>& signals) {

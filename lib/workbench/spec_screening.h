@@ -85,6 +85,10 @@ struct SpecCheck {
 /// unit does (a deg/h limit on an m/s^2 channel) or are not convertible.
 Expected<std::vector<SpecCheck>> CheckAgainstSpec(const SpecFile& spec, const SpecChannelInput& channel);
 
+/// Input error when a limit of `signal` is in a unit that the signal's `units`
+/// do not measure (checked before any work: a deg/h limit on an m/s^2 signal).
+Status CheckSpecUnits(const SpecFile& spec, const std::string& signal, const std::string& units);
+
 /// Signals the spec names that the recording lacks (a spec for accel on a
 /// gyro-only record checks nothing there: the caller says so).
 std::vector<std::string> SpecSignalsMissing(const SpecFile& spec, const std::vector<std::string>& signals);

@@ -36,6 +36,7 @@ add_dependencies(import_cli_test sensornoise)
 # The fleet test runs 20 units four times over and checks verdicts against the
 # truth statistically: heavy (Release speed; not repeated under the sanitizers).
 sn_add_test(spec_screening_test SOURCES spec_screening_test.cc LIBS sensornoise::workbench)
+add_dependencies(spec_screening_test sensornoise)
 # One ctest entry for the whole suite: its fixture simulates and runs the
 # reference fleet once for all five tests (per-test discovery would redo it).
 add_executable(fleet_cli_test fleet_cli_test.cc)

@@ -3,10 +3,15 @@
 // 1 ug = 9.80665e-6 m/s^2), and the verdict rule on constructed intervals.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "lib/workbench/spec_screening.h"
+#include "tests/support/run_command.h"
 
 namespace sn {
 namespace {
@@ -144,6 +149,32 @@ TEST(SpecScreening, ChannelUnitsOtherThanSiAreConverted) {
   ASSERT_TRUE(a && b);
   EXPECT_NEAR(*(*a)[0].value, *(*b)[0].value, 1e-12);
   EXPECT_NEAR(*(*a)[0].value, ArwOf(1e-4), 1e-12);
+}
+
+TEST(RunSpec, ExitsSixOnAFailZeroOnAPassAndThreeOnAUnitThatCannotApply) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("sn-run-spec-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string rec = (dir / "rec.h5").string();
+  // table1: N = 0.01 rad/s/sqrt(Hz) = 34.4 deg/sqrt(h) on every axis.
+  ASSERT_EQ(test::RunSensornoise("simulate --preset table1 --duration 200 --seed 2 --quiet -o " + rec).exit_code, 0);
+  auto run = [&](const std::string& name, const std::string& spec) {
+    std::ofstream(dir / (name + ".yaml")) << spec;
+    return test::RunSensornoise("run " + rec + " --quiet --model white+gm --spec " + (dir / (name + ".yaml")).string() +
+                                " -o " + (dir / name).string());
+  };
+  const auto loose = run("loose", "gyro:\n  arw: {max: 40, unit: deg/sqrt(h)}\n");
+  EXPECT_EQ(loose.exit_code, 0) << loose.err;
+  EXPECT_NE(loose.out.find("spec arw pass"), std::string::npos) << loose.out;
+  const auto tight = run("tight", "gyro:\n  arw: {max: 30, unit: deg/sqrt(h)}\n");
+  EXPECT_EQ(tight.exit_code, 6) << tight.err;
+  EXPECT_NE(tight.err.find("outside the spec: gyro/x arw"), std::string::npos) << tight.err;
+  EXPECT_TRUE(fs::exists(dir / "tight" / "results.json"));  // the files are written before the exit 6
+  const auto wrong = run("wrong", "gyro:\n  bias_instability: {max: 30, unit: ug}\n");
+  EXPECT_EQ(wrong.exit_code, 3) << wrong.err;
+  EXPECT_NE(wrong.err.find("do not measure"), std::string::npos) << wrong.err;
+  EXPECT_FALSE(fs::exists(dir / "wrong" / "results.json"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
