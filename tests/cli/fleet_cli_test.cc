@@ -138,13 +138,16 @@ TEST_F(Fleet, ResumesAKilledJobWithoutRedoingFinishedUnits) {
   const fs::path out = *dir_ / "killed";
   const std::string args = "fleet " + (*dir_ / "units").string() + " --spec " + (*dir_ / "spec.yaml").string() +
                            " --jobs 2 --quiet -o " + out.string();
-  // SIGKILL part-way: no handler runs, the units finished so far stay.
-  const std::string cmd = "timeout -s KILL 6 " + std::string(SN_EXECUTABLE) + " " + args + " >/dev/null 2>&1";
+  // SIGKILL part-way, as soon as the first unit is finished (however loaded
+  // the machine): no handler runs, the units finished so far stay.
+  const std::string cmd = std::string(SN_EXECUTABLE) + " " + args + " >/dev/null 2>&1 & pid=$!; " +
+                          "for i in $(seq 6000); do ls " + out.string() + "/units/*/unit.json >/dev/null 2>&1 && " +
+                          "break; sleep 0.1; done; kill -KILL $pid; wait $pid";
   ASSERT_NE(std::system(cmd.c_str()), -1);
   std::map<std::string, fs::file_time_type> finished;
   for (const auto& e : fs::directory_iterator(out / "units"))
     if (fs::exists(e.path() / "unit.json")) finished[e.path().filename()] = fs::last_write_time(e.path() / "unit.json");
-  ASSERT_GT(finished.size(), 0u) << "no unit finished in 6 s";
+  ASSERT_GT(finished.size(), 0u) << "no unit finished in 600 s";
   ASSERT_LT(finished.size(), static_cast<std::size_t>(kUnits)) << "the job finished before it was killed";
   // Without --resume the folder is refused; with it the job completes.
   const auto refused = test::RunSensornoise(args);
