@@ -123,16 +123,18 @@ Status WriteFigure(const fs::path& dir, const std::string& name, const std::stri
     lo = std::min(lo, *limit);
     hi = std::max(hi, *limit);
   }
+  // One unit (or equal values) gives an empty range: pad by 5 % of the value.
+  const bool log_scale = hi > 20.0 * lo;
+  const double pad = std::max(0.1 * (hi - lo), 0.05 * std::abs(hi));
   if (auto ok = WriteFileAtomically(dir / (name + ".dat"), data.str()); !ok) return ok;
   if (auto ok = WriteFileAtomically(dir / (name + "_median.dat"), medians.str()); !ok) return ok;
   std::ostringstream gp;
   gp << "set terminal svg size 520,360 dynamic font 'DejaVu Sans,11'\n"
      << "set output " << report::GnuplotQuoted(name + ".svg") << "\n"
      << "set title " << report::GnuplotQuoted(title) << " noenhanced\n"
-     << (hi > 20.0 * lo ? "set logscale y\n" : "") << "set format y '%g'\nset grid ytics\nset key off\n"
+     << (log_scale ? "set logscale y\n" : "") << "set format y '%g'\nset grid ytics\nset key off\n"
      << "set xrange [-0.6:" << static_cast<double>(axes.size()) - 0.4 << "]\n"
-     << "set yrange [" << (hi > 20.0 * lo ? lo / 1.25 : lo - 0.1 * (hi - lo)) << ":"
-     << (hi > 20.0 * lo ? hi * 1.25 : hi + 0.1 * (hi - lo)) << "]\n"
+     << "set yrange [" << (log_scale ? lo / 1.25 : lo - pad) << ":" << (log_scale ? hi * 1.25 : hi + pad) << "]\n"
      << "set xtics (" << xtics << ")\n";
   if (limit)
     gp << "set arrow from graph 0, first " << *limit << " to graph 1, first " << *limit
