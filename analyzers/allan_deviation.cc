@@ -12,6 +12,7 @@
 #include "lib/message_text.h"
 #include "analyzers/edf.h"
 #include "analyzers/noise_identification.h"
+#include "analyzers/streaming_allan.h"
 
 namespace sn {
 namespace {
@@ -30,6 +31,10 @@ struct PhaseAccess {
   long long points = 0;
   std::function<void(AllanStatistic, std::span<const long long>, std::span<double>)> variances;
   std::function<Expected<NoiseIdentification>(long long m, AllanStatistic, std::vector<double>&)> identify;
+  /// A streamed record (streaming_allan.h): the samples between the
+  /// estimator's terms at m and the terms it sums. Empty: every term, TermCount.
+  std::function<long long(long long m)> stride;
+  std::function<long long(long long m)> terms;
 };
 
 PhaseAccess BufferAccess(std::span<const double> x, const AllanOptions& options) {
@@ -67,6 +72,26 @@ PhaseAccess BlockedAccess(const BlockedPhase& phase, const AllanOptions& options
     return IdentifyNoiseFromSums(phase.Sums(m, AveragesForIdentification(n_pts, m)), n_pts, m, s, modified_ratio,
                                  scratch);
   };
+  return a;
+}
+
+// A streamed record: everything from the stream's sums (streaming_allan.h).
+PhaseAccess StreamAccess(const OverlappingAllanStream& stream) {
+  PhaseAccess a;
+  a.points = stream.points();
+  a.variances = [&stream](AllanStatistic, std::span<const long long> m, std::span<double> v) {
+    const std::vector<double> all = stream.Variances();
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      const auto at = std::find(stream.factors().begin(), stream.factors().end(), m[k]) - stream.factors().begin();
+      v[k] = all[static_cast<std::size_t>(at)];
+    }
+  };
+  a.identify = [&stream](long long m, AllanStatistic s, std::vector<double>& scratch) {
+    return IdentifyNoiseFromSums(stream.IdentificationSums(m), stream.points(), m, s,
+                                 [&stream, m] { return stream.ModifiedRatio(m); }, scratch);
+  };
+  a.stride = [&stream](long long m) { return stream.StrideAt(m); };
+  a.terms = [&stream](long long m) { return stream.TermsAt(m); };
   return a;
 }
 
@@ -108,7 +133,7 @@ Expected<AllanCurve> CurveFromPhase(const PhaseAccess& x, double tau0, AllanStat
     const long long m = curve.m[k];
     curve.tau_s[k] = static_cast<double>(m) * tau0;
     curve.deviation[k] = std::sqrt(variance[k]) * scale;
-    curve.term_count[k] = TermCount(statistic, n_pts, m);
+    curve.term_count[k] = x.terms ? x.terms(m) : TermCount(statistic, n_pts, m);
     if (!options.compute_intervals) continue;
     int alpha = 0;
     if (options.alpha_override.size() == 1) {
@@ -131,7 +156,9 @@ Expected<AllanCurve> CurveFromPhase(const PhaseAccess& x, double tau0, AllanStat
       }
     }
     curve.alpha[k] = alpha;
-    auto edf = StatisticEdf(statistic, alpha, m, n_pts, options.edf_method);
+    const long long stride = x.stride ? x.stride(m) : 1;
+    auto edf = stride == 1 ? StatisticEdf(statistic, alpha, m, n_pts, options.edf_method)
+                           : GreenhallEdfWithStride(std::clamp(alpha, -2, 2), 2, m, n_pts, stride, false);
     if (!edf) return std::unexpected(edf.error().WithContext(curve.statistic));
     curve.edf[k] = *edf;
     auto interval = ChiSquareDeviationInterval(curve.deviation[k], *edf, options.confidence);
@@ -246,6 +273,18 @@ Expected<std::vector<AllanCurve>> ComputeAllanCurves(std::span<const double> sam
     curves.push_back(std::move(*curve));
   }
   return curves;
+}
+
+Expected<AllanCurve> AllanCurveFromStream(const OverlappingAllanStream& stream, double sample_rate_hz,
+                                          const AllanOptions& options) {
+  if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
+  if (stream.added() != stream.points() - 1)
+    return InputError("streamed OADEV: " + std::to_string(stream.added()) + " of " +
+                      std::to_string(stream.points() - 1) + " samples added");
+  AllanOptions o = options;
+  o.averaging_factors = stream.factors();
+  o.phase_input = false;
+  return CurveFromPhase(StreamAccess(stream), 1.0 / sample_rate_hz, AllanStatistic::kOverlapping, o, nullptr);
 }
 
 Expected<AllanCurve> ComputeAllanCurve(std::span<const double> samples, double sample_rate_hz,

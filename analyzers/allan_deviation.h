@@ -94,4 +94,14 @@ struct AllanSummary {
     std::span<const AllanStatistic> statistics, const AllanOptions& options,
     std::vector<AllanSummary>* summaries = nullptr, SampleBuffer* workspace = nullptr);
 
+class OverlappingAllanStream;
+
+/// The OADEV curve of a streamed record (streaming_allan.h) on the stream's
+/// factors: identification, EDF and intervals as ComputeAllanCurve, the EDF of
+/// a strided factor Greenhall-Riley's with its stride (edf.h). Only
+/// grid-independent options are read (confidence, compute_intervals,
+/// edf_method, alpha_override). Input error before every sample was added.
+[[nodiscard]] Expected<AllanCurve> AllanCurveFromStream(const OverlappingAllanStream& stream, double sample_rate_hz,
+                                                        const AllanOptions& options);
+
 }  // namespace sn

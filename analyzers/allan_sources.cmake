@@ -7,6 +7,7 @@ set(SN_ALLAN_OWN_SOURCES
   edf.cc
   noise_identification.cc
   allan_deviation.cc
+  streaming_allan.cc
 )
 list(APPEND SN_ALLAN_SOURCES ${SN_ALLAN_OWN_SOURCES})
 # The inner loops carry `#pragma omp simd reduction`: -fopenmp-simd honours the

@@ -133,15 +133,23 @@ std::string Describe(int alpha, int d, long long m, long long n) {
 
 Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase, bool overlapping,
                               bool modified) {
+  return GreenhallEdfWithStride(alpha, d, m, n_phase, overlapping ? 1 : m, modified);
+}
+
+Expected<double> GreenhallEdfWithStride(int alpha, int d, long long m, long long n_phase, long long stride,
+                                        bool modified) {
   // Input errors throughout: m, N and alpha come from the record (its length,
   // the tau grid over it, the identified noise type), never from a flag directly.
   if (d < 1 || d > 3 || alpha < -4 || alpha > 2 || alpha + 2 * d <= 1 || m < 1) {
     return InputError("Greenhall EDF undefined for " + Describe(alpha, d, m, n_phase) +
                       " (required 1 <= d <= 3, -4 <= alpha <= 2, alpha + 2d > 1, m >= 1)");
   }
+  if (stride < 1 || stride > m || m % stride != 0)
+    return InputError("Greenhall EDF: stride " + std::to_string(stride) + " samples at " +
+                      Describe(alpha, d, m, n_phase) + "; required a divisor of m");
   const double md = static_cast<double>(m);
-  const double f = modified ? 1.0 : md;     // filter factor
-  const double s = overlapping ? md : 1.0;  // stride factor
+  const double f = modified ? 1.0 : md;  // filter factor
+  const double s = md / static_cast<double>(stride);  // stride factor S = m / stride [1, sec. 3]
   const double filter_length = md / f + md * d;  // L
   const double big_m = 1.0 + std::floor(s * (static_cast<double>(n_phase) - filter_length) / md);
   if (big_m < 1.0) {

@@ -40,6 +40,15 @@ namespace sn {
 [[nodiscard]] Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase,
                                             bool overlapping, bool modified);
 
+/// The same for an estimator whose terms start every `stride` samples
+/// (1: overlapping, m: non-overlapping; a divisor of m): [1]'s stride factor
+/// S = m / stride. The strided OADEV of a streamed record (streaming_allan.h)
+/// uses it; for S > J_max/(d+1) the result depends on M/S = (N-L)/m only, the
+/// full overlapping estimator's EDF. Input error as above, or on a stride that
+/// does not divide m.
+[[nodiscard]] Expected<double> GreenhallEdfWithStride(int alpha, int d, long long m, long long n_phase,
+                                                      long long stride, bool modified);
+
 /// The simple EDF approximations for the overlapping Allan variance [2, Table 5]
 /// (docs/theory.md, EDF and confidence intervals), N = n_phase phase points:
 ///  alpha  2: (N+1)(N-2m) / (2(N-m))

@@ -89,7 +89,7 @@ Resolution EstimateResolution(std::span<const double> y, long long max_distinct)
   return r;
 }
 
-OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
+OutlierScan OutlierRule(std::span<const double> y, double lsb, long long record_samples, int threads) {
   OutlierScan out;
   const std::size_t n = y.size();
   if (n < 2 * kBlock) return out;
@@ -100,8 +100,19 @@ OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
   abs_r.reserve(n / stride + 1);
   for (std::size_t i = 0; i < n; i += stride) abs_r.push_back(std::abs(y[i] - medians[i / kBlock]));
   out.robust_sigma = std::max(1.4826 * MedianOf(abs_r), lsb / std::sqrt(12.0));
-  out.threshold_sigma = NormalQuantile(1.0 - 0.5 * out.expected_gaussian / static_cast<double>(n));
-  if (!(out.robust_sigma > 0.0)) return out;
+  out.threshold_sigma =
+      NormalQuantile(1.0 - 0.5 * out.expected_gaussian / static_cast<double>(std::max<long long>(record_samples, 1)));
+  return out;
+}
+
+OutlierScan ApplyOutlierRule(std::span<const double> y, const OutlierScan& rule, long long first_index, int threads) {
+  OutlierScan out;
+  out.robust_sigma = rule.robust_sigma;
+  out.threshold_sigma = rule.threshold_sigma;
+  out.expected_gaussian = rule.expected_gaussian;
+  const std::size_t n = y.size();
+  if (n == 0 || !(out.robust_sigma > 0.0)) return out;
+  const std::vector<double> medians = BlockMedians(y, threads);
   const double limit = out.threshold_sigma * out.robust_sigma;
   Shock run;
   long long last = -1000;
@@ -115,8 +126,8 @@ OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
     out.largest_sigma = std::max(out.largest_sigma, z);
     if (z * out.robust_sigma <= limit) continue;
     ++out.count;
-    if (out.first_positions.size() < 10) out.first_positions.push_back(static_cast<long long>(i));
-    const auto at = static_cast<long long>(i);
+    const auto at = first_index + static_cast<long long>(i);
+    if (out.first_positions.size() < 10) out.first_positions.push_back(at);
     if (at - last > 10) {
       close_run();
       run.first = at;
@@ -130,8 +141,23 @@ OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
   return out;
 }
 
+void MergeOutlierScan(OutlierScan& total, const OutlierScan& part) {
+  total.count += part.count;
+  total.largest_sigma = std::max(total.largest_sigma, part.largest_sigma);
+  for (long long p : part.first_positions)
+    if (total.first_positions.size() < 10) total.first_positions.push_back(p);
+  for (const Shock& s : part.shocks)
+    if (total.shocks.size() < 20) total.shocks.push_back(s);
+}
+
+OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
+  const OutlierScan rule = OutlierRule(y, lsb, static_cast<long long>(y.size()), threads);
+  if (y.size() < 2 * kBlock) return rule;
+  return ApplyOutlierRule(y, rule, 0, threads);
+}
+
 long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed, int threads) {
-  if (scan.count == 0 || !(scan.robust_sigma > 0.0)) return 0;
+  if (!(scan.robust_sigma > 0.0)) return 0;
   const std::vector<double> medians = BlockMedians(y, threads);
   const double limit = scan.threshold_sigma * scan.robust_sigma;
   NormalStream normal(seed, 0x6f75746c69657273ULL);  // "outliers"
@@ -160,6 +186,47 @@ WarmupDrift TestWarmupDrift(std::span<const double> y, double sample_rate_hz) {
   }
   if (count < 3) return out;
   out.change_sigma = std::sqrt(sum / count);
+  out.significant = std::abs(out.change) > 4.0 * out.change_sigma;
+  return out;
+}
+
+WarmupDriftStream::WarmupDriftStream(long long record_samples, double sample_rate_hz) {
+  result_.window_s = std::min(static_cast<double>(record_samples) / sample_rate_hz / 10.0, 1800.0);
+  window_ = static_cast<long long>(result_.window_s * sample_rate_hz);
+  active_ = window_ >= 200 && record_samples >= 4 * window_;
+  part_ = window_ / kParts;
+}
+
+void WarmupDriftStream::Add(std::span<const double> y) {
+  if (!active_ || part_ == 0) return;
+  for (double v : y) {
+    const long long in_window = seen_ % window_;
+    if (in_window < kParts * part_) part_sums_[static_cast<std::size_t>(in_window / part_)] += v;
+    ++seen_;
+    if (seen_ % window_ != 0) continue;
+    // A whole window: the change of the line through its part means (as LinearChange).
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int p = 0; p < kParts; ++p) {
+      const double mean = part_sums_[static_cast<std::size_t>(p)] / static_cast<double>(part_);
+      const double x = (p + 0.5) / kParts;
+      sx += x, sy += mean, sxx += x * x, sxy += x * mean;
+    }
+    const double n = kParts;
+    const double change = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    if (seen_ == window_) {
+      result_.change = change;
+    } else {
+      sum_squares_ += change * change;
+      ++later_;
+    }
+    part_sums_.fill(0.0);
+  }
+}
+
+WarmupDrift WarmupDriftStream::Finish() const {
+  WarmupDrift out = result_;
+  if (!active_ || later_ < 3) return out;
+  out.change_sigma = std::sqrt(sum_squares_ / later_);
   out.significant = std::abs(out.change) > 4.0 * out.change_sigma;
   return out;
 }

@@ -17,6 +17,7 @@
 // alone would lower the per-sample variance by the outlier fraction).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -56,6 +57,19 @@ struct OutlierScan {
 /// `threads` split the block medians (the result does not depend on them).
 OutlierScan ScanOutliers(std::span<const double> y, double lsb = 0.0, int threads = 1);
 
+/// ScanOutliers in two steps, for a record screened in blocks (docs/streaming.md):
+/// the rule (robust sigma of `y`, the threshold for a record of
+/// record_samples) and its application to a stretch whose first sample is
+/// record index first_index (counts, positions, shocks of that stretch; a
+/// shock across two stretches is reported as two). ScanOutliers(y) is
+/// ApplyOutlierRule(y, OutlierRule(y, lsb, y.size()), 0).
+OutlierScan OutlierRule(std::span<const double> y, double lsb, long long record_samples, int threads = 1);
+OutlierScan ApplyOutlierRule(std::span<const double> y, const OutlierScan& rule, long long first_index,
+                             int threads = 1);
+/// Adds a later stretch's counts, positions and shocks to `total` (its
+/// fraction is the caller's: count over the record's samples).
+void MergeOutlierScan(OutlierScan& total, const OutlierScan& part);
+
 /// Replaces the outliers of `scan`'s rule in place (see the file comment);
 /// returns how many were replaced.
 long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed = 1, int threads = 1);
@@ -72,5 +86,25 @@ struct WarmupDrift {
 /// equally long blocks in the rest of the record (which includes the sensor's
 /// own slow noise, so ordinary bias wander does not count as warm-up).
 WarmupDrift TestWarmupDrift(std::span<const double> y, double sample_rate_hz);
+
+/// TestWarmupDrift of a record that arrives in blocks: the same windows and
+/// part means, equal to it on the joined blocks.
+class WarmupDriftStream {
+ public:
+  WarmupDriftStream(long long record_samples, double sample_rate_hz);
+  void Add(std::span<const double> y);
+  [[nodiscard]] WarmupDrift Finish() const;
+
+ private:
+  static constexpr int kParts = 20;
+  WarmupDrift result_;
+  long long window_ = 0;
+  long long part_ = 0;
+  bool active_ = false;
+  long long seen_ = 0;
+  std::array<double, kParts> part_sums_{};
+  double sum_squares_ = 0.0;
+  int later_ = 0;
+};
 
 }  // namespace sn

@@ -172,6 +172,61 @@ Expected<long long> ResolveSegment(const WelchOptions& options, long long record
   return segment;
 }
 
+// The density of the summed periodograms `acc` of `segments` segments
+// (the normalisation and binning of ComputeWelchPsd).
+Expected<PsdEstimate> PsdFromSums(std::span<const double> acc, long long segments, std::span<const double> window,
+                                  long long hop, double sample_rate_hz, const WelchOptions& options) {
+  const auto n = static_cast<long long>(window.size());
+
+  double sum_w2 = 0.0;
+  for (double v : window) sum_w2 += v * v;
+  const double scale = 2.0 / (sample_rate_hz * sum_w2 * static_cast<double>(segments));
+
+  PsdEstimate psd;
+  psd.window = std::string(ToString(options.window));
+  psd.segment_samples = n;
+  psd.segments_averaged = segments;
+  psd.sample_rate_hz = sample_rate_hz;
+  const long long last = n / 2;
+  psd.freq_hz.resize(static_cast<std::size_t>(last));
+  psd.density.resize(static_cast<std::size_t>(last));
+  const double df = sample_rate_hz / static_cast<double>(n);
+  for (long long k = 1; k <= last; ++k) {
+    // The Nyquist ordinate of an even N keeps the factor 2 too, so that it is an
+    // unbiased density like the others (scipy halves it instead); a Parseval sum
+    // then gives it half weight.
+    const double g = scale * acc[static_cast<std::size_t>(k)];
+    if (!std::isfinite(g)) {
+      return InputError("PSD: the samples contain NaN or Inf");
+    }
+    psd.freq_hz[static_cast<std::size_t>(k - 1)] = df * static_cast<double>(k);
+    psd.density[static_cast<std::size_t>(k - 1)] = g;
+  }
+
+  const std::vector<OrdinateBin> bins = MakeLogOrdinateBins(1, last, options.bins_per_decade);
+  if (!bins.empty()) {
+    std::vector<long long> counts;
+    counts.reserve(bins.size());
+    for (const auto& bin : bins) counts.push_back(bin.count);
+    auto edf = WelchBinEdf(window, hop, segments, counts);
+    if (!edf) return std::unexpected(edf.error());
+    for (std::size_t b = 0; b < bins.size(); ++b) {
+      double f = 0.0;
+      double g = 0.0;
+      for (long long k = bins[b].first; k < bins[b].first + bins[b].count; ++k) {
+        f += psd.freq_hz[static_cast<std::size_t>(k - 1)];
+        g += psd.density[static_cast<std::size_t>(k - 1)];
+      }
+      const double m = static_cast<double>(bins[b].count);
+      psd.binned_freq_hz.push_back(f / m);
+      psd.binned_density.push_back(g / m);
+      psd.binned_count.push_back(bins[b].count);
+      psd.binned_edf.push_back((*edf)[b]);
+    }
+  }
+  return psd;
+}
+
 }  // namespace
 
 std::string_view ToString(Detrend detrend) {
@@ -277,55 +332,75 @@ Expected<PsdEstimate> ComputeWelchPsd(std::span<const double> samples, double sa
           partial[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
     }
   }
-  const std::vector<double>& acc = partial[0];
+  return PsdFromSums(partial[0], segments, window, hop, sample_rate_hz, options);
+}
 
-  double sum_w2 = 0.0;
-  for (double v : window) sum_w2 += v * v;
-  const double scale = 2.0 / (sample_rate_hz * sum_w2 * static_cast<double>(segments));
+struct WelchStream::State {
+  long long segment = 0;
+  long long hop = 0;
+  long long segments = 0;
+  double sample_rate_hz = 0.0;
+  WelchOptions options;
+  std::shared_ptr<const RealFftPlan> plan;
+  std::vector<double> window;
+  DetrendBasis basis;
+  std::vector<double> sums;
+  std::vector<double> pending;  ///< samples not yet in a whole segment
+};
 
-  PsdEstimate psd;
-  psd.window = std::string(ToString(options.window));
-  psd.segment_samples = n;
-  psd.segments_averaged = segments;
-  psd.sample_rate_hz = sample_rate_hz;
-  const long long last = n / 2;
-  psd.freq_hz.resize(static_cast<std::size_t>(last));
-  psd.density.resize(static_cast<std::size_t>(last));
-  const double df = sample_rate_hz / static_cast<double>(n);
-  for (long long k = 1; k <= last; ++k) {
-    // The Nyquist ordinate of an even N keeps the factor 2 too, so that it is an
-    // unbiased density like the others (scipy halves it instead); a Parseval sum
-    // then gives it half weight.
-    const double g = scale * acc[static_cast<std::size_t>(k)];
-    if (!std::isfinite(g)) {
-      return InputError("PSD: the samples contain NaN or Inf");
-    }
-    psd.freq_hz[static_cast<std::size_t>(k - 1)] = df * static_cast<double>(k);
-    psd.density[static_cast<std::size_t>(k - 1)] = g;
-  }
+WelchStream::WelchStream() = default;
+WelchStream::~WelchStream() = default;
+WelchStream::WelchStream(WelchStream&&) noexcept = default;
+WelchStream& WelchStream::operator=(WelchStream&&) noexcept = default;
 
-  const std::vector<OrdinateBin> bins = MakeLogOrdinateBins(1, last, options.bins_per_decade);
-  if (!bins.empty()) {
-    std::vector<long long> counts;
-    counts.reserve(bins.size());
-    for (const auto& bin : bins) counts.push_back(bin.count);
-    auto edf = WelchBinEdf(window, hop, segments, counts);
-    if (!edf) return std::unexpected(edf.error());
-    for (std::size_t b = 0; b < bins.size(); ++b) {
-      double f = 0.0;
-      double g = 0.0;
-      for (long long k = bins[b].first; k < bins[b].first + bins[b].count; ++k) {
-        f += psd.freq_hz[static_cast<std::size_t>(k - 1)];
-        g += psd.density[static_cast<std::size_t>(k - 1)];
-      }
-      const double m = static_cast<double>(bins[b].count);
-      psd.binned_freq_hz.push_back(f / m);
-      psd.binned_density.push_back(g / m);
-      psd.binned_count.push_back(bins[b].count);
-      psd.binned_edf.push_back((*edf)[b]);
-    }
-  }
-  return psd;
+Expected<WelchStream> WelchStream::Create(long long record_samples, double sample_rate_hz,
+                                          const WelchOptions& options) {
+  if (auto st = options.Validate(); !st) return std::unexpected(st.error());
+  if (!(std::isfinite(sample_rate_hz) && sample_rate_hz > 0.0))
+    return InputError("PSD: sample rate " + FormatSeconds(sample_rate_hz) + " Hz; required finite and > 0");
+  if (record_samples < kMinRecord)
+    return InputError("PSD: record of " + std::to_string(record_samples) + " samples is too short; required >= " +
+                      std::to_string(kMinRecord));
+  auto segment = ResolveSegment(options, record_samples, sample_rate_hz);
+  if (!segment) return std::unexpected(segment.error());
+  auto plan = RealFftPlan::Get(*segment, options.fft_rigor);
+  if (!plan) return std::unexpected(plan.error());
+  WelchStream out;
+  out.state_ = std::make_unique<State>();
+  State& st = *out.state_;
+  st.segment = *segment;
+  st.hop = WelchHopSamples(st.segment, options.overlap);
+  st.sample_rate_hz = sample_rate_hz;
+  st.options = options;
+  st.plan = *plan;
+  st.window = MakeWindow(options.window, st.segment);
+  st.basis = MakeDetrendBasis(st.window, options.detrend, **plan);
+  st.sums.assign(static_cast<std::size_t>(st.segment / 2 + 1), 0.0);
+  st.pending.reserve(static_cast<std::size_t>(st.segment));
+  return out;
+}
+
+void WelchStream::Add(std::span<const double> samples) {
+  State& st = *state_;
+  st.pending.insert(st.pending.end(), samples.begin(), samples.end());
+  const auto have = static_cast<long long>(st.pending.size());
+  if (have < st.segment) return;
+  const long long whole = (have - st.segment) / st.hop + 1;
+  AccumulateSegments(st.pending, st.window, st.hop, st.options.detrend, st.basis, *st.plan, 0, whole, st.sums);
+  st.segments += whole;
+  st.pending.erase(st.pending.begin(), st.pending.begin() + static_cast<std::ptrdiff_t>(whole * st.hop));
+}
+
+std::size_t WelchStream::bytes() const {
+  const State& st = *state_;
+  return (st.pending.capacity() + st.sums.capacity() + st.window.capacity() + 4 * static_cast<std::size_t>(st.segment)) *
+         sizeof(double);
+}
+
+Expected<PsdEstimate> WelchStream::Finish() const {
+  const State& st = *state_;
+  if (st.segments == 0) return InputError("PSD: no whole segment was added");
+  return PsdFromSums(st.sums, st.segments, st.window, st.hop, st.sample_rate_hz, st.options);
 }
 
 }  // namespace sn

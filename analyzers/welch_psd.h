@@ -29,6 +29,8 @@
 // Applications", Cambridge 1993, eqs. (289)-(292b).
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <span>
 #include <string_view>
 
@@ -87,5 +89,31 @@ struct WelchOptions {
 /// record is shorter than 16 samples, or the samples contain NaN/Inf.
 Expected<PsdEstimate> ComputeWelchPsd(std::span<const double> samples, double sample_rate_hz,
                                       const WelchOptions& options = {});
+
+/// The Welch PSD of a record that arrives in blocks and is never held whole
+/// (docs/streaming.md): the segment length follows from the whole record's
+/// length as in ComputeWelchPsd, segments straddle the blocks, and the result
+/// equals ComputeWelchPsd's on the joined blocks within the rounding of the
+/// periodogram sum. Memory: about five segments.
+class WelchStream {
+ public:
+  /// Fails as ComputeWelchPsd would on a record of record_samples samples.
+  static Expected<WelchStream> Create(long long record_samples, double sample_rate_hz, const WelchOptions& options);
+  WelchStream();
+  ~WelchStream();
+  WelchStream(WelchStream&&) noexcept;
+  WelchStream& operator=(WelchStream&&) noexcept;
+
+  /// The next samples, in order.
+  void Add(std::span<const double> samples);
+  /// The PSD of everything added. Input error when no whole segment was added
+  /// or the sums are not finite.
+  [[nodiscard]] Expected<PsdEstimate> Finish() const;
+  [[nodiscard]] std::size_t bytes() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace sn

@@ -8,6 +8,7 @@ add_library(sn_core
   chi_square.cc
   simulator.cc
   recording_reader.cc
+  recording_blocks.cc
   upstream_parse_guard.cc
   recording_writer.cc
   atomic_file.cc

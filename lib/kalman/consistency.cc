@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -106,27 +107,41 @@ Status WhitenessOptions::Validate() const {
   return {};
 }
 
-Expected<WhitenessResult> ComputeWhiteness(std::span<const double> nu, const WhitenessOptions& options) {
-  if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
+namespace {
+
+Status CheckWhitenessLength(long long n, const WhitenessOptions& options) {
   long long max_lag = options.ljung_box_lags;
   for (long long l : options.lags) max_lag = std::max(max_lag, l);
-  const auto n = static_cast<long long>(nu.size());
   if (n <= 2 * max_lag)
     return InputError("whiteness: " + std::to_string(n) + " innovations; need more than twice the largest lag (" +
                       std::to_string(max_lag) + ")");
+  return {};
+}
+
+}  // namespace
+
+Expected<WhitenessResult> ComputeWhiteness(std::span<const double> nu, const WhitenessOptions& options) {
+  if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = CheckWhitenessLength(static_cast<long long>(nu.size()), options); !ok)
+    return std::unexpected(ok.error());
+  // Every lag needed (0, the requested ones, 1..L) in one pass.
+  LaggedSums sums;
+  sums.samples = static_cast<long long>(nu.size());
+  sums.lags = VerdictLags(options);
+  std::vector<std::size_t> all(sums.lags.begin(), sums.lags.end());
+  sums.products = LaggedProducts(nu, all, options.threads);
+  return WhitenessFromSums(sums, options);
+}
+
+Expected<WhitenessResult> WhitenessFromSums(const LaggedSums& sums, const WhitenessOptions& options) {
+  if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
+  const long long n = sums.samples;
+  if (auto ok = CheckWhitenessLength(n, options); !ok) return std::unexpected(ok.error());
+  for (long long l : VerdictLags(options))
+    if (std::isnan(sums.At(l))) return UsageError("whiteness: the sums lack lag " + std::to_string(l));
   WhitenessResult out;
   out.samples = n;
-  // Every lag needed (0, the requested ones, 1..L) in one pass.
-  std::vector<std::size_t> all = {0};
-  for (long long l : options.lags) all.push_back(static_cast<std::size_t>(l));
-  for (long long l = 1; l <= options.ljung_box_lags; ++l) all.push_back(static_cast<std::size_t>(l));
-  std::sort(all.begin(), all.end());
-  all.erase(std::unique(all.begin(), all.end()), all.end());
-  const std::vector<double> products = LaggedProducts(nu, all, options.threads);
-  auto product = [&](long long lag) {
-    return products[static_cast<std::size_t>(std::lower_bound(all.begin(), all.end(), static_cast<std::size_t>(lag)) -
-                                              all.begin())];
-  };
+  auto product = [&](long long lag) { return sums.At(lag); };
   const double c0 = product(0);
   if (!(c0 > 0.0)) return InputError("whiteness: the innovations are all zero");
   auto expected = [&](long long lag) { return lag == 1 ? options.expected_lag1 : 0.0; };
@@ -148,6 +163,67 @@ Expected<WhitenessResult> ComputeWhiteness(std::span<const double> nu, const Whi
   out.ljung_box = nd * (nd + 2.0) * q;
   out.ljung_box_p_value = ChiSquareSurvival(out.ljung_box, options.ljung_box_lags);
   out.ljung_box_rms = std::sqrt(sq / options.ljung_box_lags);
+  return out;
+}
+
+double LaggedSums::At(long long lag) const {
+  const auto it = std::lower_bound(lags.begin(), lags.end(), lag);
+  if (it == lags.end() || *it != lag) return std::numeric_limits<double>::quiet_NaN();
+  return products[static_cast<std::size_t>(it - lags.begin())];
+}
+
+std::vector<long long> VerdictLags(const WhitenessOptions& o) {
+  std::vector<long long> all = {0};
+  for (long long l : o.lags) all.push_back(l);
+  for (long long l = 1; l <= o.ljung_box_lags; ++l) all.push_back(l);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
+LaggedSumsStream::LaggedSumsStream(std::vector<long long> lags) : lags_(std::move(lags)), totals_(lags_.size(), 0.0L) {}
+
+void LaggedSumsStream::Add(std::span<const double> nu) {
+  if (nu.empty()) return;
+  const long long max_lag = lags_.empty() ? 0 : lags_.back();
+  work_.resize(tail_ + nu.size());
+  std::copy(nu.begin(), nu.end(), work_.begin() + static_cast<std::ptrdiff_t>(tail_));
+  const auto end = static_cast<long long>(work_.size());
+  const auto first_new = static_cast<long long>(tail_);
+  const double* w = work_.data();
+  for (std::size_t li = 0; li < lags_.size(); ++li) {
+    const long long lag = lags_[li];
+    // Pairs whose later member is new: (j - lag, j) for j in [first_new, end).
+    double acc[4] = {0.0, 0.0, 0.0, 0.0};
+    long long j = std::max(first_new, lag);
+    for (; j + 4 <= end; j += 4)
+      for (int q = 0; q < 4; ++q) acc[q] += w[j + q - lag] * w[j + q];
+    for (; j < end; ++j) acc[0] += w[j - lag] * w[j];
+    totals_[li] += static_cast<long double>((acc[0] + acc[1]) + (acc[2] + acc[3]));
+  }
+  samples_ += static_cast<long long>(nu.size());
+  const auto keep = static_cast<std::size_t>(std::min<long long>(max_lag, end));
+  std::copy(work_.end() - static_cast<std::ptrdiff_t>(keep), work_.end(), work_.begin());
+  work_.resize(keep);
+  tail_ = keep;
+}
+
+LaggedSums LaggedSumsStream::Finish() const {
+  LaggedSums out;
+  out.samples = samples_;
+  out.lags = lags_;
+  out.products.assign(totals_.begin(), totals_.end());
+  return out;
+}
+
+Expected<NisResult> NisFromSums(const LaggedSums& sums, double confidence) {
+  if (sums.samples < 2) return InputError("NIS: fewer than 2 innovations");
+  if (!(confidence > 0.0 && confidence < 1.0))
+    return UsageError("NIS: confidence = " + FormatNumber(confidence) + "; required in (0, 1)");
+  NisResult out;
+  out.samples = sums.samples;
+  out.mean = sums.At(0) / static_cast<double>(sums.samples);
+  out.interval = MeanChiSquareInterval(static_cast<double>(sums.samples), confidence);
   return out;
 }
 

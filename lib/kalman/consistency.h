@@ -80,6 +80,41 @@ struct WhitenessResult {
 Expected<WhitenessResult> ComputeWhiteness(std::span<const double> normalized_innovation,
                                            const WhitenessOptions& options = {});
 
+/// sum_k nu_k nu_{k+l} at the lags `lags` (sorted, unique) of `samples`
+/// innovations: what the NIS (lag 0) and the whiteness read, for a record
+/// whose innovations are never held whole (docs/streaming.md).
+struct LaggedSums {
+  long long samples = 0;
+  std::vector<long long> lags;
+  std::vector<double> products;
+  /// The sum at `lag`; NaN when it was not accumulated.
+  [[nodiscard]] double At(long long lag) const;
+};
+
+/// The lags the verdict reads for whiteness options `o`: 0, o.lags, 1..L.
+std::vector<long long> VerdictLags(const WhitenessOptions& o);
+
+/// LaggedSums of innovations that arrive in blocks: the last max(lags) values
+/// are kept across blocks, so every pair is summed once.
+class LaggedSumsStream {
+ public:
+  explicit LaggedSumsStream(std::vector<long long> lags);
+  void Add(std::span<const double> nu);
+  [[nodiscard]] LaggedSums Finish() const;
+
+ private:
+  std::vector<long long> lags_;
+  std::vector<long double> totals_;
+  std::vector<double> work_;  ///< [tail | block]
+  std::size_t tail_ = 0;
+  long long samples_ = 0;
+};
+
+/// ComputeNis and ComputeWhiteness from the sums (same checks and results up
+/// to the summation's rounding).
+Expected<NisResult> NisFromSums(const LaggedSums& sums, double confidence = 0.95);
+Expected<WhitenessResult> WhitenessFromSums(const LaggedSums& sums, const WhitenessOptions& options = {});
+
 struct TruthComparison {
   long long samples = 0;
   double bias_rmse = 0.0;       ///< sqrt(mean (b_k - b_hat_k)^2) [units]

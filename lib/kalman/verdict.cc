@@ -1,4 +1,6 @@
 #include "lib/kalman/verdict.h"
+
+#include <functional>
 #include "lib/message_text.h"
 
 #include <algorithm>
@@ -133,10 +135,19 @@ Status ValidationOptions::Validate() const {
   return whiteness.Validate();
 }
 
-Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::span<const double> nu,
-                                          const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
-                                          const std::optional<TruthComparison>& truth,
-                                          const ValidationOptions& options) {
+namespace {
+
+// The innovations as the verdict reads them: their count, the NIS and the
+// whiteness (from the samples, or from a streamed record's lagged sums).
+struct InnovationAccess {
+  long long samples = 0;
+  std::function<Expected<NisResult>(double confidence)> nis;
+  std::function<Expected<WhitenessResult>(const WhitenessOptions&)> whiteness;
+};
+
+Expected<ValidationResult> Judge(const KalmanBiasModel& model, const InnovationAccess& nu,
+                                 const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
+                                 const std::optional<TruthComparison>& truth, const ValidationOptions& options) {
   if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
   for (const AllanCurve* c : {&corrected_adev, &innovation_adev})
     if (c->size() == 0 || c->deviation.size() != c->size() || c->samples < 2 || !(c->sample_period_s > 0.0))
@@ -185,7 +196,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   // and a shorter portmanteau: the whiteness degrades, it does not fail.
   WhitenessOptions wo = options.whiteness;
   {
-    const auto n_nu = static_cast<long long>(nu.size());
+    const long long n_nu = nu.samples;
     std::vector<long long> usable;
     for (long long lag : wo.lags)
       if (2 * lag < n_nu) usable.push_back(lag);
@@ -205,7 +216,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   const double level = out.test_level;
 
   // NIS.
-  auto nis = ComputeNis(nu, options.display_confidence);
+  auto nis = nu.nis(options.display_confidence);
   if (!nis) return std::unexpected(nis.error());
   out.nis = *nis;
   const ChiSquareInterval nis_band = MeanChiSquareInterval(static_cast<double>(nis->samples), 1.0 - level);
@@ -225,7 +236,7 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   // Whiteness.
   wo.confidence = options.display_confidence;
   wo.expected_lag1 = out.expected_lag1;
-  auto white = ComputeWhiteness(nu, wo);
+  auto white = nu.whiteness(wo);
   if (!white) return std::unexpected(white.error());
   out.whiteness = *white;
   const double n = static_cast<double>(white->samples);
@@ -304,6 +315,30 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::spa
   }
   out.pass = out.reasons.empty();
   return out;
+}
+
+}  // namespace
+
+Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::span<const double> nu,
+                                          const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
+                                          const std::optional<TruthComparison>& truth,
+                                          const ValidationOptions& options) {
+  InnovationAccess access;
+  access.samples = static_cast<long long>(nu.size());
+  access.nis = [nu](double confidence) { return ComputeNis(nu, confidence); };
+  access.whiteness = [nu](const WhitenessOptions& o) { return ComputeWhiteness(nu, o); };
+  return Judge(model, access, corrected_adev, innovation_adev, truth, options);
+}
+
+Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, const LaggedSums& nu,
+                                          const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
+                                          const std::optional<TruthComparison>& truth,
+                                          const ValidationOptions& options) {
+  InnovationAccess access;
+  access.samples = nu.samples;
+  access.nis = [&nu](double confidence) { return NisFromSums(nu, confidence); };
+  access.whiteness = [&nu](const WhitenessOptions& o) { return WhitenessFromSums(nu, o); };
+  return Judge(model, access, corrected_adev, innovation_adev, truth, options);
 }
 
 }  // namespace sn

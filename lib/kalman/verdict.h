@@ -142,5 +142,13 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model,
                                           const std::optional<TruthComparison>& truth,
                                           const ValidationOptions& options = {});
 
+/// The same from the lagged sums of a streamed record's innovations
+/// (LaggedSumsStream over VerdictLags(options.whiteness)): the lags a record of
+/// nu.samples innovations cannot estimate are left out as above.
+Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, const LaggedSums& nu,
+                                          const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
+                                          const std::optional<TruthComparison>& truth,
+                                          const ValidationOptions& options = {});
+
 
 }  // namespace sn

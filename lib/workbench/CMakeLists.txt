@@ -23,6 +23,7 @@ add_library(sn_workbench STATIC
   fleet_simulation.cc
   fleet.cc
   fleet_summary.cc
+  streamed_channels.cc
   pipeline.cc
 )
 add_library(sensornoise::workbench ALIAS sn_workbench)

@@ -8,6 +8,7 @@
 
 #include "lib/workbench/channel_runner.h"
 #include "lib/workbench/progress_note.h"
+#include "lib/workbench/streamed_channels.h"
 
 namespace sn {
 namespace {
@@ -26,6 +27,13 @@ void ScreenChannel(std::span<double> samples, double fs, RobustMode mode, Channe
   out.outliers = ScanOutliers(samples, out.resolution.quantized ? out.resolution.lsb : 0.0, threads);
   out.warmup = TestWarmupDrift(samples, fs);
   const OutlierScan& o = out.outliers;
+  const bool robust = mode == RobustMode::kOn || (mode == RobustMode::kAuto && o.far_above_gaussian());
+  if (robust && o.count > 0) out.outliers_replaced = CleanOutliers(samples, o, 1, threads);
+  AddScreeningNotes(out, fs, mode, robust);
+}
+
+void AddScreeningNotes(ChannelAnalysis& out, double fs, RobustMode mode, bool robust) {
+  const OutlierScan& o = out.outliers;
   if (o.count > 0)
     out.notes.push_back(std::to_string(o.count) + " outliers (" + Num(100.0 * o.fraction) + " %) beyond " +
                         Num(o.threshold_sigma) + " robust sigma, largest " + Num(o.largest_sigma) + " sigma");
@@ -37,9 +45,7 @@ void ScreenChannel(std::span<double> samples, double fs, RobustMode mode, Channe
     out.warnings.push_back("warm-up drift: the mean moves by " + Num(out.warmup.change) + " over the first " +
                            Num(out.warmup.window_s) + " s (" + Num(std::abs(out.warmup.change) / out.warmup.change_sigma) +
                            "x the scatter of later stretches); consider --skip-start");
-  const bool robust = mode == RobustMode::kOn || (mode == RobustMode::kAuto && o.far_above_gaussian());
   if (robust && o.count > 0) {
-    out.outliers_replaced = CleanOutliers(samples, o, 1, threads);
     out.notes.push_back("robust mode" + std::string(mode == RobustMode::kAuto ? " (on: the outlier fraction is far "
                                                                                 "above Gaussian)" : "") +
                         ": " + std::to_string(out.outliers_replaced) +
@@ -49,6 +55,26 @@ void ScreenChannel(std::span<double> samples, double fs, RobustMode mode, Channe
     out.warnings.push_back("the outlier fraction is far above Gaussian and --no-robust keeps them: they count as "
                            "white noise");
   }
+}
+
+Status AddSpectralLines(ChannelAnalysis& out, const AnalysisOptions& options) {
+  if (!options.find_lines) return {};
+  // Lines from the Welch PSD already computed: no second pass over the samples
+  // (resolution fs / segment instead of a longer dedicated FFT).
+  auto lines = FindSpectralLinesInPsd(out.psd, options.welch.overlap, options.lines.detection);
+  if (!lines && lines.error().code == ErrorCode::kUsage) return std::unexpected(lines.error());
+  if (lines) {
+    out.lines = std::move(*lines);
+  } else {
+    out.notes.push_back("spectral lines skipped: " + lines.error().message);
+  }
+  return {};
+}
+
+std::string CutNote(long long before, long long kept, long long joints) {
+  return "cut: " + std::to_string(before - kept) + " of " + std::to_string(before) +
+         " samples left out (--skip-start/--exclude); the kept stretches are joined end to end at " +
+         std::to_string(joints) + " joint(s), where averages that straddle a joint see the bias change across the cut";
 }
 
 Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rate_hz,
@@ -74,10 +100,8 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
       return InputError("--skip-start/--exclude leave " + std::to_string(kept) + " of " + std::to_string(before) +
                         " samples; at least 100 are needed");
     buffer.Resize(kept);
-    out.notes.push_back("cut: " + std::to_string(before - kept) + " of " + std::to_string(before) +
-                        " samples left out (--skip-start/--exclude); the kept stretches are joined end to end at " +
-                        std::to_string(joints) + " joint(s), where averages that straddle a joint see the bias "
-                        "change across the cut");
+    out.notes.push_back(CutNote(static_cast<long long>(before), static_cast<long long>(kept),
+                                static_cast<long long>(joints)));
   }
   std::span<double> samples = buffer.span();
   out.sample_rate_hz = sample_rate_hz;
@@ -122,23 +146,22 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
     out.notes.push_back("PSD skipped: " + psd.error().message);
   }
 
-  if (options.find_lines && psd) {
-    // Lines from the Welch PSD already computed: no second pass over the samples
-    // (resolution fs / segment instead of a longer dedicated FFT).
-    auto lines = FindSpectralLinesInPsd(out.psd, options.welch.overlap, options.lines.detection);
-    if (!lines && lines.error().code == ErrorCode::kUsage) return std::unexpected(lines.error());
-    if (lines) {
-      out.lines = std::move(*lines);
-    } else {
-      out.notes.push_back("spectral lines skipped: " + lines.error().message);
-    }
-  }
+  if (psd)
+    if (auto ok = AddSpectralLines(out, options); !ok) return std::unexpected(ok.error());
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
 Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& recording, const AnalysisOptions& options,
                                                         const ChannelPlan& plan, const ProgressNote& note) {
+  if (NeedsStreaming(plan)) {
+    auto streamed_plan = PlanStreaming(recording, options, plan.memory_limit_bytes,
+                                       plan.workers * plan.threads_per_channel);
+    if (!streamed_plan) return std::unexpected(streamed_plan.error());
+    auto streamed = AnalyzeRecordingStreamed(recording, options, *streamed_plan, note);
+    if (!streamed) return std::unexpected(streamed.error());
+    return std::move(streamed->channels);
+  }
   ChannelProgress progress("analyze", static_cast<int>(ListChannels(recording).size()),
                            recording.signals[0].samples, note);
   return ForEachChannel<ChannelAnalysis>(

@@ -59,6 +59,17 @@ struct ChannelAnalysis {
 void ScreenChannel(std::span<double> samples, double sample_rate_hz, RobustMode mode, ChannelAnalysis& out,
                    int threads = 1);
 
+/// The notes and warnings of a screened channel (out.outliers, out.warmup,
+/// out.outliers_replaced) as ScreenChannel writes them; `robust`: robust mode was on.
+void AddScreeningNotes(ChannelAnalysis& out, double sample_rate_hz, RobustMode mode, bool robust);
+
+/// The FFT lines of out.psd into out.lines (a note when there are none to
+/// find); a usage error on bad line options.
+Status AddSpectralLines(ChannelAnalysis& out, const AnalysisOptions& options);
+
+/// The note of a cut record: `before` samples, `kept` of them joined at `joints`.
+std::string CutNote(long long before, long long kept, long long joints);
+
 /// Screens `samples` (resolution, outliers, shocks, warm-up; in robust mode the
 /// outliers are replaced IN PLACE, so a validation that follows sees the same
 /// cleaned record), then runs the analysers with `threads` inside the long

@@ -19,6 +19,8 @@
 #include "lib/report/report.h"
 #include <fmt/format.h>
 #include "lib/workbench/results_json.h"
+#include "lib/workbench/streamed_channels.h"
+#include "lib/parallel.h"
 #include "lib/workbench/truth.h"
 #include "lib/workbench/validation_json.h"
 #include "lib/workbench/validation_step.h"
@@ -84,6 +86,122 @@ bool IsInertial(const std::vector<ChannelModel>& channels) {
   return false;
 }
 
+
+/// A channel analysed and fitted, before its validation.
+struct FittedChannel {
+  ChannelOutcome out;
+  FitResult fit;
+  NoiseModel model;
+  bool validate = false;  ///< the fit is usable and gives the filter a measurement noise
+  std::string verdict = "not validated";
+};
+
+Expected<FittedChannel> FitAnalysedChannel(const PipelineOptions& o, const SignalInfo& signal,
+                                           const ChannelAnalysis& analysis, std::span<const double> samples) {
+  FittedChannel f;
+  const auto t = Clock::now();
+  auto fit = FitChannel(analysis, samples, o.fit, o.refine);
+  if (!fit) return std::unexpected(fit.error());
+  f.out.seconds_fit = Since(t);
+  f.fit = std::move(*fit);
+  f.model = FittedNoiseModel(f.fit, analysis.mean);
+  ChannelOutcome& out = f.out;
+  out.json = ChannelAnalysisToJson(analysis);
+  const nlohmann::json fj = FitResultToJson(f.fit, analysis.mean, analysis.units);
+  out.json["noise_model"] = fj["noise_model"];
+  out.json["fit"] = fj["fit"];
+  out.json["classical"] = fj["classical"];
+  out.params.model = {analysis.name, signal.units, f.model};
+  out.params.extra["fit"] = fj["fit"];
+  out.params.extra["classical"] = fj["classical"];
+  out.fit_usable = f.fit.usable;
+  if (!f.fit.usable) out.fit_problem = analysis.name + " (" + f.fit.termination + ": " + f.fit.message + ")";
+  f.validate = f.fit.usable && HasMeasurementNoise(f.model, 1.0 / signal.sample_rate_hz);
+  return f;
+}
+
+/// The verdict, the summary line and the spec checks of a fitted channel.
+Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const ChannelAnalysis& analysis,
+                     FittedChannel& f, const ChannelValidation* validation) {
+  ChannelOutcome& out = f.out;
+  const FitResult& fit = f.fit;
+  if (validation != nullptr) {
+    out.json["validation"] = ValidationToJson(*validation);
+    out.pass = validation->result.pass;
+    f.verdict = validation->result.pass ? "pass" : "fail";
+  } else {
+    out.json["validation"] = {{"verdict", "not validated"},
+                              {"reasons", {fit.usable ? "the model has no white or quantization noise, so no "
+                                                        "measurement noise for the filter"
+                                                      : "the fit is not usable"}}};
+  }
+  const double tau0 = 1.0 / signal.sample_rate_hz;
+  out.summary = Summary(EscapeControl(analysis.name), EscapeControl(signal.units), fit, tau0, f.verdict);
+  if (o.spec) {
+    SpecChannelInput input{analysis.name, signal.units, tau0, fit.model,
+                           analysis.allan.empty() ? nullptr : &analysis.allan[0], fit.classical};
+    auto checks = CheckAgainstSpec(*o.spec, input);
+    if (!checks) return std::unexpected(checks.error());
+    // A fit that is not usable decides nothing.
+    if (!fit.usable)
+      for (SpecCheck& c : *checks) {
+        c.verdict = SpecVerdict::kInconclusive;
+        c.basis = "fit not usable; " + c.basis;
+      }
+    out.spec = std::move(*checks);
+    out.json["spec"] = SpecChecksToJson(out.spec);
+    if (!out.spec.empty()) out.summary += "; spec " + SpecChecksSummary(out.spec);
+  }
+  out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
+                           {"validation", out.seconds_validation}};
+  return {};
+}
+
+/// A recording whose channels do not fit --max-memory: one streamed pass for
+/// the analysis of every channel, the fits, one streamed pass for the
+/// validations (lib/workbench/streamed_channels.h).
+Expected<std::vector<ChannelOutcome>> RunStreamed(const PipelineOptions& o, const RecordingInfo& rec,
+                                                  const StreamPlan& plan, ChannelProgress& progress) {
+  const std::vector<ChannelRef> refs = ListChannels(rec);
+  Note(o.progress, "run: streamed analysis of every channel (one pass over the file)");
+  auto t = Clock::now();
+  auto analysis = AnalyzeRecordingStreamed(rec, o.analysis, plan, o.progress);
+  if (!analysis) return std::unexpected(analysis.error());
+  const double seconds_analysis = Since(t);
+  std::vector<std::optional<FittedChannel>> fitted(refs.size());
+  std::vector<std::optional<Error>> errors(refs.size());
+  ParallelFor(refs.size(), plan.threads, [&](std::size_t c) {
+    auto f = FitAnalysedChannel(o, *refs[c].signal, analysis->channels[c], {});
+    if (f) {
+      fitted[c] = std::move(*f);
+    } else {
+      errors[c] = f.error().WithContext(o.recording + ": " + refs[c].name());
+    }
+  });
+  for (const auto& e : errors)
+    if (e) return std::unexpected(*e);
+  std::vector<std::optional<NoiseModel>> models(refs.size());
+  for (std::size_t c = 0; c < refs.size(); ++c)
+    if (fitted[c]->validate) models[c] = fitted[c]->model;
+  Note(o.progress, "run: streamed validation of every channel (a second pass)");
+  t = Clock::now();
+  auto validations = ValidateRecordingStreamed(rec, models, *analysis, o.analysis, plan, o.progress);
+  if (!validations) return std::unexpected(validations.error());
+  const double seconds_validation = Since(t);
+  std::vector<ChannelOutcome> out;
+  for (std::size_t c = 0; c < refs.size(); ++c) {
+    FittedChannel& f = *fitted[c];
+    // The passes serve every channel at once: each channel reports their whole time.
+    f.out.seconds_analysis = seconds_analysis;
+    if (f.validate) f.out.seconds_validation = seconds_validation;
+    const ChannelValidation* v = (*validations)[c] ? &*(*validations)[c] : nullptr;
+    if (auto ok = FinishChannel(o, *refs[c].signal, analysis->channels[c], f, v); !ok)
+      return std::unexpected(ok.error().WithContext(o.recording + ": " + refs[c].name()));
+    progress.Done(refs[c].name(), "done (" + f.verdict + ")");
+    out.push_back(std::move(f.out));
+  }
+  return out;
+}
 }  // namespace
 
 std::vector<std::string> PipelineOutputNames() {
@@ -94,7 +212,6 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   const auto start = Clock::now();
   namespace fs = std::filesystem;
   const AnalysisOptions* analysis_options = &o.analysis;
-  const FitOptions* fit_options = &o.fit;
   if (auto ok = o.fit.Validate(); !ok) return UsageError(ok.error().message);
   auto rec = InspectRecording(o.recording, o.recording_options);
   if (!rec) return std::unexpected(rec.error());
@@ -108,75 +225,50 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
   const ChannelPlan plan = PlanChannels(*rec, jobs, o.max_memory_gb * 1e9, RecordingHasTruth(rec->path));
   ChannelProgress progress("run", static_cast<int>(ListChannels(*rec).size()), rec->signals[0].samples, o.progress);
-  auto outcomes = ForEachChannel<ChannelOutcome>(
-      *rec, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelOutcome> {
-        const std::string name = ref.name();
-        const std::string where = o.recording + ": " + name;
-        ChannelOutcome out;
-        Note(o.progress, "run " + name + ": analyse");
-        auto t = Clock::now();
-        auto analysis = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, *analysis_options,
-                                       buffers.scratch, buffers.threads);
-        if (!analysis) return std::unexpected(analysis.error().WithContext(where));
-        analysis->name = name;
-        analysis->units = ref.signal->units;
-        out.seconds_analysis = Since(t);
-
-        Note(o.progress, "run " + name + ": fit");
-        t = Clock::now();
-        auto fit = FitChannel(*analysis, buffers.samples.span(), *fit_options, o.refine);
-        if (!fit) return std::unexpected(fit.error().WithContext(where));
-        out.seconds_fit = Since(t);
-        const NoiseModel model = FittedNoiseModel(*fit, analysis->mean);
-
-        out.json = ChannelAnalysisToJson(*analysis);
-        const nlohmann::json fj = FitResultToJson(*fit, analysis->mean, analysis->units);
-        out.json["noise_model"] = fj["noise_model"];
-        out.json["fit"] = fj["fit"];
-        out.json["classical"] = fj["classical"];
-        out.params.model = {name, ref.signal->units, model};
-        out.params.extra["fit"] = fj["fit"];
-        out.params.extra["classical"] = fj["classical"];
-        out.fit_usable = fit->usable;
-        if (!fit->usable) out.fit_problem = name + " (" + fit->termination + ": " + fit->message + ")";
-
-        std::string verdict = "not validated";
-        if (fit->usable && HasMeasurementNoise(model, 1.0 / ref.signal->sample_rate_hz)) {
-          Note(o.progress, "run " + name + ": validate");
-          t = Clock::now();
-          auto v = ValidateOneChannel(*rec, ref, model, buffers, o.smoother);
-          if (!v) return std::unexpected(v.error().WithContext(where));
-          out.seconds_validation = Since(t);
-          out.json["validation"] = ValidationToJson(*v);
-          out.pass = v->result.pass;
-          verdict = v->result.pass ? "pass" : "fail";
-        } else {
-          out.json["validation"] = {{"verdict", "not validated"},
-                                    {"reasons", {fit->usable ? "the model has no white or quantization noise, so no "
-                                                               "measurement noise for the filter"
-                                                             : "the fit is not usable"}}};
-        }
-        out.summary = Summary(EscapeControl(name), EscapeControl(ref.signal->units), *fit, 1.0 / ref.signal->sample_rate_hz, verdict);
-        if (o.spec) {
-          SpecChannelInput input{name, ref.signal->units, 1.0 / ref.signal->sample_rate_hz, fit->model,
-                                 analysis->allan.empty() ? nullptr : &analysis->allan[0], fit->classical};
-          auto checks = CheckAgainstSpec(*o.spec, input);
-          if (!checks) return std::unexpected(checks.error());
-          // A fit that is not usable decides nothing.
-          if (!fit->usable)
-            for (SpecCheck& c : *checks) {
-              c.verdict = SpecVerdict::kInconclusive;
-              c.basis = "fit not usable; " + c.basis;
-            }
-          out.spec = std::move(*checks);
-          out.json["spec"] = SpecChecksToJson(out.spec);
-          if (!out.spec.empty()) out.summary += "; spec " + SpecChecksSummary(out.spec);
-        }
-        out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
-                                 {"validation", out.seconds_validation}};
-        progress.Done(name, "done (" + verdict + ")");
-        return out;
-      });
+  Expected<std::vector<ChannelOutcome>> outcomes;
+  std::optional<StreamPlan> streamed;
+  if (NeedsStreaming(plan)) {
+    if (o.smoother)
+      return UsageError(fmt::format("{}: a channel does not fit --max-memory {:.3g} GB, so it is streamed, and the "
+                                    "smoother runs backwards over the whole record: drop --smoother or raise "
+                                    "--max-memory",
+                                    o.recording, plan.memory_limit_bytes / 1e9));
+    auto sp = PlanStreaming(*rec, *analysis_options, plan.memory_limit_bytes, jobs);
+    if (!sp) return std::unexpected(sp.error());
+    streamed = *sp;
+    outcomes = RunStreamed(o, *rec, *sp, progress);
+  } else {
+    outcomes = ForEachChannel<ChannelOutcome>(
+        *rec, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelOutcome> {
+          const std::string name = ref.name();
+          const std::string where = o.recording + ": " + name;
+          Note(o.progress, "run " + name + ": analyse");
+          auto t = Clock::now();
+          auto analysis = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, *analysis_options,
+                                         buffers.scratch, buffers.threads);
+          if (!analysis) return std::unexpected(analysis.error().WithContext(where));
+          analysis->name = name;
+          analysis->units = ref.signal->units;
+          const double seconds_analysis = Since(t);
+          Note(o.progress, "run " + name + ": fit");
+          auto fitted = FitAnalysedChannel(o, *ref.signal, *analysis, buffers.samples.span());
+          if (!fitted) return std::unexpected(fitted.error().WithContext(where));
+          fitted->out.seconds_analysis = seconds_analysis;
+          std::optional<ChannelValidation> validation;
+          if (fitted->validate) {
+            Note(o.progress, "run " + name + ": validate");
+            t = Clock::now();
+            auto v = ValidateOneChannel(*rec, ref, fitted->model, buffers, o.smoother);
+            if (!v) return std::unexpected(v.error().WithContext(where));
+            fitted->out.seconds_validation = Since(t);
+            validation = std::move(*v);
+          }
+          if (auto ok = FinishChannel(o, *ref.signal, *analysis, *fitted, validation ? &*validation : nullptr); !ok)
+            return std::unexpected(ok.error());
+          progress.Done(name, "done (" + fitted->verdict + ")");
+          return std::move(fitted->out);
+        });
+  }
   if (!outcomes) return std::unexpected(outcomes.error());
 
   // Results, parameter files and exports.
@@ -253,7 +345,12 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
                                         {"bootstrap", o.fit.bootstrap},
                                         {"jobs", jobs},
                                         {"max_memory_gb", o.max_memory_gb},
-                                        {"channels_at_once", plan.workers},
+                                        {"channels_at_once", streamed ? static_cast<int>(ListChannels(*rec).size()) : plan.workers},
+                                        {"streamed", streamed ? nlohmann::json{{"block_samples", streamed->block},
+                                                                               {"exact_oadev_up_to_m", streamed->exact_limit},
+                                                                               {"stride_above", streamed->stride},
+                                                                               {"head_samples", streamed->head}}
+                                                              : nlohmann::json(nullptr)},
                                         {"threads_per_channel", plan.threads_per_channel},
                                         {"smoother", o.smoother}}},
                            {"timings_s", timings}};

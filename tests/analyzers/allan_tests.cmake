@@ -29,3 +29,8 @@ sn_add_test(allan_coverage_test
 sn_add_test(tau_grid_test
   SOURCES tau_grid_test.cc
   LIBS sensornoise::analyzers)
+# The streamed analysers (docs/streaming.md) against the in-memory ones, and a
+# Monte Carlo of the strided OADEV's EDF (3000 records of 8192 samples, ~2 s).
+sn_add_test(streaming_test
+  SOURCES streaming_test.cc
+  LIBS sensornoise::analyzers sensornoise::kalman)

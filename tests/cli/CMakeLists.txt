@@ -48,3 +48,6 @@ add_dependencies(fleet_cli_test sensornoise)
 if(SN_MPI)
   target_compile_definitions(fleet_cli_test PRIVATE SN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# Streaming a recording larger than --max-memory (docs/streaming.md), forced on a small record.
+sn_add_test(streaming_cli_test SOURCES streaming_cli_test.cc LIBS sensornoise::workbench)
+add_dependencies(streaming_cli_test sensornoise)

@@ -615,8 +615,13 @@ def case_declared_size(c):
         c.expect(r, 3, f"info on a declared (2^31, 3) {layout} dataset")
         c.check(r.maxrss_kb < 500 * 1024, f"info {layout}: peak RSS", "< 500 MB", f"{r.maxrss_kb / 1024:.0f} MB")
     c.simulate("rec.h5", extra=["--rate", 1000, "--no-truth"])
+    # analyze streams a recording whose channels do not fit (docs/streaming.md) ...
     r = c.run(["analyze", "rec.h5", "--max-memory", 0.01, "-o", "a.json", "--quiet"])
-    c.expect(r, 3, "analyze --max-memory 0.01 on 3 x 2e6 samples")
+    c.expect(r, 0, "analyze --max-memory 0.01 on 3 x 2e6 samples (streamed)")
+    c.check(r.maxrss_kb < 300 * 1024, "analyze streamed: peak RSS", "< 300 MB", f"{r.maxrss_kb / 1024:.0f} MB")
+    # ... fit of a recording holds whole channels and refuses, with the numbers.
+    r = c.run(["fit", "rec.h5", "--max-memory", 0.01, "-o", "p.yaml", "--quiet"])
+    c.expect(r, 3, "fit --max-memory 0.01 on 3 x 2e6 samples")
     c.expect_message(r, r"\d.*(B|bytes)\b.*\d|\d.*\d.*(B|bytes)\b", "the line names the sizes", flags=0)
     c.expect_no_temporaries()
 
