@@ -13,4 +13,4 @@ list(APPEND SN_ALLAN_SOURCES ${SN_ALLAN_OWN_SOURCES})
 # The inner loops carry `#pragma omp simd reduction`: -fopenmp-simd honours the
 # pragmas (vectorised reductions without it are latency bound, ~4x slower)
 # without linking the OpenMP runtime.
-set_source_files_properties(allan_kernels.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
+set_source_files_properties(allan_kernels.cc streaming_allan.cc PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")

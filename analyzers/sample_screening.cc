@@ -199,10 +199,20 @@ WarmupDriftStream::WarmupDriftStream(long long record_samples, double sample_rat
 
 void WarmupDriftStream::Add(std::span<const double> y) {
   if (!active_ || part_ == 0) return;
-  for (double v : y) {
+  std::size_t i = 0;
+  while (i < y.size()) {
+    // The run of samples up to the end of the current part (or window).
     const long long in_window = seen_ % window_;
-    if (in_window < kParts * part_) part_sums_[static_cast<std::size_t>(in_window / part_)] += v;
-    ++seen_;
+    const long long part = in_window / part_;
+    const long long part_end = part < kParts ? (part + 1) * part_ : window_;
+    const auto run = static_cast<std::size_t>(std::min<long long>(part_end - in_window,
+                                                                  static_cast<long long>(y.size() - i)));
+    if (part < kParts) {
+      double& sum = part_sums_[static_cast<std::size_t>(part)];
+      for (std::size_t k = 0; k < run; ++k) sum += y[i + k];
+    }
+    i += run;
+    seen_ += static_cast<long long>(run);
     if (seen_ % window_ != 0) continue;
     // A whole window: the change of the line through its part means (as LinearChange).
     double sx = 0, sy = 0, sxx = 0, sxy = 0;

@@ -89,39 +89,48 @@ void OverlappingAllanStream::AddBlock(std::span<const double> y) {
     reference_ = static_cast<double>(s / static_cast<long double>(len));
   }
   double* b = buffer_.data();
-  // The cumulative sum in long double, as the in-memory phase (allan_kernels.h).
-  long double run = b[kept_ - 1];
-  long double rate = 0.0L;
+  // The cumulative sum in long double, as the in-memory phase (allan_kernels.h);
+  // the rate's sum follows from it: sum y = (run_end - run_start) + len c.
+  const long double run_start = b[kept_ - 1];
+  long double run = run_start;
   for (long long t = 0; t < len; ++t) {
-    rate += y[static_cast<std::size_t>(t)];
     run += y[static_cast<std::size_t>(t)] - reference_;
     b[kept_ + t] = static_cast<double>(run);
   }
-  rate_sum_ += rate;
+  rate_sum_ += (run - run_start) + static_cast<long double>(len) * reference_;
   const long long g0 = added_ + 1 - kept_;  // global phase index of b[0]
   const long long end = kept_ + len;         // b[kept_ .. end) are new
+  // NIST SP 1065 eq. (11): the terms ending at the new points, tile by tile
+  // over every factor, so that the phase at the lags j - m and j - 2m of one
+  // factor (j - 2m is j - m of the next octave) is read from the cache, not
+  // from memory once per factor.
+  constexpr long long kTile = 2048;
+  std::vector<double> partial(factors_.size(), 0.0);
+  for (long long t0 = kept_; t0 < end; t0 += kTile) {
+    const long long t1 = std::min(end, t0 + kTile);
+    for (std::size_t f = 0; f < factors_.size(); ++f) {
+      const long long m = factors_[f];
+      if (m > exact_limit_) continue;
+      const long long lo = std::max(t0, 2 * m - g0);
+      if (lo >= t1) continue;
+      const double* x2 = b + lo;
+      const double* x1 = b + (lo - m);
+      const double* x0 = b + (lo - 2 * m);
+      const long long count = t1 - lo;
+      // A vectorised reduction over 8 lanes (-fopenmp-simd, as allan_kernels.cc).
+      double s0 = 0.0;
+#pragma omp simd reduction(+ : s0) simdlen(8)
+      for (long long j = 0; j < count; ++j) {
+        const double d = x2[j] - 2.0 * x1[j] + x0[j];
+        s0 += d * d;
+      }
+      partial[f] += s0;
+    }
+  }
   for (std::size_t f = 0; f < factors_.size(); ++f) {
     const long long m = factors_[f];
     if (m > exact_limit_) continue;
-    // NIST SP 1065 eq. (11): the terms ending at the new points.
-    const long long first = std::max(kept_, 2 * m - g0);
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    long long j = first;
-    for (; j + 4 <= end; j += 4) {
-      const double d0 = b[j] - 2.0 * b[j - m] + b[j - 2 * m];
-      const double d1 = b[j + 1] - 2.0 * b[j + 1 - m] + b[j + 1 - 2 * m];
-      const double d2 = b[j + 2] - 2.0 * b[j + 2 - m] + b[j + 2 - 2 * m];
-      const double d3 = b[j + 3] - 2.0 * b[j + 3 - m] + b[j + 3 - 2 * m];
-      s0 += d0 * d0;
-      s1 += d1 * d1;
-      s2 += d2 * d2;
-      s3 += d3 * d3;
-    }
-    for (; j < end; ++j) {
-      const double d = b[j] - 2.0 * b[j - m] + b[j - 2 * m];
-      s0 += d * d;
-    }
-    exact_sums_[f] += static_cast<long double>((s0 + s1) + (s2 + s3));
+    exact_sums_[f] += static_cast<long double>(partial[f]);
     // The first m-sample sums, for the noise identification.
     std::vector<double>& sums = id_sums_[f];
     const auto wanted = static_cast<std::size_t>(AveragesForIdentification(points(), m));

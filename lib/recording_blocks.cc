@@ -52,6 +52,7 @@ int RecordingBlockReader::channels() const {
 Status RecordingBlockReader::Read(long long first, long long count, std::vector<std::vector<double>>& out) {
   State& st = *state_;
   const RecordingInfo& rec = *st.recording;
+  hdf5::PrepareThread();  // the reads may come from another thread than the opening
   UpstreamParseScope parsing("libhdf5", rec.path.c_str());
   out.resize(static_cast<std::size_t>(channels()));
   std::size_t channel = 0;
@@ -86,19 +87,25 @@ Status RecordingBlockReader::Read(long long first, long long count, std::vector<
                           (s.checksummed ? " (Fletcher-32 checksum mismatch or corrupted file: the data are damaged)"
                                          : " (truncated or corrupted file)"));
       const bool convert = s.scale_factor != 1.0 || s.offset != 0.0;
+      // (N,k) rows are interleaved; (k,N) and (N) are one run per axis.
+      const bool interleaved = rank == 2 && !s.axes_first;
+      const auto n_rows = static_cast<std::size_t>(rows);
       for (std::size_t a = 0; a < k; ++a) {
         double* dst = out[channel + a].data();
-        for (long long i = 0; i < rows; ++i) {
-          // (N,k) rows are interleaved; (k,N) and (N) are one run per axis.
-          const double v = (rank == 2 && !s.axes_first) ? st.rows[static_cast<std::size_t>(i) * k + a]
-                                                         : st.rows[a * static_cast<std::size_t>(rows) + static_cast<std::size_t>(i)];
-          dst[i] = convert ? s.offset + s.scale_factor * v : v;
+        const double* src = interleaved ? st.rows.data() + a : st.rows.data() + a * n_rows;
+        const std::size_t step = interleaved ? k : 1;
+        bool finite = true;
+        for (std::size_t i = 0; i < n_rows; ++i) {
+          const double v = convert ? s.offset + s.scale_factor * src[i * step] : src[i * step];
+          dst[i] = v;
+          finite &= std::isfinite(v);
         }
-        for (long long i = 0; i < rows; ++i)
+        if (finite) continue;
+        for (std::size_t i = 0; i < n_rows; ++i)
           if (!std::isfinite(dst[i]))
             return InputError(rec.path + ": " + s.path + " axis " + s.axes[a] + ": " +
                               (std::isnan(dst[i]) ? "a NaN" : "an Inf") + " sample at index " +
-                              std::to_string(first + i));
+                              std::to_string(first + static_cast<long long>(i)));
       }
     }
     channel += k;

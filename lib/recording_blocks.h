@@ -23,6 +23,7 @@ class RecordingBlockReader {
 
   /// Channels in file order (signal by signal, axis by axis).
   [[nodiscard]] int channels() const;
+  /// Any one thread at a time may read.
   /// Rows [first, first + count) of every signal, clipped to each signal's own
   /// length, into out[channel] (resized), as float64 with offset + scale_factor
   /// * count. Input error naming the file, the dataset, the axis and the index

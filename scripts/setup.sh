@@ -23,13 +23,13 @@ packages=(build-essential cmake pkg-config ccache
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
   librosbag-dev libsensor-msgs-dev libstd-msgs-dev libsqlite3-dev liblz4-dev libzstd-dev
   libsdformat-dev libopencv-core-dev python3-yaml
-  pybind11-dev python3-dev python3-numpy)
+  pybind11-dev python3-dev python3-numpy openssl)
 # ROS bags in (lib/bag): ROS 1 through librosbag with sensor_msgs, ROS 2 sqlite3
 # through libsqlite3, MCAP through third_party/mcap with lz4 and zstd. The
 # export round trip (tests/consumers) reads our files with the consumers' own
 # parsers: libsdformat (gz-sim), OpenCV's FileStorage (OpenVINS), PyYAML (Kalibr).
 # The Python module (python/) is built with Debian's pybind11 for Debian's python3,
-# whose numpy it uses.
+# whose numpy it uses. openssl digests the recording (results.json's sha256).
 if [ "$mode" = "test" ]; then
   # The report is rendered in a real browser and its screenshot checked; results.json is
   # validated against docs/results.schema.json with Debian's python3-jsonschema.

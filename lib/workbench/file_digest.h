@@ -1,5 +1,5 @@
-// SHA-256 of a file for the report's provenance, by the system's sha256sum
-// (GNU coreutils): a well-kept implementation, no new library dependency.
+// SHA-256 of a file for the report's provenance, by the system's openssl
+// (or GNU coreutils' sha256sum): well-kept implementations, no new library.
 #pragma once
 
 #include <string>
@@ -8,7 +8,7 @@
 
 namespace sn {
 
-/// Lower-case hex digest; an input error when sha256sum is missing or fails.
+/// Lower-case hex digest; an input error when neither tool runs.
 Expected<std::string> Sha256OfFile(const std::string& path);
 
 }  // namespace sn

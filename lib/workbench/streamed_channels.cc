@@ -1,7 +1,13 @@
 #include "lib/workbench/streamed_channels.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <new>
+#include <semaphore>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -16,7 +22,6 @@
 #include "analyzers/tau_grid.h"
 #include "lib/kalman/bias_filter.h"
 #include "lib/kalman/consistency.h"
-#include "lib/parallel.h"
 #include "lib/recording_blocks.h"
 #include "lib/workbench/truth.h"
 #include "lib/workbench/validation_step.h"
@@ -109,12 +114,16 @@ class ChannelFeed {
 
   /// `decide` is called once with the raw head and returns the cleaning;
   /// `raw` sees every kept piece before cleaning, `clean` after.
-  void Add(std::span<const double> rows, long long first_row, long long block_index,
+  /// `rows` may be changed (cleaned in place).
+  void Add(std::span<double> rows, long long first_row, long long block_index,
            const std::function<StreamedCleaning(std::span<double>)>& decide, const Piece& raw, const Piece& clean) {
-    piece_.clear();
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      if (!Dropped(first_row + static_cast<long long>(i))) piece_.push_back(rows[i]);
-    std::span<double> rest(piece_);
+    std::span<double> rest = rows;
+    if (!cuts_.empty()) {
+      piece_.clear();
+      for (std::size_t i = 0; i < rows.size(); ++i)
+        if (!Dropped(first_row + static_cast<long long>(i))) piece_.push_back(rows[i]);
+      rest = piece_;
+    }
     if (!head_done_) {
       const std::size_t take = std::min(rest.size(), static_cast<std::size_t>(head_target_) - head_.size());
       head_.insert(head_.end(), rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(take));
@@ -183,25 +192,91 @@ std::vector<ChannelIndex> Channels(const RecordingInfo& recording) {
 
 std::string Seconds(double s) { return fmt::format("{:.6g} s", s); }
 
-/// Reads the file once, block by block, handing every channel its rows.
-Status ForEachBlock(const RecordingInfo& recording, const StreamPlan& plan, const ProgressNote& note,
+/// One pass over the file: a reader thread fills a few slots of blocks ahead
+/// (`read` puts each channel's rows, and anything else the pass needs, into a
+/// slot), and one thread per channel takes the blocks in order, so the reading
+/// overlaps the work and no channel waits for the slowest at every block. At
+/// most plan.threads channels compute at once (--jobs). `work(c, b, first, rows)`
+/// runs for channel c's block b after its block b - 1.
+Status StreamBlocks(long long samples, std::size_t channels, const StreamPlan& plan, const ProgressNote& note,
                     const std::string& label,
-                    const std::function<Status(long long block, long long first, std::vector<std::vector<double>>&)>& work) {
-  auto reader = RecordingBlockReader::Open(recording);
-  if (!reader) return std::unexpected(reader.error());
-  const long long n = LongestSignal(recording);
-  const long long blocks = (n + plan.block - 1) / plan.block;
-  std::vector<std::vector<double>> rows;
-  long long reported = -1;
-  for (long long b = 0; b < blocks; ++b) {
-    if (auto ok = reader->Read(b * plan.block, plan.block, rows); !ok) return ok;
-    if (auto ok = work(b, b * plan.block, rows); !ok) return ok;
-    const long long percent = 100 * (b + 1) / blocks;
-    if (note && percent / 10 != reported) {
-      reported = percent / 10;
-      Note(note, fmt::format("{}: {} % of {} samples per channel", label, percent, n));
+                    const std::function<Status(long long first, std::vector<std::vector<double>>& rows)>& read,
+                    const std::function<Status(std::size_t channel, long long block, long long first,
+                                               std::vector<std::vector<double>>& rows)>& work) {
+  constexpr std::size_t kSlots = 3;
+  struct Slot {
+    std::vector<std::vector<double>> rows;
+    long long block = -1;
+    std::size_t pending = 0;  ///< channels still working on it
+  };
+  std::array<Slot, kSlots> slots;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::optional<Error> error;
+  std::counting_semaphore<1 << 16> computing(std::max(1, plan.threads));
+  const long long blocks = (samples + plan.block - 1) / plan.block;
+  auto fail = [&](const Error& e) {
+    std::lock_guard lock(mutex);
+    if (!error) error = e;
+    changed.notify_all();
+  };
+  auto guarded = [&](const std::function<Status()>& f) {
+    // An allocation that fails on a worker thread becomes the pass's error.
+    try {
+      if (auto ok = f(); !ok) fail(ok.error());
+    } catch (const std::bad_alloc&) {
+      fail(Error{ErrorCode::kInput, label + ": out of memory (lower --max-memory or --jobs)"});
     }
-  }
+  };
+  std::thread reader([&] {
+    long long reported = -1;
+    for (long long b = 0; b < blocks; ++b) {
+      Slot& slot = slots[static_cast<std::size_t>(b) % kSlots];
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return error.has_value() || slot.pending == 0; });
+        if (error) return;
+      }
+      bool ok = true;
+      guarded([&]() -> Status {
+        auto st = read(b * plan.block, slot.rows);
+        ok = st.has_value();
+        return st;
+      });
+      if (!ok) return;
+      std::lock_guard lock(mutex);
+      slot.block = b;
+      slot.pending = channels;
+      changed.notify_all();
+      const long long percent = 100 * (b + 1) / blocks;
+      if (note && percent / 10 != reported) {
+        reported = percent / 10;
+        Note(note, fmt::format("{}: read {} % of {} samples per channel", label, percent, samples));
+      }
+    }
+  });
+  std::vector<std::thread> workers;
+  for (std::size_t c = 0; c < channels; ++c)
+    workers.emplace_back([&, c] {
+      for (long long b = 0; b < blocks; ++b) {
+        Slot& slot = slots[static_cast<std::size_t>(b) % kSlots];
+        {
+          std::unique_lock lock(mutex);
+          changed.wait(lock, [&] { return error.has_value() || slot.block == b; });
+          if (error) return;
+        }
+        computing.acquire();
+        guarded([&] { return work(c, b, b * plan.block, slot.rows); });
+        computing.release();
+        std::lock_guard lock(mutex);
+        --slot.pending;
+        changed.notify_all();
+        if (error) return;
+      }
+    });
+  for (std::thread& t : workers) t.join();
+  reader.join();
+  if (error) return std::unexpected(*error);
   return {};
 }
 
@@ -240,6 +315,10 @@ Expected<StreamPlan> PlanStreaming(const RecordingInfo& recording, const Analysi
   plan.stride = 1;
   while (static_cast<double>(plan.stride) < stride_min) plan.stride *= 2;
   plan.stride = std::max<long long>(1, plan.stride);
+  // Above 64 d the strided estimator's stride factor m/d exceeds 64, where
+  // Greenhall-Riley's EDF is the full estimator's (docs/streaming.md): exact
+  // sums there would cost a pass per factor and gain nothing.
+  plan.exact_limit = std::min(plan.exact_limit, 64 * plan.stride);
   if (plan.stride > plan.exact_limit) plan.exact_limit = plan.stride;
   plan.head = std::min(kHeadSamples, n);
   double bytes = 0.0;
@@ -268,8 +347,6 @@ Expected<StreamedAnalysis> AnalyzeRecordingStreamed(const RecordingInfo& recordi
     std::string welch_skipped;
     std::optional<WarmupDriftStream> warmup;
     OutlierScan outliers;
-    long double sum = 0.0L;
-    std::vector<std::string> grid_notes;
     TauGrid grid;
   };
   std::vector<State> states(channels.size());
@@ -330,21 +407,20 @@ Expected<StreamedAnalysis> AnalyzeRecordingStreamed(const RecordingInfo& recordi
   };
   auto clean = [](State& st) {
     return [&st](std::span<double> piece, long long) {
-      long double s = 0.0L;
-      for (double v : piece) s += v;
-      st.sum += s;
       st.allan->Add(piece);
       if (st.welch) st.welch->Add(piece);
     };
   };
-  auto status = ForEachBlock(recording, plan, note, "stream analyse",
-                             [&](long long block, long long first, std::vector<std::vector<double>>& rows) -> Status {
-    ParallelFor(channels.size(), plan.threads, [&](std::size_t c) {
-      State& st = states[c];
-      st.feed->Add(rows[c], first, block, decide(st), raw(st), clean(st));
-    });
-    return {};
-  });
+  auto reader = RecordingBlockReader::Open(recording);
+  if (!reader) return std::unexpected(reader.error());
+  auto status = StreamBlocks(
+      LongestSignal(recording), channels.size(), plan, note, "stream analyse",
+      [&](long long first, std::vector<std::vector<double>>& rows) { return reader->Read(first, plan.block, rows); },
+      [&](std::size_t c, long long block, long long first, std::vector<std::vector<double>>& rows) -> Status {
+        State& st = states[c];
+        st.feed->Add(rows[c], first, block, decide(st), raw(st), clean(st));
+        return {};
+      });
   if (!status) return std::unexpected(status.error());
 
   StreamedAnalysis result;
@@ -353,7 +429,7 @@ Expected<StreamedAnalysis> AnalyzeRecordingStreamed(const RecordingInfo& recordi
     ChannelAnalysis& out = st.out;
     const std::string where = recording.path + ": " + out.name;
     st.feed->Finish(decide(st), raw(st), clean(st));
-    out.mean = static_cast<double>(st.sum / static_cast<long double>(st.kept));
+    out.mean = st.allan->mean();
     out.outliers = st.outliers;
     out.outliers.fraction = static_cast<double>(out.outliers.count) / static_cast<double>(st.kept);
     out.outliers_replaced = st.feed->replaced();
@@ -515,31 +591,39 @@ Expected<std::vector<std::optional<ChannelValidation>>> ValidateRecordingStreame
     };
   };
   auto ignore = [](std::span<double>, long long) {};
-  std::vector<std::vector<double>> truth_rows;
-  auto status = ForEachBlock(recording, plan, note, "stream validate",
-                             [&](long long block, long long first, std::vector<std::vector<double>>& rows) -> Status {
+  // A slot holds each channel's rows, then each channel's truth rows (empty without truth).
+  auto reader = RecordingBlockReader::Open(recording);
+  if (!reader) return std::unexpected(reader.error());
+  const std::size_t n_channels = channels.size();
+  std::vector<std::vector<double>> file_rows, truth_rows;
+  auto read = [&](long long first, std::vector<std::vector<double>>& rows) -> Status {
+    if (auto ok = reader->Read(first, plan.block, file_rows); !ok) return ok;
+    rows.resize(2 * n_channels);
+    for (std::size_t c = 0; c < n_channels; ++c) rows[c].swap(file_rows[c]);
     std::size_t channel = 0;
     for (std::size_t si = 0; si < recording.signals.size(); ++si) {
-      const int k = recording.signals[si].axis_count();
+      const auto k = static_cast<std::size_t>(recording.signals[si].axis_count());
       if (truth_reader[si]) {
         if (auto ok = truth_reader[si]->Read(first, plan.block, truth_rows); !ok) return ok;
-        for (int a = 0; a < k; ++a)
-          if (states[channel + static_cast<std::size_t>(a)].active)
-            states[channel + static_cast<std::size_t>(a)].truth_pending.insert(
-                states[channel + static_cast<std::size_t>(a)].truth_pending.end(), truth_rows[static_cast<std::size_t>(a)].begin(),
-                truth_rows[static_cast<std::size_t>(a)].end());
+        for (std::size_t a = 0; a < k; ++a) rows[n_channels + channel + a].swap(truth_rows[a]);
       }
-      channel += static_cast<std::size_t>(k);
+      channel += k;
     }
-    ParallelFor(channels.size(), plan.threads, [&](std::size_t c) {
-      State& st = states[c];
-      if (!st.active) return;
-      st.feed->Add(rows[c], first, block, fixed(c), ignore, run_piece(st));
-    });
-    for (const State& st : states)
-      if (st.error) return std::unexpected(*st.error);
     return {};
-  });
+  };
+  auto status = StreamBlocks(
+      LongestSignal(recording), n_channels, plan, note, "stream validate", read,
+      [&](std::size_t c, long long block, long long first, std::vector<std::vector<double>>& rows) -> Status {
+        State& st = states[c];
+        if (!st.active) return {};
+        if (st.with_truth) {
+          const std::vector<double>& t = rows[n_channels + c];
+          st.truth_pending.insert(st.truth_pending.end(), t.begin(), t.end());
+        }
+        st.feed->Add(rows[c], first, block, fixed(c), ignore, run_piece(st));
+        if (st.error) return std::unexpected(*st.error);
+        return {};
+      });
   if (!status) return std::unexpected(status.error());
 
   std::vector<std::optional<ChannelValidation>> out(channels.size());

@@ -24,7 +24,7 @@ struct StreamPlan {
   long long head = 0;          ///< first samples held to fix the outlier rule and the resolution
   double budget_bytes = 0.0;   ///< --max-memory
   double planned_bytes = 0.0;  ///< what the plan expects to hold, all channels
-  int threads = 1;             ///< channels processed at once per block
+  int threads = 1;             ///< channels computing at once (--jobs)
 };
 
 /// True when `plan` cannot hold one whole channel: the pipeline then streams.
