@@ -13,6 +13,7 @@
 #include <deque>
 #include <functional>
 #include <string>
+#include <system_error>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -228,7 +229,7 @@ Status StreamBlocks(long long samples, std::size_t channels, const StreamPlan& p
       fail(Error{ErrorCode::kInput, label + ": out of memory (lower --max-memory or --jobs)"});
     }
   };
-  std::thread reader([&] {
+  auto read_ahead = [&] {
     long long reported = -1;
     for (long long b = 0; b < blocks; ++b) {
       Slot& slot = slots[static_cast<std::size_t>(b) % kSlots];
@@ -254,28 +255,34 @@ Status StreamBlocks(long long samples, std::size_t channels, const StreamPlan& p
         Note(note, fmt::format("{}: read {} % of {} samples per channel", label, percent, samples));
       }
     }
-  });
-  std::vector<std::thread> workers;
-  for (std::size_t c = 0; c < channels; ++c)
-    workers.emplace_back([&, c] {
-      for (long long b = 0; b < blocks; ++b) {
-        Slot& slot = slots[static_cast<std::size_t>(b) % kSlots];
-        {
-          std::unique_lock lock(mutex);
-          changed.wait(lock, [&] { return error.has_value() || slot.block == b; });
-          if (error) return;
-        }
-        computing.acquire();
-        guarded([&] { return work(c, b, b * plan.block, slot.rows); });
-        computing.release();
-        std::lock_guard lock(mutex);
-        --slot.pending;
-        changed.notify_all();
+  };
+  auto work_through = [&](std::size_t c) {
+    for (long long b = 0; b < blocks; ++b) {
+      Slot& slot = slots[static_cast<std::size_t>(b) % kSlots];
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return error.has_value() || slot.block == b; });
         if (error) return;
       }
-    });
-  for (std::thread& t : workers) t.join();
-  reader.join();
+      computing.acquire();
+      guarded([&] { return work(c, b, b * plan.block, slot.rows); });
+      computing.release();
+      std::lock_guard lock(mutex);
+      --slot.pending;
+      changed.notify_all();
+      if (error) return;
+    }
+  };
+  std::vector<std::thread> threads;
+  try {
+    threads.emplace_back(read_ahead);
+    for (std::size_t c = 0; c < channels; ++c) threads.emplace_back(work_through, c);
+  } catch (const std::system_error& e) {
+    // A thread the system will not start (a process or memory limit) ends the
+    // pass with an error; the threads already started see it and stop.
+    fail(Error{ErrorCode::kInput, label + ": cannot start a thread (" + std::string(e.what()) + ")"});
+  }
+  for (std::thread& t : threads) t.join();
   if (error) return std::unexpected(*error);
   return {};
 }
