@@ -16,7 +16,6 @@
 #include <system_error>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "analyzers/allan_deviation.h"
 #include "analyzers/streaming_allan.h"
@@ -519,7 +518,6 @@ Expected<std::vector<std::optional<ChannelValidation>>> ValidateRecordingStreame
       truth_reader[si] = std::move(*reader);
     }
   }
-  auto truth_model = ReadStringAttribute(recording.path, "/truth", "model");
 
   for (std::size_t c = 0; c < channels.size(); ++c) {
     if (!models[c]) continue;
@@ -546,15 +544,10 @@ Expected<std::vector<std::optional<ChannelValidation>>> ValidateRecordingStreame
     st.feed.emplace(MergedCuts(options.cuts, st.fs, s.samples), st.kept, plan.head);
     const auto si = static_cast<std::size_t>(channels[c].signal - recording.signals.data());
     st.with_truth = truth_reader[si].has_value();
-    if (st.with_truth && truth_model) {
-      try {
-        const auto j = nlohmann::json::parse(*truth_model);
-        const std::string name = analysis.channels[c].name;
-        if (j.contains("channels") && j["channels"].contains(name) && j["channels"][name].contains("bias"))
-          st.truth_bias = j["channels"][name]["bias"].value("value", 0.0);
-      } catch (const nlohmann::json::exception&) {
-        return InputError(recording.path + ": /truth attribute 'model' is not valid JSON");
-      }
+    if (st.with_truth) {
+      auto bias = TruthConstantBias(recording.path, analysis.channels[c].name);
+      if (!bias) return std::unexpected(bias.error());
+      st.truth_bias = *bias;
     }
   }
 

@@ -20,17 +20,23 @@ Expected<ChannelTruth> ReadChannelTruth(const RecordingInfo& recording, const Si
   if (t.samples != signal.samples || t.axis_count() != signal.axis_count()) return truth;
   if (auto ok = ReadFiniteChannel(*info, t, axis, out); !ok) return std::unexpected(ok.error());
   truth.present = true;
-  if (auto model = ReadStringAttribute(recording.path, "/truth", "model")) {
-    try {
-      const auto j = nlohmann::json::parse(*model);
-      const std::string name = signal.ChannelName(axis);
-      if (j.contains("channels") && j["channels"].contains(name) && j["channels"][name].contains("bias"))
-        truth.constant_bias = j["channels"][name]["bias"].value("value", 0.0);
-    } catch (const nlohmann::json::exception&) {
-      return InputError(recording.path + ": /truth attribute 'model' is not valid JSON");
-    }
-  }
+  auto bias = TruthConstantBias(recording.path, signal.ChannelName(axis));
+  if (!bias) return std::unexpected(bias.error());
+  truth.constant_bias = *bias;
   return truth;
+}
+
+Expected<double> TruthConstantBias(const std::string& recording_path, const std::string& channel_name) {
+  auto model = ReadStringAttribute(recording_path, "/truth", "model");
+  if (!model) return 0.0;
+  try {
+    const auto j = nlohmann::json::parse(*model);
+    if (j.contains("channels") && j["channels"].contains(channel_name) && j["channels"][channel_name].contains("bias"))
+      return j["channels"][channel_name]["bias"].value("value", 0.0);
+  } catch (const nlohmann::json::exception&) {
+    return InputError(recording_path + ": /truth attribute 'model' is not valid JSON");
+  }
+  return 0.0;
 }
 
 }  // namespace sn

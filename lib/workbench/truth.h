@@ -22,4 +22,8 @@ bool RecordingHasTruth(const std::string& path);
 Expected<ChannelTruth> ReadChannelTruth(const RecordingInfo& recording, const SignalInfo& signal, int axis,
                                         SampleBuffer& out);
 
+/// The simulated constant bias of a channel (/truth attribute `model`), which
+/// /truth's bias variation leaves out; 0 without a truth model.
+Expected<double> TruthConstantBias(const std::string& recording_path, const std::string& channel_name);
+
 }  // namespace sn
