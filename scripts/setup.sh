@@ -17,19 +17,22 @@ cd "$root"
 build_dir="${BUILD_DIR:-build}"
 jobs="${JOBS:-$(nproc)}"
 
+# What the executable and the Python module need (the demo builds only those two).
 packages=(build-essential cmake pkg-config ccache
   libeigen3-dev libfftw3-dev libceres-dev libhdf5-dev
-  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev
-  libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev gnuplot-nox
   librosbag-dev libsensor-msgs-dev libstd-msgs-dev libsqlite3-dev liblz4-dev libzstd-dev
-  libsdformat-dev libopencv-core-dev python3-yaml
   pybind11-dev python3-dev python3-numpy openssl)
 # ROS bags in (lib/bag): ROS 1 through librosbag with sensor_msgs, ROS 2 sqlite3
-# through libsqlite3, MCAP through third_party/mcap with lz4 and zstd. The
-# export round trip (tests/consumers) reads our files with the consumers' own
-# parsers: libsdformat (gz-sim), OpenCV's FileStorage (OpenVINS), PyYAML (Kalibr).
+# through libsqlite3, MCAP through third_party/mcap with lz4 and zstd.
 # The Python module (python/) is built with Debian's pybind11 for Debian's python3,
 # whose numpy it uses. openssl digests the recording (results.json's sha256).
+if [ "$mode" != "demo" ]; then
+  # The test suite and the benchmarks. The export round trip (tests/consumers) reads
+  # our files with the consumers' own parsers: libsdformat (gz-sim), OpenCV's
+  # FileStorage (OpenVINS), PyYAML (Kalibr).
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev libsdformat-dev libopencv-core-dev python3-yaml)
+fi
 if [ "$mode" = "test" ]; then
   # The report is rendered in a real browser and its screenshot checked; results.json is
   # validated against docs/results.schema.json with Debian's python3-jsonschema.
@@ -66,10 +69,16 @@ if [ "$mode" = "fuzz" ]; then
   exec scripts/fuzz.sh
 fi
 
-mpi_args=""
-[ "$mode" = "test" ] && mpi_args="-DSN_MPI=ON"
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release $mpi_args ${CMAKE_ARGS:-} </dev/null
-cmake --build "$build_dir" -j "$jobs" </dev/null
+config_args=(-DSN_BUILD_TESTS=ON -DSN_BUILD_BENCH=ON)
+targets=()
+case "$mode" in
+  # The demo needs the executable and the Python module only: no test or benchmark is
+  # configured or built (a later `setup.sh test` in the same folder turns them on).
+  demo) config_args=(-DSN_BUILD_TESTS=OFF -DSN_BUILD_BENCH=OFF); targets=(--target sensornoise sn_python) ;;
+  test) config_args+=(-DSN_MPI=ON) ;;
+esac
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${config_args[@]}" ${CMAKE_ARGS:-} </dev/null
+cmake --build "$build_dir" -j "$jobs" "${targets[@]}" </dev/null
 BUILD_DIR="$build_dir" bash scripts/install_python_module.sh </dev/null
 
 case "$mode" in
