@@ -92,7 +92,7 @@ void AccumulateSegments(std::span<const double> samples, std::span<const double>
   for (long long s = first; s < last; ++s) {
     const double* x = samples.data() + s * hop;
     // Four independent partial sums held in registers: a single accumulator
-    // chain would make this loop latency-bound (issue 3 measured 4x).
+    // chain would make this loop latency-bound (measured 4x slower).
     double sx0 = 0.0, sx1 = 0.0, sx2 = 0.0, sx3 = 0.0;
     double st0 = 0.0, st1 = 0.0, st2 = 0.0, st3 = 0.0;
     long long t = 0;

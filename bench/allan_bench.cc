@@ -4,7 +4,7 @@
 // touch with huge pages). Each benchmark runs once per repetition; read the
 // median of the 5 repetitions.
 //   build-x/bench/sn_allan_bench --benchmark_filter=Oadev
-// Reference points (issue 3): allantools 2024.06 oadev octave 18.7 s, a plain
+// Reference points: allantools 2024.06 oadev octave 18.7 s, a plain
 // SIMD C++ loop 1.2 s with a warm buffer.
 #include <benchmark/benchmark.h>
 

@@ -1,18 +1,18 @@
-// Fitter benchmarks (issue 4 sections 7 and 9):
+// Fitter benchmarks:
 //  * speed: one channel, auto model selection, octave and 10-per-decade curves
 //    (target < 1 s); a fixed-spec fit; the likelihood refinement; the parametric
 //    bootstrap with B = 100 on a 1e7-sample record (target < 1 min).
 //  * accuracy study (Iterations(1), counters): 50 seeds of GM + white at fs =
-//    100 Hz, T = 100 s, L = 20T / 100T / 300T (docs/theory.md, Likelihood refinement model): q95 of
+//    100 Hz, T = 100 s, L = 20T / 100T / 300T (docs/theory.md, "Likelihood refinement and achievable accuracy" model): q95 of
 //    |relative error| of N, sigma, T for the weighted Allan fit, and for the
 //    likelihood refinement at 20T; the ratio of the mean reported stderr to
 //    the Monte-Carlo spread; and model selection on the composite cases over 10 seeds.
 //
-// Measured (Release, 2 shared cores under load; CPU times; 2026-12-14):
+// Measured (Release, 2 shared cores under load; CPU times):
 //   one channel, auto selection, 2e6-sample GM+white+RW record: octave curve
 //   (19 taus) 59 ms, 10-per-decade curve (54 taus) 149 ms (median of 3);
 //   fixed spec white+gm 3.8 ms; likelihood refinement 0.19 s per 2e5 samples.
-//   Accuracy, 50 seeds, q95 of |est/true - 1| (issue 4 section 7 target):
+//   Accuracy, 50 seeds, q95 of |est/true - 1|:
 //     L/T  estimator        N               sigma           T            stderr/MC sd (sigma, T)
 //     20   Allan fit        0.0034 (0.003)  0.39 (0.34)     0.83 (1.1)   0.87, 0.78
 //     20   + likelihood     0.0033          0.37            0.87 (mean T bias +0.9 %; Allan fit +4.8 %)
@@ -265,7 +265,7 @@ void BM_SelectionComposite(benchmark::State& state) {
   d.white = Parameter{0.01};
   d.gauss_markov.push_back({Parameter{0.1}, Parameter{1.0e4}, true});
   cases.push_back({"white+gm", d, 20000000});
-  NoiseModel e;  // a GM hump well above the white line, L = 67 T (issue 10 section 2)
+  NoiseModel e;  // a GM hump well above the white line, L = 67 T
   e.white = Parameter{5.9e-4};
   e.gauss_markov.push_back({Parameter{1e-3}, Parameter{300.0}, true});
   cases.push_back({"white+gm", e, 2000000});

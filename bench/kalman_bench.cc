@@ -1,4 +1,4 @@
-// Kalman bias-filter benchmarks (issue 5 section 5): one channel of 1e8
+// Kalman bias-filter benchmarks: one channel of 1e8
 // samples through the 1-state GM filter (target < 1 s), the 2-state
 // GM + constant filter, a generic 5-state filter (per-sample cost), and the
 // consistency statistics.
@@ -74,7 +74,7 @@ void BM_GenericFiveStateWithOutputs(benchmark::State& s) {
 
 // White + bias instability (flicker as fitted GM states) + constant: the
 // constant is profiled out (augmented filter) and the GM part runs at its
-// steady-state gain. Measured 2026-12-14, 1e8 samples: 1.94 s; the validation
+// steady-state gain. Measured on 1e8 samples: 1.94 s; the validation
 // stage of `run` on such a channel went from 11.4 s (the full recursion
 // throughout) to 6.0 s, with the same NIS to 12 digits.
 void BM_FlickerConstantWithOutputs(benchmark::State& s) {

@@ -1,7 +1,7 @@
 // Spectral analysers at recording scale: Welch PSD with 2^16-sample segments
 // and the spectral-line search (2^20-sample segments) on 10^8 white samples.
 //
-// Issue 3 section 5 reference figures on this 2-core machine: scipy.signal.welch
+// Reference figures on this 2-core machine: scipy.signal.welch
 // (nperseg 2^16) 7.1 s and 3.9 GiB; FFTW Welch with 2 threads 0.35 s.
 // Run: sn_spectral_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // (each benchmark runs one iteration per repetition; read the median).

@@ -1,5 +1,5 @@
 # The sensornoise executable: a thin front end, one file per subcommand. It
-# parses flags and calls the libraries (lib/workbench holds the jobs).
+# parses flags and calls the libraries (workbench holds the jobs).
 add_library(sn_cli_flags STATIC
   analysis_flags.cc
 )
@@ -20,7 +20,7 @@ add_executable(sensornoise
   run_command.cc
   fleet_command.cc
 )
-target_link_libraries(sensornoise PRIVATE sn_cli_flags sensornoise::workbench sensornoise::bag sensornoise::report
+target_link_libraries(sensornoise PRIVATE sn_cli_flags sensornoise::fleet sensornoise::workbench sensornoise::bag sensornoise::report
   sensornoise::core sn_warnings fmt::fmt)
 target_include_directories(sensornoise SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 if(SN_MPI)

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/workbench/analysis_settings.h"
+#include "workbench/analysis_settings.h"
 #include "lib/recording.h"
 
 namespace sn::cli {

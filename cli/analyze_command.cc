@@ -7,11 +7,11 @@
 
 #include "cli/analysis_flags.h"
 #include "lib/atomic_file.h"
-#include "lib/workbench/channel_runner.h"
+#include "workbench/channel_runner.h"
 #include "cli/resource_flags.h"
 #include "cli/command.h"
 #include "cli/progress.h"
-#include "lib/workbench/results_json.h"
+#include "workbench/results_json.h"
 
 namespace sn::cli {
 namespace {

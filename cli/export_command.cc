@@ -1,17 +1,17 @@
 // sensornoise export params.yaml --format kalibr|openvins|px4|ardupilot|gazebo|sdf|json [-o FILE]
 //
 // Filter parameters for other tools from a fitted (or hand-edited) model; each
-// file states its conventions (lib/kalman/filter_export.h). Without -o the
+// file states its conventions (exports/filter_export.h). Without -o the
 // text goes to stdout. Values outside a consumer's documented range are
 // warned about on stderr, and with --strict refused (exit 3).
 #include <cstdio>
 
 #include "cli/command.h"
-#include "lib/workbench/tool_version.h"
+#include "workbench/tool_version.h"
 #include "cli/flag_checks.h"
-#include "lib/workbench/params_yaml.h"
+#include "workbench/params_yaml.h"
 #include "lib/atomic_file.h"
-#include "lib/kalman/filter_export.h"
+#include "exports/filter_export.h"
 #include "lib/message_text.h"
 #include "lib/units.h"
 

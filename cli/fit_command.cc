@@ -8,15 +8,15 @@
 
 #include "cli/analysis_flags.h"
 #include "lib/atomic_file.h"
-#include "lib/workbench/channel_fit.h"
-#include "lib/workbench/channel_runner.h"
+#include "workbench/channel_fit.h"
+#include "workbench/channel_runner.h"
 #include "cli/resource_flags.h"
 #include "cli/command.h"
-#include "lib/workbench/fit_json.h"
+#include "workbench/fit_json.h"
 #include "cli/fit_options.h"
-#include "lib/workbench/params_writer.h"
+#include "workbench/params_writer.h"
 #include "cli/progress.h"
-#include "lib/workbench/results_json.h"
+#include "workbench/results_json.h"
 #include "lib/message_text.h"
 
 namespace sn::cli {
@@ -51,7 +51,7 @@ Expected<std::vector<FittedChannel>> FitAnalysisFile(const FitCommandOptions& o,
     auto a = ChannelAnalysisFromJson(c, o.input);
     if (!a) return std::unexpected(a.error());
     Progress::Note(!common.quiet, "fit " + a->name);
-    auto fit = FitChannel(*a, {}, fit_options, o.fit.refine);
+    auto fit = FitChannel(*a, FitSamples::FromAnalysisFile(), fit_options);
     if (!fit) return std::unexpected(fit.error().WithContext(o.input + ": " + Clip(a->name)));
     out.push_back({std::move(*a), std::move(*fit)});
   }
@@ -87,7 +87,7 @@ Expected<std::vector<FittedChannel>> FitRecording(const FitCommandOptions& o, co
         a->name = ref.name();
         a->units = ref.signal->units;
         Progress::Note(!common.quiet, "fit " + ref.name() + ": fit");
-        auto fit = FitChannel(*a, buffers.samples.span(), fit_options, o.fit.refine);
+        auto fit = FitChannel(*a, FitSamples::InMemory(buffers.samples.span()), fit_options);
         if (!fit) return std::unexpected(fit.error().WithContext(where));
         return FittedChannel{std::move(*a), std::move(*fit)};
       });

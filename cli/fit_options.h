@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cli/flag_checks.h"
-#include "lib/workbench/analysis_settings.h"
+#include "workbench/analysis_settings.h"
 
 namespace sn::cli {
 
@@ -20,7 +20,7 @@ struct FitFlags : FitSettings {
     app.add_option("--seed", seed, "seed of the bootstrap simulations");
     app.add_flag("--refine,!--no-refine", refine,
                  "refine white+gm[+gm][+random_walk] fits of records shorter than 300 T by the exact likelihood of "
-                 "block means (docs/theory.md, Likelihood refinement; default on; --no-refine keeps the Allan fit)");
+                 "block means (docs/theory.md, \"Likelihood refinement and achievable accuracy\"; default on; --no-refine keeps the Allan fit)");
   }
 };
 

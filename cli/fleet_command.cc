@@ -2,8 +2,8 @@
 // mpirun -n K sensornoise fleet ...            (built with -DSN_MPI=ON)
 //
 // Every unit characterised as `run` does, then the fleet summary
-// (lib/workbench/fleet.h; docs/fleet.md). Under an MPI launcher the units are
-// shared among the ranks by a dynamic queue (lib/mpi/mpi_fleet.h).
+// (workbench/fleet/fleet.h; docs/fleet.md). Under an MPI launcher the units are
+// shared among the ranks by a dynamic queue (workbench/fleet/mpi_fleet.h).
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,9 +16,9 @@
 #include "cli/flag_checks.h"
 #include "cli/progress.h"
 #include "lib/parallel.h"
-#include "lib/workbench/fleet.h"
+#include "workbench/fleet/fleet.h"
 #ifdef SN_WITH_MPI
-#include "lib/mpi/mpi_fleet.h"
+#include "workbench/fleet/mpi_fleet.h"
 #endif
 
 namespace sn::cli {
@@ -56,7 +56,7 @@ Expected<FleetOptions> ToOptions(const FleetFlags& f, const CommonFlags& common)
   p.analysis = *analysis;
   p.analysis_description = f.analysis.Describe();
   p.fit = *fit;
-  p.refine = f.fit.refine;
+  p.fit_description = f.fit.Describe();
   p.smoother = f.smoother;
   // The budget is the process's: each of the units at once gets its share.
   p.max_memory_gb = f.max_memory_gb / o.jobs;
@@ -158,7 +158,7 @@ void RegisterFleetCommand(CLI::App& root, std::vector<Command>& commands, const 
   app->add_option("-o,--output", flags->outdir, "output folder (units/<unit>/ and the fleet summary)")->required();
   app->add_flag("--resume", flags->resume, "keep the units a killed job finished (same recording size and time)");
   app->add_flag("--force", flags->force, "start over in an OUTDIR that holds a fleet");
-  app->add_option("--spec", flags->spec_path, "datasheet limits (docs/screening.md); exit 6 when a unit fails")
+  app->add_option("--spec", flags->spec_path, "datasheet limits (docs/fleet.md, Spec files); exit 6 when a unit fails")
       ->check(CLI::ExistingFile);
   app->add_flag("--smoother", flags->smoother, "also run the RTS smoother in each unit's validation");
   app->add_option("--jobs", flags->jobs, "units at once in this process (default: all cores; one thread each)")

@@ -9,8 +9,8 @@
 #include "cli/flag_checks.h"
 #include "lib/recording.h"
 
-#include "lib/workbench/channel_analysis.h"
-#include "lib/workbench/results_json.h"
+#include "workbench/channel_analysis.h"
+#include "workbench/results_json.h"
 
 namespace sn::cli {
 namespace {

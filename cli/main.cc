@@ -1,6 +1,6 @@
 // sensornoise: characterise the stochastic errors of inertial sensors.
 // main() parses, dispatches to one subcommand, and maps errors to the
-// contract's exit codes (docs/formats.md, Model spec): 0 ok, 2 usage, 3 input,
+// contract's exit codes (docs/commands.md, Exit codes): 0 ok, 2 usage, 3 input,
 // 4 numerical, 5 strict validation failed. One line on stderr per failure.
 #include <cerrno>
 #include <cstdio>
@@ -12,7 +12,7 @@
 
 #include "cli/command.h"
 #include "cli/process_setup.h"
-#include "lib/workbench/tool_version.h"
+#include "workbench/tool_version.h"
 #include "lib/message_text.h"
 
 namespace sn::cli {

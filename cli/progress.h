@@ -1,5 +1,5 @@
 // Progress on stderr, only when stderr is a terminal and --quiet is not given
-// (docs/formats.md, Model spec): never on stdout, never into files.
+// (docs/commands.md): never on stdout, never into files.
 #pragma once
 
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <mutex>
 #include <string>
 
-#include "lib/workbench/progress_note.h"
+#include "workbench/progress_note.h"
 
 namespace sn::cli {
 
@@ -50,7 +50,7 @@ class Progress {
   double last_print_ = -1.0;
 };
 
-/// Progress notes for the libraries (lib/workbench/progress_note.h): printed
+/// Progress notes for the libraries (workbench/progress_note.h): printed
 /// on stderr when `enabled` and stderr is a terminal.
 inline ProgressNote TerminalNotes(bool enabled) {
   if (!enabled || isatty(STDERR_FILENO) != 1) return {};

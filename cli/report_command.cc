@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "cli/command.h"
-#include "lib/report/report.h"
+#include "workbench/report/report.h"
 #include "lib/output_folder.h"
 
 namespace sn::cli {

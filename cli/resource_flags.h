@@ -1,11 +1,11 @@
 // --jobs and --max-memory, shared by the commands that read whole channels
 // (analyze, fit, validate, run): how many channels run at once and how many
-// threads each gets (lib/workbench/channel_runner.h PlanChannels).
+// threads each gets (workbench/channel_runner.h PlanChannels).
 #pragma once
 
 #include <CLI/CLI.hpp>
 
-#include "lib/workbench/channel_runner.h"
+#include "workbench/channel_runner.h"
 #include "cli/flag_checks.h"
 #include "lib/parallel.h"
 #include "lib/recording.h"

@@ -1,12 +1,10 @@
 // sensornoise run REC.h5 -o OUTDIR [--model auto|SPEC] [--jobs N]
 // sensornoise run --demo -o OUTDIR
 //
-// The whole job in one command (lib/workbench/pipeline.h). --demo first simulates the
+// The whole job in one command (workbench/pipeline.h). --demo first simulates the
 // seed paper's Table 1 sensor (2e5 s at 100 Hz) into OUTDIR and fits the
 // paper's model (white + gm) unless --model says otherwise.
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -16,9 +14,9 @@
 #include "cli/flag_checks.h"
 #include "cli/progress.h"
 #include "cli/resource_flags.h"
-#include "lib/workbench/pipeline.h"
-#include "lib/child_process.h"
 #include "lib/output_folder.h"
+#include "workbench/demo.h"
+#include "workbench/pipeline.h"
 
 namespace sn::cli {
 namespace {
@@ -40,17 +38,15 @@ struct RunOptions {
 };
 
 Status Run(RunOptions o, const CommonFlags& common, const std::string& command_line) {
-  namespace fs = std::filesystem;
   PipelineOptions& p = o.pipeline;
   p.progress = TerminalNotes(!common.quiet);
   p.command_line = command_line;
   if (o.demo == !p.recording.empty()) return UsageError("give a recording, or --demo");
   if (p.outdir.empty()) return UsageError("-o: the output folder name is empty");
-  const std::string demo_name = "table1_demo.h5";
   OutputFolderOptions folder_options;
   folder_options.force = o.force;
   folder_options.names = PipelineOutputNames();
-  if (o.demo && o.keep_recording) folder_options.names.push_back(demo_name);
+  if (o.demo && o.keep_recording) folder_options.names.push_back(kDemoRecordingName);
   if (!o.demo) folder_options.inputs.push_back(p.recording);
   if (!o.spec_path.empty()) {
     folder_options.inputs.push_back(o.spec_path);
@@ -60,29 +56,18 @@ Status Run(RunOptions o, const CommonFlags& common, const std::string& command_l
   }
   auto output = OutputFolder::Open(p.outdir, folder_options);
   if (!output) return std::unexpected(output.error());
-  std::string demo_recording;
   if (o.demo) {
-    demo_recording = (output->staging() / demo_name).string();
-    const auto t = std::chrono::steady_clock::now();
-    std::error_code ec;
-    const std::string self = fs::read_symlink("/proc/self/exe", ec).string();
-    if (self.empty()) return InputError("cannot find the sensornoise executable (/proc/self/exe) for the demo");
-    // The demo uses the same simulate command a user would run, started with an
-    // argument vector: the folder name is never parsed by a shell.
-    auto simulated = RunChildProcess({self, "simulate", "--preset", "table1", "--duration",
-                                      fmt::format("{}", o.demo_duration_s), "--seed", std::to_string(o.seed),
-                                      "--quiet", "-o", demo_recording});
-    if (!simulated) return std::unexpected(simulated.error());
-    if (!simulated->ok()) return InputError(p.outdir + ": the demo simulation failed");
-    p.extra_timings_s.emplace_back("demo_simulation", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
-    p.recording = demo_recording;
-    p.recording_display = (fs::path(p.outdir) / demo_name).string();
+    DemoOptions demo;
+    demo.duration_s = o.demo_duration_s;
+    demo.seed = o.seed;
+    demo.keep_recording = o.keep_recording;
+    demo.jobs = o.resources.Jobs();
+    Note(p.progress, "run: simulating the Table 1 sensor");
+    if (auto ok = PrepareDemo(demo, *output, p); !ok) return ok;
     // The paper's model structure (wide-band noise + one first-order GM) unless the
     // user asks otherwise: on 20 correlation times the automatic selection prefers
     // the random-walk approximation of the GM by BIC (both pass validation).
     if (!o.model_given) o.fit.model = "white+gm";
-    // Without --keep-recording the simulated file is removed before publishing.
-    if (!o.keep_recording) p.remove_recording_before_publish = true;
   }
   auto analysis = o.analysis.ToOptions();
   if (!analysis) return std::unexpected(analysis.error());
@@ -92,7 +77,7 @@ Status Run(RunOptions o, const CommonFlags& common, const std::string& command_l
   p.analysis = *analysis;
   p.analysis_description = o.analysis.Describe();
   p.fit = *fit;
-  p.refine = o.fit.refine;
+  p.fit_description = o.fit.Describe();
   p.jobs = o.resources.Jobs();
   p.max_memory_gb = o.resources.max_memory_gb;
   const std::string shown_recording = p.recording;
@@ -118,7 +103,7 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   options->resources.Add(*app);
   app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
   app->add_flag("--strict", options->strict, "exit 5 when the verdict of any channel is fail");
-  app->add_option("--spec", options->spec_path, "datasheet limits (docs/screening.md); exit 6 when a figure fails")
+  app->add_option("--spec", options->spec_path, "datasheet limits (docs/fleet.md, Spec files); exit 6 when a figure fails")
       ->check(CLI::ExistingFile);
   app->add_flag("--keep-recording", options->keep_recording, "--demo: keep the simulated recording in OUTDIR");
   app->add_option("--demo-duration", options->demo_duration_s, "--demo: simulated duration [s]")->check(FiniteNumber(FlagBound::kPositive));

@@ -4,7 +4,7 @@
 // Generates in chunks (memory bounded whatever the duration), channels of a
 // chunk in parallel, each channel from its own seeded stream, so the output is
 // bit-for-bit reproducible for a seed and independent of --jobs
-// (lib/workbench/model_simulation.h).
+// (workbench/model_simulation.h).
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -15,10 +15,10 @@
 
 #include "cli/command.h"
 #include "cli/flag_checks.h"
-#include "lib/workbench/fleet_simulation.h"
-#include "lib/workbench/model_json.h"
-#include "lib/workbench/model_simulation.h"
-#include "lib/workbench/presets.h"
+#include "workbench/fleet/fleet_simulation.h"
+#include "workbench/model_json.h"
+#include "workbench/model_simulation.h"
+#include "workbench/presets.h"
 #include "cli/progress.h"
 #include "lib/atomic_file.h"
 #include "lib/parallel.h"

@@ -8,6 +8,7 @@ add_library(sn_fitters
   classical_figures.cc
   bootstrap.cc
   fit_quality.cc
+  model_selection.cc
   noise_fit.cc
   likelihood_fit.cc
 )

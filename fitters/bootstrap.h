@@ -3,7 +3,7 @@
 // overlapping AV at the same averaging factors, refit the same spec from the
 // fitted values, and summarise the spread of each parameter. It captures what
 // the diagonal weighting ignores (the correlation of the AV estimates across
-// taus) and the skewed, non-normal errors of T (docs/theory.md, Likelihood refinement).
+// taus) and the skewed, non-normal errors of T (docs/theory.md, "Likelihood refinement and achievable accuracy").
 #pragma once
 
 #include <cstdint>

@@ -1,10 +1,10 @@
 // Exact Gaussian likelihood refinement of a white + Gauss-Markov (+ random
 // walk) model, for records too short for the Allan fit (L < ~100-300 T;
-// docs/theory.md, Likelihood refinement: there the AV-WLS fit overestimates T by
+// docs/theory.md, "Likelihood refinement and achievable accuracy": there the AV-WLS fit overestimates T by
 // 15-24 % on average and has heavy tails).
 //
 // The likelihood is the Kalman-filter prediction-error decomposition
-// (docs/theory.md, Likelihood refinement; Brown & Hwang 1997, ch. 5; Harvey 1989, 3.4):
+// (docs/theory.md, "Likelihood refinement and achievable accuracy"; Brown & Hwang 1997, ch. 5; Harvey 1989, 3.4):
 //     -2 ln L(theta) = sum_k [ln S_k + nu_k^2 / S_k]  (+ const),
 // state = the GM states (exact discretisation phi_i = exp(-tau0/T_i),
 // Qd_i = sigma_i^2 (1 - phi_i^2), stationary start P0 = sigma_i^2) and, when
@@ -20,7 +20,7 @@
 // evaluation with a few operations per sample.
 //
 // Long records: the likelihood of BLOCK MEANS. The time-domain likelihood costs
-// O(n) per evaluation (~1 s per 1e6 samples with derivatives); docs/theory.md, Likelihood refinement
+// O(n) per evaluation (~1 s per 1e6 samples with derivatives); docs/theory.md, "Likelihood refinement and achievable accuracy"
 // suggests the debiased Whittle likelihood for n >= 1e7. We use instead the
 // exact Gaussian likelihood of the means of blocks of m samples, which is as
 // cheap (O(n/m + m) per evaluation after one O(n) pass) and exact, not an
@@ -35,7 +35,7 @@
 // (it falls as (S_corr/N^2)^2 per ordinate). Also m tau0 <= T_min / 10 and at
 // least 200 blocks. The white density carries most of its information in those
 // high frequencies, so with m > 1 it is held at the Allan fit's value (that fit
-// already reaches the efficient limit for N: q95 0.3 %, docs/theory.md, Likelihood refinement).
+// already reaches the efficient limit for N: q95 0.3 %, docs/theory.md, "Likelihood refinement and achievable accuracy").
 // For Table 1 (T = 1e4 s, 100 Hz) m = 220: a 2e7-sample refinement in ~0.1 s.
 //
 // Minimised over log-parameters with Ceres' L-BFGS (GradientProblemSolver), from
@@ -73,7 +73,7 @@ struct LikelihoodFit {
 bool SupportsLikelihoodRefinement(const ModelSpec& spec);
 
 /// True when refinement is advised: supported, and the record is shorter than
-/// 300 x the longest GM correlation time. docs/theory.md, Likelihood refinement puts the limit at
+/// 300 x the longest GM correlation time. docs/theory.md, "Likelihood refinement and achievable accuracy" puts the limit at
 /// 100 T; our 50-seed study (bench/fit_bench.cc) shows the Allan fit still ~25 %
 /// less efficient than the likelihood at 100 T (q95 sigma 0.18 vs 0.15, T 0.47
 /// vs 0.37) and on par at 300 T.

@@ -1,4 +1,4 @@
-// FitNoiseModel: the whole `sensornoise fit` of one channel (issue 4): the
+// FitNoiseModel: the whole `sensornoise fit` of one channel: the
 // weighted Allan fit (fitters/allan_fit.h) of a given spec or of the spec chosen
 // by an information criterion, standard errors, identifiability flags, the
 // IEEE-952 read-off figures, the PSD fit with its agreement, and an optional
@@ -36,7 +36,7 @@
 // This is what the data support, not an artefact of the Allan criterion: the
 // exact likelihood of the block means (fitters/likelihood_fit.h) ranked the same
 // two candidates by BIC_L = -2 ln L + k ln(n_blocks) on the demo record and agreed
-// (white+random_walk ahead by 7.0 / 5.0 / 0.8 on x / y / z; tried 2026-12-14 and
+// (white+random_walk ahead by 7.0 / 5.0 / 0.8 on x / y / z; tried and
 // not kept): over 20 T only ~3 Fourier ordinates lie below the GM's corner
 // 1/(2 pi T), too few to pay for the extra parameter (AIC's penalty of 2 would).
 // A candidate is rejected ("not clean") when a
@@ -46,7 +46,7 @@
 // parameters), or the solver did not converge. Every fitted candidate is listed
 // with its criterion.
 //
-// Identifiability (docs/theory.md, Likelihood refinement): a GM with T > identifiable_max_fraction *
+// Identifiability (docs/theory.md, "Likelihood refinement and achievable accuracy"): a GM with T > identifiable_max_fraction *
 // L cannot be told from a random walk; it is reported identifiable = false with
 // the well-determined random-walk equivalent K = sigma sqrt(2/T). A GM with T
 // below white_like_samples sample periods is white-like (identifiable = false,
@@ -94,6 +94,9 @@ struct FitOptions {
   int bootstrap = 0;              ///< parametric bootstrap replicates B (0 = off)
   std::uint64_t bootstrap_seed = 1;  ///< seed of the bootstrap simulations
   int bootstrap_threads = 1;      ///< worker threads of the bootstrap (results independent of it)
+  /// Refine white + GM [+ RW] fits of records shorter than 300 T by the exact
+  /// likelihood of the samples (ApplyLikelihoodRefinement; workbench's FitChannel).
+  bool refine_by_likelihood = true;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -154,19 +157,12 @@ struct FitResult {
 /// with the termination and message (the CLI maps it to exit code 4).
 /// Never returns NaN values (stderr_ is NaN only when not available, by the
 /// Parameter convention; writers omit it then).
-/// Bands of excess noise in a binned Welch PSD: local maxima standing at least
-/// `min_ratio` above the median of the bins within an octave either side (a
-/// front end's resonance or an aliased vibration band, too broad to be a line).
-/// Returned as lines (centre frequency, amplitude of a tone of the band's excess
-/// power, excess in dB as snr_db) so that they seed tones like the FFT lines.
-std::vector<SpectralLine> FindPsdBands(const PsdEstimate& psd, double min_ratio = 1.5);
-
 /// `lines` (the FFT line search of the same record) seed the sinusoidal terms of
 /// the auto selection; empty: no tones.
 Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options,
                                   std::span<const SpectralLine> lines = {});
 
-/// Second stage for short records (docs/theory.md, Likelihood refinement, fitters/likelihood_fit.h):
+/// Second stage for short records (docs/theory.md, "Likelihood refinement and achievable accuracy", fitters/likelihood_fit.h):
 /// when the fitted spec is white + GM(s) [+ random walk] and the record is
 /// shorter than 300 x the longest T (ShouldRefineByLikelihood; or `force`), refines the white, GM and
 /// random-walk values and standard errors in `result` by the exact Gaussian

@@ -40,8 +40,8 @@ struct ParameterLayout {
   [[nodiscard]] std::string Name(int index) const;
 };
 
-/// AV [units^2] of the layout's model at averaging factor m (docs/theory.md
-/// section 2, sampled forms; bias instability as the contract's plateau).
+/// AV [units^2] of the layout's model at averaging factor m (docs/theory.md,
+/// "The fit": sampled forms; bias instability as its flat plateau).
 template <typename T>
 T LayoutAllanVariance(const ParameterLayout& layout, const T* log_p, long long m, double tau0_s) {
   using std::exp;

@@ -1,5 +1,5 @@
 // Fit of a composite noise model to the log-binned one-sided Welch PSD, and
-// its agreement with the Allan fit (issue 4 section 3).
+// its agreement with the Allan fit.
 //
 // Estimator: minimise sum_b [(G_hat_b - G(theta; f_b)) / sd_b]^2, sd_b =
 // G(theta_prev; f_b) sqrt(2 / edf_b), in linear space, re-weighted from the
@@ -46,7 +46,7 @@ struct ParameterAgreement {
   bool identifiable = true;
 };
 
-/// Both fits and their agreement (issue 4 section 3).
+/// Both fits and their agreement.
 struct PsdFitAgreement {
   bool performed = false;       ///< a PSD was given and fitted
   bool usable = false;          ///< the PSD fit converged, no parameter at a bound

@@ -1,5 +1,5 @@
 // Errors are values: every library function that can fail returns Expected<T>.
-// The CLI maps ErrorCode to the contract's exit codes (docs/formats.md, Model spec);
+// The CLI maps ErrorCode to the contract's exit codes (docs/commands.md, Exit codes);
 // libraries never print or exit.
 #pragma once
 
@@ -9,7 +9,7 @@
 
 namespace sn {
 
-/// The contract's exit codes (docs/formats.md, Model spec), one per failure class.
+/// The contract's exit codes (docs/commands.md, Exit codes), one per failure class.
 enum class ErrorCode : int {
   kUsage = 2,      ///< bad flag, missing argument, bad number
   kInput = 3,      ///< unreadable file, missing dataset, NaN/Inf, gaps, too short

@@ -1,5 +1,5 @@
 // One-sided power spectral density estimate (units^2/Hz), the hand-off from the
-// Welch analyser to the fitters and the report. Convention (docs/theory.md
+// Welch analyser to the fitters and the report. Convention (docs/theory.md,
 // section 2): white noise of coefficient N has one-sided level 2 N^2.
 #pragma once
 

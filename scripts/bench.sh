@@ -35,7 +35,7 @@ median_of "info (reads all 3 channels of 1e8)" "$bin" info "$rec"
 median_of "analyze all 3 channels (oadev octave, Welch, lines)" \
   "$bin" analyze "$rec" --force --quiet -o "$work/analysis.json"
 
-# Issue 6 section 5: six channels of 1e8 samples (MEMS preset: gyro + accel, white + bias instability
+# six channels of 1e8 samples (MEMS preset: gyro + accel, white + bias instability
 # + random walk), the whole run with 2 threads (the budget --max-memory 2 holds one channel at a time).
 six="$work/mems_1e6s.h5"
 [ -f "$six" ] || "$bin" simulate --preset mems --duration 1000000 --no-truth --seed 3 --force --quiet -o "$six"

@@ -15,6 +15,9 @@ mode="${1:-demo}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 build_dir="${BUILD_DIR:-build}"
+# ccache keys on paths relative to the checkout, so two clones of one tree share
+# their compiled objects (.ci/run builds in a fresh clone).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 jobs="${JOBS:-$(nproc)}"
 
 # What the executable and the Python module need (the demo builds only those two).
@@ -42,7 +45,7 @@ if [ "$mode" = "test" ]; then
   # the quickstart notebook, executed by nbconvert with its matplotlib figures.
   packages+=(python3-pytest python3-scipy python3-matplotlib python3-ipykernel jupyter-nbconvert jupyter-core
     python3-nbformat)
-  # The fleet on MPI ranks (-DSN_MPI=ON, lib/mpi; docs/fleet.md), tested with mpirun -n 2.
+  # The fleet on MPI ranks (-DSN_MPI=ON, workbench/fleet; docs/fleet.md), tested with mpirun -n 2.
   packages+=(libopenmpi-dev openmpi-bin)
 fi
 if [ "$mode" = "fuzz" ]; then

@@ -16,7 +16,7 @@
 // zero-frequency level). Sinusoidal terms are no states either (a tone is not a
 // bias; the validation judges the taus it dominates apart).
 // Measurement y_k = H x_k + v_k, H = [1 ... 1], R = N^2/dt + 2 Q^2/dt^2:
-//   white rate noise N (AV N^2/tau) has per-sample variance N^2/dt [4 section 2];
+//   white rate noise N (AV N^2/tau) has per-sample variance N^2/dt [4];
 //   quantization Q is a white ANGLE error e_k of variance Q^2 whose rate effect
 //   (e_k - e_{k-1})/dt has variance 2 Q^2/dt^2, which is what goes into R. That
 //   rate error is MA(1) with lag-1 correlation -1/2 (its AV is 3 Q^2/tau^2, not
@@ -142,15 +142,15 @@ struct SteadyState {
   double bias_gain = 0.0;       ///< H K: the gain of the summed bias
   double bias_variance = 0.0;   ///< H P+ H^T
   /// Effective time constant of the bias low-pass, -dt/ln(1 - H K) for several
-  /// states; -dt/ln(phi (1 - K)) for one [4 section 5].
+  /// states; -dt/ln(phi (1 - K)) for one [4].
   double time_constant_s = 0.0;
   int iterations = 0;           ///< doubling steps used
 };
 
 /// Solves the discrete algebraic Riccati equation
 ///   P = Phi P Phi^T + Qd - Phi P H^T (H P H^T + R)^{-1} H P Phi^T
-/// for the driven states. One state: the closed form of docs/theory.md
-/// section 5, P- = (beta + sqrt(beta^2 + 4 Qd R))/2, beta = Qd - (1 - phi^2) R,
+/// for the driven states. One state: the closed form of docs/theory.md,
+/// "The Kalman bias estimator": P- = (beta + sqrt(beta^2 + 4 Qd R))/2, beta = Qd - (1 - phi^2) R,
 /// with 1 - phi^2 = -expm1(-2 dt/T). Several: the structured doubling
 /// algorithm (E. K.-W. Chu, H.-Y. Fan, W.-W. Lin, Linear Algebra Appl. 396,
 /// 2005, 55-80, Algorithm SDA), quadratically convergent.

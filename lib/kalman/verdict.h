@@ -24,7 +24,7 @@
 // ADEV within +/-10 % (the model's noise std right to 10 % at every time
 // scale), NIS within +/-2 % (1 % in the white noise std), |autocorrelation|
 // below 0.01, NEES within +/-25 % (the claimed bias std right to ~12 %).
-// The wrong models of issue 5 (GM sigma x10 / x0.1, T x10, GM left out) move
+// The wrong models (GM sigma x10 / x0.1, T x10, GM left out) move
 // the innovation ADEV by factors of 2 to 10 and fail far beyond these floors.
 // Both the statistical bound and the floor are reported.
 //

@@ -1,12 +1,12 @@
 // sensornoise.export: a model as a navigation filter's or simulator's noise
-// parameters (lib/kalman/filter_export.h), the text `sensornoise export` writes.
+// parameters (exports/filter_export.h), the text `sensornoise export` writes.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <optional>
 
-#include "lib/kalman/filter_export.h"
-#include "lib/workbench/tool_version.h"
+#include "exports/filter_export.h"
+#include "workbench/tool_version.h"
 #include "python/bindings/model_bindings.h"
 #include "python/bindings/python_errors.h"
 

@@ -1,5 +1,5 @@
 // sensornoise.fit: one channel through the analysers and the fitter, exactly
-// as `sensornoise fit` does it (lib/workbench/channel_fit.h), from samples or
+// as `sensornoise fit` does it (workbench/channel_fit.h), from samples or
 // from an Allan curve alone.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -9,11 +9,11 @@
 
 #include "lib/noise_model.h"
 #include "lib/sample_buffer.h"
-#include "lib/workbench/channel_analysis.h"
-#include "lib/workbench/channel_fit.h"
-#include "lib/workbench/fit_json.h"
-#include "lib/workbench/params_writer.h"
-#include "lib/workbench/results_json.h"
+#include "workbench/channel_analysis.h"
+#include "workbench/channel_fit.h"
+#include "workbench/fit_json.h"
+#include "workbench/params_writer.h"
+#include "workbench/results_json.h"
 #include "python/bindings/python_errors.h"
 #include "python/bindings/without_gil.h"
 #include "python/bindings/python_settings.h"
@@ -62,7 +62,7 @@ py::dict FitSamples(const SampleArray& y, double rate, const std::string& name, 
     if (!analysis) return std::unexpected(analysis.error());
     analysis->name = name;
     analysis->units = units;
-    auto fit = FitChannel(*analysis, buffer.span(), fit_options, fit_settings_parsed.refine);
+    auto fit = FitChannel(*analysis, FitSamples::InMemory(buffer.span()), fit_options);
     if (!fit) return std::unexpected(fit.error());
     return std::pair{std::move(*analysis), std::move(*fit)};
   });
@@ -84,7 +84,7 @@ py::dict FitCurve(const py::dict& curve, const py::object& psd, const std::strin
   if (!psd.is_none()) a.psd = PsdFromDict(psd.cast<py::dict>());
   const FitSettings settings = ToFitSettings(fit_settings);
   const FitOptions options = Unwrap(settings.ToOptions());
-  auto fit = WithoutGil([&] { return FitChannel(a, {}, options, settings.refine); });
+  auto fit = WithoutGil([&] { return FitChannel(a, FitSamples::FromAnalysisFile(), options); });
   return FitToDict(a, Unwrap(std::move(fit)));
 }
 

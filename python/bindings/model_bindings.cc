@@ -11,9 +11,9 @@
 
 #include "lib/noise_model.h"
 #include "lib/noise_theory.h"
-#include "lib/workbench/model_json.h"
-#include "lib/workbench/params_writer.h"
-#include "lib/workbench/presets.h"
+#include "workbench/model_json.h"
+#include "workbench/params_writer.h"
+#include "workbench/presets.h"
 #include "python/bindings/python_errors.h"
 #include "python/bindings/python_values.h"
 

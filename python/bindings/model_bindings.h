@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "lib/workbench/params_yaml.h"
+#include "workbench/params_yaml.h"
 
 namespace sn::python {
 

@@ -3,7 +3,7 @@
 // and docstrings are in sensornoise/__init__.py; docs/python.md describes it.
 #include <pybind11/pybind11.h>
 
-#include "lib/workbench/tool_version.h"
+#include "workbench/tool_version.h"
 #include "python/bindings/python_errors.h"
 
 namespace sn::python {

@@ -1,11 +1,11 @@
 // The keyword arguments of the Python functions as the workbench's settings
-// (lib/workbench/analysis_settings.h): the same checks and messages as the
+// (workbench/analysis_settings.h): the same checks and messages as the
 // command line's flags.
 #pragma once
 
 #include <pybind11/pybind11.h>
 
-#include "lib/workbench/analysis_settings.h"
+#include "workbench/analysis_settings.h"
 
 namespace sn::python {
 

@@ -1,4 +1,4 @@
-// sensornoise.run: the whole job of `sensornoise run` (lib/workbench/pipeline.h),
+// sensornoise.run: the whole job of `sensornoise run` (workbench/pipeline.h),
 // the same files in the same folder, with the summary returned instead of printed.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -7,7 +7,7 @@
 
 #include "lib/output_folder.h"
 #include "lib/parallel.h"
-#include "lib/workbench/pipeline.h"
+#include "workbench/pipeline.h"
 #include "python/bindings/python_errors.h"
 #include "python/bindings/without_gil.h"
 #include "python/bindings/python_settings.h"
@@ -28,7 +28,7 @@ py::dict Run(const std::string& recording, const std::string& outdir, bool force
   p.analysis_description = analysis_settings.Describe();
   const FitSettings fit_settings = ToFitSettings(fit);
   p.fit = Unwrap(fit_settings.ToOptions());
-  p.refine = fit_settings.refine;
+  p.fit_description = fit_settings.Describe();
   p.recording_options.datasets = datasets;
   p.recording_options.rate_hz = rate;
   p.recording_options.allow_gaps = allow_gaps;

@@ -1,4 +1,4 @@
-// sensornoise.simulate: a model's seeded stream (lib/workbench/model_simulation.h)
+// sensornoise.simulate: a model's seeded stream (workbench/model_simulation.h)
 // into arrays, or into a recording exactly as `sensornoise simulate` writes it.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "lib/parallel.h"
-#include "lib/workbench/model_json.h"
-#include "lib/workbench/model_simulation.h"
+#include "workbench/model_json.h"
+#include "workbench/model_simulation.h"
 #include "python/bindings/model_bindings.h"
 #include "python/bindings/python_errors.h"
 #include "python/bindings/without_gil.h"

@@ -1,6 +1,6 @@
 // sensornoise.validate: the Kalman bias estimator configured from a model, run
 // over samples, and its verdict, as `sensornoise validate` computes it
-// (lib/workbench/validation_step.h).
+// (workbench/validation_step.h).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "lib/noise_model.h"
-#include "lib/workbench/validation_json.h"
-#include "lib/workbench/validation_step.h"
+#include "workbench/validation_json.h"
+#include "workbench/validation_step.h"
 #include "python/bindings/model_bindings.h"
 #include "python/bindings/python_errors.h"
 #include "python/bindings/without_gil.h"

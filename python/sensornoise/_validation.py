@@ -7,7 +7,7 @@ from ._curves import Deviation
 
 class Validation:
     """The model checked by running the Kalman bias estimator it configures
-    over the record (docs/theory.md, Validation).
+    over the record (docs/theory.md, "The verdict").
 
     Attributes:
         verdict: "pass", "fail" or "not validated".

@@ -2,8 +2,6 @@
 sn_add_test(cli_foundation_test SOURCES cli_foundation_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES})
 target_include_directories(cli_foundation_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 add_dependencies(cli_foundation_test sensornoise)
-include(export_tests.cmake OPTIONAL)
-include(report_tests.cmake OPTIONAL)
 sn_add_test(cli_pipeline_test SOURCES cli_pipeline_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
   LABELS slow)
 target_include_directories(cli_pipeline_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -21,8 +19,7 @@ if(SN_SYSTEM_PYTHON)
                    $<TARGET_FILE:sensornoise> ${PROJECT_SOURCE_DIR}/docs/results.schema.json)
   set_tests_properties(ResultsSchema.RunOutputsValidate PROPERTIES SKIP_RETURN_CODE 77 LABELS slow)
 endif()
-# The readers of user files (params.yaml, analysis.json) and hostile input through the command line.
-sn_add_test(params_file_test SOURCES params_file_test.cc LIBS sensornoise::workbench)
+# Hostile input through the command line.
 sn_add_test(hostile_input_test SOURCES hostile_input_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json yaml-cpp ${HDF5_C_LIBRARIES})
 target_include_directories(hostile_input_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 add_dependencies(hostile_input_test sensornoise)
@@ -32,11 +29,9 @@ add_dependencies(export_cli_test sensornoise)
 sn_add_test(import_cli_test SOURCES import_cli_test.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
 target_include_directories(import_cli_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 add_dependencies(import_cli_test sensornoise)
-# Spec screening (--spec) and the fleet command, in one process and on MPI ranks.
+# The fleet command, in one process and on MPI ranks.
 # The fleet test runs 20 units four times over and checks verdicts against the
 # truth statistically: heavy (Release speed; not repeated under the sanitizers).
-sn_add_test(spec_screening_test SOURCES spec_screening_test.cc LIBS sensornoise::workbench)
-add_dependencies(spec_screening_test sensornoise)
 # One ctest entry for the whole suite: its fixture simulates and runs the
 # reference fleet once for all five tests (per-test discovery would redo it).
 add_executable(fleet_cli_test fleet_cli_test.cc)
@@ -48,6 +43,3 @@ add_dependencies(fleet_cli_test sensornoise)
 if(SN_MPI)
   target_compile_definitions(fleet_cli_test PRIVATE SN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
-# Streaming a recording larger than --max-memory (docs/streaming.md), forced on a small record.
-sn_add_test(streaming_cli_test SOURCES streaming_cli_test.cc LIBS sensornoise::workbench)
-add_dependencies(streaming_cli_test sensornoise)

@@ -1,5 +1,4 @@
-// The foundation commands (simulate, info, import) and the bad-input list of
-// issue 2 section 3, run against the built executable.
+// The foundation commands (simulate, info, import) and their bad-input cases, run against the built executable.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 // The pipeline through the command line as a user runs it: simulate ->
 // analyze -> fit -> validate -> export, and run -> report, with checks against
-// the simulated truth (tolerances from docs/theory.md, Likelihood refinement).
+// the simulated truth (tolerances from docs/theory.md, "Likelihood refinement and achievable accuracy").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,7 +65,7 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
     ASSERT_TRUE(m.contains("white")) << c["name"];
     ASSERT_TRUE(m.contains("gauss_markov")) << "auto selection must find the GM: " << c["fit"]["selection_reason"];
     ASSERT_EQ(m["gauss_markov"].size(), 1u) << c["fit"]["selection_reason"];
-    // Tolerances of docs/theory.md, Likelihood refinement: N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L) for L >= 100 T.
+    // Tolerances of docs/theory.md, "Likelihood refinement and achievable accuracy": N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L) for L >= 100 T.
     const double rel = std::sqrt(kT / kL);
     EXPECT_NEAR(m["white"]["density"].get<double>() / kN, 1.0, 0.01) << c["name"];
     EXPECT_NEAR(m["gauss_markov"][0]["sigma"].get<double>() / kSigma, 1.0, 2 * rel) << c["name"];
@@ -117,7 +117,7 @@ TEST_F(Pipeline, FitRefinesAShortRecordByTheLikelihoodUnlessToldNot) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(Slurp(Path("from_json.yaml")).find("not refined by the likelihood"), std::string::npos);
   // The refined values through run (same FitChannel), against the truth with
-  // docs/theory.md, Likelihood refinement tolerances below 100 T: sigma 2 sqrt(T/L), T 5 sqrt(T/L).
+  // docs/theory.md, "Likelihood refinement and achievable accuracy" tolerances below 100 T: sigma 2 sqrt(T/L), T 5 sqrt(T/L).
   r = RunSensornoise("run " + Path("short.h5") + " --model white+gm -o " + Path("short_run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = nlohmann::json::parse(Slurp(Path("short_run/results.json")));
@@ -192,7 +192,7 @@ TEST_F(Pipeline, AnalysingCommandsRefuseNaNWithExit3) {
   EXPECT_NE(r.err.find("longer than the record"), std::string::npos) << r.err;
 }
 
-// The seed paper end to end (issue 5 section 3): Table 1 sensor, 2e5 s at 100 Hz,
+// The seed paper end to end: Table 1 sensor, 2e5 s at 100 Hz,
 // the Kalman filter configured from the true model through `validate`.
 TEST(SeedPaper, Table1ThroughTheCommandLine) {
   const auto dir = test::ScratchDir("seed");
@@ -219,8 +219,8 @@ TEST(SeedPaper, Table1ThroughTheCommandLine) {
     EXPECT_EQ(val["verdict"], "pass") << val["reasons"].dump();
     EXPECT_GE(val["nis_mean"].get<double>(), val["nis_accept"][0].get<double>());
     EXPECT_LE(val["nis_mean"].get<double>(), val["nis_accept"][1].get<double>());
-    // After correction: the white line N sqrt(1-K)/sqrt(tau), 3.16e-4 at 1000 s (issue 5 quotes
-    // 3.1e-4 .. 3.4e-4 from one simulation). One record's ADEV there scatters with relative sd
+    // After correction: the white line N sqrt(1-K)/sqrt(tau), 3.16e-4 at 1000 s (the seed paper's
+    // Fig. 3 reads 3.1e-4 .. 3.4e-4 from one simulation). One record's ADEV there scatters with relative sd
     // 1/sqrt(2 edf) (edf ~ 300: 4 %), so the band is 3.5 sd about the line.
     const auto& after = val["allan_after"];
     const double k = val["steady_state"]["bias_gain"].get<double>();

@@ -1,7 +1,7 @@
 // The whole job on real IMU recordings: the ADIS16405 static recordings of the
 // SMAC-Group imudata package (CC BY-NC-SA 4.0, so not in this repository).
 // They are found through one setting, the environment variable
-// SN_REAL_DATA_DIR (default: ../shared/reference/real beside the source tree);
+// SN_REAL_DATA_DIR (CI points it at its copy of the recordings);
 // without them every test here is reported as skipped, with the reason.
 //
 // What is checked (docs/theory.md, "Real sensors"):
@@ -33,14 +33,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path RealDataDir() {
-  if (const char* env = std::getenv("SN_REAL_DATA_DIR"); env != nullptr && *env != '\0') return env;
-  return fs::path(SN_SOURCE_DIR) / ".." / "shared" / "reference" / "real";
-}
-
 // The recording's path, or "" with the reason in `why`.
 std::string Recording(const std::string& name, std::string& why) {
-  const fs::path p = RealDataDir() / name;
+  const char* dir = std::getenv("SN_REAL_DATA_DIR");
+  if (dir == nullptr || *dir == '\0') {
+    why = "real recording " + name + " not found: SN_REAL_DATA_DIR is not set (the folder holding the ADIS16405 "
+          "recordings, CC BY-NC-SA data, not shipped)";
+    return "";
+  }
+  const fs::path p = fs::path(dir) / name;
   if (fs::exists(p)) return p.string();
   why = "real recording " + p.string() + " not found: set SN_REAL_DATA_DIR to the folder holding the ADIS16405 "
         "recordings (CC BY-NC-SA data, not shipped)";

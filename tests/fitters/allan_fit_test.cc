@@ -40,7 +40,7 @@ AllanFitData OctaveData(std::span<const double> y, double rate_hz) {
   return *data;
 }
 
-// docs/theory.md, Likelihood refinement model: N = 8.727e-5 rad/s/sqrt(Hz), sigma = 8.727e-5 rad/s, fs = 100 Hz.
+// docs/theory.md, "Likelihood refinement and achievable accuracy" model: N = 8.727e-5 rad/s/sqrt(Hz), sigma = 8.727e-5 rad/s, fs = 100 Hz.
 constexpr double kN = 8.727e-5, kSigma = 8.727e-5, kRate = 100.0;
 
 NoiseModel GmWhite(double t_c) {
@@ -136,8 +136,8 @@ TEST(ModelEdf, IsExactForPurePowerLaws) {
   }
 }
 
-// Accuracy on simulated GM + white records (issue 4 section 7): per seed, the
-// docs/theory.md, Likelihood refinement recommended tolerances (~1.3 x the Monte-Carlo q95 of a
+// Accuracy on simulated GM + white records: per seed, the
+// docs/theory.md, "Likelihood refinement and achievable accuracy" recommended tolerances (~1.3 x the Monte-Carlo q95 of a
 // weighted Allan fit): N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L). The many-seed
 // q95 study is bench/fit_bench.cc. T = 100 s gives the note's SNR sigma^2 T / N^2 = 100.
 void ExpectGmWhiteRecovered(double t_c, double ratio, std::uint64_t first_seed, int seeds) {

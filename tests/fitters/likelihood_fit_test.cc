@@ -26,7 +26,7 @@ std::vector<double> Simulate(const NoiseModel& model, long long n, double rate_h
   return y;
 }
 
-constexpr double kN = 8.727e-5, kSigma = 8.727e-5;  // docs/theory.md, Likelihood refinement
+constexpr double kN = 8.727e-5, kSigma = 8.727e-5;  // docs/theory.md, "Likelihood refinement and achievable accuracy"
 
 NoiseModel GmWhite(double t_c) {
   NoiseModel model;
@@ -149,7 +149,7 @@ TEST(LikelihoodFit, BlockSizeFollowsTheWhiteCrossover) {
 }
 
 TEST(LikelihoodFit, ClosesTheGapOfTheAllanFitAtTwentyCorrelationTimes) {
-  // docs/theory.md, Likelihood refinement: at L = 20 T the weighted Allan fit overestimates T
+  // docs/theory.md, "Likelihood refinement and achievable accuracy": at L = 20 T the weighted Allan fit overestimates T
   // (+15-24 % mean) with heavy tails; the likelihood is the efficient estimator.
   // Over 8 fixed seeds (paired): the likelihood's mean |ln(T_hat/T)| must be
   // smaller than the Allan fit's, and each likelihood estimate inside the

@@ -38,7 +38,7 @@ AllanCurve Curve(std::span<const double> y) {
   return *curve;
 }
 
-// Composite cases of issue 4 section 7, each term dominating its own tau range.
+// Composite cases, each term dominating its own tau range.
 struct CompositeCase {
   std::string spec;
   NoiseModel model;
@@ -66,7 +66,7 @@ std::vector<CompositeCase> CompositeCases() {
 }
 
 TEST(ModelSelection, PicksTheTrueTermsOfCompositeRecords) {
-  // Issue 4 section 7 asks for >= 9 of 10 seeds; ctest runs 3 seeds per case
+  // The target is >= 9 of 10 seeds (bench/fit_bench.cc measures 10); ctest runs 3 seeds per case
   // (>= 2 of 3: under a 90 % rate that fails with probability 3 %), the
   // benchmark runs the full study (10/10, 10/10, 9/10 measured).
   for (const CompositeCase& c : CompositeCases()) {
@@ -115,7 +115,7 @@ TEST(ModelSelection, TrueParametersFallInsideTheBootstrapIntervals) {
 }
 
 TEST(Identifiability, FlagsAGaussMarkovLongerThanAThirdOfTheRecord) {
-  // docs/theory.md, Likelihood refinement: at L = 4T sigma and T are not separable, K_eq = sigma sqrt(2/T)
+  // docs/theory.md, "Likelihood refinement and achievable accuracy": at L = 4T sigma and T are not separable, K_eq = sigma sqrt(2/T)
   // is (AV-WLS q95 3.8 %; 10 % here for one seed and a shorter record).
   NoiseModel model;
   model.white = Parameter{1e-2};
@@ -282,7 +282,7 @@ namespace {
 // 655 s): the GM's corner 1/(2 pi T) = 1.6e-5 Hz lies two decades below the
 // lowest PSD frequency (1.5e-3 Hz), so the PSD sees only its random-walk part.
 // sigma and T are then reported as not identifiable from the PSD and K_eq is
-// compared: no false disagreement (issue 11 section 6).
+// compared: no false disagreement.
 TEST(PsdFit, AGmBelowTheLowestPsdFrequencyIsComparedByItsRandomWalkEquivalent) {
   NoiseModel model;
   model.white = Parameter{0.01};

@@ -11,13 +11,13 @@ endfunction()
 sn_add_fuzzer(fuzz_recording_reader SOURCES recording_reader_fuzzer.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
 target_include_directories(fuzz_recording_reader SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 sn_add_fuzzer(fuzz_csv_import SOURCES csv_import_fuzzer.cc LIBS sensornoise::core)
-# The two readers of lib/workbench are compiled in directly: they need nothing
+# The two readers of workbench are compiled in directly: they need nothing
 # else of sensornoise::workbench, which would bring the fitters, the Kalman layer and Ceres
 # into this build for nothing.
-sn_add_fuzzer(fuzz_params_yaml SOURCES params_yaml_fuzzer.cc ${PROJECT_SOURCE_DIR}/lib/workbench/params_yaml.cc
+sn_add_fuzzer(fuzz_params_yaml SOURCES params_yaml_fuzzer.cc ${PROJECT_SOURCE_DIR}/workbench/params_yaml.cc
   LIBS sensornoise::core yaml-cpp)
-sn_add_fuzzer(fuzz_analysis_json SOURCES analysis_json_fuzzer.cc ${PROJECT_SOURCE_DIR}/lib/workbench/results_json.cc
-  ${PROJECT_SOURCE_DIR}/lib/workbench/tool_version.cc LIBS sensornoise::core nlohmann_json::nlohmann_json)
+sn_add_fuzzer(fuzz_analysis_json SOURCES analysis_json_fuzzer.cc ${PROJECT_SOURCE_DIR}/workbench/results_json.cc
+  ${PROJECT_SOURCE_DIR}/workbench/tool_version.cc LIBS sensornoise::core nlohmann_json::nlohmann_json)
 target_compile_definitions(fuzz_analysis_json PRIVATE SN_VERSION="fuzz")
 
 # The ROS bag readers, every format behind one input (detection by content).

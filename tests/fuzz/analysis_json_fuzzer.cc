@@ -1,4 +1,4 @@
-// libFuzzer target: the analysis.json reader (lib/workbench/results_json.h), as `fit
+// libFuzzer target: the analysis.json reader (workbench/results_json.h), as `fit
 // analysis.json` uses it: parse without exceptions, then every channel and
 // every Allan curve in it.
 #include <cstddef>
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli/command.h"
-#include "lib/workbench/results_json.h"
+#include "workbench/results_json.h"
 #include "tests/fuzz/fuzz_check.h"
 
 // results_json.cc stamps the version into what it writes; main.cc, which

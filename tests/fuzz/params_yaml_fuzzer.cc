@@ -1,10 +1,10 @@
-// libFuzzer target: the params/model YAML reader (lib/workbench/params_yaml.h), as
+// libFuzzer target: the params/model YAML reader (workbench/params_yaml.h), as
 // `simulate --model`, `validate --params` and `export` call it.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "lib/workbench/params_yaml.h"
+#include "workbench/params_yaml.h"
 #include "tests/fuzz/fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

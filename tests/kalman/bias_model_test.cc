@@ -93,7 +93,7 @@ TEST(KalmanBiasModel, RefusesModelsWithoutMeasurementNoise) {
   EXPECT_EQ(BuildKalmanBiasModel(WhiteGm(0.01, 0.1, 10.0), o).error().code, ErrorCode::kInput);
 }
 
-// Issue 5 section 3 / docs/theory.md, The Kalman bias estimator: the seed paper's steady-state
+// docs/theory.md, The Kalman bias estimator: the seed paper's steady-state
 // gains for Table 1. Tolerance 1e-4 relative (the issue's); the published
 // values have 5 significant digits, so their own rounding is <= 3.5e-5.
 TEST(SteadyState, ReproducesSeedPaperGainsForTable1) {

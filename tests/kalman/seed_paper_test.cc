@@ -1,5 +1,4 @@
-// The seed paper's Table 1 sensor end to end at library level (issue 5
-// section 3): 2e7 samples, labelled "slow".
+// The seed paper's Table 1 sensor end to end at library level: 2e7 samples, labelled "slow".
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -25,7 +24,7 @@ std::string Reasons(const ValidationResult& r) {
   return out;
 }
 
-// Issue 5 section 3 at library level, x axis of Table 1 over the paper's
+// At library level, x axis of Table 1 over the paper's
 // 2e5 s at 100 Hz: the filter's steady-state gain, the verdict, and the
 // corrected ADEV at tau = 1000 s on the white line N sqrt(1-K)/sqrt(tau) =
 // 3.160e-4 rad/s (docs/theory.md, The seed paper's sensor). Tolerance: the 99.9 % chi-square

@@ -36,7 +36,7 @@ std::string Reasons(const ValidationResult& r) {
   return out;
 }
 
-// Contract section 4: a TRUE model must fail in under 1 % of simulated
+// The verdict's promise (docs/theory.md, "The verdict"): a TRUE model must fail in under 1 % of simulated
 // records. 200 short records (1e5 samples, 1000 s at 100 Hz, GM T = 2 s so the
 // record holds 500 correlation times) with every practical floor set to 0, so
 // only the statistical levels act (the floors can only widen the bands). The
@@ -66,7 +66,7 @@ TEST(Verdict, TrueModelFailsFewerThanOnePercentOfRecords) {
   std::printf("true-model Monte Carlo: %d of 200 records failed\n%s", fails, first_reasons.c_str());
 }
 
-// Issue 5 section 2: wrong models must fail on the Table 1 sensor (x axis:
+// wrong models must fail on the Table 1 sensor (x axis:
 // sigma^2 = 0.01, T = 1e4 s, N = 0.01) for the right reason, and the true
 // model must pass. 2e4 s at 100 Hz (2e6 samples): the wrong tunings move
 // tau_f by >= sqrt(10), which puts the innovation ADEV outside its band by far

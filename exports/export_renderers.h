@@ -1,0 +1,36 @@
+// The renderers behind RenderFilterExport (filter_export.h), one per consumer
+// family, each in its own file; internal to sensornoise::kalman.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lib/error.h"
+#include "exports/filter_export.h"
+
+namespace sn::export_render {
+
+struct Inputs {
+  const std::vector<ReducedNoise>& channels;  ///< per channel, for the mapping notes
+  const ReducedNoise* gyro = nullptr;         ///< the aggregate of the gyroscope axes, or none
+  const ReducedNoise* accel = nullptr;        ///< the aggregate of the accelerometer axes, or none
+  const ExportOptions& options;
+  double filter_rate_hz = 0.0;                ///< FilterRateFor(format, options)
+};
+
+/// "what written by sensornoise VERSION from SOURCE" and the axis policy, as
+/// comment lines opened by `comment` (and closed by `close`).
+std::string HeaderLines(const std::string& comment, const ExportOptions& options, std::string_view what,
+                        const std::string& close = "");
+/// How each term of each channel was mapped, as comment lines.
+std::string NoteLines(const std::string& comment, const std::vector<ReducedNoise>& channels,
+                      const std::string& close = "");
+
+Expected<ExportDocument> Kalibr(const Inputs& in, bool openvins);   // export_kalibr.cc
+ExportDocument Autopilot(const Inputs& in, bool px4);               // export_autopilot.cc
+ExportDocument Rotors(const Inputs& in);                            // export_gazebo.cc
+ExportDocument Sdf(const Inputs& in);                               // export_gazebo.cc
+ExportDocument Json(const Inputs& in, const std::vector<ReducedNoise>& sensors);  // export_json.cc
+
+}  // namespace sn::export_render

@@ -1,7 +1,0 @@
-#include "lib/workbench/tool_version.h"
-
-namespace sn {
-
-const char* ToolVersion() { return SN_VERSION; }
-
-}  // namespace sn

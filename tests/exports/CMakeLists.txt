@@ -1,0 +1,2 @@
+# Tests of the filter-parameter exports (exports/).
+sn_add_test(exports_filter_export_test SOURCES filter_export_test.cc LIBS sensornoise::exports)

@@ -1,0 +1,34 @@
+# sensornoise::workbench — the jobs the command line, the Python module and the
+# fleet runner all run: one channel through the analysers and the fitter, the
+# validation step, the whole pipeline, and the result files (params.yaml,
+# results.json, the simulator's presets and truth). Never prints: progress goes
+# to a caller's callback (progress_note.h).
+add_library(sn_workbench STATIC
+  tool_version.cc
+  params_yaml.cc
+  model_json.cc
+  presets.cc
+  model_simulation.cc
+  analysis_settings.cc
+  channel_analysis.cc
+  channel_fit.cc
+  results_json.cc
+  params_writer.cc
+  fit_json.cc
+  validation_json.cc
+  validation_step.cc
+  truth.cc
+  file_digest.cc
+  spec_screening.cc
+  stream_feed.cc
+  streamed_analysis.cc
+  streamed_validation.cc
+  pipeline.cc
+  demo.cc
+)
+add_library(sensornoise::workbench ALIAS sn_workbench)
+target_compile_definitions(sn_workbench PRIVATE SN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(sn_workbench
+  PUBLIC sensornoise::fitters sensornoise::analyzers sensornoise::exports sensornoise::kalman sensornoise::report sensornoise::core
+         yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE sn_warnings)

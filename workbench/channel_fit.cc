@@ -1,0 +1,40 @@
+#include "workbench/channel_fit.h"
+
+#include "fitters/likelihood_fit.h"
+
+namespace sn {
+
+Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, const FitSamples& samples,
+                               const FitOptions& options) {
+  const PsdEstimate* psd = analysis.psd.binned_freq_hz.empty() ? nullptr : &analysis.psd;
+  auto fit = FitNoiseModel(analysis.allan[0], psd, options, analysis.lines);
+  if (!fit || !options.refine_by_likelihood || !fit->usable) return fit;
+  const double record_s = static_cast<double>(analysis.samples) / analysis.sample_rate_hz;
+  if (!ShouldRefineByLikelihood(fit->model, record_s)) return fit;
+  switch (samples.source()) {
+    case FitSamples::Source::kAnalysisFile:
+      fit->message += "; not refined by the likelihood (record < 300 T): the fit came from an analysis file, "
+                      "fit the recording itself to refine";
+      return fit;
+    case FitSamples::Source::kStreamed:
+      fit->message += "; not refined by the likelihood (record < 300 T): the record was streamed, and the "
+                      "likelihood needs its samples in memory (a larger --max-memory)";
+      return fit;
+    case FitSamples::Source::kInMemory:
+      break;
+  }
+  auto refined = ApplyLikelihoodRefinement(samples.samples(), analysis.sample_rate_hz, *fit);
+  if (!refined) return std::unexpected(refined.error());
+  if (*refined) fit->quality = AssessFitQuality(analysis.allan[0], fit->model);
+  return fit;
+}
+
+NoiseModel FittedNoiseModel(const FitResult& fit, double bias) {
+  NoiseModel model = fit.model;
+  model.bias = Parameter{bias};
+  for (std::size_t i = 0; i < fit.gauss_markov.size() && i < model.gauss_markov.size(); ++i)
+    model.gauss_markov[i].identifiable = !fit.gauss_markov[i].random_walk_like && !fit.gauss_markov[i].white_like;
+  return model;
+}
+
+}  // namespace sn

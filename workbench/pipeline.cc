@@ -1,0 +1,400 @@
+#include "workbench/pipeline.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <mutex>
+
+#include "lib/atomic_file.h"
+#include "workbench/channel_analysis.h"
+#include "workbench/channel_fit.h"
+#include "workbench/channel_runner.h"
+#include "workbench/file_digest.h"
+#include "workbench/fit_json.h"
+#include "workbench/params_writer.h"
+#include "workbench/progress_note.h"
+#include "workbench/tool_version.h"
+#include "workbench/report/report.h"
+#include <fmt/format.h>
+#include "workbench/results_json.h"
+#include "workbench/streamed_channels.h"
+#include "lib/parallel.h"
+#include "workbench/truth.h"
+#include "workbench/validation_json.h"
+#include "workbench/validation_step.h"
+#include "exports/filter_export.h"
+#include "lib/message_text.h"
+
+namespace sn {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Everything one channel contributes.
+struct ChannelOutcome {
+  nlohmann::json json;
+  ParamsChannel params;
+  bool fit_usable = true;
+  std::string fit_problem;
+  bool pass = true;
+  std::vector<SpecCheck> spec;
+  double seconds_analysis = 0.0, seconds_fit = 0.0, seconds_validation = 0.0;
+  std::string summary;
+};
+
+std::string Summary(const std::string& name, const std::string& units, const FitResult& fit, double tau0_s,
+                    const std::string& verdict) {
+  char buf[512];
+  std::string out = name + ":";
+  // N is the effective white level (white + front end) at taus above the front end.
+  if (const double n = EffectiveWhiteDensity(fit.model, tau0_s); n > 0.0) {
+    std::snprintf(buf, sizeof buf, " N %.4g %s/sqrt(Hz)", n, units.c_str());
+    out += buf;
+  }
+  if (fit.classical.bias_instability) {
+    std::snprintf(buf, sizeof buf, ", B %.4g %s (ADEV min at %.3g s)", *fit.classical.bias_instability, units.c_str(),
+                  fit.classical.bias_instability_tau_s);
+    out += buf;
+  }
+  for (std::size_t i = 0; i < fit.model.gauss_markov.size(); ++i) {
+    const GaussMarkovTerm& gm = fit.model.gauss_markov[i];
+    if (IsFrontEnd(gm, tau0_s)) {
+      std::snprintf(buf, sizeof buf, ", front end T %.3g s", gm.correlation_time_s.value);
+      out += buf;
+      continue;
+    }
+    std::snprintf(buf, sizeof buf, ", GM sigma %.4g %s T %.4g s%s", gm.sigma.value, units.c_str(),
+                  gm.correlation_time_s.value,
+                  i < fit.gauss_markov.size() && fit.gauss_markov[i].random_walk_like ? " (random-walk-like)" : "");
+    out += buf;
+  }
+  if (fit.model.random_walk) {
+    std::snprintf(buf, sizeof buf, ", K %.4g %s/sqrt(s)", fit.model.random_walk->value, units.c_str());
+    out += buf;
+  }
+  return out + "; model " + fit.spec.ToString() + (fit.usable ? "" : " (fit NOT usable)") + "; verdict " + verdict;
+}
+
+bool IsInertial(const std::vector<ChannelModel>& channels) {
+  for (const ChannelModel& c : channels) {
+    const std::string signal = c.name.substr(0, c.name.find('/'));
+    if (signal == "gyro" || signal == "accel") return true;
+  }
+  return false;
+}
+
+
+/// A channel analysed and fitted, before its validation.
+struct FittedChannel {
+  ChannelOutcome out;
+  FitResult fit;
+  NoiseModel model;
+  bool validate = false;  ///< the fit is usable and gives the filter a measurement noise
+  std::string verdict = "not validated";
+};
+
+Expected<FittedChannel> FitAnalysedChannel(const PipelineOptions& o, const SignalInfo& signal,
+                                           const ChannelAnalysis& analysis, const FitSamples& samples) {
+  FittedChannel f;
+  const auto t = Clock::now();
+  auto fit = FitChannel(analysis, samples, o.fit);
+  if (!fit) return std::unexpected(fit.error());
+  f.out.seconds_fit = Since(t);
+  f.fit = std::move(*fit);
+  f.model = FittedNoiseModel(f.fit, analysis.mean);
+  ChannelOutcome& out = f.out;
+  out.json = ChannelAnalysisToJson(analysis);
+  const nlohmann::json fj = FitResultToJson(f.fit, analysis.mean, analysis.units);
+  out.json["noise_model"] = fj["noise_model"];
+  out.json["fit"] = fj["fit"];
+  out.json["classical"] = fj["classical"];
+  out.params.model = {analysis.name, signal.units, f.model};
+  out.params.extra["fit"] = fj["fit"];
+  out.params.extra["classical"] = fj["classical"];
+  out.fit_usable = f.fit.usable;
+  if (!f.fit.usable) out.fit_problem = analysis.name + " (" + f.fit.termination + ": " + f.fit.message + ")";
+  f.validate = f.fit.usable && HasMeasurementNoise(f.model, 1.0 / signal.sample_rate_hz);
+  return f;
+}
+
+/// The verdict, the summary line and the spec checks of a fitted channel.
+Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const ChannelAnalysis& analysis,
+                     FittedChannel& f, const ChannelValidation* validation) {
+  ChannelOutcome& out = f.out;
+  const FitResult& fit = f.fit;
+  if (validation != nullptr) {
+    out.json["validation"] = ValidationToJson(*validation);
+    out.pass = validation->result.pass;
+    f.verdict = validation->result.pass ? "pass" : "fail";
+  } else {
+    out.json["validation"] = {{"verdict", "not validated"},
+                              {"reasons", {fit.usable ? "the model has no white or quantization noise, so no "
+                                                        "measurement noise for the filter"
+                                                      : "the fit is not usable"}}};
+  }
+  const double tau0 = 1.0 / signal.sample_rate_hz;
+  out.summary = Summary(EscapeControl(analysis.name), EscapeControl(signal.units), fit, tau0, f.verdict);
+  if (o.spec) {
+    SpecChannelInput input{analysis.name, signal.units, tau0, fit.model,
+                           analysis.allan.empty() ? nullptr : &analysis.allan[0], fit.classical};
+    auto checks = CheckAgainstSpec(*o.spec, input);
+    if (!checks) return std::unexpected(checks.error());
+    // A fit that is not usable decides nothing.
+    if (!fit.usable)
+      for (SpecCheck& c : *checks) {
+        c.verdict = SpecVerdict::kInconclusive;
+        c.basis = "fit not usable; " + c.basis;
+      }
+    out.spec = std::move(*checks);
+    out.json["spec"] = SpecChecksToJson(out.spec);
+    if (!out.spec.empty()) out.summary += "; spec " + SpecChecksSummary(out.spec);
+  }
+  out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
+                           {"validation", out.seconds_validation}};
+  return {};
+}
+
+/// A recording whose channels do not fit --max-memory: one streamed pass for
+/// the analysis of every channel, the fits, one streamed pass for the
+/// validations (workbench/streamed_channels.h).
+Expected<std::vector<ChannelOutcome>> RunStreamed(const PipelineOptions& o, const RecordingInfo& rec,
+                                                  const StreamPlan& plan, ChannelProgress& progress) {
+  const std::vector<ChannelRef> refs = ListChannels(rec);
+  Note(o.progress, "run: streamed analysis of every channel (one pass over the file)");
+  auto t = Clock::now();
+  auto analysis = AnalyzeRecordingStreamed(rec, o.analysis, plan, o.progress);
+  if (!analysis) return std::unexpected(analysis.error());
+  const double seconds_analysis = Since(t);
+  std::vector<std::optional<FittedChannel>> fitted(refs.size());
+  std::vector<std::optional<Error>> errors(refs.size());
+  ParallelFor(refs.size(), plan.threads, [&](std::size_t c) {
+    auto f = FitAnalysedChannel(o, *refs[c].signal, analysis->channels[c], FitSamples::Streamed());
+    if (f) {
+      fitted[c] = std::move(*f);
+    } else {
+      errors[c] = f.error().WithContext(o.recording + ": " + refs[c].name());
+    }
+  });
+  for (const auto& e : errors)
+    if (e) return std::unexpected(*e);
+  std::vector<std::optional<NoiseModel>> models(refs.size());
+  for (std::size_t c = 0; c < refs.size(); ++c)
+    if (fitted[c]->validate) models[c] = fitted[c]->model;
+  Note(o.progress, "run: streamed validation of every channel (a second pass)");
+  t = Clock::now();
+  auto validations = ValidateRecordingStreamed(rec, models, *analysis, o.analysis, plan, o.progress);
+  if (!validations) return std::unexpected(validations.error());
+  const double seconds_validation = Since(t);
+  std::vector<ChannelOutcome> out;
+  for (std::size_t c = 0; c < refs.size(); ++c) {
+    FittedChannel& f = *fitted[c];
+    // The passes serve every channel at once: each channel reports their whole time.
+    f.out.seconds_analysis = seconds_analysis;
+    if (f.validate) f.out.seconds_validation = seconds_validation;
+    const ChannelValidation* v = (*validations)[c] ? &*(*validations)[c] : nullptr;
+    if (auto ok = FinishChannel(o, *refs[c].signal, analysis->channels[c], f, v); !ok)
+      return std::unexpected(ok.error().WithContext(o.recording + ": " + refs[c].name()));
+    progress.Done(refs[c].name(), "done (" + f.verdict + ")");
+    out.push_back(std::move(f.out));
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<std::string> PipelineOutputNames() {
+  return {"results.json", "params.yaml", "kalibr_imu.yaml", "report.html", "report.md"};
+}
+
+Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& output) {
+  const auto start = Clock::now();
+  namespace fs = std::filesystem;
+  const AnalysisOptions* analysis_options = &o.analysis;
+  if (auto ok = o.fit.Validate(); !ok) return UsageError(ok.error().message);
+  auto rec = InspectRecording(o.recording, o.recording_options);
+  if (!rec) return std::unexpected(rec.error());
+  if (o.spec)
+    for (const SignalInfo& s : rec->signals)
+      if (auto ok = CheckSpecUnits(*o.spec, s.name, s.units); !ok) return std::unexpected(ok.error());
+
+  // The digest of a long file costs seconds: it runs beside the analysis.
+  auto digest = std::async(std::launch::async, [&] { return Sha256OfFile(o.recording); });
+
+  const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
+  const ChannelPlan plan = PlanChannels(*rec, jobs, o.max_memory_gb * 1e9, RecordingHasTruth(rec->path));
+  ChannelProgress progress("run", static_cast<int>(ListChannels(*rec).size()), rec->signals[0].samples, o.progress);
+  Expected<std::vector<ChannelOutcome>> outcomes;
+  std::optional<StreamPlan> streamed;
+  if (NeedsStreaming(plan)) {
+    if (o.smoother)
+      return UsageError(fmt::format("{}: a channel does not fit --max-memory {:.3g} GB, so it is streamed, and the "
+                                    "smoother runs backwards over the whole record: drop --smoother or raise "
+                                    "--max-memory",
+                                    o.recording, plan.memory_limit_bytes / 1e9));
+    auto sp = PlanStreaming(*rec, *analysis_options, plan.memory_limit_bytes, jobs);
+    if (!sp) return std::unexpected(sp.error());
+    streamed = *sp;
+    outcomes = RunStreamed(o, *rec, *sp, progress);
+  } else {
+    outcomes = ForEachChannel<ChannelOutcome>(
+        *rec, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelOutcome> {
+          const std::string name = ref.name();
+          const std::string where = o.recording + ": " + name;
+          Note(o.progress, "run " + name + ": analyse");
+          auto t = Clock::now();
+          auto analysis = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, *analysis_options,
+                                         buffers.scratch, buffers.threads);
+          if (!analysis) return std::unexpected(analysis.error().WithContext(where));
+          analysis->name = name;
+          analysis->units = ref.signal->units;
+          const double seconds_analysis = Since(t);
+          Note(o.progress, "run " + name + ": fit");
+          auto fitted = FitAnalysedChannel(o, *ref.signal, *analysis, FitSamples::InMemory(buffers.samples.span()));
+          if (!fitted) return std::unexpected(fitted.error().WithContext(where));
+          fitted->out.seconds_analysis = seconds_analysis;
+          std::optional<ChannelValidation> validation;
+          if (fitted->validate) {
+            Note(o.progress, "run " + name + ": validate");
+            t = Clock::now();
+            auto v = ValidateOneChannel(*rec, ref, fitted->model, buffers, o.smoother);
+            if (!v) return std::unexpected(v.error().WithContext(where));
+            fitted->out.seconds_validation = Since(t);
+            validation = std::move(*v);
+          }
+          if (auto ok = FinishChannel(o, *ref.signal, *analysis, *fitted, validation ? &*validation : nullptr); !ok)
+            return std::unexpected(ok.error());
+          progress.Done(name, "done (" + fitted->verdict + ")");
+          return std::move(fitted->out);
+        });
+  }
+  if (!outcomes) return std::unexpected(outcomes.error());
+
+  // Results, parameter files and exports.
+  nlohmann::json results = ResultsSkeleton(*rec);
+  if (o.simulated_input) results["recording"]["path"] = o.simulated_input->display_path;
+  auto sha = digest.get();
+  if (sha) results["recording"]["sha256"] = *sha;
+  ParamsDocument params;
+  params.recording_path = o.simulated_input ? o.simulated_input->display_path : rec->path;
+  params.sample_rate_hz = rec->signals[0].sample_rate_hz;
+  params.samples = rec->signals[0].samples;
+  std::vector<std::string> unusable;
+  bool all_pass = true;
+  nlohmann::json timings = nlohmann::json::object();
+  if (o.simulated_input) timings["demo_simulation"] = o.simulated_input->seconds;
+  for (ChannelOutcome& c : *outcomes) {
+    results["channels"].push_back(c.json);
+    params.channels.push_back(c.params);
+    if (!c.fit_usable) unusable.push_back(c.fit_problem);
+    all_pass = all_pass && c.pass;
+    timings["channels"][c.params.model.name] = c.json["timings_s"];
+  }
+  auto yaml = ParamsToYaml(params);
+  if (!yaml) return std::unexpected(yaml.error());
+  std::vector<ChannelModel> models;
+  for (const ParamsChannel& p : params.channels) models.push_back(p.model);
+  std::vector<ExportChannel> export_channels;
+  for (const ChannelModel& c : models) export_channels.push_back({c.name, c.units, c.model});
+  ExportOptions export_options;
+  export_options.sample_rate_hz = params.sample_rate_hz;
+  export_options.source = o.outdir + "/params.yaml";
+  export_options.tool_version = ToolVersion();
+  nlohmann::json exports = nlohmann::json::object();
+  std::string kalibr;
+  if (IsInertial(models) && unusable.empty()) {
+    for (ExportFormat f : {ExportFormat::kKalibr, ExportFormat::kOpenVins, ExportFormat::kPx4, ExportFormat::kArduPilot,
+                           ExportFormat::kGazebo, ExportFormat::kSdf}) {
+      auto doc = RenderFilterExport(f, export_channels, export_options);
+      if (doc) {
+        exports[ExportFormatName(f)] = doc->text;
+        if (f == ExportFormat::kKalibr) kalibr = doc->text;
+      } else {
+        exports[ExportFormatName(f)] = "not written: " + doc.error().message;
+      }
+    }
+  }
+  results["exports"] = exports;
+  bool spec_fail = false;
+  std::vector<std::string> spec_failures;
+  if (o.spec) {
+    std::vector<std::string> signals;
+    for (const SignalInfo& sig : rec->signals) signals.push_back(sig.name);
+    std::string overall = "pass";
+    for (const ChannelOutcome& c : *outcomes)
+      for (const SpecCheck& check : c.spec) {
+        if (check.verdict == SpecVerdict::kFail) {
+          overall = "fail";
+          spec_failures.push_back(c.params.model.name + " " + check.key);
+        } else if (check.verdict == SpecVerdict::kInconclusive && overall == "pass") {
+          overall = "inconclusive";
+        }
+      }
+    spec_fail = !spec_failures.empty();
+    results["spec"] = {{"path", o.spec->path},
+                       {"confidence", o.spec->confidence},
+                       {"verdict", overall},
+                       {"signals_missing", SpecSignalsMissing(*o.spec, signals)}};
+  }
+  timings["total_before_report"] = Since(start);
+  results["provenance"] = {{"command_line", o.command_line},
+                           {"options", {{"analysis", o.analysis_description},
+                                        {"model", o.fit.auto_select ? std::string("auto") : o.fit.spec.ToString()},
+                                        {"max_gm", o.fit.max_gauss_markov},
+                                        {"bootstrap", o.fit.bootstrap},
+                                        {"fit", o.fit_description},
+                                        {"jobs", jobs},
+                                        {"max_memory_gb", o.max_memory_gb},
+                                        {"channels_at_once", streamed ? static_cast<int>(ListChannels(*rec).size()) : plan.workers},
+                                        {"streamed", streamed ? nlohmann::json{{"block_samples", streamed->block},
+                                                                               {"exact_oadev_up_to_m", streamed->exact_limit},
+                                                                               {"stride_above", streamed->stride},
+                                                                               {"head_samples", streamed->head}}
+                                                              : nlohmann::json(nullptr)},
+                                        {"threads_per_channel", plan.threads_per_channel},
+                                        {"smoother", o.smoother}}},
+                           {"timings_s", timings}};
+  const fs::path dir = output.staging();
+  if (auto ok = WriteFileAtomically((dir / "results.json").string(), results.dump(1) + "\n"); !ok) return std::unexpected(ok.error());
+  if (auto ok = WriteFileAtomically((dir / "params.yaml").string(), *yaml); !ok) return std::unexpected(ok.error());
+  if (!kalibr.empty())
+    if (auto ok = WriteFileAtomically((dir / "kalibr_imu.yaml").string(), kalibr); !ok) return std::unexpected(ok.error());
+  Note(o.progress, "run: report");
+  std::error_code ec;
+  auto report = report::WriteReport(dir);
+  if (!report) return std::unexpected(report.error().WithContext(o.outdir));
+  if (o.simulated_input && !o.simulated_input->keep) fs::remove(o.recording, ec);
+  if (auto published = output.Publish(); !published) return std::unexpected(published.error());
+  // A kalibr_imu.yaml of an earlier run (replaceable: Open checked it) must not
+  // stand beside results that say Kalibr would refuse this model.
+  if (kalibr.empty()) fs::remove(output.folder() / "kalibr_imu.yaml", ec);
+
+  PipelineSummary summary;
+  for (const ChannelOutcome& c : *outcomes) summary.channel_lines.push_back(c.summary);
+  summary.unusable = std::move(unusable);
+  summary.all_pass = all_pass;
+  summary.spec_fail = spec_fail;
+  summary.spec_failures = std::move(spec_failures);
+  summary.seconds = Since(start);
+  return summary;
+}
+
+Status PipelineStatus(const PipelineSummary& summary, const std::string& recording, bool strict) {
+  if (!summary.unusable.empty()) {
+    std::string list;
+    for (const auto& u : summary.unusable) list += (list.empty() ? "" : "; ") + u;
+    return NumericalError(recording + ": fit not usable for " + list);
+  }
+  if (summary.spec_fail) {
+    std::string list;
+    for (const auto& f : summary.spec_failures) list += (list.empty() ? "" : ", ") + f;
+    return std::unexpected(Error{ErrorCode::kSpecFail, recording + ": outside the spec: " + list});
+  }
+  if (strict && !summary.all_pass)
+    return std::unexpected(
+        Error{ErrorCode::kVerdictFail, recording + ": the model fails validation on at least one channel (--strict)"});
+  return {};
+}
+
+}  // namespace sn

@@ -1,0 +1,37 @@
+// results.json (docs/results.md): the parts each command owns, written
+// and read back (so `fit analysis.json` and `report OUTDIR` need no recording).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "workbench/channel_analysis.h"
+#include "lib/error.h"
+#include "lib/recording.h"
+
+namespace sn {
+
+/// {"tool": {...}, "recording": {...}, "channels": []}
+nlohmann::json ResultsSkeleton(const RecordingInfo& recording);
+
+/// A curve as {"statistic", "tau_s", "adev", "adev_low", "adev_high", "edf", "m", "term_count", "alpha"}
+/// ("adev" is the deviation of whichever statistic, as the contract names it).
+nlohmann::json AllanCurveToJson(const AllanCurve& curve);
+Expected<AllanCurve> AllanCurveFromJson(const nlohmann::json& j, const std::string& where);
+
+/// The log-binned PSD with each bin's ordinate count and EDF.
+nlohmann::json PsdToJson(const PsdEstimate& psd);
+Expected<PsdEstimate> PsdFromJson(const nlohmann::json& j, const std::string& where);
+
+/// One channel's analysis: name, units, sample rate, samples, mean, allan (the first
+/// statistic), allan_family (every statistic by name), psd, fft_lines, warnings.
+/// Resolution, outliers, shocks and warm-up of a channel ("screening" in results.json and info --json).
+nlohmann::json ScreeningToJson(const ChannelAnalysis& analysis);
+
+nlohmann::json ChannelAnalysisToJson(const ChannelAnalysis& analysis);
+Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const std::string& where);
+
+/// Reads a JSON file; input error naming the file on failure.
+Expected<nlohmann::json> ReadJsonFile(const std::string& path);
+
+}  // namespace sn
