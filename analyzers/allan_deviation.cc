@@ -8,11 +8,11 @@
 
 #include "analyzers/allan_kernels.h"
 #include "analyzers/blocked_phase.h"
-#include "lib/chi_square.h"
-#include "lib/message_text.h"
 #include "analyzers/edf.h"
 #include "analyzers/noise_identification.h"
 #include "analyzers/streaming_allan.h"
+#include "lib/chi_square.h"
+#include "lib/message_text.h"
 
 namespace sn {
 namespace {
@@ -55,8 +55,7 @@ PhaseAccess BufferAccess(std::span<const double> x, const AllanOptions& options)
 PhaseAccess BlockedAccess(const BlockedPhase& phase, const AllanOptions& options) {
   PhaseAccess a;
   a.points = phase.points();
-  a.variances = [&phase, threads = options.threads](AllanStatistic, std::span<const long long> m,
-                                                     std::span<double> v) {
+  a.variances = [&phase, threads = options.threads](AllanStatistic, std::span<const long long> m, std::span<double> v) {
     OverlappingAllanVariances(phase, m, v, threads);
   };
   a.identify = [&phase](long long m, AllanStatistic s, std::vector<double>& scratch) {
@@ -87,8 +86,8 @@ PhaseAccess StreamAccess(const OverlappingAllanStream& stream) {
     }
   };
   a.identify = [&stream](long long m, AllanStatistic s, std::vector<double>& scratch) {
-    return IdentifyNoiseFromSums(stream.IdentificationSums(m), stream.points(), m, s,
-                                 [&stream, m] { return stream.ModifiedRatio(m); }, scratch);
+    return IdentifyNoiseFromSums(
+        stream.IdentificationSums(m), stream.points(), m, s, [&stream, m] { return stream.ModifiedRatio(m); }, scratch);
   };
   a.stride = [&stream](long long m) { return stream.StrideAt(m); };
   a.terms = [&stream](long long m) { return stream.TermsAt(m); };
@@ -105,9 +104,8 @@ Expected<AllanCurve> CurveFromPhase(const PhaseAccess& x, double tau0, AllanStat
   if (!grid) return std::unexpected(grid.error().WithContext(std::string(AllanStatisticName(statistic))));
   const std::size_t k_taus = grid->m.size();
   if (options.alpha_override.size() > 1 && options.alpha_override.size() != k_taus) {
-    return UsageError("AllanOptions::alpha_override has " +
-                      std::to_string(options.alpha_override.size()) + " values for " +
-                      std::to_string(k_taus) + " taus; required 0, 1 or one per tau");
+    return UsageError("AllanOptions::alpha_override has " + std::to_string(options.alpha_override.size()) +
+                      " values for " + std::to_string(k_taus) + " taus; required 0, 1 or one per tau");
   }
 
   AllanCurve curve;
@@ -170,11 +168,11 @@ Expected<AllanCurve> CurveFromPhase(const PhaseAccess& x, double tau0, AllanStat
     summary->grid = *grid;
     summary->clip_message.clear();
     if (grid->clipped > 0) {
-      summary->clip_message =
-          curve.statistic + ": " + std::to_string(grid->clipped) + " tau value(s) from " +
-          FormatSeconds(static_cast<double>(grid->first_clipped) * tau0) +
-          " dropped: above the largest tau " + FormatSeconds(static_cast<double>(grid->max_m) * tau0) +
-          " (m <= n/" + std::to_string(StopRatio(statistic)) + " for " + curve.statistic + ")";
+      summary->clip_message = curve.statistic + ": " + std::to_string(grid->clipped) + " tau value(s) from " +
+                              FormatSeconds(static_cast<double>(grid->first_clipped) * tau0) +
+                              " dropped: above the largest tau " +
+                              FormatSeconds(static_cast<double>(grid->max_m) * tau0) + " (m <= n/" +
+                              std::to_string(StopRatio(statistic)) + " for " + curve.statistic + ")";
     }
   }
   return curve;
@@ -184,17 +182,14 @@ Expected<AllanCurve> CurveFromPhase(const PhaseAccess& x, double tau0, AllanStat
 
 Status AllanOptions::Validate() const {
   if (grid == TauGridKind::kPerDecade && averaging_factors.empty() && taus_per_decade < 1) {
-    return UsageError("AllanOptions::taus_per_decade = " + std::to_string(taus_per_decade) +
-                      "; required > 0");
+    return UsageError("AllanOptions::taus_per_decade = " + std::to_string(taus_per_decade) + "; required > 0");
   }
   if (!(confidence > 0.0 && confidence < 1.0)) {
-    return UsageError("AllanOptions::confidence = " + FormatNumber(confidence) +
-                      "; required 0 < confidence < 1");
+    return UsageError("AllanOptions::confidence = " + FormatNumber(confidence) + "; required 0 < confidence < 1");
   }
   for (long long m : averaging_factors) {
     if (m < 1) {
-      return UsageError("AllanOptions::averaging_factors contains " + std::to_string(m) +
-                        "; required >= 1");
+      return UsageError("AllanOptions::averaging_factors contains " + std::to_string(m) + "; required >= 1");
     }
   }
   if (threads < 1) return UsageError("AllanOptions::threads = " + std::to_string(threads) + "; required >= 1");
@@ -207,11 +202,9 @@ Status AllanOptions::Validate() const {
   return {};
 }
 
-Expected<std::vector<AllanCurve>> ComputeAllanCurves(std::span<const double> samples,
-                                                     double sample_rate_hz,
+Expected<std::vector<AllanCurve>> ComputeAllanCurves(std::span<const double> samples, double sample_rate_hz,
                                                      std::span<const AllanStatistic> statistics,
-                                                     const AllanOptions& options,
-                                                     std::vector<AllanSummary>* summaries,
+                                                     const AllanOptions& options, std::vector<AllanSummary>* summaries,
                                                      SampleBuffer* workspace) {
   if (auto valid = options.Validate(); !valid) return std::unexpected(valid.error());
   if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz)) {
@@ -288,12 +281,11 @@ Expected<AllanCurve> AllanCurveFromStream(const OverlappingAllanStream& stream, 
 }
 
 Expected<AllanCurve> ComputeAllanCurve(std::span<const double> samples, double sample_rate_hz,
-                                       const AllanOptions& options, AllanSummary* summary,
-                                       SampleBuffer* workspace) {
+                                       const AllanOptions& options, AllanSummary* summary, SampleBuffer* workspace) {
   const AllanStatistic one[1] = {options.statistic};
   std::vector<AllanSummary> summaries;
-  auto curves = ComputeAllanCurves(samples, sample_rate_hz, one, options,
-                                   summary != nullptr ? &summaries : nullptr, workspace);
+  auto curves =
+      ComputeAllanCurves(samples, sample_rate_hz, one, options, summary != nullptr ? &summaries : nullptr, workspace);
   if (!curves) return std::unexpected(curves.error());
   if (summary != nullptr) *summary = summaries.front();
   return std::move(curves->front());

@@ -30,8 +30,8 @@ namespace sn {
 
 struct AllanOptions {
   AllanStatistic statistic = AllanStatistic::kOverlapping;  ///< which member of the family
-  TauGridKind grid = TauGridKind::kOctave;  ///< how the averaging factors m are chosen
-  int taus_per_decade = 10;                 ///< K, for TauGridKind::kPerDecade only
+  TauGridKind grid = TauGridKind::kOctave;                  ///< how the averaging factors m are chosen
+  int taus_per_decade = 10;                                 ///< K, for TauGridKind::kPerDecade only
   /// Explicit averaging factors; when not empty they replace `grid` (sorted,
   /// de-duplicated, clipped to the stop ratio like a grid).
   std::vector<long long> averaging_factors;
@@ -40,7 +40,7 @@ struct AllanOptions {
   /// e.g. clock time error in s (the Stable32 reference sets).
   bool phase_input = false;
   bool compute_intervals = true;  ///< noise ID + EDF + interval; false: deviation only
-  int threads = 1;  ///< threads of the OADEV/OHDEV walk (results do not depend on it)
+  int threads = 1;                ///< threads of the OADEV/OHDEV walk (results do not depend on it)
   /// kSampled (default): exact EDF of the sampled power laws where known (OADEV of
   /// white and RW rate noise), Greenhall-Riley otherwise; kGreenhallRiley:
   /// Greenhall-Riley everywhere, as Stable32 (edf.h explains the difference).
@@ -81,18 +81,15 @@ struct AllanSummary {
 /// Fails: usage error on invalid options; input error on a bad rate, a non-finite
 /// sample, too few samples for m = 1, or an explicit factor list with nothing
 /// left after clipping.
-[[nodiscard]] Expected<AllanCurve> ComputeAllanCurve(std::span<const double> samples,
-                                                     double sample_rate_hz,
-                                                     const AllanOptions& options,
-                                                     AllanSummary* summary = nullptr,
+[[nodiscard]] Expected<AllanCurve> ComputeAllanCurve(std::span<const double> samples, double sample_rate_hz,
+                                                     const AllanOptions& options, AllanSummary* summary = nullptr,
                                                      SampleBuffer* workspace = nullptr);
 
 /// Several statistics from one phase integration (`options.statistic` is
 /// ignored; each statistic gets its own grid and clip summary). Same failures.
 [[nodiscard]] Expected<std::vector<AllanCurve>> ComputeAllanCurves(
-    std::span<const double> samples, double sample_rate_hz,
-    std::span<const AllanStatistic> statistics, const AllanOptions& options,
-    std::vector<AllanSummary>* summaries = nullptr, SampleBuffer* workspace = nullptr);
+    std::span<const double> samples, double sample_rate_hz, std::span<const AllanStatistic> statistics,
+    const AllanOptions& options, std::vector<AllanSummary>* summaries = nullptr, SampleBuffer* workspace = nullptr);
 
 class OverlappingAllanStream;
 

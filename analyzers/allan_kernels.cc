@@ -75,8 +75,8 @@ double SecondDifferenceSquares(const double* x, long long begin, long long end, 
 // m[g], g = 0..3. x[i] is loaded once for the four (9 loads per 4 terms instead
 // of 12); two accumulators per factor hide the addition latency. ~25 % faster
 // than four single calls on the octave and the 10-per-decade grids.
-SN_HOT_LOOP void SecondDifferenceSquares4(const double* x, long long begin, long long end,
-                                          const long long* m, double* out) {
+SN_HOT_LOOP void SecondDifferenceSquares4(const double* x, long long begin, long long end, const long long* m,
+                                          double* out) {
   const double* p[4] = {x + m[0], x + m[1], x + m[2], x + m[3]};
   const double* q[4] = {x + 2 * m[0], x + 2 * m[1], x + 2 * m[2], x + 2 * m[3]};
   const Double4 two = {2.0, 2.0, 2.0, 2.0};
@@ -215,8 +215,7 @@ double NonOverlapping(const double* x, long long n_pts, long long m) {
 }
 
 // out[t] = x[j+3m] - 3x[j+2m] + 3x[j+m] - x[j] for j = begin + t, t < end - begin.
-SN_HOT_LOOP void ThirdDifferences(const double* x, long long begin, long long end, long long m,
-                                  double* out) {
+SN_HOT_LOOP void ThirdDifferences(const double* x, long long begin, long long end, long long m, double* out) {
   const double* x1 = x + m;
   const double* x2 = x + 2 * m;
   const double* x3 = x + 3 * m;
@@ -521,15 +520,15 @@ double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase)
   return mean;
 }
 
-void OverlappingAllanVariances(const BlockedPhase& phase, std::span<const long long> m,
-                               std::span<double> variance, int threads) {
+void OverlappingAllanVariances(const BlockedPhase& phase, std::span<const long long> m, std::span<double> variance,
+                               int threads) {
   OverlappingBlocked(phase, m, variance, threads);
 }
 
 double ModifiedAllanVariance(const BlockedPhase& phase, long long m) { return ModifiedBlocked(phase, m); }
 
-void AllanVariances(AllanStatistic statistic, std::span<const double> x,
-                    std::span<const long long> m, std::span<double> variance, int threads) {
+void AllanVariances(AllanStatistic statistic, std::span<const double> x, std::span<const long long> m,
+                    std::span<double> variance, int threads) {
   const long long n_pts = static_cast<long long>(x.size());
   // Factors without a single term are answered NaN and left out of the walk.
   std::vector<long long> valid;

@@ -43,8 +43,8 @@ double BuildPhaseFromRate(std::span<const double> rate, std::span<double> phase)
 /// Any order of m is accepted. `threads` > 1 splits the OADEV/OHDEV walk into
 /// ranges of blocks; every block's sums are kept apart and added in block
 /// order, so the result is the same for any number of threads.
-void AllanVariances(AllanStatistic statistic, std::span<const double> x,
-                    std::span<const long long> m, std::span<double> variance, int threads = 1);
+void AllanVariances(AllanStatistic statistic, std::span<const double> x, std::span<const long long> m,
+                    std::span<double> variance, int threads = 1);
 
 class BlockedPhase;
 
@@ -52,8 +52,8 @@ class BlockedPhase;
 /// = 1) of a phase not held whole (blocked_phase.h): the phase windows of each
 /// block of terms are rebuilt from its checkpoints. Memory: a few windows of
 /// 16384 points per thread. Every m must have at least one term.
-void OverlappingAllanVariances(const BlockedPhase& phase, std::span<const long long> m,
-                               std::span<double> variance, int threads = 1);
+void OverlappingAllanVariances(const BlockedPhase& phase, std::span<const long long> m, std::span<double> variance,
+                               int threads = 1);
 
 /// The modified Allan variance at one factor (as AllanVariances with
 /// kModified, tau0 = 1) of a phase not held whole; NaN without a term. One

@@ -16,9 +16,9 @@ constexpr std::array<std::pair<AllanStatistic, std::string_view>, 5> kNames = {{
     {AllanStatistic::kTotal, "totdev"},
 }};
 
-constexpr std::array<AllanStatistic, 5> kAll = {
-    AllanStatistic::kOverlapping, AllanStatistic::kNonOverlapping, AllanStatistic::kModified,
-    AllanStatistic::kOverlappingHadamard, AllanStatistic::kTotal};
+constexpr std::array<AllanStatistic, 5> kAll = {AllanStatistic::kOverlapping, AllanStatistic::kNonOverlapping,
+                                                AllanStatistic::kModified, AllanStatistic::kOverlappingHadamard,
+                                                AllanStatistic::kTotal};
 
 }  // namespace
 
@@ -33,37 +33,47 @@ Expected<AllanStatistic> ParseAllanStatistic(std::string_view name) {
   for (const auto& [value, known] : kNames) {
     if (known == name) return value;
   }
-  return UsageError("unknown Allan statistic " + Quote(name) +
-                    "; expected one of oadev, adev, mdev, ohdev, totdev");
+  return UsageError("unknown Allan statistic " + Quote(name) + "; expected one of oadev, adev, mdev, ohdev, totdev");
 }
 
 std::span<const AllanStatistic> AllAllanStatistics() { return kAll; }
 
 long long StopRatio(AllanStatistic statistic) {
   switch (statistic) {
-    case AllanStatistic::kNonOverlapping: return 5;
+    case AllanStatistic::kNonOverlapping:
+      return 5;
     case AllanStatistic::kOverlapping:
     case AllanStatistic::kModified:
-    case AllanStatistic::kOverlappingHadamard: return 4;
-    case AllanStatistic::kTotal: return 2;
+    case AllanStatistic::kOverlappingHadamard:
+      return 4;
+    case AllanStatistic::kTotal:
+      return 2;
   }
   return 4;
 }
 
-int DifferenceOrder(AllanStatistic statistic) {
-  return statistic == AllanStatistic::kOverlappingHadamard ? 3 : 2;
-}
+int DifferenceOrder(AllanStatistic statistic) { return statistic == AllanStatistic::kOverlappingHadamard ? 3 : 2; }
 
 long long TermCount(AllanStatistic statistic, long long phase_points, long long m) {
   const long long n_pts = phase_points;
   if (m < 1 || n_pts < 3) return 0;
   long long count = 0;
   switch (statistic) {
-    case AllanStatistic::kNonOverlapping: count = (n_pts - 1) / m - 1; break;
-    case AllanStatistic::kOverlapping: count = n_pts - 2 * m; break;
-    case AllanStatistic::kModified: count = n_pts - 3 * m + 1; break;
-    case AllanStatistic::kOverlappingHadamard: count = n_pts - 3 * m; break;
-    case AllanStatistic::kTotal: count = (m <= n_pts - 2) ? n_pts - 2 : 0; break;
+    case AllanStatistic::kNonOverlapping:
+      count = (n_pts - 1) / m - 1;
+      break;
+    case AllanStatistic::kOverlapping:
+      count = n_pts - 2 * m;
+      break;
+    case AllanStatistic::kModified:
+      count = n_pts - 3 * m + 1;
+      break;
+    case AllanStatistic::kOverlappingHadamard:
+      count = n_pts - 3 * m;
+      break;
+    case AllanStatistic::kTotal:
+      count = (m <= n_pts - 2) ? n_pts - 2 : 0;
+      break;
   }
   return count > 0 ? count : 0;
 }

@@ -18,14 +18,22 @@ constexpr double kJMax = 100.0;  // [1] sec. 5: J_max
 double Sw(double t, int alpha) {
   const double a = std::abs(t);
   switch (alpha) {
-    case 2: return -a;
-    case 1: return t == 0.0 ? 0.0 : t * t * std::log(a);
-    case 0: return a * a * a;
-    case -1: return t == 0.0 ? 0.0 : t * t * t * t * std::log(a);
-    case -2: return a * a * a * a * a;
-    case -3: return t == 0.0 ? 0.0 : std::pow(t, 6) * std::log(a);
-    case -4: return std::pow(a, 7);
-    default: return std::numeric_limits<double>::quiet_NaN();
+    case 2:
+      return -a;
+    case 1:
+      return t == 0.0 ? 0.0 : t * t * std::log(a);
+    case 0:
+      return a * a * a;
+    case -1:
+      return t == 0.0 ? 0.0 : t * t * t * t * std::log(a);
+    case -2:
+      return a * a * a * a * a;
+    case -3:
+      return t == 0.0 ? 0.0 : std::pow(t, 6) * std::log(a);
+    case -4:
+      return std::pow(a, 7);
+    default:
+      return std::numeric_limits<double>::quiet_NaN();
   }
 }
 
@@ -39,8 +47,7 @@ double Sx(double t, double f, int alpha) {
     // it has no cancellation for large F (-> 3 + 2 ln|t| = sw'').
     const double u = h / t;
     const double l2 = std::log1p(-u * u);
-    return -(l2 / (u * u) + 2.0 * (std::log1p(u) - std::log1p(-u)) / u + 2.0 * std::log(std::abs(t)) +
-             l2);
+    return -(l2 / (u * u) + 2.0 * (std::log1p(u) - std::log1p(-u)) / u + 2.0 * std::log(std::abs(t)) + l2);
   }
   return f * f * (2.0 * Sw(t, alpha) - Sw(t - h, alpha) - Sw(t + h, alpha));
 }
@@ -48,15 +55,16 @@ double Sx(double t, double f, int alpha) {
 // [1] eq. (9): sz(t) = binomial d-th difference of sx at unit spacing.
 double Sz(double t, double f, int alpha, int d) {
   switch (d) {
-    case 1: return 2.0 * Sx(t, f, alpha) - Sx(t - 1.0, f, alpha) - Sx(t + 1.0, f, alpha);
+    case 1:
+      return 2.0 * Sx(t, f, alpha) - Sx(t - 1.0, f, alpha) - Sx(t + 1.0, f, alpha);
     case 2:
-      return 6.0 * Sx(t, f, alpha) - 4.0 * Sx(t - 1.0, f, alpha) - 4.0 * Sx(t + 1.0, f, alpha) +
-             Sx(t - 2.0, f, alpha) + Sx(t + 2.0, f, alpha);
+      return 6.0 * Sx(t, f, alpha) - 4.0 * Sx(t - 1.0, f, alpha) - 4.0 * Sx(t + 1.0, f, alpha) + Sx(t - 2.0, f, alpha) +
+             Sx(t + 2.0, f, alpha);
     case 3:
       return 20.0 * Sx(t, f, alpha) - 15.0 * Sx(t - 1.0, f, alpha) - 15.0 * Sx(t + 1.0, f, alpha) +
-             6.0 * Sx(t - 2.0, f, alpha) + 6.0 * Sx(t + 2.0, f, alpha) - Sx(t - 3.0, f, alpha) -
-             Sx(t + 3.0, f, alpha);
-    default: return std::numeric_limits<double>::quiet_NaN();
+             6.0 * Sx(t - 2.0, f, alpha) + 6.0 * Sx(t + 2.0, f, alpha) - Sx(t - 3.0, f, alpha) - Sx(t + 3.0, f, alpha);
+    default:
+      return std::numeric_limits<double>::quiet_NaN();
   }
 }
 
@@ -125,14 +133,13 @@ double Binomial(int n, int k) {
 }
 
 std::string Describe(int alpha, int d, long long m, long long n) {
-  return "alpha = " + std::to_string(alpha) + ", d = " + std::to_string(d) +
-         ", m = " + std::to_string(m) + ", N = " + std::to_string(n);
+  return "alpha = " + std::to_string(alpha) + ", d = " + std::to_string(d) + ", m = " + std::to_string(m) +
+         ", N = " + std::to_string(n);
 }
 
 }  // namespace
 
-Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase, bool overlapping,
-                              bool modified) {
+Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase, bool overlapping, bool modified) {
   return GreenhallEdfWithStride(alpha, d, m, n_phase, overlapping ? 1 : m, modified);
 }
 
@@ -148,9 +155,9 @@ Expected<double> GreenhallEdfWithStride(int alpha, int d, long long m, long long
     return InputError("Greenhall EDF: stride " + std::to_string(stride) + " samples at " +
                       Describe(alpha, d, m, n_phase) + "; required a divisor of m");
   const double md = static_cast<double>(m);
-  const double f = modified ? 1.0 : md;  // filter factor
+  const double f = modified ? 1.0 : md;               // filter factor
   const double s = md / static_cast<double>(stride);  // stride factor S = m / stride [1, sec. 3]
-  const double filter_length = md / f + md * d;  // L
+  const double filter_length = md / f + md * d;       // L
   const double big_m = 1.0 + std::floor(s * (static_cast<double>(n_phase) - filter_length) / md);
   if (big_m < 1.0) {
     return InputError("Greenhall EDF: no estimator term for " + Describe(alpha, d, m, n_phase));
@@ -220,20 +227,26 @@ Expected<double> SimpleOverlappingAllanEdf(int alpha, long long m, long long n_p
   const long long n_rate = n_phase - 1;
   double edf = 0.0;
   switch (alpha) {
-    case 2: edf = WhitePmEdf(n_rate, m); break;
+    case 2:
+      edf = WhitePmEdf(n_rate, m);
+      break;
     case 1: {
       const double n = static_cast<double>(n_phase);
       const double md = static_cast<double>(m);
-      edf = std::exp(std::sqrt(std::log((n - 1.0) / (2.0 * md)) *
-                               std::log((2.0 * md + 1.0) * (n - 1.0) / 4.0)));
+      edf = std::exp(std::sqrt(std::log((n - 1.0) / (2.0 * md)) * std::log((2.0 * md + 1.0) * (n - 1.0) / 4.0)));
       break;
     }
-    case 0: edf = WhiteFmEdf(n_rate, m); break;
-    case -1: edf = FlickerFmEdf(n_rate, m); break;
-    case -2: edf = RandomWalkFmEdf(n_rate, m); break;
+    case 0:
+      edf = WhiteFmEdf(n_rate, m);
+      break;
+    case -1:
+      edf = FlickerFmEdf(n_rate, m);
+      break;
+    case -2:
+      edf = RandomWalkFmEdf(n_rate, m);
+      break;
     default:
-      return InputError("simple OAVAR EDF: alpha = " + std::to_string(alpha) +
-                        "; required -2 <= alpha <= 2");
+      return InputError("simple OAVAR EDF: alpha = " + std::to_string(alpha) + "; required -2 <= alpha <= 2");
   }
   if (!(edf > 0.0) || !std::isfinite(edf)) {
     return InputError("simple OAVAR EDF: no positive value for " + Describe(alpha, 2, m, n_phase));
@@ -245,10 +258,20 @@ Expected<double> TotalVarianceEdf(int alpha, long long m, long long n_phase) {
   double b = 0.0;
   double c = 0.0;
   switch (alpha) {
-    case 0: b = 1.50; c = 0.0; break;
-    case -1: b = 1.17; c = 0.22; break;
-    case -2: b = 0.93; c = 0.36; break;
-    default: return SimpleOverlappingAllanEdf(alpha, m, n_phase);
+    case 0:
+      b = 1.50;
+      c = 0.0;
+      break;
+    case -1:
+      b = 1.17;
+      c = 0.22;
+      break;
+    case -2:
+      b = 0.93;
+      c = 0.36;
+      break;
+    default:
+      return SimpleOverlappingAllanEdf(alpha, m, n_phase);
   }
   const double edf = b * static_cast<double>(n_phase) / static_cast<double>(m) - c;
   if (!(edf > 0.0)) {
@@ -285,8 +308,7 @@ Expected<double> SampledRandomWalkOverlappingAllanEdf(long long m, long long n_r
   return static_cast<double>(2.0L * av * av / (var_sum / (2.0L * bm * bm)));
 }
 
-Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m, long long n_phase,
-                              EdfMethod method) {
+Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m, long long n_phase, EdfMethod method) {
   const int d = DifferenceOrder(statistic);
   const int alpha_min = d == 3 ? -4 : -2;
   alpha = std::clamp(alpha, alpha_min, 2);
@@ -301,17 +323,21 @@ Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m, 
     if (alpha == -2 && m <= kExactMaxM) return SampledRandomWalkOverlappingAllanEdf(m, n_phase - 1);
   }
   switch (statistic) {
-    case AllanStatistic::kOverlapping: return GreenhallEdf(alpha, 2, m, n_phase, true, false);
-    case AllanStatistic::kNonOverlapping: return GreenhallEdf(alpha, 2, m, n_phase, false, false);
-    case AllanStatistic::kModified: return GreenhallEdf(alpha, 2, m, n_phase, true, true);
-    case AllanStatistic::kOverlappingHadamard: return GreenhallEdf(alpha, 3, m, n_phase, true, false);
-    case AllanStatistic::kTotal: return TotalVarianceEdf(alpha, m, n_phase);
+    case AllanStatistic::kOverlapping:
+      return GreenhallEdf(alpha, 2, m, n_phase, true, false);
+    case AllanStatistic::kNonOverlapping:
+      return GreenhallEdf(alpha, 2, m, n_phase, false, false);
+    case AllanStatistic::kModified:
+      return GreenhallEdf(alpha, 2, m, n_phase, true, true);
+    case AllanStatistic::kOverlappingHadamard:
+      return GreenhallEdf(alpha, 3, m, n_phase, true, false);
+    case AllanStatistic::kTotal:
+      return TotalVarianceEdf(alpha, m, n_phase);
   }
   return InputError("unknown statistic");
 }
 
-Expected<double> ExactOverlappingAllanEdf(std::span<const double> autocovariance, long long m,
-                                          long long n_rate) {
+Expected<double> ExactOverlappingAllanEdf(std::span<const double> autocovariance, long long m, long long n_rate) {
   if (autocovariance.empty()) return InputError("exact EDF: empty autocovariance");
   if (m < 1) return InputError("exact EDF: m = " + std::to_string(m) + "; required >= 1");
   const long long big_m = n_rate + 1 - 2 * m;

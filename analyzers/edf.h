@@ -37,8 +37,8 @@ namespace sn {
 /// The t^2 ln|t| kernel (flicker PM) is evaluated in a cancellation-free form, so
 /// large m (10^7) is accurate. Input error on arguments outside these ranges or
 /// when no estimator term exists (M < 1).
-[[nodiscard]] Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase,
-                                            bool overlapping, bool modified);
+[[nodiscard]] Expected<double> GreenhallEdf(int alpha, int d, long long m, long long n_phase, bool overlapping,
+                                            bool modified);
 
 /// The same for an estimator whose terms start every `stride` samples
 /// (1: overlapping, m: non-overlapping; a divisor of m): [1]'s stride factor
@@ -92,8 +92,7 @@ enum class EdfMethod {
 /// kTotal; with EdfMethod::kSampled the OADEV of white FM and RW FM at m <= 256
 /// use the exact sampled EDFs above (beyond, they equal Greenhall's to < 1e-3). alpha is clamped into the statistic's
 /// valid range first ([-2, 2] for the Allan family, [-4, 2] for Hadamard).
-[[nodiscard]] Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m,
-                                            long long n_phase,
+[[nodiscard]] Expected<double> StatisticEdf(AllanStatistic statistic, int alpha, long long m, long long n_phase,
                                             EdfMethod method = EdfMethod::kSampled);
 
 /// The fitters' entry point: EDF of the overlapping AV of n rate samples at
@@ -113,7 +112,7 @@ enum class EdfMethod {
 /// c(h) is evaluated in O(1) per lag from prefix sums of gamma and j gamma (r is
 /// piecewise linear), so the cost is O(span + m) time and memory. Input error on
 /// an empty autocovariance, m < 1 or M < 1; numerical error when AV <= 0.
-[[nodiscard]] Expected<double> ExactOverlappingAllanEdf(std::span<const double> autocovariance,
-                                                        long long m, long long n_rate);
+[[nodiscard]] Expected<double> ExactOverlappingAllanEdf(std::span<const double> autocovariance, long long m,
+                                                        long long n_rate);
 
 }  // namespace sn

@@ -19,7 +19,6 @@ struct OrdinateBin {
 
 /// Bins covering ordinates first_index .. last_index (inclusive, first_index >= 1)
 /// in increasing order. Empty when bins_per_decade <= 0 or the range is empty.
-std::vector<OrdinateBin> MakeLogOrdinateBins(long long first_index, long long last_index,
-                                             int bins_per_decade);
+std::vector<OrdinateBin> MakeLogOrdinateBins(long long first_index, long long last_index, int bins_per_decade);
 
 }  // namespace sn

@@ -41,8 +41,7 @@ void RemoveTrend(std::span<double> z, int degree) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) a[i][j] = st[i + j];
     auto det3 = [](long double m[3][3]) {
-      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
              m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
     };
     const long double det = det3(a);
@@ -88,11 +87,10 @@ double Lag1Autocorrelation(std::span<const double> series) {
   return den > 0.0L ? static_cast<double>(num / den) : 0.0;
 }
 
-Expected<NoiseIdentification> IdentifyNoiseLag1(std::span<double> series, bool is_phase,
-                                                int max_phase_differences) {
+Expected<NoiseIdentification> IdentifyNoiseLag1(std::span<double> series, bool is_phase, int max_phase_differences) {
   if (static_cast<long long>(series.size()) < kMinLag1Points) {
-    return InputError("lag-1 noise identification needs >= " + std::to_string(kMinLag1Points) +
-                      " points, got " + std::to_string(series.size()));
+    return InputError("lag-1 noise identification needs >= " + std::to_string(kMinLag1Points) + " points, got " +
+                      std::to_string(series.size()));
   }
   RemoveTrend(series, is_phase ? 2 : 1);
   // Phase data are differenced up to dmax times, frequency data one time less
@@ -129,8 +127,8 @@ namespace {
 
 Status CheckFactor(long long n_pts, long long m) {
   if (m < 1 || n_pts < 2 * m + 1)
-    return InputError("noise identification: m = " + std::to_string(m) + " needs more than " +
-                      std::to_string(2 * m) + " phase points, got " + std::to_string(n_pts));
+    return InputError("noise identification: m = " + std::to_string(m) + " needs more than " + std::to_string(2 * m) +
+                      " phase points, got " + std::to_string(n_pts));
   return {};
 }
 
@@ -141,9 +139,8 @@ long long AveragesForIdentification(long long n_pts, long long m) {
   return averages >= kMinLag1Points ? std::min(averages, kMaxLag1Points) : averages;
 }
 
-Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x, long long m,
-                                                    bool phase_input, AllanStatistic statistic,
-                                                    std::vector<double>& scratch) {
+Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x, long long m, bool phase_input,
+                                                    AllanStatistic statistic, std::vector<double>& scratch) {
   const long long n_pts = static_cast<long long>(x.size());
   if (auto ok = CheckFactor(n_pts, m); !ok) return std::unexpected(ok.error());
   // The lag-1 method runs on the m-sample frequency averages for both input

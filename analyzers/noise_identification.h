@@ -39,9 +39,9 @@ inline constexpr long long kMaxLag1Points = 1LL << 18;
 enum class NoiseIdMethod { kLag1Autocorrelation, kB1Ratio };
 
 struct NoiseIdentification {
-  int alpha = 0;                 ///< integer noise exponent (clamped to the statistic's range)
-  double alpha_estimate = 0.0;   ///< the unrounded value (lag-1 method only)
-  int differences = 0;           ///< d of the lag-1 method
+  int alpha = 0;                ///< integer noise exponent (clamped to the statistic's range)
+  double alpha_estimate = 0.0;  ///< the unrounded value (lag-1 method only)
+  int differences = 0;          ///< d of the lag-1 method
   NoiseIdMethod method = NoiseIdMethod::kLag1Autocorrelation;
 };
 
@@ -54,8 +54,7 @@ struct NoiseIdentification {
 /// trend is removed first), else m-sample frequency averages (a linear trend is
 /// removed). max_phase_differences: 2 for the Allan family, 3 for Hadamard.
 /// Input error on fewer than kMinLag1Points points.
-[[nodiscard]] Expected<NoiseIdentification> IdentifyNoiseLag1(std::span<double> series,
-                                                              bool is_phase,
+[[nodiscard]] Expected<NoiseIdentification> IdentifyNoiseLag1(std::span<double> series, bool is_phase,
                                                               int max_phase_differences);
 
 /// Barnes' B1 theory for n_averages averages and bias exponent mu [2, 3]:
@@ -71,9 +70,8 @@ struct NoiseIdentification {
 /// (phase_input) or on the m-sample rate averages (rate input) when there are at
 /// least kMinLag1Points of them, else the B1 ratio with R(n). `scratch` is
 /// reused between calls (at most kMaxLag1Points doubles).
-[[nodiscard]] Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x,
-                                                                  long long m, bool phase_input,
-                                                                  AllanStatistic statistic,
+[[nodiscard]] Expected<NoiseIdentification> IdentifyNoiseAtFactor(std::span<const double> x, long long m,
+                                                                  bool phase_input, AllanStatistic statistic,
                                                                   std::vector<double>& scratch);
 
 /// How many m-sample sums the identification at m uses on N phase points:

@@ -16,7 +16,8 @@ std::vector<SpectralLine> FindPsdBands(const PsdEstimate& psd, double min_ratio)
     // smooth background one octave either side.
     std::vector<double> near;
     for (std::size_t i = 0; i < K; ++i)
-      if (std::abs(std::log2(psd.binned_freq_hz[i] / psd.binned_freq_hz[k])) <= 1.0) near.push_back(psd.binned_density[i]);
+      if (std::abs(std::log2(psd.binned_freq_hz[i] / psd.binned_freq_hz[k])) <= 1.0)
+        near.push_back(psd.binned_density[i]);
     std::nth_element(near.begin(), near.begin() + static_cast<long>(near.size() / 2), near.end());
     floor[k] = near[near.size() / 2];
     excess[k] = psd.binned_density[k] / floor[k];
@@ -30,7 +31,8 @@ std::vector<SpectralLine> FindPsdBands(const PsdEstimate& psd, double min_ratio)
     double power = 0.0;
     for (std::size_t i = a; i <= b; ++i) {
       const double lo = i > 0 ? std::sqrt(psd.binned_freq_hz[i - 1] * psd.binned_freq_hz[i]) : psd.binned_freq_hz[i];
-      const double hi = i + 1 < K ? std::sqrt(psd.binned_freq_hz[i] * psd.binned_freq_hz[i + 1]) : psd.binned_freq_hz[i];
+      const double hi =
+          i + 1 < K ? std::sqrt(psd.binned_freq_hz[i] * psd.binned_freq_hz[i + 1]) : psd.binned_freq_hz[i];
       power += (psd.binned_density[i] - floor[i]) * (hi - lo);
     }
     if (power > 0.0)

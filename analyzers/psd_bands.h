@@ -18,5 +18,4 @@ namespace sn {
 /// power, excess in dB as snr_db) so that they seed tones like the FFT lines.
 std::vector<SpectralLine> FindPsdBands(const PsdEstimate& psd, double min_ratio = 1.5);
 
-
 }  // namespace sn

@@ -205,8 +205,8 @@ void WarmupDriftStream::Add(std::span<const double> y) {
     const long long in_window = seen_ % window_;
     const long long part = in_window / part_;
     const long long part_end = part < kParts ? (part + 1) * part_ : window_;
-    const auto run = static_cast<std::size_t>(std::min<long long>(part_end - in_window,
-                                                                  static_cast<long long>(y.size() - i)));
+    const auto run =
+        static_cast<std::size_t>(std::min<long long>(part_end - in_window, static_cast<long long>(y.size() - i)));
     if (part < kParts) {
       double& sum = part_sums_[static_cast<std::size_t>(part)];
       for (std::size_t k = 0; k < run; ++k) sum += y[i + k];

@@ -25,30 +25,30 @@
 namespace sn {
 
 struct Resolution {
-  long long distinct = 0;     ///< distinct values (counted up to max_distinct + 1)
+  long long distinct = 0;        ///< distinct values (counted up to max_distinct + 1)
   bool distinct_capped = false;  ///< more than max_distinct distinct values
-  double lsb = 0.0;           ///< smallest step between distinct values [units]; 0 when not quantized
-  bool quantized = false;     ///< every step between neighbouring values is a whole multiple of lsb
+  double lsb = 0.0;              ///< smallest step between distinct values [units]; 0 when not quantized
+  bool quantized = false;        ///< every step between neighbouring values is a whole multiple of lsb
 };
 
 /// Distinct values and the output resolution. O(n) expected (hash of the values).
 Resolution EstimateResolution(std::span<const double> y, long long max_distinct = 65536);
 
 struct Shock {
-  long long first = 0;        ///< first sample index
-  long long samples = 0;      ///< length of the run
-  double peak_sigma = 0.0;    ///< largest |r| / sigma in the run
+  long long first = 0;      ///< first sample index
+  long long samples = 0;    ///< length of the run
+  double peak_sigma = 0.0;  ///< largest |r| / sigma in the run
 };
 
 struct OutlierScan {
-  double robust_sigma = 0.0;    ///< 1.4826 MAD of the residuals [units]
-  double threshold_sigma = 0.0; ///< z of the rule
+  double robust_sigma = 0.0;     ///< 1.4826 MAD of the residuals [units]
+  double threshold_sigma = 0.0;  ///< z of the rule
   long long count = 0;
   double fraction = 0.0;
-  double largest_sigma = 0.0;   ///< largest |r| / robust sigma of the record
-  double expected_gaussian = 0.01;  ///< outliers a Gaussian record would hold
+  double largest_sigma = 0.0;              ///< largest |r| / robust sigma of the record
+  double expected_gaussian = 0.01;         ///< outliers a Gaussian record would hold
   std::vector<long long> first_positions;  ///< up to 10 indices
-  std::vector<Shock> shocks;    ///< up to 20, in order
+  std::vector<Shock> shocks;               ///< up to 20, in order
   /// The fraction is far above Gaussian: at least 10 outliers and 1e-4 of the
   /// samples (1e4 times the Gaussian expectation); robust mode is then on by default.
   [[nodiscard]] bool far_above_gaussian() const { return count >= 10 && fraction >= 1e-4; }

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
-#include <tuple>
 #include <string>
+#include <tuple>
 
 #include "analyzers/spectral_chi_square.h"
 #include "analyzers/welch_edf.h"
@@ -28,9 +28,9 @@ std::string Num(double v) {
 // The chi^2_nu/nu statistics of one noise ordinate and the median floor.
 struct FloorStatistics {
   double nu = 2.0;
-  double median = std::log(2.0);     // median of chi^2_nu / nu
-  double density_at_median = 0.5;    // its pdf there
-  double correlation_factor = 1.0;   // N sum w^4 / (sum w^2)^2: ordinates per independent one
+  double median = std::log(2.0);    // median of chi^2_nu / nu
+  double density_at_median = 0.5;   // its pdf there
+  double correlation_factor = 1.0;  // N sum w^4 / (sum w^2)^2: ordinates per independent one
 };
 
 // Relative sd of the median of m ordinates (asymptotic sample-median variance
@@ -43,7 +43,8 @@ double FloorRelativeSd(const FloorStatistics& st, long long m) {
 // P(X / F > t), X ~ chi^2_nu/nu, F = exp(s Z) lognormal floor error, Z ~ N(0, 1).
 double FalseAlarm(double t, double s, double nu) {
   constexpr double kZMax = 8.0;
-  constexpr int kSteps = 80;  // dz = 0.2; the trapezoid rule on this smooth, fast-decaying integrand is accurate to << 1 %
+  constexpr int kSteps =
+      80;  // dz = 0.2; the trapezoid rule on this smooth, fast-decaying integrand is accurate to << 1 %
   double sum = 0.0;
   double weight_sum = 0.0;
   for (int i = 0; i <= kSteps; ++i) {
@@ -100,26 +101,22 @@ struct Line {
 
 Status LineDetectionOptions::Validate() const {
   if (!(false_alarm_probability > 0.0 && false_alarm_probability < 1.0)) {
-    return UsageError("LineDetectionOptions::false_alarm_probability = " +
-                      Num(false_alarm_probability) + "; required in (0, 1)");
+    return UsageError("LineDetectionOptions::false_alarm_probability = " + Num(false_alarm_probability) +
+                      "; required in (0, 1)");
   }
   if (floor_half_width < kMinFloorHalfWidth) {
-    return UsageError("LineDetectionOptions::floor_half_width = " +
-                      std::to_string(floor_half_width) + "; required >= " +
-                      std::to_string(kMinFloorHalfWidth));
+    return UsageError("LineDetectionOptions::floor_half_width = " + std::to_string(floor_half_width) +
+                      "; required >= " + std::to_string(kMinFloorHalfWidth));
   }
   if (!std::isfinite(min_freq_hz) || min_freq_hz < 0.0) {
-    return UsageError("LineDetectionOptions::min_freq_hz = " + Num(min_freq_hz) +
-                      "; required finite and >= 0");
+    return UsageError("LineDetectionOptions::min_freq_hz = " + Num(min_freq_hz) + "; required finite and >= 0");
   }
-  if (!std::isfinite(max_freq_hz) || max_freq_hz < 0.0 ||
-      (max_freq_hz > 0.0 && max_freq_hz <= min_freq_hz)) {
+  if (!std::isfinite(max_freq_hz) || max_freq_hz < 0.0 || (max_freq_hz > 0.0 && max_freq_hz <= min_freq_hz)) {
     return UsageError("LineDetectionOptions::max_freq_hz = " + Num(max_freq_hz) +
                       "; required 0 (Nyquist) or > min_freq_hz = " + Num(min_freq_hz));
   }
   if (max_lines < 1) {
-    return UsageError("LineDetectionOptions::max_lines = " + std::to_string(max_lines) +
-                      "; required >= 1");
+    return UsageError("LineDetectionOptions::max_lines = " + std::to_string(max_lines) + "; required >= 1");
   }
   return {};
 }
@@ -130,8 +127,7 @@ Status LineSearchOptions::Validate() const {
                       "; required >= 0 (0 = default)");
   }
   if (!std::isfinite(segment_s) || segment_s < 0.0) {
-    return UsageError("LineSearchOptions::segment_s = " + Num(segment_s) +
-                      "; required finite and >= 0 (0 = default)");
+    return UsageError("LineSearchOptions::segment_s = " + Num(segment_s) + "; required finite and >= 0 (0 = default)");
   }
   if (segment_samples > 0 && segment_s > 0.0) {
     return UsageError("LineSearchOptions: segment_samples and segment_s both set; set only one");
@@ -140,8 +136,7 @@ Status LineSearchOptions::Validate() const {
     return UsageError("LineSearchOptions::overlap = " + Num(overlap) + "; required in [0, 1)");
   }
   if (threads < 1) {
-    return UsageError("LineSearchOptions::threads = " + std::to_string(threads) +
-                      "; required >= 1");
+    return UsageError("LineSearchOptions::threads = " + std::to_string(threads) + "; required >= 1");
   }
   return detection.Validate();
 }
@@ -149,8 +144,7 @@ Status LineSearchOptions::Validate() const {
 namespace {
 
 // The search proper, on a Welch estimate made with `window` and hop `hop`.
-Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, WindowKind window_kind,
-                                                long long hop,
+Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, WindowKind window_kind, long long hop,
                                                 const LineDetectionOptions& options) {
   const PsdEstimate* psd = &psd_in;
   const double sample_rate_hz = psd->sample_rate_hz;
@@ -165,11 +159,9 @@ Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, Windo
   auto G = [&](long long k) { return g_all[static_cast<std::size_t>(k - 1)]; };
   const double df = sample_rate_hz / static_cast<double>(n);
 
-  if (static_cast<long long>(psd->density.size()) != kmax || psd->segments_averaged < 1 ||
-      !(sample_rate_hz > 0.0)) {
-    return InputError("spectral lines: inconsistent PSD estimate (" +
-                      std::to_string(psd->density.size()) + " ordinates for a segment of " +
-                      std::to_string(n) + " samples)");
+  if (static_cast<long long>(psd->density.size()) != kmax || psd->segments_averaged < 1 || !(sample_rate_hz > 0.0)) {
+    return InputError("spectral lines: inconsistent PSD estimate (" + std::to_string(psd->density.size()) +
+                      " ordinates for a segment of " + std::to_string(n) + " samples)");
   }
   const std::vector<double> window = MakeWindow(window_kind, n);
   const WindowGains gains = ComputeWindowGains(window);
@@ -243,11 +235,9 @@ Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, Windo
     const long long b = j + 1 < node_k.size() ? node_k[j + 1] : a;
     for (long long k = a; k <= b; ++k) {
       const double u = b > a ? static_cast<double>(k - a) / static_cast<double>(b - a) : 0.0;
-      const double lf = j + 1 < node_k.size()
-                            ? (1.0 - u) * node_log_floor[j] + u * node_log_floor[j + 1]
-                            : node_log_floor[j];
-      const double th = j + 1 < node_k.size() ? std::max(node_threshold[j], node_threshold[j + 1])
-                                              : node_threshold[j];
+      const double lf =
+          j + 1 < node_k.size() ? (1.0 - u) * node_log_floor[j] + u * node_log_floor[j + 1] : node_log_floor[j];
+      const double th = j + 1 < node_k.size() ? std::max(node_threshold[j], node_threshold[j + 1]) : node_threshold[j];
       floor[static_cast<std::size_t>(k - k_lo)] = std::exp(lf);
       threshold[static_cast<std::size_t>(k - k_lo)] = th;
     }
@@ -260,9 +250,7 @@ Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, Windo
   for (long long k = k_lo; k <= k_hi; ++k) {
     if (G(k) > T(k) * S(k) && G(k) >= G(k - 1) && G(k) >= G(k + 1)) candidates.push_back(k);
   }
-  std::sort(candidates.begin(), candidates.end(), [&](long long a, long long b) {
-    return G(a) / S(a) > G(b) / S(b);
-  });
+  std::sort(candidates.begin(), candidates.end(), [&](long long a, long long b) { return G(a) / S(a) > G(b) / S(b); });
 
   const int lobe = MainLobeHalfWidthBins(window_kind);
   const double bin_power = gains.enbw_bins * df;  // density -> power of one line ordinate
@@ -271,8 +259,7 @@ Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, Windo
   auto leakage = [&](long long k) {
     double sum = 0.0;
     for (const Line& line : lines) {
-      sum += line.power *
-             WindowKernelPower(window_kind, static_cast<double>(k) - line.position) / bin_power;
+      sum += line.power * WindowKernelPower(window_kind, static_cast<double>(k) - line.position) / bin_power;
     }
     return sum;
   };
@@ -299,8 +286,7 @@ Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, Windo
       double hi = 0.5;
       // log K(-1-x) - log K(1-x) decreases with x.
       auto ratio = [&](double x) {
-        return std::log(WindowKernelPower(window_kind, -1.0 - x)) -
-               std::log(WindowKernelPower(window_kind, 1.0 - x));
+        return std::log(WindowKernelPower(window_kind, -1.0 - x)) - std::log(WindowKernelPower(window_kind, 1.0 - x));
       };
       if (target >= ratio(lo)) {
         offset = lo;
@@ -353,8 +339,7 @@ Expected<std::vector<SpectralLine>> SearchLines(const PsdEstimate& psd_in, Windo
 
 }  // namespace
 
-Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> samples,
-                                                      double sample_rate_hz,
+Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> samples, double sample_rate_hz,
                                                       const LineSearchOptions& options) {
   if (auto st = options.Validate(); !st) return std::unexpected(st.error());
   const long long record = static_cast<long long>(samples.size());
@@ -372,8 +357,7 @@ Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> sa
   welch.fft_rigor = options.fft_rigor;
   auto psd = ComputeWelchPsd(samples, sample_rate_hz, welch);
   if (!psd) return std::unexpected(psd.error().WithContext("spectral lines"));
-  return SearchLines(*psd, options.window, WelchHopSamples(psd->segment_samples, options.overlap),
-                     options.detection);
+  return SearchLines(*psd, options.window, WelchHopSamples(psd->segment_samples, options.overlap), options.detection);
 }
 
 Expected<std::vector<SpectralLine>> FindSpectralLinesInPsd(const PsdEstimate& psd, double overlap,

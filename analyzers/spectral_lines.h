@@ -89,8 +89,7 @@ struct LineSearchOptions {
 /// Fails (usage error) on invalid options and (input error) like
 /// ComputeWelchPsd: segment longer than the record, NaN/Inf samples, a bad
 /// sample rate, or a segment too short for the floor (< 2 * (2 * 16 + 3) samples).
-Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> samples,
-                                                      double sample_rate_hz,
+Expected<std::vector<SpectralLine>> FindSpectralLines(std::span<const double> samples, double sample_rate_hz,
                                                       const LineSearchOptions& options = {});
 
 /// The same search in a Welch estimate already computed by ComputeWelchPsd

@@ -50,7 +50,8 @@ std::size_t OverlappingAllanStream::PlannedBytes(long long n_rate, std::span<con
   std::size_t doubles = static_cast<std::size_t>(window + block + 1);
   for (long long m : factors)
     if (m <= exact_limit) doubles += static_cast<std::size_t>(AveragesForIdentification(n_rate + 1, m));
-  if (AnyStrided(factors, exact_limit)) doubles += static_cast<std::size_t>(n_rate / std::max<long long>(1, stride) + 1);
+  if (AnyStrided(factors, exact_limit))
+    doubles += static_cast<std::size_t>(n_rate / std::max<long long>(1, stride) + 1);
   return doubles * sizeof(double);
 }
 
@@ -99,7 +100,7 @@ void OverlappingAllanStream::AddBlock(std::span<const double> y) {
   }
   rate_sum_ += (run - run_start) + static_cast<long double>(len) * reference_;
   const long long g0 = added_ + 1 - kept_;  // global phase index of b[0]
-  const long long end = kept_ + len;         // b[kept_ .. end) are new
+  const long long end = kept_ + len;        // b[kept_ .. end) are new
   // NIST SP 1065 eq. (11): the terms ending at the new points, tile by tile
   // over every factor, so that the phase at the lags j - m and j - 2m of one
   // factor (j - 2m is j - m of the next octave) is read from the cache, not

@@ -84,16 +84,16 @@ class OverlappingAllanStream {
   long long exact_limit_ = 0;
   long long stride_ = 1;
   long long block_ = 0;
-  long long window_ = 0;       ///< phase values kept behind a block: 2 * the largest exact factor
+  long long window_ = 0;  ///< phase values kept behind a block: 2 * the largest exact factor
   long long added_ = 0;
-  double reference_ = 0.0;     ///< c
+  double reference_ = 0.0;  ///< c
   long double rate_sum_ = 0.0L;
-  long double base_ = 0.0L;    ///< x of buffer_[0]
-  std::vector<double> buffer_;  ///< [window | block] phase values minus base_
-  long long kept_ = 0;          ///< phase values in buffer_ before the block
-  std::vector<long double> exact_sums_;    ///< per exact factor: sum of squared second differences
+  long double base_ = 0.0L;                   ///< x of buffer_[0]
+  std::vector<double> buffer_;                ///< [window | block] phase values minus base_
+  long long kept_ = 0;                        ///< phase values in buffer_ before the block
+  std::vector<long double> exact_sums_;       ///< per exact factor: sum of squared second differences
   std::vector<std::vector<double>> id_sums_;  ///< per factor, exact ones only: m-sample sums (with c)
-  std::vector<double> strided_;  ///< x[j d] for j d <= n_rate (with c)
+  std::vector<double> strided_;               ///< x[j d] for j d <= n_rate (with c)
 };
 
 }  // namespace sn

@@ -10,10 +10,14 @@ namespace sn {
 
 std::string_view TauGridKindName(TauGridKind kind) {
   switch (kind) {
-    case TauGridKind::kOctave: return "octave";
-    case TauGridKind::kDecade: return "decade";
-    case TauGridKind::kAll: return "all";
-    case TauGridKind::kPerDecade: return "per_decade";
+    case TauGridKind::kOctave:
+      return "octave";
+    case TauGridKind::kDecade:
+      return "decade";
+    case TauGridKind::kAll:
+      return "all";
+    case TauGridKind::kPerDecade:
+      return "per_decade";
   }
   return "unknown";
 }
@@ -71,8 +75,7 @@ std::vector<long long> Candidates(TauGridKind kind, int per_decade, long long li
 
 }  // namespace
 
-Expected<TauGrid> MakeTauGrid(TauGridKind kind, int taus_per_decade, AllanStatistic statistic,
-                              long long rate_samples) {
+Expected<TauGrid> MakeTauGrid(TauGridKind kind, int taus_per_decade, AllanStatistic statistic, long long rate_samples) {
   if (kind == TauGridKind::kPerDecade && taus_per_decade < 1) {
     return UsageError("taus_per_decade = " + std::to_string(taus_per_decade) + "; required > 0");
   }
@@ -81,21 +84,18 @@ Expected<TauGrid> MakeTauGrid(TauGridKind kind, int taus_per_decade, AllanStatis
   if (grid.max_m < 1) {
     return InputError(std::to_string(rate_samples) + " samples are too few for " +
                       std::string(AllanStatisticName(statistic)) + ": it needs at least " +
-                      std::to_string(StopRatio(statistic)) + " (m <= n/" +
-                      std::to_string(StopRatio(statistic)) + ")");
+                      std::to_string(StopRatio(statistic)) + " (m <= n/" + std::to_string(StopRatio(statistic)) + ")");
   }
   grid.m = Candidates(kind, taus_per_decade, grid.max_m);
   if (kind == TauGridKind::kAll) {
     // "Every m" of a naive request would run to n - 1.
     grid.clipped = std::max<long long>(0, rate_samples - 1 - grid.max_m);
   } else {
-    grid.clipped = static_cast<long long>(Candidates(kind, taus_per_decade, rate_samples - 1).size() -
-                                          grid.m.size());
+    grid.clipped = static_cast<long long>(Candidates(kind, taus_per_decade, rate_samples - 1).size() - grid.m.size());
   }
   if (grid.clipped > 0) {
-    grid.first_clipped = kind == TauGridKind::kAll
-                             ? grid.max_m + 1
-                             : Candidates(kind, taus_per_decade, rate_samples - 1)[grid.m.size()];
+    grid.first_clipped =
+        kind == TauGridKind::kAll ? grid.max_m + 1 : Candidates(kind, taus_per_decade, rate_samples - 1)[grid.m.size()];
   }
   return grid;
 }
@@ -118,8 +118,7 @@ Expected<TauGrid> MakeTauGridFromFactors(std::vector<long long> factors, AllanSt
   if (grid.m.empty()) {
     return InputError("no averaging factor fits " + std::to_string(rate_samples) + " samples for " +
                       std::string(AllanStatisticName(statistic)) + " (largest allowed m = " +
-                      std::to_string(grid.max_m) + " = n/" + std::to_string(StopRatio(statistic)) +
-                      ")");
+                      std::to_string(grid.max_m) + " = n/" + std::to_string(StopRatio(statistic)) + ")");
   }
   return grid;
 }

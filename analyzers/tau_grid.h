@@ -29,10 +29,10 @@ enum class TauGridKind {
 [[nodiscard]] Expected<TauGridKind> ParseTauGrid(std::string_view text, int* taus_per_decade);
 
 struct TauGrid {
-  std::vector<long long> m;    ///< averaging factors, strictly increasing
-  long long max_m = 0;         ///< the bound that was applied: n / StopRatio
-  long long clipped = 0;       ///< requested factors dropped because they exceed max_m
-  long long first_clipped = 0; ///< smallest dropped factor (0 when none)
+  std::vector<long long> m;     ///< averaging factors, strictly increasing
+  long long max_m = 0;          ///< the bound that was applied: n / StopRatio
+  long long clipped = 0;        ///< requested factors dropped because they exceed max_m
+  long long first_clipped = 0;  ///< smallest dropped factor (0 when none)
 };
 
 /// Largest averaging factor the statistic supports on n rate samples
@@ -44,14 +44,13 @@ struct TauGrid {
 /// `clipped` counts the factors of the same kind in (max_m, n - 1] that the
 /// stop ratio removed (for kAll: every integer there), so the caller can warn
 /// "taus above X s dropped: fewer than R differences".
-[[nodiscard]] Expected<TauGrid> MakeTauGrid(TauGridKind kind, int taus_per_decade,
-                                            AllanStatistic statistic, long long rate_samples);
+[[nodiscard]] Expected<TauGrid> MakeTauGrid(TauGridKind kind, int taus_per_decade, AllanStatistic statistic,
+                                            long long rate_samples);
 
 /// Validates an explicit list of averaging factors for n rate samples: sorts,
 /// removes duplicates, drops (and counts) those above the statistic's bound.
 /// Input error on m < 1 or when nothing is left.
-[[nodiscard]] Expected<TauGrid> MakeTauGridFromFactors(std::vector<long long> factors,
-                                                       AllanStatistic statistic,
+[[nodiscard]] Expected<TauGrid> MakeTauGridFromFactors(std::vector<long long> factors, AllanStatistic statistic,
                                                        long long rate_samples);
 
 }  // namespace sn

@@ -32,8 +32,7 @@ double SumSquares(std::span<const double> w) {
 
 }  // namespace
 
-Expected<double> WelchOrdinateEdf(std::span<const double> window, long long hop_samples,
-                                  long long segments) {
+Expected<double> WelchOrdinateEdf(std::span<const double> window, long long hop_samples, long long segments) {
   if (auto st = CheckInputs(window, hop_samples, segments); !st) return std::unexpected(st.error());
   const long long n = static_cast<long long>(window.size());
   const double norm = SumSquares(window);
@@ -50,8 +49,7 @@ Expected<double> WelchOrdinateEdf(std::span<const double> window, long long hop_
   return 2.0 * k / v;
 }
 
-Expected<std::vector<double>> WelchBinEdf(std::span<const double> window, long long hop_samples,
-                                          long long segments,
+Expected<std::vector<double>> WelchBinEdf(std::span<const double> window, long long hop_samples, long long segments,
                                           std::span<const long long> counts) {
   if (auto st = CheckInputs(window, hop_samples, segments); !st) return std::unexpected(st.error());
   const long long n = static_cast<long long>(window.size());
@@ -89,8 +87,7 @@ Expected<std::vector<double>> WelchBinEdf(std::span<const double> window, long l
     (*plan)->Forward(product.span(), spectrum.span());
     auto rho = [&](long long d) { return std::norm(spectrum[static_cast<std::size_t>(d)]) / (norm * norm); };
     for (long long m = 1; m <= max_count; ++m) {
-      prefix0[static_cast<std::size_t>(m)] =
-          m == 1 ? 0.0 : prefix0[static_cast<std::size_t>(m - 1)] + rho(m - 1);
+      prefix0[static_cast<std::size_t>(m)] = m == 1 ? 0.0 : prefix0[static_cast<std::size_t>(m - 1)] + rho(m - 1);
       prefix1[static_cast<std::size_t>(m)] =
           m == 1 ? 0.0 : prefix1[static_cast<std::size_t>(m - 1)] + static_cast<double>(m - 1) * rho(m - 1);
     }

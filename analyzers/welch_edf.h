@@ -28,14 +28,12 @@ namespace sn {
 
 /// edf of one Welch ordinate: K segments of window `window`, hop `hop_samples`.
 /// Fails (input error) for an empty window, hop < 1 or segments < 1.
-Expected<double> WelchOrdinateEdf(std::span<const double> window, long long hop_samples,
-                                  long long segments);
+Expected<double> WelchOrdinateEdf(std::span<const double> window, long long hop_samples, long long segments);
 
 /// edf of the mean of counts[i] adjacent ordinates, for every i (same inputs as
 /// WelchOrdinateEdf; counts[i] in 1 .. N/2). Costs one FFT of size N per
 /// overlapping segment lag. Fails (input error) on invalid inputs.
-Expected<std::vector<double>> WelchBinEdf(std::span<const double> window, long long hop_samples,
-                                          long long segments,
+Expected<std::vector<double>> WelchBinEdf(std::span<const double> window, long long hop_samples, long long segments,
                                           std::span<const long long> counts);
 
 }  // namespace sn

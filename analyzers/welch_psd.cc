@@ -48,8 +48,7 @@ struct DetrendBasis {
   std::vector<std::complex<double>> ramp_dft;    // DFT(w (t - c)); kLinear only
 };
 
-DetrendBasis MakeDetrendBasis(std::span<const double> window, Detrend detrend,
-                              const RealFftPlan& plan) {
+DetrendBasis MakeDetrendBasis(std::span<const double> window, Detrend detrend, const RealFftPlan& plan) {
   DetrendBasis basis;
   if (detrend == Detrend::kNone) return basis;
   const long long n = static_cast<long long>(window.size());
@@ -66,8 +65,7 @@ DetrendBasis MakeDetrendBasis(std::span<const double> window, Detrend detrend,
   if (detrend == Detrend::kLinear) {
     const double centre = 0.5 * static_cast<double>(n - 1);
     for (long long t = 0; t < n; ++t) {
-      in[static_cast<std::size_t>(t)] =
-          window[static_cast<std::size_t>(t)] * (static_cast<double>(t) - centre);
+      in[static_cast<std::size_t>(t)] = window[static_cast<std::size_t>(t)] * (static_cast<double>(t) - centre);
     }
     plan.Forward(in.span(), out.span());
     basis.ramp_dft.assign(out.data(), out.data() + half);
@@ -76,9 +74,8 @@ DetrendBasis MakeDetrendBasis(std::span<const double> window, Detrend detrend,
 }
 
 // Sums |X_k|^2 over segments [first, last) into acc (size N/2 + 1).
-void AccumulateSegments(std::span<const double> samples, std::span<const double> window,
-                        long long hop, Detrend detrend, const DetrendBasis& basis,
-                        const RealFftPlan& plan, long long first, long long last,
+void AccumulateSegments(std::span<const double> samples, std::span<const double> window, long long hop, Detrend detrend,
+                        const DetrendBasis& basis, const RealFftPlan& plan, long long first, long long last,
                         std::vector<double>& acc) {
   const long long n = static_cast<long long>(window.size());
   AlignedBuffer<double> buffer(static_cast<std::size_t>(n));
@@ -148,8 +145,7 @@ void AccumulateSegments(std::span<const double> samples, std::span<const double>
   }
 }
 
-Expected<long long> ResolveSegment(const WelchOptions& options, long long record,
-                                   double sample_rate_hz) {
+Expected<long long> ResolveSegment(const WelchOptions& options, long long record, double sample_rate_hz) {
   long long segment = options.segment_samples;
   if (segment == 0 && options.segment_s > 0.0) {
     segment = std::llround(options.segment_s * sample_rate_hz);
@@ -161,13 +157,12 @@ Expected<long long> ResolveSegment(const WelchOptions& options, long long record
   }
   if (segment > record) {
     return InputError("PSD segment of " + std::to_string(segment) + " samples (" +
-                      FormatSeconds(static_cast<double>(segment) / sample_rate_hz) +
-                      " s) is longer than the record (" + std::to_string(record) + " samples, " +
+                      FormatSeconds(static_cast<double>(segment) / sample_rate_hz) + " s) is longer than the record (" +
+                      std::to_string(record) + " samples, " +
                       FormatSeconds(static_cast<double>(record) / sample_rate_hz) + " s)");
   }
   if (segment > (1LL << 30)) {
-    return InputError("PSD segment of " + std::to_string(segment) +
-                      " samples is too long; required <= 2^30");
+    return InputError("PSD segment of " + std::to_string(segment) + " samples is too long; required <= 2^30");
   }
   return segment;
 }
@@ -280,8 +275,7 @@ Status WelchOptions::Validate() const {
                       " and segment_s = " + FormatSeconds(segment_s) + " both set; set only one");
   }
   if (!(overlap >= 0.0 && overlap < 1.0)) {
-    return UsageError("WelchOptions::overlap = " + FormatSeconds(overlap) +
-                      "; required in [0, 1)");
+    return UsageError("WelchOptions::overlap = " + FormatSeconds(overlap) + "; required in [0, 1)");
   }
   if (bins_per_decade < 0 || bins_per_decade > 1000) {
     return UsageError("WelchOptions::bins_per_decade = " + std::to_string(bins_per_decade) +
@@ -297,8 +291,7 @@ Expected<PsdEstimate> ComputeWelchPsd(std::span<const double> samples, double sa
                                       const WelchOptions& options) {
   if (auto st = options.Validate(); !st) return std::unexpected(st.error());
   if (!(std::isfinite(sample_rate_hz) && sample_rate_hz > 0.0)) {
-    return InputError("PSD: sample rate " + FormatSeconds(sample_rate_hz) +
-                      " Hz; required finite and > 0");
+    return InputError("PSD: sample rate " + FormatSeconds(sample_rate_hz) + " Hz; required finite and > 0");
   }
   const long long record = static_cast<long long>(samples.size());
   if (record < kMinRecord) {
@@ -328,8 +321,7 @@ Expected<PsdEstimate> ComputeWelchPsd(std::span<const double> samples, double sa
                  });
   for (long long i = 1; i < threads; ++i) {
     for (long long k = 0; k < half; ++k) {
-      partial[0][static_cast<std::size_t>(k)] +=
-          partial[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
+      partial[0][static_cast<std::size_t>(k)] += partial[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
     }
   }
   return PsdFromSums(partial[0], segments, window, hop, sample_rate_hz, options);
@@ -359,8 +351,8 @@ Expected<WelchStream> WelchStream::Create(long long record_samples, double sampl
   if (!(std::isfinite(sample_rate_hz) && sample_rate_hz > 0.0))
     return InputError("PSD: sample rate " + FormatSeconds(sample_rate_hz) + " Hz; required finite and > 0");
   if (record_samples < kMinRecord)
-    return InputError("PSD: record of " + std::to_string(record_samples) + " samples is too short; required >= " +
-                      std::to_string(kMinRecord));
+    return InputError("PSD: record of " + std::to_string(record_samples) +
+                      " samples is too short; required >= " + std::to_string(kMinRecord));
   auto segment = ResolveSegment(options, record_samples, sample_rate_hz);
   if (!segment) return std::unexpected(segment.error());
   auto plan = RealFftPlan::Get(*segment, options.fft_rigor);
@@ -393,7 +385,8 @@ void WelchStream::Add(std::span<const double> samples) {
 
 std::size_t WelchStream::bytes() const {
   const State& st = *state_;
-  return (st.pending.capacity() + st.sums.capacity() + st.window.capacity() + 4 * static_cast<std::size_t>(st.segment)) *
+  return (st.pending.capacity() + st.sums.capacity() + st.window.capacity() +
+          4 * static_cast<std::size_t>(st.segment)) *
          sizeof(double);
 }
 

@@ -20,13 +20,16 @@ std::span<const double> Coefficients(WindowKind kind) {
   static constexpr std::array<double, 2> kHann{0.5, 0.5};
   static constexpr std::array<double, 2> kHamming{0.54, 0.46};
   static constexpr std::array<double, 4> kBlackmanHarris{0.35875, 0.48829, 0.14128, 0.01168};
-  static constexpr std::array<double, 5> kFlatTop{0.21557895, 0.41663158, 0.277263158,
-                                                  0.083578947, 0.006947368};
+  static constexpr std::array<double, 5> kFlatTop{0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368};
   switch (kind) {
-    case WindowKind::kHann: return kHann;
-    case WindowKind::kHamming: return kHamming;
-    case WindowKind::kBlackmanHarris: return kBlackmanHarris;
-    case WindowKind::kFlatTop: return kFlatTop;
+    case WindowKind::kHann:
+      return kHann;
+    case WindowKind::kHamming:
+      return kHamming;
+    case WindowKind::kBlackmanHarris:
+      return kBlackmanHarris;
+    case WindowKind::kFlatTop:
+      return kFlatTop;
   }
   return kHann;
 }
@@ -74,10 +77,14 @@ std::vector<double> MakeWindow(WindowKind kind, long long n) {
 
 int MainLobeHalfWidthBins(WindowKind kind) {
   switch (kind) {
-    case WindowKind::kHann: return 2;
-    case WindowKind::kHamming: return 2;
-    case WindowKind::kBlackmanHarris: return 4;
-    case WindowKind::kFlatTop: return 5;
+    case WindowKind::kHann:
+      return 2;
+    case WindowKind::kHamming:
+      return 2;
+    case WindowKind::kBlackmanHarris:
+      return 4;
+    case WindowKind::kFlatTop:
+      return 5;
   }
   return 2;
 }

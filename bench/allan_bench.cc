@@ -73,9 +73,13 @@ void BM_OadevOctaveDeviationOnly(benchmark::State& s) { RunCurve(s, TauGridKind:
 void BM_OadevTenPerDecadeWithIntervals(benchmark::State& s) { RunCurve(s, TauGridKind::kPerDecade, true, true); }
 
 // The other members, octave taus with intervals (3 repetitions: they are slower).
-void BM_AdevOctave(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kNonOverlapping); }
+void BM_AdevOctave(benchmark::State& s) {
+  RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kNonOverlapping);
+}
 void BM_MdevOctave(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kModified); }
-void BM_OhdevOctave(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kOverlappingHadamard); }
+void BM_OhdevOctave(benchmark::State& s) {
+  RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kOverlappingHadamard);
+}
 void BM_TotdevOctave(benchmark::State& s) { RunCurve(s, TauGridKind::kOctave, true, true, AllanStatistic::kTotal); }
 
 void BM_PhaseIntegration(benchmark::State& state) {

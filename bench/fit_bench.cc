@@ -3,10 +3,10 @@
 //    (target < 1 s); a fixed-spec fit; the likelihood refinement; the parametric
 //    bootstrap with B = 100 on a 1e7-sample record (target < 1 min).
 //  * accuracy study (Iterations(1), counters): 50 seeds of GM + white at fs =
-//    100 Hz, T = 100 s, L = 20T / 100T / 300T (docs/theory.md, "Likelihood refinement and achievable accuracy" model): q95 of
-//    |relative error| of N, sigma, T for the weighted Allan fit, and for the
-//    likelihood refinement at 20T; the ratio of the mean reported stderr to
-//    the Monte-Carlo spread; and model selection on the composite cases over 10 seeds.
+//    100 Hz, T = 100 s, L = 20T / 100T / 300T (docs/theory.md, "Likelihood refinement and achievable accuracy" model):
+//    q95 of |relative error| of N, sigma, T for the weighted Allan fit, and for the likelihood refinement at 20T; the
+//    ratio of the mean reported stderr to the Monte-Carlo spread; and model selection on the composite cases over 10
+//    seeds.
 //
 // Measured (Release, 2 shared cores under load; CPU times):
 //   one channel, auto selection, 2e6-sample GM+white+RW record: octave curve
@@ -287,10 +287,7 @@ void BM_SelectionComposite(benchmark::State& state) {
   state.counters["seeds"] = seeds;
 }
 // Args: case, SelectionPenalty (0 ln n, 1 ln(n)/2, 2 ln octaves).
-BENCHMARK(BM_SelectionComposite)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2}})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+BENCHMARK(BM_SelectionComposite)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace sn

@@ -41,7 +41,9 @@ void BM_ReadChannel(benchmark::State& state) {
     auto id = w->AddSignal("/gyro", rows, {"x", "y", "z"}, "rad/s");
     std::vector<double> block(3 << 18, 1.0);
     for (long long r = 0; r < rows; r += 1 << 18)
-      (void)w->WriteRows(*id, r, std::span<const double>(block.data(), static_cast<std::size_t>(std::min<long long>(1 << 18, rows - r)) * 3));
+      (void)w->WriteRows(
+          *id, r,
+          std::span<const double>(block.data(), static_cast<std::size_t>(std::min<long long>(1 << 18, rows - r)) * 3));
     (void)w->SetAttribute("/", "sample_rate_hz", 100.0);
     (void)w->Commit();
   }

@@ -6,17 +6,17 @@
 // Files: OUTDIR/imu_N_<format>.{bag,mcap,db3,csv}. The CSV has the columns
 // time,gx,gy,gz,ax,ay,az (time in seconds from the first sample, values %.17g,
 // so the doubles are identical to the bags').
-#include <mcap/writer.hpp>
 #include <rosbag/bag.h>
 #include <sqlite3.h>
+#include <mcap/writer.hpp>
 
 #include <array>
 #include <cmath>
-#include <span>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,7 +38,9 @@ struct Sample {
 struct Rng {
   std::uint64_t s = 0x9E3779B97F4A7C15ULL;
   double Uniform() {
-    s ^= s >> 12; s ^= s << 25; s ^= s >> 27;
+    s ^= s >> 12;
+    s ^= s << 25;
+    s ^= s >> 27;
     return static_cast<double>((s * 2685821657736338717ULL) >> 11) * 0x1.0p-53;
   }
   double Noise() { return (Uniform() + Uniform() + Uniform() + Uniform() - 2.0) * 1.7320508075688772; }
@@ -85,7 +87,9 @@ class CdrImu {
     n_ += k;
   }
   template <class T>
-  void Put(T v) { Bytes(&v, sizeof(T)); }
+  void Put(T v) {
+    Bytes(&v, sizeof(T));
+  }
   std::array<std::uint8_t, 512> b_{};  // the message is 324 bytes
   std::size_t n_ = 0;
 };
@@ -106,8 +110,12 @@ int WriteRos1(const std::string& path, std::uint64_t n, bool lz4) {
     const Sample s = MakeSample(r, k);
     m.header.seq = static_cast<std::uint32_t>(k);
     m.header.stamp.fromNSec(s.stamp);
-    m.angular_velocity.x = s.g[0]; m.angular_velocity.y = s.g[1]; m.angular_velocity.z = s.g[2];
-    m.linear_acceleration.x = s.a[0]; m.linear_acceleration.y = s.a[1]; m.linear_acceleration.z = s.a[2];
+    m.angular_velocity.x = s.g[0];
+    m.angular_velocity.y = s.g[1];
+    m.angular_velocity.z = s.g[2];
+    m.linear_acceleration.x = s.a[0];
+    m.linear_acceleration.y = s.a[1];
+    m.linear_acceleration.z = s.a[2];
     ros::Time t;
     t.fromNSec(s.stamp + kRecordDelay);
     bag.write("/imu0", t, m);
@@ -184,9 +192,8 @@ int WriteCsv(const std::string& path, std::uint64_t n) {
   for (std::uint64_t k = 0; k < n; ++k) {
     const Sample s = MakeSample(r, k);
     const std::uint64_t ms = k * 5;
-    std::fprintf(f, "%llu.%03llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                 static_cast<unsigned long long>(ms / 1000), static_cast<unsigned long long>(ms % 1000),
-                 s.g[0], s.g[1], s.g[2], s.a[0], s.a[1], s.a[2]);
+    std::fprintf(f, "%llu.%03llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", static_cast<unsigned long long>(ms / 1000),
+                 static_cast<unsigned long long>(ms % 1000), s.g[0], s.g[1], s.g[2], s.a[0], s.a[1], s.a[2]);
   }
   return std::fclose(f) == 0 ? 0 : 1;
 }
@@ -206,13 +213,22 @@ int main(int argc, char** argv) {
   const std::string base = out + "/imu_" + std::to_string(n) + "_";
   int rc = 0;
   for (const std::string& f : formats) {
-    if (f == "ros1") rc |= WriteRos1(base + "ros1.bag", n, false);
-    else if (f == "ros1lz4") rc |= WriteRos1(base + "ros1lz4.bag", n, true);
-    else if (f == "mcapzstd") rc |= WriteMcap(base + "mcapzstd.mcap", n, true);
-    else if (f == "mcapnone") rc |= WriteMcap(base + "mcapnone.mcap", n, false);
-    else if (f == "db3") rc |= WriteDb3(base + "db3.db3", n);
-    else if (f == "csv") rc |= WriteCsv(base + "csv.csv", n);
-    else { std::fprintf(stderr, "unknown format %s\n", f.c_str()); return 2; }
+    if (f == "ros1")
+      rc |= WriteRos1(base + "ros1.bag", n, false);
+    else if (f == "ros1lz4")
+      rc |= WriteRos1(base + "ros1lz4.bag", n, true);
+    else if (f == "mcapzstd")
+      rc |= WriteMcap(base + "mcapzstd.mcap", n, true);
+    else if (f == "mcapnone")
+      rc |= WriteMcap(base + "mcapnone.mcap", n, false);
+    else if (f == "db3")
+      rc |= WriteDb3(base + "db3.db3", n);
+    else if (f == "csv")
+      rc |= WriteCsv(base + "csv.csv", n);
+    else {
+      std::fprintf(stderr, "unknown format %s\n", f.c_str());
+      return 2;
+    }
   }
   return rc;
 }

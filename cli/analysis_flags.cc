@@ -1,6 +1,6 @@
+#include "cli/analysis_flags.h"
 #include <cmath>
 #include <cstdlib>
-#include "cli/analysis_flags.h"
 #include "cli/flag_checks.h"
 
 namespace sn::cli {
@@ -22,15 +22,18 @@ RecordingOptions RecordingFlags::ToOptions() const {
 
 void AnalysisFlags::Add(CLI::App& app) {
   app.add_option("--taus", taus, "tau grid: octave, decade, all, or K (log-spaced per decade)")->capture_default_str();
-  app.add_option("--stats", stats, "Allan statistics, comma separated: oadev,adev,mdev,ohdev,totdev (the first is fitted)")
+  app.add_option("--stats", stats,
+                 "Allan statistics, comma separated: oadev,adev,mdev,ohdev,totdev (the first is fitted)")
       ->capture_default_str();
   app.add_option("--confidence", confidence, "two-sided confidence of the ADEV bounds")
-      ->check(FiniteNumber(FlagBound::kPositive))->capture_default_str();
+      ->check(FiniteNumber(FlagBound::kPositive))
+      ->capture_default_str();
   app.add_option("--psd-segment", psd_segment_s, "Welch segment length [s] (default: 2^16 samples or less)")
       ->check(FiniteNumber(FlagBound::kNonNegative));
   app.add_option("--psd-window", psd_window, "hann, hamming, blackman-harris, flat-top")->capture_default_str();
   app.add_option("--psd-overlap", psd_overlap, "Welch segment overlap in [0, 1)")
-      ->check(FiniteNumber(FlagBound::kNonNegative))->capture_default_str();
+      ->check(FiniteNumber(FlagBound::kNonNegative))
+      ->capture_default_str();
   app.add_option("--detrend", detrend, "per-segment detrend: none, mean, linear")->capture_default_str();
   app.add_flag("--no-lines", no_lines, "skip the FFT line search");
   app.add_flag("--phase", phase, "the samples are phase (angle, clock time error), not rate");

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "workbench/analysis_settings.h"
 #include "lib/recording.h"
+#include "workbench/analysis_settings.h"
 
 namespace sn::cli {
 

@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "cli/analysis_flags.h"
-#include "lib/atomic_file.h"
-#include "workbench/channel_runner.h"
-#include "cli/resource_flags.h"
 #include "cli/command.h"
 #include "cli/progress.h"
+#include "cli/resource_flags.h"
+#include "lib/atomic_file.h"
+#include "workbench/channel_runner.h"
 #include "workbench/results_json.h"
 
 namespace sn::cli {
@@ -47,7 +47,8 @@ Status Run(const AnalyzeOptions& o, const CommonFlags& common) {
 
 void RegisterAnalyzeCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common) {
   auto options = std::make_shared<AnalyzeOptions>();
-  CLI::App* app = root.add_subcommand("analyze", "Allan deviation (with confidence intervals), Welch PSD and FFT lines");
+  CLI::App* app =
+      root.add_subcommand("analyze", "Allan deviation (with confidence intervals), Welch PSD and FFT lines");
   app->add_option("input", options->input, "recording (.h5)")->required();
   app->add_option("-o,--output", options->output, "analysis.json")->required();
   app->add_flag("--force", options->force, "replace an existing output file");

@@ -7,13 +7,13 @@
 #include <cstdio>
 
 #include "cli/command.h"
-#include "workbench/tool_version.h"
 #include "cli/flag_checks.h"
-#include "workbench/params_yaml.h"
-#include "lib/atomic_file.h"
 #include "exports/filter_export.h"
+#include "lib/atomic_file.h"
 #include "lib/message_text.h"
 #include "lib/units.h"
+#include "workbench/params_yaml.h"
+#include "workbench/tool_version.h"
 
 namespace sn::cli {
 namespace {
@@ -51,9 +51,10 @@ Status AddChannelsFrom(const std::string& path, Quantity kind, const char* flag,
       ++added;
     }
   if (added == 0)
-    return InputError(EscapeControl(path) + " (" + flag + "): no " +
-                      (kind == Quantity::kAngularRate ? "gyroscope (rad/s, deg/s, ...)" : "accelerometer (m/s^2, g, ...)") +
-                      " channel");
+    return InputError(
+        EscapeControl(path) + " (" + flag + "): no " +
+        (kind == Quantity::kAngularRate ? "gyroscope (rad/s, deg/s, ...)" : "accelerometer (m/s^2, g, ...)") +
+        " channel");
   return {};
 }
 
@@ -91,8 +92,7 @@ Status Run(const ExportCommandOptions& o) {
   if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error().WithContext(o.params));
   auto doc = RenderFilterExport(*format, channels, options);
   if (!doc) return std::unexpected(doc.error().WithContext(o.params));
-  if (o.strict && !doc->warnings.empty())
-    return InputError(o.params + ": " + doc->warnings.front() + " (--strict)");
+  if (o.strict && !doc->warnings.empty()) return InputError(o.params + ": " + doc->warnings.front() + " (--strict)");
   for (const std::string& w : doc->warnings) std::fprintf(stderr, "warning: %s\n", EscapeControl(w).c_str());
   if (o.output.empty()) {
     std::fwrite(doc->text.data(), 1, doc->text.size(), stdout);
@@ -120,9 +120,12 @@ void RegisterExportCommand(CLI::App& root, std::vector<Command>& commands, const
   app->add_option("--rate", options->rate_hz, "IMU sample rate [Hz] when params.yaml has none")
       ->check(FiniteNumber(FlagBound::kPositive));
   app->add_option("--rostopic", options->rostopic, "kalibr/openvins: the IMU topic")->capture_default_str();
-  app->add_option("--accel-from", options->accel_from, "params.yaml whose accelerometer channels complete a gyro-only model");
-  app->add_option("--gyro-from", options->gyro_from, "params.yaml whose gyroscope channels complete an accel-only model");
-  app->add_option("--rotors-fork", options->rotors_fork, "gazebo: upstream (RotorS) or px4 (PX4-SITL_gazebo) element names")
+  app->add_option("--accel-from", options->accel_from,
+                  "params.yaml whose accelerometer channels complete a gyro-only model");
+  app->add_option("--gyro-from", options->gyro_from,
+                  "params.yaml whose gyroscope channels complete an accel-only model");
+  app->add_option("--rotors-fork", options->rotors_fork,
+                  "gazebo: upstream (RotorS) or px4 (PX4-SITL_gazebo) element names")
       ->capture_default_str();
   app->add_option("--link-name", options->link_name, "gazebo: the IMU's link (else a placeholder to fill in)");
   app->add_option("--robot-namespace", options->robot_namespace, "gazebo: the robot namespace (else a placeholder)");

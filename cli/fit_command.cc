@@ -1,23 +1,23 @@
 // sensornoise fit (REC.h5 | analysis.json) [--model auto|SPEC] -o params.yaml
 //
 // Fits the composite noise model to each channel's Allan curve (and its PSD),
-// refines short records (< 300 T) by the exact likelihood of the samples, writes params.yaml with the model, uncertainties, identifiability, the fit
-// summary and the Kalman configuration; exit 4 when a fit is not usable (the
+// refines short records (< 300 T) by the exact likelihood of the samples, writes params.yaml with the model,
+// uncertainties, identifiability, the fit summary and the Kalman configuration; exit 4 when a fit is not usable (the
 // file still says which and why).
 #include <cstdio>
 
 #include "cli/analysis_flags.h"
+#include "cli/command.h"
+#include "cli/fit_options.h"
+#include "cli/progress.h"
+#include "cli/resource_flags.h"
 #include "lib/atomic_file.h"
+#include "lib/message_text.h"
 #include "workbench/channel_fit.h"
 #include "workbench/channel_runner.h"
-#include "cli/resource_flags.h"
-#include "cli/command.h"
 #include "workbench/fit_json.h"
-#include "cli/fit_options.h"
 #include "workbench/params_writer.h"
-#include "cli/progress.h"
 #include "workbench/results_json.h"
-#include "lib/message_text.h"
 
 namespace sn::cli {
 namespace {
@@ -77,12 +77,11 @@ Expected<std::vector<FittedChannel>> FitRecording(const FitCommandOptions& o, co
   doc.sample_rate_hz = rec->signals[0].sample_rate_hz;
   doc.samples = rec->signals[0].samples;
   return ForEachChannel<FittedChannel>(
-      *rec, o.resources.Plan(*rec),
-      [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<FittedChannel> {
+      *rec, o.resources.Plan(*rec), [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<FittedChannel> {
         const std::string where = rec->path + ": " + Clip(ref.name());
         Progress::Note(!common.quiet, "fit " + ref.name() + ": analyse");
-        auto a = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, *options, buffers.scratch,
-                                buffers.threads);
+        auto a =
+            AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, *options, buffers.scratch, buffers.threads);
         if (!a) return std::unexpected(a.error().WithContext(where));
         a->name = ref.name();
         a->units = ref.signal->units;
@@ -98,8 +97,8 @@ Status Run(const FitCommandOptions& o, const CommonFlags& common) {
   if (!fit_options) return std::unexpected(fit_options.error());
   if (auto ok = CheckOutputPath(o.output, o.force, {o.input}); !ok) return ok;
   ParamsDocument doc;
-  auto fitted = IsJson(o.input) ? FitAnalysisFile(o, *fit_options, common, doc)
-                                : FitRecording(o, *fit_options, common, doc);
+  auto fitted =
+      IsJson(o.input) ? FitAnalysisFile(o, *fit_options, common, doc) : FitRecording(o, *fit_options, common, doc);
   if (!fitted) return std::unexpected(fitted.error());
   std::vector<std::string> unusable;
   for (const FittedChannel& c : *fitted) {
@@ -121,7 +120,8 @@ Status Run(const FitCommandOptions& o, const CommonFlags& common) {
   if (!unusable.empty()) {
     std::string list;
     for (const auto& u : unusable) list += (list.empty() ? "" : "; ") + u;
-    return NumericalError(o.input + ": fit not usable for " + list + " (written to " + o.output + " with usable: false)");
+    return NumericalError(o.input + ": fit not usable for " + list + " (written to " + o.output +
+                          " with usable: false)");
   }
   return {};
 }

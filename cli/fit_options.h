@@ -12,15 +12,19 @@ namespace sn::cli {
 
 struct FitFlags : FitSettings {
   void Add(CLI::App& app) {
-    app.add_option("--model", model, "auto, or terms joined by '+': quantization, white, bias_instability, gm, "
-                                     "random_walk, rate_ramp (gm repeatable)")->capture_default_str();
+    app.add_option("--model", model,
+                   "auto, or terms joined by '+': quantization, white, bias_instability, gm, "
+                   "random_walk, rate_ramp (gm repeatable)")
+        ->capture_default_str();
     app.add_option("--max-gm", max_gm, "auto selection: at most this many Gauss-Markov terms (0-3)")
-        ->check(CLI::Range(0, 3))->capture_default_str();
+        ->check(CLI::Range(0, 3))
+        ->capture_default_str();
     app.add_option("--bootstrap", bootstrap, "parametric bootstrap replicates (0 = off)")->check(NonNegativeInteger());
     app.add_option("--seed", seed, "seed of the bootstrap simulations");
     app.add_flag("--refine,!--no-refine", refine,
                  "refine white+gm[+gm][+random_walk] fits of records shorter than 300 T by the exact likelihood of "
-                 "block means (docs/theory.md, \"Likelihood refinement and achievable accuracy\"; default on; --no-refine keeps the Allan fit)");
+                 "block means (docs/theory.md, \"Likelihood refinement and achievable accuracy\"; default on; "
+                 "--no-refine keeps the Allan fit)");
   }
 };
 

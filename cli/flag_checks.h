@@ -17,7 +17,9 @@ enum class FlagBound { kPositive, kNonNegative, kAny };
 
 /// A finite double within the bound.
 inline CLI::Validator FiniteNumber(FlagBound bound) {
-  const char* name = bound == FlagBound::kPositive ? "POSITIVE" : bound == FlagBound::kNonNegative ? "NONNEGATIVE" : "NUMBER";
+  const char* name = bound == FlagBound::kPositive      ? "POSITIVE"
+                     : bound == FlagBound::kNonNegative ? "NONNEGATIVE"
+                                                        : "NUMBER";
   return CLI::Validator(
       [bound](std::string& input) -> std::string {
         double v = 0.0;

@@ -151,8 +151,9 @@ Status Run(const FleetFlags& flags, const CommonFlags& common) {
 
 void RegisterFleetCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common) {
   auto flags = std::make_shared<FleetFlags>();
-  CLI::App* app = root.add_subcommand("fleet", "characterise many units of one type: per-unit results, the spread "
-                                               "across the batch, spec screening (MPI with mpirun)");
+  CLI::App* app = root.add_subcommand("fleet",
+                                      "characterise many units of one type: per-unit results, the spread "
+                                      "across the batch, spec screening (MPI with mpirun)");
   app->add_option("inputs", flags->inputs, "recordings: a folder (its *.h5), a quoted glob, a list file or .h5 files")
       ->required();
   app->add_option("-o,--output", flags->outdir, "output folder (units/<unit>/ and the fleet summary)")->required();
@@ -163,9 +164,11 @@ void RegisterFleetCommand(CLI::App& root, std::vector<Command>& commands, const 
   app->add_flag("--smoother", flags->smoother, "also run the RTS smoother in each unit's validation");
   app->add_option("--jobs", flags->jobs, "units at once in this process (default: all cores; one thread each)")
       ->check(NonNegativeInteger());
-  app->add_option("--max-memory", flags->max_memory_gb, "GB of channel buffers for this process, shared by the "
-                                                        "units at once")
-      ->check(FiniteNumber(FlagBound::kPositive))->capture_default_str();
+  app->add_option("--max-memory", flags->max_memory_gb,
+                  "GB of channel buffers for this process, shared by the "
+                  "units at once")
+      ->check(FiniteNumber(FlagBound::kPositive))
+      ->capture_default_str();
   flags->recording.Add(*app);
   flags->analysis.Add(*app);
   flags->fit.Add(*app);

@@ -47,13 +47,16 @@ Status Run(ImportOptions& o) {
   if (!format) return std::unexpected(format.error());
   if (!*format) {
     if (o.list) return UsageError("--list: " + EscapeControl(o.input) + " is not a ROS bag (by its first bytes)");
-    if (o.bag_flags) return UsageError("--topic and --stamp are for ROS bags; " + EscapeControl(o.input) + " is not one (by its first bytes)");
+    if (o.bag_flags)
+      return UsageError("--topic and --stamp are for ROS bags; " + EscapeControl(o.input) +
+                        " is not one (by its first bytes)");
     if (o.output.empty()) return UsageError("-o REC.h5 is required");
     return ImportCsv(o.input, o.output, o.force, o.csv);
   }
   if (o.csv_flags)
-    return UsageError("--rate, --time-column, --columns, --units and --dataset are for text logs; a bag's "
-                      "sensor_msgs/Imu is rad/s and m/s^2 (REP-103) with its own stamps");
+    return UsageError(
+        "--rate, --time-column, --columns, --units and --dataset are for text logs; a bag's "
+        "sensor_msgs/Imu is rad/s and m/s^2 (REP-103) with its own stamps");
   if (o.list) return PrintTopics(o.input, **format);
   if (o.output.empty()) return UsageError("-o REC.h5 is required (or --list to see the topics)");
   if (o.stamp == "header") {
@@ -70,8 +73,10 @@ Status Run(ImportOptions& o) {
 
 void RegisterImportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags&) {
   auto options = std::make_shared<ImportOptions>();
-  CLI::App* app = root.add_subcommand("import", "convert a ROS 1/ROS 2 bag's IMU topic or a text log (CSV) to an HDF5 recording");
-  app->add_option("input", options->input, "ROS 1 bag, ROS 2 bag (.db3, .mcap or its folder), or text log with a header row")
+  CLI::App* app =
+      root.add_subcommand("import", "convert a ROS 1/ROS 2 bag's IMU topic or a text log (CSV) to an HDF5 recording");
+  app->add_option("input", options->input,
+                  "ROS 1 bag, ROS 2 bag (.db3, .mcap or its folder), or text log with a header row")
       ->required();
   // CLI::PositiveNumber lets nan and inf through (no comparison with them is false).
   const CLI::Validator finite_positive(
@@ -82,23 +87,26 @@ void RegisterImportCommand(CLI::App& root, std::vector<Command>& commands, const
         return {};
       },
       "RATE>0");
-  app->add_option("--rate", options->csv.rate_hz, "sample rate [Hz] (else from the time column)")->check(finite_positive);
-  app->add_option("--time-column", options->csv.time_column, "name of the time column [s] (default: time, t or timestamp)");
+  app->add_option("--rate", options->csv.rate_hz, "sample rate [Hz] (else from the time column)")
+      ->check(finite_positive);
+  app->add_option("--time-column", options->csv.time_column,
+                  "name of the time column [s] (default: time, t or timestamp)");
   app->add_option("--columns", options->csv.columns, "data columns to import, comma separated (default: all but time)")
       ->delimiter(',');
   app->add_option("--units", options->csv.units, "units of the data columns (rad/s, deg/s, m/s^2, g, ...; default 1)");
-  app->add_option("--dataset", options->csv.dataset, "dataset name (default: gyro for rate units, accel for acceleration units)");
+  app->add_option("--dataset", options->csv.dataset,
+                  "dataset name (default: gyro for rate units, accel for acceleration units)");
   app->add_option("--topic", options->bag.topic, "bag: the sensor_msgs/Imu topic (default: the only one)");
   app->add_option("--stamp", options->stamp, "bag: header (header.stamp, the default) or receive (record time)");
   app->add_flag("--list", options->list, "bag: list the topics with type, count and rate, and stop");
   app->add_option("-o,--output", options->output, "output recording (.h5)");
   app->add_flag("--force", options->force, "replace an existing output file");
   commands.push_back({app, [options, app] {
-    for (const char* flag : {"--rate", "--time-column", "--columns", "--units", "--dataset"})
-      options->csv_flags = options->csv_flags || app->count(flag) > 0;
-    options->bag_flags = app->count("--topic") > 0 || app->count("--stamp") > 0;
-    return Run(*options);
-  }});
+                        for (const char* flag : {"--rate", "--time-column", "--columns", "--units", "--dataset"})
+                          options->csv_flags = options->csv_flags || app->count(flag) > 0;
+                        options->bag_flags = app->count("--topic") > 0 || app->count("--stamp") > 0;
+                        return Run(*options);
+                      }});
 }
 
 }  // namespace sn::cli

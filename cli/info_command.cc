@@ -31,8 +31,10 @@ std::string ShapeText(const SignalInfo& s) {
 
 std::string Seconds(double s) {
   char buf[64];
-  if (s >= 3600.0) std::snprintf(buf, sizeof buf, "%.6g s (%.2f h)", s, s / 3600.0);
-  else std::snprintf(buf, sizeof buf, "%.6g s", s);
+  if (s >= 3600.0)
+    std::snprintf(buf, sizeof buf, "%.6g s (%.2f h)", s, s / 3600.0);
+  else
+    std::snprintf(buf, sizeof buf, "%.6g s", s);
   return buf;
 }
 
@@ -56,7 +58,9 @@ Status Run(const InfoOptions& o) {
     text += "checksums   metadata and samples checksummed: corruption is detected when read\n";
   } else {
     text += std::string("checksums   note: ") +
-            (rec->metadata_checksummed ? "samples" : samples_checksummed ? "metadata" : "metadata and samples") +
+            (rec->metadata_checksummed ? "samples"
+             : samples_checksummed     ? "metadata"
+                                       : "metadata and samples") +
             " not checksummed (an older or foreign writer): corruption there goes undetected; "
             "`sensornoise import` or `simulate` write checksummed files\n";
   }
@@ -82,7 +86,8 @@ Status Run(const InfoOptions& o) {
     std::snprintf(rate, sizeof rate, "%.9g Hz", s.sample_rate_hz);
     text += "signal " + s.path + "\n";
     text += "  shape       " + ShapeText(s) + ", " + s.element_type +
-            (s.is_integer ? " counts x " + std::to_string(s.scale_factor) + " + " + std::to_string(s.offset) : "") + "\n";
+            (s.is_integer ? " counts x " + std::to_string(s.scale_factor) + " + " + std::to_string(s.offset) : "") +
+            "\n";
     text += "  samples     " + std::to_string(s.samples) + " per axis, axes ";
     for (std::size_t i = 0; i < s.axes.size(); ++i) text += (i ? "," : "") + s.axes[i];
     text += "\n  units       " + (s.units.empty() ? std::string("(none given)") : s.units) + "\n";
@@ -92,18 +97,25 @@ Status Run(const InfoOptions& o) {
             (s.compressed ? " (compressed: reads at ~0.2 GB/s per thread against ~10 GB/s uncompressed)" : "") + "\n";
     if (s.time.present) {
       const TimestampQuality& q = s.time;
-      nlohmann::json jt = {{"path", q.path},           {"nominal_period_s", q.nominal_period_s},
-                           {"jitter_rms_s", q.jitter_rms_s}, {"max_step_s", q.max_step_s},
-                           {"gaps", q.gaps},           {"first_gap", q.first_gap},
-                           {"duplicates", q.duplicates}, {"first_duplicate", q.first_duplicate},
-                           {"out_of_order", q.out_of_order}, {"first_out_of_order", q.first_out_of_order}};
+      nlohmann::json jt = {{"path", q.path},
+                           {"nominal_period_s", q.nominal_period_s},
+                           {"jitter_rms_s", q.jitter_rms_s},
+                           {"max_step_s", q.max_step_s},
+                           {"gaps", q.gaps},
+                           {"first_gap", q.first_gap},
+                           {"duplicates", q.duplicates},
+                           {"first_duplicate", q.first_duplicate},
+                           {"out_of_order", q.out_of_order},
+                           {"first_out_of_order", q.first_out_of_order}};
       js["time"] = jt;
       char line[256];
       std::snprintf(line, sizeof line, "  time        %s: step %.6g s, jitter rms %.3g s, max step %.6g s\n",
                     q.path.c_str(), q.nominal_period_s, q.jitter_rms_s, q.max_step_s);
       text += line;
       auto issue = [&](const char* what, long long count, long long first) {
-        if (count > 0) text += "  time        " + std::to_string(count) + " " + what + ", first at index " + std::to_string(first) + "\n";
+        if (count > 0)
+          text += "  time        " + std::to_string(count) + " " + what + ", first at index " + std::to_string(first) +
+                  "\n";
       };
       issue("gaps > 1.5 periods", q.gaps, q.first_gap);
       issue("duplicate stamps", q.duplicates, q.first_duplicate);
@@ -147,8 +159,9 @@ Status Run(const InfoOptions& o) {
         for (const std::string& w : screened.warnings) text += "  " + std::string(13, ' ') + w + "\n";
       }
       if (!scan->AllFinite())
-        text += "  " + s.axes[a] + ": " + std::to_string(scan->nan_count) + " NaN (first " + std::to_string(scan->first_nan) +
-                "), " + std::to_string(scan->inf_count) + " Inf (first " + std::to_string(scan->first_inf) + ")\n";
+        text += "  " + s.axes[a] + ": " + std::to_string(scan->nan_count) + " NaN (first " +
+                std::to_string(scan->first_nan) + "), " + std::to_string(scan->inf_count) + " Inf (first " +
+                std::to_string(scan->first_inf) + ")\n";
     }
     json["signals"].push_back(js);
   }
@@ -166,7 +179,8 @@ void RegisterInfoCommand(CLI::App& root, std::vector<Command>& commands, const C
   CLI::App* app = root.add_subcommand("info", "describe the signals of a recording");
   app->add_option("input", options->input, "recording (.h5)")->required();
   app->add_option("--dataset", options->datasets, "dataset path to describe (repeatable)");
-  app->add_option("--rate", options->rate_hz, "sample rate [Hz] when the file has none")->check(FiniteNumber(FlagBound::kPositive));
+  app->add_option("--rate", options->rate_hz, "sample rate [Hz] when the file has none")
+      ->check(FiniteNumber(FlagBound::kPositive));
   app->add_flag("--json", options->json, "machine-readable output");
   app->add_flag("--allow-gaps", options->allow_gaps, "do not fail on time gaps");
   commands.push_back({app, [options] { return Run(*options); }});

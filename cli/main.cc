@@ -12,8 +12,8 @@
 
 #include "cli/command.h"
 #include "cli/process_setup.h"
-#include "workbench/tool_version.h"
 #include "lib/message_text.h"
+#include "workbench/tool_version.h"
 
 namespace sn::cli {
 namespace {
@@ -41,9 +41,10 @@ std::string InputOf(CLI::App* app) {
 int main(int argc, char** argv) {
   using namespace sn::cli;
   SetUpProcess(argc > 0 ? argv[0] : "sensornoise");
-  CLI::App app{"sensornoise: characterise inertial-sensor noise (Allan variance, PSD, noise-model fit, "
-               "Kalman validation, reports)",
-               "sensornoise"};
+  CLI::App app{
+      "sensornoise: characterise inertial-sensor noise (Allan variance, PSD, noise-model fit, "
+      "Kalman validation, reports)",
+      "sensornoise"};
   app.set_version_flag("--version", sn::ToolVersion());
   app.require_subcommand(1);
   SetCommandLine(argc, argv);
@@ -72,7 +73,8 @@ int main(int argc, char** argv) {
       if (!status) {
         // An empty message: the line was printed elsewhere (an MPI rank other than 0).
         if (!status.error().message.empty())
-          std::fprintf(stderr, "sensornoise %s: %s\n", c.app->get_name().c_str(), sn::OneLine(status.error().message).c_str());
+          std::fprintf(stderr, "sensornoise %s: %s\n", c.app->get_name().c_str(),
+                       sn::OneLine(status.error().message).c_str());
         exit_code = static_cast<int>(status.error().code);
       } else if (!StandardOutputWritten()) {
         std::fprintf(stderr, "sensornoise %s: cannot write to standard output: %s\n", c.app->get_name().c_str(),

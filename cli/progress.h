@@ -16,7 +16,9 @@ namespace sn::cli {
 class Progress {
  public:
   Progress(std::string label, long long total, bool enabled)
-      : label_(std::move(label)), total_(total), enabled_(enabled && isatty(STDERR_FILENO) == 1),
+      : label_(std::move(label)),
+        total_(total),
+        enabled_(enabled && isatty(STDERR_FILENO) == 1),
         start_(std::chrono::steady_clock::now()) {}
   void Advance(long long done_now) {
     done_ += done_now;
@@ -39,9 +41,7 @@ class Progress {
   }
 
  private:
-  double Seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  double Seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   std::string label_;
   long long total_ = 0;
   long long done_ = 0;

@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "cli/command.h"
-#include "workbench/report/report.h"
 #include "lib/output_folder.h"
+#include "workbench/report/report.h"
 
 namespace sn::cli {
 namespace {
@@ -40,7 +40,8 @@ Status Run(const ReportCommandOptions& o) {
 void RegisterReportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags&) {
   auto options = std::make_shared<ReportCommandOptions>();
   CLI::App* app = root.add_subcommand("report", "rebuild report.html, report.md and figures/ from OUTDIR/results.json");
-  app->add_option("outdir", options->outdir, "a folder written by sensornoise run (or holding a results.json)")->required();
+  app->add_option("outdir", options->outdir, "a folder written by sensornoise run (or holding a results.json)")
+      ->required();
   commands.push_back({app, [options] { return Run(*options); }});
 }
 

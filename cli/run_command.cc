@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "cli/command.h"
 #include "cli/analysis_flags.h"
+#include "cli/command.h"
 #include "cli/fit_options.h"
 #include "cli/flag_checks.h"
 #include "cli/progress.h"
@@ -103,10 +103,12 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   options->resources.Add(*app);
   app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
   app->add_flag("--strict", options->strict, "exit 5 when the verdict of any channel is fail");
-  app->add_option("--spec", options->spec_path, "datasheet limits (docs/fleet.md, Spec files); exit 6 when a figure fails")
+  app->add_option("--spec", options->spec_path,
+                  "datasheet limits (docs/fleet.md, Spec files); exit 6 when a figure fails")
       ->check(CLI::ExistingFile);
   app->add_flag("--keep-recording", options->keep_recording, "--demo: keep the simulated recording in OUTDIR");
-  app->add_option("--demo-duration", options->demo_duration_s, "--demo: simulated duration [s]")->check(FiniteNumber(FlagBound::kPositive));
+  app->add_option("--demo-duration", options->demo_duration_s, "--demo: simulated duration [s]")
+      ->check(FiniteNumber(FlagBound::kPositive));
   app->add_option("--demo-seed", options->seed, "--demo: simulation seed");
   options->recording_flags.Add(*app);
   options->analysis.Add(*app);

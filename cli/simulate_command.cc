@@ -15,13 +15,13 @@
 
 #include "cli/command.h"
 #include "cli/flag_checks.h"
+#include "cli/progress.h"
+#include "lib/atomic_file.h"
+#include "lib/parallel.h"
 #include "workbench/fleet/fleet_simulation.h"
 #include "workbench/model_json.h"
 #include "workbench/model_simulation.h"
 #include "workbench/presets.h"
-#include "cli/progress.h"
-#include "lib/atomic_file.h"
-#include "lib/parallel.h"
 
 namespace sn::cli {
 namespace {
@@ -74,13 +74,16 @@ Status RunFleet(const SimulateOptions& o, const ModelFile& nominal, const Common
         return InputError((fs::path(o.output) / n).string() + ": exists (--force replaces it)");
   fs::create_directories(o.output, ec);
   if (ec) return InputError(o.output + ": cannot create the folder: " + ec.message());
-  nlohmann::json truth = {{"nominal", ModelFileToJson(nominal)}, {"spread", o.spread}, {"seed", o.seed},
+  nlohmann::json truth = {{"nominal", ModelFileToJson(nominal)},
+                          {"spread", o.spread},
+                          {"seed", o.seed},
                           {"units", nlohmann::json::array()}};
   for (int u = 0; u < o.fleet; ++u) {
     const std::string path = (fs::path(o.output) / FleetUnitFileName(u, o.fleet)).string();
     ModelFile unit = DrawFleetUnit(nominal, o.spread, o.seed, u);
     const std::uint64_t seed = FleetUnitSeed(o.seed, u);
-    truth["units"].push_back({{"file", FleetUnitFileName(u, o.fleet)}, {"seed", seed}, {"model", ModelFileToJson(unit)}});
+    truth["units"].push_back(
+        {{"file", FleetUnitFileName(u, o.fleet)}, {"seed", seed}, {"model", ModelFileToJson(unit)}});
     auto simulation = ModelSimulation::Create(std::move(unit), o.duration_s, o.rate_hz, seed, o.model_path);
     if (!simulation) return std::unexpected(simulation.error());
     if (auto ok = WriteWithProgress(*simulation, path, o, fmt::format("simulate unit {}/{}", u + 1, o.fleet), common);
@@ -91,7 +94,8 @@ Status RunFleet(const SimulateOptions& o, const ModelFile& nominal, const Common
 }
 
 Status Run(const SimulateOptions& o, const CommonFlags& common) {
-  if (o.preset.empty() == o.model_path.empty()) return UsageError("give exactly one of --preset NAME or --model MODEL.yaml");
+  if (o.preset.empty() == o.model_path.empty())
+    return UsageError("give exactly one of --preset NAME or --model MODEL.yaml");
   if (o.fleet == 0 && o.spread_given) return UsageError("--spread needs --fleet N");
   if (o.fleet == 0)
     if (auto ok = CheckOutputPath(o.output, o.force, {o.model_path}); !ok) return ok;
@@ -110,8 +114,11 @@ void RegisterSimulateCommand(CLI::App& root, std::vector<Command>& commands, con
   CLI::App* app = root.add_subcommand("simulate", "simulate a recording of a noise model (seeded, reproducible)");
   app->add_option("--preset", options->preset, std::string("built-in sensor: ") + PresetNames());
   app->add_option("--model", options->model_path, "noise model YAML (params.yaml schema)")->check(CLI::ExistingFile);
-  app->add_option("--duration", options->duration_s, "record length [s]")->required()->check(FiniteNumber(FlagBound::kPositive));
-  app->add_option("--rate", options->rate_hz, "sample rate [Hz] (default: the model's, else 100)")->check(FiniteNumber(FlagBound::kPositive));
+  app->add_option("--duration", options->duration_s, "record length [s]")
+      ->required()
+      ->check(FiniteNumber(FlagBound::kPositive));
+  app->add_option("--rate", options->rate_hz, "sample rate [Hz] (default: the model's, else 100)")
+      ->check(FiniteNumber(FlagBound::kPositive));
   app->add_option("--seed", options->seed, "random seed (default 1)");
   app->add_option("-o,--output", options->output, "output recording (.h5)")->required();
   app->add_flag("--force", options->force, "replace an existing output file");

@@ -7,17 +7,17 @@
 
 #include "analyzers/allan_deviation.h"
 #include "cli/analysis_flags.h"
-#include "lib/atomic_file.h"
-#include "workbench/channel_runner.h"
-#include "cli/resource_flags.h"
 #include "cli/command.h"
-#include "workbench/params_yaml.h"
 #include "cli/progress.h"
+#include "cli/resource_flags.h"
+#include "lib/atomic_file.h"
+#include "lib/message_text.h"
+#include "workbench/channel_runner.h"
+#include "workbench/params_yaml.h"
 #include "workbench/results_json.h"
 #include "workbench/truth.h"
 #include "workbench/validation_json.h"
 #include "workbench/validation_step.h"
-#include "lib/message_text.h"
 
 namespace sn::cli {
 namespace {
@@ -60,8 +60,9 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
         }
         if (!HasMeasurementNoise(cm->model, 1.0 / ref.signal->sample_rate_hz)) {
           out["validation"] = {{"verdict", "not validated"},
-                               {"reasons", {"the model has no non-zero white, front-end or quantization noise, so "
-                                            "no measurement noise for the filter (R = 0 is singular)"}}};
+                               {"reasons",
+                                {"the model has no non-zero white, front-end or quantization noise, so "
+                                 "no measurement noise for the filter (R = 0 is singular)"}}};
           return out;
         }
         Progress::Note(!common.quiet, "validate " + ref.name());
@@ -92,9 +93,11 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
   std::fwrite(summary.data(), 1, summary.size(), stdout);
   std::fflush(stdout);
   if (!o.output.empty())
-    if (auto ok = WriteFileAtomically(o.output, doc.dump(1) + "\n", o.force ? Replace::kYes : Replace::kNo); !ok) return ok;
+    if (auto ok = WriteFileAtomically(o.output, doc.dump(1) + "\n", o.force ? Replace::kYes : Replace::kNo); !ok)
+      return ok;
   if (o.strict && !all_pass)
-    return std::unexpected(Error{ErrorCode::kVerdictFail, o.input + ": the model fails validation on at least one channel (--strict)"});
+    return std::unexpected(
+        Error{ErrorCode::kVerdictFail, o.input + ": the model fails validation on at least one channel (--strict)"});
   return {};
 }
 
@@ -102,7 +105,8 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
 
 void RegisterValidateCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common) {
   auto options = std::make_shared<ValidateOptions>();
-  CLI::App* app = root.add_subcommand("validate", "run the Kalman bias estimator configured from params.yaml and judge the model");
+  CLI::App* app =
+      root.add_subcommand("validate", "run the Kalman bias estimator configured from params.yaml and judge the model");
   app->add_option("input", options->input, "recording (.h5)")->required();
   app->add_option("--params", options->params, "params.yaml (from sensornoise fit, or edited by hand)")->required();
   app->add_option("-o,--output", options->output, "validation.json");

@@ -37,8 +37,9 @@ ExportDocument Rotors(const Inputs& in) {
   const bool px4 = o.rotors_fork == RotorsFork::kPx4;
   ExportDocument doc;
   std::string& s = doc.text;
-  s += HeaderLines("<!--", o, px4 ? "RotorS IMU plugin block (PX4-SITL_gazebo's fork)" : "RotorS IMU plugin block (upstream RotorS)",
-                   " -->");
+  s += HeaderLines(
+      "<!--", o, px4 ? "RotorS IMU plugin block (PX4-SITL_gazebo's fork)" : "RotorS IMU plugin block (upstream RotorS)",
+      " -->");
   s += "<!-- Conventions (gazebo_imu_plugin): noise density N continuous [rad/s/sqrt(Hz), m/s^2/sqrt(Hz)],\n"
        "     sample std N/sqrt(dt); the bias is a Gauss-Markov process with correlation time T and driving\n"
        "     density random walk K (stationary std K*sqrt(T/2)): for our GM (sigma, T), K = sigma*sqrt(2/T) exactly.\n"
@@ -47,7 +48,8 @@ ExportDocument Rotors(const Inputs& in) {
   s += NoteLines("<!--", in.channels, " -->");
   s += "<plugin name=\"rotors_gazebo_imu_plugin\" filename=\"librotors_gazebo_imu_plugin.so\">\n";
   s += "  <!-- robotNamespace and linkName MUST be filled in: without them the plugin stops (\"Please specify a\n"
-       "       linkName\", \"Couldn't find specified link\"); the export options robot-namespace and link-name fill them -->\n";
+       "       linkName\", \"Couldn't find specified link\"); the export options robot-namespace and link-name fill "
+       "them -->\n";
   s += "  <robotNamespace>" +
        (o.robot_namespace.empty() ? std::string("FILL_IN_robot_namespace") : export_text::XmlText(o.robot_namespace)) +
        "</robotNamespace>\n";

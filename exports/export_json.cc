@@ -32,10 +32,11 @@ ExportDocument Json(const Inputs& in, const std::vector<ReducedNoise>& sensors) 
   s += "{\n  \"tool\": {\"name\": \"sensornoise\", \"version\": " + JsonString(o.tool_version) + "},\n";
   s += "  \"source\": " + JsonString(o.source) + ",\n";
   s += "  \"conventions\": " +
-       JsonString("SI units; noise_density = continuous white density N (sqrt of the two-sided PSD, ADEV = "
-                  "N/sqrt(tau)); random_walk = continuous bias random-walk density K (ADEV = K sqrt(tau/3)); "
-                  "discrete_* = value * sqrt(filter_rate_hz), the PX4/ArduPilot convention; bias = this record's "
-                  "bias (accelerometers: gravity removed), turn_on_bias its magnitude: one power-up, not a sigma") +
+       JsonString(
+           "SI units; noise_density = continuous white density N (sqrt of the two-sided PSD, ADEV = "
+           "N/sqrt(tau)); random_walk = continuous bias random-walk density K (ADEV = K sqrt(tau/3)); "
+           "discrete_* = value * sqrt(filter_rate_hz), the PX4/ArduPilot convention; bias = this record's "
+           "bias (accelerometers: gravity removed), turn_on_bias its magnitude: one power-up, not a sigma") +
        ",\n";
   s += "  \"sample_rate_hz\": " + Number(o.sample_rate_hz) + ", \"filter_rate_hz\": " + Number(f_ekf) +
        ", \"axis_policy\": \"" + AxisPolicyName(o.axis_policy) + "\",\n";

@@ -12,11 +12,11 @@ namespace {
 using export_text::Number;
 
 Status CheckBothSensors(const Inputs& in, const char* consumer) {
-  for (const auto& [r, kind, other] : {std::tuple{in.gyro, "gyroscope", "accelerometer"},
-                                       std::tuple{in.accel, "accelerometer", "gyroscope"}}) {
+  for (const auto& [r, kind, other] :
+       {std::tuple{in.gyro, "gyroscope", "accelerometer"}, std::tuple{in.accel, "accelerometer", "gyroscope"}}) {
     if (r == nullptr)
-      return InputError(std::string("export --format ") + consumer + ": the model has no " + kind +
-                        " channel, and " + consumer + " needs both sensors (Kalibr stops with \"Field '" + kind +
+      return InputError(std::string("export --format ") + consumer + ": the model has no " + kind + " channel, and " +
+                        consumer + " needs both sensors (Kalibr stops with \"Field '" + kind +
                         "_noise_density' missing\"); give --" + (std::string(kind) == "gyroscope" ? "gyro" : "accel") +
                         "-from PARAMS.yaml with a fitted " + kind + " (this file's " + other + " is kept)");
     if (!(r->random_walk > 0.0))
@@ -36,8 +36,9 @@ Expected<ExportDocument> Kalibr(const Inputs& in, bool openvins) {
   std::string s;
   // OpenCV's YAML reader insists on its directive as the very first line.
   if (openvins) s += "%YAML:1.0\n";
-  s += HeaderLines("#", o, openvins ? "kalibr_imu_chain.yaml (OpenVINS IMU noise, OpenCV FileStorage)"
-                                    : "imu.yaml (Kalibr IMU noise, kalibr_calibrate_imu_camera --imu)");
+  s += HeaderLines("#", o,
+                   openvins ? "kalibr_imu_chain.yaml (OpenVINS IMU noise, OpenCV FileStorage)"
+                            : "imu.yaml (Kalibr IMU noise, kalibr_calibrate_imu_camera --imu)");
   s += "# Conventions: continuous-time densities. noise_density = N, the white-noise density\n"
        "# (sqrt of the TWO-sided PSD; ADEV = N/sqrt(tau)) in rad/s/sqrt(Hz) or m/s^2/sqrt(Hz); a sample\n"
        "# at update_rate has std N*sqrt(update_rate). random_walk = K, the bias random-walk density\n"

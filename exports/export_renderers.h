@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "lib/error.h"
 #include "exports/filter_export.h"
+#include "lib/error.h"
 
 namespace sn::export_render {
 
@@ -16,7 +16,7 @@ struct Inputs {
   const ReducedNoise* gyro = nullptr;         ///< the aggregate of the gyroscope axes, or none
   const ReducedNoise* accel = nullptr;        ///< the aggregate of the accelerometer axes, or none
   const ExportOptions& options;
-  double filter_rate_hz = 0.0;                ///< FilterRateFor(format, options)
+  double filter_rate_hz = 0.0;  ///< FilterRateFor(format, options)
 };
 
 /// "what written by sensornoise VERSION from SOURCE" and the axis policy, as
@@ -27,10 +27,10 @@ std::string HeaderLines(const std::string& comment, const ExportOptions& options
 std::string NoteLines(const std::string& comment, const std::vector<ReducedNoise>& channels,
                       const std::string& close = "");
 
-Expected<ExportDocument> Kalibr(const Inputs& in, bool openvins);   // export_kalibr.cc
-ExportDocument Autopilot(const Inputs& in, bool px4);               // export_autopilot.cc
-ExportDocument Rotors(const Inputs& in);                            // export_gazebo.cc
-ExportDocument Sdf(const Inputs& in);                               // export_gazebo.cc
+Expected<ExportDocument> Kalibr(const Inputs& in, bool openvins);                 // export_kalibr.cc
+ExportDocument Autopilot(const Inputs& in, bool px4);                             // export_autopilot.cc
+ExportDocument Rotors(const Inputs& in);                                          // export_gazebo.cc
+ExportDocument Sdf(const Inputs& in);                                             // export_gazebo.cc
 ExportDocument Json(const Inputs& in, const std::vector<ReducedNoise>& sensors);  // export_json.cc
 
 }  // namespace sn::export_render

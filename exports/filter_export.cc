@@ -70,18 +70,26 @@ Expected<ExportFormat> ParseExportFormat(std::string_view t) {
   if (t == "gazebo") return ExportFormat::kGazebo;
   if (t == "sdf") return ExportFormat::kSdf;
   if (t == "json") return ExportFormat::kJson;
-  return UsageError("--format " + Quote(t) + " unknown; expected kalibr, openvins, px4, ardupilot, gazebo, sdf or json");
+  return UsageError("--format " + Quote(t) +
+                    " unknown; expected kalibr, openvins, px4, ardupilot, gazebo, sdf or json");
 }
 
 const char* ExportFormatName(ExportFormat f) {
   switch (f) {
-    case ExportFormat::kKalibr: return "kalibr";
-    case ExportFormat::kOpenVins: return "openvins";
-    case ExportFormat::kSdf: return "sdf";
-    case ExportFormat::kPx4: return "px4";
-    case ExportFormat::kArduPilot: return "ardupilot";
-    case ExportFormat::kGazebo: return "gazebo";
-    case ExportFormat::kJson: return "json";
+    case ExportFormat::kKalibr:
+      return "kalibr";
+    case ExportFormat::kOpenVins:
+      return "openvins";
+    case ExportFormat::kSdf:
+      return "sdf";
+    case ExportFormat::kPx4:
+      return "px4";
+    case ExportFormat::kArduPilot:
+      return "ardupilot";
+    case ExportFormat::kGazebo:
+      return "gazebo";
+    case ExportFormat::kJson:
+      return "json";
   }
   return "unknown";
 }
@@ -95,9 +103,12 @@ Expected<AxisPolicy> ParseAxisPolicy(std::string_view t) {
 
 const char* AxisPolicyName(AxisPolicy p) {
   switch (p) {
-    case AxisPolicy::kPerAxis: return "per_axis";
-    case AxisPolicy::kWorst: return "worst";
-    case AxisPolicy::kMean: return "mean";
+    case AxisPolicy::kPerAxis:
+      return "per_axis";
+    case AxisPolicy::kWorst:
+      return "worst";
+    case AxisPolicy::kMean:
+      return "mean";
   }
   return "unknown";
 }
@@ -124,13 +135,11 @@ Status ExportOptions::Validate() const {
     return UsageError("ExportOptions::gm_random_walk_min_samples = " + Num(gm_random_walk_min_samples) +
                       "; required > 0");
   if (!std::isfinite(flicker_match_tau_s) || flicker_match_tau_s <= 0.0)
-    return UsageError("ExportOptions::flicker_match_tau_s = " + Num(flicker_match_tau_s) +
-                      "; required > 0");
+    return UsageError("ExportOptions::flicker_match_tau_s = " + Num(flicker_match_tau_s) + "; required > 0");
   return {};
 }
 
-Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChannel>& channels,
-                                                   const ExportOptions& o) {
+Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChannel>& channels, const ExportOptions& o) {
   if (auto ok = o.Validate(); !ok) return std::unexpected(ok.error());
   if (channels.empty()) return InputError("export: no channels");
   std::vector<ReducedNoise> out;
@@ -138,12 +147,12 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
   for (const ExportChannel& ch : channels) {
     const UnitScale unit = ClassifyUnits(ch.units);
     if (unit.quantity == Quantity::kOther)
-      return InputError("export: channel " + Quote(ch.name) + " has units " + Quote(ch.units) +
-                        "; known: rad/s, mrad/s, rad/h, deg/s, deg/h, m/s^2, g, mg, ug (refusing to guess a conversion)");
+      return InputError(
+          "export: channel " + Quote(ch.name) + " has units " + Quote(ch.units) +
+          "; known: rad/s, mrad/s, rad/h, deg/s, deg/h, m/s^2, g, mg, ug (refusing to guess a conversion)");
     const NoiseModel& m = ch.model;
     bool finite = std::isfinite(m.bias.value);
-    for (const std::optional<Parameter>* p :
-         {&m.white, &m.quantization, &m.random_walk, &m.bias_instability})
+    for (const std::optional<Parameter>* p : {&m.white, &m.quantization, &m.random_walk, &m.bias_instability})
       if (p->has_value()) finite = finite && std::isfinite((*p)->value) && (*p)->value >= 0.0;
     if (m.rate_ramp) finite = finite && std::isfinite(m.rate_ramp->value);  // a slope may be negative
     for (const GaussMarkovTerm& gm : m.gauss_markov)
@@ -173,19 +182,21 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
     if (m.quantization) {
       const double q = m.quantization->value * u;
       n2 += 2.0 * q * q * fs;
-      r.notes.push_back("quantization Q = " + Num(q) + " " + si + "*s -> white, N^2 += 2 Q^2 fs (same per-sample "
-                        "variance 2 Q^2/dt^2 at " + Num(fs) + " Hz; its MA(1) correlation is lost)");
+      r.notes.push_back("quantization Q = " + Num(q) + " " + si +
+                        "*s -> white, N^2 += 2 Q^2 fs (same per-sample "
+                        "variance 2 Q^2/dt^2 at " +
+                        Num(fs) + " Hz; its MA(1) correlation is lost)");
     }
     for (std::size_t i = 0; i < m.gauss_markov.size(); ++i) {
       const double sigma = m.gauss_markov[i].sigma.value * u;
       const double t = m.gauss_markov[i].correlation_time_s.value;
-      const std::string gm = "gauss_markov[" + std::to_string(i) + "] (sigma = " + Num(sigma) + " " + si +
-                             ", T = " + Num(t) + " s)";
+      const std::string gm =
+          "gauss_markov[" + std::to_string(i) + "] (sigma = " + Num(sigma) + " " + si + ", T = " + Num(t) + " s)";
       if (t * fs >= o.gm_random_walk_min_samples) {
         const double drive = 2.0 * sigma * sigma / t;
         k2 += drive;
-        r.notes.push_back(gm + " -> random walk K = sigma sqrt(2/T) = " + Num(std::sqrt(drive)) + " " +
-                          SiWalk(r.kind) + " (T >> 1/rate: RRW-like for tau << T)");
+        r.notes.push_back(gm + " -> random walk K = sigma sqrt(2/T) = " + Num(std::sqrt(drive)) + " " + SiWalk(r.kind) +
+                          " (T >> 1/rate: RRW-like for tau << T)");
         if (drive > dominant_drive) {
           dominant_drive = drive;
           r.bias_correlation_time_s = t;
@@ -207,9 +218,8 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
       const double b = m.bias_instability->value * u;
       const double kb2 = 3.0 * (2.0 * std::numbers::ln2 / std::numbers::pi) * b * b / o.flicker_match_tau_s;
       k2 += kb2;
-      r.notes.push_back("bias instability B = " + Num(b) + " " + si +
-                        " (no slot in any consumer) -> random walk K = " + Num(std::sqrt(kb2)) +
-                        " whose AV K^2 tau/3 equals the flicker floor (2 ln2/pi) B^2 at tau = " +
+      r.notes.push_back("bias instability B = " + Num(b) + " " + si + " (no slot in any consumer) -> random walk K = " +
+                        Num(std::sqrt(kb2)) + " whose AV K^2 tau/3 equals the flicker floor (2 ln2/pi) B^2 at tau = " +
                         Num(o.flicker_match_tau_s) + " s");
     }
     if (m.rate_ramp) r.notes.push_back("rate ramp (deterministic) not exported");
@@ -297,12 +307,12 @@ std::string HeaderLines(const std::string& comment, const ExportOptions& o, std:
   h += close + "\n";
   h += comment + " Axis policy: " + AxisPolicyName(o.axis_policy) +
        (o.axis_policy == AxisPolicy::kWorst ? " (largest value over the axes of each sensor)"
-                                            : " (RMS over the axes: the mean variance)") + close + "\n";
+                                            : " (RMS over the axes: the mean variance)") +
+       close + "\n";
   return h;
 }
 
-std::string NoteLines(const std::string& comment, const std::vector<ReducedNoise>& channels,
-                      const std::string& close) {
+std::string NoteLines(const std::string& comment, const std::vector<ReducedNoise>& channels, const std::string& close) {
   auto text = [&](std::string_view t) {
     return comment == "<!--" ? export_text::XmlComment(t) : export_text::Comment(t);
   };
@@ -325,13 +335,20 @@ Expected<ExportDocument> RenderFilterExport(ExportFormat format, const std::vect
   const export_render::Inputs in{*reduced, Find(sensors, ImuSensorKind::kGyroscope),
                                  Find(sensors, ImuSensorKind::kAccelerometer), o, FilterRateFor(format, o)};
   switch (format) {
-    case ExportFormat::kKalibr: return export_render::Kalibr(in, false);
-    case ExportFormat::kOpenVins: return export_render::Kalibr(in, true);
-    case ExportFormat::kPx4: return export_render::Autopilot(in, true);
-    case ExportFormat::kArduPilot: return export_render::Autopilot(in, false);
-    case ExportFormat::kGazebo: return export_render::Rotors(in);
-    case ExportFormat::kSdf: return export_render::Sdf(in);
-    case ExportFormat::kJson: return export_render::Json(in, sensors);
+    case ExportFormat::kKalibr:
+      return export_render::Kalibr(in, false);
+    case ExportFormat::kOpenVins:
+      return export_render::Kalibr(in, true);
+    case ExportFormat::kPx4:
+      return export_render::Autopilot(in, true);
+    case ExportFormat::kArduPilot:
+      return export_render::Autopilot(in, false);
+    case ExportFormat::kGazebo:
+      return export_render::Rotors(in);
+    case ExportFormat::kSdf:
+      return export_render::Sdf(in);
+    case ExportFormat::kJson:
+      return export_render::Json(in, sensors);
   }
   return UsageError("export: unknown format");
 }

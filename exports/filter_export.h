@@ -80,11 +80,11 @@ struct ExportChannel {
 };
 
 struct ExportOptions {
-  double sample_rate_hz = 0.0;    ///< IMU rate fs [Hz] (Kalibr update_rate; quantization folding)
+  double sample_rate_hz = 0.0;  ///< IMU rate fs [Hz] (Kalibr update_rate; quantization folding)
   /// EKF prediction rate f_ekf [Hz] for px4 / ardupilot / json; unset = the consumer's own (FilterRateFor).
   std::optional<double> filter_rate_hz;
-  AxisPolicy axis_policy = AxisPolicy::kWorst;  ///< one value per sensor: worst axis or RMS mean
-  std::string rostopic = "/imu0";  ///< kalibr / openvins
+  AxisPolicy axis_policy = AxisPolicy::kWorst;     ///< one value per sensor: worst axis or RMS mean
+  std::string rostopic = "/imu0";                  ///< kalibr / openvins
   RotorsFork rotors_fork = RotorsFork::kUpstream;  ///< gazebo: whose element names
   std::string link_name;        ///< gazebo: <linkName>; "" = a placeholder that says it must be filled
   std::string robot_namespace;  ///< gazebo: <robotNamespace>; "" = a placeholder
@@ -98,17 +98,17 @@ struct ExportOptions {
 
 /// A channel (or a sensor's axis aggregate) reduced to filter terms, SI units.
 struct ReducedNoise {
-  std::string name;                 ///< "gyro/x", or "gyro (worst of x, y, z)"
+  std::string name;  ///< "gyro/x", or "gyro (worst of x, y, z)"
   ImuSensorKind kind = ImuSensorKind::kGyroscope;
-  std::string units_in;             ///< the channel's own units
-  double to_si = 1.0;               ///< factor from the channel's units to SI
-  double noise_density = 0.0;       ///< N_eff [rad/s/sqrt(Hz) | m/s^2/sqrt(Hz)]
-  double random_walk = 0.0;         ///< K_eff [rad/s^2/sqrt(Hz) | m/s^3/sqrt(Hz)]
+  std::string units_in;                  ///< the channel's own units
+  double to_si = 1.0;                    ///< factor from the channel's units to SI
+  double noise_density = 0.0;            ///< N_eff [rad/s/sqrt(Hz) | m/s^2/sqrt(Hz)]
+  double random_walk = 0.0;              ///< K_eff [rad/s^2/sqrt(Hz) | m/s^3/sqrt(Hz)]
   double bias_correlation_time_s = 0.0;  ///< dominant slow GM's T; 0 when none
-  double gazebo_random_walk = 0.0;  ///< sqrt(dominant GM's 2 sigma^2/T + rest of K_eff^2) = K_eff
-  double bias = 0.0;                ///< this record's bias [SI], signed; gravity removed for accelerometers
-  double turn_on_bias = 0.0;        ///< |bias| [SI]: one power-up's draw, not a sigma
-  std::vector<std::string> notes;   ///< how each term was mapped, in words
+  double gazebo_random_walk = 0.0;       ///< sqrt(dominant GM's 2 sigma^2/T + rest of K_eff^2) = K_eff
+  double bias = 0.0;                     ///< this record's bias [SI], signed; gravity removed for accelerometers
+  double turn_on_bias = 0.0;             ///< |bias| [SI]: one power-up's draw, not a sigma
+  std::vector<std::string> notes;        ///< how each term was mapped, in words
 };
 
 /// Reduces every channel (see the header comment). Input error when a

@@ -20,10 +20,10 @@ struct Weighting {
   double log_det = 0.0;       // ln det Sigma = sum_j 2 ln sd_j + ln det R
   // What the scale was built from, so that the discrepancy eps can change
   // without recomputing the model, its EDFs and the correlation's factor.
-  std::vector<double> model_av;     // AV(theta_prev; m_j)
-  std::vector<double> relative_var; // 2 / edf_j
-  std::vector<double> density;      // w_j (diagonal mode), 1 (correlated)
-  double log_det_r = 0.0;           // ln det R (0 in the diagonal mode)
+  std::vector<double> model_av;      // AV(theta_prev; m_j)
+  std::vector<double> relative_var;  // 2 / edf_j
+  std::vector<double> density;       // w_j (diagonal mode), 1 (correlated)
+  double log_det_r = 0.0;            // ln det R (0 in the diagonal mode)
 };
 
 /// The Ceres functor: data and the pass's weighting in members, the model AV from

@@ -55,8 +55,7 @@ void SetDiscrepancy(const AllanFitData& data, Weighting& w, double eps) {
   }
 }
 
-Weighting ComputeWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated,
-                           double discrepancy) {
+Weighting ComputeWeighting(const AllanFitData& data, const NoiseModel& model, bool correlated, double discrepancy) {
   const std::size_t J = data.m.size();
   Weighting w;
   w.scale.resize(J);
@@ -151,7 +150,9 @@ double ProfileDiscrepancy(const AllanFitData& data, const ParameterLayout& layou
   // every tau is no description, and a larger eps would flatten the criterion
   // until any one term "fits".
   constexpr int kGrid = 22;
-  auto grid = [](int k) { return std::pow(10.0, -4.0 + k / 6.0) * kMaxDiscrepancy / std::pow(10.0, -4.0 + 21.0 / 6.0); };
+  auto grid = [](int k) {
+    return std::pow(10.0, -4.0 + k / 6.0) * kMaxDiscrepancy / std::pow(10.0, -4.0 + 21.0 / 6.0);
+  };
   const double at_zero = f(0.0);
   // The EDFs and correlations of the weighting are approximations good to
   // 10-20 %, which can inflate chi2 by a factor of ~1.5 on data from the model
@@ -175,8 +176,10 @@ double ProfileDiscrepancy(const AllanFitData& data, const ParameterLayout& layou
   double c = b - g * (b - a), d = a + g * (b - a);
   double fc = f(std::exp(c)), fd = f(std::exp(d));
   for (int it = 0; it < 20; ++it) {
-    if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(std::exp(c));
-    else a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(std::exp(d));
+    if (fc < fd)
+      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(std::exp(c));
+    else
+      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(std::exp(d));
   }
   const double eps = std::exp(0.5 * (a + b));
   const double v = f(eps);
@@ -255,12 +258,12 @@ struct Envelopes {
 
 Envelopes TangentEnvelopes(const AllanFitData& data) {
   Envelopes e{};
-  e.q2 = MinOver(data, [&](std::size_t j) { return data.av[j] / theory::QuantizationAllanVariance(1.0, Tau(data, j)); });
+  e.q2 =
+      MinOver(data, [&](std::size_t j) { return data.av[j] / theory::QuantizationAllanVariance(1.0, Tau(data, j)); });
   e.n2 = MinOver(data, [&](std::size_t j) { return data.av[j] / theory::WhiteAllanVariance(1.0, Tau(data, j)); });
   e.b2 = MinOver(data, [&](std::size_t j) { return data.av[j] / theory::BiasInstabilityPlateauAllanVariance(1.0); });
-  e.k2 = MinOver(data, [&](std::size_t j) {
-    return data.av[j] / theory::RandomWalkAllanVariance(1.0, data.m[j], data.tau0_s);
-  });
+  e.k2 = MinOver(
+      data, [&](std::size_t j) { return data.av[j] / theory::RandomWalkAllanVariance(1.0, data.m[j], data.tau0_s); });
   e.r2 = MinOver(data, [&](std::size_t j) { return data.av[j] / theory::RateRampAllanVariance(1.0, Tau(data, j)); });
   e.min_av = MinOver(data, [&](std::size_t j) { return data.av[j]; });
   e.max_av = -MinOver(data, [&](std::size_t j) { return -data.av[j]; });
@@ -315,9 +318,9 @@ Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve) {
     points.emplace_back(m, d * d);
   }
   std::sort(points.begin(), points.end());
-  points.erase(std::unique(points.begin(), points.end(),
-                           [](const auto& a, const auto& b) { return a.first == b.first; }),
-               points.end());
+  points.erase(
+      std::unique(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+      points.end());
   // Thin grids denser than 20 per decade (e.g. "all"): keep the first point of each 1/20-decade cell.
   std::vector<std::pair<long long, double>> kept;
   double last_cell = -1.0;
@@ -367,7 +370,8 @@ ParameterBounds BoundsFor(const ParameterLayout& layout, const AllanFitData& dat
   // or decimation filter) to the record length.
   const double t_lo = kFrontEndMinSamples * data.tau0_s, t_hi = data.RecordLengthS();
   double gm_env = 0.0;
-  for (int k = 0; k <= 24; ++k) gm_env = std::max(gm_env, GaussMarkovEnvelope(data, t_lo * std::pow(t_hi / t_lo, k / 24.0)));
+  for (int k = 0; k <= 24; ++k)
+    gm_env = std::max(gm_env, GaussMarkovEnvelope(data, t_lo * std::pow(t_hi / t_lo, k / 24.0)));
   for (std::size_t i = 0; i < layout.sinusoid_amplitude.size(); ++i) {
     const double f0 = layout.sinusoid_freq_hz[i];
     const double env = MinOver(data, [&](std::size_t j) {
@@ -398,8 +402,8 @@ NoiseModel TangentStart(const AllanFitData& data, const ModelSpec& spec, std::sp
   for (int i = 0; i < spec.gauss_markov_count; ++i) {
     double t = i < static_cast<int>(gm_times_s.size()) ? gm_times_s[i] : std::sqrt(t_lo * t_hi);
     t = std::clamp(t, 2.0 * t_lo, 0.7 * t_hi);
-    model.gauss_markov.push_back(GaussMarkovTerm{Parameter{std::sqrt(0.5 * GaussMarkovEnvelope(data, t))},
-                                                 Parameter{t}, true});
+    model.gauss_markov.push_back(
+        GaussMarkovTerm{Parameter{std::sqrt(0.5 * GaussMarkovEnvelope(data, t))}, Parameter{t}, true});
   }
   return model;
 }
@@ -440,13 +444,13 @@ std::vector<NoiseModel> DefaultStarts(const AllanFitData& data, const ModelSpec&
 }
 
 std::vector<double> AllanResiduals(const AllanFitData& data, const ParameterLayout& layout,
-                                   std::span<const double> log_params, const NoiseModel& weight_model,
-                                   bool correlated, double discrepancy) {
+                                   std::span<const double> log_params, const NoiseModel& weight_model, bool correlated,
+                                   double discrepancy) {
   return WeightedResiduals(data, layout, log_params, ComputeWeighting(data, weight_model, correlated, discrepancy));
 }
 
-Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
-                                    const std::vector<NoiseModel>& starts, const AllanFitOptions& options) {
+Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec, const std::vector<NoiseModel>& starts,
+                               const AllanFitOptions& options) {
   if (Status s = options.Validate(); !s) return std::unexpected(s.error());
   if (spec.ParameterCount() == 0) return UsageError("FitAllanSpec: the model spec names no term");
   if (starts.empty()) return UsageError("FitAllanSpec: no start model");
@@ -515,7 +519,8 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
   }
   fit.iterations = iterations;
   for (double v : p)
-    if (!std::isfinite(v)) return NumericalError("Allan fit of '" + spec.ToString() + "' produced a non-finite parameter");
+    if (!std::isfinite(v))
+      return NumericalError("Allan fit of '" + spec.ToString() + "' produced a non-finite parameter");
   fit.log_params = p;
   // eps stays that of the last pass: the objective and the covariance belong to one weighting.
   fit.discrepancy = eps;
@@ -553,7 +558,9 @@ Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
     }
     if (!fit.log_covariance.empty()) {
       // Delta method: sd(x) = x sd(log x).
-      auto se = [&](int i) { return std::exp(p[i]) * std::sqrt(std::max(0.0, fit.log_covariance[i * layout.size + i])); };
+      auto se = [&](int i) {
+        return std::exp(p[i]) * std::sqrt(std::max(0.0, fit.log_covariance[i * layout.size + i]));
+      };
       if (layout.quantization >= 0) fit.model.quantization->stderr_ = se(layout.quantization);
       if (layout.white >= 0) fit.model.white->stderr_ = se(layout.white);
       if (layout.bias_instability >= 0) fit.model.bias_instability->stderr_ = se(layout.bias_instability);

@@ -55,10 +55,10 @@ namespace sn {
 
 /// The Allan curve prepared for fitting: AV points with their octave-density weight.
 struct AllanFitData {
-  double tau0_s = 0.0;           ///< sample period [s]
-  long long samples = 0;         ///< n rate samples behind the curve
-  std::vector<long long> m;      ///< averaging factors used
-  std::vector<double> av;        ///< AV_hat = deviation^2 [units^2]
+  double tau0_s = 0.0;                 ///< sample period [s]
+  long long samples = 0;               ///< n rate samples behind the curve
+  std::vector<long long> m;            ///< averaging factors used
+  std::vector<double> av;              ///< AV_hat = deviation^2 [units^2]
   std::vector<double> density_weight;  ///< w_j in (0, 1], see the header comment
   [[nodiscard]] double RecordLengthS() const { return tau0_s * static_cast<double>(samples); }
   /// Octaves covered, log2(m_max / m_min) + 1: the effective number of independent
@@ -74,9 +74,9 @@ struct AllanFitData {
 Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve);
 
 struct AllanFitOptions {
-  int reweight_passes = 3;     ///< solves, each with weights from the previous model (>= 1)
-  int max_iterations = 200;    ///< Ceres iterations per solve
-  int start_passes = 2;        ///< passes spent on each start before the best one is kept
+  int reweight_passes = 3;         ///< solves, each with weights from the previous model (>= 1)
+  int max_iterations = 200;        ///< Ceres iterations per solve
+  int start_passes = 2;            ///< passes spent on each start before the best one is kept
   bool compute_covariance = true;  ///< ceres::Covariance at the solution
   bool correlated = true;          ///< full weighting matrix (true) or diagonal (see the file comment)
   /// Estimate the model-discrepancy floor eps (see the file comment) at every
@@ -110,25 +110,25 @@ std::vector<NoiseModel> DefaultStarts(const AllanFitData& data, const ModelSpec&
 /// One fixed-spec fit.
 struct SpecFit {
   ModelSpec spec;
-  NoiseModel model;                 ///< values and stderr_ (delta method from the log covariance)
-  std::vector<double> log_params;   ///< theta at the solution
+  NoiseModel model;                    ///< values and stderr_ (delta method from the log covariance)
+  std::vector<double> log_params;      ///< theta at the solution
   std::vector<double> log_covariance;  ///< P x P row-major; empty when not available
-  double objective = 0.0;           ///< chi2_w: sum of squared weighted residuals, weights at the solution's own model
+  double objective = 0.0;  ///< chi2_w: sum of squared weighted residuals, weights at the solution's own model
   /// ln det Sigma(theta) of that weighting; objective + log_det is the Gaussian
   /// -2 ln L of the AV estimates up to a constant (used to compare starts and
   /// models: with model-based weights, chi2_w alone rewards a model that
   /// over-predicts the noisy long-tau points, since it inflates their sd).
   double log_det = 0.0;
-  double effective_points = 0.0;    ///< AllanFitData::EffectivePoints()
-  double discrepancy = 0.0;         ///< model-discrepancy floor eps of the final weighting (relative)
+  double effective_points = 0.0;  ///< AllanFitData::EffectivePoints()
+  double discrepancy = 0.0;       ///< model-discrepancy floor eps of the final weighting (relative)
   /// The information the curve carries, in samples: sum over taus of the
   /// discrepancy-limited EDF, 1 / (1/edf_j + eps^2/2), at most the record's n
   /// (= n when eps = 0). The selection's BIC takes its log per parameter.
   double information_samples = 0.0;
-  int iterations = 0;               ///< Ceres iterations, all passes
-  bool converged = false;           ///< every pass ended with CONVERGENCE
-  std::string termination;          ///< Ceres termination type of the last pass
-  std::string message;              ///< Ceres message / our notes
+  int iterations = 0;                       ///< Ceres iterations, all passes
+  bool converged = false;                   ///< every pass ended with CONVERGENCE
+  std::string termination;                  ///< Ceres termination type of the last pass
+  std::string message;                      ///< Ceres message / our notes
   std::vector<std::string> at_lower_bound;  ///< parameter names ending at their lower bound
   std::vector<std::string> at_upper_bound;  ///< ... at their upper bound
 };
@@ -136,8 +136,8 @@ struct SpecFit {
 /// Fits `spec` from each start (start_passes passes), keeps the lowest
 /// objective + log_det and finishes it (reweight_passes in total) with the covariance.
 /// Never returns NaN values: a non-finite outcome is a numerical error.
-Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec,
-                                    const std::vector<NoiseModel>& starts, const AllanFitOptions& options = {});
+Expected<SpecFit> FitAllanSpec(const AllanFitData& data, const ModelSpec& spec, const std::vector<NoiseModel>& starts,
+                               const AllanFitOptions& options = {});
 
 /// The weighting (sd_j from the model EDF, whitening from the correlation model)
 /// the fit uses at `model`.

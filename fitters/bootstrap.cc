@@ -66,11 +66,12 @@ Expected<BootstrapReplicates> RunBootstrap(const SpecFit& fit, long long samples
 
   BootstrapReplicates out;
   for (auto& r : results) {
-    if (r) out.log_params.push_back(std::move(*r));
-    else ++out.failed;
+    if (r)
+      out.log_params.push_back(std::move(*r));
+    else
+      ++out.failed;
   }
-  if (out.log_params.empty())
-    return NumericalError("bootstrap: none of " + std::to_string(B) + " refits succeeded");
+  if (out.log_params.empty()) return NumericalError("bootstrap: none of " + std::to_string(B) + " refits succeeded");
   return out;
 }
 

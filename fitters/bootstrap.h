@@ -17,10 +17,10 @@
 namespace sn {
 
 struct BootstrapOptions {
-  int replicates = 100;       ///< B
-  std::uint64_t seed = 1;     ///< replicate b uses simulator seed (seed, stream b)
-  AllanFitOptions fit;        ///< options of each refit
-  int threads = 1;            ///< worker threads over replicates; results do not depend on it
+  int replicates = 100;    ///< B
+  std::uint64_t seed = 1;  ///< replicate b uses simulator seed (seed, stream b)
+  AllanFitOptions fit;     ///< options of each refit
+  int threads = 1;         ///< worker threads over replicates; results do not depend on it
   [[nodiscard]] Status Validate() const;
 };
 

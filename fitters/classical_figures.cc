@@ -61,15 +61,15 @@ std::vector<ConventionalFigure> ToConventionalUnits(std::optional<double> white_
     if (white_density)
       out.push_back({"ARW", units::RadPerSqrtSToDegPerSqrtH(*white_density), "deg/sqrt(h)", two_sided});
     if (bias_instability)
-      out.push_back({"bias instability", units::RadPerSToDegPerH(*bias_instability), "deg/h",
-                     "B = ADEV floor / 0.664"});
+      out.push_back(
+          {"bias instability", units::RadPerSToDegPerH(*bias_instability), "deg/h", "B = ADEV floor / 0.664"});
     if (random_walk)
       out.push_back({"RRW", units::RadPerS15ToDegPerH15(*random_walk), "deg/h/sqrt(h)", "AV = K^2 tau / 3"});
   } else if (kind == SensorKind::kAccelerometer) {
     if (white_density) {
       out.push_back({"VRW", units::MPerS15ToMPerSPerSqrtH(*white_density), "m/s/sqrt(h)", two_sided});
-      out.push_back({"noise density", units::MPerS2PerSqrtHzToMicroGPerSqrtHz(*white_density), "ug/sqrt(Hz)",
-                     two_sided});
+      out.push_back(
+          {"noise density", units::MPerS2PerSqrtHzToMicroGPerSqrtHz(*white_density), "ug/sqrt(Hz)", two_sided});
     }
     if (bias_instability)
       out.push_back({"bias instability", units::MPerS2ToMicroG(*bias_instability), "ug", "B = ADEV floor / 0.664"});

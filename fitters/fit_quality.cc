@@ -14,8 +14,8 @@ FitQuality AssessFitQuality(const AllanCurve& curve, const NoiseModel& model, do
   const std::size_t J = curve.size();
   double worst_log = 0.0;
   for (std::size_t j = 0; j < J; ++j) {
-    const long long m = j < curve.m.size() ? curve.m[j]
-                                           : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
+    const long long m =
+        j < curve.m.size() ? curve.m[j] : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
     const double model_adev = std::sqrt(theory::ModelAllanVariance(model, m, curve.sample_period_s));
     const double measured = j < curve.deviation.size() ? curve.deviation[j] : NAN;
     const double ratio = measured / model_adev;

@@ -21,12 +21,12 @@ struct FitQuality {
   std::vector<double> ratio;       ///< measured / model at every tau
   std::vector<double> low;         ///< accepted ratio range at every tau
   std::vector<double> high;
-  std::vector<bool> judged;        ///< m <= n/4 and a finite measured value
-  std::vector<bool> inside;        ///< judged and low <= ratio <= high
+  std::vector<bool> judged;  ///< m <= n/4 and a finite measured value
+  std::vector<bool> inside;  ///< judged and low <= ratio <= high
   int judged_count = 0;
   int outside_count = 0;
-  double worst_ratio = 1.0;        ///< the judged ratio farthest from 1 (in log)
-  double worst_tau_s = 0.0;        ///< its tau
+  double worst_ratio = 1.0;  ///< the judged ratio farthest from 1 (in log)
+  double worst_tau_s = 0.0;  ///< its tau
 };
 
 /// Compares `model` (sampled forms, lib/noise_theory.h) with the OADEV curve.

@@ -172,9 +172,13 @@ T Neg2LogLikelihood(std::span<const double> y, double tau0, long long m, const P
 // held at its start value (the block means carry little of its information).
 class LikelihoodFunction final : public ceres::FirstOrderFunction {
  public:
-  LikelihoodFunction(std::vector<double> y, double tau0, long long m, ParameterLayout layout,
-                     std::vector<double> start, std::vector<int> free)
-      : y_(std::move(y)), tau0_(tau0), m_(m), layout_(std::move(layout)), start_(std::move(start)),
+  LikelihoodFunction(std::vector<double> y, double tau0, long long m, ParameterLayout layout, std::vector<double> start,
+                     std::vector<int> free)
+      : y_(std::move(y)),
+        tau0_(tau0),
+        m_(m),
+        layout_(std::move(layout)),
+        start_(std::move(start)),
         free_(std::move(free)) {
     record_s_ = tau0_ * static_cast<double>(m_) * static_cast<double>(y_.size());
   }
@@ -279,8 +283,8 @@ long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, lo
   return m >= 4.0 ? static_cast<long long>(m) : 1;
 }
 
-Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz,
-                                              const NoiseModel& model, long long block_size) {
+Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
+                                              long long block_size) {
   const ModelSpec spec = ModelSpec::Of(model);
   if (!SupportsLikelihoodRefinement(spec))
     return UsageError("likelihood: model '" + spec.ToString() + "' is not white + gm [+ gm ...] [+ random_walk]");
@@ -303,7 +307,8 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   // fit's: their problems are input and numerical errors, not usage ones.
   if (y.size() < 16) return InputError("likelihood refinement: " + std::to_string(y.size()) + " samples; need >= 16");
   if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz))
-    return InputError("likelihood refinement: sample rate " + FormatNumber(sample_rate_hz) + " Hz; required finite and > 0");
+    return InputError("likelihood refinement: sample rate " + FormatNumber(sample_rate_hz) +
+                      " Hz; required finite and > 0");
   const ParameterLayout layout = ParameterLayout::For(spec);
   const double tau0 = 1.0 / sample_rate_hz;
   const std::vector<double> p_start = layout.FromModel(start);
@@ -318,8 +323,8 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   std::vector<double> q;
   for (int i : free) q.push_back(p_start[i]);
 
-  auto* function = new LikelihoodFunction(MeanRemovedBlockMeans(y, std::max(1LL, m)), tau0, std::max(1LL, m), layout,
-                                          p_start, free);
+  auto* function =
+      new LikelihoodFunction(MeanRemovedBlockMeans(y, std::max(1LL, m)), tau0, std::max(1LL, m), layout, p_start, free);
   ceres::GradientProblem problem(function);
   ceres::GradientProblemSolver::Options so;
   so.line_search_direction_type = ceres::LBFGS;

@@ -20,10 +20,9 @@
 // evaluation with a few operations per sample.
 //
 // Long records: the likelihood of BLOCK MEANS. The time-domain likelihood costs
-// O(n) per evaluation (~1 s per 1e6 samples with derivatives); docs/theory.md, "Likelihood refinement and achievable accuracy"
-// suggests the debiased Whittle likelihood for n >= 1e7. We use instead the
-// exact Gaussian likelihood of the means of blocks of m samples, which is as
-// cheap (O(n/m + m) per evaluation after one O(n) pass) and exact, not an
+// O(n) per evaluation (~1 s per 1e6 samples with derivatives); docs/theory.md, "Likelihood refinement and achievable
+// accuracy" suggests the debiased Whittle likelihood for n >= 1e7. We use instead the exact Gaussian likelihood of the
+// means of blocks of m samples, which is as cheap (O(n/m + m) per evaluation after one O(n) pass) and exact, not an
 // asymptotic approximation: block means of a GM (or random walk) plus white noise
 // are again a linear state-space model, one state per term (the term's value at
 // the block start, with process noise correlated with the block's measurement
@@ -35,8 +34,8 @@
 // (it falls as (S_corr/N^2)^2 per ordinate). Also m tau0 <= T_min / 10 and at
 // least 200 blocks. The white density carries most of its information in those
 // high frequencies, so with m > 1 it is held at the Allan fit's value (that fit
-// already reaches the efficient limit for N: q95 0.3 %, docs/theory.md, "Likelihood refinement and achievable accuracy").
-// For Table 1 (T = 1e4 s, 100 Hz) m = 220: a 2e7-sample refinement in ~0.1 s.
+// already reaches the efficient limit for N: q95 0.3 %, docs/theory.md, "Likelihood refinement and achievable
+// accuracy"). For Table 1 (T = 1e4 s, 100 Hz) m = 220: a 2e7-sample refinement in ~0.1 s.
 //
 // Minimised over log-parameters with Ceres' L-BFGS (GradientProblemSolver), from
 // the Allan fit; standard errors from the inverse of a finite-difference Hessian
@@ -59,13 +58,13 @@ struct LikelihoodFitOptions {
 };
 
 struct LikelihoodFit {
-  NoiseModel model;              ///< refined terms with stderr_ (inverse Hessian, delta method)
-  bool usable = false;           ///< converged, finite, Hessian positive definite
-  std::string termination;       ///< Ceres termination type
-  std::string message;           ///< solver message / notes
+  NoiseModel model;                  ///< refined terms with stderr_ (inverse Hessian, delta method)
+  bool usable = false;               ///< converged, finite, Hessian positive definite
+  std::string termination;           ///< Ceres termination type
+  std::string message;               ///< solver message / notes
   double neg2_log_likelihood = 0.0;  ///< at the solution (up to the constant n ln 2 pi)
   int iterations = 0;
-  long long block_size = 1;      ///< samples per block mean the likelihood used
+  long long block_size = 1;  ///< samples per block mean the likelihood used
 };
 
 /// True when the model can be refined here: terms only white (required), GM
@@ -73,10 +72,9 @@ struct LikelihoodFit {
 bool SupportsLikelihoodRefinement(const ModelSpec& spec);
 
 /// True when refinement is advised: supported, and the record is shorter than
-/// 300 x the longest GM correlation time. docs/theory.md, "Likelihood refinement and achievable accuracy" puts the limit at
-/// 100 T; our 50-seed study (bench/fit_bench.cc) shows the Allan fit still ~25 %
-/// less efficient than the likelihood at 100 T (q95 sigma 0.18 vs 0.15, T 0.47
-/// vs 0.37) and on par at 300 T.
+/// 300 x the longest GM correlation time. docs/theory.md, "Likelihood refinement and achievable accuracy" puts the
+/// limit at 100 T; our 50-seed study (bench/fit_bench.cc) shows the Allan fit still ~25 % less efficient than the
+/// likelihood at 100 T (q95 sigma 0.18 vs 0.15, T 0.47 vs 0.37) and on par at 300 T.
 bool ShouldRefineByLikelihood(const NoiseModel& model, double record_length_s);
 
 /// The block length (samples) for the likelihood of a record of `samples` at a
@@ -86,8 +84,8 @@ long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, lo
 /// -2 ln L of the means of blocks of `block_size` rate samples y at a model (for
 /// tests and diagnostics; block_size = 1: of the samples). Usage error for an
 /// unsupported model or a block size outside [1, samples].
-Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz,
-                                              const NoiseModel& model, long long block_size = 1);
+Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
+                                              long long block_size = 1);
 
 /// Refines `start` (e.g. the Allan fit) by maximising the exact likelihood of
 /// the rate samples y. Usage error for an unsupported model or too few samples

@@ -14,9 +14,7 @@
 #include "lib/noise_theory.h"
 
 namespace sn {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 AllanFitOptions SpecFitOptions(const FitOptions& o) {
   AllanFitOptions a;
@@ -56,35 +54,65 @@ std::string Unclean(const SpecFit& fit, const ParameterLayout& layout) {
 
 ModelSpec Add(ModelSpec s, int term) {
   switch (term) {
-    case 0: s.quantization = true; break;
-    case 1: s.white = true; break;
-    case 2: s.bias_instability = true; break;
-    case 3: ++s.gauss_markov_count; break;
-    case 4: s.random_walk = true; break;
-    default: s.rate_ramp = true; break;
+    case 0:
+      s.quantization = true;
+      break;
+    case 1:
+      s.white = true;
+      break;
+    case 2:
+      s.bias_instability = true;
+      break;
+    case 3:
+      ++s.gauss_markov_count;
+      break;
+    case 4:
+      s.random_walk = true;
+      break;
+    default:
+      s.rate_ramp = true;
+      break;
   }
   return s;
 }
 
 bool Has(const ModelSpec& s, int term) {
   switch (term) {
-    case 0: return s.quantization;
-    case 1: return s.white;
-    case 2: return s.bias_instability;
-    case 3: return s.gauss_markov_count > 0;
-    case 4: return s.random_walk;
-    default: return s.rate_ramp;
+    case 0:
+      return s.quantization;
+    case 1:
+      return s.white;
+    case 2:
+      return s.bias_instability;
+    case 3:
+      return s.gauss_markov_count > 0;
+    case 4:
+      return s.random_walk;
+    default:
+      return s.rate_ramp;
   }
 }
 
 ModelSpec Remove(ModelSpec s, int term) {
   switch (term) {
-    case 0: s.quantization = false; break;
-    case 1: s.white = false; break;
-    case 2: s.bias_instability = false; break;
-    case 3: --s.gauss_markov_count; break;
-    case 4: s.random_walk = false; break;
-    default: s.rate_ramp = false; break;
+    case 0:
+      s.quantization = false;
+      break;
+    case 1:
+      s.white = false;
+      break;
+    case 2:
+      s.bias_instability = false;
+      break;
+    case 3:
+      --s.gauss_markov_count;
+      break;
+    case 4:
+      s.random_walk = false;
+      break;
+    default:
+      s.rate_ramp = false;
+      break;
   }
   return s;
 }
@@ -230,17 +258,25 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     ModelSpec pruned = spec;
     const ParameterLayout layout = ParameterLayout::For(spec);
     for (const std::string& name : again->at_lower_bound) {
-      if (name == "quantization.q") pruned.quantization = false;
-      else if (name == "white.density") pruned.white = false;
-      else if (name == "bias_instability.b") pruned.bias_instability = false;
-      else if (name == "random_walk.density") pruned.random_walk = false;
-      else if (name == "rate_ramp.r") pruned.rate_ramp = false;
+      if (name == "quantization.q")
+        pruned.quantization = false;
+      else if (name == "white.density")
+        pruned.white = false;
+      else if (name == "bias_instability.b")
+        pruned.bias_instability = false;
+      else if (name == "random_walk.density")
+        pruned.random_walk = false;
+      else if (name == "rate_ramp.r")
+        pruned.rate_ramp = false;
     }
     // GM terms at a bound: drop one GM per offending term.
     int gm_bad = 0;
     for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i)
       for (const std::string& name : again->at_lower_bound)
-        if (name == layout.Name(layout.gm_sigma[i]) || name == layout.Name(layout.gm_time[i])) { ++gm_bad; break; }
+        if (name == layout.Name(layout.gm_sigma[i]) || name == layout.Name(layout.gm_time[i])) {
+          ++gm_bad;
+          break;
+        }
     pruned.gauss_markov_count -= gm_bad;
     if (pruned == spec || pruned.ParameterCount() == 0) return std::nullopt;
     for (const Candidate& c : out.candidates)
@@ -260,8 +296,7 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     std::vector<std::string> seen;
     const std::vector<SpecFit> parents = level == 1 ? std::vector<SpecFit>(1) : beam;
     for (const SpecFit& parent : parents) {
-      const ModelSpec base =
-          level == 1 ? ModelSpec{.sinusoid_count = static_cast<int>(tones.size())} : parent.spec;
+      const ModelSpec base = level == 1 ? ModelSpec{.sinusoid_count = static_cast<int>(tones.size())} : parent.spec;
       for (int term = 0; term < 6; ++term) {
         if (term == 3 ? base.gauss_markov_count >= options.max_gauss_markov : Has(base, term)) continue;
         const ModelSpec spec = Add(base, term);
@@ -275,8 +310,9 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
       }
     }
     if (next.empty()) break;
-    std::sort(next.begin(), next.end(),
-              [&](const SpecFit& a, const SpecFit& b) { return Criterion(a, options, penalty_n) < Criterion(b, options, penalty_n); });
+    std::sort(next.begin(), next.end(), [&](const SpecFit& a, const SpecFit& b) {
+      return Criterion(a, options, penalty_n) < Criterion(b, options, penalty_n);
+    });
     const double level_best = Criterion(next.front(), options, penalty_n);
     const bool improved = level_best < current_criterion;
     if (improved) {
@@ -341,7 +377,8 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     if (c.clean && c.spec != winner && (runner == nullptr || c.criterion < runner->criterion)) runner = &c;
   for (Candidate& c : out.candidates)
     if (c.spec == winner && c.clean) c.note = "selected";
-  out.reason = "'" + winner + "' has the lowest BIC_w = chi2_w + ln det Sigma + k ln(n) = " + FormatNumber(current_criterion) +
+  out.reason = "'" + winner +
+               "' has the lowest BIC_w = chi2_w + ln det Sigma + k ln(n) = " + FormatNumber(current_criterion) +
                " among the clean candidates";
   if (runner != nullptr)
     out.reason += "; runner-up '" + runner->spec + "' at +" + FormatNumber(runner->criterion - current_criterion);
@@ -367,7 +404,8 @@ std::optional<SpecFit> AcceptTones(const AllanFitData& data, const std::vector<S
   const SpecFit& winner = bases.front();
   std::vector<SpectralLine> ranked(lines.begin(), lines.end());
   // Tones only refine what the lines and bands say; they never replace the terms.
-  std::sort(ranked.begin(), ranked.end(), [](const SpectralLine& a, const SpectralLine& b) { return a.snr_db > b.snr_db; });
+  std::sort(ranked.begin(), ranked.end(),
+            [](const SpectralLine& a, const SpectralLine& b) { return a.snr_db > b.snr_db; });
   const double tau_min = static_cast<double>(data.m.front()) * data.tau0_s;
   const double tau_max = static_cast<double>(data.m.back()) * data.tau0_s;
   const double nyquist = 0.5 / data.tau0_s;
@@ -382,7 +420,8 @@ std::optional<SpecFit> AcceptTones(const AllanFitData& data, const std::vector<S
     const double tau_peak = 0.371 / line.freq_hz;
     if (!(line.freq_hz > 0.0) || line.freq_hz >= nyquist || tau_peak > tau_max || tau_peak < 0.5 * tau_min) continue;
     bool near = false;  // one tone per lobe: the curve cannot tell two closer than a factor 1.5
-    for (const SinusoidTerm& t : tones) near = near || std::abs(std::log(t.frequency_hz / line.freq_hz)) < std::log(1.5);
+    for (const SinusoidTerm& t : tones)
+      near = near || std::abs(std::log(t.frequency_hz / line.freq_hz)) < std::log(1.5);
     if (near) continue;
     ++tried;
     // Two amplitudes: the line's own, and one that lifts the curve at its peak by a third.
@@ -462,8 +501,8 @@ Expected<ModelSelection> SelectNoiseModel(const AllanCurve& allan, const AllanFi
       s.fit = *toned;
       s.candidates = with ? with->candidates : std::vector<Candidate>{};
       s.candidates.push_back(c);
-      s.reason = "'" + c.spec + "': the best model with tones from the FFT lines and PSD bands, BIC_w = " +
-                 FormatNumber(c.criterion);
+      s.reason = "'" + c.spec +
+                 "': the best model with tones from the FFT lines and PSD bands, BIC_w = " + FormatNumber(c.criterion);
       with = std::move(s);
     } else {
       with->reason += "; with " + std::to_string(tones.size()) + " tone(s) from the FFT lines and PSD bands held";
@@ -497,8 +536,8 @@ Expected<ModelSelection> SelectNoiseModel(const AllanCurve& allan, const AllanFi
     if (better != nullptr) {
       const std::string was = selected->fit.spec.ToString(), now = better->spec.ToString();
       for (Candidate& c : selected->candidates) {
-        if (c.spec == was && c.note == "selected") c.note = "lowest criterion, but outside the curve's band at " +
-                                                            std::to_string(first_outside) + " taus";
+        if (c.spec == was && c.note == "selected")
+          c.note = "lowest criterion, but outside the curve's band at " + std::to_string(first_outside) + " taus";
         if (c.spec == now && c.clean) c.note = "selected";
       }
       selected->reason = "'" + now + "' is within " + FormatNumber(kSelectionTieBand) + " of the lowest BIC_w ('" +

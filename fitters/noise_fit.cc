@@ -37,7 +37,8 @@ void SortGaussMarkov(SpecFit& fit) {
   if (!fit.log_covariance.empty()) {
     std::vector<double> c(fit.log_covariance.size());
     for (int i = 0; i < layout.size; ++i)
-      for (int j = 0; j < layout.size; ++j) c[i * layout.size + j] = fit.log_covariance[perm[i] * layout.size + perm[j]];
+      for (int j = 0; j < layout.size; ++j)
+        c[i * layout.size + j] = fit.log_covariance[perm[i] * layout.size + perm[j]];
     fit.log_covariance = c;
   }
   std::vector<GaussMarkovTerm> gm(g);
@@ -112,7 +113,8 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
   result.discrepancy = fit.discrepancy;
   result.usable = fit.converged && fit.at_lower_bound.empty();
   std::string notes = fit.message;
-  for (const auto& name : fit.at_lower_bound) notes += "; " + name + " ended at its lower bound (term not supported by the data)";
+  for (const auto& name : fit.at_lower_bound)
+    notes += "; " + name + " ended at its lower bound (term not supported by the data)";
   for (const auto& name : fit.at_upper_bound) {
     bool is_time = false;
     for (int idx : layout.gm_time) is_time = is_time || name == layout.Name(idx);
@@ -144,11 +146,11 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
       d.white_equivalent.stderr_ = d.white_equivalent.value * std::sqrt(std::max(0.0, vs + 0.25 * vt + c));
     }
     if (d.random_walk_like)
-      notes += "; gauss_markov[" + std::to_string(i) + "]: T > L/3, sigma and T not identifiable, K_eq = " +
-               FormatNumber(d.random_walk_equivalent.value);
+      notes += "; gauss_markov[" + std::to_string(i) +
+               "]: T > L/3, sigma and T not identifiable, K_eq = " + FormatNumber(d.random_walk_equivalent.value);
     if (d.white_like)
-      notes += "; gauss_markov[" + std::to_string(i) + "]: T of a few samples, white-like, N_eq = " +
-               FormatNumber(d.white_equivalent.value);
+      notes += "; gauss_markov[" + std::to_string(i) +
+               "]: T of a few samples, white-like, N_eq = " + FormatNumber(d.white_equivalent.value);
     result.gauss_markov.push_back(d);
   }
 
@@ -202,7 +204,8 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
       bi.high = Quantile(v, 0.975);
       result.bootstrap.push_back(bi);
     }
-    if (reps->failed > 0) notes += "; bootstrap: " + std::to_string(reps->failed) + " replicates failed and were left out";
+    if (reps->failed > 0)
+      notes += "; bootstrap: " + std::to_string(reps->failed) + " replicates failed and were left out";
   }
 
   result.message = notes;
@@ -254,9 +257,12 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     result.gauss_markov[i].white_equivalent.value =
         std::sqrt(WhiteEquivalentSquared(result.model.gauss_markov[i], 1.0 / sample_rate_hz));
   }
-  result.message += "; refined by the exact likelihood (record < 300 T; docs/theory.md, \"Likelihood refinement and achievable accuracy\")";
+  result.message +=
+      "; refined by the exact likelihood (record < 300 T; docs/theory.md, \"Likelihood refinement and achievable "
+      "accuracy\")";
   if (ml->block_size > 1)
-    result.message += " of the means of blocks of " + std::to_string(ml->block_size) + " samples, N kept from the Allan fit";
+    result.message +=
+        " of the means of blocks of " + std::to_string(ml->block_size) + " samples, N kept from the Allan fit";
   return true;
 }
 

@@ -46,11 +46,10 @@
 // parameters), or the solver did not converge. Every fitted candidate is listed
 // with its criterion.
 //
-// Identifiability (docs/theory.md, "Likelihood refinement and achievable accuracy"): a GM with T > identifiable_max_fraction *
-// L cannot be told from a random walk; it is reported identifiable = false with
-// the well-determined random-walk equivalent K = sigma sqrt(2/T). A GM with T
-// below white_like_samples sample periods is white-like (identifiable = false,
-// white equivalent N = sigma sqrt(2 T)).
+// Identifiability (docs/theory.md, "Likelihood refinement and achievable accuracy"): a GM with T >
+// identifiable_max_fraction * L cannot be told from a random walk; it is reported identifiable = false with the
+// well-determined random-walk equivalent K = sigma sqrt(2/T). A GM with T below white_like_samples sample periods is
+// white-like (identifiable = false, white equivalent N = sigma sqrt(2 T)).
 #pragma once
 
 #include <cstdint>
@@ -78,22 +77,22 @@ enum class SelectionPenalty {
 };
 
 struct FitOptions {
-  ModelSpec spec;                 ///< terms to fit when auto_select is false
-  bool auto_select = true;        ///< choose the terms by BIC_w (see the file comment)
-  int max_gauss_markov = 3;       ///< auto selection: at most this many GM terms (0..3)
-  int max_sinusoids = 2;          ///< auto selection: at most this many tones from the FFT lines (0..4)
+  ModelSpec spec;            ///< terms to fit when auto_select is false
+  bool auto_select = true;   ///< choose the terms by BIC_w (see the file comment)
+  int max_gauss_markov = 3;  ///< auto selection: at most this many GM terms (0..3)
+  int max_sinusoids = 2;     ///< auto selection: at most this many tones from the FFT lines (0..4)
   SelectionPenalty penalty = SelectionPenalty::kLogSamples;  ///< BIC sample size
-  int reweight_passes = 3;        ///< IRLS passes of each fit (docs/theory.md, The fit: 2-3)
-  bool correlated_weights = true; ///< full weighting matrix (see fitters/allan_fit.h) or diagonal
-  bool model_discrepancy = true;  ///< estimate the model-discrepancy floor (fitters/allan_fit.h)
-  int max_iterations = 200;       ///< Ceres iterations per pass
-  bool fit_psd = true;            ///< also fit the PSD when one is given
-  double agreement_z = 3.0;       ///< |z| above which Allan and PSD fits "disagree"
+  int reweight_passes = 3;                                   ///< IRLS passes of each fit (docs/theory.md, The fit: 2-3)
+  bool correlated_weights = true;                ///< full weighting matrix (see fitters/allan_fit.h) or diagonal
+  bool model_discrepancy = true;                 ///< estimate the model-discrepancy floor (fitters/allan_fit.h)
+  int max_iterations = 200;                      ///< Ceres iterations per pass
+  bool fit_psd = true;                           ///< also fit the PSD when one is given
+  double agreement_z = 3.0;                      ///< |z| above which Allan and PSD fits "disagree"
   double identifiable_max_fraction = 1.0 / 3.0;  ///< GM with T > this * L is random-walk-like
   double white_like_samples = 5.0;               ///< GM with T < this * tau0 is white-like
-  int bootstrap = 0;              ///< parametric bootstrap replicates B (0 = off)
-  std::uint64_t bootstrap_seed = 1;  ///< seed of the bootstrap simulations
-  int bootstrap_threads = 1;      ///< worker threads of the bootstrap (results independent of it)
+  int bootstrap = 0;                             ///< parametric bootstrap replicates B (0 = off)
+  std::uint64_t bootstrap_seed = 1;              ///< seed of the bootstrap simulations
+  int bootstrap_threads = 1;                     ///< worker threads of the bootstrap (results independent of it)
   /// Refine white + GM [+ RW] fits of records shorter than 300 T by the exact
   /// likelihood of the samples (ApplyLikelihoodRefinement; workbench's FitChannel).
   bool refine_by_likelihood = true;
@@ -102,18 +101,18 @@ struct FitOptions {
 
 /// One model considered by the selection.
 struct Candidate {
-  std::string spec;          ///< canonical spec text
-  int parameters = 0;        ///< k
-  double objective = 0.0;    ///< weighted chi-square
-  double criterion = 0.0;    ///< BIC_w = objective + ln det Sigma + k ln(n)
-  bool clean = false;        ///< usable as a winner (see the file comment)
-  std::string note;          ///< why not clean, or "selected"
+  std::string spec;        ///< canonical spec text
+  int parameters = 0;      ///< k
+  double objective = 0.0;  ///< weighted chi-square
+  double criterion = 0.0;  ///< BIC_w = objective + ln det Sigma + k ln(n)
+  bool clean = false;      ///< usable as a winner (see the file comment)
+  std::string note;        ///< why not clean, or "selected"
 };
 
 /// Per-GM-term report beside the NoiseModel's (sigma, T, identifiable).
 struct GaussMarkovDiagnostics {
-  bool random_walk_like = false;  ///< T > identifiable_max_fraction * L
-  bool white_like = false;        ///< T < white_like_samples * tau0
+  bool random_walk_like = false;     ///< T > identifiable_max_fraction * L
+  bool white_like = false;           ///< T < white_like_samples * tau0
   Parameter random_walk_equivalent;  ///< K_eq = sigma sqrt(2/T) [units/sqrt(s)], with stderr
   Parameter white_equivalent;        ///< N_eq = sigma sqrt(2T) [units/sqrt(Hz)], with stderr
 };
@@ -129,23 +128,23 @@ struct BootstrapInterval {
 };
 
 struct FitResult {
-  NoiseModel model;              ///< fitted terms with stderr_ (ceres::Covariance, delta method); bias not set
-  ModelSpec spec;                ///< the fitted (or selected) spec
-  bool usable = false;           ///< converged and no parameter at a bound (T at L excepted, see notes)
-  std::string termination;       ///< Ceres termination type of the final pass
-  std::string message;           ///< solver message and our notes, one line
-  int iterations = 0;            ///< Ceres iterations of the final model's fit
-  double objective = 0.0;        ///< weighted chi-square of the final model
-  double effective_points = 0.0; ///< J_eff
-  double discrepancy = 0.0;      ///< model-discrepancy floor eps of the final fit (fitters/allan_fit.h)
-  FitQuality quality;            ///< the final model against the measured curve (also after a refinement)
-  std::vector<Candidate> candidates;   ///< auto selection: every model tried, in order
-  std::string selection_reason;        ///< why the winner won
+  NoiseModel model;                   ///< fitted terms with stderr_ (ceres::Covariance, delta method); bias not set
+  ModelSpec spec;                     ///< the fitted (or selected) spec
+  bool usable = false;                ///< converged and no parameter at a bound (T at L excepted, see notes)
+  std::string termination;            ///< Ceres termination type of the final pass
+  std::string message;                ///< solver message and our notes, one line
+  int iterations = 0;                 ///< Ceres iterations of the final model's fit
+  double objective = 0.0;             ///< weighted chi-square of the final model
+  double effective_points = 0.0;      ///< J_eff
+  double discrepancy = 0.0;           ///< model-discrepancy floor eps of the final fit (fitters/allan_fit.h)
+  FitQuality quality;                 ///< the final model against the measured curve (also after a refinement)
+  std::vector<Candidate> candidates;  ///< auto selection: every model tried, in order
+  std::string selection_reason;       ///< why the winner won
   std::vector<GaussMarkovDiagnostics> gauss_markov;  ///< parallel to model.gauss_markov
-  ClassicalFigures classical;          ///< IEEE-952 read-off figures of the curve
-  PsdFitAgreement psd;                 ///< PSD fit and agreement (performed = false without a PSD)
-  std::vector<BootstrapInterval> bootstrap;  ///< empty unless FitOptions::bootstrap > 0
-  SpecFit allan_fit;                   ///< the raw fit (log parameters and covariance)
+  ClassicalFigures classical;                        ///< IEEE-952 read-off figures of the curve
+  PsdFitAgreement psd;                               ///< PSD fit and agreement (performed = false without a PSD)
+  std::vector<BootstrapInterval> bootstrap;          ///< empty unless FitOptions::bootstrap > 0
+  SpecFit allan_fit;                                 ///< the raw fit (log parameters and covariance)
 };
 
 /// Fits the noise model of one channel to its overlapping Allan curve (and its
@@ -162,14 +161,13 @@ struct FitResult {
 Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options,
                                   std::span<const SpectralLine> lines = {});
 
-/// Second stage for short records (docs/theory.md, "Likelihood refinement and achievable accuracy", fitters/likelihood_fit.h):
-/// when the fitted spec is white + GM(s) [+ random walk] and the record is
-/// shorter than 300 x the longest T (ShouldRefineByLikelihood; or `force`), refines the white, GM and
-/// random-walk values and standard errors in `result` by the exact Gaussian
-/// likelihood of the rate samples, and notes it in result.message. Returns true
-/// when the model was replaced; false when not applicable or the refinement did
-/// not converge (noted; the Allan fit is kept). The flags and the PSD comparison
-/// keep the Allan fit's values. Cost O(n) per evaluation, ~0.2 s per 1e5 samples.
+/// Second stage for short records (docs/theory.md, "Likelihood refinement and achievable accuracy",
+/// fitters/likelihood_fit.h): when the fitted spec is white + GM(s) [+ random walk] and the record is shorter than 300
+/// x the longest T (ShouldRefineByLikelihood; or `force`), refines the white, GM and random-walk values and standard
+/// errors in `result` by the exact Gaussian likelihood of the rate samples, and notes it in result.message. Returns
+/// true when the model was replaced; false when not applicable or the refinement did not converge (noted; the Allan fit
+/// is kept). The flags and the PSD comparison keep the Allan fit's values. Cost O(n) per evaluation, ~0.2 s per 1e5
+/// samples.
 Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double sample_rate_hz, FitResult& result,
                                          bool force = false);
 

@@ -24,8 +24,8 @@ struct ParameterLayout {
   std::vector<int> gm_time;   ///< index of log T_i
   int random_walk = -1;
   int rate_ramp = -1;
-  std::vector<int> sinusoid_amplitude;    ///< index of log A_i
-  std::vector<double> sinusoid_freq_hz;   ///< f0_i, held (not fitted); set by WithFrequencies
+  std::vector<int> sinusoid_amplitude;   ///< index of log A_i
+  std::vector<double> sinusoid_freq_hz;  ///< f0_i, held (not fitted); set by WithFrequencies
   int size = 0;
 
   /// Indices for a spec, in the order documented above.
@@ -52,12 +52,12 @@ T LayoutAllanVariance(const ParameterLayout& layout, const T* log_p, long long m
   if (layout.bias_instability >= 0)
     av += theory::BiasInstabilityPlateauAllanVariance(exp(log_p[layout.bias_instability]));
   for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i)
-    av += theory::GaussMarkovAllanVariance(exp(log_p[layout.gm_sigma[i]]), exp(log_p[layout.gm_time[i]]), m,
-                                           tau0_s);
+    av += theory::GaussMarkovAllanVariance(exp(log_p[layout.gm_sigma[i]]), exp(log_p[layout.gm_time[i]]), m, tau0_s);
   if (layout.random_walk >= 0) av += theory::RandomWalkAllanVariance(exp(log_p[layout.random_walk]), m, tau0_s);
   if (layout.rate_ramp >= 0) av += theory::RateRampAllanVariance(exp(log_p[layout.rate_ramp]), tau);
   for (std::size_t i = 0; i < layout.sinusoid_amplitude.size(); ++i)
-    av += theory::SinusoidAllanVariance(exp(log_p[layout.sinusoid_amplitude[i]]), layout.sinusoid_freq_hz[i], m, tau0_s);
+    av +=
+        theory::SinusoidAllanVariance(exp(log_p[layout.sinusoid_amplitude[i]]), layout.sinusoid_freq_hz[i], m, tau0_s);
   return av;
 }
 
@@ -72,8 +72,7 @@ T LayoutPsd(const ParameterLayout& layout, const T* log_p, double f_hz, double t
   if (layout.white >= 0) g += theory::WhitePsd(exp(log_p[layout.white]));
   if (layout.bias_instability >= 0) g += theory::BiasInstabilityPsd(exp(log_p[layout.bias_instability]), f_hz);
   for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i)
-    g += theory::GaussMarkovSampledPsd(exp(log_p[layout.gm_sigma[i]]), exp(log_p[layout.gm_time[i]]), f_hz,
-                                       tau0_s);
+    g += theory::GaussMarkovSampledPsd(exp(log_p[layout.gm_sigma[i]]), exp(log_p[layout.gm_time[i]]), f_hz, tau0_s);
   if (layout.random_walk >= 0) g += theory::RandomWalkSampledPsd(exp(log_p[layout.random_walk]), f_hz, tau0_s);
   return g;
 }

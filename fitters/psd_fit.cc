@@ -42,7 +42,8 @@ Expected<PsdFitData> PreparePsdFitData(const PsdEstimate& psd) {
                       " entries but binned_density has " + std::to_string(psd.binned_density.size()));
   PsdFitData d;
   d.tau0_s = 1.0 / psd.sample_rate_hz;
-  const double resolution = psd.segment_samples > 0 ? psd.sample_rate_hz / static_cast<double>(psd.segment_samples) : 0.0;
+  const double resolution =
+      psd.segment_samples > 0 ? psd.sample_rate_hz / static_cast<double>(psd.segment_samples) : 0.0;
   for (std::size_t b = 0; b < psd.binned_freq_hz.size(); ++b) {
     const double f = psd.binned_freq_hz[b], g = psd.binned_density[b];
     if (!(f >= 3.0 * resolution) || !(f > 0.0) || f > 0.5 * psd.sample_rate_hz || !(g > 0.0) || !std::isfinite(g))
@@ -112,7 +113,8 @@ Expected<SpecFit> FitPsdSpec(const PsdFitData& data, const ModelSpec& spec_in, c
     fit.message = summary.message;
   }
   for (double v : p)
-    if (!std::isfinite(v)) return NumericalError("PSD fit of '" + spec.ToString() + "' produced a non-finite parameter");
+    if (!std::isfinite(v))
+      return NumericalError("PSD fit of '" + spec.ToString() + "' produced a non-finite parameter");
   fit.log_params = p;
   const std::vector<double> s = Scales(data, layout, p);
   for (std::size_t b = 0; b < data.freq_hz.size(); ++b) {
@@ -198,9 +200,9 @@ PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double thr
     // ln K_eq = ln sigma - ln T / 2 (+ const): its variance from each fit's log covariance.
     auto keq = [](const SpecFit& f, const ParameterLayout& l, std::size_t k, double& var) {
       const int s = l.gm_sigma[k], t = l.gm_time[k], P = l.size;
-      var = f.log_covariance.empty() ? 0.0
-                                     : f.log_covariance[s * P + s] + 0.25 * f.log_covariance[t * P + t] -
-                                           f.log_covariance[s * P + t];
+      var = f.log_covariance.empty()
+                ? 0.0
+                : f.log_covariance[s * P + s] + 0.25 * f.log_covariance[t * P + t] - f.log_covariance[s * P + t];
       return f.log_params[s] - 0.5 * f.log_params[t];
     };
     double va = 0.0, vp = 0.0;
@@ -226,9 +228,10 @@ PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double thr
     out.summary += ": usually a missing term or a record too short for that term";
   }
   for (const std::string& h : hidden)
-    out.summary += "; " + h + ": sigma and T not identifiable from the PSD at this segment length (its corner "
-                   "1/(2 pi T) lies below the lowest PSD frequency " + FormatNumber(lowest_freq_hz) +
-                   " Hz); the PSD determines K_eq = sigma sqrt(2/T), compared instead";
+    out.summary += "; " + h +
+                   ": sigma and T not identifiable from the PSD at this segment length (its corner "
+                   "1/(2 pi T) lies below the lowest PSD frequency " +
+                   FormatNumber(lowest_freq_hz) + " Hz); the PSD determines K_eq = sigma sqrt(2/T), compared instead";
   return out;
 }
 

@@ -36,11 +36,11 @@ Expected<SpecFit> FitPsdSpec(const PsdFitData& data, const ModelSpec& spec, cons
 
 /// Comparison of one parameter between the Allan and the PSD fit.
 struct ParameterAgreement {
-  std::string name;        ///< "white.density", "gauss_markov[0].tau_c_s", ...
-  double allan = 0.0;      ///< value from the Allan fit
-  double psd = 0.0;        ///< value from the PSD fit
-  double z = 0.0;          ///< (ln allan - ln psd) / sqrt(var_ln_allan + var_ln_psd); 0 when no errors
-  bool agree = true;       ///< |z| <= threshold
+  std::string name;    ///< "white.density", "gauss_markov[0].tau_c_s", ...
+  double allan = 0.0;  ///< value from the Allan fit
+  double psd = 0.0;    ///< value from the PSD fit
+  double z = 0.0;      ///< (ln allan - ln psd) / sqrt(var_ln_allan + var_ln_psd); 0 when no errors
+  bool agree = true;   ///< |z| <= threshold
   /// false when the PSD cannot determine this parameter (a GM whose corner
   /// 1/(2 pi T) lies below the lowest PSD frequency): reported, not compared.
   bool identifiable = true;
@@ -48,14 +48,14 @@ struct ParameterAgreement {
 
 /// Both fits and their agreement.
 struct PsdFitAgreement {
-  bool performed = false;       ///< a PSD was given and fitted
-  bool usable = false;          ///< the PSD fit converged, no parameter at a bound
-  NoiseModel model;             ///< the PSD fit's model
-  std::string termination;      ///< its Ceres termination
+  bool performed = false;   ///< a PSD was given and fitted
+  bool usable = false;      ///< the PSD fit converged, no parameter at a bound
+  NoiseModel model;         ///< the PSD fit's model
+  std::string termination;  ///< its Ceres termination
   std::vector<ParameterAgreement> parameters;
-  bool agree = true;            ///< every parameter within the threshold
+  bool agree = true;  ///< every parameter within the threshold
   double threshold_z = 3.0;
-  std::string summary;          ///< one line: agreement, or which parameters disagree and what it usually means
+  std::string summary;  ///< one line: agreement, or which parameters disagree and what it usually means
 };
 
 /// Compares two fits of the same spec parameter by parameter in log space with
@@ -64,7 +64,6 @@ struct PsdFitAgreement {
 /// frequency `lowest_freq_hz` shows in the PSD only as its random-walk part
 /// K_eq^2/(4 pi^2 f^2), K_eq = sigma sqrt(2/T): its sigma and T are marked not
 /// identifiable from the PSD and K_eq is compared instead.
-PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double threshold_z,
-                            double lowest_freq_hz = 0.0);
+PsdFitAgreement CompareFits(const SpecFit& allan, const SpecFit& psd, double threshold_z, double lowest_freq_hz = 0.0);
 
 }  // namespace sn

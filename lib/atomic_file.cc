@@ -63,8 +63,8 @@ Status WriteFileAtomically(const std::filesystem::path& path, std::string_view c
 }
 
 Status MoveFileAtomically(const std::filesystem::path& from, const std::filesystem::path& to, Replace replace) {
-  const int rc = replace == Replace::kYes ? std::rename(from.c_str(), to.c_str())
-                                          : RenameNoReplace(from.c_str(), to.c_str());
+  const int rc =
+      replace == Replace::kYes ? std::rename(from.c_str(), to.c_str()) : RenameNoReplace(from.c_str(), to.c_str());
   if (rc != 0) {
     const int err = errno;
     ::unlink(from.c_str());
@@ -76,7 +76,8 @@ Status MoveFileAtomically(const std::filesystem::path& from, const std::filesyst
 }
 
 bool SameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
-  struct stat sa{}, sb{};
+  struct stat sa {
+  }, sb{};
   if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
   return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }

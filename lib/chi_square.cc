@@ -22,9 +22,8 @@ double LogPrefactor(double a, double x) {
   const double t = (x - a) / a;
   const double a2 = a * a;
   const double stirling = (1.0 / 12.0 - (1.0 / 360.0 - 1.0 / (1260.0 * a2)) / a2) / a;
-  const double log1p_minus = std::abs(t) < 1e-3
-                                 ? t * t * (-0.5 + t * (1.0 / 3.0 + t * (-0.25 + t * 0.2)))
-                                 : std::log1p(t) - t;
+  const double log1p_minus =
+      std::abs(t) < 1e-3 ? t * t * (-0.5 + t * (1.0 / 3.0 + t * (-0.25 + t * 0.2))) : std::log1p(t) - t;
   return a * log1p_minus - 0.5 * std::log(2.0 * std::numbers::pi * a) - stirling;
 }
 
@@ -84,17 +83,14 @@ double RegularizedGammaQ(double a, double x) {
 double NormalQuantile(double p) {
   if (!(p > 0.0 && p < 1.0)) return std::numeric_limits<double>::quiet_NaN();
   // Acklam's rational approximation (relative error 1.15e-9) ...
-  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
-                                 -2.759285104469687e+02, 1.383577518672690e+02,
-                                 -3.066479806614716e+01, 2.506628277459239e+00};
-  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
-                                 -1.556989798598866e+02, 6.680131188771972e+01,
-                                 -1.328068155288572e+01};
-  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
-                                 -2.400758277161838e+00, -2.549732539343734e+00,
-                                 4.374664141464968e+00, 2.938163982698783e+00};
-  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
-                                 2.445134137142996e+00, 3.754408661907416e+00};
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                                 1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                                 6.680131188771972e+01, -1.328068155288572e+01};
+  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                                 -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                                 3.754408661907416e+00};
   constexpr double kLow = 0.02425;
   double z = 0.0;
   if (p < kLow) {
@@ -148,7 +144,10 @@ Expected<double> ChiSquareQuantile(double p, double dof) {
   for (int it = 0; it < 200; ++it) {
     const double tail = lower ? RegularizedGammaP(a, g) : RegularizedGammaQ(a, g);
     const double f = lower ? tail - target : target - tail;  // increasing in g either way
-    if (f < 0.0) lo = g; else hi = g;
+    if (f < 0.0)
+      lo = g;
+    else
+      hi = g;
     // density of Gamma(a, 1) at g; Halley with f''/f' = (a - 1)/g - 1.
     const double density = std::exp(LogPrefactor(a, g)) * a / g;
     if (!(density > 0.0) || !std::isfinite(density)) {
@@ -170,8 +169,7 @@ Expected<double> ChiSquareQuantile(double p, double dof) {
   return 2.0 * g;
 }
 
-Expected<DeviationInterval> ChiSquareDeviationInterval(double deviation, double edf,
-                                                       double confidence) {
+Expected<DeviationInterval> ChiSquareDeviationInterval(double deviation, double edf, double confidence) {
   if (!(confidence > 0.0 && confidence < 1.0)) {
     return InputError("confidence = " + FormatNumber(confidence) + "; required 0 < c < 1");
   }
@@ -183,8 +181,7 @@ Expected<DeviationInterval> ChiSquareDeviationInterval(double deviation, double 
   if (!chi_low) return std::unexpected(chi_low.error());
   auto chi_high = ChiSquareQuantile(1.0 - tail, edf);
   if (!chi_high) return std::unexpected(chi_high.error());
-  return DeviationInterval{deviation * std::sqrt(edf / *chi_high),
-                           deviation * std::sqrt(edf / *chi_low)};
+  return DeviationInterval{deviation * std::sqrt(edf / *chi_high), deviation * std::sqrt(edf / *chi_low)};
 }
 
 double NormalCdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }

@@ -55,7 +55,6 @@ struct DeviationInterval {
   double low = 0.0;
   double high = 0.0;
 };
-[[nodiscard]] Expected<DeviationInterval> ChiSquareDeviationInterval(double deviation, double edf,
-                                                                     double confidence);
+[[nodiscard]] Expected<DeviationInterval> ChiSquareDeviationInterval(double deviation, double edf, double confidence);
 
 }  // namespace sn

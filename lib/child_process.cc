@@ -33,7 +33,8 @@ Expected<ChildExit> RunChildProcess(const std::vector<std::string>& argv, const 
   SpawnSetup setup;
   setup.have_actions = posix_spawn_file_actions_init(&setup.actions) == 0;
   setup.have_attributes = posix_spawnattr_init(&setup.attributes) == 0;
-  if (!setup.have_actions || !setup.have_attributes) return InputError(argv.front() + ": cannot set up a child process");
+  if (!setup.have_actions || !setup.have_attributes)
+    return InputError(argv.front() + ": cannot set up a child process");
   const std::string log = options.output_log.string();
   const std::string cwd = options.working_directory.string();
   posix_spawn_file_actions_addopen(&setup.actions, 0, "/dev/null", O_RDONLY, 0);

@@ -18,8 +18,8 @@ namespace {
 
 constexpr std::size_t kReadBlockBytes = std::size_t{1} << 16;
 constexpr std::size_t kBlockRows = std::size_t{1} << 16;
-constexpr std::size_t kMaxAxes = 16;              // docs/formats.md, Recordings
-constexpr std::size_t kMaxQuotedChars = 60;       // of user text in one message
+constexpr std::size_t kMaxAxes = 16;         // docs/formats.md, Recordings
+constexpr std::size_t kMaxQuotedChars = 60;  // of user text in one message
 constexpr std::size_t kMaxAxisNameBytes = 256;
 
 // Control characters escaped, so that a message is always one line.
@@ -218,9 +218,12 @@ NumberProblem ParseNumber(std::string_view text, double& value) {
 
 const char* Describe(NumberProblem p) {
   switch (p) {
-    case NumberProblem::kNotFinite: return "is not a finite number (NaN and Inf are not samples)";
-    case NumberProblem::kOutOfRange: return "is out of the float64 range";
-    default: return "is not a number";
+    case NumberProblem::kNotFinite:
+      return "is not a finite number (NaN and Inf are not samples)";
+    case NumberProblem::kOutOfRange:
+      return "is out of the float64 range";
+    default:
+      return "is not a number";
   }
 }
 
@@ -316,11 +319,13 @@ Status ParseCsv(std::istream& in, const std::string& source_name, const CsvImpor
   } else {
     for (std::size_t i = 0; i < names.size() && time_index < 0; ++i) {
       const std::string l = Lower(names[i]);
-      if (l == "time" || l == "t" || l == "timestamp" || l == "time_s" || l == "time [s]") time_index = static_cast<int>(i);
+      if (l == "time" || l == "t" || l == "timestamp" || l == "time_s" || l == "time [s]")
+        time_index = static_cast<int>(i);
     }
   }
   if (time_index < 0 && !o.rate_hz)
-    return InputError(source + ": no time column (time, t, timestamp) and no --rate; give one of --time-column or --rate");
+    return InputError(source +
+                      ": no time column (time, t, timestamp) and no --rate; give one of --time-column or --rate");
 
   std::vector<int> selected;
   CsvLayout layout;
@@ -391,7 +396,8 @@ Status ParseCsv(std::istream& in, const std::string& source_name, const CsvImpor
     }
     if (time_index >= 0) {
       double t = 0.0;
-      if (const NumberProblem p = ParseNumber(fields[static_cast<std::size_t>(time_index)], t); p != NumberProblem::kNone)
+      if (const NumberProblem p = ParseNumber(fields[static_cast<std::size_t>(time_index)], t);
+          p != NumberProblem::kNone)
         return bad_field(time_index, p);
       times.push_back(t);
     }
@@ -400,13 +406,15 @@ Status ParseCsv(std::istream& in, const std::string& source_name, const CsvImpor
   }
   if (!rows.empty())
     if (auto ok = flush(); !ok) return ok;
-  if (row_count == 0) return InputError(source + ": no data rows after the header (line " + std::to_string(header_line) + ")");
+  if (row_count == 0)
+    return InputError(source + ": no data rows after the header (line " + std::to_string(header_line) + ")");
   return {};
 }
 
 Status ImportCsv(const std::string& input, const std::string& output, bool overwrite, const CsvImportOptions& options) {
   std::error_code ec;
-  if (std::filesystem::is_directory(input, ec)) return InputError(Printable(input) + ": is a directory, not a text log");
+  if (std::filesystem::is_directory(input, ec))
+    return InputError(Printable(input) + ": is a directory, not a text log");
   std::ifstream in(input, std::ios::binary);
   if (!in) return InputError(Printable(input) + ": cannot open");
   // Before reading a line: an empty name, an existing file, the log itself.

@@ -24,19 +24,19 @@ inline constexpr std::size_t kCsvMaxFields = 4096;
 inline constexpr const char* kCsvDefaultUnits = "1";
 
 struct CsvImportOptions {
-  std::optional<double> rate_hz;      ///< --rate; finite and > 0, else a usage error
-  std::string time_column;            ///< "" = the first of time, t, timestamp, time_s, "time [s]" (any case)
-  std::vector<std::string> columns;   ///< data columns in order; empty = every column but the time
-  std::string units;                  ///< "" = kCsvDefaultUnits
-  std::string dataset;                ///< "" = gyro for rate units, accel for acceleration units, else signal
+  std::optional<double> rate_hz;     ///< --rate; finite and > 0, else a usage error
+  std::string time_column;           ///< "" = the first of time, t, timestamp, time_s, "time [s]" (any case)
+  std::vector<std::string> columns;  ///< data columns in order; empty = every column but the time
+  std::string units;                 ///< "" = kCsvDefaultUnits
+  std::string dataset;               ///< "" = gyro for rate units, accel for acceleration units, else signal
   std::size_t max_line_bytes = kCsvMaxLineBytes;
 };
 
 /// What the header row resolved to, for the receiver of the rows.
 struct CsvLayout {
-  std::string dataset_path;          ///< "/gyro"
-  std::string time_path;             ///< "/time" beside the dataset; "" without a time column
-  std::vector<std::string> axes;     ///< names of the data columns, in order
+  std::string dataset_path;       ///< "/gyro"
+  std::string time_path;          ///< "/time" beside the dataset; "" without a time column
+  std::vector<std::string> axes;  ///< names of the data columns, in order
   std::string units;
 };
 

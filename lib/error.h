@@ -11,11 +11,11 @@ namespace sn {
 
 /// The contract's exit codes (docs/commands.md, Exit codes), one per failure class.
 enum class ErrorCode : int {
-  kUsage = 2,      ///< bad flag, missing argument, bad number
-  kInput = 3,      ///< unreadable file, missing dataset, NaN/Inf, gaps, too short
-  kNumerical = 4,  ///< a fit that did not converge
-  kVerdictFail = 5, ///< validate --strict whose verdict is fail
-  kSpecFail = 6     ///< --spec: a figure of a channel (a unit) fails its datasheet limit
+  kUsage = 2,        ///< bad flag, missing argument, bad number
+  kInput = 3,        ///< unreadable file, missing dataset, NaN/Inf, gaps, too short
+  kNumerical = 4,    ///< a fit that did not converge
+  kVerdictFail = 5,  ///< validate --strict whose verdict is fail
+  kSpecFail = 6      ///< --spec: a figure of a channel (a unit) fails its datasheet limit
 };
 
 struct Error {
@@ -23,9 +23,7 @@ struct Error {
   std::string message;  ///< one line; names the file, the dataset and what is wrong
 
   /// Prefix context, so messages grow as they travel up: "gyro: " + "rank 3 ...".
-  [[nodiscard]] Error WithContext(const std::string& context) const {
-    return Error{code, context + ": " + message};
-  }
+  [[nodiscard]] Error WithContext(const std::string& context) const { return Error{code, context + ": " + message}; }
 };
 
 template <typename T>

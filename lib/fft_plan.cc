@@ -20,20 +20,17 @@ std::mutex& PlannerMutex() {
   return mutex;
 }
 
-unsigned RigorFlags(FftRigor rigor) {
-  return rigor == FftRigor::kMeasure ? FFTW_MEASURE : FFTW_ESTIMATE;
-}
+unsigned RigorFlags(FftRigor rigor) { return rigor == FftRigor::kMeasure ? FFTW_MEASURE : FFTW_ESTIMATE; }
 
 }  // namespace
 
 struct RealFftPlan::Impl {
   fftw_plan plan = nullptr;
-  int in_alignment = 0;   // fftw_alignment_of the planning arrays
+  int in_alignment = 0;  // fftw_alignment_of the planning arrays
   int out_alignment = 0;
 };
 
-RealFftPlan::RealFftPlan(long long n, std::unique_ptr<Impl> impl)
-    : n_(n), impl_(std::move(impl)) {}
+RealFftPlan::RealFftPlan(long long n, std::unique_ptr<Impl> impl) : n_(n), impl_(std::move(impl)) {}
 
 RealFftPlan::~RealFftPlan() {
   if (impl_ && impl_->plan != nullptr) {
@@ -62,8 +59,7 @@ Expected<std::shared_ptr<const RealFftPlan>> RealFftPlan::Get(long long n, FftRi
   auto impl = std::make_unique<Impl>();
   impl->plan = fftw_plan_dft_r2c_1d(static_cast<int>(n), in.data(), out_c, RigorFlags(rigor));
   if (impl->plan == nullptr) {
-    return NumericalError("FFTW could not create a real-to-complex plan of size " +
-                          std::to_string(n));
+    return NumericalError("FFTW could not create a real-to-complex plan of size " + std::to_string(n));
   }
   impl->in_alignment = fftw_alignment_of(in.data());
   impl->out_alignment = fftw_alignment_of(reinterpret_cast<double*>(out.data()));
@@ -79,16 +75,14 @@ void RealFftPlan::Forward(std::span<const double> in, std::span<std::complex<dou
   // so the const_cast only adapts FFTW's non-const signature.
   double* in_p = const_cast<double*>(in.data());
   auto* out_p = reinterpret_cast<double*>(out.data());
-  if (fftw_alignment_of(in_p) == impl_->in_alignment &&
-      fftw_alignment_of(out_p) == impl_->out_alignment) {
+  if (fftw_alignment_of(in_p) == impl_->in_alignment && fftw_alignment_of(out_p) == impl_->out_alignment) {
     fftw_execute_dft_r2c(impl_->plan, in_p, reinterpret_cast<fftw_complex*>(out_p));
     return;
   }
   AlignedBuffer<double> in_copy(in.size());
   AlignedBuffer<std::complex<double>> out_copy(out.size());
   for (std::size_t i = 0; i < in.size(); ++i) in_copy[i] = in[i];
-  fftw_execute_dft_r2c(impl_->plan, in_copy.data(),
-                       reinterpret_cast<fftw_complex*>(out_copy.data()));
+  fftw_execute_dft_r2c(impl_->plan, in_copy.data(), reinterpret_cast<fftw_complex*>(out_copy.data()));
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = out_copy[i];
 }
 

@@ -72,8 +72,7 @@ class RealFftPlan {
   /// The process-wide cached plan for (n, rigor), created on first request.
   /// Fails (input error) for n < 2, or (numerical error) if FFTW cannot plan.
   /// Thread safe.
-  static Expected<std::shared_ptr<const RealFftPlan>> Get(long long n,
-                                                          FftRigor rigor = FftRigor::kEstimate);
+  static Expected<std::shared_ptr<const RealFftPlan>> Get(long long n, FftRigor rigor = FftRigor::kEstimate);
 
   ~RealFftPlan();
   RealFftPlan(const RealFftPlan&) = delete;

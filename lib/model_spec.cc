@@ -4,8 +4,8 @@
 namespace sn {
 
 int ModelSpec::ParameterCount() const {
-  return int{quantization} + int{white} + int{bias_instability} + 2 * gauss_markov_count +
-         int{random_walk} + int{rate_ramp} + sinusoid_count;
+  return int{quantization} + int{white} + int{bias_instability} + 2 * gauss_markov_count + int{random_walk} +
+         int{rate_ramp} + sinusoid_count;
 }
 
 std::string ModelSpec::ToString() const {
@@ -49,12 +49,18 @@ Expected<ModelSpec> ParseModelSpec(std::string_view text) {
       return {};
     };
     Status status;
-    if (term == "quantization") status = once(spec.quantization);
-    else if (term == "white") status = once(spec.white);
-    else if (term == "bias_instability") status = once(spec.bias_instability);
-    else if (term == "gm" || term == "gauss_markov") ++spec.gauss_markov_count;
-    else if (term == "random_walk") status = once(spec.random_walk);
-    else if (term == "rate_ramp") status = once(spec.rate_ramp);
+    if (term == "quantization")
+      status = once(spec.quantization);
+    else if (term == "white")
+      status = once(spec.white);
+    else if (term == "bias_instability")
+      status = once(spec.bias_instability);
+    else if (term == "gm" || term == "gauss_markov")
+      ++spec.gauss_markov_count;
+    else if (term == "random_walk")
+      status = once(spec.random_walk);
+    else if (term == "rate_ramp")
+      status = once(spec.rate_ramp);
     else
       return UsageError("model spec " + Quote(text) + ": unknown term " + Quote(term) +
                         "; known: quantization, white, bias_instability, gm, random_walk, rate_ramp");

@@ -28,16 +28,14 @@ struct GaussMarkovTerm {
   bool identifiable = true;
   /// Driving intensity q = 2 sigma^2 / T [units^2/s]; also the random-walk
   /// equivalent K^2 for tau << T (docs/theory.md, Conventions).
-  [[nodiscard]] double DrivingPsd() const {
-    return 2.0 * sigma.value * sigma.value / correlation_time_s.value;
-  }
+  [[nodiscard]] double DrivingPsd() const { return 2.0 * sigma.value * sigma.value / correlation_time_s.value; }
 };
 
 /// Sinusoidal term (IEEE Std 952-1997, Annex C): y = A sin(2 pi f0 t + phase),
 /// a tone from the platform or the electronics. A is fitted; f0 is taken from
 /// the FFT line search (the Allan curve cannot resolve it better) and held.
 struct SinusoidTerm {
-  Parameter amplitude;    ///< A = Omega_0 [units]
+  Parameter amplitude;        ///< A = Omega_0 [units]
   double frequency_hz = 0.0;  ///< f0 [Hz]
 };
 
@@ -53,8 +51,8 @@ struct NoiseModel {
   Parameter bias;                             ///< constant (turn-on) bias [units]; not a noise term
 
   [[nodiscard]] bool HasAnyNoiseTerm() const {
-    return quantization || white || bias_instability || !gauss_markov.empty() || random_walk ||
-           rate_ramp || !sinusoids.empty();
+    return quantization || white || bias_instability || !gauss_markov.empty() || random_walk || rate_ramp ||
+           !sinusoids.empty();
   }
 };
 

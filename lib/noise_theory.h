@@ -109,9 +109,8 @@ inline double BiasInstabilityShape(double tau_s, double cutoff_hz) {
   const double x = std::numbers::pi * cutoff_hz * tau_s;
   const double s = std::sin(x);
   const double c = std::cos(x);
-  return (2.0 / std::numbers::pi) *
-         (std::numbers::ln2 - s * s * s / (2.0 * x * x) * (s + 4.0 * x * c) + CosineIntegral(2.0 * x) -
-          CosineIntegral(4.0 * x));
+  return (2.0 / std::numbers::pi) * (std::numbers::ln2 - s * s * s / (2.0 * x * x) * (s + 4.0 * x * c) +
+                                     CosineIntegral(2.0 * x) - CosineIntegral(4.0 * x));
 }
 
 /// Exact IEEE-952 bias instability AV with the high-frequency cutoff f0 [Hz]:
@@ -195,8 +194,7 @@ T GaussMarkovAllanVariance(const T& sigma, const T& correlation_time_s, long lon
     const T em1 = expm1(-a);
     return var * num / (md * md * em1 * em1);
   }
-  const T num = -md * expm1(-2.0 * a) - 3.0 * expm1(-a) + 4.0 * expm1(-(md + 1.0) * a) -
-                expm1(-span * a);
+  const T num = -md * expm1(-2.0 * a) - 3.0 * expm1(-a) + 4.0 * expm1(-(md + 1.0) * a) - expm1(-span * a);
   const T em1 = expm1(-a);
   return var * num / (md * md * em1 * em1);
 }

@@ -55,7 +55,7 @@ class OutputFolder {
   std::filesystem::path folder_;
   OutputFolderOptions options_;
   int lock_fd_ = -1;
-  bool created_ = false;    ///< the folder did not exist before Open
+  bool created_ = false;  ///< the folder did not exist before Open
   bool published_ = false;
   std::optional<TemporaryFolder> staging_;
   /// A folder this command created goes entirely when it is interrupted before publishing.

@@ -75,8 +75,8 @@ void ParallelFor(std::size_t count, int jobs, Fn&& fn) {
 /// that keep per-part results can combine them in part order.
 template <typename Fn>
 void ParallelRanges(std::size_t count, int parts, Fn&& fn) {
-  const std::size_t p = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, parts)), 1,
-                                                std::max<std::size_t>(1, count));
+  const std::size_t p =
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, parts)), 1, std::max<std::size_t>(1, count));
   FirstException error;
   {
     std::vector<std::jthread> pool;

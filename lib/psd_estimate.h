@@ -15,10 +15,10 @@ struct PsdEstimate {
   double sample_rate_hz = 0.0;
   /// Full-resolution Welch ordinates (k = 1 .. segment/2; DC excluded).
   std::vector<double> freq_hz;
-  std::vector<double> density;      ///< one-sided [units^2/Hz]
+  std::vector<double> density;  ///< one-sided [units^2/Hz]
   /// Log-frequency binned version for plots and fits.
-  std::vector<double> binned_freq_hz;   ///< mean frequency of the ordinates in the bin
-  std::vector<double> binned_density;   ///< mean density of the bin [units^2/Hz]
+  std::vector<double> binned_freq_hz;  ///< mean frequency of the ordinates in the bin
+  std::vector<double> binned_density;  ///< mean density of the bin [units^2/Hz]
   /// Number of Welch ordinates averaged in the bin; with the segment count this
   /// gives each bin's relative variance (about 1 / (ordinates * effective segments)).
   std::vector<long long> binned_count;
@@ -30,8 +30,8 @@ struct PsdEstimate {
 /// A spectral line (tone) standing above the local noise floor.
 struct SpectralLine {
   double freq_hz = 0.0;
-  double amplitude = 0.0;   ///< sinusoid amplitude [units] (peak, not rms)
-  double snr_db = 0.0;      ///< line power over the local floor in the same bin width
+  double amplitude = 0.0;  ///< sinusoid amplitude [units] (peak, not rms)
+  double snr_db = 0.0;     ///< line power over the local floor in the same bin width
 };
 
 }  // namespace sn

@@ -15,8 +15,8 @@ std::uint64_t SplitMix64(std::uint64_t& x) {
 // Ziggurat tables for 128 layers (Marsaglia & Tsang 2000, section 3, with the
 // scale factor m1 = 1): x = u * kW[i] for u in [0, 1), accepted at once when
 // u < kK[i]; kF[i] = exp(-x_i^2/2) at the layer edges.
-constexpr double kR = 3.442619855899;            // start of the tail
-constexpr double kV = 9.91256303526217e-3;       // area of each layer
+constexpr double kR = 3.442619855899;       // start of the tail
+constexpr double kV = 9.91256303526217e-3;  // area of each layer
 struct Tables {
   double k[128], w[128], f[128];
   Tables() {
@@ -72,8 +72,7 @@ double NormalStream::Slow(std::uint64_t bits, int layer, double u) {
       } while (y + y < x * x);
       return negative ? -(kR + x) : kR + x;
     }
-    if (t.f[layer] + rng_.Uniform() * (t.f[layer - 1] - t.f[layer]) < std::exp(-0.5 * x * x))
-      return negative ? -x : x;
+    if (t.f[layer] + rng_.Uniform() * (t.f[layer - 1] - t.f[layer]) < std::exp(-0.5 * x * x)) return negative ? -x : x;
     bits = rng_.Next();
     layer = static_cast<int>(bits & 127);
     u = static_cast<double>(bits >> 11) * 0x1.0p-53;

@@ -16,15 +16,15 @@ namespace sn {
 /// the later sample of the offending pair.
 struct TimestampQuality {
   bool present = false;
-  std::string path;                ///< e.g. "/time"
-  double nominal_period_s = 0.0;   ///< median spacing
-  double jitter_rms_s = 0.0;       ///< rms of (dt - nominal) over the regular steps
+  std::string path;               ///< e.g. "/time"
+  double nominal_period_s = 0.0;  ///< median spacing
+  double jitter_rms_s = 0.0;      ///< rms of (dt - nominal) over the regular steps
   double max_step_s = 0.0;
-  long long gaps = 0;              ///< dt > 1.5 nominal
+  long long gaps = 0;  ///< dt > 1.5 nominal
   long long first_gap = -1;
-  long long duplicates = 0;        ///< dt == 0
+  long long duplicates = 0;  ///< dt == 0
   long long first_duplicate = -1;
-  long long out_of_order = 0;      ///< dt < 0
+  long long out_of_order = 0;  ///< dt < 0
   long long first_out_of_order = -1;
   [[nodiscard]] bool StrictlyIncreasing() const { return duplicates == 0 && out_of_order == 0; }
 };
@@ -40,23 +40,23 @@ struct SampleScan {
 
 /// One signal: a numeric dataset of shape (N), (N,k) or (k,N).
 struct SignalInfo {
-  std::string path;                 ///< "/gyro", "/imu/accel"
-  std::string name;                 ///< last path component: "gyro"
-  std::vector<std::uint64_t> shape; ///< as stored
-  std::string element_type;         ///< "float64", "float32", "int16", "uint16", ...
+  std::string path;                  ///< "/gyro", "/imu/accel"
+  std::string name;                  ///< last path component: "gyro"
+  std::vector<std::uint64_t> shape;  ///< as stored
+  std::string element_type;          ///< "float64", "float32", "int16", "uint16", ...
   bool is_integer = false;
-  double scale_factor = 1.0;        ///< value = offset + scale_factor * count (integers only)
+  double scale_factor = 1.0;  ///< value = offset + scale_factor * count (integers only)
   double offset = 0.0;
-  bool axes_first = false;          ///< stored as (k, N)
-  long long samples = 0;            ///< N
-  std::vector<std::string> axes;    ///< k names
-  std::string units;                ///< "" when absent
+  bool axes_first = false;        ///< stored as (k, N)
+  long long samples = 0;          ///< N
+  std::vector<std::string> axes;  ///< k names
+  std::string units;              ///< "" when absent
   double sample_rate_hz = 0.0;
-  std::string rate_source;          ///< where the rate came from, in words
+  std::string rate_source;  ///< where the rate came from, in words
   TimestampQuality time;
-  std::string storage;              ///< "contiguous", "chunked", "chunked, deflate level 9, shuffle"
+  std::string storage;  ///< "contiguous", "chunked", "chunked, deflate level 9, shuffle"
   bool compressed = false;
-  bool checksummed = false;         ///< Fletcher-32 per chunk, verified on every read
+  bool checksummed = false;  ///< Fletcher-32 per chunk, verified on every read
 
   [[nodiscard]] int axis_count() const { return static_cast<int>(axes.size()); }
   [[nodiscard]] std::string ChannelName(int axis) const { return name + "/" + axes[axis]; }
@@ -71,9 +71,9 @@ struct RecordingInfo {
 };
 
 struct RecordingOptions {
-  std::vector<std::string> datasets;      ///< explicit --dataset selection; empty = default
-  std::optional<double> rate_hz;          ///< --rate, used when the file has none
-  bool allow_gaps = false;                ///< --allow-gaps
+  std::vector<std::string> datasets;  ///< explicit --dataset selection; empty = default
+  std::optional<double> rate_hz;      ///< --rate, used when the file has none
+  bool allow_gaps = false;            ///< --allow-gaps
   /// false: report timestamp problems in SignalInfo::time without failing
   /// (`info` shows the facts first, then calls CheckTimestamps).
   bool check_timestamps = true;
@@ -101,12 +101,10 @@ Status CheckTimestamps(const RecordingInfo& recording, bool allow_gaps);
 /// enough), converting to float64 with offset + scale_factor * count, by
 /// hyperslab blocks: no per-sample HDF5 call and no second full-length copy.
 /// Returns the count and first position of NaN and Inf samples.
-Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis,
-                                 SampleBuffer& out);
+Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis, SampleBuffer& out);
 
 /// Like ReadChannel, but an input error when a sample is NaN or Inf (what every
 /// analysing command needs): "FILE: /gyro axis x: 3 NaN samples, first at index 17".
-Status ReadFiniteChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis,
-                         SampleBuffer& out);
+Status ReadFiniteChannel(const RecordingInfo& recording, const SignalInfo& signal, int axis, SampleBuffer& out);
 
 }  // namespace sn

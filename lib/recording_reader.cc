@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "lib/hdf5_handle.h"
-#include "lib/upstream_parse_guard.h"
 #include "lib/message_text.h"
 #include "lib/recording.h"
+#include "lib/upstream_parse_guard.h"
 
 namespace sn {
 namespace hdf5 {
@@ -34,11 +34,11 @@ namespace {
 
 using hdf5::Handle;
 
-constexpr std::size_t kMaxAxes = 16;            // docs/formats.md, Recordings
+constexpr std::size_t kMaxAxes = 16;  // docs/formats.md, Recordings
 // Text attributes (units, axes, layout) are short names; a longer one is a
 // damaged or hostile file, refused before it reaches labels and messages.
 constexpr std::size_t kMaxTextAttributeBytes = 4096;
-constexpr hsize_t kBlockElements = 1u << 20;    // read block: 8 MiB of float64
+constexpr hsize_t kBlockElements = 1u << 20;  // read block: 8 MiB of float64
 
 std::string Fmt(double v) {
   char buf[64];
@@ -200,7 +200,8 @@ StorageFilters DescribeStorage(hid_t ds) {
     unsigned flags = 0, cd[8];
     std::size_t ncd = 8;
     char name[64] = {0};
-    const H5Z_filter_t f = H5Pget_filter2(plist.get(), static_cast<unsigned>(i), &flags, &ncd, cd, sizeof name, name, nullptr);
+    const H5Z_filter_t f =
+        H5Pget_filter2(plist.get(), static_cast<unsigned>(i), &flags, &ncd, cd, sizeof name, name, nullptr);
     if (f == H5Z_FILTER_DEFLATE) {
       out.text += ", deflate level " + std::to_string(ncd > 0 ? cd[0] : 0);
       out.compressed = true;
@@ -228,17 +229,16 @@ Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path,
   const int rank = H5Sget_simple_extent_ndims(space.get());
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  const long long n = rank == 1 ? static_cast<long long>(dims[0])
-                                : rank == 2 && (dims[0] == 1 || dims[1] == 1)
-                                      ? static_cast<long long>(dims[0] * dims[1])
-                                      : -1;
+  const long long n = rank == 1                                     ? static_cast<long long>(dims[0])
+                      : rank == 2 && (dims[0] == 1 || dims[1] == 1) ? static_cast<long long>(dims[0] * dims[1])
+                                                                    : -1;
   Handle type = hdf5::Datatype(H5Dget_type(ds.get()));
   const H5T_class_t cls = H5Tget_class(type.get());
   if (n < 0 || (cls != H5T_FLOAT && cls != H5T_INTEGER))
     return InputError(where + ": time dataset " + time_path + " must be a numeric vector");
   if (n != samples)
-    return InputError(where + ": time dataset " + time_path + " has " + std::to_string(n) +
-                      " samples, the signal " + std::to_string(samples));
+    return InputError(where + ": time dataset " + time_path + " has " + std::to_string(n) + " samples, the signal " +
+                      std::to_string(samples));
   if (n < 2) return q;
   {
     const StorageFilters filters = DescribeStorage(ds.get());
@@ -446,8 +446,7 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
                         std::to_string(info.axes.size()) + " axes, the dataset has " + std::to_string(k));
   } else {
     static const char* kDefault[] = {"x", "y", "z"};
-    for (std::size_t i = 0; i < k; ++i)
-      info.axes.push_back(i < 3 ? kDefault[i] : "a" + std::to_string(i));
+    for (std::size_t i = 0; i < k; ++i) info.axes.push_back(i < 3 ? kDefault[i] : "a" + std::to_string(i));
     if (rank == 1) info.axes = {"x"};
   }
   auto units = ReadTextAttribute(ds.get(), "units", where);
@@ -459,8 +458,8 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   info.storage = storage.text;
   info.compressed = storage.compressed;
   info.checksummed = storage.checksummed;
-  const double declared_bytes = static_cast<double>(info.samples) * static_cast<double>(k) *
-                                static_cast<double>(H5Tget_size(type.get()));
+  const double declared_bytes =
+      static_cast<double>(info.samples) * static_cast<double>(k) * static_cast<double>(H5Tget_size(type.get()));
   if (auto stored = CheckStoredSize(ds.get(), where, shape, declared_bytes, info.compressed, file_size_bytes); !stored)
     return std::unexpected(stored.error());
 
@@ -468,8 +467,8 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
   const std::string parent = ParentPath(path);
   std::optional<double> rate = ReadNumericAttribute(ds.get(), "sample_rate_hz");
   if (rate) info.rate_source = "attribute sample_rate_hz of " + path;
-  const std::vector<std::string> holders = parent == "/" ? std::vector<std::string>{"/"}
-                                                         : std::vector<std::string>{parent, "/"};
+  const std::vector<std::string> holders =
+      parent == "/" ? std::vector<std::string>{"/"} : std::vector<std::string>{parent, "/"};
   for (const std::string& holder : holders) {
     if (rate) break;
     Handle group = hdf5::Object(H5Oopen(file, holder.c_str(), H5P_DEFAULT));
@@ -517,8 +516,9 @@ Status CheckTimeQuality(const SignalInfo& s, const std::string& file_path, bool 
     return InputError(where + " is not strictly increasing: " + std::to_string(q.duplicates) +
                       " duplicate time stamps, first at index " + std::to_string(q.first_duplicate));
   if (q.gaps > 0 && !allow_gaps)
-    return InputError(where + " has " + std::to_string(q.gaps) + " gaps longer than 1.5 sample periods, first at index " +
-                      std::to_string(q.first_gap) + " (use --allow-gaps to analyse anyway)");
+    return InputError(where + " has " + std::to_string(q.gaps) +
+                      " gaps longer than 1.5 sample periods, first at index " + std::to_string(q.first_gap) +
+                      " (use --allow-gaps to analyse anyway)");
   return {};
 }
 
@@ -588,7 +588,8 @@ Expected<RecordingInfo> InspectRecording(const std::string& path, const Recordin
       }
     }
     if (selected.empty())
-      return InputError(path + ": no signal found (no /gyro or /accel, and no numeric dataset with a units attribute); "
+      return InputError(path +
+                        ": no signal found (no /gyro or /accel, and no numeric dataset with a units attribute); "
                         "use --dataset PATH");
   }
   for (const std::string& d : selected) {
@@ -631,7 +632,8 @@ Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInf
   Handle file_space = hdf5::Dataspace(H5Dget_space(ds.get()));
   // Rows per block: whole rows of (N,k) data so that reads are contiguous; the
   // wanted column is then gathered from the small block buffer.
-  hsize_t rows_per_block = (rank == 2 && !signal.axes_first) ? std::max<hsize_t>(1, kBlockElements / k) : kBlockElements;
+  hsize_t rows_per_block =
+      (rank == 2 && !signal.axes_first) ? std::max<hsize_t>(1, kBlockElements / k) : kBlockElements;
   if (chunk_rows > 0 && chunk_rows <= rows_per_block) rows_per_block -= rows_per_block % chunk_rows;  // whole chunks
   for (hsize_t start = 0; start < n; start += rows_per_block) {
     const hsize_t count = std::min(rows_per_block, n - start);

@@ -52,7 +52,8 @@ Expected<RecordingWriter> RecordingWriter::Create(const std::string& path, bool 
   const std::filesystem::path target(path);
   if (auto ok = CheckOutputPath(target, overwrite, inputs); !ok) return std::unexpected(ok.error());
   const auto folder = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
-  if (!std::filesystem::is_directory(folder, ec)) return InputError(path + ": folder " + folder.string() + " does not exist");
+  if (!std::filesystem::is_directory(folder, ec))
+    return InputError(path + ": folder " + folder.string() + " does not exist");
   auto state = std::make_unique<State>();
   state->target = path;
   state->overwrite = overwrite;
@@ -80,13 +81,15 @@ Status RecordingWriter::SetAttribute(const std::string& object_path, const std::
   auto obj = OpenObject(state_->file.get(), object_path);
   if (!obj) return std::unexpected(obj.error());
   hdf5::Handle space = hdf5::Dataspace(H5Screate(H5S_SCALAR));
-  hdf5::Handle attr = hdf5::Attribute(H5Acreate2(obj->get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  hdf5::Handle attr =
+      hdf5::Attribute(H5Acreate2(obj->get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT));
   if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0)
     return InputError(state_->target + ": cannot write attribute " + name + " of " + object_path);
   return {};
 }
 
-Status RecordingWriter::SetAttribute(const std::string& object_path, const std::string& name, const std::string& value) {
+Status RecordingWriter::SetAttribute(const std::string& object_path, const std::string& name,
+                                     const std::string& value) {
   auto obj = OpenObject(state_->file.get(), object_path);
   if (!obj) return std::unexpected(obj.error());
   // Fixed-length strings live in the (checksummed) object header; variable-length
@@ -96,7 +99,8 @@ Status RecordingWriter::SetAttribute(const std::string& object_path, const std::
   H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
   hdf5::Handle space = hdf5::Dataspace(H5Screate(H5S_SCALAR));
-  hdf5::Handle attr = hdf5::Attribute(H5Acreate2(obj->get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  hdf5::Handle attr =
+      hdf5::Attribute(H5Acreate2(obj->get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
   if (!attr.valid() || H5Awrite(attr.get(), type.get(), value.c_str()) < 0)
     return InputError(state_->target + ": cannot write attribute " + name + " of " + object_path);
   return {};
@@ -142,7 +146,8 @@ Status RecordingWriter::WriteRows(int index, long long first_row, std::span<cons
   const hsize_t rows = values.size() / s.axes;
   if (rows == 0) return {};
   const long long end_row = first_row + static_cast<long long>(rows);
-  if (first_row < 0 || (s.rows >= 0 && end_row > s.rows)) return InputError(state_->target + ": write beyond the dataset");
+  if (first_row < 0 || (s.rows >= 0 && end_row > s.rows))
+    return InputError(state_->target + ": write beyond the dataset");
   if (s.rows < 0) {
     const std::array<hsize_t, 2> extent{static_cast<hsize_t>(end_row), s.axes};
     hdf5::Handle current = hdf5::Dataspace(H5Dget_space(s.dataset.get()));

@@ -40,7 +40,7 @@ class SampleBuffer {
   void Release();
   double* data_ = nullptr;
   std::size_t size_ = 0;
-  std::size_t capacity_ = 0;   // in samples
+  std::size_t capacity_ = 0;  // in samples
   std::size_t mapped_bytes_ = 0;
 };
 

@@ -40,8 +40,7 @@ Status CheckPositive(const char* what, double value) {
 
 Status SimulatorOptions::Validate() const {
   if (!std::isfinite(sample_rate_hz) || sample_rate_hz <= 0.0)
-    return InputError("SimulatorOptions::sample_rate_hz = " + std::to_string(sample_rate_hz) +
-                      "; required > 0");
+    return InputError("SimulatorOptions::sample_rate_hz = " + std::to_string(sample_rate_hz) + "; required > 0");
   if (!std::isfinite(flicker_max_time_s) || flicker_max_time_s <= 1.0 / sample_rate_hz)
     return InputError("SimulatorOptions::flicker_max_time_s = " + std::to_string(flicker_max_time_s) +
                       "; required > one sample period");
@@ -51,10 +50,10 @@ Status SimulatorOptions::Validate() const {
 struct ChannelSimulator::State {
   double dt = 0.0;
   double bias = 0.0;
-  double ramp = 0.0;            // R [units/s]
-  long long sample_index = 0;   // for the ramp's time base
+  double ramp = 0.0;           // R [units/s]
+  long long sample_index = 0;  // for the ramp's time base
 
-  double white_std = 0.0;       // N sqrt(fs)
+  double white_std = 0.0;  // N sqrt(fs)
   std::optional<NormalStream> white;
 
   double quantization_half_step = 0.0;  // uniform angle error in [-q/2, q/2), Q = q / sqrt(12)
@@ -86,8 +85,7 @@ ChannelSimulator::ChannelSimulator(ChannelSimulator&&) noexcept = default;
 ChannelSimulator& ChannelSimulator::operator=(ChannelSimulator&&) noexcept = default;
 ChannelSimulator::~ChannelSimulator() = default;
 
-Expected<ChannelSimulator> ChannelSimulator::Create(const NoiseModel& model,
-                                                    const SimulatorOptions& options) {
+Expected<ChannelSimulator> ChannelSimulator::Create(const NoiseModel& model, const SimulatorOptions& options) {
   if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error());
   auto state = std::make_unique<State>();
   const double dt = 1.0 / options.sample_rate_hz;
@@ -106,8 +104,7 @@ Expected<ChannelSimulator> ChannelSimulator::Create(const NoiseModel& model,
     state->white.emplace(seed, base + 0);
   }
   if (model.quantization) {
-    if (auto ok = CheckPositive("quantization q", model.quantization->value); !ok)
-      return std::unexpected(ok.error());
+    if (auto ok = CheckPositive("quantization q", model.quantization->value); !ok) return std::unexpected(ok.error());
     state->quantization_half_step = 0.5 * model.quantization->value * std::sqrt(12.0);
     state->quantization.emplace(seed, base + 1);
     state->previous_angle_error = (2.0 * state->quantization->Uniform() - 1.0) * state->quantization_half_step;

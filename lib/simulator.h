@@ -18,9 +18,9 @@
 namespace sn {
 
 struct SimulatorOptions {
-  double sample_rate_hz = 100.0;  ///< fs [Hz]
-  std::uint64_t seed = 1;         ///< one stream per (seed, stream_index)
-  std::uint64_t stream_index = 0; ///< distinguishes channels of one recording
+  double sample_rate_hz = 100.0;   ///< fs [Hz]
+  std::uint64_t seed = 1;          ///< one stream per (seed, stream_index)
+  std::uint64_t stream_index = 0;  ///< distinguishes channels of one recording
   /// Longest correlation time [s] of the 1/f (bias instability) synthesis: the
   /// PSD is 1/f down to about 1/(2 pi * this) and flat below. Set it to the record
   /// length or longer for a flat Allan floor over the whole record.

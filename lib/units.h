@@ -40,9 +40,7 @@ constexpr double RadPerSqrtSToDegPerSqrtH(double n) { return n * kDegPerRad * kS
 /// Rate [rad/s] -> [deg/h] (bias instability, biases).
 constexpr double RadPerSToDegPerH(double b) { return b * kDegPerRad * kSecondsPerHour; }
 /// Gyro rate random walk K [rad/s/sqrt(s)] -> [deg/h/sqrt(h)] = 3600 * 60 deg/s/sqrt(s) per rad.
-constexpr double RadPerS15ToDegPerH15(double k) {
-  return k * kDegPerRad * kSecondsPerHour * kSqrtSecondsPerHour;
-}
+constexpr double RadPerS15ToDegPerH15(double k) { return k * kDegPerRad * kSecondsPerHour * kSqrtSecondsPerHour; }
 /// Accel white noise N [m/s^2/sqrt(Hz)] = [m/s/sqrt(s)] -> VRW [m/s/sqrt(h)].
 constexpr double MPerS15ToMPerSPerSqrtH(double n) { return n * kSqrtSecondsPerHour; }
 /// Accel [m/s^2] -> [ug].

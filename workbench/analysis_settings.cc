@@ -62,11 +62,18 @@ Expected<AnalysisOptions> AnalysisSettings::ToOptions() const {
 }
 
 nlohmann::json AnalysisSettings::Describe() const {
-  return {{"taus", taus},           {"stats", stats},           {"confidence", confidence},
-          {"psd_segment_s", psd_segment_s}, {"psd_window", psd_window}, {"psd_overlap", psd_overlap},
-          {"detrend", detrend},     {"lines", !no_lines},       {"phase_input", phase},
+  return {{"taus", taus},
+          {"stats", stats},
+          {"confidence", confidence},
+          {"psd_segment_s", psd_segment_s},
+          {"psd_window", psd_window},
+          {"psd_overlap", psd_overlap},
+          {"detrend", detrend},
+          {"lines", !no_lines},
+          {"phase_input", phase},
           {"robust", robust ? "on" : (no_robust ? "off" : "auto")},
-          {"skip_start_s", skip_start_s}, {"exclude", exclude}};
+          {"skip_start_s", skip_start_s},
+          {"exclude", exclude}};
 }
 
 nlohmann::json FitSettings::Describe() const {

@@ -19,7 +19,7 @@ struct AnalysisSettings {
   std::string taus = "octave";  ///< octave | decade | all | K (per decade)
   std::string stats = "oadev";  ///< comma separated; the first is fitted
   double confidence = 0.683;
-  double psd_segment_s = 0.0;   ///< 0: the default segment
+  double psd_segment_s = 0.0;  ///< 0: the default segment
   std::string psd_window = "hann";
   double psd_overlap = 0.5;
   std::string detrend = "mean";
@@ -36,12 +36,12 @@ struct AnalysisSettings {
 };
 
 struct FitSettings {
-  std::string model = "auto";    ///< auto | SPEC
-  int max_gm = 3;                ///< auto: at most this many GM terms
-  int bootstrap = 0;             ///< parametric bootstrap replicates
-  std::uint64_t seed = 1;        ///< bootstrap seed
-  bool refine = true;            ///< refine white+GM fits of short records by the exact likelihood
-  int bootstrap_threads = 0;     ///< 0: all cores
+  std::string model = "auto";  ///< auto | SPEC
+  int max_gm = 3;              ///< auto: at most this many GM terms
+  int bootstrap = 0;           ///< parametric bootstrap replicates
+  std::uint64_t seed = 1;      ///< bootstrap seed
+  bool refine = true;          ///< refine white+GM fits of short records by the exact likelihood
+  int bootstrap_threads = 0;   ///< 0: all cores
   [[nodiscard]] Expected<FitOptions> ToOptions() const;
   /// The settings as given, for results.json's provenance (options.fit).
   [[nodiscard]] nlohmann::json Describe() const;

@@ -43,17 +43,21 @@ void AddScreeningNotes(ChannelAnalysis& out, double fs, RobustMode mode, bool ro
                            " robust sigma): cut it out with --exclude T0:T1");
   if (out.warmup.significant)
     out.warnings.push_back("warm-up drift: the mean moves by " + Num(out.warmup.change) + " over the first " +
-                           Num(out.warmup.window_s) + " s (" + Num(std::abs(out.warmup.change) / out.warmup.change_sigma) +
+                           Num(out.warmup.window_s) + " s (" +
+                           Num(std::abs(out.warmup.change) / out.warmup.change_sigma) +
                            "x the scatter of later stretches); consider --skip-start");
   if (robust && o.count > 0) {
-    out.notes.push_back("robust mode" + std::string(mode == RobustMode::kAuto ? " (on: the outlier fraction is far "
-                                                                                "above Gaussian)" : "") +
+    out.notes.push_back("robust mode" +
+                        std::string(mode == RobustMode::kAuto ? " (on: the outlier fraction is far "
+                                                                "above Gaussian)"
+                                                              : "") +
                         ": " + std::to_string(out.outliers_replaced) +
                         " outliers replaced by their block median plus Gaussian noise of the robust sigma before the "
                         "analysis and the validation");
   } else if (o.far_above_gaussian()) {
-    out.warnings.push_back("the outlier fraction is far above Gaussian and --no-robust keeps them: they count as "
-                           "white noise");
+    out.warnings.push_back(
+        "the outlier fraction is far above Gaussian and --no-robust keeps them: they count as "
+        "white noise");
   }
 }
 
@@ -77,16 +81,18 @@ std::string CutNote(long long before, long long kept, long long joints) {
          std::to_string(joints) + " joint(s), where averages that straddle a joint see the bias change across the cut";
 }
 
-Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rate_hz,
-                                         const AnalysisOptions& options, SampleBuffer& workspace, int threads) {
+Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rate_hz, const AnalysisOptions& options,
+                                         SampleBuffer& workspace, int threads) {
   const auto start = std::chrono::steady_clock::now();
   ChannelAnalysis out;
   if (!options.cuts.empty()) {
     const std::size_t before = buffer.size();
     std::vector<char> drop(before, 0);
     for (const auto& [t0, t1] : options.cuts) {
-      const auto i0 = static_cast<std::size_t>(std::clamp(std::ceil(t0 * sample_rate_hz), 0.0, static_cast<double>(before)));
-      const auto i1 = static_cast<std::size_t>(std::clamp(std::ceil(t1 * sample_rate_hz), 0.0, static_cast<double>(before)));
+      const auto i0 =
+          static_cast<std::size_t>(std::clamp(std::ceil(t0 * sample_rate_hz), 0.0, static_cast<double>(before)));
+      const auto i1 =
+          static_cast<std::size_t>(std::clamp(std::ceil(t1 * sample_rate_hz), 0.0, static_cast<double>(before)));
       for (std::size_t i = i0; i < i1; ++i) drop[i] = 1;
     }
     std::span<double> all = buffer.span();
@@ -100,8 +106,8 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
       return InputError("--skip-start/--exclude leave " + std::to_string(kept) + " of " + std::to_string(before) +
                         " samples; at least 100 are needed");
     buffer.Resize(kept);
-    out.notes.push_back(CutNote(static_cast<long long>(before), static_cast<long long>(kept),
-                                static_cast<long long>(joints)));
+    out.notes.push_back(
+        CutNote(static_cast<long long>(before), static_cast<long long>(kept), static_cast<long long>(joints)));
   }
   std::span<double> samples = buffer.span();
   out.sample_rate_hz = sample_rate_hz;
@@ -123,9 +129,9 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
   // OADEV of rate samples needs no phase buffer: the phase is kept every 64
   // samples and rebuilt window by window (analyzers/blocked_phase.h), equal to
   // the buffered curve within 1e-12, n * 8 bytes less per channel.
-  allan.bounded_memory = !allan.phase_input &&
-                         std::all_of(options.statistics.begin(), options.statistics.end(),
-                                     [](AllanStatistic s) { return s == AllanStatistic::kOverlapping; });
+  allan.bounded_memory =
+      !allan.phase_input && std::all_of(options.statistics.begin(), options.statistics.end(),
+                                        [](AllanStatistic s) { return s == AllanStatistic::kOverlapping; });
   auto curves = ComputeAllanCurves(samples, sample_rate_hz, options.statistics, allan, &summaries, &workspace);
   if (!curves) return std::unexpected(curves.error());
   out.allan = std::move(*curves);
@@ -155,20 +161,19 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
 Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& recording, const AnalysisOptions& options,
                                                         const ChannelPlan& plan, const ProgressNote& note) {
   if (NeedsStreaming(plan)) {
-    auto streamed_plan = PlanStreaming(recording, options, plan.memory_limit_bytes,
-                                       plan.workers * plan.threads_per_channel);
+    auto streamed_plan =
+        PlanStreaming(recording, options, plan.memory_limit_bytes, plan.workers * plan.threads_per_channel);
     if (!streamed_plan) return std::unexpected(streamed_plan.error());
     auto streamed = AnalyzeRecordingStreamed(recording, options, *streamed_plan, note);
     if (!streamed) return std::unexpected(streamed.error());
     return std::move(streamed->channels);
   }
-  ChannelProgress progress("analyze", static_cast<int>(ListChannels(recording).size()),
-                           recording.signals[0].samples, note);
+  ChannelProgress progress("analyze", static_cast<int>(ListChannels(recording).size()), recording.signals[0].samples,
+                           note);
   return ForEachChannel<ChannelAnalysis>(
       recording, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
         Note(note, "analyze " + ref.name());
-        auto a = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, options, buffers.scratch,
-                                buffers.threads);
+        auto a = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, options, buffers.scratch, buffers.threads);
         if (!a) return std::unexpected(a.error().WithContext(recording.path + ": " + ref.name()));
         a->name = ref.name();
         a->units = ref.signal->units;

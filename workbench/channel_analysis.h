@@ -23,8 +23,8 @@ enum class RobustMode { kAuto, kOn, kOff };
 
 struct AnalysisOptions {
   std::vector<AllanStatistic> statistics{AllanStatistic::kOverlapping};  ///< the first is the fitted one
-  AllanOptions allan;          ///< grid, confidence, phase input
-  WelchOptions welch;          ///< segment, window, overlap, detrend
+  AllanOptions allan;                                                    ///< grid, confidence, phase input
+  WelchOptions welch;                                                    ///< segment, window, overlap, detrend
   bool find_lines = true;
   LineSearchOptions lines;
   RobustMode robust = RobustMode::kAuto;  ///< auto: on when the outlier fraction is far above Gaussian
@@ -34,23 +34,23 @@ struct AnalysisOptions {
 };
 
 struct ChannelAnalysis {
-  std::string name;    ///< "gyro/x"
+  std::string name;  ///< "gyro/x"
   std::string units;
   double sample_rate_hz = 0.0;
   long long samples = 0;
-  double mean = 0.0;   ///< the record's mean: the turn-on bias [units]
+  double mean = 0.0;              ///< the record's mean: the turn-on bias [units]
   std::vector<AllanCurve> allan;  ///< one per requested statistic, allan[0] = OADEV when requested first
   PsdEstimate psd;
   std::vector<SpectralLine> lines;
-  Resolution resolution;             ///< LSB and distinct values (of the first 2^20 samples)
-  OutlierScan outliers;              ///< robust outlier rule, shocks
-  long long outliers_replaced = 0;   ///< robust mode: samples replaced before the analysis
-  WarmupDrift warmup;                ///< trend over the first part of the record
+  Resolution resolution;              ///< LSB and distinct values (of the first 2^20 samples)
+  OutlierScan outliers;               ///< robust outlier rule, shocks
+  long long outliers_replaced = 0;    ///< robust mode: samples replaced before the analysis
+  WarmupDrift warmup;                 ///< trend over the first part of the record
   std::vector<std::string> warnings;  ///< what the user should act on
   /// What the analysers did by design, e.g. the generated tau grid stopping at
   /// the statistic's largest tau (not a warning: nothing was asked for and lost).
   std::vector<std::string> notes;
-  double seconds = 0.0;               ///< wall time of the analysis
+  double seconds = 0.0;  ///< wall time of the analysis
 };
 
 /// Resolution, outliers (replaced in place in robust mode: kOn, or kAuto when
@@ -76,8 +76,8 @@ std::string CutNote(long long before, long long kept, long long joints);
 /// passes (Allan walk, Welch segments; results do not depend on it beyond the
 /// Welch sum's rounding). The buffer `workspace` is reused across calls.
 /// The cuts are applied first: `samples` is compacted and shortened in place.
-Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& samples, double sample_rate_hz,
-                                         const AnalysisOptions& options, SampleBuffer& workspace, int threads = 1);
+Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& samples, double sample_rate_hz, const AnalysisOptions& options,
+                                         SampleBuffer& workspace, int threads = 1);
 
 /// Every channel of a recording, read once each, `jobs` at a time, with
 /// progress notes to `note`. Errors name the file and the channel.

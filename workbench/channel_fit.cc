@@ -4,8 +4,7 @@
 
 namespace sn {
 
-Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, const FitSamples& samples,
-                               const FitOptions& options) {
+Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, const FitSamples& samples, const FitOptions& options) {
   const PsdEstimate* psd = analysis.psd.binned_freq_hz.empty() ? nullptr : &analysis.psd;
   auto fit = FitNoiseModel(analysis.allan[0], psd, options, analysis.lines);
   if (!fit || !options.refine_by_likelihood || !fit->usable) return fit;
@@ -13,12 +12,14 @@ Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, const FitSamples
   if (!ShouldRefineByLikelihood(fit->model, record_s)) return fit;
   switch (samples.source()) {
     case FitSamples::Source::kAnalysisFile:
-      fit->message += "; not refined by the likelihood (record < 300 T): the fit came from an analysis file, "
-                      "fit the recording itself to refine";
+      fit->message +=
+          "; not refined by the likelihood (record < 300 T): the fit came from an analysis file, "
+          "fit the recording itself to refine";
       return fit;
     case FitSamples::Source::kStreamed:
-      fit->message += "; not refined by the likelihood (record < 300 T): the record was streamed, and the "
-                      "likelihood needs its samples in memory (a larger --max-memory)";
+      fit->message +=
+          "; not refined by the likelihood (record < 300 T): the record was streamed, and the "
+          "likelihood needs its samples in memory (a larger --max-memory)";
       return fit;
     case FitSamples::Source::kInMemory:
       break;

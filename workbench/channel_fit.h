@@ -5,8 +5,8 @@
 
 #include <span>
 
-#include "workbench/channel_analysis.h"
 #include "fitters/noise_fit.h"
+#include "workbench/channel_analysis.h"
 
 namespace sn {
 

@@ -51,8 +51,8 @@ struct WorkerBuffers {
 struct ChannelPlan {
   int workers = 1;
   int threads_per_channel = 1;
-  double bytes_per_channel = 0.0;  ///< the estimate the plan used
-  double memory_limit_bytes = 0.0; ///< --max-memory
+  double bytes_per_channel = 0.0;   ///< the estimate the plan used
+  double memory_limit_bytes = 0.0;  ///< --max-memory
 };
 
 /// As many channels at once as `jobs` allows and `memory_limit_bytes` holds,
@@ -60,8 +60,7 @@ struct ChannelPlan {
 /// Allan walk, Welch segments, the whiteness products). A channel holds two
 /// n-sample buffers (samples + one scratch: the phase is built in place and the
 /// validation consumes the samples), three with a simulated record's truth.
-inline ChannelPlan PlanChannels(const RecordingInfo& recording, int jobs, double memory_limit_bytes,
-                                bool has_truth) {
+inline ChannelPlan PlanChannels(const RecordingInfo& recording, int jobs, double memory_limit_bytes, bool has_truth) {
   long long longest = 0;
   for (const SignalInfo& s : recording.signals) longest = std::max(longest, s.samples);
   const int channels = static_cast<int>(ListChannels(recording).size());
@@ -82,9 +81,10 @@ Expected<std::vector<Result>> ForEachChannel(
   // Whole channels are held in memory: refuse one that does not fit before
   // reading anything, with the numbers.
   if (plan.memory_limit_bytes > 0.0 && plan.bytes_per_channel > plan.memory_limit_bytes)
-    return InputError(fmt::format("{}: one channel needs {:.3g} GB of buffers, more than --max-memory {:.3g} GB "
-                                  "(raise --max-memory if the machine has it)",
-                                  recording.path, plan.bytes_per_channel / 1e9, plan.memory_limit_bytes / 1e9));
+    return InputError(
+        fmt::format("{}: one channel needs {:.3g} GB of buffers, more than --max-memory {:.3g} GB "
+                    "(raise --max-memory if the machine has it)",
+                    recording.path, plan.bytes_per_channel / 1e9, plan.memory_limit_bytes / 1e9));
   const int workers = std::max(1, std::min<int>(plan.workers, static_cast<int>(channels.size())));
   std::vector<WorkerBuffers> pool(static_cast<std::size_t>(workers));
   for (WorkerBuffers& b : pool) b.threads = std::max(1, plan.threads_per_channel);
@@ -110,9 +110,10 @@ Expected<std::vector<Result>> ForEachChannel(
           return std::unexpected(ok.error());
         return work(channels[i], buffers);
       } catch (const std::bad_alloc&) {
-        return InputError(fmt::format("{}: {}: out of memory ({:.3g} GB per channel planned, {} at once; lower "
-                                      "--max-memory or --jobs)",
-                                      recording.path, channels[i].name(), plan.bytes_per_channel / 1e9, workers));
+        return InputError(
+            fmt::format("{}: {}: out of memory ({:.3g} GB per channel planned, {} at once; lower "
+                        "--max-memory or --jobs)",
+                        recording.path, channels[i].name(), plan.bytes_per_channel / 1e9, workers));
       }
     }();
     std::lock_guard lock(mutex);

@@ -4,9 +4,9 @@
 #include <unistd.h>
 
 #include <array>
+#include <cstdio>
 #include <optional>
 #include <string>
-#include <cstdio>
 #include <vector>
 
 #include "lib/child_process.h"
@@ -30,7 +30,8 @@ std::optional<std::string> DigestBy(const std::vector<std::string>& argv) {
   std::string output;
   std::array<char, 256> buffer{};
   ssize_t got = 0;
-  while ((got = ::read(pipe_fds[0], buffer.data(), buffer.size())) > 0) output.append(buffer.data(), static_cast<std::size_t>(got));
+  while ((got = ::read(pipe_fds[0], buffer.data(), buffer.size())) > 0)
+    output.append(buffer.data(), static_cast<std::size_t>(got));
   ::close(pipe_fds[0]);
   if (!ended || !ended->ok() || output.size() < 64) return std::nullopt;
   return output.substr(0, 64);

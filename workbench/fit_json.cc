@@ -3,8 +3,8 @@
 #include <cmath>
 #include <optional>
 
-#include "workbench/model_json.h"
 #include "lib/units.h"
+#include "workbench/model_json.h"
 
 namespace sn {
 namespace {
@@ -33,14 +33,16 @@ nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::str
     const GaussMarkovDiagnostics& d = fit.gauss_markov[i];
     nlohmann::json& g = nm["gauss_markov"][i];
     if (d.random_walk_like) {
-      g["note"] = "correlation time beyond a third of the record: not separable from a random walk; "
-                  "only the random-walk equivalent K = sigma sqrt(2/T) is determined";
+      g["note"] =
+          "correlation time beyond a third of the record: not separable from a random walk; "
+          "only the random-walk equivalent K = sigma sqrt(2/T) is determined";
       g["random_walk_equivalent"] = {{"density", Finite(d.random_walk_equivalent.value)},
                                      {"density_stderr", Finite(d.random_walk_equivalent.stderr_)}};
     }
     if (d.white_like) {
-      g["note"] = "correlation time of a few samples: not separable from white noise; only the white "
-                  "equivalent N = sigma sqrt(2T) is determined";
+      g["note"] =
+          "correlation time of a few samples: not separable from white noise; only the white "
+          "equivalent N = sigma sqrt(2T) is determined";
       g["white_equivalent"] = {{"density", Finite(d.white_equivalent.value)},
                                {"density_stderr", Finite(d.white_equivalent.stderr_)}};
     }
@@ -78,8 +80,9 @@ nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::str
                     {"worst_ratio", Finite(q.worst_ratio)},
                     {"worst_tau_s", Finite(q.worst_tau_s)}};
   }
-  f["method"] = "weighted least squares of the overlapping Allan variance in linear space, weights from the "
-                "EDF at the current model, iteratively re-weighted";
+  f["method"] =
+      "weighted least squares of the overlapping Allan variance in linear space, weights from the "
+      "EDF at the current model, iteratively re-weighted";
   if (!fit.candidates.empty()) {
     nlohmann::json cands = nlohmann::json::array();
     for (const Candidate& c : fit.candidates)
@@ -102,22 +105,31 @@ nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::str
     p["noise_model"] = NoiseModelToJson(fit.psd.model);
     nlohmann::json params = nlohmann::json::array();
     for (const ParameterAgreement& a : fit.psd.parameters)
-      params.push_back({{"name", a.name}, {"allan", Finite(a.allan)}, {"psd", Finite(a.psd)}, {"z", Finite(a.z)},
-                        {"agree", a.agree}, {"identifiable_from_psd", a.identifiable}});
+      params.push_back({{"name", a.name},
+                        {"allan", Finite(a.allan)},
+                        {"psd", Finite(a.psd)},
+                        {"z", Finite(a.z)},
+                        {"agree", a.agree},
+                        {"identifiable_from_psd", a.identifiable}});
     p["parameters"] = params;
     f["psd_fit"] = p;
   }
   if (!fit.bootstrap.empty()) {
     nlohmann::json b = nlohmann::json::array();
     for (const BootstrapInterval& i : fit.bootstrap)
-      b.push_back({{"name", i.name}, {"value", Finite(i.value)}, {"stddev", Finite(i.stddev)},
-                   {"low_2.5", Finite(i.low)}, {"high_97.5", Finite(i.high)}, {"replicates", i.replicates}});
+      b.push_back({{"name", i.name},
+                   {"value", Finite(i.value)},
+                   {"stddev", Finite(i.stddev)},
+                   {"low_2.5", Finite(i.low)},
+                   {"high_97.5", Finite(i.high)},
+                   {"replicates", i.replicates}});
     f["bootstrap"] = b;
   }
   const ClassicalFigures& c = fit.classical;
   nlohmann::json cl = nlohmann::json::object();
-  cl["method"] = "IEEE 952 read-off: N from the -1/2 line at tau = 1 s, B = ADEV minimum / 0.664, K from the +1/2 "
-                 "line at tau = 3 s";
+  cl["method"] =
+      "IEEE 952 read-off: N from the -1/2 line at tau = 1 s, B = ADEV minimum / 0.664, K from the +1/2 "
+      "line at tau = 3 s";
   if (c.white_density) cl["N"] = *c.white_density, cl["N_tau_s"] = c.white_tau_s;
   if (c.bias_instability) cl["B"] = *c.bias_instability, cl["B_tau_s"] = c.bias_instability_tau_s;
   if (c.random_walk) cl["K"] = *c.random_walk, cl["K_tau_s"] = c.random_walk_tau_s;
@@ -126,9 +138,10 @@ nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::str
   if (kind != SensorKind::kOther) {
     nlohmann::json conv = nlohmann::json::array();
     const double si = unit.to_si;
-    for (const ConventionalFigure& fig : ToConventionalUnits(Scaled(c.white_density, si), Scaled(c.bias_instability, si),
-                                                             Scaled(c.random_walk, si), kind))
-      conv.push_back({{"name", fig.name}, {"value", Finite(fig.value)}, {"unit", fig.unit}, {"convention", fig.convention}});
+    for (const ConventionalFigure& fig : ToConventionalUnits(
+             Scaled(c.white_density, si), Scaled(c.bias_instability, si), Scaled(c.random_walk, si), kind))
+      conv.push_back(
+          {{"name", fig.name}, {"value", Finite(fig.value)}, {"unit", fig.unit}, {"convention", fig.convention}});
     cl["conventional"] = conv;
   }
   return {{"noise_model", nm}, {"fit", f}, {"classical", cl}};

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "workbench/params_yaml.h"
 #include "lib/noise_model.h"
+#include "workbench/params_yaml.h"
 
 namespace sn {
 

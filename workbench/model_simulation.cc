@@ -72,9 +72,8 @@ Expected<ModelSimulation> ModelSimulation::Create(ModelFile model, double durati
 
 void ModelSimulation::Generate(std::span<const std::span<double>> data, std::span<const std::span<double>> truth,
                                int jobs) {
-  ParallelFor(simulators_.size(), std::max(1, jobs), [&](std::size_t c) {
-    simulators_[c].Generate(data[c], truth.empty() ? std::span<double>() : truth[c]);
-  });
+  ParallelFor(simulators_.size(), std::max(1, jobs),
+              [&](std::size_t c) { simulators_[c].Generate(data[c], truth.empty() ? std::span<double>() : truth[c]); });
 }
 
 Status WriteSimulatedRecording(ModelSimulation& simulation, const std::string& path, bool overwrite,

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "workbench/tool_version.h"
 #include "lib/kalman/bias_model.h"
 #include "lib/message_text.h"
+#include "workbench/tool_version.h"
 
 namespace sn {
 namespace {
@@ -61,8 +61,8 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
   out << YAML::BeginMap;
   out << YAML::Key << "tool" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value
       << "sensornoise" << YAML::Key << "version" << YAML::Value << ToolVersion() << YAML::EndMap;
-  out << YAML::Key << "recording" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "path"
-      << YAML::Value << doc.recording_path;
+  out << YAML::Key << "recording" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "path" << YAML::Value
+      << doc.recording_path;
   // A model that is not from a recording (a preset, one built by hand) may have no rate.
   if (doc.sample_rate_hz > 0.0) out << YAML::Key << "sample_rate_hz" << YAML::Value << doc.sample_rate_hz;
   out << YAML::Key << "samples" << YAML::Value << doc.samples << YAML::EndMap;
@@ -101,8 +101,7 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
         EmitParameter(out, "sigma", gm.sigma);
         EmitParameter(out, "tau_c_s", gm.correlation_time_s);
         out << YAML::Key << "identifiable" << YAML::Value << gm.identifiable;
-        if (!gm.identifiable)
-          out << YAML::Key << "random_walk_equivalent" << YAML::Value << std::sqrt(gm.DrivingPsd());
+        if (!gm.identifiable) out << YAML::Key << "random_walk_equivalent" << YAML::Value << std::sqrt(gm.DrivingPsd());
         out << YAML::EndMap;
       }
       out << YAML::EndSeq;
@@ -160,9 +159,9 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
       EmitMatrix(out, km->H);
       out << YAML::Key << "R" << YAML::Value << km->r << YAML::EndMap;
       if (auto ss = SolveSteadyState(*km)) {
-        out << YAML::Key << "steady_state" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-            << "bias_gain" << YAML::Value << ss->bias_gain << YAML::Key << "time_constant_s" << YAML::Value
-            << ss->time_constant_s << YAML::Key << "innovation_variance" << YAML::Value << ss->s << YAML::EndMap;
+        out << YAML::Key << "steady_state" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "bias_gain"
+            << YAML::Value << ss->bias_gain << YAML::Key << "time_constant_s" << YAML::Value << ss->time_constant_s
+            << YAML::Key << "innovation_variance" << YAML::Value << ss->s << YAML::EndMap;
       }
       if (km->flicker) {
         out << YAML::Key << "bias_instability_approximation" << YAML::Value

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "workbench/params_yaml.h"
 #include "lib/error.h"
+#include "workbench/params_yaml.h"
 
 namespace sn {
 

@@ -16,9 +16,9 @@ namespace {
 
 // Bounds of the values (docs/formats.md, params.yaml). Beyond them a value is
 // no sensor's, and its squares (variances, Kalman covariances) overflow.
-constexpr double kMaxMagnitude = 1e100;    // any value in the signal's units
-constexpr double kMaxSeconds = 1e12;       // tau_c_s: 30,000 years
-constexpr double kMinRateHz = 1e-9;        // sample_rate_hz
+constexpr double kMaxMagnitude = 1e100;  // any value in the signal's units
+constexpr double kMaxSeconds = 1e12;     // tau_c_s: 30,000 years
+constexpr double kMinRateHz = 1e-9;      // sample_rate_hz
 constexpr double kMaxRateHz = 1e12;
 constexpr long long kMaxNodes = 1'000'000;  // a walk over aliases (&a, *a) cannot blow up
 
@@ -36,8 +36,8 @@ std::string Join(std::initializer_list<std::string_view> keys) {
 // yaml-cpp keeps both pairs of a repeated key: operator[] finds the first,
 // iteration sees both, so two readers of one file could disagree. Refused at any level.
 Status CheckKeys(const YAML::Node& node, const std::string& source, const std::string& path, long long& budget) {
-  if (--budget < 0) return InputError(source + ": too many nodes (aliases expanding beyond " +
-                                      std::to_string(kMaxNodes) + ")");
+  if (--budget < 0)
+    return InputError(source + ": too many nodes (aliases expanding beyond " + std::to_string(kMaxNodes) + ")");
   if (node.IsMap()) {
     std::map<std::string, int> seen;
     for (const auto& kv : node) {
@@ -85,8 +85,9 @@ Status OnlyKeys(const YAML::Node& map, std::initializer_list<std::string_view> k
     const std::string& key = kv.first.Scalar();
     bool ok = false;
     for (std::string_view k : known) ok = ok || key == k;
-    if (!ok) return InputError(at.source + ": " + Line(kv.first) + "unknown key " + Quote(key) + " in " + at.Name() +
-                               "; known: " + Join(known));
+    if (!ok)
+      return InputError(at.source + ": " + Line(kv.first) + "unknown key " + Quote(key) + " in " + at.Name() +
+                        "; known: " + Join(known));
   }
   return {};
 }
@@ -124,9 +125,9 @@ Expected<double> Number(const YAML::Node& node, const Place& at, const Limits& l
     return at.Fail(node, ": " + Quote(node.Scalar()) + " is not a number");
   }
   const bool inside = std::isfinite(v) && v < limits.max &&
-                      (limits.bound == Bound::kFinite      ? v > limits.min
+                      (limits.bound == Bound::kFinite        ? v > limits.min
                        : limits.bound == Bound::kNonNegative ? v >= 0.0
-                                                            : v > 0.0 && v >= limits.min);
+                                                             : v > 0.0 && v >= limits.min);
   if (!inside) return at.Fail(node, " = " + Clip(node.Scalar(), 24) + "; " + Rule(limits));
   return v;
 }
@@ -176,8 +177,9 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
   if (!c.IsMap()) return at.Fail(c, ": expected a mapping of terms");
   // The metadata blocks (fit, classical, kalman, notes) are what `fit -o` and
   // `run` write beside the terms; the kalman block is recomputed from the terms.
-  if (auto ok = OnlyKeys(c, {"units", "bias", "quantization", "white", "bias_instability", "gauss_markov",
-                             "random_walk", "rate_ramp", "sinusoid", "kalman", "fit", "classical", "notes"},
+  if (auto ok = OnlyKeys(c,
+                         {"units", "bias", "quantization", "white", "bias_instability", "gauss_markov", "random_walk",
+                          "rate_ramp", "sinusoid", "kalman", "fit", "classical", "notes"},
                          at);
       !ok)
     return ok;
@@ -214,9 +216,9 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
         if (!g.IsMap()) return item.Fail(g, ": expected a mapping {sigma, tau_c_s}");
         // identifiable and random_walk_equivalent are written by `fit -o` (the
         // latter derived from sigma and tau_c_s, so not read).
-        if (auto ok = OnlyKeys(g, {"sigma", "sigma_stderr", "tau_c_s", "tau_c_s_stderr", "identifiable",
-                                   "random_walk_equivalent"},
-                               item);
+        if (auto ok = OnlyKeys(
+                g, {"sigma", "sigma_stderr", "tau_c_s", "tau_c_s_stderr", "identifiable", "random_walk_equivalent"},
+                item);
             !ok)
           return ok;
         GaussMarkovTerm gm;
@@ -230,8 +232,8 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
           try {
             gm.identifiable = id.as<bool>();
           } catch (const YAML::Exception&) {
-            return item.Child("identifiable").Fail(id, ": " + Quote(id.IsScalar() ? id.Scalar() : "") +
-                                                           " is not true or false");
+            return item.Child("identifiable")
+                .Fail(id, ": " + Quote(id.IsScalar() ? id.Scalar() : "") + " is not true or false");
           }
         }
         if (const YAML::Node rw = g["random_walk_equivalent"]) {
@@ -282,8 +284,9 @@ Status ReadRecording(const YAML::Node& r, const Place& at, ModelFile& file) {
     } catch (const YAML::Exception&) {
       n = -1;
     }
-    if (n < 0) return here.Fail(samples, " = " + Quote(samples.IsScalar() ? samples.Scalar() : "", 24) +
-                                             "; required an integer >= 0");
+    if (n < 0)
+      return here.Fail(samples,
+                       " = " + Quote(samples.IsScalar() ? samples.Scalar() : "", 24) + "; required an integer >= 0");
     file.samples = n;
   }
   return {};
@@ -306,9 +309,7 @@ Expected<ModelFile> ParseModelYaml(const std::string& text, const std::string& s
     const Place top{source, "", ""};
     // tool and conventions are what the writer puts first; sample_rate_hz at
     // the top is the short form of recording.sample_rate_hz for hand-written models.
-    if (auto ok = OnlyKeys(root, {"tool", "recording", "conventions", "sample_rate_hz", "channels"},
-                           top);
-        !ok)
+    if (auto ok = OnlyKeys(root, {"tool", "recording", "conventions", "sample_rate_hz", "channels"}, top); !ok)
       return std::unexpected(ok.error());
     if (const YAML::Node rate = root["sample_rate_hz"]) {
       auto v = Number(rate, top.Child("sample_rate_hz"), kRate);

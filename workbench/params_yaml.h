@@ -22,7 +22,7 @@ struct ModelFile {
   std::optional<double> sample_rate_hz;  ///< recording.sample_rate_hz (or top-level sample_rate_hz)
   std::string recording_path;
   long long samples = 0;
-  std::vector<ChannelModel> channels;    ///< in file order
+  std::vector<ChannelModel> channels;  ///< in file order
 };
 
 /// Reads a model / params file. Input errors (naming the file, the line, the

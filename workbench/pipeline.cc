@@ -7,7 +7,11 @@
 #include <future>
 #include <mutex>
 
+#include <fmt/format.h>
+#include "exports/filter_export.h"
 #include "lib/atomic_file.h"
+#include "lib/message_text.h"
+#include "lib/parallel.h"
 #include "workbench/channel_analysis.h"
 #include "workbench/channel_fit.h"
 #include "workbench/channel_runner.h"
@@ -15,17 +19,13 @@
 #include "workbench/fit_json.h"
 #include "workbench/params_writer.h"
 #include "workbench/progress_note.h"
-#include "workbench/tool_version.h"
 #include "workbench/report/report.h"
-#include <fmt/format.h>
 #include "workbench/results_json.h"
 #include "workbench/streamed_channels.h"
-#include "lib/parallel.h"
+#include "workbench/tool_version.h"
 #include "workbench/truth.h"
 #include "workbench/validation_json.h"
 #include "workbench/validation_step.h"
-#include "exports/filter_export.h"
-#include "lib/message_text.h"
 
 namespace sn {
 namespace {
@@ -86,7 +86,6 @@ bool IsInertial(const std::vector<ChannelModel>& channels) {
   return false;
 }
 
-
 /// A channel analysed and fitted, before its validation.
 struct FittedChannel {
   ChannelOutcome out;
@@ -131,15 +130,17 @@ Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const C
     f.verdict = validation->result.pass ? "pass" : "fail";
   } else {
     out.json["validation"] = {{"verdict", "not validated"},
-                              {"reasons", {fit.usable ? "the model has no white or quantization noise, so no "
-                                                        "measurement noise for the filter"
-                                                      : "the fit is not usable"}}};
+                              {"reasons",
+                               {fit.usable ? "the model has no white or quantization noise, so no "
+                                             "measurement noise for the filter"
+                                           : "the fit is not usable"}}};
   }
   const double tau0 = 1.0 / signal.sample_rate_hz;
   out.summary = Summary(EscapeControl(analysis.name), EscapeControl(signal.units), fit, tau0, f.verdict);
   if (o.spec) {
-    SpecChannelInput input{analysis.name, signal.units, tau0, fit.model,
-                           analysis.allan.empty() ? nullptr : &analysis.allan[0], fit.classical};
+    SpecChannelInput input{
+        analysis.name, signal.units, tau0, fit.model, analysis.allan.empty() ? nullptr : &analysis.allan[0],
+        fit.classical};
     auto checks = CheckAgainstSpec(*o.spec, input);
     if (!checks) return std::unexpected(checks.error());
     // A fit that is not usable decides nothing.
@@ -152,8 +153,8 @@ Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const C
     out.json["spec"] = SpecChecksToJson(out.spec);
     if (!out.spec.empty()) out.summary += "; spec " + SpecChecksSummary(out.spec);
   }
-  out.json["timings_s"] = {{"analysis", out.seconds_analysis}, {"fit", out.seconds_fit},
-                           {"validation", out.seconds_validation}};
+  out.json["timings_s"] = {
+      {"analysis", out.seconds_analysis}, {"fit", out.seconds_fit}, {"validation", out.seconds_validation}};
   return {};
 }
 
@@ -229,10 +230,11 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   std::optional<StreamPlan> streamed;
   if (NeedsStreaming(plan)) {
     if (o.smoother)
-      return UsageError(fmt::format("{}: a channel does not fit --max-memory {:.3g} GB, so it is streamed, and the "
-                                    "smoother runs backwards over the whole record: drop --smoother or raise "
-                                    "--max-memory",
-                                    o.recording, plan.memory_limit_bytes / 1e9));
+      return UsageError(
+          fmt::format("{}: a channel does not fit --max-memory {:.3g} GB, so it is streamed, and the "
+                      "smoother runs backwards over the whole record: drop --smoother or raise "
+                      "--max-memory",
+                      o.recording, plan.memory_limit_bytes / 1e9));
     auto sp = PlanStreaming(*rec, *analysis_options, plan.memory_limit_bytes, jobs);
     if (!sp) return std::unexpected(sp.error());
     streamed = *sp;
@@ -338,28 +340,32 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
                        {"signals_missing", SpecSignalsMissing(*o.spec, signals)}};
   }
   timings["total_before_report"] = Since(start);
-  results["provenance"] = {{"command_line", o.command_line},
-                           {"options", {{"analysis", o.analysis_description},
-                                        {"model", o.fit.auto_select ? std::string("auto") : o.fit.spec.ToString()},
-                                        {"max_gm", o.fit.max_gauss_markov},
-                                        {"bootstrap", o.fit.bootstrap},
-                                        {"fit", o.fit_description},
-                                        {"jobs", jobs},
-                                        {"max_memory_gb", o.max_memory_gb},
-                                        {"channels_at_once", streamed ? static_cast<int>(ListChannels(*rec).size()) : plan.workers},
-                                        {"streamed", streamed ? nlohmann::json{{"block_samples", streamed->block},
-                                                                               {"exact_oadev_up_to_m", streamed->exact_limit},
-                                                                               {"stride_above", streamed->stride},
-                                                                               {"head_samples", streamed->head}}
-                                                              : nlohmann::json(nullptr)},
-                                        {"threads_per_channel", plan.threads_per_channel},
-                                        {"smoother", o.smoother}}},
-                           {"timings_s", timings}};
+  results["provenance"] = {
+      {"command_line", o.command_line},
+      {"options",
+       {{"analysis", o.analysis_description},
+        {"model", o.fit.auto_select ? std::string("auto") : o.fit.spec.ToString()},
+        {"max_gm", o.fit.max_gauss_markov},
+        {"bootstrap", o.fit.bootstrap},
+        {"fit", o.fit_description},
+        {"jobs", jobs},
+        {"max_memory_gb", o.max_memory_gb},
+        {"channels_at_once", streamed ? static_cast<int>(ListChannels(*rec).size()) : plan.workers},
+        {"streamed", streamed ? nlohmann::json{{"block_samples", streamed->block},
+                                               {"exact_oadev_up_to_m", streamed->exact_limit},
+                                               {"stride_above", streamed->stride},
+                                               {"head_samples", streamed->head}}
+                              : nlohmann::json(nullptr)},
+        {"threads_per_channel", plan.threads_per_channel},
+        {"smoother", o.smoother}}},
+      {"timings_s", timings}};
   const fs::path dir = output.staging();
-  if (auto ok = WriteFileAtomically((dir / "results.json").string(), results.dump(1) + "\n"); !ok) return std::unexpected(ok.error());
+  if (auto ok = WriteFileAtomically((dir / "results.json").string(), results.dump(1) + "\n"); !ok)
+    return std::unexpected(ok.error());
   if (auto ok = WriteFileAtomically((dir / "params.yaml").string(), *yaml); !ok) return std::unexpected(ok.error());
   if (!kalibr.empty())
-    if (auto ok = WriteFileAtomically((dir / "kalibr_imu.yaml").string(), kalibr); !ok) return std::unexpected(ok.error());
+    if (auto ok = WriteFileAtomically((dir / "kalibr_imu.yaml").string(), kalibr); !ok)
+      return std::unexpected(ok.error());
   Note(o.progress, "run: report");
   std::error_code ec;
   auto report = report::WriteReport(dir);

@@ -31,8 +31,8 @@ struct SimulatedInput {
 };
 
 struct PipelineOptions {
-  std::string recording;     ///< input REC.h5
-  std::string outdir;        ///< OUTDIR, as the user named it (for messages and the exports' source)
+  std::string recording;  ///< input REC.h5
+  std::string outdir;     ///< OUTDIR, as the user named it (for messages and the exports' source)
   std::optional<SimulatedInput> simulated_input;
   RecordingOptions recording_options;
   AnalysisOptions analysis;
@@ -41,7 +41,7 @@ struct PipelineOptions {
   FitOptions fit;
   /// The fit options as the user gave them, for the provenance block.
   nlohmann::json fit_description = nlohmann::json::object();
-  int jobs = 0;              ///< threads in all (0: all cores)
+  int jobs = 0;  ///< threads in all (0: all cores)
   double max_memory_gb = 2.0;
   bool smoother = false;
   /// --spec: datasheet limits checked per channel (spec_screening.h) into
@@ -56,9 +56,9 @@ struct PipelineSummary {
   /// One line per channel: effective white level, bias instability, GM terms,
   /// model and verdict (what `run` prints).
   std::vector<std::string> channel_lines;
-  std::vector<std::string> unusable;  ///< "gyro/x (reason)" for each channel whose fit is not usable
-  bool all_pass = true;               ///< every validated channel passes
-  bool spec_fail = false;             ///< --spec: a figure of some channel fails its limit
+  std::vector<std::string> unusable;       ///< "gyro/x (reason)" for each channel whose fit is not usable
+  bool all_pass = true;                    ///< every validated channel passes
+  bool spec_fail = false;                  ///< --spec: a figure of some channel fails its limit
   std::vector<std::string> spec_failures;  ///< "gyro/x arw" per failed check
   double seconds = 0.0;
 };

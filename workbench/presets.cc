@@ -15,7 +15,7 @@ ChannelModel Channel(const std::string& name, const std::string& units) {
 ModelFile Table1() {
   ModelFile file;
   file.sample_rate_hz = 100.0;
-  constexpr double kSampleVariance = 0.01;  // (rad/s)^2 per sample at 100 Hz
+  constexpr double kSampleVariance = 0.01;                    // (rad/s)^2 per sample at 100 Hz
   const double density = std::sqrt(kSampleVariance / 100.0);  // N = sigma_sample / sqrt(fs)
   const char* axes[] = {"x", "y", "z"};
   const double gm_variance[] = {0.01, 0.015, 0.02};  // (rad/s)^2, Table 1
@@ -37,15 +37,15 @@ ModelFile Mems() {
   const char* axes[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     ChannelModel g = Channel(std::string("gyro/") + axes[i], "rad/s");
-    g.model.white = Parameter{1.5e-4 * (1.0 + 0.1 * i)};        // ~0.5 deg/sqrt(h)
-    g.model.bias_instability = Parameter{3.0e-5};                // ~6 deg/h
+    g.model.white = Parameter{1.5e-4 * (1.0 + 0.1 * i)};  // ~0.5 deg/sqrt(h)
+    g.model.bias_instability = Parameter{3.0e-5};         // ~6 deg/h
     g.model.random_walk = Parameter{2.0e-6};
     g.model.bias = Parameter{2.0e-3 * (i - 1)};
     file.channels.push_back(g);
   }
   for (int i = 0; i < 3; ++i) {
     ChannelModel a = Channel(std::string("accel/") + axes[i], "m/s^2");
-    a.model.white = Parameter{1.0e-3 * (1.0 + 0.1 * i)};        // ~100 ug/sqrt(Hz)
+    a.model.white = Parameter{1.0e-3 * (1.0 + 0.1 * i)};  // ~100 ug/sqrt(Hz)
     a.model.bias_instability = Parameter{2.0e-4};
     a.model.random_walk = Parameter{3.0e-5};
     a.model.bias = Parameter{i == 2 ? -9.80665 : 0.05 * (i + 1)};

@@ -23,7 +23,10 @@ inline void Note(const ProgressNote& note, const std::string& text) {
 class ChannelProgress {
  public:
   ChannelProgress(std::string label, int channels, long long samples_per_channel, ProgressNote note)
-      : label_(std::move(label)), channels_(channels), per_channel_(samples_per_channel), note_(std::move(note)),
+      : label_(std::move(label)),
+        channels_(channels),
+        per_channel_(samples_per_channel),
+        note_(std::move(note)),
         start_(std::chrono::steady_clock::now()) {}
   void Done(const std::string& channel, const std::string& what) {
     if (!note_) return;

@@ -1,12 +1,12 @@
 #include "workbench/results_json.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 
-#include "workbench/tool_version.h"
 #include "lib/message_text.h"
+#include "workbench/tool_version.h"
 
 namespace sn {
 namespace {
@@ -72,8 +72,8 @@ Status IncreasingPositive(const std::vector<double>& v, const char* key, const s
       return InputError(where + ": " + key + "[" + std::to_string(i) + "] = " + FormatNumber(v[i]) +
                         "; required finite and > 0");
     if (i > 0 && !(v[i] > v[i - 1]))
-      return InputError(where + ": " + key + " is not increasing (" + key + "[" + std::to_string(i) + "] = " +
-                        FormatNumber(v[i]) + " after " + FormatNumber(v[i - 1]) + ")");
+      return InputError(where + ": " + key + " is not increasing (" + key + "[" + std::to_string(i) +
+                        "] = " + FormatNumber(v[i]) + " after " + FormatNumber(v[i - 1]) + ")");
   }
   return {};
 }
@@ -128,14 +128,22 @@ nlohmann::json ResultsSkeleton(const RecordingInfo& recording) {
                       {"duration_s", rate > 0 ? static_cast<double>(samples) / rate : 0.0}};
   nlohmann::json signals = nlohmann::json::array();
   for (const SignalInfo& s : recording.signals) {
-    nlohmann::json js = {{"path", s.path},       {"shape", s.shape},     {"type", s.element_type},
-                         {"units", s.units},     {"axes", s.axes},       {"samples", s.samples},
-                         {"sample_rate_hz", s.sample_rate_hz}, {"rate_source", s.rate_source},
+    nlohmann::json js = {{"path", s.path},
+                         {"shape", s.shape},
+                         {"type", s.element_type},
+                         {"units", s.units},
+                         {"axes", s.axes},
+                         {"samples", s.samples},
+                         {"sample_rate_hz", s.sample_rate_hz},
+                         {"rate_source", s.rate_source},
                          {"storage", s.storage}};
     if (s.time.present)
-      js["time"] = {{"path", s.time.path},     {"nominal_period_s", s.time.nominal_period_s},
-                    {"jitter_rms_s", s.time.jitter_rms_s}, {"gaps", s.time.gaps},
-                    {"duplicates", s.time.duplicates}, {"out_of_order", s.time.out_of_order}};
+      js["time"] = {{"path", s.time.path},
+                    {"nominal_period_s", s.time.nominal_period_s},
+                    {"jitter_rms_s", s.time.jitter_rms_s},
+                    {"gaps", s.time.gaps},
+                    {"duplicates", s.time.duplicates},
+                    {"out_of_order", s.time.out_of_order}};
     signals.push_back(js);
   }
   out["recording"]["signals"] = signals;
@@ -197,14 +205,16 @@ Expected<AllanCurve> AllanCurveFromJson(const nlohmann::json& j, const std::stri
       return InputError(where + ": 'adev' has " + std::to_string(c.deviation.size()) + " values, 'tau_s' " +
                         std::to_string(c.tau_s.size()));
     const std::size_t n = c.tau_s.size();
-    for (auto [key, size] : {std::pair{"adev_low", c.deviation_low.size()}, std::pair{"adev_high", c.deviation_high.size()},
-                             std::pair{"edf", c.edf.size()}, std::pair{"m", c.m.size()},
-                             std::pair{"term_count", c.term_count.size()}, std::pair{"alpha", c.alpha.size()}})
+    for (auto [key, size] :
+         {std::pair{"adev_low", c.deviation_low.size()}, std::pair{"adev_high", c.deviation_high.size()},
+          std::pair{"edf", c.edf.size()}, std::pair{"m", c.m.size()}, std::pair{"term_count", c.term_count.size()},
+          std::pair{"alpha", c.alpha.size()}})
       if (auto ok = SameLength(size, n, key, "tau_s", where); !ok) return std::unexpected(ok.error());
     if (auto ok = IncreasingPositive(c.tau_s, "tau_s", where); !ok) return std::unexpected(ok.error());
     if (auto ok = FiniteNonNegative(c.deviation, "adev", where); !ok) return std::unexpected(ok.error());
     for (std::size_t i = 0; i < c.m.size(); ++i)
-      if (c.m[i] < 1) return InputError(where + ": m[" + std::to_string(i) + "] = " + std::to_string(c.m[i]) + "; required >= 1");
+      if (c.m[i] < 1)
+        return InputError(where + ": m[" + std::to_string(i) + "] = " + std::to_string(c.m[i]) + "; required >= 1");
     if (c.sample_period_s <= 0.0 && !c.m.empty()) c.sample_period_s = c.tau_s[0] / static_cast<double>(c.m[0]);
     return c;
   });
@@ -226,8 +236,8 @@ Expected<PsdEstimate> PsdFromJson(const nlohmann::json& j, const std::string& wh
     if (!j.is_object()) return InputError(where + ": not an object");
     PsdEstimate p;
     p.window = j.value("window", std::string("hann"));
-    for (auto [key, target] : {std::pair{"segment_samples", &p.segment_samples},
-                               std::pair{"segments_averaged", &p.segments_averaged}}) {
+    for (auto [key, target] :
+         {std::pair{"segment_samples", &p.segment_samples}, std::pair{"segments_averaged", &p.segments_averaged}}) {
       auto v = Scalar(j, key, 0.0, where);
       if (!v) return std::unexpected(v.error());
       *target = static_cast<long long>(std::min(*v, 9e18));
@@ -268,28 +278,27 @@ nlohmann::json ScreeningToJson(const ChannelAnalysis& a) {
                       {"t_s", static_cast<double>(s.first) / a.sample_rate_hz},
                       {"duration_s", static_cast<double>(s.samples) / a.sample_rate_hz},
                       {"peak_sigma", s.peak_sigma}});
-  nlohmann::json out = {
-      {"resolution",
-       {{"distinct_values", a.resolution.distinct},
-        {"distinct_capped", a.resolution.distinct_capped},
-        {"quantized", a.resolution.quantized},
-        {"lsb", a.resolution.lsb}}},
-      {"outliers",
-       {{"count", o.count},
-        {"fraction", o.fraction},
-        {"largest_sigma", o.largest_sigma},
-        {"threshold_sigma", o.threshold_sigma},
-        {"robust_sigma", o.robust_sigma},
-        {"expected_gaussian", o.expected_gaussian},
-        {"first_positions", o.first_positions},
-        {"far_above_gaussian", o.far_above_gaussian()},
-        {"replaced", a.outliers_replaced}}},
-      {"shocks", shocks},
-      {"warmup",
-       {{"window_s", a.warmup.window_s},
-        {"change", a.warmup.change},
-        {"change_sigma", a.warmup.change_sigma},
-        {"significant", a.warmup.significant}}}};
+  nlohmann::json out = {{"resolution",
+                         {{"distinct_values", a.resolution.distinct},
+                          {"distinct_capped", a.resolution.distinct_capped},
+                          {"quantized", a.resolution.quantized},
+                          {"lsb", a.resolution.lsb}}},
+                        {"outliers",
+                         {{"count", o.count},
+                          {"fraction", o.fraction},
+                          {"largest_sigma", o.largest_sigma},
+                          {"threshold_sigma", o.threshold_sigma},
+                          {"robust_sigma", o.robust_sigma},
+                          {"expected_gaussian", o.expected_gaussian},
+                          {"first_positions", o.first_positions},
+                          {"far_above_gaussian", o.far_above_gaussian()},
+                          {"replaced", a.outliers_replaced}}},
+                        {"shocks", shocks},
+                        {"warmup",
+                         {{"window_s", a.warmup.window_s},
+                          {"change", a.warmup.change},
+                          {"change_sigma", a.warmup.change_sigma},
+                          {"significant", a.warmup.significant}}}};
   return out;
 }
 
@@ -346,9 +355,9 @@ Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const
         const SpectralLine line{l["freq_hz"].get<double>(), l.value("amplitude", 0.0), l.value("snr_db", 0.0)};
         if (!(std::isfinite(line.freq_hz) && line.freq_hz > 0.0) || !std::isfinite(line.amplitude) ||
             !std::isfinite(line.snr_db))
-          return InputError(w + ": fft_lines[" + std::to_string(a.lines.size()) + "]: freq_hz = " +
-                            FormatNumber(line.freq_hz) + ", amplitude = " + FormatNumber(line.amplitude) +
-                            "; required finite, freq_hz > 0");
+          return InputError(w + ": fft_lines[" + std::to_string(a.lines.size()) +
+                            "]: freq_hz = " + FormatNumber(line.freq_hz) +
+                            ", amplitude = " + FormatNumber(line.amplitude) + "; required finite, freq_hz > 0");
         a.lines.push_back(line);
       }
     }

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "workbench/channel_analysis.h"
 #include "lib/error.h"
 #include "lib/recording.h"
+#include "workbench/channel_analysis.h"
 
 namespace sn {
 

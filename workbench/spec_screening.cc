@@ -67,10 +67,13 @@ struct FigureKey {
   SpecFigure figure;
 };
 const FigureKey kKeys[] = {
-    {"arw", SpecFigure::kWhite},          {"vrw", SpecFigure::kWhite},
-    {"noise_density", SpecFigure::kWhite}, {"white", SpecFigure::kWhite},
+    {"arw", SpecFigure::kWhite},
+    {"vrw", SpecFigure::kWhite},
+    {"noise_density", SpecFigure::kWhite},
+    {"white", SpecFigure::kWhite},
     {"bias_instability", SpecFigure::kBiasInstability},
-    {"rrw", SpecFigure::kRandomWalk},     {"random_walk", SpecFigure::kRandomWalk},
+    {"rrw", SpecFigure::kRandomWalk},
+    {"random_walk", SpecFigure::kRandomWalk},
 };
 
 std::string Normalized(std::string_view unit) {
@@ -78,7 +81,8 @@ std::string Normalized(std::string_view unit) {
   for (char c : unit)
     if (c != ' ') out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   // The micro sign and "s2" spellings a datasheet may use.
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\xc2\xb5", "u"}, {"s2", "s^2"}, {"\xc2\xb0", "deg"}}) {
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"\xc2\xb5", "u"}, {"s2", "s^2"}, {"\xc2\xb0", "deg"}}) {
     for (std::size_t at = out.find(from); at != std::string::npos; at = out.find(from, at + to.size()))
       out.replace(at, from.size(), to);
   }
@@ -96,9 +100,12 @@ std::string UnitList(SpecFigure figure) {
 
 const char* FigureName(SpecFigure f) {
   switch (f) {
-    case SpecFigure::kWhite: return "white noise (ARW/VRW/noise density)";
-    case SpecFigure::kBiasInstability: return "bias instability";
-    case SpecFigure::kRandomWalk: return "random walk (RRW)";
+    case SpecFigure::kWhite:
+      return "white noise (ARW/VRW/noise density)";
+    case SpecFigure::kBiasInstability:
+      return "bias instability";
+    case SpecFigure::kRandomWalk:
+      return "random walk (RRW)";
   }
   return "";
 }
@@ -122,8 +129,9 @@ Expected<SpecLimit> ReadLimit(const std::string& signal, const std::string& key,
   for (const FigureKey& k : kKeys)
     if (key == k.key) figure = &k;
   if (!figure)
-    return InputError(where + ": unknown figure; known: arw, vrw, noise_density, white, bias_instability, rrw, "
-                              "random_walk");
+    return InputError(where +
+                      ": unknown figure; known: arw, vrw, noise_density, white, bias_instability, rrw, "
+                      "random_walk");
   if (!node.IsMap()) return InputError(where + ": expected {max: VALUE, unit: UNIT}");
   std::set<std::string> seen;
   for (const auto& kv : node) {
@@ -183,9 +191,9 @@ std::optional<double> CurveBound(const AllanCurve& curve, double confidence, dou
   return best;
 }
 
-double WhiteFactor(double tau) { return std::sqrt(tau); }                 // AV >= N^2 / tau
+double WhiteFactor(double tau) { return std::sqrt(tau); }                             // AV >= N^2 / tau
 double FlickerFactor(double) { return 1.0 / std::sqrt(2.0 * std::log(2.0) / M_PI); }  // AV >= (2 ln2/pi) B^2
-double RandomWalkFactor(double tau) { return std::sqrt(3.0 / tau); }      // AV >= K^2 tau / 3
+double RandomWalkFactor(double tau) { return std::sqrt(3.0 / tau); }                  // AV >= K^2 tau / 3
 
 Expected<Estimate> EstimateFigure(SpecFigure figure, const SpecChannelInput& c, double confidence) {
   const double z = NormalQuantile(0.5 * (1.0 + confidence));
@@ -248,8 +256,9 @@ Expected<SpecFile> ParseSpecYaml(const std::string& text, const std::string& sou
     return InputError(source + ": not valid YAML (line " + std::to_string(e.mark.line + 1) + "): " + Clip(e.msg));
   }
   if (!root.IsMap() || root.size() == 0)
-    return InputError(source + ": expected a mapping of signals to limits (gyro: {arw: {max: 0.3, unit: "
-                               "deg/sqrt(h)}})");
+    return InputError(source +
+                      ": expected a mapping of signals to limits (gyro: {arw: {max: 0.3, unit: "
+                      "deg/sqrt(h)}})");
   SpecFile spec;
   spec.path = source;
   try {
@@ -257,7 +266,8 @@ Expected<SpecFile> ParseSpecYaml(const std::string& text, const std::string& sou
     for (const auto& kv : root) {
       if (!kv.first.IsScalar()) return InputError(source + ": " + Line(kv.first) + "a key is not a plain scalar");
       const std::string key = kv.first.Scalar();
-      if (!signals.insert(key).second) return InputError(source + ": " + Line(kv.first) + "duplicate key " + Quote(key));
+      if (!signals.insert(key).second)
+        return InputError(source + ": " + Line(kv.first) + "duplicate key " + Quote(key));
       if (key == "confidence") {
         double c = 0.0;
         if (!kv.second.IsScalar() || !YAML::convert<double>::decode(kv.second, c) || !(c > 0.0 && c < 1.0))
@@ -299,9 +309,12 @@ Expected<SpecFile> ReadSpecFile(const std::string& path) {
 
 const char* SpecVerdictName(SpecVerdict v) {
   switch (v) {
-    case SpecVerdict::kPass: return "pass";
-    case SpecVerdict::kFail: return "fail";
-    case SpecVerdict::kInconclusive: return "inconclusive";
+    case SpecVerdict::kPass:
+      return "pass";
+    case SpecVerdict::kFail:
+      return "fail";
+    case SpecVerdict::kInconclusive:
+      return "inconclusive";
   }
   return "";
 }
@@ -360,8 +373,13 @@ std::vector<std::string> SpecSignalsMissing(const SpecFile& spec, const std::vec
 nlohmann::json SpecChecksToJson(const std::vector<SpecCheck>& checks) {
   nlohmann::json out = nlohmann::json::array();
   for (const SpecCheck& c : checks) {
-    nlohmann::json j = {{"figure", c.key}, {"unit", c.unit}, {"max", c.limit}, {"low", c.low},
-                        {"high", c.high}, {"basis", c.basis}, {"verdict", SpecVerdictName(c.verdict)}};
+    nlohmann::json j = {{"figure", c.key},
+                        {"unit", c.unit},
+                        {"max", c.limit},
+                        {"low", c.low},
+                        {"high", c.high},
+                        {"basis", c.basis},
+                        {"verdict", SpecVerdictName(c.verdict)}};
     j["value"] = c.value ? nlohmann::json(*c.value) : nlohmann::json(nullptr);
     out.push_back(j);
   }
@@ -370,8 +388,7 @@ nlohmann::json SpecChecksToJson(const std::vector<SpecCheck>& checks) {
 
 std::string SpecChecksSummary(const std::vector<SpecCheck>& checks) {
   std::string out;
-  for (const SpecCheck& c : checks)
-    out += (out.empty() ? "" : ", ") + c.key + " " + SpecVerdictName(c.verdict);
+  for (const SpecCheck& c : checks) out += (out.empty() ? "" : ", ") + c.key + " " + SpecVerdictName(c.verdict);
   return out;
 }
 

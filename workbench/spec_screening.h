@@ -34,12 +34,12 @@ enum class SpecFigure {
 };
 
 struct SpecLimit {
-  std::string signal;   ///< dataset name: "gyro", "accel"
-  std::string key;      ///< as written: "arw", "vrw", "noise_density", "bias_instability", "rrw", ...
+  std::string signal;  ///< dataset name: "gyro", "accel"
+  std::string key;     ///< as written: "arw", "vrw", "noise_density", "bias_instability", "rrw", ...
   SpecFigure figure = SpecFigure::kWhite;
-  double value = 0.0;   ///< as written, in `unit`
-  std::string unit;     ///< as written: "deg/sqrt(h)"
-  double to_si = 1.0;   ///< value * to_si = the limit in SI (rad/s or m/s^2 based)
+  double value = 0.0;                    ///< as written, in `unit`
+  std::string unit;                      ///< as written: "deg/sqrt(h)"
+  double to_si = 1.0;                    ///< value * to_si = the limit in SI (rad/s or m/s^2 based)
   Quantity quantity = Quantity::kOther;  ///< what the unit measures
 };
 
@@ -58,10 +58,10 @@ Expected<SpecFile> ParseSpecYaml(const std::string& text, const std::string& sou
 
 /// What the screening needs of one fitted channel.
 struct SpecChannelInput {
-  std::string name;    ///< "gyro/x"
-  std::string units;   ///< the signal's units ("rad/s", "deg/s", "m/s^2", ...)
+  std::string name;   ///< "gyro/x"
+  std::string units;  ///< the signal's units ("rad/s", "deg/s", "m/s^2", ...)
   double tau0_s = 0.0;
-  NoiseModel model;    ///< fitted terms with stderr_
+  NoiseModel model;                   ///< fitted terms with stderr_
   const AllanCurve* allan = nullptr;  ///< the fitted Allan curve (for the bounds)
   ClassicalFigures classical;
 };
@@ -72,11 +72,11 @@ const char* SpecVerdictName(SpecVerdict v);
 struct SpecCheck {
   std::string channel;
   std::string key;
-  std::string unit;             ///< the limit's unit; value/low/high are in it
+  std::string unit;  ///< the limit's unit; value/low/high are in it
   double limit = 0.0;
-  std::optional<double> value;  ///< the estimate (absent for a bound)
-  double low = 0.0, high = 0.0; ///< the interval [unit]
-  std::string basis;            ///< "fit", "Allan read-off", "Allan upper bound"
+  std::optional<double> value;   ///< the estimate (absent for a bound)
+  double low = 0.0, high = 0.0;  ///< the interval [unit]
+  std::string basis;             ///< "fit", "Allan read-off", "Allan upper bound"
   SpecVerdict verdict = SpecVerdict::kInconclusive;
 };
 

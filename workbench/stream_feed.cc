@@ -14,7 +14,6 @@
 
 namespace sn::stream_detail {
 
-
 long long PowerOfTwoAtMost(double v) {
   long long p = 1;
   while (static_cast<double>(p) * 2.0 <= v) p *= 2;

@@ -1,21 +1,21 @@
 // The analysis pass of a streamed recording (streamed_channels.h).
-#include "workbench/streamed_channels.h"
 #include "workbench/stream_feed.h"
+#include "workbench/streamed_channels.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
-#include <new>
-#include <semaphore>
-#include <thread>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <functional>
+#include <mutex>
+#include <new>
+#include <semaphore>
 #include <string>
 #include <system_error>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -27,7 +27,6 @@
 #include "lib/recording_blocks.h"
 #include "workbench/truth.h"
 #include "workbench/validation_step.h"
-
 
 namespace sn {
 
@@ -61,7 +60,8 @@ Expected<StreamPlan> PlanStreaming(const RecordingInfo& recording, const Analysi
   // 2M-long phase window, and the n/d strided phase.
   plan.block = std::clamp(PowerOfTwoAtMost(share / 128.0), kMinBlock, kMaxBlock);
   plan.exact_limit = std::clamp(PowerOfTwoAtMost(share / 128.0), 1LL, kMaxExact);
-  plan.exact_limit = std::min(plan.exact_limit, std::max<long long>(1, PowerOfTwoAtMost(static_cast<double>(n) / 32.0)));
+  plan.exact_limit =
+      std::min(plan.exact_limit, std::max<long long>(1, PowerOfTwoAtMost(static_cast<double>(n) / 32.0)));
   const double stride_min = 64.0 * static_cast<double>(n) / share;
   plan.stride = 1;
   while (static_cast<double>(plan.stride) < stride_min) plan.stride *= 2;
@@ -144,8 +144,8 @@ Expected<StreamedAnalysis> AnalyzeRecordingStreamed(const RecordingInfo& recordi
       StreamedCleaning cleaning;
       cleaning.rule = OutlierRule(head, st.out.resolution.quantized ? st.out.resolution.lsb : 0.0, st.kept, 1);
       const OutlierScan head_scan = ApplyOutlierRule(head, cleaning.rule, 0, 1);
-      cleaning.replace = options.robust == RobustMode::kOn ||
-                         (options.robust == RobustMode::kAuto && head_scan.far_above_gaussian());
+      cleaning.replace =
+          options.robust == RobustMode::kOn || (options.robust == RobustMode::kAuto && head_scan.far_above_gaussian());
       st.outliers = cleaning.rule;
       return cleaning;
     };
@@ -192,10 +192,11 @@ Expected<StreamedAnalysis> AnalyzeRecordingStreamed(const RecordingInfo& recordi
     out.allan = {std::move(*curve)};
     const double tau0 = 1.0 / out.sample_rate_hz;
     if (st.grid.clipped > 0)
-      out.notes.push_back(fmt::format("oadev: {} tau value(s) from {} dropped: above the largest tau {} (m <= n/4 for "
-                                      "oadev)",
-                                      st.grid.clipped, Seconds(static_cast<double>(st.grid.first_clipped) * tau0),
-                                      Seconds(static_cast<double>(st.grid.max_m) * tau0)));
+      out.notes.push_back(
+          fmt::format("oadev: {} tau value(s) from {} dropped: above the largest tau {} (m <= n/4 for "
+                      "oadev)",
+                      st.grid.clipped, Seconds(static_cast<double>(st.grid.first_clipped) * tau0),
+                      Seconds(static_cast<double>(st.grid.max_m) * tau0)));
     out.notes.push_back(fmt::format(
         "streamed (a channel does not fit --max-memory {:.3g} GB): read in blocks of {} samples; OADEV exact up to "
         "m = {} (tau {}), above it the overlapping estimator with stride {} samples (its EDF, Greenhall-Riley with "

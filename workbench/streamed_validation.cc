@@ -1,21 +1,21 @@
 // The validation pass of a streamed recording (streamed_channels.h).
-#include "workbench/streamed_channels.h"
 #include "workbench/stream_feed.h"
+#include "workbench/streamed_channels.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
-#include <new>
-#include <semaphore>
-#include <thread>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <functional>
+#include <mutex>
+#include <new>
+#include <semaphore>
 #include <string>
 #include <system_error>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -27,7 +27,6 @@
 #include "lib/recording_blocks.h"
 #include "workbench/truth.h"
 #include "workbench/validation_step.h"
-
 
 namespace sn {
 
@@ -111,9 +110,7 @@ Expected<std::vector<std::optional<ChannelValidation>>> ValidateRecordingStreame
     }
   }
 
-  auto fixed = [&](std::size_t c) {
-    return [&, c](std::span<double>) { return analysis.cleaning[c]; };
-  };
+  auto fixed = [&](std::size_t c) { return [&, c](std::span<double>) { return analysis.cleaning[c]; }; };
   auto run_piece = [&](State& st) {
     return [&st](std::span<double> piece, long long) {
       if (st.error) return;
@@ -135,7 +132,8 @@ Expected<std::vector<std::optional<ChannelValidation>>> ValidateRecordingStreame
       }
       st.corrected->Add(st.corr);
       // The first innovations carry the diffuse prior: left out, as in memory.
-      const auto drop = static_cast<std::size_t>(std::clamp<long long>(st.skip - st.seen, 0, static_cast<long long>(len)));
+      const auto drop =
+          static_cast<std::size_t>(std::clamp<long long>(st.skip - st.seen, 0, static_cast<long long>(len)));
       const std::span<const double> nu = std::span<const double>(st.nu).subspan(drop);
       st.innovations->Add(nu);
       st.lagged->Add(nu);
@@ -196,8 +194,7 @@ Expected<std::vector<std::optional<ChannelValidation>>> ValidateRecordingStreame
     ChannelValidation v;
     v.samples = st.kept;
     v.final_bias = (st.model.H * st.filter->state())(0);
-    v.final_bias_std =
-        std::sqrt(std::max(0.0, (st.model.H * st.filter->covariance() * st.model.H.transpose())(0, 0)));
+    v.final_bias_std = std::sqrt(std::max(0.0, (st.model.H * st.filter->covariance() * st.model.H.transpose())(0, 0)));
     auto steady = SolveSteadyState(st.model);
     if (!steady) return std::unexpected(steady.error().WithContext(where));
     std::optional<TruthComparison> truth;

@@ -22,8 +22,8 @@ nlohmann::json Band(const AdevComparison& c) {
     tested.push_back(p.tested);
     apart.push_back(p.apart);
   }
-  return {{"name", c.name}, {"tau_s", tau},     {"adev", observed},  {"expected", expected},
-          {"accept_low", low}, {"accept_high", high}, {"tested", tested}, {"apart", apart}, {"above", c.above}, {"below", c.below}};
+  return {{"name", c.name},      {"tau_s", tau},     {"adev", observed}, {"expected", expected}, {"accept_low", low},
+          {"accept_high", high}, {"tested", tested}, {"apart", apart},   {"above", c.above},     {"below", c.below}};
 }
 
 }  // namespace
@@ -47,8 +47,9 @@ nlohmann::json ValidationToJson(const ChannelValidation& v) {
                    {"nis_floor", r.options.nis_floor},
                    {"adev_floor", r.options.adev_floor},
                    {"autocorrelation_floor", r.options.autocorrelation_floor},
-                   {"rule", "a true model fails a record with probability at most family_wise_level (Bonferroni over "
-                            "every tau, lag and statistic); a deviation smaller than its floor never fails"}};
+                   {"rule",
+                    "a true model fails a record with probability at most family_wise_level (Bonferroni over "
+                    "every tau, lag and statistic); a deviation smaller than its floor never fails"}};
   out["test_level"] = Finite(r.test_level);
   out["steady_state"] = {{"bias_gain", Finite(r.steady_state.bias_gain)},
                          {"innovation_variance", Finite(r.steady_state.s)},
@@ -76,12 +77,9 @@ nlohmann::json ValidationToJson(const ChannelValidation& v) {
                       {"ljung_box_p_value", Finite(w.ljung_box_p_value)}};
   if (r.truth) {
     const TruthComparison& t = *r.truth;
-    out["truth"] = {{"bias_rmse", Finite(t.bias_rmse)},
-                    {"predicted_rms", Finite(t.predicted_rms)},
-                    {"nees_mean", Finite(t.nees_mean)},
-                    {"nees_low", Finite(t.interval.lower)},
-                    {"nees_high", Finite(t.interval.upper)},
-                    {"effective_samples", Finite(t.effective_samples)}};
+    out["truth"] = {{"bias_rmse", Finite(t.bias_rmse)},      {"predicted_rms", Finite(t.predicted_rms)},
+                    {"nees_mean", Finite(t.nees_mean)},      {"nees_low", Finite(t.interval.lower)},
+                    {"nees_high", Finite(t.interval.upper)}, {"effective_samples", Finite(t.effective_samples)}};
   }
   if (v.smoothed_truth) {
     out["smoother_truth"] = {{"bias_rmse", Finite(v.smoothed_truth->bias_rmse)},
@@ -89,12 +87,11 @@ nlohmann::json ValidationToJson(const ChannelValidation& v) {
   }
   out["final_bias"] = {{"value", Finite(v.final_bias)}, {"std", Finite(v.final_bias_std)}};
   if (v.model.flicker) {
-    out["bias_instability_approximation"] = {
-        {"gm_terms", v.model.flicker->sigma.size()},
-        {"tau_min_s", v.model.flicker->tau_min_s},
-        {"tau_max_s", v.model.flicker->tau_max_s},
-        {"worst_relative_error", Finite(v.model.flicker->worst_relative_error)},
-        {"worst_error_tau_s", Finite(v.model.flicker->worst_error_tau_s)}};
+    out["bias_instability_approximation"] = {{"gm_terms", v.model.flicker->sigma.size()},
+                                             {"tau_min_s", v.model.flicker->tau_min_s},
+                                             {"tau_max_s", v.model.flicker->tau_max_s},
+                                             {"worst_relative_error", Finite(v.model.flicker->worst_relative_error)},
+                                             {"worst_error_tau_s", Finite(v.model.flicker->worst_error_tau_s)}};
   }
   return out;
 }

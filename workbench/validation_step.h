@@ -3,8 +3,8 @@
 // Shared by `validate` and `run`.
 #pragma once
 
-#include "workbench/channel_runner.h"
 #include "lib/kalman/validate_channel.h"
+#include "workbench/channel_runner.h"
 
 namespace sn {
 

@@ -47,9 +47,12 @@ bool IsStorageFile(const fs::path& p) { return p.extension() == ".db3" || p.exte
 
 const char* BagFormatName(BagFormat format) {
   switch (format) {
-    case BagFormat::kRos1: return "ROS 1 bag";
-    case BagFormat::kRos2Sqlite: return "ROS 2 bag (sqlite3)";
-    case BagFormat::kMcap: return "ROS 2 bag (MCAP)";
+    case BagFormat::kRos1:
+      return "ROS 1 bag";
+    case BagFormat::kRos2Sqlite:
+      return "ROS 2 bag (sqlite3)";
+    case BagFormat::kMcap:
+      return "ROS 2 bag (MCAP)";
   }
   return "bag";
 }
@@ -63,13 +66,13 @@ Expected<std::string> BagStorageFile(const std::string& path) {
     if (it->is_regular_file(ec) && IsStorageFile(it->path())) storage.push_back(it->path());
   if (ec) return InputError(EscapeControl(path) + ": cannot list the folder: " + ec.message());
   if (storage.empty())
-    return InputError(EscapeControl(path) + ": a folder without a .db3 or .mcap file (a ROS 2 bag folder holds "
+    return InputError(EscapeControl(path) +
+                      ": a folder without a .db3 or .mcap file (a ROS 2 bag folder holds "
                       "metadata.yaml and its storage file)");
   if (storage.size() > 1) {
     std::sort(storage.begin(), storage.end());
-    return InputError(EscapeControl(path) + ": a split bag of " + std::to_string(storage.size()) +
-                      " storage files (" + Quote(storage.front().filename().string()) +
-                      ", ...); import them one at a time");
+    return InputError(EscapeControl(path) + ": a split bag of " + std::to_string(storage.size()) + " storage files (" +
+                      Quote(storage.front().filename().string()) + ", ...); import them one at a time");
   }
   return storage.front().string();
 }
@@ -91,27 +94,33 @@ Expected<std::vector<BagTopic>> ListBagTopics(const std::string& path) {
   auto format = DetectFileFormat(*file);
   if (!format) return std::unexpected(format.error());
   if (!*format)
-    return InputError(EscapeControl(*file) + ": not a ROS bag (neither ROS 1 format 2.0, sqlite3 nor MCAP by its "
+    return InputError(EscapeControl(*file) +
+                      ": not a ROS bag (neither ROS 1 format 2.0, sqlite3 nor MCAP by its "
                       "first bytes)");
   switch (**format) {
-    case BagFormat::kRos1: return ListRos1Topics(*file);
-    case BagFormat::kRos2Sqlite: return ListRos2SqliteTopics(*file);
-    case BagFormat::kMcap: return ListMcapTopics(*file);
+    case BagFormat::kRos1:
+      return ListRos1Topics(*file);
+    case BagFormat::kRos2Sqlite:
+      return ListRos2SqliteTopics(*file);
+    case BagFormat::kMcap:
+      return ListMcapTopics(*file);
   }
   return InputError(EscapeControl(*file) + ": unknown bag format");
 }
 
 Status ReadBagImu(BagFormat format, const std::string& storage_file, const std::string& topic, ImuMessageSink& sink) {
   switch (format) {
-    case BagFormat::kRos1: return ReadRos1Imu(storage_file, topic, sink);
-    case BagFormat::kRos2Sqlite: return ReadRos2SqliteImu(storage_file, topic, sink);
-    case BagFormat::kMcap: return ReadMcapImu(storage_file, topic, sink);
+    case BagFormat::kRos1:
+      return ReadRos1Imu(storage_file, topic, sink);
+    case BagFormat::kRos2Sqlite:
+      return ReadRos2SqliteImu(storage_file, topic, sink);
+    case BagFormat::kMcap:
+      return ReadMcapImu(storage_file, topic, sink);
   }
   return InputError(EscapeControl(storage_file) + ": unknown bag format");
 }
 
-Status ImportBag(const std::string& input, const std::string& output, bool overwrite,
-                 const BagImportOptions& options) {
+Status ImportBag(const std::string& input, const std::string& output, bool overwrite, const BagImportOptions& options) {
   auto file = BagStorageFile(input);
   if (!file) return std::unexpected(file.error());
   // Before reading a message: an empty name, an existing file, the bag itself.
@@ -126,12 +135,14 @@ Status ImportBag(const std::string& input, const std::string& output, bool overw
     std::vector<std::string> imu;
     for (const BagTopic& t : *topics)
       if (IsImuType(t.type)) imu.push_back(t.name);
-    if (imu.empty()) return InputError(EscapeControl(*file) + ": no sensor_msgs/Imu topic in the bag (import --list shows its topics)");
+    if (imu.empty())
+      return InputError(EscapeControl(*file) +
+                        ": no sensor_msgs/Imu topic in the bag (import --list shows its topics)");
     if (imu.size() > 1) {
       std::string names;
       for (std::size_t i = 0; i < imu.size() && i < 8; ++i) names += (i ? ", " : "") + Quote(imu[i]);
-      return InputError(EscapeControl(*file) + ": " + std::to_string(imu.size()) + " sensor_msgs/Imu topics (" +
-                        names + (imu.size() > 8 ? ", ..." : "") + "); choose one with --topic");
+      return InputError(EscapeControl(*file) + ": " + std::to_string(imu.size()) + " sensor_msgs/Imu topics (" + names +
+                        (imu.size() > 8 ? ", ..." : "") + "); choose one with --topic");
     }
     topic = imu.front();
   }

@@ -52,7 +52,6 @@ struct BagImportOptions {
 /// compression, no such topic, a topic of another type, an empty topic,
 /// stamps that go backwards (the message index; --stamp receive may help),
 /// a field that stops or starts being present midway.
-Status ImportBag(const std::string& input, const std::string& output, bool overwrite,
-                 const BagImportOptions& options);
+Status ImportBag(const std::string& input, const std::string& output, bool overwrite, const BagImportOptions& options);
 
 }  // namespace sn

@@ -77,8 +77,7 @@ class CdrCursor {
     const auto* chars = reinterpret_cast<const char*>(body_.data() + pos_);
     if (chars[length - 1] != '\0') return InputError(std::string(field) + ": string without its terminating NUL");
     text = std::string_view(chars, length - 1);
-    if (text.find('\0') != std::string_view::npos)
-      return InputError(std::string(field) + ": a NUL inside the string");
+    if (text.find('\0') != std::string_view::npos) return InputError(std::string(field) + ": a NUL inside the string");
     pos_ += length;
     return {};
   }

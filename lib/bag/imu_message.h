@@ -16,13 +16,13 @@
 namespace sn {
 
 struct ImuMessage {
-  std::int64_t header_stamp_ns = 0;   ///< header.stamp (sec * 1e9 + nanosec): when the sensor sampled
-  std::int64_t receive_stamp_ns = 0;  ///< the bag's record time: when the recorder received it
-  std::string_view frame_id;          ///< header.frame_id; valid during the Add call only
+  std::int64_t header_stamp_ns = 0;             ///< header.stamp (sec * 1e9 + nanosec): when the sensor sampled
+  std::int64_t receive_stamp_ns = 0;            ///< the bag's record time: when the recorder received it
+  std::string_view frame_id;                    ///< header.frame_id; valid during the Add call only
   std::array<double, 3> angular_velocity{};     ///< rad/s (REP-103)
   std::array<double, 3> linear_acceleration{};  ///< m/s^2 (REP-103)
-  bool has_angular_velocity = true;     ///< false when angular_velocity_covariance[0] == -1
-  bool has_linear_acceleration = true;  ///< false when linear_acceleration_covariance[0] == -1
+  bool has_angular_velocity = true;             ///< false when angular_velocity_covariance[0] == -1
+  bool has_linear_acceleration = true;          ///< false when linear_acceleration_covariance[0] == -1
 };
 
 /// Receives the messages of one topic in the bag's storage order.
@@ -42,8 +42,6 @@ struct BagTopic {
 };
 
 /// True for the Imu type names of ROS 1 and ROS 2.
-inline bool IsImuType(std::string_view type) {
-  return type == "sensor_msgs/Imu" || type == "sensor_msgs/msg/Imu";
-}
+inline bool IsImuType(std::string_view type) { return type == "sensor_msgs/Imu" || type == "sensor_msgs/msg/Imu"; }
 
 }  // namespace sn

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "lib/message_text.h"
 
@@ -30,7 +30,10 @@ bool Finite(const std::array<double, 3>& v) {
 
 ImuRecordingSink::ImuRecordingSink(std::string input, std::string output, bool overwrite, std::string topic,
                                    StampSource stamps)
-    : input_(std::move(input)), output_(std::move(output)), topic_(std::move(topic)), overwrite_(overwrite),
+    : input_(std::move(input)),
+      output_(std::move(output)),
+      topic_(std::move(topic)),
+      overwrite_(overwrite),
       stamps_(stamps) {}
 
 Status ImuRecordingSink::Open(const ImuMessage& first) {
@@ -64,8 +67,8 @@ Status ImuRecordingSink::Open(const ImuMessage& first) {
 
 Status ImuRecordingSink::Add(const ImuMessage& m) {
   const std::int64_t stamp = stamps_ == StampSource::kHeader ? m.header_stamp_ns : m.receive_stamp_ns;
-  const std::string where = EscapeControl(input_) + ": topic " + Quote(topic_) + ", message " +
-                            std::to_string(messages_ + 1);
+  const std::string where =
+      EscapeControl(input_) + ": topic " + Quote(topic_) + ", message " + std::to_string(messages_ + 1);
   if (messages_ == 0) {
     if (auto ok = Open(m); !ok) return ok;
     origin_ns_ = stamp;

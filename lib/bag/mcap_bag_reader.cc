@@ -80,10 +80,9 @@ class McapBag {
     // Every MCAP file ends in a Footer record and the magic (the MCAP
     // specification, "File structure"); without them the file was cut.
     mcap::Footer footer;
-    if (auto s = mcap::McapReader::ReadFooter(source, source.size() - mcap::internal::FooterLength, &footer);
-        !s.ok())
-      return InputError(Where(path) + "a truncated or corrupt MCAP file (no footer at its end: " +
-                        EscapeControl(s.message) + ")");
+    if (auto s = mcap::McapReader::ReadFooter(source, source.size() - mcap::internal::FooterLength, &footer); !s.ok())
+      return InputError(Where(path) +
+                        "a truncated or corrupt MCAP file (no footer at its end: " + EscapeControl(s.message) + ")");
     if (auto ok = CheckSummaryCrc(footer); !ok) return ok;
     std::optional<mcap::Status> problem;
     const auto on_problem = [&problem](const mcap::Status& s) {
@@ -95,8 +94,8 @@ class McapBag {
     // Message indexes exist only when they come from the Summary section's
     // Chunk Index records; a scan leaves messageIndexLength at 0.
     const auto& chunks = reader_.chunkIndexes();
-    indexed_ = std::any_of(chunks.begin(), chunks.end(),
-                           [](const mcap::ChunkIndex& c) { return c.messageIndexLength > 0; });
+    indexed_ =
+        std::any_of(chunks.begin(), chunks.end(), [](const mcap::ChunkIndex& c) { return c.messageIndexLength > 0; });
     return {};
   }
 
@@ -149,8 +148,8 @@ class McapBag {
     } else if (chunk.compressedSize != chunk.uncompressedSize) {
       return InputError(where + "uncompressed, but its compressed and uncompressed sizes differ");
     }
-    const std::uint32_t crc =
-        mcap::internal::crc32Final(mcap::internal::crc32Update(mcap::internal::CRC32_INIT, data, chunk.uncompressedSize));
+    const std::uint32_t crc = mcap::internal::crc32Final(
+        mcap::internal::crc32Update(mcap::internal::CRC32_INIT, data, chunk.uncompressedSize));
     if (crc != chunk.uncompressedCrc) {
       char got[24];
       std::snprintf(got, sizeof got, "0x%08x", crc);

@@ -176,8 +176,8 @@ Status ReadRos1Imu(const std::string& path, const std::string& topic, ImuMessage
       const std::vector<std::string> imu = ImuTopics(bag);
       if (imu.empty())
         return InputError(FileText(path) + ": no topic " + Quote(topic) + " and no sensor_msgs/Imu topic in the bag");
-      return InputError(FileText(path) + ": no topic " + Quote(topic) + "; its sensor_msgs/Imu topics: " +
-                        NameList(imu));
+      return InputError(FileText(path) + ": no topic " + Quote(topic) +
+                        "; its sensor_msgs/Imu topics: " + NameList(imu));
     }
     for (const rosbag::ConnectionInfo* c : connections)
       if (c->datatype != kImuType)

@@ -42,7 +42,8 @@ class Checker {
   Checker(std::string path, std::uint64_t file_size) : path_(std::move(path)), file_size_(file_size) {}
 
   Status Fail(std::uint64_t at, const std::string& what) const {
-    return InputError(EscapeControl(path_) + ": a truncated or corrupt ROS 1 bag: " + what + " (byte " + std::to_string(at) + ")");
+    return InputError(EscapeControl(path_) + ": a truncated or corrupt ROS 1 bag: " + what + " (byte " +
+                      std::to_string(at) + ")");
   }
 
   // Parses a header (or a connection record's data: the same field list).
@@ -155,7 +156,8 @@ class Checker {
       if (file_size_ - pos < 4 || !in.read(len4, 4)) return Fail(at, "a record's data length cut short");
       const std::uint32_t data_len = Le32(len4);
       pos += 4;
-      if (data_len > file_size_ - pos) return Fail(at, "a record's data of " + std::to_string(data_len) + " bytes runs past the file");
+      if (data_len > file_size_ - pos)
+        return Fail(at, "a record's data of " + std::to_string(data_len) + " bytes runs past the file");
       const std::uint64_t data_at = pos;
       if (first && op != kOpBagHeader) return Fail(at, "the first record is not the bag header");
       first = false;

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -161,8 +161,10 @@ Expected<std::vector<TopicRow>> ReadTopics(const std::string& path, sqlite3* db)
     row.id = sqlite3_column_int64(stmt->get(), 0);
     for (int c = 1; c <= 3; ++c)
       if (sqlite3_column_type(stmt->get(), c) != SQLITE_TEXT)
-        return InputError(Where(path) + "not a rosbag2 sqlite3 bag: topic id " + std::to_string(row.id) +
-                          " has a " + (c == 1 ? "name" : c == 2 ? "type" : "serialization_format") +
+        return InputError(Where(path) + "not a rosbag2 sqlite3 bag: topic id " + std::to_string(row.id) + " has a " +
+                          (c == 1   ? "name"
+                           : c == 2 ? "type"
+                                    : "serialization_format") +
                           " that is not text");
     row.name = ColumnText(stmt->get(), 1);
     row.type = ColumnText(stmt->get(), 2);

@@ -60,7 +60,8 @@ struct GenericState {
 inline void PredictCovariance(const Compact& c, double* p) {
   const int n = c.n;
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) p[i * kM + j] *= c.phi[static_cast<std::size_t>(i)] * c.phi[static_cast<std::size_t>(j)];
+    for (int j = 0; j < n; ++j)
+      p[i * kM + j] *= c.phi[static_cast<std::size_t>(i)] * c.phi[static_cast<std::size_t>(j)];
   if (c.ramp_c >= 0) {  // P <- T P T^T, T = I + dt e_c e_s^T
     for (int j = 0; j < n; ++j) p[c.ramp_c * kM + j] += c.ramp_dt * p[c.ramp_s * kM + j];
     for (int i = 0; i < n; ++i) p[i * kM + c.ramp_c] += c.ramp_dt * p[i * kM + c.ramp_s];
@@ -105,8 +106,7 @@ Status CheckSizes(std::size_t n, const BiasFilterOutputs& o) {
 Status FirstNonFinite(std::span<const double> y, long long offset) {
   for (std::size_t k = 0; k < y.size(); ++k)
     if (!std::isfinite(y[k]))
-      return InputError("bias filter: sample " + std::to_string(offset + static_cast<long long>(k)) +
-                        " is not finite");
+      return InputError("bias filter: sample " + std::to_string(offset + static_cast<long long>(k)) + " is not finite");
   return InputError("bias filter: the state became non-finite (overflow)");
 }
 
@@ -118,22 +118,22 @@ struct BiasFilter::Impl {
   long long samples = 0;
   double last_gain = 0.0;
   double last_s = 0.0;
-  bool steady = false;      // one-state model at its constant gain
+  bool steady = false;  // one-state model at its constant gain
   double steady_k = 0.0;
-  double steady_p = 0.0;    // P+ at the fixed point
+  double steady_p = 0.0;  // P+ at the fixed point
   double steady_s = 0.0;
-  double prev_pm = -1.0;    // P- of the previous sample (one-state fixed-point test)
+  double prev_pm = -1.0;                 // P- of the previous sample (one-state fixed-point test)
   std::array<double, kM> steady_gain{};  // generic path: the last gain, then the fixed one
   int stable_steps = 0;                  // generic path: samples with an unchanged gain
   // Augmented path (a diffuse constant bias profiled out, see ProcessAugmented):
   bool augmented = false;
-  int constant_index = -1;               // the constant's index in the model's state vector
-  std::array<double, kM> x_one{};        // the z-filter run on the constant sequence 1
-  double info = 0.0;                     // Lambda_k = 1/D + sum g^2/S: the constant's information
-  double inv_info = 0.0;                 // 1 / Lambda_k
-  double info_y = 0.0;                   // sum g e / S
-  double c_hat = 0.0;                    // c_k = info_y / Lambda_k
-  double one_residual = 1.0;             // 1 - H z+_k(1)
+  int constant_index = -1;         // the constant's index in the model's state vector
+  std::array<double, kM> x_one{};  // the z-filter run on the constant sequence 1
+  double info = 0.0;               // Lambda_k = 1/D + sum g^2/S: the constant's information
+  double inv_info = 0.0;           // 1 / Lambda_k
+  double info_y = 0.0;             // sum g e / S
+  double c_hat = 0.0;              // c_k = info_y / Lambda_k
+  double one_residual = 1.0;       // 1 - H z+_k(1)
 
   void ProcessOne(std::span<const double> y, const BiasFilterOutputs& o);
   void ProcessAugmented(std::span<const double> y, const BiasFilterOutputs& o);
@@ -346,7 +346,8 @@ void BiasFilter::Impl::ProcessAugmented(std::span<const double> y, const BiasFil
       double change = 0.0, scale = 0.0;
       for (int i = 0; i < n; ++i) {
         gain[static_cast<std::size_t>(i)] = ph[static_cast<std::size_t>(i)] / s;
-        change = std::max(change, std::abs(gain[static_cast<std::size_t>(i)] - steady_gain[static_cast<std::size_t>(i)]));
+        change =
+            std::max(change, std::abs(gain[static_cast<std::size_t>(i)] - steady_gain[static_cast<std::size_t>(i)]));
         scale = std::max(scale, std::abs(gain[static_cast<std::size_t>(i)]));
       }
       steady_gain = gain;
@@ -505,9 +506,12 @@ Status BiasFilter::Process(std::span<const double> y, const BiasFilterOutputs& o
     todo = y.subspan(1);
   }
   const bool simple_two = m.c.n == 2 && m.c.ramp_c < 0 && m.c.h[0] == 1.0 && m.c.h[1] == 1.0;
-  if (m.c.n == 1 && m.c.h[0] == 1.0) m.ProcessOne(todo, rest);
-  else if (simple_two) m.ProcessTwo(todo, rest);
-  else m.ProcessGeneric(todo, rest);
+  if (m.c.n == 1 && m.c.h[0] == 1.0)
+    m.ProcessOne(todo, rest);
+  else if (simple_two)
+    m.ProcessTwo(todo, rest);
+  else
+    m.ProcessGeneric(todo, rest);
   bool finite = std::isfinite(m.last_s);
   for (int i = 0; i < m.c.n; ++i) finite = finite && std::isfinite(m.st.x[static_cast<std::size_t>(i)]);
   if (!finite) return FirstNonFinite(y, m.samples);
@@ -598,8 +602,8 @@ Status SmoothBias(const KalmanBiasModel& model, std::span<const double> y, const
                       std::to_string(need));
   const auto block = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
   const std::size_t blocks = (n + block - 1) / block;
-  double* xs = workspace.data();                 // n * s filtered states
-  double* checkpoints = xs + n * su;             // blocks * s * s: P+ at the start of each block
+  double* xs = workspace.data();                     // n * s filtered states
+  double* checkpoints = xs + n * su;                 // blocks * s * s: P+ at the start of each block
   double* block_p = checkpoints + blocks * su * su;  // block * s * s: recomputed P+ of one block
 
   // Forward pass (generic recursion; the smoother is O(s^3) per sample anyway).

@@ -64,11 +64,11 @@ class BiasFilter {
   /// sample when y holds a NaN or Inf (the state is then no longer usable).
   Status Process(std::span<const double> y, const BiasFilterOutputs& outputs = {});
 
-  [[nodiscard]] long long samples() const;             ///< processed so far
-  [[nodiscard]] double last_bias_gain() const;         ///< H K of the last update
+  [[nodiscard]] long long samples() const;                ///< processed so far
+  [[nodiscard]] double last_bias_gain() const;            ///< H K of the last update
   [[nodiscard]] double last_innovation_variance() const;  ///< S of the last update [units^2]
-  [[nodiscard]] Eigen::VectorXd state() const;         ///< x+ [units]
-  [[nodiscard]] Eigen::MatrixXd covariance() const;    ///< P+ [units^2]
+  [[nodiscard]] Eigen::VectorXd state() const;            ///< x+ [units]
+  [[nodiscard]] Eigen::MatrixXd covariance() const;       ///< P+ [units^2]
 
  private:
   struct Impl;

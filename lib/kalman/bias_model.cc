@@ -48,11 +48,16 @@ std::pair<double, double> FlickerRange(const NoiseModel& model, double tau0, dou
 
 const char* BiasStateKindName(BiasStateKind kind) {
   switch (kind) {
-    case BiasStateKind::kGaussMarkov: return "gauss_markov";
-    case BiasStateKind::kFlickerGaussMarkov: return "bias_instability_gm";
-    case BiasStateKind::kRandomWalk: return "random_walk";
-    case BiasStateKind::kConstant: return "constant";
-    case BiasStateKind::kRampSlope: return "ramp_slope";
+    case BiasStateKind::kGaussMarkov:
+      return "gauss_markov";
+    case BiasStateKind::kFlickerGaussMarkov:
+      return "bias_instability_gm";
+    case BiasStateKind::kRandomWalk:
+      return "random_walk";
+    case BiasStateKind::kConstant:
+      return "constant";
+    case BiasStateKind::kRampSlope:
+      return "ramp_slope";
   }
   return "unknown";
 }
@@ -88,8 +93,7 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
     out.r_white = model.white->value * model.white->value / dt;
   }
   if (model.quantization) {
-    if (auto ok = CheckPositive("quantization q", model.quantization->value); !ok)
-      return std::unexpected(ok.error());
+    if (auto ok = CheckPositive("quantization q", model.quantization->value); !ok) return std::unexpected(ok.error());
     out.r_quantization = 2.0 * model.quantization->value * model.quantization->value / (dt * dt);
   }
   // Front-end GM terms (lib/noise_model.h IsFrontEnd) are measurement noise, not
@@ -97,7 +101,8 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
   // slow states against the white level the bias sees (docs/theory.md, "Front end").
   for (const GaussMarkovTerm& gm : model.gauss_markov) {
     if (!IsFrontEnd(gm, dt)) continue;
-    if (auto ok = CheckPositive("front-end gauss_markov sigma", gm.sigma.value); !ok) return std::unexpected(ok.error());
+    if (auto ok = CheckPositive("front-end gauss_markov sigma", gm.sigma.value); !ok)
+      return std::unexpected(ok.error());
     if (auto ok = CheckPositive("front-end gauss_markov tau_c_s", gm.correlation_time_s.value); !ok)
       return std::unexpected(ok.error());
     out.r_front_end += WhiteEquivalentSquared(gm, dt) / dt;
@@ -106,7 +111,8 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
   out.r = out.r_white + out.r_front_end + out.r_quantization;
   for (const GaussMarkovTerm& gm : model.gauss_markov)
     if (IsFrontEnd(gm, dt))
-      out.unmodelled_below_tau_s = std::max(out.unmodelled_below_tau_s, 20.0 * std::max(gm.correlation_time_s.value, dt));
+      out.unmodelled_below_tau_s =
+          std::max(out.unmodelled_below_tau_s, 20.0 * std::max(gm.correlation_time_s.value, dt));
   for (const SinusoidTerm& tone : model.sinusoids) {
     if (auto ok = CheckPositive("sinusoid amplitude", tone.amplitude.value); !ok) return std::unexpected(ok.error());
     if (auto ok = CheckPositive("sinusoid frequency_hz", tone.frequency_hz); !ok) return std::unexpected(ok.error());
@@ -119,7 +125,11 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
   out.r_continuous = out.r * dt;
 
   // Stochastic states: (sigma, T) for GMs; the random walk as (K, inf).
-  struct Gm { double sigma, t; BiasStateKind kind; std::string label; };
+  struct Gm {
+    double sigma, t;
+    BiasStateKind kind;
+    std::string label;
+  };
   std::vector<Gm> gms;
   for (std::size_t i = 0; i < model.gauss_markov.size(); ++i) {
     const GaussMarkovTerm& gm = model.gauss_markov[i];
@@ -158,16 +168,16 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
   if (model.rate_ramp && !std::isfinite(model.rate_ramp->value))
     return InputError("noise model: rate_ramp r is not finite");
 
-  for (const Gm& g : gms)
-    out.states.push_back({g.kind, g.label, g.sigma, g.t, false, true});
+  for (const Gm& g : gms) out.states.push_back({g.kind, g.label, g.sigma, g.t, false, true});
   if (model.random_walk)
-    out.states.push_back({BiasStateKind::kRandomWalk, "random_walk", model.random_walk->value, kInf,
-                          !has_constant, true});
+    out.states.push_back(
+        {BiasStateKind::kRandomWalk, "random_walk", model.random_walk->value, kInf, !has_constant, true});
   if (has_constant) out.states.push_back({BiasStateKind::kConstant, "constant", 0.0, kInf, true, true});
   if (model.rate_ramp) out.states.push_back({BiasStateKind::kRampSlope, "ramp_slope", 0.0, kInf, true, false});
   if (out.states.empty())
-    return InputError("noise model has no bias term (no gauss_markov, bias_instability or random_walk) and "
-                      "the constant-bias state is off: there is nothing for the filter to estimate");
+    return InputError(
+        "noise model has no bias term (no gauss_markov, bias_instability or random_walk) and "
+        "the constant-bias state is off: there is nothing for the filter to estimate");
 
   const int n = out.size();
   out.F = Eigen::MatrixXd::Zero(n, n);
@@ -193,10 +203,10 @@ Expected<KalmanBiasModel> BuildKalmanBiasModel(const NoiseModel& model, const Ka
         const double var = s.sigma * s.sigma;
         out.F(i, i) = -1.0 / s.correlation_time_s;
         out.G(i, i) = 1.0;
-        out.Q(i, i) = 2.0 * var / s.correlation_time_s;           // seed eq. (3)
-        out.Phi(i, i) = std::exp(-dt / s.correlation_time_s);     // seed eq. (1)
+        out.Q(i, i) = 2.0 * var / s.correlation_time_s;        // seed eq. (3)
+        out.Phi(i, i) = std::exp(-dt / s.correlation_time_s);  // seed eq. (1)
         out.Qd(i, i) = -var * std::expm1(-2.0 * dt / s.correlation_time_s);
-        out.P0(i, i) = var;                                       // stationary prior
+        out.P0(i, i) = var;  // stationary prior
         break;
       }
       case BiasStateKind::kRandomWalk:

@@ -92,17 +92,17 @@ struct KalmanModelOptions {
 struct KalmanBiasModel {
   double dt_s = 0.0;
   std::vector<BiasStateInfo> states;
-  Eigen::MatrixXd F;           ///< continuous dynamics [1/s]
-  Eigen::MatrixXd G;           ///< noise input (identity on the driven states)
-  Eigen::MatrixXd Q;           ///< continuous noise intensity [units^2/s] (2 sigma^2/T, K^2)
-  double r_continuous = 0.0;   ///< R_c = N^2 + 2 Q^2/dt [units^2 s]
-  Eigen::MatrixXd Phi;         ///< exact transition over dt
-  Eigen::MatrixXd Qd;          ///< exact discrete process covariance [units^2]
-  Eigen::RowVectorXd H;        ///< measurement row
-  double r = 0.0;              ///< R = N^2/dt + 2 Q^2/dt^2 [units^2]
-  double r_white = 0.0;        ///< the N^2/dt part of R
-  double r_quantization = 0.0; ///< the 2 Q^2/dt^2 part of R
-  double r_front_end = 0.0;    ///< the front-end GM terms' N_eq^2/dt part of R
+  Eigen::MatrixXd F;            ///< continuous dynamics [1/s]
+  Eigen::MatrixXd G;            ///< noise input (identity on the driven states)
+  Eigen::MatrixXd Q;            ///< continuous noise intensity [units^2/s] (2 sigma^2/T, K^2)
+  double r_continuous = 0.0;    ///< R_c = N^2 + 2 Q^2/dt [units^2 s]
+  Eigen::MatrixXd Phi;          ///< exact transition over dt
+  Eigen::MatrixXd Qd;           ///< exact discrete process covariance [units^2]
+  Eigen::RowVectorXd H;         ///< measurement row
+  double r = 0.0;               ///< R = N^2/dt + 2 Q^2/dt^2 [units^2]
+  double r_white = 0.0;         ///< the N^2/dt part of R
+  double r_quantization = 0.0;  ///< the 2 Q^2/dt^2 part of R
+  double r_front_end = 0.0;     ///< the front-end GM terms' N_eq^2/dt part of R
   /// Per-sample variance of the front-end terms (sum sigma^2): below r_front_end
   /// when they are positively correlated, so the NIS mean is below 1 by
   /// (r_front_end - front_end_sample_variance) / S.
@@ -116,8 +116,8 @@ struct KalmanBiasModel {
   /// AV has fallen below 1 % of A^2). 0 without such terms. The validation
   /// judges the statistics of this range apart (lib/kalman/verdict.h).
   double unmodelled_below_tau_s = 0.0;
-  Eigen::VectorXd x0;          ///< prior mean (zeros)
-  Eigen::MatrixXd P0;          ///< prior covariance: stationary GM variances, diffuse values
+  Eigen::VectorXd x0;  ///< prior mean (zeros)
+  Eigen::MatrixXd P0;  ///< prior covariance: stationary GM variances, diffuse values
   /// The bias-instability approximation, when the model has that term.
   std::optional<FlickerFit> flicker;
 
@@ -144,7 +144,7 @@ struct SteadyState {
   /// Effective time constant of the bias low-pass, -dt/ln(1 - H K) for several
   /// states; -dt/ln(phi (1 - K)) for one [4].
   double time_constant_s = 0.0;
-  int iterations = 0;           ///< doubling steps used
+  int iterations = 0;  ///< doubling steps used
 };
 
 /// Solves the discrete algebraic Riccati equation

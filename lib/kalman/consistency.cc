@@ -69,7 +69,8 @@ std::vector<double> LaggedProducts(std::span<const double> v, const std::vector<
   ParallelRanges(blocks, threads, [&](std::size_t, std::size_t first, std::size_t last) { walk(first, last); });
   std::vector<long double> total(lags.size(), 0.0L);
   for (std::size_t blk = 0; blk < blocks; ++blk)
-    for (std::size_t li = 0; li < lags.size(); ++li) total[li] += static_cast<long double>(partial[blk * lags.size() + li]);
+    for (std::size_t li = 0; li < lags.size(); ++li)
+      total[li] += static_cast<long double>(partial[blk * lags.size() + li]);
   return std::vector<double>(total.begin(), total.end());
 }
 
@@ -227,8 +228,7 @@ Expected<NisResult> NisFromSums(const LaggedSums& sums, double confidence) {
   return out;
 }
 
-Status TruthAccumulator::Add(std::span<const double> b_hat, std::span<const double> p,
-                             std::span<const double> truth) {
+Status TruthAccumulator::Add(std::span<const double> b_hat, std::span<const double> p, std::span<const double> truth) {
   if (b_hat.size() != p.size() || b_hat.size() != truth.size())
     return InputError("truth comparison: bias estimate, variance and truth differ in length (" +
                       std::to_string(b_hat.size()) + ", " + std::to_string(p.size()) + ", " +
@@ -254,8 +254,8 @@ Expected<TruthComparison> TruthAccumulator::Finish(double tau0_s, double tau_f_s
   if (samples < 2) return InputError("truth comparison: fewer than 2 samples");
   if (!(tau0_s > 0.0) || !(tau_f_s > 0.0))
     // tau0 is the recording's, the time constant the model's: input, not usage.
-    return InputError("truth comparison: tau0 = " + FormatNumber(tau0_s) + " s, filter time constant = " +
-                      FormatNumber(tau_f_s) + " s; both required > 0");
+    return InputError("truth comparison: tau0 = " + FormatNumber(tau0_s) +
+                      " s, filter time constant = " + FormatNumber(tau_f_s) + " s; both required > 0");
   TruthComparison out;
   const double n = static_cast<double>(samples);
   out.samples = samples;

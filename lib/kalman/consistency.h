@@ -52,9 +52,9 @@ Expected<NisResult> ComputeNis(std::span<const double> normalized_innovation, do
 struct WhitenessOptions {
   /// Lags [samples] at which the normalised autocorrelation is reported.
   std::vector<long long> lags = {1, 2, 3, 5, 10, 20, 50, 100, 200, 500, 1000};
-  int ljung_box_lags = 20;     ///< L of the portmanteau: lags 1..L
-  int threads = 1;             ///< threads of the lagged-product pass (results do not depend on it)
-  double confidence = 0.95;    ///< of the +/- z/sqrt(n) bound and the p-value display
+  int ljung_box_lags = 20;   ///< L of the portmanteau: lags 1..L
+  int threads = 1;           ///< threads of the lagged-product pass (results do not depend on it)
+  double confidence = 0.95;  ///< of the +/- z/sqrt(n) bound and the p-value display
   /// Expected lag-1 autocorrelation under the model (non-zero only for a
   /// quantization term: -(Q^2/dt^2)/S, see bias_model.h); subtracted before
   /// the bound and the portmanteau. Other lags are expected to be 0.
@@ -69,9 +69,9 @@ struct WhitenessResult {
   double bound = 0.0;                   ///< z_{(1+c)/2} / sqrt(n)
   int outside = 0;                      ///< lags with |rho - expected| > bound
   int ljung_box_lags = 0;
-  double ljung_box = 0.0;               ///< Q = n (n+2) sum_{l=1}^{L} (rho(l) - expected)^2 / (n - l) [2]
-  double ljung_box_p_value = 1.0;       ///< P(chi^2_L > Q)
-  double ljung_box_rms = 0.0;           ///< sqrt(mean over 1..L of (rho - expected)^2): the effect size
+  double ljung_box = 0.0;          ///< Q = n (n+2) sum_{l=1}^{L} (rho(l) - expected)^2 / (n - l) [2]
+  double ljung_box_p_value = 1.0;  ///< P(chi^2_L > Q)
+  double ljung_box_rms = 0.0;      ///< sqrt(mean over 1..L of (rho - expected)^2): the effect size
 };
 
 /// Normalised autocorrelation of the normalised innovations at the requested
@@ -117,13 +117,13 @@ Expected<WhitenessResult> WhitenessFromSums(const LaggedSums& sums, const Whiten
 
 struct TruthComparison {
   long long samples = 0;
-  double bias_rmse = 0.0;       ///< sqrt(mean (b_k - b_hat_k)^2) [units]
-  double predicted_rms = 0.0;   ///< sqrt(mean P_k): what the filter claims [units]
-  double nees_mean = 0.0;       ///< mean (b_k - b_hat_k)^2 / P_k; 1 if consistent
+  double bias_rmse = 0.0;      ///< sqrt(mean (b_k - b_hat_k)^2) [units]
+  double predicted_rms = 0.0;  ///< sqrt(mean P_k): what the filter claims [units]
+  double nees_mean = 0.0;      ///< mean (b_k - b_hat_k)^2 / P_k; 1 if consistent
   /// n_eff = n tau0 / (2 tau_f): the NEES samples are correlated over the
   /// filter time constant tau_f [3], so its mean has ~n_eff degrees of freedom.
   double effective_samples = 0.0;
-  ChiSquareInterval interval;   ///< at n_eff
+  ChiSquareInterval interval;  ///< at n_eff
   [[nodiscard]] bool inside() const { return nees_mean >= interval.lower && nees_mean <= interval.upper; }
 };
 
@@ -132,10 +132,9 @@ struct TruthComparison {
 /// quantity b_hat estimates). tau0_s = sample period, filter_time_constant_s =
 /// SteadyState::time_constant_s. Fails with an input error on size mismatch or
 /// a non-positive variance.
-Expected<TruthComparison> CompareWithTruth(std::span<const double> bias_estimate,
-                                           std::span<const double> bias_variance,
-                                           std::span<const double> truth, double tau0_s,
-                                           double filter_time_constant_s, double confidence = 0.95);
+Expected<TruthComparison> CompareWithTruth(std::span<const double> bias_estimate, std::span<const double> bias_variance,
+                                           std::span<const double> truth, double tau0_s, double filter_time_constant_s,
+                                           double confidence = 0.95);
 
 /// Streaming accumulator behind CompareWithTruth, for chunked runs.
 struct TruthAccumulator {
@@ -145,8 +144,7 @@ struct TruthAccumulator {
   double sum_nees = 0.0;
   Status Add(std::span<const double> bias_estimate, std::span<const double> bias_variance,
              std::span<const double> truth);
-  [[nodiscard]] Expected<TruthComparison> Finish(double tau0_s, double filter_time_constant_s,
-                                                 double confidence) const;
+  [[nodiscard]] Expected<TruthComparison> Finish(double tau0_s, double filter_time_constant_s, double confidence) const;
 };
 
 }  // namespace sn

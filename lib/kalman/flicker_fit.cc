@@ -112,7 +112,8 @@ Expected<FlickerFit> FitFlickerWithGaussMarkov(double b, double tau0_s, double t
         const double log_hi = hi - 1.5 + 2.0 * c / (kGrid - 1.0);
         if (log_hi <= log_lo + 0.1) continue;
         std::vector<double> times(static_cast<std::size_t>(n));
-        for (int i = 0; i < n; ++i) times[static_cast<std::size_t>(i)] = std::pow(10.0, log_lo + (log_hi - log_lo) * i / (n - 1.0));
+        for (int i = 0; i < n; ++i)
+          times[static_cast<std::size_t>(i)] = std::pow(10.0, log_lo + (log_hi - log_lo) * i / (n - 1.0));
         Candidate cand = FitGivenTimes(times, m, tau0_s, plateau);
         if (cand.worst < best.worst) best = std::move(cand);
       }
@@ -128,7 +129,7 @@ Expected<FlickerFit> FitFlickerWithGaussMarkov(double b, double tau0_s, double t
   fit.worst_relative_error = chosen.worst;
   fit.worst_error_tau_s = chosen.worst_tau_s;
   for (std::size_t i = 0; i < chosen.variance.size(); ++i) {
-    if (chosen.variance[i] <= 0.0) continue;  // a term the NNLS switched off
+    if (chosen.variance[i] <= 0.0) continue;             // a term the NNLS switched off
     fit.sigma.push_back(std::sqrt(chosen.variance[i]));  // s_i = sigma_i^2
     fit.correlation_time_s.push_back(chosen.correlation_time_s[i]);
   }

@@ -36,7 +36,7 @@ struct FlickerFit {
   /// max over the range of |AV_sum(tau) / ((2 ln2/pi) B^2) - 1| (relative error of the AV;
   /// the ADEV error is about half of it).
   double worst_relative_error = 0.0;
-  double worst_error_tau_s = 0.0;          ///< where it occurs
+  double worst_error_tau_s = 0.0;  ///< where it occurs
 };
 
 /// Fits the GM sum to the bias-instability plateau of coefficient b [units]

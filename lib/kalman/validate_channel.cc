@@ -80,8 +80,7 @@ Expected<ChannelValidation> Validate(std::span<const double> y, double sample_ra
   auto innovation_curve = allan(nu_used, sample_rate_hz, buffers.innovation_phase);
   if (!innovation_curve)
     return std::unexpected(innovation_curve.error().WithContext("ADEV of the normalised innovations"));
-  auto judged = JudgeFilterRun(*model, nu_used, *corrected_curve, *innovation_curve, truth_result,
-                               options.validation);
+  auto judged = JudgeFilterRun(*model, nu_used, *corrected_curve, *innovation_curve, truth_result, options.validation);
   if (!judged) return std::unexpected(judged.error());
   out.result = *std::move(judged);
   out.corrected_adev = *std::move(corrected_curve);
@@ -129,8 +128,8 @@ Status CheckInputs(std::size_t n, std::size_t truth_size, const AllanFunction& a
 
 Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sample_rate_hz,
                                             const NoiseModel& noise_model, const AllanFunction& allan,
-                                            const ChannelValidationOptions& options,
-                                            std::span<const double> truth, ValidationWorkspace* workspace) {
+                                            const ChannelValidationOptions& options, std::span<const double> truth,
+                                            ValidationWorkspace* workspace) {
   if (auto ok = CheckInputs(y.size(), truth.size(), allan); !ok) return std::unexpected(ok.error());
   ValidationWorkspace local;
   ValidationWorkspace& ws = workspace != nullptr ? *workspace : local;

@@ -35,11 +35,11 @@ struct ValidationWorkspace {
 using AllanFunction = std::function<Expected<AllanCurve>(std::span<const double>, double, SampleBuffer*)>;
 
 struct ChannelValidationOptions {
-  KalmanModelOptions model;          ///< sample_rate_hz and record_duration_s are filled in from the call
+  KalmanModelOptions model;  ///< sample_rate_hz and record_duration_s are filled in from the call
   ValidationOptions validation;
-  bool smoother = false;             ///< also run the RTS smoother (memory: SmootherWorkspaceSize)
-  bool keep_smoothed_bias = false;   ///< return the smoothed bias series (n doubles)
-  bool keep_corrected = false;       ///< return y - b_hat (n doubles), e.g. for plots
+  bool smoother = false;            ///< also run the RTS smoother (memory: SmootherWorkspaceSize)
+  bool keep_smoothed_bias = false;  ///< return the smoothed bias series (n doubles)
+  bool keep_corrected = false;      ///< return y - b_hat (n doubles), e.g. for plots
   /// Added to `truth` before comparing: the simulation's constant bias (the
   /// /truth dataset holds only the bias VARIATION, docs/formats.md, Recordings).
   double truth_constant_bias = 0.0;
@@ -47,16 +47,16 @@ struct ChannelValidationOptions {
 };
 
 struct ChannelValidation {
-  KalmanBiasModel model;             ///< what goes into params.yaml's kalman block
+  KalmanBiasModel model;  ///< what goes into params.yaml's kalman block
   long long samples = 0;
-  double final_bias = 0.0;           ///< b_hat at the last sample [units]
-  double final_bias_std = 0.0;       ///< sqrt(H P+ H^T) there
-  AllanCurve corrected_adev;         ///< `allan_after` of results.json
+  double final_bias = 0.0;      ///< b_hat at the last sample [units]
+  double final_bias_std = 0.0;  ///< sqrt(H P+ H^T) there
+  AllanCurve corrected_adev;    ///< `allan_after` of results.json
   AllanCurve innovation_adev;
-  ValidationResult result;           ///< verdict, reasons and every statistic
+  ValidationResult result;                        ///< verdict, reasons and every statistic
   std::optional<TruthComparison> smoothed_truth;  ///< smoother vs truth (smoother && truth)
-  std::vector<double> smoothed_bias;  ///< when keep_smoothed_bias
-  std::vector<double> corrected;      ///< when keep_corrected
+  std::vector<double> smoothed_bias;              ///< when keep_smoothed_bias
+  std::vector<double> corrected;                  ///< when keep_corrected
 };
 
 /// Validates `model` on the rate samples y [units] at sample_rate_hz.
@@ -67,9 +67,8 @@ struct ChannelValidation {
 /// Fails with the errors of BuildKalmanBiasModel, BiasFilter, the Allan
 /// function (with context) and JudgeFilterRun; an input error when y is
 /// shorter than 100 samples or truth has the wrong size.
-Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sample_rate_hz,
-                                            const NoiseModel& model, const AllanFunction& allan,
-                                            const ChannelValidationOptions& options = {},
+Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
+                                            const AllanFunction& allan, const ChannelValidationOptions& options = {},
                                             std::span<const double> truth = {},
                                             ValidationWorkspace* workspace = nullptr);
 
@@ -81,7 +80,7 @@ Expected<ChannelValidation> ValidateChannel(std::span<const double> y, double sa
 /// options.keep_corrected (they need the samples or a second buffer).
 Expected<ChannelValidation> ValidateChannelConsuming(std::span<double> y, double sample_rate_hz,
                                                      const NoiseModel& model, const AllanFunction& allan,
-                                                     const ChannelValidationOptions& options, std::span<const double> truth,
-                                                     SampleBuffer& scratch);
+                                                     const ChannelValidationOptions& options,
+                                                     std::span<const double> truth, SampleBuffer& scratch);
 
 }  // namespace sn

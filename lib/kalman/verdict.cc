@@ -25,15 +25,15 @@ double ExpectedInnovationAv(double q, long long m) {
   return (1.0 - q) / md + 1.5 * q / (md * md);
 }
 
-AdevComparison Compare(const std::string& name, const AllanCurve& curve, double scale_av, double q,
-                       double level, double floor, double judge_from_tau_s) {
+AdevComparison Compare(const std::string& name, const AllanCurve& curve, double scale_av, double q, double level,
+                       double floor, double judge_from_tau_s) {
   AdevComparison out;
   out.name = name;
   for (std::size_t j = 0; j < curve.size(); ++j) {
     AdevBandPoint p;
     p.tau_s = curve.tau_s[j];
-    p.m = j < curve.m.size() ? curve.m[j]
-                             : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
+    p.m =
+        j < curve.m.size() ? curve.m[j] : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
     p.observed = curve.deviation[j];
     p.expected = std::sqrt(scale_av * ExpectedInnovationAv(q, p.m));
     p.ratio = p.observed / p.expected;
@@ -58,9 +58,8 @@ int CountTested(const AllanCurve& curve, double judge_from_tau_s) {
   int n = 0;
   for (std::size_t j = 0; j < curve.size(); ++j) {
     if (curve.tau_s[j] < judge_from_tau_s) continue;
-    const long long m = j < curve.m.size()
-                            ? curve.m[j]
-                            : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
+    const long long m =
+        j < curve.m.size() ? curve.m[j] : static_cast<long long>(std::llround(curve.tau_s[j] / curve.sample_period_s));
     n += WhiteFmEdf(curve.samples, m) >= 2.0 ? 1 : 0;
   }
   return n;
@@ -79,12 +78,12 @@ std::string DescribeAdev(const AdevComparison& c, bool above, const std::string&
     const double badness = above ? p.ratio / p.high : p.low / p.ratio;
     if (!worst || badness > (above ? worst->ratio / worst->high : worst->low / worst->ratio)) worst = &p;
   }
-  std::string s = "Allan deviation of the " + c.name + " is " + (above ? "above" : "below") +
-                  " its band at " + std::to_string(count) + " tau" + (count > 1 ? "s" : "") + " (" +
+  std::string s = "Allan deviation of the " + c.name + " is " + (above ? "above" : "below") + " its band at " +
+                  std::to_string(count) + " tau" + (count > 1 ? "s" : "") + " (" +
                   (count > 1 ? "tau = " + Num(first) + " to " + Num(last) + " s" : "tau = " + Num(first) + " s") +
                   "; worst " + Num(worst->ratio) + "x the " + line + " at tau = " + Num(worst->tau_s) +
-                  " s, accepted " + Num(worst->low) + "x to " + Num(worst->high) + "x at EDF " +
-                  Num(worst->edf) + "): ";
+                  " s, accepted " + Num(worst->low) + "x to " + Num(worst->high) + "x at EDF " + Num(worst->edf) +
+                  "): ";
   if (above)
     s += "a bump above the band means the model misses low-frequency power at these time scales (a "
          "Gauss-Markov or random-walk term too small, its correlation time too short, or a term left "
@@ -104,9 +103,9 @@ std::string DescribeBothWays(const AdevComparison& c, const std::string& line) {
     if (p.above()) above_lo = std::min(above_lo, p.tau_s), above_hi = std::max(above_hi, p.tau_s);
     if (p.below()) below_lo = std::min(below_lo, p.tau_s), below_hi = std::max(below_hi, p.tau_s);
   }
-  std::string s = "Allan deviation of the " + c.name + " is above its band (the " + line + ") at tau = " +
-                  Num(above_lo) + " to " + Num(above_hi) + " s and below it at tau = " + Num(below_lo) + " to " +
-                  Num(below_hi) + " s: ";
+  std::string s = "Allan deviation of the " + c.name + " is above its band (the " + line +
+                  ") at tau = " + Num(above_lo) + " to " + Num(above_hi) + " s and below it at tau = " + Num(below_lo) +
+                  " to " + Num(below_hi) + " s: ";
   if (above_hi < below_lo)
     s += "the model gives too little noise to the short time scales and too much to the bias at long ones, so "
          "the filter follows noise the bias does not have (white noise too small, bias terms too large or too fast)";
@@ -120,7 +119,6 @@ std::string DescribeBothWays(const AdevComparison& c, const std::string& line) {
 }
 
 }  // namespace
-
 
 Status ValidationOptions::Validate() const {
   auto in01 = [](double v) { return v > 0.0 && v < 1.0; };
@@ -171,8 +169,8 @@ Expected<ValidationResult> Judge(const KalmanBiasModel& model, const InnovationA
     out.notes.push_back("bias instability approximated by " + std::to_string(model.flicker->sigma.size()) +
                         " Gauss-Markov states over tau = " + Num(model.flicker->tau_min_s) + " to " +
                         Num(model.flicker->tau_max_s) + " s; worst Allan-variance error " +
-                        Num(100.0 * model.flicker->worst_relative_error, 2) + " % at tau = " +
-                        Num(model.flicker->worst_error_tau_s) + " s");
+                        Num(100.0 * model.flicker->worst_relative_error, 2) +
+                        " % at tau = " + Num(model.flicker->worst_error_tau_s) + " s");
   // The range the filter does not describe sample by sample (front end, tones):
   // its statistics are reported and judged apart, not by the verdict.
   const double apart = model.unmodelled_below_tau_s > model.dt_s ? model.unmodelled_below_tau_s : 0.0;
@@ -183,7 +181,8 @@ Expected<ValidationResult> Judge(const KalmanBiasModel& model, const InnovationA
         "judged apart, tau < " + Num(apart) + " s (lags < " + std::to_string(std::llround(apart / model.dt_s)) +
         " samples): the model's front end (a fast Gauss-Markov term that colours the white noise) and tones are "
         "measurement noise the bias filter does not model sample by sample; the NIS (expected " +
-        Num(out.expected_nis, 3) + " from the model), the autocorrelation at those lags, the Ljung-Box test and the "
+        Num(out.expected_nis, 3) +
+        " from the model), the autocorrelation at those lags, the Ljung-Box test and the "
         "ADEV points there are reported, not judged. The verdict rests on the taus where the bias matters");
   }
   if (model.r_quantization > 0.0)
@@ -224,13 +223,12 @@ Expected<ValidationResult> Judge(const KalmanBiasModel& model, const InnovationA
   out.nis_accept_high = std::max(nis_band.upper, 1.0 + options.nis_floor);
   if (judge_short && (nis->mean < out.nis_accept_low || nis->mean > out.nis_accept_high)) {
     const bool high = nis->mean > out.nis_accept_high;
-    out.reasons.push_back(
-        "NIS mean " + Num(nis->mean, 4) + " is outside its accepted range [" + Num(out.nis_accept_low, 4) + ", " +
-        Num(out.nis_accept_high, 4) + "] (chi-square bound for " + std::to_string(nis->samples) +
-        " innovations at the test level " + Num(level, 2) + ", widened to the practical floor +/-" +
-        Num(options.nis_floor) + "): the innovations are " + (high ? "larger" : "smaller") +
-        " than the model predicts, i.e. the model " + (high ? "under" : "over") +
-        "states the white noise N or the bias variation");
+    out.reasons.push_back("NIS mean " + Num(nis->mean, 4) + " is outside its accepted range [" +
+                          Num(out.nis_accept_low, 4) + ", " + Num(out.nis_accept_high, 4) + "] (chi-square bound for " +
+                          std::to_string(nis->samples) + " innovations at the test level " + Num(level, 2) +
+                          ", widened to the practical floor +/-" + Num(options.nis_floor) + "): the innovations are " +
+                          (high ? "larger" : "smaller") + " than the model predicts, i.e. the model " +
+                          (high ? "under" : "over") + "states the white noise N or the bias variation");
   }
 
   // Whiteness.
@@ -256,16 +254,19 @@ Expected<ValidationResult> Judge(const KalmanBiasModel& model, const InnovationA
       const double dev = white->autocorrelation[i] - (white->lags[i] == 1 ? out.expected_lag1 : 0.0);
       if (std::abs(dev) > out.autocorrelation_limit) {
         ++bad;
-        if (std::abs(dev) > worst_dev) { worst_dev = std::abs(dev); worst = i; }
+        if (std::abs(dev) > worst_dev) {
+          worst_dev = std::abs(dev);
+          worst = i;
+        }
       }
     }
     if (bad > 0) {
       const double rho = white->autocorrelation[worst];
       out.reasons.push_back(
-          "the innovations are not white: their autocorrelation exceeds +/-" + Num(out.autocorrelation_limit) +
-          " at " + std::to_string(bad) + " of " + std::to_string(white->lags.size()) + " lags (worst " +
-          Num(rho) + " at lag " + std::to_string(white->lags[worst]) + " = " +
-          Num(static_cast<double>(white->lags[worst]) * model.dt_s) + " s): " +
+          "the innovations are not white: their autocorrelation exceeds +/-" + Num(out.autocorrelation_limit) + " at " +
+          std::to_string(bad) + " of " + std::to_string(white->lags.size()) + " lags (worst " + Num(rho) + " at lag " +
+          std::to_string(white->lags[worst]) + " = " + Num(static_cast<double>(white->lags[worst]) * model.dt_s) +
+          " s): " +
           (rho > 0.0 ? "positive correlation means slowly varying error the model does not describe "
                        "(missing low-frequency power)"
                      : "negative correlation means the filter over-corrects (over-tuned) or high-frequency "
@@ -283,11 +284,11 @@ Expected<ValidationResult> Judge(const KalmanBiasModel& model, const InnovationA
 
   // ADEV of the normalised innovations and of the corrected signal.
   out.innovation_adev = Compare("normalised innovations", innovation_adev, 1.0, q, level, options.adev_floor, apart);
-  out.corrected_adev = Compare("corrected signal", corrected_adev, (1.0 - k) * (1.0 - k) * s, q, level,
-                               options.adev_floor, apart);
+  out.corrected_adev =
+      Compare("corrected signal", corrected_adev, (1.0 - k) * (1.0 - k) * s, q, level, options.adev_floor, apart);
   for (const AdevComparison* c : {&out.innovation_adev, &out.corrected_adev}) {
-    const std::string line = c == &out.innovation_adev ? "white line sqrt(tau0/tau)"
-                                                       : "white line N sqrt(1-K)/sqrt(tau)";
+    const std::string line =
+        c == &out.innovation_adev ? "white line sqrt(tau0/tau)" : "white line N sqrt(1-K)/sqrt(tau)";
     if (c->above > 0 && c->below > 0) {
       out.reasons.push_back(DescribeBothWays(*c, line));
       continue;
@@ -305,11 +306,11 @@ Expected<ValidationResult> Judge(const KalmanBiasModel& model, const InnovationA
     if (judge_nees && (truth->nees_mean < out.nees_accept_low || truth->nees_mean > out.nees_accept_high)) {
       const bool high = truth->nees_mean > out.nees_accept_high;
       out.reasons.push_back("NEES mean " + Num(truth->nees_mean, 4) + " against the simulated truth is outside [" +
-                            Num(out.nees_accept_low, 4) + ", " + Num(out.nees_accept_high, 4) + "] (n_eff = " +
-                            Num(truth->effective_samples) + ", practical floor +/-" + Num(options.nees_floor) +
-                            "): the actual bias error (RMSE " +
-                            Num(truth->bias_rmse) + ") is " + (high ? "larger" : "smaller") +
-                            " than the filter's own sqrt(P) (" + Num(truth->predicted_rms) + "), the filter is " +
+                            Num(out.nees_accept_low, 4) + ", " + Num(out.nees_accept_high, 4) +
+                            "] (n_eff = " + Num(truth->effective_samples) + ", practical floor +/-" +
+                            Num(options.nees_floor) + "): the actual bias error (RMSE " + Num(truth->bias_rmse) +
+                            ") is " + (high ? "larger" : "smaller") + " than the filter's own sqrt(P) (" +
+                            Num(truth->predicted_rms) + "), the filter is " +
                             (high ? "over-confident" : "under-confident"));
     }
   }

@@ -72,7 +72,7 @@ struct ValidationOptions {
   /// than the GM approximation's range, which no filter can separate from
   /// white noise, so the NEES is then biased high by construction.
   bool judge_nees = true;
-  WhitenessOptions whiteness;           ///< lags; its confidence/expected_lag1 are set internally
+  WhitenessOptions whiteness;  ///< lags; its confidence/expected_lag1 are set internally
   [[nodiscard]] Status Validate() const;
 };
 
@@ -80,14 +80,14 @@ struct ValidationOptions {
 struct AdevBandPoint {
   double tau_s = 0.0;
   long long m = 0;
-  double observed = 0.0;   ///< ADEV of the curve [units of the curve]
-  double expected = 0.0;   ///< the model's line at this tau
-  double ratio = 0.0;      ///< observed / expected
-  double edf = 0.0;        ///< white-FM EDF (docs/theory.md, EDF and confidence intervals) at (n, m)
-  double low = 0.0;        ///< accepted ratio range: statistical band at the test level,
-  double high = 0.0;       ///< widened to at least 1 -/+ adev_floor
-  bool tested = false;     ///< edf >= 2 and not apart (else the point is shown but not judged)
-  bool apart = false;      ///< inside the range the filter does not model (bias_model.h unmodelled_below_tau_s)
+  double observed = 0.0;  ///< ADEV of the curve [units of the curve]
+  double expected = 0.0;  ///< the model's line at this tau
+  double ratio = 0.0;     ///< observed / expected
+  double edf = 0.0;       ///< white-FM EDF (docs/theory.md, EDF and confidence intervals) at (n, m)
+  double low = 0.0;       ///< accepted ratio range: statistical band at the test level,
+  double high = 0.0;      ///< widened to at least 1 -/+ adev_floor
+  bool tested = false;    ///< edf >= 2 and not apart (else the point is shown but not judged)
+  bool apart = false;     ///< inside the range the filter does not model (bias_model.h unmodelled_below_tau_s)
   [[nodiscard]] bool above() const { return tested && ratio > high; }
   [[nodiscard]] bool below() const { return tested && ratio < low; }
 };
@@ -104,25 +104,25 @@ struct ValidationResult {
   std::vector<std::string> reasons;  ///< one sentence per failed statistic; empty on pass
   std::vector<std::string> notes;    ///< informational remarks (what was not judged and why)
 
-  ValidationOptions options;         ///< the levels and practical floors used (write them into the results)
-  SteadyState steady_state;          ///< K, S, tau_f of the model's filter
-  int tests = 0;                     ///< number of individual tests
-  double test_level = 0.0;           ///< family_wise_level / tests
+  ValidationOptions options;  ///< the levels and practical floors used (write them into the results)
+  SteadyState steady_state;   ///< K, S, tau_f of the model's filter
+  int tests = 0;              ///< number of individual tests
+  double test_level = 0.0;    ///< family_wise_level / tests
 
-  NisResult nis;                     ///< mean and its display-level chi-square bounds
-  double nis_accept_low = 0.0;       ///< verdict's band: test-level bounds widened to the floor
+  NisResult nis;                ///< mean and its display-level chi-square bounds
+  double nis_accept_low = 0.0;  ///< verdict's band: test-level bounds widened to the floor
   double nis_accept_high = 0.0;
 
-  WhitenessResult whiteness;         ///< rho at the lags; bound at the display level
+  WhitenessResult whiteness;           ///< rho at the lags; bound at the display level
   double autocorrelation_limit = 0.0;  ///< the verdict's limit on |rho - expected|
   double expected_lag1 = 0.0;
   /// Statistics below this tau (and the NIS and Ljung-Box test) are reported,
   /// not judged: the front end and tones (KalmanBiasModel::unmodelled_below_tau_s).
   double judged_from_tau_s = 0.0;
-  double expected_nis = 1.0;         ///< the NIS mean the model predicts with a front end or tones
+  double expected_nis = 1.0;  ///< the NIS mean the model predicts with a front end or tones
 
-  AdevComparison innovation_adev;    ///< against sqrt(tau0/tau) (AV_nu above)
-  AdevComparison corrected_adev;     ///< against N sqrt(1-K)/sqrt(tau) (AV_corrected above)
+  AdevComparison innovation_adev;  ///< against sqrt(tau0/tau) (AV_nu above)
+  AdevComparison corrected_adev;   ///< against N sqrt(1-K)/sqrt(tau) (AV_corrected above)
 
   std::optional<TruthComparison> truth;  ///< simulated records only
   double nees_accept_low = 0.0;
@@ -136,8 +136,7 @@ struct ValidationResult {
 /// by the caller (lib/kalman sits below the analyzers); `truth`: from
 /// TruthAccumulator/CompareWithTruth when the record is simulated.
 /// Fails with an input error on empty curves or too few innovations.
-Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model,
-                                          std::span<const double> normalized_innovation,
+Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, std::span<const double> normalized_innovation,
                                           const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
                                           const std::optional<TruthComparison>& truth,
                                           const ValidationOptions& options = {});
@@ -149,6 +148,5 @@ Expected<ValidationResult> JudgeFilterRun(const KalmanBiasModel& model, const La
                                           const AllanCurve& corrected_adev, const AllanCurve& innovation_adev,
                                           const std::optional<TruthComparison>& truth,
                                           const ValidationOptions& options = {});
-
 
 }  // namespace sn

@@ -11,8 +11,8 @@
 #include "analyzers/welch_psd.h"
 #include "analyzers/window.h"
 #include "python/bindings/python_errors.h"
-#include "python/bindings/without_gil.h"
 #include "python/bindings/python_values.h"
+#include "python/bindings/without_gil.h"
 
 namespace sn::python {
 namespace {
@@ -63,7 +63,8 @@ py::dict Welch(const SampleArray& y, double rate, double segment_s, long long se
                const std::string& window, double overlap, const std::string& detrend, int bins_per_decade,
                int threads) {
   const std::span<const double> samples = Samples1D(y, "y");
-  const WelchOptions o = MakeWelchOptions(segment_s, segment_samples, window, overlap, detrend, bins_per_decade, threads);
+  const WelchOptions o =
+      MakeWelchOptions(segment_s, segment_samples, window, overlap, detrend, bins_per_decade, threads);
   auto psd = WithoutGil([&] { return ComputeWelchPsd(samples, rate, o); });
   return PsdToDict(Unwrap(std::move(psd)));
 }
@@ -110,8 +111,8 @@ void RegisterAnalysis(py::module_& m) {
         py::arg("confidence"), py::arg("phase"), py::arg("threads"), py::arg("edf"), py::arg("low_memory"));
   m.def("_welch", &Welch, py::arg("y"), py::arg("rate"), py::arg("segment_s"), py::arg("segment_samples"),
         py::arg("window"), py::arg("overlap"), py::arg("detrend"), py::arg("bins_per_decade"), py::arg("threads"));
-  m.def("_lines_in_psd", &LinesInPsd, py::arg("psd"), py::arg("overlap"), py::arg("false_alarm"),
-        py::arg("min_freq"), py::arg("max_freq"), py::arg("max_lines"));
+  m.def("_lines_in_psd", &LinesInPsd, py::arg("psd"), py::arg("overlap"), py::arg("false_alarm"), py::arg("min_freq"),
+        py::arg("max_freq"), py::arg("max_lines"));
 }
 
 }  // namespace sn::python

@@ -6,9 +6,9 @@
 #include <optional>
 
 #include "exports/filter_export.h"
-#include "workbench/tool_version.h"
 #include "python/bindings/model_bindings.h"
 #include "python/bindings/python_errors.h"
+#include "workbench/tool_version.h"
 
 namespace sn::python {
 namespace {

@@ -9,15 +9,15 @@
 
 #include "lib/noise_model.h"
 #include "lib/sample_buffer.h"
+#include "python/bindings/python_errors.h"
+#include "python/bindings/python_settings.h"
+#include "python/bindings/python_values.h"
+#include "python/bindings/without_gil.h"
 #include "workbench/channel_analysis.h"
 #include "workbench/channel_fit.h"
 #include "workbench/fit_json.h"
 #include "workbench/params_writer.h"
 #include "workbench/results_json.h"
-#include "python/bindings/python_errors.h"
-#include "python/bindings/without_gil.h"
-#include "python/bindings/python_settings.h"
-#include "python/bindings/python_values.h"
 
 namespace sn::python {
 namespace {
@@ -93,8 +93,8 @@ py::dict FitCurve(const py::dict& curve, const py::object& psd, const std::strin
 void RegisterFit(py::module_& m) {
   m.def("_fit_samples", &FitSamples, py::arg("y"), py::arg("rate"), py::arg("name"), py::arg("units"),
         py::arg("analysis"), py::arg("fit"), py::arg("threads"));
-  m.def("_fit_curve", &FitCurve, py::arg("curve"), py::arg("psd"), py::arg("name"), py::arg("units"),
-        py::arg("mean"), py::arg("fit"));
+  m.def("_fit_curve", &FitCurve, py::arg("curve"), py::arg("psd"), py::arg("name"), py::arg("units"), py::arg("mean"),
+        py::arg("fit"));
 }
 
 }  // namespace sn::python

@@ -11,11 +11,11 @@
 
 #include "lib/noise_model.h"
 #include "lib/noise_theory.h"
+#include "python/bindings/python_errors.h"
+#include "python/bindings/python_values.h"
 #include "workbench/model_json.h"
 #include "workbench/params_writer.h"
 #include "workbench/presets.h"
-#include "python/bindings/python_errors.h"
-#include "python/bindings/python_values.h"
 
 namespace sn::python {
 
@@ -50,7 +50,7 @@ namespace {
 /// {"yaml": canonical text, "model": the model as JSON-like dict}
 py::dict Describe(const ModelFile& file) {
   py::dict out;
-  out["yaml"] = ModelFileToYaml(file);  // for people: 10 significant digits, as params.yaml
+  out["yaml"] = ModelFileToYaml(file);         // for people: 10 significant digits, as params.yaml
   out["json"] = ModelFileToJson(file).dump();  // for the libraries: every digit
   out["model"] = ToPython(ModelFileToJson(file));
   // The ARW a user reads: the white level at taus well above a fast front end
@@ -68,8 +68,16 @@ py::dict Describe(const ModelFile& file) {
 std::vector<std::pair<std::string, NoiseModel>> Components(const NoiseModel& model) {
   std::vector<std::pair<std::string, NoiseModel>> out;
   NoiseModel one;
-  if (model.quantization) { one = {}; one.quantization = model.quantization; out.emplace_back("quantization", one); }
-  if (model.white) { one = {}; one.white = model.white; out.emplace_back("white", one); }
+  if (model.quantization) {
+    one = {};
+    one.quantization = model.quantization;
+    out.emplace_back("quantization", one);
+  }
+  if (model.white) {
+    one = {};
+    one.white = model.white;
+    out.emplace_back("white", one);
+  }
   if (model.bias_instability) {
     one = {};
     one.bias_instability = model.bias_instability;
@@ -80,8 +88,16 @@ std::vector<std::pair<std::string, NoiseModel>> Components(const NoiseModel& mod
     one.gauss_markov = {model.gauss_markov[i]};
     out.emplace_back("gauss_markov[" + std::to_string(i) + "]", one);
   }
-  if (model.random_walk) { one = {}; one.random_walk = model.random_walk; out.emplace_back("random_walk", one); }
-  if (model.rate_ramp) { one = {}; one.rate_ramp = model.rate_ramp; out.emplace_back("rate_ramp", one); }
+  if (model.random_walk) {
+    one = {};
+    one.random_walk = model.random_walk;
+    out.emplace_back("random_walk", one);
+  }
+  if (model.rate_ramp) {
+    one = {};
+    one.rate_ramp = model.rate_ramp;
+    out.emplace_back("rate_ramp", one);
+  }
   for (std::size_t i = 0; i < model.sinusoids.size(); ++i) {
     one = {};
     one.sinusoids = {model.sinusoids[i]};
@@ -123,13 +139,15 @@ py::dict ModelPsdCurves(const std::string& text, const std::string& source, cons
 }  // namespace
 
 void RegisterModels(py::module_& m) {
-  m.def("_parse_model", [](const std::string& text, const std::string& source) {
-    return Describe(ParseModelText(text, source));
-  }, py::arg("text"), py::arg("source"));
-  m.def("_read_model", [](const std::string& path) {
-    return Describe(Unwrap(ReadModelFile(path), InputKind::kFile));
-  }, py::arg("path"));
-  m.def("_preset", [](const std::string& name) { return Describe(Unwrap(PresetModel(name))); }, py::arg("name"));
+  m.def(
+      "_parse_model",
+      [](const std::string& text, const std::string& source) { return Describe(ParseModelText(text, source)); },
+      py::arg("text"), py::arg("source"));
+  m.def(
+      "_read_model", [](const std::string& path) { return Describe(Unwrap(ReadModelFile(path), InputKind::kFile)); },
+      py::arg("path"));
+  m.def(
+      "_preset", [](const std::string& name) { return Describe(Unwrap(PresetModel(name))); }, py::arg("name"));
   m.def("_preset_names", [] { return std::string(PresetNames()); });
   m.def("_model_adev", &ModelAdev, py::arg("model"), py::arg("source"), py::arg("channel"), py::arg("m"),
         py::arg("tau0"));

@@ -3,8 +3,8 @@
 // and docstrings are in sensornoise/__init__.py; docs/python.md describes it.
 #include <pybind11/pybind11.h>
 
-#include "workbench/tool_version.h"
 #include "python/bindings/python_errors.h"
+#include "workbench/tool_version.h"
 
 namespace sn::python {
 void RegisterAnalysis(pybind11::module_& m);

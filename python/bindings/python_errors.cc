@@ -34,11 +34,21 @@ void Raise(const Error& error, InputKind kind) {
   const ExceptionClasses& c = Classes();
   py::handle type = c.input;
   switch (error.code) {
-    case ErrorCode::kUsage: type = c.usage; break;
-    case ErrorCode::kInput: type = kind == InputKind::kFile ? c.recording : c.input; break;
-    case ErrorCode::kNumerical: type = c.numerical; break;
-    case ErrorCode::kVerdictFail: type = c.verdict; break;
-    case ErrorCode::kSpecFail: type = c.spec; break;
+    case ErrorCode::kUsage:
+      type = c.usage;
+      break;
+    case ErrorCode::kInput:
+      type = kind == InputKind::kFile ? c.recording : c.input;
+      break;
+    case ErrorCode::kNumerical:
+      type = c.numerical;
+      break;
+    case ErrorCode::kVerdictFail:
+      type = c.verdict;
+      break;
+    case ErrorCode::kSpecFail:
+      type = c.spec;
+      break;
   }
   PyErr_SetString(type.ptr(), OneLine(error.message).c_str());
   throw py::error_already_set();

@@ -29,11 +29,11 @@ std::vector<T> VectorFrom(const py::dict& d, const char* key) {
 
 std::span<const double> Samples1D(const SampleArray& array, const char* what, std::size_t min_size) {
   if (array.ndim() != 1)
-    Raise(Error{ErrorCode::kUsage, std::string(what) + " must be a 1-D array (got " + std::to_string(array.ndim()) +
-                                       " dimensions)"});
+    Raise(Error{ErrorCode::kUsage,
+                std::string(what) + " must be a 1-D array (got " + std::to_string(array.ndim()) + " dimensions)"});
   if (static_cast<std::size_t>(array.size()) < min_size)
-    Raise(Error{ErrorCode::kInput, std::string(what) + " has " + std::to_string(array.size()) +
-                                       " values; at least " + std::to_string(min_size) + " are needed"});
+    Raise(Error{ErrorCode::kInput, std::string(what) + " has " + std::to_string(array.size()) + " values; at least " +
+                                       std::to_string(min_size) + " are needed"});
   const std::span<const double> values(array.data(), static_cast<std::size_t>(array.size()));
   // The analysers refuse non-finite samples too, but cannot say where they are.
   long long nan = 0, inf = 0, first = -1;
@@ -56,12 +56,18 @@ py::array_t<int> ToArray(const std::vector<int>& values) { return Copy(values); 
 
 py::object ToPython(const nlohmann::json& value) {
   switch (value.type()) {
-    case nlohmann::json::value_t::null: return py::none();
-    case nlohmann::json::value_t::boolean: return py::bool_(value.get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(value.get<long long>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(value.get<unsigned long long>());
-    case nlohmann::json::value_t::number_float: return py::float_(value.get<double>());
-    case nlohmann::json::value_t::string: return py::str(value.get_ref<const std::string&>());
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(value.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(value.get<long long>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(value.get<unsigned long long>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(value.get<double>());
+    case nlohmann::json::value_t::string:
+      return py::str(value.get_ref<const std::string&>());
     case nlohmann::json::value_t::array: {
       py::list out;
       for (const auto& v : value) out.append(ToPython(v));
@@ -72,7 +78,8 @@ py::object ToPython(const nlohmann::json& value) {
       for (const auto& [k, v] : value.items()) out[py::str(k)] = ToPython(v);
       return out;
     }
-    default: return py::none();
+    default:
+      return py::none();
   }
 }
 

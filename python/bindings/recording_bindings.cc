@@ -10,8 +10,8 @@
 #include "lib/recording_writer.h"
 #include "lib/sample_buffer.h"
 #include "python/bindings/python_errors.h"
-#include "python/bindings/without_gil.h"
 #include "python/bindings/python_values.h"
+#include "python/bindings/without_gil.h"
 
 namespace sn::python {
 namespace {
@@ -100,7 +100,9 @@ void Write(const std::string& path, const std::vector<py::tuple>& signals, doubl
   for (const SignalToWrite& s : parsed) {
     const auto rows = static_cast<long long>(s.data.shape(0));
     const int id = Unwrap(writer.AddSignal(s.dataset, rows, s.axes, s.units, s.data.ndim() == 1), InputKind::kFile);
-    Status ok = WithoutGil([&] { return writer.WriteRows(id, 0, std::span<const double>(s.data.data(), static_cast<std::size_t>(s.data.size()))); });
+    Status ok = WithoutGil([&] {
+      return writer.WriteRows(id, 0, std::span<const double>(s.data.data(), static_cast<std::size_t>(s.data.size())));
+    });
     Check(ok, InputKind::kFile);
   }
   // After the signals: an attribute may sit on a group they created (/truth).

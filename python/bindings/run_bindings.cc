@@ -7,10 +7,10 @@
 
 #include "lib/output_folder.h"
 #include "lib/parallel.h"
-#include "workbench/pipeline.h"
 #include "python/bindings/python_errors.h"
-#include "python/bindings/without_gil.h"
 #include "python/bindings/python_settings.h"
+#include "python/bindings/without_gil.h"
+#include "workbench/pipeline.h"
 
 namespace sn::python {
 namespace {
@@ -18,8 +18,8 @@ namespace {
 namespace py = pybind11;
 
 py::dict Run(const std::string& recording, const std::string& outdir, bool force, const py::dict& analysis,
-             const py::dict& fit, const std::vector<std::string>& datasets, std::optional<double> rate,
-             bool allow_gaps, int jobs, double max_memory_gb, bool smoother) {
+             const py::dict& fit, const std::vector<std::string>& datasets, std::optional<double> rate, bool allow_gaps,
+             int jobs, double max_memory_gb, bool smoother) {
   PipelineOptions p;
   p.recording = recording;
   p.outdir = outdir;
@@ -60,9 +60,9 @@ py::dict Run(const std::string& recording, const std::string& outdir, bool force
 }  // namespace
 
 void RegisterRun(py::module_& m) {
-  m.def("_run", &Run, py::arg("recording"), py::arg("outdir"), py::arg("force"), py::arg("analysis"),
-        py::arg("fit"), py::arg("datasets"), py::arg("rate"), py::arg("allow_gaps"), py::arg("jobs"),
-        py::arg("max_memory_gb"), py::arg("smoother"));
+  m.def("_run", &Run, py::arg("recording"), py::arg("outdir"), py::arg("force"), py::arg("analysis"), py::arg("fit"),
+        py::arg("datasets"), py::arg("rate"), py::arg("allow_gaps"), py::arg("jobs"), py::arg("max_memory_gb"),
+        py::arg("smoother"));
 }
 
 }  // namespace sn::python

@@ -8,12 +8,12 @@
 #include <optional>
 
 #include "lib/parallel.h"
-#include "workbench/model_json.h"
-#include "workbench/model_simulation.h"
 #include "python/bindings/model_bindings.h"
 #include "python/bindings/python_errors.h"
-#include "python/bindings/without_gil.h"
 #include "python/bindings/python_values.h"
+#include "python/bindings/without_gil.h"
+#include "workbench/model_json.h"
+#include "workbench/model_simulation.h"
 
 namespace sn::python {
 namespace {
@@ -91,7 +91,8 @@ void SimulateToFile(const std::string& model_yaml, const std::string& source, do
                     bool with_truth, int threads) {
   ModelSimulation simulation =
       Unwrap(ModelSimulation::Create(ParseModelText(model_yaml, source), duration_s, rate, seed, source));
-  Status ok = WithoutGil([&] { return WriteSimulatedRecording(simulation, path, overwrite, "", !with_truth, Jobs(threads)); });
+  Status ok =
+      WithoutGil([&] { return WriteSimulatedRecording(simulation, path, overwrite, "", !with_truth, Jobs(threads)); });
   Check(ok, InputKind::kFile);
 }
 
@@ -100,9 +101,8 @@ void SimulateToFile(const std::string& model_yaml, const std::string& source, do
 void RegisterSimulation(py::module_& m) {
   m.def("_simulate", &Simulate, py::arg("model"), py::arg("source"), py::arg("duration"), py::arg("rate"),
         py::arg("seed"), py::arg("truth"), py::arg("threads"));
-  m.def("_simulate_to_file", &SimulateToFile, py::arg("model"), py::arg("source"), py::arg("duration"),
-        py::arg("rate"), py::arg("seed"), py::arg("path"), py::arg("overwrite"), py::arg("truth"),
-        py::arg("threads"));
+  m.def("_simulate_to_file", &SimulateToFile, py::arg("model"), py::arg("source"), py::arg("duration"), py::arg("rate"),
+        py::arg("seed"), py::arg("path"), py::arg("overwrite"), py::arg("truth"), py::arg("threads"));
 }
 
 }  // namespace sn::python

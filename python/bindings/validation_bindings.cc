@@ -8,27 +8,28 @@
 #include <optional>
 
 #include "lib/noise_model.h"
-#include "workbench/validation_json.h"
-#include "workbench/validation_step.h"
 #include "python/bindings/model_bindings.h"
 #include "python/bindings/python_errors.h"
-#include "python/bindings/without_gil.h"
 #include "python/bindings/python_values.h"
+#include "python/bindings/without_gil.h"
+#include "workbench/validation_json.h"
+#include "workbench/validation_step.h"
 
 namespace sn::python {
 namespace {
 
 py::dict Validate(const SampleArray& y, double rate, const std::string& model_yaml, const std::string& source,
-                  const std::string& channel, bool smoother, const std::optional<SampleArray>& truth,
-                  double truth_bias, int threads, bool keep_series) {
+                  const std::string& channel, bool smoother, const std::optional<SampleArray>& truth, double truth_bias,
+                  int threads, bool keep_series) {
   const std::span<const double> samples = Samples1D(y, "y");
   const ModelFile file = ParseModelText(model_yaml, source);
   const ChannelModel& cm = PickChannel(file, channel, source);
   py::dict out;
   if (!HasMeasurementNoise(cm.model, 1.0 / rate)) {
     nlohmann::json v = {{"verdict", "not validated"},
-                        {"reasons", {"the model has no non-zero white, front-end or quantization noise, so no "
-                                     "measurement noise for the filter (R = 0 is singular)"}}};
+                        {"reasons",
+                         {"the model has no non-zero white, front-end or quantization noise, so no "
+                          "measurement noise for the filter (R = 0 is singular)"}}};
     out["json"] = ToPython(v);
     return out;
   }
@@ -36,13 +37,15 @@ py::dict Validate(const SampleArray& y, double rate, const std::string& model_ya
   if (truth) {
     truth_span = Samples1D(*truth, "truth");
     if (truth_span.size() != samples.size())
-      Raise(Error{ErrorCode::kUsage, "truth has " + std::to_string(truth_span.size()) + " values, y " +
-                                         std::to_string(samples.size())});
+      Raise(Error{ErrorCode::kUsage,
+                  "truth has " + std::to_string(truth_span.size()) + " values, y " + std::to_string(samples.size())});
   }
   ChannelValidationOptions options = StandardValidationOptions(Threads(threads), smoother, truth_bias);
   options.keep_corrected = keep_series;
   options.keep_smoothed_bias = keep_series && smoother;
-  auto v = WithoutGil([&] { return ValidateChannel(samples, rate, cm.model, StandardValidationAllan(Threads(threads)), options, truth_span); });
+  auto v = WithoutGil([&] {
+    return ValidateChannel(samples, rate, cm.model, StandardValidationAllan(Threads(threads)), options, truth_span);
+  });
   const ChannelValidation validation = Unwrap(std::move(v));
   out["json"] = ToPython(ValidationToJson(validation));
   out["after"] = CurveToDict(validation.corrected_adev);
@@ -57,9 +60,8 @@ py::dict Validate(const SampleArray& y, double rate, const std::string& model_ya
 }  // namespace
 
 void RegisterValidation(py::module_& m) {
-  m.def("_validate", &Validate, py::arg("y"), py::arg("rate"), py::arg("model"), py::arg("source"),
-        py::arg("channel"), py::arg("smoother"), py::arg("truth"), py::arg("truth_bias"), py::arg("threads"),
-        py::arg("keep_series"));
+  m.def("_validate", &Validate, py::arg("y"), py::arg("rate"), py::arg("model"), py::arg("source"), py::arg("channel"),
+        py::arg("smoother"), py::arg("truth"), py::arg("truth_bias"), py::arg("threads"), py::arg("keep_series"));
 }
 
 }  // namespace sn::python

@@ -86,8 +86,8 @@ TEST(Nbs14, ThousandPointTableFromPhaseData) { CheckThousand(true); }
 // (e.g. n/5 for ADEV), so the kernels are called directly, as the table does.
 TEST(Nbs14, TenPointTableFromFrequencyAndPhaseData) {
   const std::vector<double> y = {892, 809, 823, 798, 671, 644, 883, 903, 677};
-  const std::vector<double> x_published = {0.00000,   103.11111, 123.22222, 157.33333, 166.44444,
-                                           48.55555,  -96.33333, -2.22222,  111.88889, 0.00000};
+  const std::vector<double> x_published = {0.00000,  103.11111, 123.22222, 157.33333, 166.44444,
+                                           48.55555, -96.33333, -2.22222,  111.88889, 0.00000};
   std::vector<double> x(y.size() + 1);
   BuildPhaseFromRate(y, x);
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], x_published[i], 1e-5);  // 5 decimals
@@ -96,10 +96,8 @@ TEST(Nbs14, TenPointTableFromFrequencyAndPhaseData) {
     double at1, at2;
   };
   const Row rows[] = {
-      {AllanStatistic::kNonOverlapping, 91.22945, 115.8082},
-      {AllanStatistic::kOverlapping, 91.22945, 85.95287},
-      {AllanStatistic::kModified, 91.22945, 74.78849},
-      {AllanStatistic::kOverlappingHadamard, 70.80607, 85.61487},
+      {AllanStatistic::kNonOverlapping, 91.22945, 115.8082}, {AllanStatistic::kOverlapping, 91.22945, 85.95287},
+      {AllanStatistic::kModified, 91.22945, 74.78849},       {AllanStatistic::kOverlappingHadamard, 70.80607, 85.61487},
       {AllanStatistic::kTotal, 91.22945, 93.90379},  // SP 1065 p. 107
   };
   const long long ms[] = {1, 2};

@@ -121,9 +121,10 @@ TEST(AllanAccumulation, StaysExactWithALargeBiasOverManySamples) {
     // ~sqrt(2m) >= 1.4: < 1e-12 relative per term; 1e-10 leaves a margin of 100.
     EXPECT_LT(err, 1e-10) << "m = " << m;
   }
-  std::printf("[ accuracy ] OAVAR relative error vs long-double brute force, n = 1e7, bias 1e6 sigma:"
-              " ours %.2e, plain double cumsum without mean removal %.2e\n",
-              worst_ours, worst_naive);
+  std::printf(
+      "[ accuracy ] OAVAR relative error vs long-double brute force, n = 1e7, bias 1e6 sigma:"
+      " ours %.2e, plain double cumsum without mean removal %.2e\n",
+      worst_ours, worst_naive);
   ::testing::Test::RecordProperty("ours_relative_error", std::to_string(worst_ours));
   ::testing::Test::RecordProperty("naive_relative_error", std::to_string(worst_naive));
   // The naive phase reaches 1e13 (ulp 2e-3): errors of 1e-6 .. 1e-3, which is why

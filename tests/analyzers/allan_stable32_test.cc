@@ -100,8 +100,7 @@ TEST_P(Stable32, ReproducesDeviationTermCountsAndBounds) {
     EXPECT_LT(Rel(curve->tau_s[k], r.tau), 1e-4);
     EXPECT_EQ(curve->term_count[k], r.count);
     if (!c.skip_deviation) {
-      EXPECT_LT(Rel(curve->deviation[k], r.sigma), c.dev_tol)
-          << curve->deviation[k] << " vs " << r.sigma;
+      EXPECT_LT(Rel(curve->deviation[k], r.sigma), c.dev_tol) << curve->deviation[k] << " vs " << r.sigma;
     }
     // TOTVAR's EDF is defined for white, flicker and RW FM only (SP 1065 Table 7);
     // Stable32's choice for PM noise is undocumented (gps AF 65536, alpha 1, is
@@ -147,11 +146,16 @@ const Case kCases[] = {
     {"PhaseDatMdevAll", "phasedat/phase_dat_mdev.txt", kPhaseDat, kM, true, 1, kNo, 1e-4, Ci::kNone, 0, {}},
     {"PhaseDatOhdevAll", "phasedat/phase_dat_ohdev.txt", kPhaseDat, kH, true, 1, kNo, 1e-4, Ci::kNone, 0, {}},
     {"PhaseDatTotdevAll", "phasedat/phase_dat_totdev.txt", kPhaseDat, kT, true, 1, kNo, 1e-4, Ci::kNone, 0, {}},
-    {"PhaseDatAdevOctave", "phasedat/phase_dat_adev_octave.txt", kPhaseDat, kA, true, 1, kNo, 1e-4, Ci::kAlphaZero, 1e-3, kOct},
-    {"PhaseDatOadevOctave", "phasedat/phase_dat_oadev_octave.txt", kPhaseDat, kO, true, 1, kNo, 1e-4, Ci::kAlphaZero, 1e-3, kOct},
-    {"PhaseDatMdevOctave", "phasedat/phase_dat_mdev_octave.txt", kPhaseDat, kM, true, 1, kNo, 1e-4, Ci::kAlphaZero, 1e-3, kOct},
-    {"PhaseDatOhdevOctave", "phasedat/phase_dat_ohdev_octave.txt", kPhaseDat, kH, true, 1, kNo, 1e-4, Ci::kAlphaZero, 1e-3, kOct},
-    {"PhaseDatTotdevOctave", "phasedat/phase_dat_totdev_octave.txt", kPhaseDat, kT, true, 1, kNo, 1e-4, Ci::kAlphaZero, 1e-3, kOct},
+    {"PhaseDatAdevOctave", "phasedat/phase_dat_adev_octave.txt", kPhaseDat, kA, true, 1, kNo, 1e-4, Ci::kAlphaZero,
+     1e-3, kOct},
+    {"PhaseDatOadevOctave", "phasedat/phase_dat_oadev_octave.txt", kPhaseDat, kO, true, 1, kNo, 1e-4, Ci::kAlphaZero,
+     1e-3, kOct},
+    {"PhaseDatMdevOctave", "phasedat/phase_dat_mdev_octave.txt", kPhaseDat, kM, true, 1, kNo, 1e-4, Ci::kAlphaZero,
+     1e-3, kOct},
+    {"PhaseDatOhdevOctave", "phasedat/phase_dat_ohdev_octave.txt", kPhaseDat, kH, true, 1, kNo, 1e-4, Ci::kAlphaZero,
+     1e-3, kOct},
+    {"PhaseDatTotdevOctave", "phasedat/phase_dat_totdev_octave.txt", kPhaseDat, kT, true, 1, kNo, 1e-4, Ci::kAlphaZero,
+     1e-3, kOct},
     // Cs 5071A: decade files with CI from the file's alpha; many-tau files.
     {"CsAdevDecade", "Cs5071A/adev_decade.txt", kCs, kA, true, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3, kDec},
     {"CsOadevDecade", "Cs5071A/oadev_decade.txt", kCs, kO, true, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3, kDec},
@@ -171,10 +175,14 @@ const Case kCases[] = {
     {"GpsTotdevOctave", "gps/stable32_TOTDEV_octave.txt", kGps, kT, true, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3, kOct},
     // Keysight 53230A noise floor (white PM).
     {"TicAdevAll", "Keysight53230A_ti_noise_floor/tic_adev.txt", kTic, kA, true, 1, kNo, 1e-4, Ci::kNone, 0, {}},
-    {"TicOadevOctave", "Keysight53230A_ti_noise_floor/tic_oadev.txt", kTic, kO, true, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3, kOct},
-    {"TicMdevOctave", "Keysight53230A_ti_noise_floor/tic_mdev.txt", kTic, kM, true, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3, kOct},
-    {"TicOhdevOctave", "Keysight53230A_ti_noise_floor/tic_ohdev.txt", kTic, kH, true, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3, kOct},
-    {"TicTotdevOctave", "Keysight53230A_ti_noise_floor/tic_totdev.txt", kTic, kT, true, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3, kOct},
+    {"TicOadevOctave", "Keysight53230A_ti_noise_floor/tic_oadev.txt", kTic, kO, true, 1, kNo, 1e-4, Ci::kFileAlpha,
+     1e-3, kOct},
+    {"TicMdevOctave", "Keysight53230A_ti_noise_floor/tic_mdev.txt", kTic, kM, true, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3,
+     kOct},
+    {"TicOhdevOctave", "Keysight53230A_ti_noise_floor/tic_ohdev.txt", kTic, kH, true, 1, kNo, 1e-4, Ci::kFileAlpha,
+     1e-3, kOct},
+    {"TicTotdevOctave", "Keysight53230A_ti_noise_floor/tic_totdev.txt", kTic, kT, true, 1, kNo, 1e-4, Ci::kFileAlpha,
+     1e-3, kOct},
     // OCXO frequency data: the all-tau files (exact) and the octave files (Stable32 precision loss).
     {"OcxoAdevAll", "ocxo/stable32_adev_alltau.txt", kOcxo, kA, false, 1, kFrac, 1e-4, Ci::kNone, 0, {}},
     {"OcxoOadevAll", "ocxo/stable32_oadev_alltau.txt", kOcxo, kO, false, 1, kFrac, 1e-4, Ci::kNone, 0, {}},
@@ -185,14 +193,16 @@ const Case kCases[] = {
     {"OcxoOadevOctave", "ocxo/oadev_octave.txt", kOcxo, kO, false, 1, kFrac, 2e-3, Ci::kFileAlpha, 1e-3, kOct, true},
     {"OcxoMdevOctave", "ocxo/mdev_octave.txt", kOcxo, kM, false, 1, kFrac, 2e-3, Ci::kFileAlpha, 1e-3, kOct, true},
     {"OcxoOhdevOctave", "ocxo/ohdev_octave.txt", kOcxo, kH, false, 1, kFrac, 2e-3, Ci::kFileAlpha, 1e-3, kOct, true},
-    {"OcxoTotdevOctave", "ocxo/totdev_octave.txt", kOcxo, kT, false, 1, kFrac, 2e-3, Ci::kFileAlpha, 1e-3, kOct, true, true},
+    {"OcxoTotdevOctave", "ocxo/totdev_octave.txt", kOcxo, kT, false, 1, kFrac, 2e-3, Ci::kFileAlpha, 1e-3, kOct, true,
+     true},
     // Simulated flicker FM, frequency data, tau0 = 42 s (s32_oadev_octave: tau0 = 1 s).
     {"PinkAdevAll", "pink_frequency/adev.txt", kPink, kA, false, 42, kNo, 1e-4, Ci::kNone, 0, {}},
     {"PinkOadevAll", "pink_frequency/oadev.txt", kPink, kO, false, 42, kNo, 1e-4, Ci::kNone, 0, {}},
     {"PinkMdevAll", "pink_frequency/mdev.txt", kPink, kM, false, 42, kNo, 1e-4, Ci::kNone, 0, {}},
     {"PinkOhdevAll", "pink_frequency/ohdev.txt", kPink, kH, false, 42, kNo, 1e-4, Ci::kNone, 0, {}},
     {"PinkTotdevAll", "pink_frequency/totdev_alpha0.txt", kPink, kT, false, 42, kNo, 1e-4, Ci::kNone, 0, {}},
-    {"PinkOadevOctave", "pink_frequency/s32_oadev_octave.txt", kPink, kO, false, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3, kOct},
+    {"PinkOadevOctave", "pink_frequency/s32_oadev_octave.txt", kPink, kO, false, 1, kNo, 1e-4, Ci::kFileAlpha, 1e-3,
+     kOct},
 };
 
 INSTANTIATE_TEST_SUITE_P(ReferenceFiles, Stable32, ::testing::ValuesIn(kCases),

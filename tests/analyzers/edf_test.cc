@@ -70,8 +70,7 @@ TEST(ExactOverlappingAllanEdf, MatchesTheNoiseModelsTableForGaussMarkovPlusWhite
 TEST(ExactOverlappingAllanEdf, ScalesOutTheVarianceAndRejectsBadInput) {
   const std::vector<double> a = {2.0, 0.5, 0.1};
   const std::vector<double> b = {8.0, 2.0, 0.4};  // 4 a: same correlation structure
-  EXPECT_NEAR(*ExactOverlappingAllanEdf(a, 7, 5000) / *ExactOverlappingAllanEdf(b, 7, 5000), 1.0,
-              1e-12);
+  EXPECT_NEAR(*ExactOverlappingAllanEdf(a, 7, 5000) / *ExactOverlappingAllanEdf(b, 7, 5000), 1.0, 1e-12);
   EXPECT_FALSE(ExactOverlappingAllanEdf({}, 1, 100).has_value());
   EXPECT_FALSE(ExactOverlappingAllanEdf(a, 0, 100).has_value());
   EXPECT_FALSE(ExactOverlappingAllanEdf(a, 60, 100).has_value());  // M = 101 - 120 < 1
@@ -94,9 +93,7 @@ TEST(GreenhallEdf, AgreesWithTheExactGaussianEdfForWhiteFmAtLargeM) {
   // for sampled white FM up to O(1/m^2); at m >= 256 the two agree to 1e-4.
   const std::vector<double> white = {1.0};
   for (long long m : {256LL, 1024LL, 2048LL, 4000LL}) {
-    EXPECT_NEAR(*GreenhallEdf(0, 2, m, kN + 1, true, false) / *ExactOverlappingAllanEdf(white, m, kN),
-                1.0, 1e-4)
-        << m;
+    EXPECT_NEAR(*GreenhallEdf(0, 2, m, kN + 1, true, false) / *ExactOverlappingAllanEdf(white, m, kN), 1.0, 1e-4) << m;
   }
 }
 
@@ -122,8 +119,7 @@ TEST(SampledRandomWalkOverlappingAllanEdf, IsExactAtMOneAndMeetsGreenhallAtLarge
   EXPECT_NEAR(*SampledRandomWalkOverlappingAllanEdf(1, kN), kN - 1.0, 1e-6);
   // Large m: the sampled and continuous models converge (O(1/m^2) in the AV).
   for (long long m : {128LL, 256LL}) {
-    EXPECT_NEAR(*SampledRandomWalkOverlappingAllanEdf(m, kN) / *GreenhallEdf(-2, 2, m, kN + 1, true, false),
-                1.0, 1e-3)
+    EXPECT_NEAR(*SampledRandomWalkOverlappingAllanEdf(m, kN) / *GreenhallEdf(-2, 2, m, kN + 1, true, false), 1.0, 1e-3)
         << m;
   }
   EXPECT_FALSE(SampledRandomWalkOverlappingAllanEdf(0, kN).has_value());
@@ -132,12 +128,10 @@ TEST(SampledRandomWalkOverlappingAllanEdf, IsExactAtMOneAndMeetsGreenhallAtLarge
 TEST(StatisticEdf, UsesTheSampledModelsOnlyForOadevByDefault) {
   const long long n_phase = kN + 1;
   const std::vector<double> white = {1.0};
-  EXPECT_EQ(*StatisticEdf(AllanStatistic::kOverlapping, 0, 4, n_phase),
-            *ExactOverlappingAllanEdf(white, 4, kN));
+  EXPECT_EQ(*StatisticEdf(AllanStatistic::kOverlapping, 0, 4, n_phase), *ExactOverlappingAllanEdf(white, 4, kN));
   EXPECT_EQ(*StatisticEdf(AllanStatistic::kOverlapping, 0, 4, n_phase, EdfMethod::kGreenhallRiley),
             *GreenhallEdf(0, 2, 4, n_phase, true, false));
-  EXPECT_EQ(*StatisticEdf(AllanStatistic::kModified, 0, 4, n_phase),
-            *GreenhallEdf(0, 2, 4, n_phase, true, true));
+  EXPECT_EQ(*StatisticEdf(AllanStatistic::kModified, 0, 4, n_phase), *GreenhallEdf(0, 2, 4, n_phase, true, true));
   EXPECT_EQ(*OverlappingAllanEdf(-2, 4, kN), *StatisticEdf(AllanStatistic::kOverlapping, -2, 4, n_phase));
   // alpha outside the Allan range is clamped (-3 -> -2), not an error.
   EXPECT_TRUE(StatisticEdf(AllanStatistic::kNonOverlapping, -3, 4, n_phase).has_value());

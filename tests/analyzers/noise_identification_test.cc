@@ -76,15 +76,14 @@ TEST(NoiseIdentification, ReproducesStable32AlphaWhereTheLag1MethodApplies) {
       {"Cs5071A/oadev_decade.txt", kCs, AllanStatistic::kOverlapping, true, false},
       {"Cs5071A/mdev_decade.txt", kCs, AllanStatistic::kModified, true, false},
       {"Cs5071A/ohdev_decade.txt", kCs, AllanStatistic::kOverlappingHadamard, true, false},
-      {"pink_frequency/s32_oadev_octave.txt", "pink_frequency/pink_frequency.txt",
-       AllanStatistic::kOverlapping, false, false},
+      {"pink_frequency/s32_oadev_octave.txt", "pink_frequency/pink_frequency.txt", AllanStatistic::kOverlapping, false,
+       false},
       {"ocxo/adev_octave.txt", kOcxo, AllanStatistic::kNonOverlapping, false, true},
       {"ocxo/oadev_octave.txt", kOcxo, AllanStatistic::kOverlapping, false, true},
       {"ocxo/mdev_octave.txt", kOcxo, AllanStatistic::kModified, false, true},
       {"ocxo/ohdev_octave.txt", kOcxo, AllanStatistic::kOverlappingHadamard, false, true},
       {"ocxo/totdev_octave.txt", kOcxo, AllanStatistic::kTotal, false, true},
-      {"phasedat/phase_dat_oadev_octave.txt", "phasedat/PHASE.DAT", AllanStatistic::kOverlapping, true,
-       false},
+      {"phasedat/phase_dat_oadev_octave.txt", "phasedat/PHASE.DAT", AllanStatistic::kOverlapping, true, false},
   };
   int compared = 0;
   for (const File& f : files) {

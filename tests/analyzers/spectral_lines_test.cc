@@ -58,11 +58,9 @@ TEST(SpectralLines, FindsInjectedTonesInWhiteNoise) {
   for (std::size_t i = 0; i < tones.size(); ++i) {
     const SpectralLine& line = (*lines)[i];
     const Tone& tone = tones[i];
-    EXPECT_NEAR(line.freq_hz, tone.freq_hz, 10.0 * FrequencyCrlbBins(s2, tone.amplitude, n) * df)
-        << tone.freq_hz;
+    EXPECT_NEAR(line.freq_hz, tone.freq_hz, 10.0 * FrequencyCrlbBins(s2, tone.amplitude, n) * df) << tone.freq_hz;
     EXPECT_NEAR(line.amplitude, tone.amplitude, 10.0 * AmplitudeCrlb(s2, n)) << tone.freq_hz;
-    const double snr = 10.0 * std::log10(tone.amplitude * tone.amplitude / 2.0 /
-                                         (2.0 * density * density * 1.5 * df));
+    const double snr = 10.0 * std::log10(tone.amplitude * tone.amplitude / 2.0 / (2.0 * density * density * 1.5 * df));
     // Amplitude error of 10 CRLB -> 20 log10(1 +- 10 sd/A) dB.
     const double snr_tol = 20.0 * std::log10(1.0 + 10.0 * AmplitudeCrlb(s2, n) / tone.amplitude) + 0.5;
     EXPECT_NEAR(line.snr_db, snr, snr_tol) << tone.freq_hz;
@@ -74,8 +72,7 @@ TEST(SpectralLines, EveryWindowRecoversANoiselessToneBetweenBins) {
   const double fs = 50.0;
   const long long n = 1 << 15;
   const double df = fs / static_cast<double>(n);
-  for (WindowKind kind : {WindowKind::kHann, WindowKind::kHamming, WindowKind::kBlackmanHarris,
-                          WindowKind::kFlatTop}) {
+  for (WindowKind kind : {WindowKind::kHann, WindowKind::kHamming, WindowKind::kBlackmanHarris, WindowKind::kFlatTop}) {
     for (double offset : {0.0, 0.23, 0.5}) {
       std::vector<double> x(static_cast<std::size_t>(n), 0.0);
       // A tiny white floor keeps the median floor positive.
@@ -290,8 +287,7 @@ TEST(SpectralLines, RejectsSegmentLongerThanRecordAndBadOptions) {
   options.detection.floor_half_width = 3;
   EXPECT_EQ(FindSpectralLines(x, 10.0, options).error().code, ErrorCode::kUsage);
   // Too few ordinates for a floor.
-  EXPECT_EQ(FindSpectralLines(std::span<const double>(x.data(), 40), 10.0).error().code,
-            ErrorCode::kInput);
+  EXPECT_EQ(FindSpectralLines(std::span<const double>(x.data(), 40), 10.0).error().code, ErrorCode::kInput);
 }
 
 }  // namespace

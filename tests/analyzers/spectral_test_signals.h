@@ -32,8 +32,7 @@ inline std::vector<double> WhiteNoise(long long n, double density, double fs, st
 }
 
 /// Stationary first-order GM, sigma [u], T [s]: x_{k+1} = phi x_k + sigma sqrt(1-phi^2) w_k.
-inline std::vector<double> GaussMarkov(long long n, double sigma, double t_s, double fs,
-                                       std::uint64_t seed) {
+inline std::vector<double> GaussMarkov(long long n, double sigma, double t_s, double fs, std::uint64_t seed) {
   Gaussian g(seed);
   const double phi = std::exp(-1.0 / (t_s * fs));
   const double q = sigma * std::sqrt(1.0 - phi * phi);

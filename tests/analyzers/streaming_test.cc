@@ -117,7 +117,7 @@ TEST(StridedEdf, StrideOneAndStrideMAreTheOverlappingAndNonOverlappingEdf) {
 // chi-square's own kurtosis, 12/EDF per record), so 4.5 of those bound it.
 struct StridedStudy {
   double edf_theory = 0.0;
-  double edf_full = 0.0;          ///< the full overlapping estimator's
+  double edf_full = 0.0;  ///< the full overlapping estimator's
   double edf_empirical = 0.0;
   double mean_ratio = 0.0;        ///< mean estimate / true AVAR
   double mean_ratio_sigma = 0.0;  ///< its standard error
@@ -127,8 +127,7 @@ struct StridedStudy {
 StridedStudy RunStudy(int alpha, long long n, long long m, long long d, int records) {
   std::mt19937_64 rng(12345 + static_cast<unsigned>(alpha + 10) * 977);
   std::normal_distribution<double> g(0.0, 1.0);
-  const double truth = alpha == 0 ? 1.0 / static_cast<double>(m)
-                                  : (2.0 * m * m + 1.0) / (6.0 * static_cast<double>(m));
+  const double truth = alpha == 0 ? 1.0 / static_cast<double>(m) : (2.0 * m * m + 1.0) / (6.0 * static_cast<double>(m));
   StridedStudy out;
   out.edf_theory = *GreenhallEdfWithStride(alpha, 2, m, n + 1, d, false);
   out.edf_full = *GreenhallEdf(alpha, 2, m, n + 1, true, false);
@@ -169,9 +168,10 @@ StridedStudy RunStudy(int alpha, long long n, long long m, long long d, int reco
 }
 
 void CheckStudy(const StridedStudy& s, int records) {
-  std::printf("strided OADEV: EDF theory %.2f, Monte Carlo %.2f, full overlapping %.2f; mean/truth %.4f; "
-              "68.3 %% coverage %.3f\n",
-              s.edf_theory, s.edf_empirical, s.edf_full, s.mean_ratio, s.coverage);
+  std::printf(
+      "strided OADEV: EDF theory %.2f, Monte Carlo %.2f, full overlapping %.2f; mean/truth %.4f; "
+      "68.3 %% coverage %.3f\n",
+      s.edf_theory, s.edf_empirical, s.edf_full, s.mean_ratio, s.coverage);
   // Unbiased.
   EXPECT_NEAR(s.mean_ratio, 1.0, 4.5 * s.mean_ratio_sigma);
   // The spread Greenhall-Riley's stride factor predicts.
@@ -275,8 +275,9 @@ TEST(OutlierRule, InTwoStepsEqualsTheScan) {
   const OutlierScan rule = OutlierRule(y, 0.0, static_cast<long long>(y.size()));
   OutlierScan total = rule;
   for (std::size_t at = 0; at < y.size(); at += 8192)
-    MergeOutlierScan(total, ApplyOutlierRule(std::span<const double>(y).subspan(at, std::min<std::size_t>(8192, y.size() - at)),
-                                             rule, static_cast<long long>(at)));
+    MergeOutlierScan(
+        total, ApplyOutlierRule(std::span<const double>(y).subspan(at, std::min<std::size_t>(8192, y.size() - at)),
+                                rule, static_cast<long long>(at)));
   EXPECT_EQ(total.count, scan.count);
   EXPECT_EQ(total.first_positions, scan.first_positions);
   EXPECT_DOUBLE_EQ(total.largest_sigma, scan.largest_sigma);

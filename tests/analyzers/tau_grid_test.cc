@@ -39,8 +39,8 @@ TEST(TauGrid, PerDecadeIsLogSpacedUniqueIntegers) {
   auto grid = MakeTauGrid(TauGridKind::kPerDecade, 10, AllanStatistic::kOverlapping, 4000);
   ASSERT_TRUE(grid.has_value());
   // round(10^(k/10)): 1 1 2 2 3 3 4 5 6 8 10 13 16 20 25 32 40 50 63 79 100 ... 794 1000
-  EXPECT_EQ(grid->m, (V{1, 2, 3, 4, 5, 6, 8, 10, 13, 16, 20, 25, 32, 40, 50, 63, 79, 100, 126, 158,
-                        200, 251, 316, 398, 501, 631, 794, 1000}));
+  EXPECT_EQ(grid->m, (V{1,  2,  3,  4,   5,   6,   8,   10,  13,  16,  20,  25,  32,  40,
+                        50, 63, 79, 100, 126, 158, 200, 251, 316, 398, 501, 631, 794, 1000}));
   for (std::size_t k = 1; k < grid->m.size(); ++k) EXPECT_GT(grid->m[k], grid->m[k - 1]);
   auto three = MakeTauGrid(TauGridKind::kPerDecade, 3, AllanStatistic::kOverlapping, 4000);
   EXPECT_EQ(three->m, (V{1, 2, 5, 10, 22, 46, 100, 215, 464, 1000}));
@@ -58,8 +58,7 @@ TEST(TauGrid, RejectsRecordsTooShortAndBadArguments) {
   ASSERT_FALSE(short_record.has_value());
   EXPECT_EQ(short_record.error().code, ErrorCode::kInput);
   EXPECT_NE(short_record.error().message.find("too few"), std::string::npos);
-  EXPECT_EQ(MakeTauGrid(TauGridKind::kPerDecade, 0, AllanStatistic::kOverlapping, 100).error().code,
-            ErrorCode::kUsage);
+  EXPECT_EQ(MakeTauGrid(TauGridKind::kPerDecade, 0, AllanStatistic::kOverlapping, 100).error().code, ErrorCode::kUsage);
   auto factors = MakeTauGridFromFactors({10, 1, 1, 300, 2}, AllanStatistic::kOverlapping, 1000);
   ASSERT_TRUE(factors.has_value());
   EXPECT_EQ(factors->m, (V{1, 2, 10}));

@@ -68,8 +68,7 @@ TEST(WelchPsd, IntegralEqualsSampleVarianceWithinOnePercent) {
   auto x = testing::GaussMarkov(n, 1.0, 0.02, fs, /*seed=*/21);
   const auto w = testing::WhiteNoise(n, 0.05, fs, /*seed=*/22);
   for (std::size_t i = 0; i < x.size(); ++i) x[i] += w[i];
-  for (WindowKind kind : {WindowKind::kHann, WindowKind::kHamming, WindowKind::kBlackmanHarris,
-                          WindowKind::kFlatTop}) {
+  for (WindowKind kind : {WindowKind::kHann, WindowKind::kHamming, WindowKind::kBlackmanHarris, WindowKind::kFlatTop}) {
     WelchOptions options;
     options.segment_samples = 4096;
     options.window = kind;
@@ -87,8 +86,7 @@ TEST(WelchPsd, IntegralEqualsSampleVarianceWithinOnePercent) {
 // autocovariance gamma(l): E G_k = 2/(fs sum w^2) sum_l gamma(l) c_w(l) cos(2 pi k l / N),
 // c_w(l) = sum_t w_t w_{t+|l|}; a direct time-domain sum, independent of the FFT path.
 template <typename Gamma>
-double ExpectedWelchOrdinate(const std::vector<double>& w, double fs, long long k, long long lmax,
-                             Gamma gamma) {
+double ExpectedWelchOrdinate(const std::vector<double>& w, double fs, long long k, long long lmax, Gamma gamma) {
   const long long n = static_cast<long long>(w.size());
   double sw2 = 0.0;
   for (double v : w) sw2 += v * v;
@@ -128,8 +126,8 @@ TEST(WelchPsd, GaussMarkovMatchesSampledAr1Spectrum) {
   // estimate against the closed form where the bin tolerance exceeds that leakage.
   const long long lmax = static_cast<long long>(40.0 * t_s * fs);  // phi^lmax = e^-40
   for (long long k : {3, 10, 100, 1000, 2000}) {
-    const double expected = ExpectedWelchOrdinate(
-        w, fs, k, lmax, [&](long long l) { return sigma * sigma * std::pow(phi, l); });
+    const double expected =
+        ExpectedWelchOrdinate(w, fs, k, lmax, [&](long long l) { return sigma * sigma * std::pow(phi, l); });
     EXPECT_NEAR(expected / ar1(k * fs / 4096), 1.0, 0.01) << "k = " << k;
   }
   for (std::size_t b = 0; b < psd->binned_density.size(); ++b) {
@@ -188,7 +186,8 @@ TEST(WelchPsd, RandomWalkMatchesClosedFormAwayFromDc) {
     const double k_first = f * static_cast<double>(seg) / fs - 0.5 * static_cast<double>(m - 1);
     if (k_first < 5.0) continue;
     double truth = 0.0;
-    for (long long j = 0; j < m; ++j) truth += sampled((k_first + static_cast<double>(j)) * fs / static_cast<double>(seg));
+    for (long long j = 0; j < m; ++j)
+      truth += sampled((k_first + static_cast<double>(j)) * fs / static_cast<double>(seg));
     truth /= static_cast<double>(m);
     const double tol = kSigmas * std::sqrt(2.0 / (records * mean.binned_edf[b])) + 1.0 / (k_first * k_first);
     EXPECT_NEAR(mean.binned_density[b] / records / truth, 1.0, tol) << "f = " << f << " Hz";
@@ -227,8 +226,8 @@ TEST(WelchPsd, MatchesClosedFormOnTheProjectSimulator) {
   const double tau0 = 1.0 / fs;
   const double phi = std::exp(-tau0 / 2.0);
   auto truth_at = [&](double f) {
-    return 2.0 * 0.01 * 0.01 + 2.0 * tau0 * 0.01 * (1.0 - phi * phi) /
-                                   (1.0 - 2.0 * phi * std::cos(2.0 * pi * f * tau0) + phi * phi);
+    return 2.0 * 0.01 * 0.01 +
+           2.0 * tau0 * 0.01 * (1.0 - phi * phi) / (1.0 - 2.0 * phi * std::cos(2.0 * pi * f * tau0) + phi * phi);
   };
   int tested = 0;
   for (std::size_t b = 0; b < psd->binned_density.size(); ++b) {
@@ -259,8 +258,7 @@ TEST(WelchPsd, SineOfKnownAmplitudeGivesItsPowerForEveryWindow) {
   const long long n = 1 << 14;
   const long long seg = 1024;
   const double amplitude = 2.0;
-  for (WindowKind kind : {WindowKind::kHann, WindowKind::kHamming, WindowKind::kBlackmanHarris,
-                          WindowKind::kFlatTop}) {
+  for (WindowKind kind : {WindowKind::kHann, WindowKind::kHamming, WindowKind::kBlackmanHarris, WindowKind::kFlatTop}) {
     const WindowGains gains = ComputeWindowGains(MakeWindow(kind, seg));
     for (double bin : {100.0, 100.37}) {
       std::vector<double> x(static_cast<std::size_t>(n));
@@ -279,8 +277,7 @@ TEST(WelchPsd, SineOfKnownAmplitudeGivesItsPowerForEveryWindow) {
       // Off-centre tones differ from A^2/2 by the w^2 transform at 2f (< 1e-6 here).
       EXPECT_NEAR(power / (amplitude * amplitude / 2), 1.0, 1e-6) << ToString(kind) << " " << bin;
       if (bin == 100.0) {
-        EXPECT_NEAR(psd->density[99] * gains.enbw_bins * df / (amplitude * amplitude / 2), 1.0, 1e-9)
-            << ToString(kind);
+        EXPECT_NEAR(psd->density[99] * gains.enbw_bins * df / (amplitude * amplitude / 2), 1.0, 1e-9) << ToString(kind);
       }
     }
   }
@@ -300,8 +297,7 @@ TEST(WindowGains, MatchHarrisTable) {
                                                  0.083578947 * 0.083578947 + 0.006947368 * 0.006947368)) /
                                (a0 * a0);
   for (const Row& row : {Row{WindowKind::kHann, 0.50, 1.50}, Row{WindowKind::kHamming, 0.54, 1.36},
-                         Row{WindowKind::kBlackmanHarris, 0.36, 2.00},
-                         Row{WindowKind::kFlatTop, a0, flat_top_enbw}}) {
+                         Row{WindowKind::kBlackmanHarris, 0.36, 2.00}, Row{WindowKind::kFlatTop, a0, flat_top_enbw}}) {
     const WindowGains g = ComputeWindowGains(MakeWindow(row.kind, 4096));
     EXPECT_NEAR(g.coherent_gain, row.coherent_gain, 0.005) << ToString(row.kind);
     EXPECT_NEAR(g.enbw_bins, row.enbw, 0.005) << ToString(row.kind);
@@ -376,8 +372,7 @@ TEST(WelchEdf, BinVarianceMatchesMonteCarlo) {
       var /= records - 1;
       const double predicted = 2.0 / edf[b];
       EXPECT_NEAR(var / (mean * mean) / predicted, 1.0, 4.0 * std::sqrt(2.0 / (records - 1)))
-          << ToString(config.window) << " overlap " << config.overlap << ", bin of " << counts[b]
-          << " ordinates";
+          << ToString(config.window) << " overlap " << config.overlap << ", bin of " << counts[b] << " ordinates";
       ++checked;
     }
     EXPECT_GE(checked, 5);
@@ -412,14 +407,12 @@ TEST(WelchPsd, RejectsSegmentLongerThanRecord) {
   auto psd = ComputeWelchPsd(x, 100.0, options);
   ASSERT_FALSE(psd);
   EXPECT_EQ(psd.error().code, ErrorCode::kInput);
-  EXPECT_NE(psd.error().message.find("longer than the record"), std::string::npos)
-      << psd.error().message;
+  EXPECT_NE(psd.error().message.find("longer than the record"), std::string::npos) << psd.error().message;
   options.segment_samples = 0;
   options.segment_s = 20.48;
   psd = ComputeWelchPsd(x, 100.0, options);
   ASSERT_FALSE(psd);
-  EXPECT_NE(psd.error().message.find("2048 samples (20.48 s)"), std::string::npos)
-      << psd.error().message;
+  EXPECT_NE(psd.error().message.find("2048 samples (20.48 s)"), std::string::npos) << psd.error().message;
 }
 
 TEST(WelchPsd, RejectsBadOptionsAndNonFiniteSamples) {
@@ -436,8 +429,7 @@ TEST(WelchPsd, RejectsBadOptionsAndNonFiniteSamples) {
   EXPECT_EQ(ComputeWelchPsd(x, 100.0, options).error().code, ErrorCode::kUsage);
   options = {};
   EXPECT_EQ(ComputeWelchPsd(x, 0.0, options).error().code, ErrorCode::kInput);
-  EXPECT_EQ(ComputeWelchPsd(std::span<const double>(x.data(), 10), 100.0, options).error().code,
-            ErrorCode::kInput);
+  EXPECT_EQ(ComputeWelchPsd(std::span<const double>(x.data(), 10), 100.0, options).error().code, ErrorCode::kInput);
   x[1234] = std::nan("");
   psd = ComputeWelchPsd(x, 100.0, options);
   ASSERT_FALSE(psd);
@@ -508,8 +500,7 @@ TEST(WelchPsd, DetrendMatchesTimeDomainLeastSquaresRemoval) {
     ASSERT_EQ(psd->segments_averaged, 1);
     for (long long k = 1; k <= n / 2; ++k) {
       const double ref = 2.0 * std::norm(out[static_cast<std::size_t>(k)]) / (fs * sw2);
-      EXPECT_NEAR(psd->density[static_cast<std::size_t>(k - 1)] / ref, 1.0, 1e-9)
-          << ToString(detrend) << " k = " << k;
+      EXPECT_NEAR(psd->density[static_cast<std::size_t>(k - 1)] / ref, 1.0, 1e-9) << ToString(detrend) << " k = " << k;
     }
   }
 }

@@ -36,7 +36,7 @@ using test::RunSensornoise;
 using String1 = std_msgs::String_<ros1::RebindAllocator<void>>;
 
 constexpr std::int64_t kEpoch = 1'700'000'000'123'456'789;  // ns, a header stamp of November 2023
-constexpr std::int64_t kPeriod = 5'000'000;                  // 5 ms: 200 Hz
+constexpr std::int64_t kPeriod = 5'000'000;                 // 5 ms: 200 Hz
 constexpr std::int64_t kSecond = 1'000'000'000;
 
 // One sensor_msgs/Imu message as the test writes it.
@@ -213,8 +213,8 @@ void WriteDb3(const fs::path& p, const std::vector<Topic>& topics) {
     specs.push_back({static_cast<int>(t) + 1, topics[t].name, Ros2Type(topics[t]), "cdr"});
   std::vector<test::MessageSpec> messages;
   for (const Item& item : InRecordOrder(topics))
-    messages.push_back({static_cast<int>(item.topic) + 1, item.record_ns,
-                        item.sample ? ToCdr(*item.sample) : test::CdrString("ok")});
+    messages.push_back(
+        {static_cast<int>(item.topic) + 1, item.record_ns, item.sample ? ToCdr(*item.sample) : test::CdrString("ok")});
   test::WriteSqliteBag(p, specs, messages);
 }
 
@@ -250,10 +250,14 @@ void WriteMetadata(const fs::path& folder, const std::string& storage, const std
 enum class Format { kRos1, kDb3, kMcap, kFolder };
 const char* FormatText(Format f) {
   switch (f) {
-    case Format::kRos1: return "ros1";
-    case Format::kDb3: return "db3";
-    case Format::kMcap: return "mcap";
-    case Format::kFolder: return "folder";
+    case Format::kRos1:
+      return "ros1";
+    case Format::kDb3:
+      return "db3";
+    case Format::kMcap:
+      return "mcap";
+    case Format::kFolder:
+      return "folder";
   }
   return "unknown";
 }
@@ -627,8 +631,7 @@ TEST_F(ImportNotABag, AFileOfNoBagFormatIsImportedAsText) {
 TEST(BagWriters, CdrImuEncodesTheFixturesByteForByte) {
   const auto fixtures = test::LoadImuFixtures();
   ASSERT_FALSE(fixtures.empty());
-  for (const auto& f : fixtures)
-    EXPECT_EQ(test::CdrImu(f.sec, f.nanosec, f.frame_id, f.values), f.bytes) << f.name;
+  for (const auto& f : fixtures) EXPECT_EQ(test::CdrImu(f.sec, f.nanosec, f.frame_id, f.values), f.bytes) << f.name;
 }
 
 }  // namespace

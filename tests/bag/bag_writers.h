@@ -103,13 +103,14 @@ inline void WriteSqliteBag(const std::filesystem::path& path, const std::vector<
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   // One transaction without fsync: the tests' files need no durability.
   Exec(db, "PRAGMA synchronous = OFF; BEGIN;");
-  Exec(db, "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);"
-           "INSERT INTO schema VALUES (3, 'humble');"
-           "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL, "
-           "serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
-           "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT NULL, "
-           "data BLOB NOT NULL);"
-           "CREATE INDEX timestamp_idx ON messages (timestamp ASC);");
+  Exec(db,
+       "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);"
+       "INSERT INTO schema VALUES (3, 'humble');"
+       "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL, "
+       "serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
+       "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT NULL, "
+       "data BLOB NOT NULL);"
+       "CREATE INDEX timestamp_idx ON messages (timestamp ASC);");
   sqlite3_stmt* stmt = nullptr;
   ASSERT_EQ(sqlite3_prepare_v2(db, "INSERT INTO topics VALUES (?1, ?2, ?3, ?4, '')", -1, &stmt, nullptr), SQLITE_OK);
   for (const TopicSpec& t : topics) {

@@ -134,7 +134,8 @@ TEST(CdrImu, EveryTruncationIsAnErrorNamingAField) {
         EXPECT_EQ(ok.error().code, ErrorCode::kInput);
         EXPECT_TRUE(why.find("header") != std::string::npos || why.find("orientation") != std::string::npos ||
                     why.find("angular_velocity") != std::string::npos ||
-                    why.find("linear_acceleration") != std::string::npos || why.find("encapsulation") != std::string::npos)
+                    why.find("linear_acceleration") != std::string::npos ||
+                    why.find("encapsulation") != std::string::npos)
             << f.name << " cut at " << n << ": " << why;
       }
     }
@@ -154,7 +155,8 @@ TEST(CdrImu, RefusesOtherEncapsulations) {
   const auto fixtures = test::LoadImuFixtures();
   const auto& f = test::FixtureNamed(fixtures, "imu_typical");
   // PL_CDR_BE, PL_CDR_LE, XCDR2 plain LE, RTPS plain CDR2 LE (DDS-XTYPES 1.3 Table 60).
-  for (const auto& id : std::vector<std::array<std::uint8_t, 2>>{{0x00, 0x02}, {0x00, 0x03}, {0x00, 0x11}, {0x00, 0x07}, {0x01, 0x01}}) {
+  for (const auto& id :
+       std::vector<std::array<std::uint8_t, 2>>{{0x00, 0x02}, {0x00, 0x03}, {0x00, 0x11}, {0x00, 0x07}, {0x01, 0x01}}) {
     auto bytes = f.bytes;
     bytes[0] = id[0];
     bytes[1] = id[1];

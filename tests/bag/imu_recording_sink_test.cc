@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::int64_t kEpoch = 1'700'000'000'000'000'000;  // ns
-constexpr std::int64_t kPeriod = 5'000'000;                  // 5 ms
+constexpr std::int64_t kPeriod = 5'000'000;                 // 5 ms
 
 ImuMessage Message(long long i) {
   ImuMessage m;
@@ -63,8 +63,9 @@ TEST_F(ImuRecordingSinkTest, AHeaderStampNotAfterThePreviousNamesTheMessageAndBo
     ASSERT_TRUE(sink.Add(Message(1)));
     ImuMessage same = Message(2);
     same.header_stamp_ns = Message(1).header_stamp_ns;  // equal is not after
-    ExpectInputError(sink.Add(same), "message 3: header.stamp 1700000000.005000000 s is not after the previous "
-                                     "1700000000.005000000 s (--stamp receive");
+    ExpectInputError(sink.Add(same),
+                     "message 3: header.stamp 1700000000.005000000 s is not after the previous "
+                     "1700000000.005000000 s (--stamp receive");
     EXPECT_EQ(sink.messages(), 2);
   }
   EXPECT_TRUE(FolderEmpty()) << "the temporary file is removed without Commit";
@@ -75,8 +76,9 @@ TEST_F(ImuRecordingSinkTest, ARecordTimeGoingBackwardsWithStampReceive) {
   ASSERT_TRUE(sink.Add(Message(0)));
   ImuMessage back = Message(1);
   back.receive_stamp_ns = Message(0).receive_stamp_ns - 1;
-  ExpectInputError(sink.Add(back), "message 2: record time 1700000000.001999999 s is not after the previous "
-                                   "1700000000.002000000 s");
+  ExpectInputError(sink.Add(back),
+                   "message 2: record time 1700000000.001999999 s is not after the previous "
+                   "1700000000.002000000 s");
 }
 
 TEST_F(ImuRecordingSinkTest, AFieldPresentThenAbsent) {
@@ -176,7 +178,8 @@ TEST_F(ImuRecordingSinkTest, MoreRowsThanABlockAreWrittenAndReadBackExactly) {
     const auto r = static_cast<std::size_t>(i);
     bool same = true;
     for (std::size_t k = 0; k < 3; ++k)
-      same = same && gyro.values[3 * r + k] == m.angular_velocity[k] && accel.values[3 * r + k] == m.linear_acceleration[k];
+      same = same && gyro.values[3 * r + k] == m.angular_velocity[k] &&
+             accel.values[3 * r + k] == m.linear_acceleration[k];
     // 5 ms steps: i / 200 s rounded once (docs/formats.md: exact to double precision).
     const double t = static_cast<double>(i) / 200.0;
     same = same && time.values[r] == t;

@@ -28,7 +28,7 @@ using test::CollectingSink;
 using test::ImuFixture;
 
 constexpr std::uint64_t kStart = 1'700'000'000'000'000'000;  // ns
-constexpr std::uint64_t kStep = 10'000'000;                   // 10 ms: 100 Hz
+constexpr std::uint64_t kStep = 10'000'000;                  // 10 ms: 100 Hz
 
 // The text rosbag2_storage_mcap stores as the schema of sensor_msgs/msg/Imu
 // (its .msg definitions); the reader does not parse it.
@@ -274,8 +274,17 @@ TEST_F(McapBag, EveryCutIsAnInputError) {
   for (const auto compression : {mcap::Compression::Zstd, mcap::Compression::None}) {
     const std::string path = Write("whole.mcap", {compression});
     const auto whole = Bytes(path);
-    std::vector<std::size_t> cuts = {0, 1, 8, 9, 30, whole.size() / 4, whole.size() / 2, whole.size() - 38,
-                                     whole.size() - 37, whole.size() - 8, whole.size() - 1};
+    std::vector<std::size_t> cuts = {0,
+                                     1,
+                                     8,
+                                     9,
+                                     30,
+                                     whole.size() / 4,
+                                     whole.size() / 2,
+                                     whole.size() - 38,
+                                     whole.size() - 37,
+                                     whole.size() - 8,
+                                     whole.size() - 1};
     for (std::size_t c = 40; c < whole.size(); c += 97) cuts.push_back(c);
     for (const std::size_t cut : cuts) {
       const std::string cut_path = Path("cut.mcap");
@@ -315,7 +324,8 @@ TEST_F(McapBag, UnknownCompression) {
   layout.summary_crc = false;
   const std::string all = Write("zstd_nocrc.mcap", layout);
   bytes = Bytes(all);
-  for (std::size_t at = Find(bytes, "zstd"); at != std::string::npos; at = Find(bytes, "zstd", at + 4)) bytes[at + 3] = 'X';
+  for (std::size_t at = Find(bytes, "zstd"); at != std::string::npos; at = Find(bytes, "zstd", at + 4))
+    bytes[at + 3] = 'X';
   Put(Path("unknown_all.mcap"), bytes, bytes.size());
   const Status read = ReadMcapImu(Path("unknown_all.mcap"), "/imu", sink);
   ASSERT_FALSE(read);

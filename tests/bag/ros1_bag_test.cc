@@ -102,9 +102,7 @@ std::vector<Written> MakeTopic(int n, const std::string& frame_id, bool has_acce
   return out;
 }
 
-std::int64_t Ns(std::uint32_t sec, std::uint32_t nsec) {
-  return static_cast<std::int64_t>(sec) * 1'000'000'000 + nsec;
-}
+std::int64_t Ns(std::uint32_t sec, std::uint32_t nsec) { return static_cast<std::int64_t>(sec) * 1'000'000'000 + nsec; }
 
 double RateOf(const std::vector<Written>& topic) {
   const Written& a = topic.front();
@@ -447,8 +445,7 @@ TEST_F(Ros1BagTest, ImuOfAnotherDefinitionDoesNotDeserialise) {
   ASSERT_FALSE(read);
   ExpectInputError(read.error(), p);
   EXPECT_NE(read.error().message.find("message 0 "), std::string::npos) << read.error().message;
-  EXPECT_NE(read.error().message.find("'0123456789abcdef0123456789abcdef'"), std::string::npos)
-      << read.error().message;
+  EXPECT_NE(read.error().message.find("'0123456789abcdef0123456789abcdef'"), std::string::npos) << read.error().message;
 }
 
 TEST_F(Ros1BagTest, ShortImuRecordDoesNotDeserialise) {

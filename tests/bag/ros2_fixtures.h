@@ -113,7 +113,8 @@ inline void ExpectImuEquals(const ImuFixture& want, const ImuMessage& got, std::
   EXPECT_EQ(got_frame, want.frame_id) << want.name;
   for (int i = 0; i < 3; ++i) {
     EXPECT_TRUE(SameBits(got.angular_velocity[i], want.angular_velocity(i)))
-        << want.name << " angular_velocity[" << i << "] " << got.angular_velocity[i] << " vs " << want.angular_velocity(i);
+        << want.name << " angular_velocity[" << i << "] " << got.angular_velocity[i] << " vs "
+        << want.angular_velocity(i);
     EXPECT_TRUE(SameBits(got.linear_acceleration[i], want.linear_acceleration(i)))
         << want.name << " linear_acceleration[" << i << "] " << got.linear_acceleration[i] << " vs "
         << want.linear_acceleration(i);

@@ -20,13 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::CollectingSink;
-using test::ImuFixture;
 using test::Exec;
+using test::ImuFixture;
 using test::MessageSpec;
 using test::TopicSpec;
 
 constexpr std::int64_t kStart = 1'700'000'000'000'000'000;  // ns
-constexpr std::int64_t kStep = 10'000'000;                   // 10 ms: 100 Hz
+constexpr std::int64_t kStep = 10'000'000;                  // 10 ms: 100 Hz
 
 class Ros2Sqlite : public ::testing::Test {
  protected:
@@ -40,7 +40,8 @@ class Ros2Sqlite : public ::testing::Test {
     // type, 3 messages over 2 s. /quiet: an Imu topic without messages.
     for (std::size_t i = fixtures_.size(); i-- > 0;)
       messages_.push_back({1, kStart + static_cast<std::int64_t>(i) * kStep, fixtures_[i].bytes});
-    for (int i = 0; i < 3; ++i) messages_.push_back({2, kStart + i * 1'000'000'000LL, {0x00, 0x01, 0x00, 0x00, 1, 0, 0, 0, 0}});
+    for (int i = 0; i < 3; ++i)
+      messages_.push_back({2, kStart + i * 1'000'000'000LL, {0x00, 0x01, 0x00, 0x00, 1, 0, 0, 0, 0}});
     topics_ = {{1, "/imu", "sensor_msgs/msg/Imu", "cdr"},
                {2, "/chatter", "std_msgs/msg/String", "cdr"},
                {3, "/quiet", "sensor_msgs/msg/Imu", "cdr"}};
@@ -172,8 +173,8 @@ TEST_F(Ros2Sqlite, TruncatedFileIsOneInputError) {
   const std::string bag = WriteDefault();
   const auto full = test::ReadBytes(bag);
   ASSERT_GT(full.size(), 4096u);
-  for (const std::size_t cut : {std::size_t{0}, std::size_t{10}, std::size_t{100}, std::size_t{4096},
-                                full.size() / 2, full.size() - 1}) {
+  for (const std::size_t cut :
+       {std::size_t{0}, std::size_t{10}, std::size_t{100}, std::size_t{4096}, full.size() / 2, full.size() - 1}) {
     const std::string path = Path("cut_" + std::to_string(cut) + ".db3");
     {
       std::ofstream out(path, std::ios::binary);

@@ -76,11 +76,12 @@ TEST_F(Cli, SimulatesTable1WithTruthAndModel) {
 
 TEST_F(Cli, SimulatesFromAModelFileWithSeveralSignals) {
   const std::string model = Path("model.yaml");
-  std::ofstream(model) << "sample_rate_hz: 50\n"
-                          "channels:\n"
-                          "  gyro/x: {units: rad/s, white: {density: 0.001}, bias: {value: 0.5}}\n"
-                          "  gyro/y: {units: rad/s, white: {density: 0.001}, gauss_markov: [{sigma: 0.01, tau_c_s: 5}]}\n"
-                          "  accel/z: {units: m/s^2, white: {density: 0.002}, random_walk: {density: 0.0001}}\n";
+  std::ofstream(model)
+      << "sample_rate_hz: 50\n"
+         "channels:\n"
+         "  gyro/x: {units: rad/s, white: {density: 0.001}, bias: {value: 0.5}}\n"
+         "  gyro/y: {units: rad/s, white: {density: 0.001}, gauss_markov: [{sigma: 0.01, tau_c_s: 5}]}\n"
+         "  accel/z: {units: m/s^2, white: {density: 0.002}, random_walk: {density: 0.0001}}\n";
   const std::string rec = Path("m.h5");
   const auto r = RunSensornoise("simulate --model " + model + " --duration 20 -o " + rec);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -94,7 +95,8 @@ TEST_F(Cli, SimulatesFromAModelFileWithSeveralSignals) {
   std::ofstream(Path("bad.yaml")) << "channels:\n  gyro/x: {white: {density: -1}}\n";
   ExpectInputError("simulate --model " + Path("bad.yaml") + " --duration 20 -o " + Path("b.h5"), "white", ">= 0");
   std::ofstream(Path("bad2.yaml")) << "channels:\n  gyro/x: {whit: {density: 1}}\n";
-  ExpectInputError("simulate --model " + Path("bad2.yaml") + " --duration 20 -o " + Path("b.h5"), "bad2.yaml", "unknown key");
+  ExpectInputError("simulate --model " + Path("bad2.yaml") + " --duration 20 -o " + Path("b.h5"), "bad2.yaml",
+                   "unknown key");
 }
 
 TEST_F(Cli, InfoDescribesSignalsInTextAndJson) {

@@ -25,10 +25,12 @@ class Pipeline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = test::ScratchDir("pipeline");
-    std::ofstream(Path("truth.yaml")) << "sample_rate_hz: 100\nchannels:\n"
-                                         "  gyro/x: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.05, tau_c_s: 10}]}\n"
-                                         "  gyro/y: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.05, tau_c_s: 10}]}\n";
-    const auto r = RunSensornoise("simulate --model " + Path("truth.yaml") + " --duration 3000 --seed 42 -o " + Path("rec.h5"));
+    std::ofstream(Path("truth.yaml"))
+        << "sample_rate_hz: 100\nchannels:\n"
+           "  gyro/x: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.05, tau_c_s: 10}]}\n"
+           "  gyro/y: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.05, tau_c_s: 10}]}\n";
+    const auto r =
+        RunSensornoise("simulate --model " + Path("truth.yaml") + " --duration 3000 --seed 42 -o " + Path("rec.h5"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -65,7 +67,8 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
     ASSERT_TRUE(m.contains("white")) << c["name"];
     ASSERT_TRUE(m.contains("gauss_markov")) << "auto selection must find the GM: " << c["fit"]["selection_reason"];
     ASSERT_EQ(m["gauss_markov"].size(), 1u) << c["fit"]["selection_reason"];
-    // Tolerances of docs/theory.md, "Likelihood refinement and achievable accuracy": N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L) for L >= 100 T.
+    // Tolerances of docs/theory.md, "Likelihood refinement and achievable accuracy": N 1 %, sigma 2 sqrt(T/L), T 4
+    // sqrt(T/L) for L >= 100 T.
     const double rel = std::sqrt(kT / kL);
     EXPECT_NEAR(m["white"]["density"].get<double>() / kN, 1.0, 0.01) << c["name"];
     EXPECT_NEAR(m["gauss_markov"][0]["sigma"].get<double>() / kSigma, 1.0, 2 * rel) << c["name"];
@@ -75,9 +78,11 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
   }
 
   // validate the fitted params: pass; a wrong model (sigma x10): fail, exit 5 with --strict.
-  r = RunSensornoise("validate " + Path("rec.h5") + " --params " + Path("out/params.yaml") + " --strict -o " + Path("v.json"));
+  r = RunSensornoise("validate " + Path("rec.h5") + " --params " + Path("out/params.yaml") + " --strict -o " +
+                     Path("v.json"));
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  std::ofstream(Path("wrong.yaml")) << "channels:\n  gyro/x: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.5, tau_c_s: 10}]}\n";
+  std::ofstream(Path("wrong.yaml"))
+      << "channels:\n  gyro/x: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.5, tau_c_s: 10}]}\n";
   r = RunSensornoise("validate " + Path("rec.h5") + " --params " + Path("wrong.yaml") + " --strict");
   EXPECT_EQ(r.exit_code, 5) << r.out << r.err;
   EXPECT_NE(r.out.find("over-tuned"), std::string::npos) << r.out;
@@ -102,7 +107,8 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
 TEST_F(Pipeline, FitRefinesAShortRecordByTheLikelihoodUnlessToldNot) {
   // L = 30 T: below 300 T, so `fit REC.h5` refines by the block-mean likelihood;
   // --no-refine keeps the Allan fit; from analysis.json there are no samples.
-  const auto r0 = RunSensornoise("simulate --model " + Path("truth.yaml") + " --duration 300 --seed 7 -o " + Path("short.h5"));
+  const auto r0 =
+      RunSensornoise("simulate --model " + Path("truth.yaml") + " --duration 300 --seed 7 -o " + Path("short.h5"));
   ASSERT_EQ(r0.exit_code, 0) << r0.err;
   auto r = RunSensornoise("fit " + Path("short.h5") + " --model white+gm -o " + Path("short.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -117,7 +123,8 @@ TEST_F(Pipeline, FitRefinesAShortRecordByTheLikelihoodUnlessToldNot) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(Slurp(Path("from_json.yaml")).find("not refined by the likelihood"), std::string::npos);
   // The refined values through run (same FitChannel), against the truth with
-  // docs/theory.md, "Likelihood refinement and achievable accuracy" tolerances below 100 T: sigma 2 sqrt(T/L), T 5 sqrt(T/L).
+  // docs/theory.md, "Likelihood refinement and achievable accuracy" tolerances below 100 T: sigma 2 sqrt(T/L), T 5
+  // sqrt(T/L).
   r = RunSensornoise("run " + Path("short.h5") + " --model white+gm -o " + Path("short_run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = nlohmann::json::parse(Slurp(Path("short_run/results.json")));
@@ -139,7 +146,9 @@ TEST_F(Pipeline, RunWritesEveryFileAndASelfContainedReport) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   // Gyro-only: no kalibr_imu.yaml, which Kalibr would refuse, and results.json says why.
   EXPECT_FALSE(fs::exists(fs::path(out) / "kalibr_imu.yaml"));
-  EXPECT_EQ(nlohmann::json::parse(Slurp(out + "/results.json"))["exports"]["kalibr"].get<std::string>().rfind("not written", 0), 0u);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(out + "/results.json"))["exports"]["kalibr"].get<std::string>().rfind(
+                "not written", 0),
+            0u);
   int svg = 0, png = 0;
   for (const auto& e : fs::directory_iterator(fs::path(out) / "figures")) {
     svg += e.path().extension() == ".svg";
@@ -179,7 +188,7 @@ TEST_F(Pipeline, AnalysingCommandsRefuseNaNWithExit3) {
     f.Attribute("/", "sample_rate_hz", 100.0);
   }
   for (const std::string& cmd : {"analyze " + rec + " -o " + Path("n.json"), "fit " + rec + " -o " + Path("n.yaml"),
-                                "run " + rec + " -o " + Path("nout")}) {
+                                 "run " + rec + " -o " + Path("nout")}) {
     const auto r = RunSensornoise(cmd);
     EXPECT_EQ(r.exit_code, 3) << cmd << ": " << r.err;
     EXPECT_EQ(r.ErrLines(), 1) << r.err;
@@ -201,8 +210,10 @@ TEST(SeedPaper, Table1ThroughTheCommandLine) {
   std::ofstream((dir / "true.yaml").string())
       << "channels:\n"
          "  gyro/x: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.1, tau_c_s: 10000}]}\n"
-         "  gyro/y: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.12247448713915890, tau_c_s: 10000}]}\n"
-         "  gyro/z: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.14142135623730950, tau_c_s: 10000}]}\n";
+         "  gyro/y: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.12247448713915890, tau_c_s: "
+         "10000}]}\n"
+         "  gyro/z: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.14142135623730950, tau_c_s: "
+         "10000}]}\n";
   const std::string v = (dir / "v.json").string();
   const auto r = RunSensornoise("validate " + rec + " --params " + (dir / "true.yaml").string() + " -o " + v);
   ASSERT_EQ(r.exit_code, 0) << r.err;

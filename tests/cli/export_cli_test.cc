@@ -22,10 +22,12 @@ class Export : public ::testing::Test {
   void SetUp() override {
     dir_ = test::ScratchDir(std::string("export-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     // Hand-written models: a gyro-only file and an accelerometer-only file (SI units).
-    Write("gyro.yaml", "recording: {sample_rate_hz: 200}\nchannels:\n"
-                       "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, random_walk: {density: 1.0e-5}}\n");
-    Write("accel.yaml", "recording: {sample_rate_hz: 200}\nchannels:\n"
-                        "  accel/x: {units: m/s^2, white: {density: 2.0e-3}, random_walk: {density: 3.0e-4}}\n");
+    Write("gyro.yaml",
+          "recording: {sample_rate_hz: 200}\nchannels:\n"
+          "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, random_walk: {density: 1.0e-5}}\n");
+    Write("accel.yaml",
+          "recording: {sample_rate_hz: 200}\nchannels:\n"
+          "  accel/x: {units: m/s^2, white: {density: 2.0e-3}, random_walk: {density: 3.0e-4}}\n");
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
@@ -61,8 +63,9 @@ TEST_F(Export, StrictRefusesAValueOutsideTheDocumentedRange) {
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("EKF_TARGET_DT = 0.012 s"), std::string::npos);
   // A random walk 100x larger: 9.1e-3 rad/s^2, above the 1e-3 maximum.
-  Write("drifty.yaml", "recording: {sample_rate_hz: 200}\nchannels:\n"
-                       "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, random_walk: {density: 1.0e-3}}\n");
+  Write("drifty.yaml",
+        "recording: {sample_rate_hz: 200}\nchannels:\n"
+        "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, random_walk: {density: 1.0e-3}}\n");
   r = RunSensornoise("export " + Path("drifty.yaml") + " --format ardupilot -o " + Path("ap.param"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.ErrLines(), 1) << r.err;
@@ -81,7 +84,8 @@ TEST_F(Export, StrictRefusesAValueOutsideTheDocumentedRange) {
 }
 
 TEST_F(Export, GazeboNamesFollowTheForkAndTheLinkIsFilled) {
-  auto r = RunSensornoise("export " + Path("gyro.yaml") + " --format gazebo --rotors-fork px4 --link-name base_imu "
+  auto r = RunSensornoise("export " + Path("gyro.yaml") +
+                          " --format gazebo --rotors-fork px4 --link-name base_imu "
                           "--robot-namespace 'uav<1>'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("<gyroscopeRandomWalk>1.0e-05</gyroscopeRandomWalk>"), std::string::npos) << r.out;

@@ -38,9 +38,9 @@ class Fleet : public ::testing::Test {
     std::ofstream(*dir_ / "spec.yaml") << "confidence: 0.95\ngyro:\n  arw: {max: " << kArwLimit
                                        << ", unit: deg/sqrt(h)}\n  bias_instability: {max: 20, unit: deg/h}\n"
                                        << "accel:\n  noise_density: {max: 150, unit: ug/sqrt(Hz)}\n";
-    reference_ = new test::CommandResult(test::RunSensornoise(
-        "fleet " + (*dir_ / "units").string() + " --spec " + (*dir_ / "spec.yaml").string() + " --jobs 2 --quiet -o " +
-        (*dir_ / "ref").string()));
+    reference_ = new test::CommandResult(test::RunSensornoise("fleet " + (*dir_ / "units").string() + " --spec " +
+                                                              (*dir_ / "spec.yaml").string() + " --jobs 2 --quiet -o " +
+                                                              (*dir_ / "ref").string()));
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
@@ -171,8 +171,8 @@ TEST_F(Fleet, ABadRecordingFailsItsUnitNotTheJob) {
   fs::copy_file(*dir_ / "units" / "unit-001.h5", in / "good.h5");
   std::ofstream(in / "broken.h5") << "not a recording";
   std::ofstream(*dir_ / "list.txt") << "# two units\nmixed/good.h5\n\nmixed/broken.h5\n";
-  const auto r = test::RunSensornoise("fleet " + (*dir_ / "list.txt").string() + " --quiet -o " +
-                                      (*dir_ / "mixed-out").string());
+  const auto r =
+      test::RunSensornoise("fleet " + (*dir_ / "list.txt").string() + " --quiet -o " + (*dir_ / "mixed-out").string());
   EXPECT_EQ(r.exit_code, 3) << r.err;
   const nlohmann::json fleet = Json(*dir_ / "mixed-out" / "fleet.json");
   EXPECT_EQ(fleet["counts"]["done"], 1);
@@ -182,9 +182,9 @@ TEST_F(Fleet, ABadRecordingFailsItsUnitNotTheJob) {
       EXPECT_NE(u["reason"].get<std::string>().find("HDF5"), std::string::npos) << u.dump();
     }
   // Inputs that are no fleet are refused before any work.
-  EXPECT_EQ(test::RunSensornoise("fleet " + (*dir_ / "nothing-*.h5").string() + " -o " + (*dir_ / "x").string())
-                .exit_code,
-            3);
+  EXPECT_EQ(
+      test::RunSensornoise("fleet " + (*dir_ / "nothing-*.h5").string() + " -o " + (*dir_ / "x").string()).exit_code,
+      3);
   EXPECT_EQ(test::RunSensornoise("fleet " + in.string() + " --resume --force -o " + (*dir_ / "x").string()).exit_code,
             2);
 }

@@ -47,9 +47,11 @@ class Hostile : public ::testing::Test {
   }
   // A short simulated recording of two gyro axes (white + GM).
   std::string Recording() {
-    const std::string model = Write("truth.yaml", "sample_rate_hz: 100\nchannels:\n"
-                                                  "  gyro/x: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.05, tau_c_s: 10}]}\n"
-                                                  "  gyro/y: {units: rad/s, white: {density: 0.01}}\n");
+    const std::string model =
+        Write("truth.yaml",
+              "sample_rate_hz: 100\nchannels:\n"
+              "  gyro/x: {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.05, tau_c_s: 10}]}\n"
+              "  gyro/y: {units: rad/s, white: {density: 0.01}}\n");
     const std::string rec = Path("rec.h5");
     const auto r = RunSensornoise("simulate --quiet --model " + model + " --duration 300 --seed 3 -o " + rec);
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -76,7 +78,8 @@ TEST_F(Hostile, SamplesNearTheDoubleRangeAreAnInputError) {
 
 TEST_F(Hostile, ABadSampleRateInAModelFileIsExit3NamingTheKeyNotTheFlag) {
   for (const std::string rate : {"0", "-100", ".nan", "1e400"}) {
-    const std::string model = Write("m.yaml", "sample_rate_hz: " + rate + "\nchannels:\n  gyro/x: {units: rad/s, white: {density: 0.01}}\n");
+    const std::string model =
+        Write("m.yaml", "sample_rate_hz: " + rate + "\nchannels:\n  gyro/x: {units: rad/s, white: {density: 0.01}}\n");
     const auto r = RunSensornoise("simulate --model " + model + " --duration 10 -o " + Path("s.h5"));
     Expect(r, 3, {"m.yaml", "sample_rate_hz"}, rate);
     EXPECT_EQ(r.err.find("--rate"), std::string::npos) << r.err;
@@ -99,7 +102,8 @@ TEST_F(Hostile, ParamsFilesWithBadValuesDuplicatesOrTyposAreExit3ForValidateAndE
   };
   for (const Case& c : cases) {
     const std::string p = Write("p.yaml", c.text);
-    for (const std::string& args : {"validate " + rec + " --params " + p, "export " + p + " --rate 100 --format kalibr"}) {
+    for (const std::string& args :
+         {"validate " + rec + " --params " + p, "export " + p + " --rate 100 --format kalibr"}) {
       const auto r = RunSensornoise(args);
       Expect(r, 3, {"p.yaml"}, args);
       for (const std::string& w : c.words) EXPECT_NE(r.err.find(w), std::string::npos) << "'" << w << "' in " << r.err;
@@ -110,9 +114,11 @@ TEST_F(Hostile, ParamsFilesWithBadValuesDuplicatesOrTyposAreExit3ForValidateAndE
 
 TEST_F(Hostile, ExportRefusesAZeroWhiteNoiseInEveryFormat) {
   for (const std::string white : {"white: {density: 0}, ", ""}) {
-    const std::string p = Write("p.yaml", "recording: {sample_rate_hz: 100}\nchannels:\n"
-                                          "  gyro/x: {units: rad/s, white: {density: 0.01}}\n"
-                                          "  gyro/y: {units: rad/s, " + white + "random_walk: {density: 1e-4}}\n");
+    const std::string p = Write("p.yaml",
+                                "recording: {sample_rate_hz: 100}\nchannels:\n"
+                                "  gyro/x: {units: rad/s, white: {density: 0.01}}\n"
+                                "  gyro/y: {units: rad/s, " +
+                                    white + "random_walk: {density: 1e-4}}\n");
     for (const char* format : {"kalibr", "px4", "ardupilot", "gazebo", "json"})
       ExpectCode("export " + p + " --format " + format, 3, {"p.yaml", "gyro/y", "singular"});
   }
@@ -121,7 +127,8 @@ TEST_F(Hostile, ExportRefusesAZeroWhiteNoiseInEveryFormat) {
 // R = 0 is no filter: the channel is reported, not run.
 TEST_F(Hostile, ValidateDoesNotRunAFilterWithZeroWhiteNoise) {
   const std::string rec = Recording();
-  const std::string p = Write("p.yaml", "channels:\n  gyro/x: {units: rad/s, white: {density: 0}, random_walk: {density: 1e-4}}\n");
+  const std::string p =
+      Write("p.yaml", "channels:\n  gyro/x: {units: rad/s, white: {density: 0}, random_walk: {density: 1e-4}}\n");
   const auto r = RunSensornoise("validate --quiet " + rec + " --params " + p + " -o " + Path("v.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json v = nlohmann::json::parse(Slurp(Path("v.json")));
@@ -132,9 +139,12 @@ TEST_F(Hostile, ValidateDoesNotRunAFilterWithZeroWhiteNoise) {
 // A channel name with a newline, ": " and "#" must not leak into the file's syntax.
 TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
   auto params = [&](const std::string& name) {
-    return Write("p.yaml", "recording: {sample_rate_hz: 100}\nchannels:\n"
-                           "  \"" + name + "\": {units: rad/s, white: {density: 0.01}, random_walk: {density: 1e-4}}\n"
-                           "  accel/z: {units: m/s^2, white: {density: 0.002}, random_walk: {density: 1e-4}}\n");
+    return Write("p.yaml",
+                 "recording: {sample_rate_hz: 100}\nchannels:\n"
+                 "  \"" +
+                     name +
+                     "\": {units: rad/s, white: {density: 0.01}, random_walk: {density: 1e-4}}\n"
+                     "  accel/z: {units: m/s^2, white: {density: 0.002}, random_walk: {density: 1e-4}}\n");
   };
   std::map<std::string, std::string> reference;
   for (const std::string& name : {std::string("gyro/x"), std::string("gyro/x\\n: evil # -- \\x01 \\\"q\\\"")}) {
@@ -154,7 +164,8 @@ TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
         for (std::size_t open = r.out.find("<!--"); open != std::string::npos; open = r.out.find("<!--", open + 4)) {
           const std::size_t close = r.out.find("-->", open + 4);
           ASSERT_NE(close, std::string::npos) << r.out.substr(open);
-          EXPECT_EQ(r.out.substr(open + 4, close - open - 4).find("--"), std::string::npos) << r.out.substr(open, close - open);
+          EXPECT_EQ(r.out.substr(open + 4, close - open - 4).find("--"), std::string::npos)
+              << r.out.substr(open, close - open);
         }
       }
       std::string values;
@@ -165,8 +176,8 @@ TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
         YAML::Node doc;
         ASSERT_NO_THROW(doc = YAML::Load(r.out)) << r.out;
         EXPECT_EQ(doc["rostopic"].as<std::string>(), "/imu0: #x");
-        for (const char* key : {"gyroscope_noise_density", "gyroscope_random_walk", "accelerometer_noise_density",
-                                "update_rate"})
+        for (const char* key :
+             {"gyroscope_noise_density", "gyroscope_random_walk", "accelerometer_noise_density", "update_rate"})
           values += std::to_string(doc[key].as<double>()) + " ";
       } else if (std::string(format) == "json") {
         nlohmann::json j;
@@ -175,7 +186,8 @@ TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
       } else {
         std::istringstream in(r.out);
         for (std::string line; std::getline(in, line);)
-          if (line.rfind("#", 0) != 0 && line.rfind("<!--", 0) != 0 && line.find("<!--") == std::string::npos) values += line + "\n";
+          if (line.rfind("#", 0) != 0 && line.rfind("<!--", 0) != 0 && line.find("<!--") == std::string::npos)
+            values += line + "\n";
       }
       if (name == "gyro/x") {
         reference[format] = values;
@@ -189,9 +201,11 @@ TEST_F(Hostile, ExportsStayParseableWhateverTheChannelNamesHold) {
 // `run` on a recording whose axis name holds a newline: its kalibr_imu.yaml
 // and params.yaml parse, and every file it writes reads back.
 TEST_F(Hostile, EveryFileRunAndFitWriteReadsBack) {
-  const std::string model = Write("truth.yaml", "sample_rate_hz: 100\nchannels:\n"
-                                                "  \"gyro/x\\n: #1\": {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.05, tau_c_s: 10}]}\n"
-                                                "  accel/z: {units: m/s^2, white: {density: 0.002}}\n");
+  const std::string model =
+      Write("truth.yaml",
+            "sample_rate_hz: 100\nchannels:\n"
+            "  \"gyro/x\\n: #1\": {units: rad/s, white: {density: 0.01}, gauss_markov: [{sigma: 0.05, tau_c_s: 10}]}\n"
+            "  accel/z: {units: m/s^2, white: {density: 0.002}}\n");
   const std::string rec = Path("rec.h5");
   auto r = RunSensornoise("simulate --quiet --model " + model + " --duration 300 --seed 3 -o " + rec);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -230,10 +244,8 @@ TEST_F(Hostile, AnalysisJsonWithAReversedTauOrAStringIsExit3NamingTheChannel) {
     return "fit --quiet " + Path("bad.json") + " -o " + Path("p.yaml") + " --force";
   };
   const std::string name = good["channels"][0]["name"];
-  ExpectCode(with([](nlohmann::json& a) {
-               std::reverse(a["tau_s"].begin(), a["tau_s"].end());
-             }),
-             3, {"bad.json", name, "tau_s", "not increasing"});
+  ExpectCode(with([](nlohmann::json& a) { std::reverse(a["tau_s"].begin(), a["tau_s"].end()); }), 3,
+             {"bad.json", name, "tau_s", "not increasing"});
   ExpectCode(with([](nlohmann::json& a) { a["tau_s"] = "abc"; }), 3, {"bad.json", name, "tau_s"});
   ExpectCode(with([](nlohmann::json& a) { a["tau_s"][1] = "x"; }), 3, {"bad.json", name, "tau_s[1]"});
   ExpectCode(with([](nlohmann::json& a) { a["adev"][0] = -1.0; }), 3, {"bad.json", name, "adev[0]"});
@@ -243,7 +255,8 @@ TEST_F(Hostile, AnalysisJsonWithAReversedTauOrAStringIsExit3NamingTheChannel) {
 
 TEST_F(Hostile, NaNAndInfFlagsAreUsageErrorsWithShortMessages) {
   const std::string rec = Recording();
-  const std::string p = Write("p.yaml", "recording: {sample_rate_hz: 100}\nchannels:\n  gyro/x: {units: rad/s, white: {density: 0.01}}\n");
+  const std::string p = Write(
+      "p.yaml", "recording: {sample_rate_hz: 100}\nchannels:\n  gyro/x: {units: rad/s, white: {density: 0.01}}\n");
   for (const std::string bad : {"nan", "inf", "-inf", "0", "-1", "1e400", "abc"}) {
     ExpectCode("analyze " + rec + " -o " + Path("a.json") + " --max-memory " + bad, 2, {"--max-memory"});
     ExpectCode("analyze " + rec + " -o " + Path("a.json") + " --rate " + bad, 2, {"--rate"});

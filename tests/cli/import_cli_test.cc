@@ -56,7 +56,8 @@ TEST_F(Import, AByteOrderMarkIsSkipped) {
   const auto info = RunSensornoise("info " + Path("bom.h5") + " --json");
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_NE(info.out.find("\"gx\""), std::string::npos) << info.out;
-  EXPECT_NE(info.out.find("\"sample_rate_hz\": 100.0"), std::string::npos) << "the rate from the time column: " << info.out;
+  EXPECT_NE(info.out.find("\"sample_rate_hz\": 100.0"), std::string::npos)
+      << "the rate from the time column: " << info.out;
 }
 
 TEST_F(Import, NanAndInfAreInputErrorsInDataAndUsageErrorsAsRates) {

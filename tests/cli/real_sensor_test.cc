@@ -37,20 +37,22 @@ namespace fs = std::filesystem;
 std::string Recording(const std::string& name, std::string& why) {
   const char* dir = std::getenv("SN_REAL_DATA_DIR");
   if (dir == nullptr || *dir == '\0') {
-    why = "real recording " + name + " not found: SN_REAL_DATA_DIR is not set (the folder holding the ADIS16405 "
+    why = "real recording " + name +
+          " not found: SN_REAL_DATA_DIR is not set (the folder holding the ADIS16405 "
           "recordings, CC BY-NC-SA data, not shipped)";
     return "";
   }
   const fs::path p = fs::path(dir) / name;
   if (fs::exists(p)) return p.string();
-  why = "real recording " + p.string() + " not found: set SN_REAL_DATA_DIR to the folder holding the ADIS16405 "
+  why = "real recording " + p.string() +
+        " not found: set SN_REAL_DATA_DIR to the folder holding the ADIS16405 "
         "recordings (CC BY-NC-SA data, not shipped)";
   return "";
 }
 
 nlohmann::json RunOn(const std::string& recording) {
-  const fs::path out = fs::temp_directory_path() / ("sn-real-" + fs::path(recording).stem().string() + "-" +
-                                                   std::to_string(::getpid()));
+  const fs::path out =
+      fs::temp_directory_path() / ("sn-real-" + fs::path(recording).stem().string() + "-" + std::to_string(::getpid()));
   const auto r = test::RunSensornoise("run " + recording + " -o " + out.string() + " --force --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json j = nlohmann::json::parse(test::Slurp(out / "results.json"), nullptr, false);

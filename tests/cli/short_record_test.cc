@@ -30,8 +30,8 @@ TEST_P(ShortRecord, EveryCommandDeliversWhatTheDataAllow) {
   EXPECT_EQ(analyze.exit_code, 0) << analyze.err;
   const auto fit = test::RunSensornoise("fit " + rec + " --quiet -o " + (dir / "p.yaml").string());
   EXPECT_EQ(fit.exit_code, 0) << fit.err;
-  const auto fit_json = test::RunSensornoise("fit " + (dir / "a.json").string() + " --quiet -o " +
-                                             (dir / "pa.yaml").string());
+  const auto fit_json =
+      test::RunSensornoise("fit " + (dir / "a.json").string() + " --quiet -o " + (dir / "pa.yaml").string());
   EXPECT_EQ(fit_json.exit_code, 0) << fit_json.err;
   const auto validate = test::RunSensornoise("validate " + rec + " --quiet --params " + (dir / "p.yaml").string() +
                                              " -o " + (dir / "v.json").string());

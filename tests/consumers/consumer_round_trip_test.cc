@@ -150,7 +150,9 @@ TEST_F(ConsumerRoundTrip, ImportRunExportAndEveryConsumerReadsItsFile) {
                           "assert isinstance(d['rostopic'], str)\n"
                           "print(' '.join(repr(d[k]) for k in keys), d['rostopic'])\n";
   const std::string out_file = Path("kalibr_check.out");
-  ASSERT_EQ(std::system((std::string(SN_PYTHON) + " " + check + " " + files["kalibr"] + " > " + out_file + " 2>&1").c_str()), 0)
+  ASSERT_EQ(
+      std::system((std::string(SN_PYTHON) + " " + check + " " + files["kalibr"] + " > " + out_file + " 2>&1").c_str()),
+      0)
       << Slurp(out_file) << Slurp(files["kalibr"]);
   std::istringstream kalibr(Slurp(out_file));
   double acc_n = 0, acc_k = 0, gyro_n = 0, gyro_k = 0, update_rate = 0;
@@ -190,8 +192,9 @@ TEST_F(ConsumerRoundTrip, ImportRunExportAndEveryConsumerReadsItsFile) {
 
   // gz-sim: libsdformat reads the <sensor type="imu"> block inside a link.
   sdf::Root root;
-  const std::string sdf_text = "<?xml version=\"1.0\"?><sdf version=\"1.9\"><model name=\"m\"><link name=\"imu_link\">" +
-                               Slurp(files["sdf"]) + "</link></model></sdf>";
+  const std::string sdf_text =
+      "<?xml version=\"1.0\"?><sdf version=\"1.9\"><model name=\"m\"><link name=\"imu_link\">" + Slurp(files["sdf"]) +
+      "</link></model></sdf>";
   const sdf::Errors errors = root.LoadSdfString(sdf_text);
   ASSERT_TRUE(errors.empty()) << errors.front().Message() << "\n" << Slurp(files["sdf"]);
   const sdf::Model* model = root.Model();
@@ -211,16 +214,16 @@ TEST_F(ConsumerRoundTrip, ImportRunExportAndEveryConsumerReadsItsFile) {
   // RotorS: the plugin block, read by libsdformat as a model's <plugin>, with
   // upstream's element names and the placeholders the user must fill in.
   sdf::Root rotors;
-  const sdf::Errors rotors_errors = rotors.LoadSdfString(
-      "<?xml version=\"1.0\"?><sdf version=\"1.9\"><model name=\"m\"><link name=\"imu_link\"/>" +
-      Slurp(files["gazebo"]) + "</model></sdf>");
+  const sdf::Errors rotors_errors =
+      rotors.LoadSdfString("<?xml version=\"1.0\"?><sdf version=\"1.9\"><model name=\"m\"><link name=\"imu_link\"/>" +
+                           Slurp(files["gazebo"]) + "</model></sdf>");
   ASSERT_TRUE(rotors_errors.empty()) << rotors_errors.front().Message();
   sdf::ElementPtr plugin = rotors.Element()->GetElement("model")->GetElement("plugin");
   ASSERT_NE(plugin, nullptr);
-  for (const char* name : {"gyroscopeNoiseDensity", "gyroscopeBiasRandomWalk", "gyroscopeBiasCorrelationTime",
-                           "gyroscopeTurnOnBiasSigma", "accelerometerNoiseDensity", "accelerometerRandomWalk",
-                           "accelerometerBiasCorrelationTime", "accelerometerTurnOnBiasSigma", "linkName",
-                           "robotNamespace"})
+  for (const char* name :
+       {"gyroscopeNoiseDensity", "gyroscopeBiasRandomWalk", "gyroscopeBiasCorrelationTime", "gyroscopeTurnOnBiasSigma",
+        "accelerometerNoiseDensity", "accelerometerRandomWalk", "accelerometerBiasCorrelationTime",
+        "accelerometerTurnOnBiasSigma", "linkName", "robotNamespace"})
     EXPECT_TRUE(plugin->HasElement(name)) << name;
   EXPECT_NEAR(plugin->Get<double>("gyroscopeNoiseDensity") / gyro_n, 1.0, 1e-5);
   EXPECT_LT(plugin->Get<double>("accelerometerTurnOnBiasSigma"), 0.1);

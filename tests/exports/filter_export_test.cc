@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <optional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -145,10 +145,10 @@ TEST(FilterExport, FoldsQuantizationShortGmAndFlickerAsDocumented) {
   c.name = "gyro/x";
   c.units = "rad/s";
   c.model.white = Parameter{1e-3};
-  c.model.quantization = Parameter{1e-5};                                          // -> N^2 += 2 Q^2 fs
+  c.model.quantization = Parameter{1e-5};                                             // -> N^2 += 2 Q^2 fs
   c.model.gauss_markov.push_back(GaussMarkovTerm{Parameter{2e-3}, Parameter{0.01}});  // 2 samples: white-like
-  c.model.bias_instability = Parameter{1e-4};                                        // -> K at tau = 100 s
-  ExportOptions o = Options();  // fs = 200 Hz
+  c.model.bias_instability = Parameter{1e-4};                                         // -> K at tau = 100 s
+  ExportOptions o = Options();                                                        // fs = 200 Hz
   auto r = ReduceChannels({c}, o);
   ASSERT_TRUE(r);
   // N^2 = 1e-6 + 2e-10 * 200 + the GM's sampled white equivalent: the AR(1)

@@ -40,7 +40,8 @@ AllanFitData OctaveData(std::span<const double> y, double rate_hz) {
   return *data;
 }
 
-// docs/theory.md, "Likelihood refinement and achievable accuracy" model: N = 8.727e-5 rad/s/sqrt(Hz), sigma = 8.727e-5 rad/s, fs = 100 Hz.
+// docs/theory.md, "Likelihood refinement and achievable accuracy" model: N = 8.727e-5 rad/s/sqrt(Hz), sigma = 8.727e-5
+// rad/s, fs = 100 Hz.
 constexpr double kN = 8.727e-5, kSigma = 8.727e-5, kRate = 100.0;
 
 NoiseModel GmWhite(double t_c) {
@@ -103,8 +104,8 @@ TEST(AllanCostFunctor, MatchesNumericDifferentiationForEveryTerm) {
 }
 
 TEST(ModelEdf, FollowsTheExactGaussianEdfOfGaussMarkovPlusWhite) {
-  // The exact Gaussian EDF (docs/theory.md, EDF and confidence intervals, analyzers/edf.h) of GM(T = 200 samples) + white,
-  // n = 20000: the local-power-law approximation must be good enough for weights.
+  // The exact Gaussian EDF (docs/theory.md, EDF and confidence intervals, analyzers/edf.h) of GM(T = 200 samples) +
+  // white, n = 20000: the local-power-law approximation must be good enough for weights.
   const long long n = 20000;
   const double tau0 = 1.0, t_c = 200.0;
   for (double snr : {0.1, 1.0, 10.0}) {  // sigma^2 T / N^2 in samples, as docs/theory.md's SNR
@@ -137,9 +138,9 @@ TEST(ModelEdf, IsExactForPurePowerLaws) {
 }
 
 // Accuracy on simulated GM + white records: per seed, the
-// docs/theory.md, "Likelihood refinement and achievable accuracy" recommended tolerances (~1.3 x the Monte-Carlo q95 of a
-// weighted Allan fit): N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L). The many-seed
-// q95 study is bench/fit_bench.cc. T = 100 s gives the note's SNR sigma^2 T / N^2 = 100.
+// docs/theory.md, "Likelihood refinement and achievable accuracy" recommended tolerances (~1.3 x the Monte-Carlo q95 of
+// a weighted Allan fit): N 1 %, sigma 2 sqrt(T/L), T 4 sqrt(T/L). The many-seed q95 study is bench/fit_bench.cc. T =
+// 100 s gives the note's SNR sigma^2 T / N^2 = 100.
 void ExpectGmWhiteRecovered(double t_c, double ratio, std::uint64_t first_seed, int seeds) {
   const long long n = static_cast<long long>(ratio * t_c * kRate);
   const double root = std::sqrt(1.0 / ratio);

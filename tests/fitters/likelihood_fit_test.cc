@@ -203,7 +203,8 @@ TEST(LikelihoodFit, RefinesAShortRecordsFitResult) {
   EXPECT_TRUE(fit->model.gauss_markov[0].correlation_time_s.has_stderr());
   // A long record (L >= 300 T) is left to the Allan fit.
   const auto y_long = Simulate(GmWhite(0.5), 40000, rate, 22);
-  auto fit_long = FitNoiseModel(sn::testing::MakeCurve(y_long, rate, sn::testing::OctaveFactors(40000)), nullptr, options);
+  auto fit_long =
+      FitNoiseModel(sn::testing::MakeCurve(y_long, rate, sn::testing::OctaveFactors(40000)), nullptr, options);
   ASSERT_TRUE(fit_long.has_value());
   EXPECT_FALSE(*ApplyLikelihoodRefinement(y_long, rate, *fit_long));
 }

@@ -115,8 +115,8 @@ TEST(ModelSelection, TrueParametersFallInsideTheBootstrapIntervals) {
 }
 
 TEST(Identifiability, FlagsAGaussMarkovLongerThanAThirdOfTheRecord) {
-  // docs/theory.md, "Likelihood refinement and achievable accuracy": at L = 4T sigma and T are not separable, K_eq = sigma sqrt(2/T)
-  // is (AV-WLS q95 3.8 %; 10 % here for one seed and a shorter record).
+  // docs/theory.md, "Likelihood refinement and achievable accuracy": at L = 4T sigma and T are not separable, K_eq =
+  // sigma sqrt(2/T) is (AV-WLS q95 3.8 %; 10 % here for one seed and a shorter record).
   NoiseModel model;
   model.white = Parameter{1e-2};
   model.gauss_markov.push_back({Parameter{0.1}, Parameter{100.0}, true});

@@ -14,8 +14,7 @@ namespace sn::testing {
 
 /// Overlapping AV of rate samples y at averaging factor m:
 /// AV = 1/(2 (n - 2m + 1)) sum_k (ybar_{k+m} - ybar_k)^2 with ybar the m-sample means.
-inline double OverlappingAllanVariance(std::span<const double> y, long long m,
-                                       const std::vector<long double>& cumsum) {
+inline double OverlappingAllanVariance(std::span<const double> y, long long m, const std::vector<long double>& cumsum) {
   const long long n = static_cast<long long>(y.size());
   const long long terms = n - 2 * m + 1;
   long double acc = 0.0L;
@@ -46,8 +45,7 @@ inline std::vector<long long> OctaveFactors(long long n, double max_fraction = 0
 inline double WhiteFmEdf(long long n, long long m) {
   const double big_n = static_cast<double>(n + 1);
   const double md = static_cast<double>(m);
-  return (3.0 * (big_n - 1.0) / (2.0 * md) - 2.0 * (big_n - 2.0) / big_n) * 4.0 * md * md /
-         (4.0 * md * md + 5.0);
+  return (3.0 * (big_n - 1.0) / (2.0 * md) - 2.0 * (big_n - 2.0) / big_n) * 4.0 * md * md / (4.0 * md * md + 5.0);
 }
 
 /// An AllanCurve (oadev) of rate samples, with the white-FM EDF as a placeholder

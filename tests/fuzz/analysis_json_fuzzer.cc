@@ -7,8 +7,8 @@
 #include <string>
 
 #include "cli/command.h"
-#include "workbench/results_json.h"
 #include "tests/fuzz/fuzz_check.h"
+#include "workbench/results_json.h"
 
 // results_json.cc stamps the version into what it writes; main.cc, which
 // defines it for the executable, is not part of this target.

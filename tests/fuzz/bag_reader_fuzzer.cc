@@ -63,7 +63,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     sn::fuzz::Check(t.count >= 0 && t.rate_hz >= 0.0, "a topic with a negative count or rate", t.name);
     if (!sn::IsImuType(t.type)) continue;
     CountingSink sink;
-    if (sn::Status read = sn::ReadBagImu(**format, path, t.name, sink); !read) sn::fuzz::CheckOneLine(read.error().message);
+    if (sn::Status read = sn::ReadBagImu(**format, path, t.name, sink); !read)
+      sn::fuzz::CheckOneLine(read.error().message);
   }
   return 0;
 }

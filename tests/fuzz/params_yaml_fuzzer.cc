@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "workbench/params_yaml.h"
 #include "tests/fuzz/fuzz_check.h"
+#include "workbench/params_yaml.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -23,9 +23,8 @@ namespace {
 constexpr long long kMaxReadSamples = 1 << 22;
 
 std::string& TempPath() {
-  static std::string path = (std::filesystem::temp_directory_path() /
-                             ("sn-fuzz-recording-" + std::to_string(::getpid()) + ".h5"))
-                                .string();
+  static std::string path =
+      (std::filesystem::temp_directory_path() / ("sn-fuzz-recording-" + std::to_string(::getpid()) + ".h5")).string();
   return path;
 }
 

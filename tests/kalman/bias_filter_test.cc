@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "lib/kalman/consistency.h"
 #include "tests/kalman/test_support.h"

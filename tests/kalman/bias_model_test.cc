@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "lib/kalman/bias_filter.h"
 #include "lib/kalman/flicker_fit.h"
@@ -40,7 +40,7 @@ TEST(KalmanBiasModel, DiscretisesGaussMarkovExactly) {
   EXPECT_DOUBLE_EQ(km->r, 0.02 * 0.02 / dt);
   EXPECT_DOUBLE_EQ(km->F(0, 0), -1.0 / 7.0);
   EXPECT_DOUBLE_EQ(km->Q(0, 0), 2.0 * 0.09 / 7.0);  // seed eq. (3): 2 beta sigma^2
-  EXPECT_DOUBLE_EQ(km->P0(0, 0), 0.09);            // stationary prior
+  EXPECT_DOUBLE_EQ(km->P0(0, 0), 0.09);             // stationary prior
 }
 
 TEST(KalmanBiasModel, DiscreteCovarianceMatchesVanLoanIntegral) {

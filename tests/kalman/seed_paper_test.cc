@@ -58,8 +58,8 @@ TEST(SeedPaper, Table1XAxisCorrectedAdevFollowsTheWhiteLine) {
   // (about 4 standard deviations, 1/sqrt(2 EDF) = 0.4 % and 1.3 %).
   EXPECT_NEAR(after.deviation[2] / (0.01 * std::sqrt(1.0 - k)), 1.0, 0.02);
   EXPECT_NEAR(after.deviation[3] / (0.01 * std::sqrt(1.0 - k) / std::sqrt(10.0)), 1.0, 0.06);
-  std::printf("Table 1 x: K = %.6e, ADEV after at 1000 s = %.4e (line %.4e), NIS = %.5f\n", k,
-              after.deviation.back(), line, v->result.nis.mean);
+  std::printf("Table 1 x: K = %.6e, ADEV after at 1000 s = %.4e (line %.4e), NIS = %.5f\n", k, after.deviation.back(),
+              line, v->result.nis.mean);
 }
 
 }  // namespace

@@ -57,8 +57,8 @@ inline AllanCurve OverlappingAdev(std::span<const double> y, double rate_hz, lon
 }
 
 /// n samples of `model` at rate_hz with the simulator; truth = bias variation.
-inline void Simulate(const NoiseModel& model, double rate_hz, std::uint64_t seed, std::size_t n,
-                     std::vector<double>& y, std::vector<double>& truth) {
+inline void Simulate(const NoiseModel& model, double rate_hz, std::uint64_t seed, std::size_t n, std::vector<double>& y,
+                     std::vector<double>& truth) {
   SimulatorOptions so;
   so.sample_rate_hz = rate_hz;
   so.seed = seed;

@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lib/kalman/bias_filter.h"
 #include "lib/chi_square.h"
+#include "lib/kalman/bias_filter.h"
 #include "lib/kalman/validate_channel.h"
 #include "tests/kalman/test_support.h"
 
@@ -21,7 +21,9 @@ using testing::Simulate;
 using testing::WhiteGm;
 
 AllanFunction TestAllan() {
-  return [](std::span<const double> x, double fs, SampleBuffer*) -> Expected<AllanCurve> { return OverlappingAdev(x, fs); };
+  return [](std::span<const double> x, double fs, SampleBuffer*) -> Expected<AllanCurve> {
+    return OverlappingAdev(x, fs);
+  };
 }
 
 bool AnyReasonContains(const ValidationResult& r, const std::string& a, const std::string& b = "") {

@@ -83,7 +83,8 @@ TEST(CsvImport, ALineWithoutBreaksStopsAtTheLimitAfterReadingLittleMoreThanIt) {
   const Status s = ParseCsv(in, "big.csv", o, sink);
   ASSERT_FALSE(s.has_value());
   EXPECT_EQ(s.error().code, ErrorCode::kInput);
-  EXPECT_NE(s.error().message.find("big.csv: line 1 is longer than 1048576 bytes"), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("big.csv: line 1 is longer than 1048576 bytes"), std::string::npos)
+      << s.error().message;
   ExpectOneShortLine(s.error());
   EXPECT_LE(bytes.served, kCsvMaxLineBytes + (std::size_t{2} << 16)) << "read past the limit";
   EXPECT_EQ(sink.begins, 0);
@@ -105,7 +106,9 @@ TEST(CsvImport, AByteOrderMarkDoesNotHideTheTimeColumn) {
   EXPECT_EQ(sink.layout.axes, (std::vector<std::string>{"gx", "gy"}));
   EXPECT_EQ(sink.times, (std::vector<double>{0.0, 0.01}));
   // Only at the start of the file: elsewhere the bytes are data, and not a number.
-  const Error e = ParseError("time,gx\n0,\xEF\xBB\xBF" "1\n");
+  const Error e = ParseError(
+      "time,gx\n0,\xEF\xBB\xBF"
+      "1\n");
   EXPECT_NE(e.message.find("line 2"), std::string::npos) << e.message;
 }
 

@@ -23,8 +23,8 @@ std::vector<std::complex<double>> DirectDft(const std::vector<double>& x) {
     long double re = 0.0L;
     long double im = 0.0L;
     for (std::size_t j = 0; j < n; ++j) {
-      const long double a = -2.0L * std::numbers::pi_v<long double> *
-                            static_cast<long double>((j * k) % n) / static_cast<long double>(n);
+      const long double a =
+          -2.0L * std::numbers::pi_v<long double> * static_cast<long double>((j * k) % n) / static_cast<long double>(n);
       re += x[j] * std::cos(a);
       im += x[j] * std::sin(a);
     }

@@ -103,8 +103,8 @@ TEST(NoiseTheory, ContinuousFormsMatchTheirPsdIntegral) {
                                               1e-3 / std::max(tau, t_c));
     EXPECT_NEAR(gm / GaussMarkovContinuousAllanVariance(sigma, t_c, tau), 1.0, kQuadratureTolerance);
     const double f0 = 5.0;  // flicker cut at f0: integrate exactly up to f0
-    const double flicker = ContinuousAllanIntegral([&](double f) { return BiasInstabilityPsd(b, f, f0); }, tau,
-                                                   1e-4 / tau, f0);
+    const double flicker =
+        ContinuousAllanIntegral([&](double f) { return BiasInstabilityPsd(b, f, f0); }, tau, 1e-4 / tau, f0);
     EXPECT_NEAR(flicker / BiasInstabilityAllanVariance(b, tau, f0), 1.0, kQuadratureTolerance);
   }
 }
@@ -126,14 +126,13 @@ TEST(NoiseTheory, SampledFormsMatchTheDiscretePsdIntegral) {
                 1.0, kQuadratureTolerance);
     EXPECT_NEAR(SampledAllanIntegral([&](double) { return WhitePsd(n); }, m, tau0, 1.0) / WhiteAllanVariance(n, tau),
                 1.0, kQuadratureTolerance);
-    EXPECT_NEAR(SampledAllanIntegral([&](double f) { return RandomWalkSampledPsd(k, f, tau0); }, m, tau0,
-                                     1e-3 / tau) /
+    EXPECT_NEAR(SampledAllanIntegral([&](double f) { return RandomWalkSampledPsd(k, f, tau0); }, m, tau0, 1e-3 / tau) /
                     RandomWalkAllanVariance(k, m, tau0),
                 1.0, kQuadratureTolerance);
     for (double t_c : {0.004, 0.05, 3.0, 1e4}) {  // T below one sample up to 1e6 samples
       SCOPED_TRACE(t_c);
-      const double integral = SampledAllanIntegral(
-          [&](double f) { return GaussMarkovSampledPsd(sigma, t_c, f, tau0); }, m, tau0, 1e-3 / std::max(tau, t_c));
+      const double integral = SampledAllanIntegral([&](double f) { return GaussMarkovSampledPsd(sigma, t_c, f, tau0); },
+                                                   m, tau0, 1e-3 / std::max(tau, t_c));
       EXPECT_NEAR(integral / GaussMarkovAllanVariance(sigma, t_c, m, tau0), 1.0, kQuadratureTolerance);
     }
   }
@@ -143,16 +142,16 @@ TEST(NoiseTheory, SampledGaussMarkovHasTheDiscreteToContinuousRatio) {
   // docs/theory.md, Conventions: ratio 1 + 1/(2 m^2) for T >> tau (1.5 at m = 1, 1.005 at m = 10).
   const double tau0 = 0.01, sigma = 0.1, t_c = 1e4;  // phi = 1 - 1e-6 (Table 1)
   for (long long m : {1LL, 10LL, 100LL}) {
-    const double ratio = GaussMarkovAllanVariance(sigma, t_c, m, tau0) /
-                         GaussMarkovContinuousAllanVariance(sigma, t_c, m * tau0);
+    const double ratio =
+        GaussMarkovAllanVariance(sigma, t_c, m, tau0) / GaussMarkovContinuousAllanVariance(sigma, t_c, m * tau0);
     EXPECT_NEAR(ratio, 1.0 + 0.5 / (m * m), 1e-4) << m;  // O(tau/T) = 1e-4 correction
   }
   // Far beyond T both tend to the white limit; the sampled AR(1) has the larger
   // autocovariance sum sigma^2 tau0 (1+phi)/(1-phi) = 2 sigma^2 T (1 + a^2/12 + O(a^4)), a = tau0/T.
   const double a = tau0 / 1.0;
-  EXPECT_NEAR(GaussMarkovAllanVariance(sigma, 1.0, 100000, tau0) /
-                  GaussMarkovContinuousAllanVariance(sigma, 1.0, 1000.0),
-              1.0 + a * a / 12.0, 1e-7);
+  EXPECT_NEAR(
+      GaussMarkovAllanVariance(sigma, 1.0, 100000, tau0) / GaussMarkovContinuousAllanVariance(sigma, 1.0, 1000.0),
+      1.0 + a * a / 12.0, 1e-7);
   // Both sides of the series switch of the continuous form (u = 1e-2) agree.
   EXPECT_NEAR(GaussMarkovContinuousAllanVariance(1.0, 1.0, 1e-2 * (1 - 1e-9)) /
                   GaussMarkovContinuousAllanVariance(1.0, 1.0, 1e-2 * (1 + 1e-9)),
@@ -197,7 +196,6 @@ TEST(NoiseTheory, ModelAllanVarianceSumsTheTerms) {
   EXPECT_DOUBLE_EQ(ModelAllanVariance(model, 500, tau0), expected);
 }
 
-
 // ---------------------------------------------------------------------------
 // Against the simulator: OADEV of a simulated record vs the closed form.
 // ---------------------------------------------------------------------------
@@ -240,7 +238,8 @@ TEST(NoiseTheorySimulated, WhiteQuantizationAndRampMatchTheClosedForms) {
   const auto yw = Simulate(white, kSimSamples, kRate, 11);
   const auto yq = Simulate(quant, kSimSamples, kRate, 12);
   const auto yr = Simulate(ramp, kSimSamples, kRate, 13);
-  const auto cw = sn::testing::CumulativeSum(yw), cq = sn::testing::CumulativeSum(yq), cr = sn::testing::CumulativeSum(yr);
+  const auto cw = sn::testing::CumulativeSum(yw), cq = sn::testing::CumulativeSum(yq),
+             cr = sn::testing::CumulativeSum(yr);
   for (long long m : kFactors) {
     SCOPED_TRACE(m);
     const double tau = m * kTau0;

@@ -60,7 +60,9 @@ TEST_F(OutputFiles, OfManyWritersOfOneNewNameExactlyOneWins) {
   {
     std::vector<std::jthread> writers;
     for (int i = 0; i < kWriters; ++i)
-      writers.emplace_back([&, i] { won[static_cast<std::size_t>(i)] = WriteFileAtomically(p, std::to_string(i), Replace::kNo) ? 1 : 0; });
+      writers.emplace_back([&, i] {
+        won[static_cast<std::size_t>(i)] = WriteFileAtomically(p, std::to_string(i), Replace::kNo) ? 1 : 0;
+      });
   }
   int winners = 0, winner = -1;
   for (int i = 0; i < kWriters; ++i) {

@@ -147,9 +147,9 @@ TEST_F(RecordingReader, TakesRateFromGroupThenRootThenTimeThenOption) {
   }
   auto rec = InspectRecording(path);
   ASSERT_TRUE(rec.has_value()) << rec.error().message;
-  ASSERT_EQ(rec->signals.size(), 2u);  // no /gyro or /accel at the root: every dataset with units
-  EXPECT_DOUBLE_EQ(rec->signals[0].sample_rate_hz, 50.0);   // /imu group wins over the root
-  EXPECT_DOUBLE_EQ(rec->signals[1].sample_rate_hz, 25.0);   // root attribute before the time dataset
+  ASSERT_EQ(rec->signals.size(), 2u);                      // no /gyro or /accel at the root: every dataset with units
+  EXPECT_DOUBLE_EQ(rec->signals[0].sample_rate_hz, 50.0);  // /imu group wins over the root
+  EXPECT_DOUBLE_EQ(rec->signals[1].sample_rate_hz, 25.0);  // root attribute before the time dataset
   const std::string path2 = Path("rates2.h5");
   {
     H5Fixture f(path2);
@@ -247,9 +247,7 @@ TEST_F(RecordingReader, BadFilesGiveInputErrorsThatNameTheProblem) {
     EXPECT_NE(rec.error().message.find(path), std::string::npos) << "names the file: " << rec.error().message;
   };
   expect_error(Path("missing.h5"), "no such file");
-  {
-    std::ofstream(Path("text.h5")) << "time,gx\n0,1\n";
-  }
+  { std::ofstream(Path("text.h5")) << "time,gx\n0,1\n"; }
   expect_error(Path("text.h5"), "not an HDF5 file");
   {
     H5Fixture f(Path("strings.h5"));

@@ -30,7 +30,9 @@ std::vector<double> Simulate(const NoiseModel& model, std::size_t n, std::uint64
   return out;
 }
 
-double Mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+double Mean(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
 double Variance(const std::vector<double>& v) {
   const double m = Mean(v);
   double s = 0.0;

@@ -17,13 +17,13 @@ TEST(Units, ClassifiesTheCommonImuUnitsWithTheirSiFactor) {
     double to_si;
   };
   const Row rows[] = {
-      {"rad/s", Quantity::kAngularRate, 1.0},      {"mrad/s", Quantity::kAngularRate, 1e-3},
+      {"rad/s", Quantity::kAngularRate, 1.0},        {"mrad/s", Quantity::kAngularRate, 1e-3},
       {"rad/h", Quantity::kAngularRate, 1.0 / 3600}, {"deg/s", Quantity::kAngularRate, deg},
-      {"DPS", Quantity::kAngularRate, deg},        {"deg/h", Quantity::kAngularRate, deg / 3600},
-      {"\xc2\xb0/s", Quantity::kAngularRate, deg}, {"m/s^2", Quantity::kAcceleration, 1.0},
-      {"m/s2", Quantity::kAcceleration, 1.0},      {"m/s\xc2\xb2", Quantity::kAcceleration, 1.0},
-      {"g", Quantity::kAcceleration, 9.80665},     {"mg", Quantity::kAcceleration, 9.80665e-3},
-      {"ug", Quantity::kAcceleration, 9.80665e-6}, {"\xc2\xb5g", Quantity::kAcceleration, 9.80665e-6},
+      {"DPS", Quantity::kAngularRate, deg},          {"deg/h", Quantity::kAngularRate, deg / 3600},
+      {"\xc2\xb0/s", Quantity::kAngularRate, deg},   {"m/s^2", Quantity::kAcceleration, 1.0},
+      {"m/s2", Quantity::kAcceleration, 1.0},        {"m/s\xc2\xb2", Quantity::kAcceleration, 1.0},
+      {"g", Quantity::kAcceleration, 9.80665},       {"mg", Quantity::kAcceleration, 9.80665e-3},
+      {"ug", Quantity::kAcceleration, 9.80665e-6},   {"\xc2\xb5g", Quantity::kAcceleration, 9.80665e-6},
   };
   for (const Row& r : rows) {
     const UnitScale u = ClassifyUnits(r.text);

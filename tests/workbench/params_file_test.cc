@@ -50,8 +50,9 @@ TEST(ParamsYaml, RefusesADuplicateKeyAtAnyLevel) {
                 {"duplicate key 'gyro/x'", "line 3"});
   ExpectRefused("channels:\n  gyro/x:\n    white: {density: 0.01}\n    white: {density: 0.02}\n",
                 {"duplicate key 'white'", "gyro/x", "line 4"});
-  ExpectRefused("channels:\n  gyro/x:\n    white: {density: 0.01}\n    gauss_markov: [{sigma: 1, tau_c_s: 10, tau_c_s: 1}]\n",
-                {"duplicate key 'tau_c_s'", "gauss_markov[0]", "line 4"});
+  ExpectRefused(
+      "channels:\n  gyro/x:\n    white: {density: 0.01}\n    gauss_markov: [{sigma: 1, tau_c_s: 10, tau_c_s: 1}]\n",
+      {"duplicate key 'tau_c_s'", "gauss_markov[0]", "line 4"});
   ExpectRefused("channels:\n  gyro/x:\n    white: {density: 0.01}\n    fit: {usable: true, usable: false}\n",
                 {"duplicate key 'usable'", "fit"});
   ExpectRefused("recording: {sample_rate_hz: 100, sample_rate_hz: 200}\nchannels:\n  gyro/x: {white: {density: 1}}\n",
@@ -129,7 +130,9 @@ TEST(ParamsYaml, EveryFileTheWriterWritesReadsBack) {
     slow.correlation_time_s = Parameter{138.0, 12.0};
     m.gauss_markov = {front, slow};
     m.sinusoids.push_back(SinusoidTerm{Parameter{9e-3}, 0.564});
-    pc.extra["fit"] = {{"usable", true}, {"spec", "white+gm"}, {"quality", {{"ratio", {1.0, nullptr}}}},
+    pc.extra["fit"] = {{"usable", true},
+                       {"spec", "white+gm"},
+                       {"quality", {{"ratio", {1.0, nullptr}}}},
                        {"psd_fit", {{"noise_model", {{"white", {{"density", 1e-3}}}}}}}};
     pc.extra["classical"] = {{"method", "IEEE 952"}, {"N", 7e-4}};
     doc.channels.push_back(pc);
@@ -242,12 +245,14 @@ TEST(ResultsJson, ATypeErrorIsAnInputErrorNeverAnException) {
   c["sample_period_s"] = "x";
   ExpectCurveRefused(c, "sample_period_s");
   for (const nlohmann::json& channel :
-       {nlohmann::json{{"name", 5}, {"allan", Curve()}}, nlohmann::json{{"name", "gyro/x"}, {"units", 5}, {"allan", Curve()}},
+       {nlohmann::json{{"name", 5}, {"allan", Curve()}},
+        nlohmann::json{{"name", "gyro/x"}, {"units", 5}, {"allan", Curve()}},
         nlohmann::json{{"name", "gyro/x"}, {"mean", "m"}, {"allan", Curve()}},
         nlohmann::json{{"name", "gyro/x"}, {"allan", Curve()}, {"psd", {{"freq_hz", {1, 2}}, {"density", "d"}}}},
         nlohmann::json{{"name", "gyro/x"}, {"allan", Curve()}, {"psd", {{"freq_hz", {2, 1}}, {"density", {1, 1}}}}},
         nlohmann::json{{"name", "gyro/x"}, {"allan", Curve()}, {"fft_lines", {{{"freq_hz", -1}}}}},
-        nlohmann::json{{"name", "gyro/x"}, {"allan", Curve()}, {"fft_lines", {{{"freq_hz", 1}, {"amplitude", "a"}}}}}}) {
+        nlohmann::json{
+            {"name", "gyro/x"}, {"allan", Curve()}, {"fft_lines", {{{"freq_hz", 1}, {"amplitude", "a"}}}}}}) {
     Expected<ChannelAnalysis> r = InputError("not run");
     EXPECT_NO_THROW(r = ChannelAnalysisFromJson(channel, "a.json")) << channel.dump();
     ASSERT_FALSE(r.has_value()) << channel.dump();

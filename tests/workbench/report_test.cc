@@ -59,9 +59,7 @@ class ScratchDir {
   fs::path path_;
 };
 
-void WriteJson(const fs::path& dir, const json& j) {
-  std::ofstream(dir / "results.json") << j.dump(1);
-}
+void WriteJson(const fs::path& dir, const json& j) { std::ofstream(dir / "results.json") << j.dump(1); }
 
 // The values of every attribute `name` (src, href) in markup, quoted with ' or ".
 // (A scanner, not std::regex: g++ 12's <regex> trips -Wmaybe-uninitialized under ASan.)
@@ -160,12 +158,32 @@ TEST_F(ExampleReport, HtmlIsSelfContainedWithEveryFigureInline) {
 
 TEST_F(ExampleReport, HtmlCarriesTheSectionsOfIssue6) {
   const std::string html = ReadAll(Dir() / "report.html");
-  for (const char* text :
-       {"Recording", "SHA-256", "table1_demo.h5", "Timestamp quality", "Conventions", "two-sided",
-        "Signal gyro", "IEEE-952 graphical read-off", "Spectral lines (FFT)", "No spectral lines found",
-        "noise-model parameters", "°/√h", "°/h", "identifiable", "NIS mean", "ljung_box_p_value", "steady_state.bias_gain", "stationary recording only", "pass",
-        "Filter-parameter exports", "gyroscope_noise_density", "Provenance", "sensornoise run --demo -o demo_out",
-        "psd_segment_s", "Timings", "0.1.0"}) {
+  for (const char* text : {"Recording",
+                           "SHA-256",
+                           "table1_demo.h5",
+                           "Timestamp quality",
+                           "Conventions",
+                           "two-sided",
+                           "Signal gyro",
+                           "IEEE-952 graphical read-off",
+                           "Spectral lines (FFT)",
+                           "No spectral lines found",
+                           "noise-model parameters",
+                           "°/√h",
+                           "°/h",
+                           "identifiable",
+                           "NIS mean",
+                           "ljung_box_p_value",
+                           "steady_state.bias_gain",
+                           "stationary recording only",
+                           "pass",
+                           "Filter-parameter exports",
+                           "gyroscope_noise_density",
+                           "Provenance",
+                           "sensornoise run --demo -o demo_out",
+                           "psd_segment_s",
+                           "Timings",
+                           "0.1.0"}) {
     EXPECT_NE(html.find(text), std::string::npos) << "missing: " << text;
   }
 }
@@ -307,9 +325,7 @@ TEST(Report, EscapesEveryStringFromTheJson) {
 
 TEST(Report, MalformedResultsAreInputErrorsNamingTheProblem) {
   ScratchDir dir("malformed");
-  {
-    std::ofstream(dir.path() / "results.json") << "{\"tool\": {\"name\": \"sensornoise\"}, \"recording\": {";
-  }
+  { std::ofstream(dir.path() / "results.json") << "{\"tool\": {\"name\": \"sensornoise\"}, \"recording\": {"; }
   auto truncated = WriteReport(dir.path());
   ASSERT_FALSE(truncated.has_value());
   EXPECT_EQ(truncated.error().code, ErrorCode::kInput);
@@ -483,7 +499,8 @@ TEST_F(ExampleReport, InlineSvgFigureRendersInHeadlessChromium) {
   // Fraction of saturated pixels (HSL saturation > 30 %): the Okabe-Ito curves
   // cover 1.2 % of this page; a page whose SVG did not render has none (grey text only).
   // A quarter of the measured value is the bound.
-  const double coloured = ImageStat(png, "-colorspace HSL -channel G -separate +channel -threshold 30% -format '%[fx:mean]'");
+  const double coloured =
+      ImageStat(png, "-colorspace HSL -channel G -separate +channel -threshold 30% -format '%[fx:mean]'");
   EXPECT_GT(coloured, 0.003) << "the inline SVG figure did not render in the browser";
 }
 

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <numbers>
 
-#include "workbench/spec_screening.h"
 #include "tests/support/run_command.h"
+#include "workbench/spec_screening.h"
 
 namespace sn {
 namespace {

@@ -18,11 +18,11 @@
 
 #include "lib/kalman/validate_channel.h"
 #include "lib/recording.h"
+#include "tests/support/run_command.h"
 #include "workbench/channel_runner.h"
 #include "workbench/streamed_channels.h"
 #include "workbench/truth.h"
 #include "workbench/validation_step.h"
-#include "tests/support/run_command.h"
 
 namespace sn {
 namespace {
@@ -36,9 +36,9 @@ class Streaming : public ::testing::Test {
     fs::create_directories(dir_);
     rec_ = (dir_ / "mems.h5").string();
     // 2e5 samples x 6 channels: 9.6 MB of buffers in memory; 0.5 MB streams.
-    ASSERT_EQ(test::RunSensornoise("simulate --preset mems --duration 2000 --rate 100 --seed 3 --quiet -o " + rec_)
-                  .exit_code,
-              0);
+    ASSERT_EQ(
+        test::RunSensornoise("simulate --preset mems --duration 2000 --rate 100 --seed 3 --quiet -o " + rec_).exit_code,
+        0);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 

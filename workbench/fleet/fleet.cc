@@ -3,8 +3,8 @@
 #include <fcntl.h>
 #include <glob.h>
 #include <sys/file.h>
-#include <unistd.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -76,7 +76,8 @@ Status ExpandInput(const std::string& input, std::vector<fs::path>& out) {
     if (first == std::string::npos || line[first] == '#') continue;
     line = line.substr(first, line.find_last_not_of(" \t\r") - first + 1);
     const fs::path p = fs::path(line).is_absolute() ? fs::path(line) : base / line;
-    if (auto ok = AddFile(p, out); !ok) return std::unexpected(ok.error().WithContext(input + ": line " + std::to_string(number)));
+    if (auto ok = AddFile(p, out); !ok)
+      return std::unexpected(ok.error().WithContext(input + ": line " + std::to_string(number)));
   }
   return {};
 }
@@ -87,7 +88,7 @@ struct RecordingIdentity {
 };
 
 RecordingIdentity Identify(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return {};
   return {static_cast<long long>(st.st_size),
           static_cast<long long>(st.st_mtim.tv_sec) * 1'000'000'000LL + st.st_mtim.tv_nsec};
@@ -126,7 +127,7 @@ Expected<nlohmann::json> UnitChannels(const fs::path& folder) {
       if (ch.value("name", "") == c.name) r = &ch;
     if (!r) return InputError((folder / "results.json").string() + ": no channel " + Quote(c.name));
     const UnitScale scale = ClassifyUnits(c.units);
-    const SensorKind kind = scale.quantity == Quantity::kAngularRate   ? SensorKind::kGyro
+    const SensorKind kind = scale.quantity == Quantity::kAngularRate    ? SensorKind::kGyro
                             : scale.quantity == Quantity::kAcceleration ? SensorKind::kAccelerometer
                                                                         : SensorKind::kOther;
     nlohmann::json ch = {{"name", c.name}, {"units", c.units}};
@@ -303,9 +304,11 @@ FleetUnitRecord RunFleetUnit(const FleetOptions& o, const FleetUnit& unit) {
   }
   rec.status = rec.exit_code == 0 || rec.exit_code == 4 || rec.exit_code == 6 ? "done" : "failed";
   rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  rec.json = {{"unit", rec.name},           {"recording", rec.recording}, {"recording_size", id.size},
-              {"recording_mtime_ns", id.mtime_ns}, {"status", rec.status}, {"exit_code", rec.exit_code},
-              {"reason", rec.reason},       {"seconds", rec.seconds},     {"channels", channels}};
+  rec.json = {{"unit", rec.name},          {"recording", rec.recording},
+              {"recording_size", id.size}, {"recording_mtime_ns", id.mtime_ns},
+              {"status", rec.status},      {"exit_code", rec.exit_code},
+              {"reason", rec.reason},      {"seconds", rec.seconds},
+              {"channels", channels}};
   std::error_code ec;
   fs::create_directories(folder, ec);
   // A unit.json that cannot be written leaves the unit unfinished: a resumed job redoes it.

@@ -52,12 +52,12 @@ struct FleetOptions {
 struct FleetUnitRecord {
   std::string name;
   std::string recording;
-  std::string status;   ///< "done" | "failed"
-  int exit_code = 0;    ///< what `run` would have exited with (0, 3, 4, 5, 6)
-  std::string reason;   ///< the error line of a failed unit, or the exit 4/6 reason
+  std::string status;  ///< "done" | "failed"
+  int exit_code = 0;   ///< what `run` would have exited with (0, 3, 4, 5, 6)
+  std::string reason;  ///< the error line of a failed unit, or the exit 4/6 reason
   double seconds = 0.0;
-  bool resumed = false; ///< finished by an earlier job (not written in unit.json)
-  nlohmann::json json;  ///< the whole record
+  bool resumed = false;  ///< finished by an earlier job (not written in unit.json)
+  nlohmann::json json;   ///< the whole record
 };
 
 /// An exclusive lock on OUTDIR (OUTDIR/.sensornoise-fleet.lock, flock): a second

@@ -15,11 +15,11 @@
 
 #include "lib/atomic_file.h"
 #include "lib/message_text.h"
-#include "workbench/report/gnuplot_runner.h"
-#include "workbench/report/html_report.h"
-#include "workbench/report/figures.h"
 #include "lib/temporary_folder.h"
 #include "workbench/fleet/fleet.h"
+#include "workbench/report/figures.h"
+#include "workbench/report/gnuplot_runner.h"
+#include "workbench/report/html_report.h"
 #include "workbench/tool_version.h"
 
 namespace sn {
@@ -170,8 +170,12 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
       r = nullptr;
     }
     if (!r.is_object())
-      r = {{"unit", u.name}, {"recording", u.recording}, {"status", "failed"}, {"exit_code", 3},
-           {"reason", "no unit.json (the unit did not finish)"}, {"channels", nlohmann::json::array()}};
+      r = {{"unit", u.name},
+           {"recording", u.recording},
+           {"status", "failed"},
+           {"exit_code", 3},
+           {"reason", "no unit.json (the unit did not finish)"},
+           {"channels", nlohmann::json::array()}};
     ++summary.units;
     if (r.value("status", "") == "done") {
       ++summary.done;
@@ -195,16 +199,20 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
       if (c.contains("spec"))
         for (const nlohmann::json& check : c["spec"]) {
           const std::string verdict = check.value("verdict", "");
-          if (verdict == "fail") spec = "fail";
-          else if (verdict == "inconclusive" && spec != "fail") spec = "inconclusive";
-          else if (verdict == "pass" && spec == "not screened") spec = "pass";
+          if (verdict == "fail")
+            spec = "fail";
+          else if (verdict == "inconclusive" && spec != "fail")
+            spec = "inconclusive";
+          else if (verdict == "pass" && spec == "not screened")
+            spec = "pass";
           // The limit in the figure's conventional unit, for the plot.
           const std::string key = check.value("figure", "");
           const std::string fig = key == "arw" || key == "vrw" || key == "noise_density" || key == "white" ? "N"
-                                  : key == "bias_instability"                                            ? "B"
-                                                                                                         : "K";
+                                  : key == "bias_instability"                                              ? "B"
+                                                                                                           : "K";
           // The figure and the check's value are one quantity in two units.
-          if (c["figures"].contains(fig) && NumberOf(check, "value") > 0.0 && NumberOf(c["figures"][fig], "value") > 0.0)
+          if (c["figures"].contains(fig) && NumberOf(check, "value") > 0.0 &&
+              NumberOf(c["figures"][fig], "value") > 0.0)
             distributions[{channel, fig}].limit =
                 NumberOf(check, "max") * NumberOf(c["figures"][fig], "value") / NumberOf(check, "value");
         }
@@ -226,17 +234,19 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
         outliers.push_back(s.unit);
         summary.outliers.push_back(s.unit + " " + d.channel + " " + d.key);
       }
-    stats[d.channel][d.key] = {{"unit", d.unit},          {"units", d.samples.size()}, {"median", d.median},
-                               {"min", d.min},            {"max", d.max},              {"mad_log10", d.mad_log10},
-                               {"outliers", outliers}};
+    stats[d.channel][d.key] = {{"unit", d.unit}, {"units", d.samples.size()}, {"median", d.median},  {"min", d.min},
+                               {"max", d.max},   {"mad_log10", d.mad_log10},  {"outliers", outliers}};
   }
   summary.exit_code = summary.spec_failed > 0 ? static_cast<int>(ErrorCode::kSpecFail)
                       : summary.failed > 0    ? static_cast<int>(ErrorCode::kInput)
                                               : 0;
   nlohmann::json fleet = {{"tool", {{"name", "sensornoise"}, {"version", ToolVersion()}}},
                           {"units", records},
-                          {"counts", {{"units", summary.units}, {"done", summary.done}, {"failed", summary.failed},
-                                      {"spec_failed", summary.spec_failed}}},
+                          {"counts",
+                           {{"units", summary.units},
+                            {"done", summary.done},
+                            {"failed", summary.failed},
+                            {"spec_failed", summary.spec_failed}}},
                           {"distributions", stats},
                           {"models", models},
                           {"outlier_rule", "modified z-score |0.6745 (log10 x - median) / MAD| > 3.5 across units"},
@@ -256,8 +266,8 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
     }
     for (const nlohmann::json& c : r["channels"]) {
       const std::string channel = c.value("name", "");
-      csv << Csv(unit) << ',' << r.value("status", "") << ',' << Csv(channel) << ',' << Csv(c.value("model", ""))
-          << ',' << (c.value("usable", false) ? "true" : "false") << ',' << Csv(c.value("verdict", ""));
+      csv << Csv(unit) << ',' << r.value("status", "") << ',' << Csv(channel) << ',' << Csv(c.value("model", "")) << ','
+          << (c.value("usable", false) ? "true" : "false") << ',' << Csv(c.value("verdict", ""));
       for (const char* key : kFigureKeys) {
         if (c["figures"].contains(key)) {
           csv << ',' << Num(NumberOf(c["figures"][key], "value"));
@@ -311,8 +321,8 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
     }
 
   std::ostringstream md, html;
-  md << "# Fleet report\n\n" << summary.units << " units: " << summary.done << " characterised, " << summary.failed
-     << " failed";
+  md << "# Fleet report\n\n"
+     << summary.units << " units: " << summary.done << " characterised, " << summary.failed << " failed";
   if (o.unit.spec) md << ", " << summary.spec_failed << " outside the spec (" << o.unit.spec->path << ")";
   md << ".\n\n## Units\n\n| unit | status | spec | models | reason |\n|---|---|---|---|---|\n";
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Fleet report</title>"
@@ -324,8 +334,9 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
        << summary.failed << " failed";
   if (o.unit.spec)
     html << ", " << summary.spec_failed << " outside the spec (" << report::HtmlEscape(o.unit.spec->path) << ")";
-  html << ".</p>\n<h2>Distributions</h2>\n<p>Each point is a unit; the bar is the median; red points stand out by "
-       << "the modified z-score on log10 (|z| &gt; 3.5); the dashed line is the spec limit.</p>\n<div class=\"figs\">\n";
+  html
+      << ".</p>\n<h2>Distributions</h2>\n<p>Each point is a unit; the bar is the median; red points stand out by "
+      << "the modified z-score on log10 (|z| &gt; 3.5); the dashed line is the spec limit.</p>\n<div class=\"figs\">\n";
   for (const FigureFile& f : figures) {
     std::ifstream in(dir / "fleet_figures" / f.file);
     std::stringstream svg;
@@ -344,14 +355,16 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
     const std::string spec = r.value("spec_verdict", "");
     md << "| " << unit << " | " << r.value("status", "") << " | " << spec << " | " << model_list << " | "
        << OneLine(r.value("reason", "")) << " |\n";
-    html << "<tr><td>" << report::HtmlEscape(unit) << "</td><td" << (r.value("status", "") == "done" ? "" : " class=\"fail\"")
-         << ">" << report::HtmlEscape(r.value("status", "")) << "</td><td" << (spec == "fail" ? " class=\"fail\"" : "")
-         << ">" << spec << "</td><td>" << report::HtmlEscape(model_list) << "</td><td>" << report::HtmlEscape(flagged)
+    html << "<tr><td>" << report::HtmlEscape(unit) << "</td><td"
+         << (r.value("status", "") == "done" ? "" : " class=\"fail\"") << ">"
+         << report::HtmlEscape(r.value("status", "")) << "</td><td" << (spec == "fail" ? " class=\"fail\"" : "") << ">"
+         << spec << "</td><td>" << report::HtmlEscape(model_list) << "</td><td>" << report::HtmlEscape(flagged)
          << "</td><td>" << report::HtmlEscape(r.value("reason", "")) << "</td></tr>\n";
   }
   html << "</table>\n<h2>Figures per channel</h2>\n<table><tr><th>channel</th><th>figure</th><th>unit</th>"
        << "<th>median</th><th>min</th><th>max</th><th>stand out</th></tr>\n";
-  md << "\n## Distributions\n\n| channel | figure | unit | median | min | max | stand out |\n|---|---|---|---|---|---|---|\n";
+  md << "\n## Distributions\n\n| channel | figure | unit | median | min | max | stand out "
+        "|\n|---|---|---|---|---|---|---|\n";
   for (const std::string& c : channel_order)
     for (const char* key : kFigureKeys) {
       auto it = distributions.find({c, key});

@@ -14,8 +14,8 @@
 #include <fmt/format.h>
 
 #include "lib/atomic_file.h"
-#include "lib/temporary_folder.h"
 #include "lib/noise_theory.h"
+#include "lib/temporary_folder.h"
 
 namespace sn::report {
 namespace {
@@ -30,7 +30,8 @@ const char* AxisColour(std::size_t i) { return kAxisColours[i % std::size(kAxisC
 
 // Legend under the plot in columns: the plot keeps the full width of an A4 page.
 constexpr const char* kKeyBelow =
-    "set key outside below center horizontal Left reverse samplen 4 spacing 1.1 width 2 height 1 maxrows 4 font KEYFONT\n"
+    "set key outside below center horizontal Left reverse samplen 4 spacing 1.1 width 2 height 1 maxrows 4 font "
+    "KEYFONT\n"
     "set xlabel offset 0,0.15\n";
 
 // Points per decade of the model curves: smooth at A4 width.
@@ -102,10 +103,9 @@ class Script {
     s += fmt::format(
         "set terminal pngcairo size {},{} enhanced font \"Helvetica,{:.0f}\" linewidth {:.2f} "
         "background \"#ffffff\"\n",
-        static_cast<int>(width * png_scale), static_cast<int>(height * png_scale), 12.0 * png_scale,
-        1.2 * png_scale);
-    s += fmt::format("PS_MARK = 2.0\nPS_DATA = 0.9\nKEYFONT = \",{:.0f}\"\nKEYFONT_SMALL = \",{:.0f}\"\n", 12.0 * png_scale,
-                     11.0 * png_scale);
+        static_cast<int>(width * png_scale), static_cast<int>(height * png_scale), 12.0 * png_scale, 1.2 * png_scale);
+    s += fmt::format("PS_MARK = 2.0\nPS_DATA = 0.9\nKEYFONT = \",{:.0f}\"\nKEYFONT_SMALL = \",{:.0f}\"\n",
+                     12.0 * png_scale, 11.0 * png_scale);
     s += "set output " + GnuplotQuoted(png.string()) + "\n" + body + "unset output\n";
     return s;
   }
@@ -116,8 +116,7 @@ class Script {
 };
 
 // Settings shared by every log-log panel.
-std::string LogLogAxes(const std::string& xlabel, const std::string& ylabel, const Range& x,
-                       const Range& y) {
+std::string LogLogAxes(const std::string& xlabel, const std::string& ylabel, const Range& x, const Range& y) {
   std::string s;
   s += "set logscale xy\n";
   s += "set format x \"10^{%L}\"\nset format y \"10^{%L}\"\n";
@@ -166,9 +165,9 @@ double SamplePeriod(const ReportData& data, const ChannelResult& ch) {
 // A model component drawn separately: its legend name, dash type and ADEV / PSD value.
 struct Component {
   std::string name;
-  std::string dash;  ///< gnuplot dashtype
-  std::function<double(long long m, double tau0)> av;        ///< Allan variance at m
-  std::function<double(double f_hz, double tau0)> psd;       ///< one-sided PSD (null: not drawn)
+  std::string dash;                                     ///< gnuplot dashtype
+  std::function<double(long long m, double tau0)> av;   ///< Allan variance at m
+  std::function<double(double f_hz, double tau0)> psd;  ///< one-sided PSD (null: not drawn)
 };
 
 std::vector<Component> Components(const NoiseModel& model) {
@@ -279,8 +278,7 @@ ModelCurves PsdModel(const NoiseModel& model, double tau0, double f_lo, double f
 }
 
 // Legend entries for component dash types, drawn once in black (the colour says the axis).
-void ComponentLegend(const std::vector<std::string>& names, const std::vector<std::string>& dashes,
-                     PlotList& plot) {
+void ComponentLegend(const std::vector<std::string>& names, const std::vector<std::string>& dashes, PlotList& plot) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     plot.Add(fmt::format("NaN with lines lw 1.5 dt {} lc rgb \"#000000\" {}", dashes[i], Title(names[i])));
   }
@@ -312,8 +310,7 @@ std::string UnitsOf(const std::vector<const ChannelResult*>& channels) {
 
 // ---- the three figure kinds ------------------------------------------------
 
-std::string AdevBody(const ReportData& data, const std::vector<const ChannelResult*>& channels,
-                     Script& script) {
+std::string AdevBody(const ReportData& data, const std::vector<const ChannelResult*>& channels, Script& script) {
   Range xr, yr;
   for (const auto* ch : channels) {
     for (std::size_t i = 0; i < ch->allan.tau_s.size(); ++i) {
@@ -405,9 +402,9 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
     yr.lo /= 1.5;
     yr.hi *= 1.5;
   }
-  std::string body = LogLogAxes("averaging time τ [s]",
-                                StatisticName(channels.front()->allan.statistic) + " σ(τ) [" + UnitsOf(channels) + "]",
-                                xr, yr);
+  std::string body =
+      LogLogAxes("averaging time τ [s]",
+                 StatisticName(channels.front()->allan.statistic) + " σ(τ) [" + UnitsOf(channels) + "]", xr, yr);
   body += kKeyBelow;
   lines.Append(plot);
   body += lines.Command();
@@ -415,7 +412,8 @@ std::string AdevBody(const ReportData& data, const std::vector<const ChannelResu
 }
 
 bool HasPsd(const std::vector<const ChannelResult*>& channels) {
-  return std::any_of(channels.begin(), channels.end(), [](const auto* c) { return c->psd && !c->psd->freq_hz.empty(); });
+  return std::any_of(channels.begin(), channels.end(),
+                     [](const auto* c) { return c->psd && !c->psd->freq_hz.empty(); });
 }
 
 std::string PsdBody(const ReportData& data, const std::vector<const ChannelResult*>& channels, Script& script) {
@@ -506,7 +504,8 @@ std::string FitQualityBody(const std::vector<const ChannelResult*>& channels, Sc
   plot.Add("NaN with lines lw 0.8 dt 2 lc rgb \"#000000\" title \"accepted: 95 % interval or ±10 %, the wider\"");
   std::string s;
   s += "set logscale x\nset format x \"10^{%L}\"\nset xtics 10 nomirror out\nset mxtics 10\nset ytics nomirror out\n";
-  s += "set border 3 lw 1\nset grid xtics ytics mxtics lt 1 lc rgb \"#cfcfcf\" lw 0.6, lt 1 lc rgb \"#ececec\" lw 0.5\n";
+  s +=
+      "set border 3 lw 1\nset grid xtics ytics mxtics lt 1 lc rgb \"#cfcfcf\" lw 0.6, lt 1 lc rgb \"#ececec\" lw 0.5\n";
   s += "set xlabel \"averaging time τ [s]\" noenhanced\nset ylabel \"measured / model ADEV\" noenhanced\n";
   s += "set xrange " + (xr.valid() ? xr.Gnuplot() : std::string("[0.1:10]")) + "\n";
   s += fmt::format("set yrange [{:.3f}:{:.3f}]\n", std::max(0.0, ylo - 0.1), yhi + 0.1);
@@ -520,8 +519,7 @@ bool HasValidation(const std::vector<const ChannelResult*>& channels) {
                      [](const auto* c) { return c->validation && !c->validation->allan_after.empty(); });
 }
 
-std::string ValidationBody(const ReportData& data, const std::vector<const ChannelResult*>& channels,
-                           Script& script) {
+std::string ValidationBody(const ReportData& data, const std::vector<const ChannelResult*>& channels, Script& script) {
   Range xr, yr;
   auto include = [&](const DeviationCurve& c) {
     for (std::size_t i = 0; i < c.tau_s.size(); ++i) {
@@ -575,8 +573,9 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
       const std::string b = script.Block({&band.tau_s, &band.low, &band.high});
       if (!b.empty()) {
         // Translucent grey: the three axes' bands overlap without hiding the curves.
-        bands.Add(fmt::format("{} using 1:2:3 with filledcurves fc rgb \"#808080\" fs transparent solid 0.15 noborder {}",
-                              b, any_band ? "notitle" : "title \"verdict acceptance band\""));
+        bands.Add(
+            fmt::format("{} using 1:2:3 with filledcurves fc rgb \"#808080\" fs transparent solid 0.15 noborder {}", b,
+                        any_band ? "notitle" : "title \"verdict acceptance band\""));
         any_band = true;
       }
     }
@@ -584,8 +583,8 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
     if (c.has_bounds()) {
       const std::string b = script.Block({&c.tau_s, &c.deviation, &c.low, &c.high});
       if (!b.empty()) {
-        after.Add(fmt::format("{} using 1:2:3:4 with yerrorlines pt 7 ps 0.8*PS_DATA lw 1.6 lc rgb \"{}\" {}", b, colour,
-                              Title(ch.Axis() + " after KF (68 % CI)")));
+        after.Add(fmt::format("{} using 1:2:3:4 with yerrorlines pt 7 ps 0.8*PS_DATA lw 1.6 lc rgb \"{}\" {}", b,
+                              colour, Title(ch.Axis() + " after KF (68 % CI)")));
       }
     } else if (!c.empty()) {
       const std::string b = script.Block({&c.tau_s, &c.deviation});
@@ -606,10 +605,10 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
   after.Append(after_white);
   bands.Append(after);
   after = bands;
-  if (any_model) before.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"fitted model (dashed, axis colour)\"");
+  if (any_model)
+    before.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"fitted model (dashed, axis colour)\"");
   if (any_white) after.Add("NaN with lines lw 1.3 dt 2 lc rgb \"#000000\" title \"predicted white N√(1−K)/√τ\"");
-  const std::string ylabel =
-      StatisticName(channels.front()->allan.statistic) + " σ(τ) [" + UnitsOf(channels) + "]";
+  const std::string ylabel = StatisticName(channels.front()->allan.statistic) + " σ(τ) [" + UnitsOf(channels) + "]";
   std::string body = "set multiplot layout 1,2\n";
   body += LogLogAxes("averaging time τ [s]", ylabel, xr, yr);
   body += "set key inside left bottom vertical Left reverse samplen 4 spacing 1.05 font KEYFONT_SMALL box opaque\n";
@@ -620,7 +619,6 @@ std::string ValidationBody(const ReportData& data, const std::vector<const Chann
   body += "unset multiplot\n";
   return body;
 }
-
 
 Expected<std::string> ReadText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -655,8 +653,8 @@ Expected<Figure> Render(const std::string& id, const std::string& title, const s
   const fs::path png = tmp / (id + ".png");
   const fs::path gp = tmp / (id + ".gp");
   // gnuplot runs inside `tmp`: the script names its outputs without a folder.
-  auto written = WriteFileAtomically(gp, script.Text(svg.filename(), png.filename(), width, height,
-                                                     options.png_scale, body));
+  auto written =
+      WriteFileAtomically(gp, script.Text(svg.filename(), png.filename(), width, height, options.png_scale, body));
   if (!written) return std::unexpected(written.error());
   auto ran = RunGnuplot(gp, tmp / (id + ".log"), options.gnuplot);
   if (!ran) return std::unexpected(ran.error().WithContext(id));
@@ -757,13 +755,13 @@ Expected<std::vector<SignalFigures>> MakeFigures(const ReportData& data, const f
     if (HasValidation(channels)) {
       Script script;
       const std::string body = ValidationBody(data, channels, script);
-      auto f = Render("validation_" + stem, signal + ": Allan deviation before and after the Kalman bias correction",
-                      "Left: the recording's ADEV with the fitted model (dashed), as in the seed paper's Fig. 2. "
-                      "Right: the ADEV of the Kalman-corrected signal with the predicted white line "
-                      "N√(1−K)/√τ (dashed), as in its Fig. 3, and the verdict's acceptance band (grey) where "
-                      "results.json gives it; a matched filter follows the line at every τ.",
-                      script, body, options.validation_width_px, options.validation_height_px, options,
-                      tmp->path(), outdir);
+      auto f =
+          Render("validation_" + stem, signal + ": Allan deviation before and after the Kalman bias correction",
+                 "Left: the recording's ADEV with the fitted model (dashed), as in the seed paper's Fig. 2. "
+                 "Right: the ADEV of the Kalman-corrected signal with the predicted white line "
+                 "N√(1−K)/√τ (dashed), as in its Fig. 3, and the verdict's acceptance band (grey) where "
+                 "results.json gives it; a matched filter follows the line at every τ.",
+                 script, body, options.validation_width_px, options.validation_height_px, options, tmp->path(), outdir);
       if (!f) return std::unexpected(f.error());
       sf.validation = std::move(*f);
     }

@@ -14,19 +14,19 @@
 #include <string>
 #include <vector>
 
+#include "lib/error.h"
 #include "workbench/report/gnuplot_runner.h"
 #include "workbench/report/report_model.h"
-#include "lib/error.h"
 
 namespace sn::report {
 
 struct FigureOptions {
   GnuplotOptions gnuplot;
-  int width_px = 960;            ///< SVG user units of a single-panel figure (A4 text width at ~90 dpi x 1.1)
-  int height_px = 680;           ///< SVG user units of a single-panel figure
+  int width_px = 960;              ///< SVG user units of a single-panel figure (A4 text width at ~90 dpi x 1.1)
+  int height_px = 680;             ///< SVG user units of a single-panel figure
   int validation_width_px = 1240;  ///< the two-panel validation figure
   int validation_height_px = 560;
-  double png_scale = 1.5;        ///< PNG pixels per SVG unit (sharp when printed at A4 width)
+  double png_scale = 1.5;  ///< PNG pixels per SVG unit (sharp when printed at A4 width)
 };
 
 struct Figure {
@@ -39,10 +39,10 @@ struct Figure {
 };
 
 struct SignalFigures {
-  std::string signal;                ///< "gyro"
-  std::optional<Figure> adev;        ///< always drawn (allan is required)
-  std::optional<Figure> psd;         ///< when any channel has a PSD
-  std::optional<Figure> validation;  ///< when any channel has allan_after
+  std::string signal;                 ///< "gyro"
+  std::optional<Figure> adev;         ///< always drawn (allan is required)
+  std::optional<Figure> psd;          ///< when any channel has a PSD
+  std::optional<Figure> validation;   ///< when any channel has allan_after
   std::optional<Figure> fit_quality;  ///< when any channel has fit.quality
 };
 
@@ -53,8 +53,7 @@ struct SignalFigures {
 /// floor) evaluated at tau = m / sample_rate_hz.
 /// Fails with an input error when gnuplot is missing or fails, or a file cannot
 /// be written; figures already moved into place by then stay (each is complete).
-Expected<std::vector<SignalFigures>> MakeFigures(const ReportData& data,
-                                                 const std::filesystem::path& outdir,
+Expected<std::vector<SignalFigures>> MakeFigures(const ReportData& data, const std::filesystem::path& outdir,
                                                  const FigureOptions& options = {});
 
 /// Turns gnuplot's standalone SVG into markup for inlining into HTML: drops the

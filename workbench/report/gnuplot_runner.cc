@@ -38,8 +38,8 @@ Status RunGnuplot(const std::filesystem::path& script, const std::filesystem::pa
   child.output_log = log;
   auto ended = RunChildProcess({options.executable, script.filename().string()}, child);
   if (!ended) {
-    return InputError(fmt::format("{}; the report's figures need gnuplot (Debian package gnuplot-nox)",
-                                  ended.error().message));
+    return InputError(
+        fmt::format("{}; the report's figures need gnuplot (Debian package gnuplot-nox)", ended.error().message));
   }
   if (ended->signaled) {
     return InputError(fmt::format("gnuplot killed by signal {} on {}: {}", ended->code, script.string(), Tail(log, 4)));
@@ -47,8 +47,8 @@ Status RunGnuplot(const std::filesystem::path& script, const std::filesystem::pa
   if (ended->code != 0) {
     // 127: the shell convention for "not found" that posix_spawnp's child reports.
     if (ended->code == 127) {
-      return InputError(fmt::format(
-          "cannot run '{}'; the report's figures need gnuplot (Debian package gnuplot-nox)", options.executable));
+      return InputError(fmt::format("cannot run '{}'; the report's figures need gnuplot (Debian package gnuplot-nox)",
+                                    options.executable));
     }
     return InputError(
         fmt::format("gnuplot exited with status {} on {}: {}", ended->code, script.string(), Tail(log, 4)));

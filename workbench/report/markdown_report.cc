@@ -45,7 +45,8 @@ std::string MarkdownEscape(std::string_view text, bool at_block_start) {
     const char c = text[i];
     if (c == '\n' || c == '\r') {
       out += ' ';
-    } else if (kInline.find(c) != std::string_view::npos || (at_block_start && i == 0 && kLeading.find(c) != std::string_view::npos)) {
+    } else if (kInline.find(c) != std::string_view::npos ||
+               (at_block_start && i == 0 && kLeading.find(c) != std::string_view::npos)) {
       out += '\\';
       out += c;
     } else {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "lib/error.h"
 #include "workbench/report/figures.h"
 #include "workbench/report/report_model.h"
-#include "lib/error.h"
 
 namespace sn::report {
 
@@ -19,8 +19,8 @@ struct ReportOptions {
 
 /// What WriteReport produced, for the CLI's final message.
 struct ReportSummary {
-  std::filesystem::path html;               ///< OUTDIR/report.html
-  std::filesystem::path markdown;           ///< OUTDIR/report.md
+  std::filesystem::path html;                  ///< OUTDIR/report.html
+  std::filesystem::path markdown;              ///< OUTDIR/report.md
   std::vector<std::filesystem::path> figures;  ///< every SVG and PNG written
 };
 

@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "workbench/report/conventional_units.h"
 #include "lib/noise_theory.h"
+#include "workbench/report/conventional_units.h"
 
 namespace sn::report {
 namespace {
@@ -149,8 +149,8 @@ std::string ConventionalText(double value, double se, ParameterKind kind, const 
   return out.empty() ? "—" : out;
 }
 
-void ParameterRow(Table& t, const std::string& term, const std::string& symbol, const Parameter& p,
-                  ParameterKind kind, const ChannelResult& ch, const UnitFamily& family, std::string note) {
+void ParameterRow(Table& t, const std::string& term, const std::string& symbol, const Parameter& p, ParameterKind kind,
+                  const ChannelResult& ch, const UnitFamily& family, std::string note) {
   t.rows.push_back({term, symbol, FormatWithUncertainty(p.value, p.stderr_), SiUnit(kind, ch.units),
                     ConventionalText(p.value, p.stderr_, kind, family), std::move(note)});
 }
@@ -161,8 +161,7 @@ Table ParameterTable(const ChannelResult& ch, double tau0) {
   const NoiseModel& m = *ch.noise_model;
   const UnitFamily family = ClassifyUnits(ch.units);
   if (m.quantization) {
-    ParameterRow(t, "quantization", "Q", *m.quantization, ParameterKind::kQuantization, ch, family,
-                 "AV = 3Q²/τ²");
+    ParameterRow(t, "quantization", "Q", *m.quantization, ParameterKind::kQuantization, ch, family, "AV = 3Q²/τ²");
   }
   if (m.white) {
     ParameterRow(t, family.quantity == SensorKind::kAcceleration ? "white noise (VRW)" : "white noise (ARW)", "N",
@@ -173,10 +172,10 @@ Table ParameterTable(const ChannelResult& ch, double tau0) {
   if (tau0 > 0.0 && HasFrontEnd(m, tau0)) {
     Parameter n_eff;
     n_eff.value = EffectiveWhiteDensity(m, tau0);
-    ParameterRow(t, family.quantity == SensorKind::kAcceleration ? "effective white noise (VRW)"
-                                                                 : "effective white noise (ARW)",
-                 "N_eff", n_eff, ParameterKind::kWhite, ch, family,
-                 "√(N² + front-end N_eq²): the white level at τ well above the front end (docs/theory.md)");
+    ParameterRow(
+        t, family.quantity == SensorKind::kAcceleration ? "effective white noise (VRW)" : "effective white noise (ARW)",
+        "N_eff", n_eff, ParameterKind::kWhite, ch, family,
+        "√(N² + front-end N_eq²): the white level at τ well above the front end (docs/theory.md)");
   }
   if (m.bias_instability) {
     ParameterRow(t, "bias instability", "B", *m.bias_instability, ParameterKind::kRate, ch, family,
@@ -185,10 +184,11 @@ Table ParameterTable(const ChannelResult& ch, double tau0) {
   for (std::size_t i = 0; i < m.gauss_markov.size(); ++i) {
     const GaussMarkovTerm& gm = m.gauss_markov[i];
     if (tau0 > 0.0 && IsFrontEnd(gm, tau0)) {
-      ParameterRow(t, "front end (fast Gauss-Markov)", "σ (stationary std)", gm.sigma, ParameterKind::kRate, ch,
-                   family, "colours the white noise over the first lags; part of N_eff");
+      ParameterRow(t, "front end (fast Gauss-Markov)", "σ (stationary std)", gm.sigma, ParameterKind::kRate, ch, family,
+                   "colours the white noise over the first lags; part of N_eff");
       ParameterRow(t, "front end (fast Gauss-Markov)", "T (correlation time)", gm.correlation_time_s,
-                   ParameterKind::kTime, ch, family, fmt::format("{:.2g} sample periods", gm.correlation_time_s.value / tau0));
+                   ParameterKind::kTime, ch, family,
+                   fmt::format("{:.2g} sample periods", gm.correlation_time_s.value / tau0));
       continue;
     }
     const std::string term = m.gauss_markov.size() == 1 ? "Gauss-Markov" : fmt::format("Gauss-Markov {}", i + 1);
@@ -247,15 +247,16 @@ std::string SummaryLine(const ChannelResult& ch, double tau0) {
     for (const GaussMarkovTerm& gm : m.gauss_markov) {
       if (tau0 > 0.0 && IsFrontEnd(gm, tau0)) continue;
       parts.push_back(fmt::format("GM σ = {} {}, T = {} s{}", Number(gm.sigma.value, 4), ch.units,
-                                  Number(gm.correlation_time_s.value, 4), gm.identifiable ? "" : " (not identifiable)"));
+                                  Number(gm.correlation_time_s.value, 4),
+                                  gm.identifiable ? "" : " (not identifiable)"));
     }
     if (m.random_walk) {
-      parts.push_back(fmt::format("K = {} {}", Number(m.random_walk->value, 4),
-                                  SiUnit(ParameterKind::kRandomWalk, ch.units)));
+      parts.push_back(
+          fmt::format("K = {} {}", Number(m.random_walk->value, 4), SiUnit(ParameterKind::kRandomWalk, ch.units)));
     }
   } else if (ch.classical && ch.classical->n) {
-    parts.push_back(fmt::format("N (read-off) = {} {}", Number(*ch.classical->n, 4),
-                                SiUnit(ParameterKind::kWhite, ch.units)));
+    parts.push_back(
+        fmt::format("N (read-off) = {} {}", Number(*ch.classical->n, 4), SiUnit(ParameterKind::kWhite, ch.units)));
     if (ch.classical->b) parts.push_back(fmt::format("B (read-off) = {} {}", Number(*ch.classical->b, 4), ch.units));
   }
   if (ch.validation && !ch.validation->verdict.empty()) parts.push_back("verdict: " + ch.validation->verdict);
@@ -279,7 +280,8 @@ void RecordingSection(const ReportData& data, Document& doc) {
   if (r.samples) t.rows.push_back({"samples per channel", Integer(*r.samples)});
   if (r.duration_s) t.rows.push_back({"duration", Duration(*r.duration_s)});
   std::string channels;
-  for (const ChannelResult& ch : data.channels) channels += (channels.empty() ? "" : ", ") + ch.name + " [" + ch.units + "]";
+  for (const ChannelResult& ch : data.channels)
+    channels += (channels.empty() ? "" : ", ") + ch.name + " [" + ch.units + "]";
   t.rows.push_back({"channels analysed", channels});
   doc.blocks.push_back(TableBlock(std::move(t)));
   // Signals: one column per signal, one row per property; the time-base rows
@@ -364,14 +366,16 @@ Table ClassicalTable(const std::vector<const ChannelResult*>& channels) {
       return s;
     };
     t.rows.push_back({ch->Axis(), cell(ro.n, ParameterKind::kWhite, ro.n_tau_s),
-                      cell(ro.b, ParameterKind::kRate, ro.b_tau_s), cell(ro.k, ParameterKind::kRandomWalk, ro.k_tau_s)});
+                      cell(ro.b, ParameterKind::kRate, ro.b_tau_s),
+                      cell(ro.k, ParameterKind::kRandomWalk, ro.k_tau_s)});
   }
   return t;
 }
 
 void ValidationSection(const std::vector<const ChannelResult*>& channels, const SignalFigures* figs,
                        const std::string& signal, Document& doc) {
-  const bool any = std::any_of(channels.begin(), channels.end(), [](const auto* c) { return c->validation.has_value(); });
+  const bool any =
+      std::any_of(channels.begin(), channels.end(), [](const auto* c) { return c->validation.has_value(); });
   doc.blocks.push_back(Heading(3, signal + ": validation (Kalman bias estimator)", Anchor(signal + "-validation")));
   if (!any) {
     doc.blocks.push_back(Paragraph("No validation in results.json (an analyze/fit-only run).", Tone::kNote));
@@ -379,7 +383,11 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
   }
   if (figs && figs->validation) doc.blocks.push_back(FigureBlock(*figs->validation));
   Table t;
-  t.header = {"axis", "verdict", "NIS mean", "χ² interval of the mean", "verdict band (test level, floor)",
+  t.header = {"axis",
+              "verdict",
+              "NIS mean",
+              "χ² interval of the mean",
+              "verdict band (test level, floor)",
               "inside verdict band"};
   for (const auto* ch : channels) {
     if (!ch->validation) continue;
@@ -502,8 +510,9 @@ void SignalSection(const ReportData& data, const std::string& signal, const Sign
 void ExportsSection(const ReportData& data, Document& doc) {
   if (data.exports.empty()) return;
   doc.blocks.push_back(Heading(2, "Filter-parameter exports", "exports"));
-  doc.blocks.push_back(Paragraph("The same parameters in the formats of common estimators and simulators "
-                                 "(kalibr_imu.yaml is beside this report; `sensornoise export` writes the others)."));
+  doc.blocks.push_back(
+      Paragraph("The same parameters in the formats of common estimators and simulators "
+                "(kalibr_imu.yaml is beside this report; `sensornoise export` writes the others)."));
   for (const auto& [format, text] : data.exports) {
     doc.blocks.push_back(Heading(3, format));
     const bool xml = format == "gazebo" || format == "sdf";
@@ -564,7 +573,8 @@ std::string FormatWithUncertainty(double value, double se) {
 
 Document BuildDocument(const ReportData& data, const std::vector<SignalFigures>& figures) {
   Document doc;
-  doc.title = "Noise characterisation: " + (data.recording.path.empty() ? std::string("recording") : data.recording.path);
+  doc.title =
+      "Noise characterisation: " + (data.recording.path.empty() ? std::string("recording") : data.recording.path);
   doc.blocks.push_back(Heading(1, doc.title, "top"));
   doc.blocks.push_back(Paragraph(
       fmt::format("Produced by {}{} from results.json alone (IEEE Std 952-1997 noise model, overlapping Allan "

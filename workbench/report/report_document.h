@@ -22,13 +22,13 @@ struct Block {
   /// A paragraph's emphasis: kPass/kFail colour a verdict, kNote is a side remark.
   enum class Tone { kNone, kPass, kFail, kNote };
   Kind kind = Kind::kParagraph;
-  int level = 2;                    ///< heading level (1..4)
-  std::string text;                 ///< heading, paragraph, code text; plain (renderers escape)
-  std::string anchor;               ///< heading id for the table of contents
+  int level = 2;       ///< heading level (1..4)
+  std::string text;    ///< heading, paragraph, code text; plain (renderers escape)
+  std::string anchor;  ///< heading id for the table of contents
   Tone tone = Tone::kNone;
-  std::vector<std::string> items;   ///< list items
+  std::vector<std::string> items;  ///< list items
   Table table;
-  const Figure* figure = nullptr;   ///< kFigure: owned by the SignalFigures passed to the builder
+  const Figure* figure = nullptr;  ///< kFigure: owned by the SignalFigures passed to the builder
 };
 
 struct Document {

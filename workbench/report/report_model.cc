@@ -33,8 +33,7 @@ class Reader {
     return &*it;
   }
 
-  Expected<std::string> String(const json& object, const char* key, const std::string& path,
-                               bool required) const {
+  Expected<std::string> String(const json& object, const char* key, const std::string& path, bool required) const {
     const json* v = Find(object, key);
     if (v == nullptr) {
       if (required) return Fail(path + "." + key, "missing (required)");
@@ -44,16 +43,14 @@ class Reader {
     return v->get<std::string>();
   }
 
-  Expected<std::optional<double>> Number(const json& object, const char* key,
-                                         const std::string& path) const {
+  Expected<std::optional<double>> Number(const json& object, const char* key, const std::string& path) const {
     const json* v = Find(object, key);
     if (v == nullptr) return std::optional<double>();
     if (!v->is_number()) return Fail(path + "." + key, "expected a number");
     return std::optional<double>(v->get<double>());
   }
 
-  Expected<std::optional<long long>> Integer(const json& object, const char* key,
-                                             const std::string& path) const {
+  Expected<std::optional<long long>> Integer(const json& object, const char* key, const std::string& path) const {
     const json* v = Find(object, key);
     if (v == nullptr) return std::optional<long long>();
     if (v->is_number_integer() || v->is_number_unsigned()) {
@@ -65,8 +62,8 @@ class Reader {
     return Fail(path + "." + key, "expected an integer");
   }
 
-  Expected<std::vector<double>> Numbers(const json& object, const char* key,
-                                        const std::string& path, bool required) const {
+  Expected<std::vector<double>> Numbers(const json& object, const char* key, const std::string& path,
+                                        bool required) const {
     const json* v = Find(object, key);
     if (v == nullptr) {
       if (required) return Fail(path + "." + key, "missing (required)");
@@ -89,8 +86,7 @@ class Reader {
   }
 
   // {"x": 1.0, "x_stderr": 0.1} -> Parameter.
-  Expected<std::optional<Parameter>> Param(const json& object, const char* key,
-                                           const std::string& path) const {
+  Expected<std::optional<Parameter>> Param(const json& object, const char* key, const std::string& path) const {
     auto value = Number(object, key, path);
     if (!value) return std::unexpected(value.error());
     if (!value->has_value()) return std::optional<Parameter>();
@@ -136,9 +132,7 @@ void Flatten(const json& v, const std::string& prefix, std::vector<KeyValue>& ou
     return;
   }
   if (v.is_array()) {
-    const bool scalars = std::all_of(v.begin(), v.end(), [](const json& e) {
-      return !e.is_object() && !e.is_array();
-    });
+    const bool scalars = std::all_of(v.begin(), v.end(), [](const json& e) { return !e.is_object() && !e.is_array(); });
     if (scalars && v.size() <= 16) {
       std::string text;
       for (std::size_t i = 0; i < v.size(); ++i) text += (i ? ", " : "") + ScalarText(v[i]);
@@ -412,9 +406,9 @@ Expected<ChannelResult> ReadChannel(const Reader& r, const json& c, const std::s
       for (const json& n : *notes) val.notes.push_back(ScalarText(n));
     }
     val.whiteness = WithoutLongArrays(Flattened(Reader::Find(*v, "whiteness")));
-    static constexpr const char* kConsumed[] = {"verdict",  "reasons",        "notes",          "nis_mean",
-                                                "nis_low",  "nis_high",       "nis_confidence", "nis_accept",
-                                                "whiteness", "allan_after",   "predicted_white"};
+    static constexpr const char* kConsumed[] = {"verdict",   "reasons",     "notes",          "nis_mean",
+                                                "nis_low",   "nis_high",    "nis_confidence", "nis_accept",
+                                                "whiteness", "allan_after", "predicted_white"};
     json rest = json::object();
     for (const auto& [key, value] : v->items()) {
       if (std::find(std::begin(kConsumed), std::end(kConsumed), key) == std::end(kConsumed)) rest[key] = value;

@@ -28,12 +28,12 @@ struct KeyValue {
 
 /// A deviation curve against averaging time (before or after the Kalman correction).
 struct DeviationCurve {
-  std::string statistic = "oadev"; ///< oadev | adev | mdev | ohdev | totdev (lib/allan_curve.h)
-  std::vector<double> tau_s;       ///< averaging time [s]
-  std::vector<double> deviation;   ///< ADEV [units]
-  std::vector<double> low;         ///< 68.3 % lower bound [units]; empty when absent
-  std::vector<double> high;        ///< 68.3 % upper bound [units]; empty when absent
-  std::vector<double> edf;         ///< equivalent degrees of freedom; empty when absent
+  std::string statistic = "oadev";  ///< oadev | adev | mdev | ohdev | totdev (lib/allan_curve.h)
+  std::vector<double> tau_s;        ///< averaging time [s]
+  std::vector<double> deviation;    ///< ADEV [units]
+  std::vector<double> low;          ///< 68.3 % lower bound [units]; empty when absent
+  std::vector<double> high;         ///< 68.3 % upper bound [units]; empty when absent
+  std::vector<double> edf;          ///< equivalent degrees of freedom; empty when absent
   [[nodiscard]] bool empty() const { return tau_s.empty(); }
   [[nodiscard]] bool has_bounds() const { return !low.empty() && !high.empty(); }
 };
@@ -67,38 +67,38 @@ struct FftLine {
 /// N on the -1/2 line at tau = 1 s, B from the flat floor (ADEV_min / 0.664) and
 /// K on the +1/2 line at tau = 3 s.
 struct ClassicalReadOff {
-  std::optional<double> n;          ///< N [units/sqrt(Hz)]
-  double n_tau_s = 1.0;             ///< where N was read [s]
-  std::optional<double> b;          ///< B [units]
-  double b_tau_s = 0.0;             ///< tau of the ADEV minimum [s]; 0 when unknown
-  std::optional<double> k;          ///< K [units/sqrt(s)]
-  double k_tau_s = 3.0;             ///< where K was read [s]
+  std::optional<double> n;  ///< N [units/sqrt(Hz)]
+  double n_tau_s = 1.0;     ///< where N was read [s]
+  std::optional<double> b;  ///< B [units]
+  double b_tau_s = 0.0;     ///< tau of the ADEV minimum [s]; 0 when unknown
+  std::optional<double> k;  ///< K [units/sqrt(s)]
+  double k_tau_s = 3.0;     ///< where K was read [s]
 };
 
 struct ValidationResult {
-  std::string verdict;               ///< "pass" | "fail" (empty when absent)
+  std::string verdict;  ///< "pass" | "fail" (empty when absent)
   std::vector<std::string> reasons;
   std::optional<double> nis_mean;
-  std::optional<double> nis_low;     ///< lower bound of the NIS mean
-  std::optional<double> nis_high;    ///< upper bound of the NIS mean
+  std::optional<double> nis_low;         ///< lower bound of the NIS mean
+  std::optional<double> nis_high;        ///< upper bound of the NIS mean
   std::optional<double> nis_confidence;  ///< two-sided level of [nis_low, nis_high]
   std::optional<double> nis_accept_low;  ///< the verdict's NIS band (test level, practical floor)
   std::optional<double> nis_accept_high;
-  std::vector<std::string> notes;    ///< remarks that are not reasons for the verdict
-  DeviationCurve allan_after;        ///< ADEV of the Kalman-corrected signal
-  DeviationCurve predicted_white;    ///< N sqrt(1-K)/sqrt(tau) (docs/theory.md, The Kalman bias estimator)
+  std::vector<std::string> notes;  ///< remarks that are not reasons for the verdict
+  DeviationCurve allan_after;      ///< ADEV of the Kalman-corrected signal
+  DeviationCurve predicted_white;  ///< N sqrt(1-K)/sqrt(tau) (docs/theory.md, The Kalman bias estimator)
   /// The verdict's acceptance band for allan_after ("corrected_band": tau_s,
   /// accept_low, accept_high [units]); deviation empty. Empty when absent.
   DeviationCurve corrected_band;
-  std::vector<KeyValue> whiteness;   ///< free-form whiteness statistics (long arrays left out)
+  std::vector<KeyValue> whiteness;  ///< free-form whiteness statistics (long arrays left out)
   /// Every other scalar of the validation block, flattened ("steady_state.bias_gain",
   /// "truth.nees_mean", "corrected_band.above", ...); long arrays left out.
   std::vector<KeyValue> other;
 };
 
 struct ChannelResult {
-  std::string name;    ///< "gyro/x"
-  std::string units;   ///< "rad/s"
+  std::string name;   ///< "gyro/x"
+  std::string units;  ///< "rad/s"
   DeviationCurve allan;
   std::optional<PsdCurve> psd;
   std::optional<std::vector<FftLine>> fft_lines;  ///< absent = not computed; empty = none found
@@ -106,7 +106,7 @@ struct ChannelResult {
   std::optional<ClassicalReadOff> classical;
   std::optional<ValidationResult> validation;
   std::optional<FitQualityCurve> fit_quality;  ///< when results.json has fit.quality
-  std::vector<std::string> warnings;  ///< the analysers' warnings ("warnings": [...])
+  std::vector<std::string> warnings;           ///< the analysers' warnings ("warnings": [...])
   /// "gyro" for "gyro/x": the prefix before the last '/', or the whole name.
   [[nodiscard]] std::string Signal() const;
   /// "x" for "gyro/x"; the whole name when it has no '/'.
