@@ -3,7 +3,9 @@
 // Runs the Kalman bias estimator configured from each channel's noise model
 // over the recording and judges the model (docs/results.md, the
 // verdict). Prints one line per channel; --strict exits 5 when any fails.
+#include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "analyzers/allan_deviation.h"
 #include "cli/analysis_flags.h"
@@ -47,28 +49,35 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
   if (any == nullptr)
     return InputError(o.params + ": no channel of " + o.input + " has a model here (names are <signal>/<axis>)");
 
-  auto results = ForEachChannel<nlohmann::json>(
+  // One typed outcome per channel: the summary and the exit code are decided from
+  // these values; validation.json is written from them, never read back.
+  struct ValidatedChannel {
+    std::string name;
+    std::string units;
+    std::optional<ChannelValidation> validation;  ///< empty: not validated
+    std::string not_validated;                    ///< why, when empty
+  };
+  auto results = ForEachChannel<ValidatedChannel>(
       *rec, o.resources.Plan(*rec, RecordingHasTruth(rec->path)),
-      [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<nlohmann::json> {
+      [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ValidatedChannel> {
         const ChannelModel* cm = nullptr;
         for (const ChannelModel& c : params->channels)
           if (c.name == ref.name()) cm = &c;
-        nlohmann::json out = {{"name", ref.name()}, {"units", ref.signal->units}};
+        ValidatedChannel out{ref.name(), ref.signal->units, std::nullopt, ""};
         if (cm == nullptr) {
-          out["validation"] = {{"verdict", "not validated"}, {"reasons", {"no model for this channel in " + o.params}}};
+          out.not_validated = "no model for this channel in " + o.params;
           return out;
         }
         if (!HasMeasurementNoise(cm->model, 1.0 / ref.signal->sample_rate_hz)) {
-          out["validation"] = {{"verdict", "not validated"},
-                               {"reasons",
-                                {"the model has no non-zero white, front-end or quantization noise, so "
-                                 "no measurement noise for the filter (R = 0 is singular)"}}};
+          out.not_validated =
+              "the model has no non-zero white, front-end or quantization noise, so "
+              "no measurement noise for the filter (R = 0 is singular)";
           return out;
         }
         Progress::Note(!common.quiet, "validate " + ref.name());
         auto v = ValidateOneChannel(*rec, ref, cm->model, buffers, o.smoother);
         if (!v) return std::unexpected(v.error().WithContext(o.input + ": " + Clip(ref.name())));
-        out["validation"] = ValidationToJson(*v);
+        out.validation = std::move(*v);
         return out;
       });
   if (!results) return std::unexpected(results.error());
@@ -76,19 +85,26 @@ Status Run(const ValidateOptions& o, const CommonFlags& common) {
   doc["params"] = o.params;
   bool all_pass = true;
   std::string summary;
-  for (const nlohmann::json& c : *results) {
-    doc["channels"].push_back(c);
-    const std::string verdict = c["validation"]["verdict"];
-    if (verdict == "fail") all_pass = false;
-    summary += c["name"].get<std::string>() + ": " + verdict;
-    if (c["validation"].contains("nis_mean") && c["validation"]["nis_mean"].is_number()) {
+  for (const ValidatedChannel& c : *results) {
+    nlohmann::json channel = {{"name", c.name}, {"units", c.units}};
+    if (!c.validation) {
+      channel["validation"] = {{"verdict", "not validated"}, {"reasons", {c.not_validated}}};
+      summary += c.name + ": not validated\n  - " + c.not_validated + "\n";
+      doc["channels"].push_back(std::move(channel));
+      continue;
+    }
+    const ValidationResult& r = c.validation->result;
+    channel["validation"] = ValidationToJson(*c.validation);
+    doc["channels"].push_back(std::move(channel));
+    all_pass = all_pass && r.pass;
+    summary += c.name + ": " + (r.pass ? "pass" : "fail");
+    if (std::isfinite(r.nis.mean)) {
       char buf[128];
-      std::snprintf(buf, sizeof buf, " (NIS mean %.5f, K %.4e)", c["validation"]["nis_mean"].get<double>(),
-                    c["validation"]["steady_state"]["bias_gain"].get<double>());
+      std::snprintf(buf, sizeof buf, " (NIS mean %.5f, K %.4e)", r.nis.mean, r.steady_state.bias_gain);
       summary += buf;
     }
     summary += "\n";
-    for (const auto& reason : c["validation"]["reasons"]) summary += "  - " + reason.get<std::string>() + "\n";
+    for (const std::string& reason : r.reasons) summary += "  - " + reason + "\n";
   }
   std::fwrite(summary.data(), 1, summary.size(), stdout);
   std::fflush(stdout);
