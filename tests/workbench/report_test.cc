@@ -156,7 +156,7 @@ TEST_F(ExampleReport, HtmlIsSelfContainedWithEveryFigureInline) {
   EXPECT_NE(html.find("id='adev_gyro-gpPt0'"), std::string::npos);
 }
 
-TEST_F(ExampleReport, HtmlCarriesTheSectionsOfIssue6) {
+TEST_F(ExampleReport, HtmlCarriesEveryReportSection) {
   const std::string html = ReadAll(Dir() / "report.html");
   for (const char* text : {"Recording",
                            "SHA-256",
