@@ -6,15 +6,14 @@
 #include <string>
 
 #include "cli/flag_checks.h"
+#include "lib/model_spec.h"
 #include "workbench/analysis_settings.h"
 
 namespace sn::cli {
 
 struct FitFlags : FitSettings {
   void Add(CLI::App& app) {
-    app.add_option("--model", model,
-                   "auto, or terms joined by '+': quantization, white, bias_instability, gm, "
-                   "random_walk, rate_ramp (gm repeatable)")
+    app.add_option("--model", model, "auto, or terms joined by '+': " + ModelSpecTermNames() + " (gm repeatable)")
         ->capture_default_str();
     app.add_option("--max-gm", max_gm, "auto selection: at most this many Gauss-Markov terms (0-3)")
         ->check(CLI::Range(0, 3))

@@ -11,6 +11,7 @@
 #include "analyzers/psd_bands.h"
 #include "fitters/fit_quality.h"
 #include "lib/message_text.h"
+#include "lib/noise_terms.h"
 #include "lib/noise_theory.h"
 
 namespace sn {
@@ -52,68 +53,33 @@ std::string Unclean(const SpecFit& fit, const ParameterLayout& layout) {
   return {};
 }
 
+// The selection's terms, numbered in the order of lib/noise_terms.h with the
+// Gauss-Markov term at its place: 0 quantization, 1 white, 2 bias instability,
+// 3 GM, 4 random walk, 5 rate ramp.
+constexpr int kGaussMarkovTerm = static_cast<int>(kScalarTermsBeforeGaussMarkov);
+constexpr int kSelectionTerms = static_cast<int>(kScalarNoiseTerms.size()) + 1;
+
+const ScalarNoiseTerm& ScalarTerm(int term) {
+  return kScalarNoiseTerms[static_cast<std::size_t>(term < kGaussMarkovTerm ? term : term - 1)];
+}
+
 ModelSpec Add(ModelSpec s, int term) {
-  switch (term) {
-    case 0:
-      s.quantization = true;
-      break;
-    case 1:
-      s.white = true;
-      break;
-    case 2:
-      s.bias_instability = true;
-      break;
-    case 3:
-      ++s.gauss_markov_count;
-      break;
-    case 4:
-      s.random_walk = true;
-      break;
-    default:
-      s.rate_ramp = true;
-      break;
-  }
+  if (term == kGaussMarkovTerm)
+    ++s.gauss_markov_count;
+  else
+    s.*ScalarTerm(term).in_spec = true;
   return s;
 }
 
 bool Has(const ModelSpec& s, int term) {
-  switch (term) {
-    case 0:
-      return s.quantization;
-    case 1:
-      return s.white;
-    case 2:
-      return s.bias_instability;
-    case 3:
-      return s.gauss_markov_count > 0;
-    case 4:
-      return s.random_walk;
-    default:
-      return s.rate_ramp;
-  }
+  return term == kGaussMarkovTerm ? s.gauss_markov_count > 0 : s.*ScalarTerm(term).in_spec;
 }
 
 ModelSpec Remove(ModelSpec s, int term) {
-  switch (term) {
-    case 0:
-      s.quantization = false;
-      break;
-    case 1:
-      s.white = false;
-      break;
-    case 2:
-      s.bias_instability = false;
-      break;
-    case 3:
-      --s.gauss_markov_count;
-      break;
-    case 4:
-      s.random_walk = false;
-      break;
-    default:
-      s.rate_ramp = false;
-      break;
-  }
+  if (term == kGaussMarkovTerm)
+    --s.gauss_markov_count;
+  else
+    s.*ScalarTerm(term).in_spec = false;
   return s;
 }
 
@@ -129,11 +95,8 @@ std::vector<NoiseModel> StartsFrom(const AllanFitData& data, const ModelSpec& sp
     };
     NoiseModel m;
     m.sinusoids = base->sinusoids;
-    m.quantization = pick(base->quantization, tangent.quantization, spec.quantization);
-    m.white = pick(base->white, tangent.white, spec.white);
-    m.bias_instability = pick(base->bias_instability, tangent.bias_instability, spec.bias_instability);
-    m.random_walk = pick(base->random_walk, tangent.random_walk, spec.random_walk);
-    m.rate_ramp = pick(base->rate_ramp, tangent.rate_ramp, spec.rate_ramp);
+    for (const ScalarNoiseTerm& t : kScalarNoiseTerms)
+      m.*t.in_model = pick(base->*t.in_model, tangent.*t.in_model, spec.*t.in_spec);
     const int kept = std::min<int>(static_cast<int>(base->gauss_markov.size()), spec.gauss_markov_count);
     for (int i = 0; i < kept; ++i)
       m.gauss_markov.push_back({Parameter{base->gauss_markov[i].sigma.value},
@@ -257,18 +220,10 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     if (!again) return std::nullopt;
     ModelSpec pruned = spec;
     const ParameterLayout layout = ParameterLayout::For(spec);
-    for (const std::string& name : again->at_lower_bound) {
-      if (name == "quantization.q")
-        pruned.quantization = false;
-      else if (name == "white.density")
-        pruned.white = false;
-      else if (name == "bias_instability.b")
-        pruned.bias_instability = false;
-      else if (name == "random_walk.density")
-        pruned.random_walk = false;
-      else if (name == "rate_ramp.r")
-        pruned.rate_ramp = false;
-    }
+    // ParameterLayout names a scalar term's parameter "<term>.<parameter>" ("white.density").
+    for (const std::string& name : again->at_lower_bound)
+      for (const ScalarNoiseTerm& t : kScalarNoiseTerms)
+        if (name == std::string(t.name) + "." + std::string(t.parameter)) pruned.*t.in_spec = false;
     // GM terms at a bound: drop one GM per offending term.
     int gm_bad = 0;
     for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i)
@@ -297,8 +252,8 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     const std::vector<SpecFit> parents = level == 1 ? std::vector<SpecFit>(1) : beam;
     for (const SpecFit& parent : parents) {
       const ModelSpec base = level == 1 ? ModelSpec{.sinusoid_count = static_cast<int>(tones.size())} : parent.spec;
-      for (int term = 0; term < 6; ++term) {
-        if (term == 3 ? base.gauss_markov_count >= options.max_gauss_markov : Has(base, term)) continue;
+      for (int term = 0; term < kSelectionTerms; ++term) {
+        if (term == kGaussMarkovTerm ? base.gauss_markov_count >= options.max_gauss_markov : Has(base, term)) continue;
         const ModelSpec spec = Add(base, term);
         if (std::find(seen.begin(), seen.end(), spec.ToString()) != seen.end()) continue;
         seen.push_back(spec.ToString());
@@ -329,7 +284,7 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
   bool improved = true;
   while (improved && current->spec.ParameterCount() > 1) {
     improved = false;
-    for (int term = 0; term < 6 && !improved; ++term) {
+    for (int term = 0; term < kSelectionTerms && !improved; ++term) {
       if (!Has(current->spec, term)) continue;
       const ModelSpec spec = Remove(current->spec, term);
       if (spec.ParameterCount() - spec.sinusoid_count == 0) continue;
@@ -355,7 +310,7 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
     });
     if (larger.size() > 3) larger.resize(3);
     for (const SpecFit& big : larger) {
-      for (int term = 0; term < 6; ++term) {
+      for (int term = 0; term < kSelectionTerms; ++term) {
         if (!Has(big.spec, term)) continue;
         const ModelSpec spec = Remove(big.spec, term);
         if (spec.ParameterCount() - spec.sinusoid_count == 0) continue;

@@ -1,39 +1,46 @@
 #include "lib/model_spec.h"
+
 #include "lib/message_text.h"
+#include "lib/noise_terms.h"
 
 namespace sn {
 
 int ModelSpec::ParameterCount() const {
-  return int{quantization} + int{white} + int{bias_instability} + 2 * gauss_markov_count + int{random_walk} +
-         int{rate_ramp} + sinusoid_count;
+  int count = 2 * gauss_markov_count + sinusoid_count;
+  for (const ScalarNoiseTerm& t : kScalarNoiseTerms) count += int{this->*t.in_spec};
+  return count;
 }
 
 std::string ModelSpec::ToString() const {
   std::string out;
-  auto add = [&out](const char* term) {
+  auto add = [&out](std::string_view term) {
     if (!out.empty()) out += '+';
     out += term;
   };
-  if (quantization) add("quantization");
-  if (white) add("white");
-  if (bias_instability) add("bias_instability");
-  for (int i = 0; i < gauss_markov_count; ++i) add("gm");
-  if (random_walk) add("random_walk");
-  if (rate_ramp) add("rate_ramp");
-  for (int i = 0; i < sinusoid_count; ++i) add("sinusoid");
+  for (std::size_t k = 0; k < kScalarNoiseTerms.size(); ++k) {
+    if (k == kScalarTermsBeforeGaussMarkov)
+      for (int i = 0; i < gauss_markov_count; ++i) add(kGaussMarkovTermName);
+    if (this->*kScalarNoiseTerms[k].in_spec) add(kScalarNoiseTerms[k].name);
+  }
+  for (int i = 0; i < sinusoid_count; ++i) add(kSinusoidTermName);
   return out;
 }
 
 ModelSpec ModelSpec::Of(const NoiseModel& model) {
   ModelSpec spec;
-  spec.quantization = model.quantization.has_value();
-  spec.white = model.white.has_value();
-  spec.bias_instability = model.bias_instability.has_value();
+  for (const ScalarNoiseTerm& t : kScalarNoiseTerms) spec.*t.in_spec = (model.*t.in_model).has_value();
   spec.gauss_markov_count = static_cast<int>(model.gauss_markov.size());
-  spec.random_walk = model.random_walk.has_value();
-  spec.rate_ramp = model.rate_ramp.has_value();
   spec.sinusoid_count = static_cast<int>(model.sinusoids.size());
   return spec;
+}
+
+std::string ModelSpecTermNames() {
+  std::string out;
+  for (std::size_t k = 0; k < kScalarNoiseTerms.size(); ++k) {
+    if (k == kScalarTermsBeforeGaussMarkov) out += std::string(kGaussMarkovTermName) + ", ";
+    out += std::string(kScalarNoiseTerms[k].name) + (k + 1 < kScalarNoiseTerms.size() ? ", " : "");
+  }
+  return out;
 }
 
 Expected<ModelSpec> ParseModelSpec(std::string_view text) {
@@ -49,21 +56,14 @@ Expected<ModelSpec> ParseModelSpec(std::string_view text) {
       return {};
     };
     Status status;
-    if (term == "quantization")
-      status = once(spec.quantization);
-    else if (term == "white")
-      status = once(spec.white);
-    else if (term == "bias_instability")
-      status = once(spec.bias_instability);
-    else if (term == "gm" || term == "gauss_markov")
+    if (const ScalarNoiseTerm* scalar = FindScalarNoiseTerm(term)) {
+      status = once(spec.*scalar->in_spec);
+    } else if (term == kGaussMarkovTermName || term == "gauss_markov") {
       ++spec.gauss_markov_count;
-    else if (term == "random_walk")
-      status = once(spec.random_walk);
-    else if (term == "rate_ramp")
-      status = once(spec.rate_ramp);
-    else
+    } else {
       return UsageError("model spec " + Quote(text) + ": unknown term " + Quote(term) +
-                        "; known: quantization, white, bias_instability, gm, random_walk, rate_ramp");
+                        "; known: " + ModelSpecTermNames());
+    }
     if (!status) return std::unexpected(status.error());
     start = end + 1;
   }

@@ -29,6 +29,10 @@ struct ModelSpec {
   bool operator==(const ModelSpec&) const = default;
 };
 
+/// "quantization, white, bias_instability, gm, random_walk, rate_ramp": the terms a
+/// user may name in a spec, in their order (lib/noise_terms.h).
+std::string ModelSpecTermNames();
+
 /// Parses "white+gm+random_walk"; a usage error names the unknown term.
 Expected<ModelSpec> ParseModelSpec(std::string_view text);
 

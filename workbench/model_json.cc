@@ -1,12 +1,15 @@
 #include "workbench/model_json.h"
 
 #include <cmath>
+#include <string>
+
+#include "lib/noise_terms.h"
 
 namespace sn {
 namespace {
 // Never a NaN in a file: a missing standard error is simply absent.
-void Put(nlohmann::json& block, const char* key, const Parameter& p) {
-  block[key] = p.value;
+void Put(nlohmann::json& block, std::string_view key, const Parameter& p) {
+  block[std::string(key)] = p.value;
   if (p.has_stderr()) block[std::string(key) + "_stderr"] = p.stderr_;
 }
 }  // namespace
@@ -14,9 +17,9 @@ void Put(nlohmann::json& block, const char* key, const Parameter& p) {
 nlohmann::json NoiseModelToJson(const NoiseModel& model) {
   nlohmann::json out = nlohmann::json::object();
   Put(out["bias"], "value", model.bias);
-  if (model.quantization) Put(out["quantization"], "q", *model.quantization);
-  if (model.white) Put(out["white"], "density", *model.white);
-  if (model.bias_instability) Put(out["bias_instability"], "b", *model.bias_instability);
+  // A JSON object's keys are written sorted: the table's order does not show here.
+  for (const ScalarNoiseTerm& t : kScalarNoiseTerms)
+    if (const std::optional<Parameter>& p = model.*t.in_model) Put(out[std::string(t.name)], t.parameter, *p);
   if (!model.gauss_markov.empty()) {
     out["gauss_markov"] = nlohmann::json::array();
     for (const GaussMarkovTerm& gm : model.gauss_markov) {
@@ -27,15 +30,13 @@ nlohmann::json NoiseModelToJson(const NoiseModel& model) {
       out["gauss_markov"].push_back(g);
     }
   }
-  if (model.random_walk) Put(out["random_walk"], "density", *model.random_walk);
-  if (model.rate_ramp) Put(out["rate_ramp"], "r", *model.rate_ramp);
   if (!model.sinusoids.empty()) {
-    out["sinusoid"] = nlohmann::json::array();
+    out[std::string(kSinusoidBlockName)] = nlohmann::json::array();
     for (const SinusoidTerm& s : model.sinusoids) {
       nlohmann::json t;
       Put(t, "amplitude", s.amplitude);
       t["frequency_hz"] = s.frequency_hz;
-      out["sinusoid"].push_back(t);
+      out[std::string(kSinusoidBlockName)].push_back(t);
     }
   }
   return out;

@@ -6,13 +6,14 @@
 
 #include "lib/kalman/bias_model.h"
 #include "lib/message_text.h"
+#include "lib/noise_terms.h"
 #include "workbench/tool_version.h"
 
 namespace sn {
 namespace {
 
-void EmitParameter(YAML::Emitter& out, const char* key, const Parameter& p) {
-  out << YAML::Key << key << YAML::Value << p.value;
+void EmitParameter(YAML::Emitter& out, std::string_view key, const Parameter& p) {
+  out << YAML::Key << std::string(key) << YAML::Value << p.value;
   if (p.has_stderr()) out << YAML::Key << (std::string(key) + "_stderr") << YAML::Value << p.stderr_;
 }
 
@@ -79,45 +80,32 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
     out << YAML::Key << "bias" << YAML::Value << YAML::Flow << YAML::BeginMap;
     EmitParameter(out, "value", m.bias);
     out << YAML::EndMap;
-    if (m.quantization) {
-      out << YAML::Key << "quantization" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      EmitParameter(out, "q", *m.quantization);
-      out << YAML::EndMap;
-    }
-    if (m.white) {
-      out << YAML::Key << "white" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      EmitParameter(out, "density", *m.white);
-      out << YAML::EndMap;
-    }
-    if (m.bias_instability) {
-      out << YAML::Key << "bias_instability" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      EmitParameter(out, "b", *m.bias_instability);
-      out << YAML::EndMap;
-    }
-    if (!m.gauss_markov.empty()) {
-      out << YAML::Key << "gauss_markov" << YAML::Value << YAML::BeginSeq;
-      for (const GaussMarkovTerm& gm : m.gauss_markov) {
-        out << YAML::Flow << YAML::BeginMap;
-        EmitParameter(out, "sigma", gm.sigma);
-        EmitParameter(out, "tau_c_s", gm.correlation_time_s);
-        out << YAML::Key << "identifiable" << YAML::Value << gm.identifiable;
-        if (!gm.identifiable) out << YAML::Key << "random_walk_equivalent" << YAML::Value << std::sqrt(gm.DrivingPsd());
+    // The terms in the table's order, the Gauss-Markov terms at their place in it.
+    for (std::size_t k = 0; k < kScalarNoiseTerms.size(); ++k) {
+      if (k == kScalarTermsBeforeGaussMarkov) {
+        if (!m.gauss_markov.empty()) {
+          out << YAML::Key << std::string(kGaussMarkovBlockName) << YAML::Value << YAML::BeginSeq;
+          for (const GaussMarkovTerm& gm : m.gauss_markov) {
+            out << YAML::Flow << YAML::BeginMap;
+            EmitParameter(out, "sigma", gm.sigma);
+            EmitParameter(out, "tau_c_s", gm.correlation_time_s);
+            out << YAML::Key << "identifiable" << YAML::Value << gm.identifiable;
+            if (!gm.identifiable)
+              out << YAML::Key << "random_walk_equivalent" << YAML::Value << std::sqrt(gm.DrivingPsd());
+            out << YAML::EndMap;
+          }
+          out << YAML::EndSeq;
+        }
+      }
+      const ScalarNoiseTerm& t = kScalarNoiseTerms[k];
+      if (const std::optional<Parameter>& p = m.*t.in_model) {
+        out << YAML::Key << std::string(t.name) << YAML::Value << YAML::Flow << YAML::BeginMap;
+        EmitParameter(out, t.parameter, *p);
         out << YAML::EndMap;
       }
-      out << YAML::EndSeq;
-    }
-    if (m.random_walk) {
-      out << YAML::Key << "random_walk" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      EmitParameter(out, "density", *m.random_walk);
-      out << YAML::EndMap;
-    }
-    if (m.rate_ramp) {
-      out << YAML::Key << "rate_ramp" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      EmitParameter(out, "r", *m.rate_ramp);
-      out << YAML::EndMap;
     }
     if (!m.sinusoids.empty()) {
-      out << YAML::Key << "sinusoid" << YAML::Value << YAML::BeginSeq;
+      out << YAML::Key << std::string(kSinusoidBlockName) << YAML::Value << YAML::BeginSeq;
       for (const SinusoidTerm& s : m.sinusoids) {
         out << YAML::Flow << YAML::BeginMap;
         EmitParameter(out, "amplitude", s.amplitude);

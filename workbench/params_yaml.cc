@@ -5,11 +5,13 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <span>
 #include <sstream>
 #include <string_view>
 #include <vector>
 
 #include "lib/message_text.h"
+#include "lib/noise_terms.h"
 
 namespace sn {
 namespace {
@@ -27,7 +29,7 @@ std::string Line(const YAML::Node& node) {
   return mark.line >= 0 ? "line " + std::to_string(mark.line + 1) + ": " : "";
 }
 
-std::string Join(std::initializer_list<std::string_view> keys) {
+std::string Join(std::span<const std::string_view> keys) {
   std::string out;
   for (std::string_view k : keys) out += (out.empty() ? "" : ", ") + std::string(k);
   return out;
@@ -80,7 +82,7 @@ struct Place {
   }
 };
 
-Status OnlyKeys(const YAML::Node& map, std::initializer_list<std::string_view> known, const Place& at) {
+Status OnlyKeys(const YAML::Node& map, std::span<const std::string_view> known, const Place& at) {
   for (const auto& kv : map) {
     const std::string& key = kv.first.Scalar();
     bool ok = false;
@@ -90,6 +92,24 @@ Status OnlyKeys(const YAML::Node& map, std::initializer_list<std::string_view> k
                         "; known: " + Join(known));
   }
   return {};
+}
+
+Status OnlyKeys(const YAML::Node& map, std::initializer_list<std::string_view> known, const Place& at) {
+  return OnlyKeys(map, std::span<const std::string_view>(known.begin(), known.size()), at);
+}
+
+// The keys of a channel: its units and bias, every term of lib/noise_terms.h in
+// the table's order, and the metadata blocks that `fit -o` and `run` write.
+std::vector<std::string_view> ChannelKeys() {
+  std::vector<std::string_view> keys{"units", "bias"};
+  for (std::size_t k = 0; k < kScalarNoiseTerms.size(); ++k) {
+    if (k == kScalarTermsBeforeGaussMarkov) keys.push_back(kGaussMarkovBlockName);
+    keys.push_back(kScalarNoiseTerms[k].name);
+  }
+  for (std::string_view k : {kSinusoidBlockName, std::string_view("kalman"), std::string_view("fit"),
+                             std::string_view("classical"), std::string_view("notes")})
+    keys.push_back(k);
+  return keys;
 }
 
 enum class Bound { kFinite, kNonNegative, kPositive };
@@ -177,12 +197,8 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
   if (!c.IsMap()) return at.Fail(c, ": expected a mapping of terms");
   // The metadata blocks (fit, classical, kalman, notes) are what `fit -o` and
   // `run` write beside the terms; the kalman block is recomputed from the terms.
-  if (auto ok = OnlyKeys(c,
-                         {"units", "bias", "quantization", "white", "bias_instability", "gauss_markov", "random_walk",
-                          "rate_ramp", "sinusoid", "kalman", "fit", "classical", "notes"},
-                         at);
-      !ok)
-    return ok;
+  static const std::vector<std::string_view> kChannelKeys = ChannelKeys();
+  if (auto ok = OnlyKeys(c, kChannelKeys, at); !ok) return ok;
   NoiseModel& m = cm.model;
   for (const auto& term : c) {
     const std::string& key = term.first.Scalar();
@@ -196,19 +212,11 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
       cm.units = *u;
       continue;
     }
-    if (key == "white") {
-      if ((p = Param(v, "density", kLevel, here))) m.white = *p;
-    } else if (key == "quantization") {
-      if ((p = Param(v, "q", kLevel, here))) m.quantization = *p;
-    } else if (key == "bias_instability") {
-      if ((p = Param(v, "b", kLevel, here))) m.bias_instability = *p;
-    } else if (key == "random_walk") {
-      if ((p = Param(v, "density", kLevel, here))) m.random_walk = *p;
-    } else if (key == "rate_ramp") {
-      if ((p = Param(v, "r", kSigned, here))) m.rate_ramp = *p;
+    if (const ScalarNoiseTerm* t = FindScalarNoiseTerm(key)) {
+      if ((p = Param(v, t->parameter, t->may_be_negative ? kSigned : kLevel, here))) m.*t->in_model = *p;
     } else if (key == "bias") {
       if ((p = Param(v, "value", kSigned, here))) m.bias = *p;
-    } else if (key == "gauss_markov") {
+    } else if (key == kGaussMarkovBlockName) {
       if (!v.IsSequence()) return here.Fail(v, ": expected a list of {sigma, tau_c_s}");
       int index = 0;
       for (const auto& g : v) {
@@ -242,7 +250,7 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
         }
         m.gauss_markov.push_back(gm);
       }
-    } else if (key == "sinusoid") {
+    } else if (key == kSinusoidBlockName) {
       if (!v.IsSequence()) return here.Fail(v, ": expected a list of {amplitude, frequency_hz}");
       int index = 0;
       for (const auto& g : v) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lib/noise_model.h"
+#include "lib/noise_terms.h"
 #include "lib/noise_theory.h"
 #include "python/bindings/python_errors.h"
 #include "python/bindings/python_values.h"
@@ -68,40 +69,25 @@ py::dict Describe(const ModelFile& file) {
 std::vector<std::pair<std::string, NoiseModel>> Components(const NoiseModel& model) {
   std::vector<std::pair<std::string, NoiseModel>> out;
   NoiseModel one;
-  if (model.quantization) {
-    one = {};
-    one.quantization = model.quantization;
-    out.emplace_back("quantization", one);
-  }
-  if (model.white) {
-    one = {};
-    one.white = model.white;
-    out.emplace_back("white", one);
-  }
-  if (model.bias_instability) {
-    one = {};
-    one.bias_instability = model.bias_instability;
-    out.emplace_back("bias_instability", one);
-  }
-  for (std::size_t i = 0; i < model.gauss_markov.size(); ++i) {
-    one = {};
-    one.gauss_markov = {model.gauss_markov[i]};
-    out.emplace_back("gauss_markov[" + std::to_string(i) + "]", one);
-  }
-  if (model.random_walk) {
-    one = {};
-    one.random_walk = model.random_walk;
-    out.emplace_back("random_walk", one);
-  }
-  if (model.rate_ramp) {
-    one = {};
-    one.rate_ramp = model.rate_ramp;
-    out.emplace_back("rate_ramp", one);
+  // The terms in the table's order (lib/noise_terms.h), the Gauss-Markov terms at their place in it.
+  for (std::size_t k = 0; k < kScalarNoiseTerms.size(); ++k) {
+    if (k == kScalarTermsBeforeGaussMarkov)
+      for (std::size_t i = 0; i < model.gauss_markov.size(); ++i) {
+        one = {};
+        one.gauss_markov = {model.gauss_markov[i]};
+        out.emplace_back(std::string(kGaussMarkovBlockName) + "[" + std::to_string(i) + "]", one);
+      }
+    const ScalarNoiseTerm& t = kScalarNoiseTerms[k];
+    if (model.*t.in_model) {
+      one = {};
+      one.*t.in_model = model.*t.in_model;
+      out.emplace_back(std::string(t.name), one);
+    }
   }
   for (std::size_t i = 0; i < model.sinusoids.size(); ++i) {
     one = {};
     one.sinusoids = {model.sinusoids[i]};
-    out.emplace_back("sinusoid[" + std::to_string(i) + "]", one);
+    out.emplace_back(std::string(kSinusoidBlockName) + "[" + std::to_string(i) + "]", one);
   }
   out.emplace_back("total", model);
   return out;

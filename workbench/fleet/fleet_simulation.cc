@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "lib/noise_terms.h"
 #include "lib/random.h"
 
 namespace sn {
@@ -24,9 +25,9 @@ ModelFile DrawFleetUnit(const ModelFile& nominal, double spread, std::uint64_t s
   NormalStream z(seed, kDrawStream + static_cast<std::uint64_t>(unit));
   for (ChannelModel& c : out.channels) {
     NoiseModel& m = c.model;
-    for (std::optional<Parameter>* p : {&m.quantization, &m.white, &m.bias_instability, &m.random_walk, &m.rate_ramp})
-      if (*p) {
-        Scatter(**p, z, spread);
+    for (const ScalarNoiseTerm& t : kScalarNoiseTerms)
+      if (std::optional<Parameter>& p = m.*t.in_model) {
+        Scatter(*p, z, spread);
       } else {
         z.Next();
       }

@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "lib/noise_terms.h"
+
 namespace sn::report {
 namespace {
 
@@ -202,20 +204,10 @@ Expected<DeviationCurve> ReadCurve(const Reader& r, const json& object, const st
 Expected<NoiseModel> ReadNoiseModel(const Reader& r, const json& m, const std::string& path) {
   if (!m.is_object()) return r.Fail(path, "expected an object");
   NoiseModel model;
-  struct Simple {
-    const char* term;
-    const char* key;
-    std::optional<Parameter>* slot;
-  };
-  const Simple simple[] = {{"quantization", "q", &model.quantization},
-                           {"white", "density", &model.white},
-                           {"bias_instability", "b", &model.bias_instability},
-                           {"random_walk", "density", &model.random_walk},
-                           {"rate_ramp", "r", &model.rate_ramp}};
-  for (const Simple& s : simple) {
-    auto p = r.Term(m, s.term, s.key, path);
+  for (const ScalarNoiseTerm& t : kScalarNoiseTerms) {
+    auto p = r.Term(m, std::string(t.name).c_str(), std::string(t.parameter).c_str(), path);
     if (!p) return std::unexpected(p.error());
-    *s.slot = *p;
+    model.*t.in_model = *p;
   }
   auto bias = r.Term(m, "bias", "value", path);
   if (!bias) return std::unexpected(bias.error());
