@@ -17,7 +17,7 @@ cd "$root"
 build_dir="${BUILD_DIR:-build}"
 # ccache keys on paths relative to the checkout, so two clones of one tree share
 # their compiled objects (.ci/run builds in a fresh clone).
-export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
+export CCACHE_BASEDIR="$root"
 jobs="${JOBS:-$(nproc)}"
 
 # What the executable and the Python module need (the demo builds only those two).
