@@ -7,7 +7,9 @@
 #include "lib/bag/mcap_bag_reader.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -91,6 +93,7 @@ class McapBag {
     if (auto s = reader_.readSummary(mcap::ReadSummaryMethod::AllowFallbackScan, on_problem); !s.ok())
       return McapError(path, s);
     if (problem) return McapError(path, *problem);
+    if (auto ok = CheckChunkSizes(); !ok) return ok;
     // Message indexes exist only when they come from the Summary section's
     // Chunk Index records; a scan leaves messageIndexLength at 0.
     const auto& chunks = reader_.chunkIndexes();
@@ -165,6 +168,45 @@ class McapBag {
   const std::string& path() const { return path_; }
 
  private:
+  // The MCAP specification, "Chunk": an uncompressed chunk ("" compression)
+  // holds uncompressed_size bytes of records. MCAP C++ 2.1.3 copies
+  // uncompressed_size bytes out of such a chunk when it reads through the
+  // indexes (IndexedMessageReader::decompressChunk) without comparing it with
+  // the records' length, so a damaged size would read past the buffer: every
+  // chunk the summary lists is checked first, from its fixed header fields
+  // (opcode, length, start and end time, uncompressed_size, uncompressed_crc,
+  // compression, records length), without reading its records.
+  Status CheckChunkSizes() {
+    mcap::IReadable& source = *reader_.dataSource();
+    for (const mcap::ChunkIndex& index : reader_.chunkIndexes()) {
+      const std::uint64_t at = index.chunkStartOffset;
+      const std::string where = Where(path_) + "a corrupt MCAP file: the chunk at byte " + std::to_string(at);
+      constexpr std::uint64_t kFixed = 1 + 8 + 8 + 8 + 8 + 4 + 4;  // up to the compression string's length
+      std::byte* head = nullptr;
+      if (at >= source.size() || source.size() - at < kFixed || source.read(&head, at, kFixed) != kFixed)
+        return InputError(where + " is cut short");
+      if (static_cast<mcap::OpCode>(head[0]) != mcap::OpCode::Chunk)
+        return InputError(where + " is not a Chunk record");
+      std::uint64_t uncompressed = 0;
+      std::uint32_t compression_length = 0;
+      std::memcpy(&uncompressed, head + 1 + 8 + 8 + 8, sizeof uncompressed);
+      std::memcpy(&compression_length, head + kFixed - 4, sizeof compression_length);
+      // MCAP is little-endian, like every machine this builds on (static_assert below).
+      const std::uint64_t records_at = at + kFixed + compression_length;
+      std::byte* tail = nullptr;
+      if (records_at < at || records_at > source.size() || source.size() - records_at < 8 ||
+          source.read(&tail, records_at, 8) != 8)
+        return InputError(where + " is cut short");
+      std::uint64_t records = 0;
+      std::memcpy(&records, tail, sizeof records);
+      if (compression_length == 0 && records != uncompressed)
+        return InputError(where + " is uncompressed, but its records hold " + std::to_string(records) +
+                          " bytes and its uncompressed_size says " + std::to_string(uncompressed));
+    }
+    return {};
+  }
+  static_assert(std::endian::native == std::endian::little, "MCAP's fields are read as little-endian");
+
   // The MCAP specification, "Footer": summary_crc covers the bytes from
   // summary_start through the footer's summary_offset_start field; 0 = not
   // computed. The library does not check it.

@@ -349,6 +349,37 @@ TEST_F(McapBag, BadChunkCrc) {
   EXPECT_NE(ok.error().message.find("CRC"), std::string::npos) << ok.error().message;
 }
 
+TEST_F(McapBag, AnUncompressedChunkWhoseSizesDisagree) {
+  // The MCAP specification, "Chunk": an uncompressed chunk's records are its
+  // uncompressed_size bytes. A larger size (and no CRC to catch it) must be
+  // refused before the library copies that many bytes out of the chunk.
+  const std::string path = Write("none_sizes.mcap", {mcap::Compression::None});
+  auto bytes = Bytes(path);
+  std::size_t at = 8;  // past the magic: records are opcode, u64 length, body
+  auto u64 = [&](std::size_t i) {
+    std::uint64_t v = 0;
+    for (int k = 7; k >= 0; --k) v = (v << 8) | bytes[i + static_cast<std::size_t>(k)];
+    return v;
+  };
+  while (at + 9 <= bytes.size() && bytes[at] != 0x06) at += 9 + static_cast<std::size_t>(u64(at + 1));
+  ASSERT_LT(at + 9 + 28, bytes.size()) << "no Chunk record";
+  const std::size_t size_at = at + 9 + 16, crc_at = size_at + 8;
+  const std::uint64_t larger = u64(size_at) + 4096;
+  for (int k = 0; k < 8; ++k)
+    bytes[size_at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(larger >> (8 * k));
+  for (int k = 0; k < 4; ++k) bytes[crc_at + static_cast<std::size_t>(k)] = 0;
+  Put(Path("sizes.mcap"), bytes, bytes.size());
+  CollectingSink sink;
+  const Status read = ReadMcapImu(Path("sizes.mcap"), "/imu", sink);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().code, ErrorCode::kInput);
+  EXPECT_NE(read.error().message.find("is uncompressed, but its records hold"), std::string::npos)
+      << read.error().message;
+  const auto topics = ListMcapTopics(Path("sizes.mcap"));
+  ASSERT_FALSE(topics.has_value());
+  EXPECT_NE(topics.error().message.find("uncompressed_size says"), std::string::npos) << topics.error().message;
+}
+
 TEST_F(McapBag, CorruptCompressedChunk) {
   const std::string path = Write("zstd.mcap", {mcap::Compression::Zstd});
   auto bytes = Bytes(path);
