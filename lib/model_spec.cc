@@ -43,7 +43,7 @@ std::string ModelSpecTermNames() {
   return out;
 }
 
-Expected<ModelSpec> ParseModelSpec(std::string_view text) {
+Expected<ModelSpec> ParseModelSpec(std::string_view text, SpecSource source) {
   ModelSpec spec;
   if (text.empty()) return UsageError("model spec is empty; expected terms joined by '+'");
   std::size_t start = 0;
@@ -60,6 +60,8 @@ Expected<ModelSpec> ParseModelSpec(std::string_view text) {
       status = once(spec.*scalar->in_spec);
     } else if (term == kGaussMarkovTermName || term == "gauss_markov") {
       ++spec.gauss_markov_count;
+    } else if (term == kSinusoidTermName && source == SpecSource::kFitted) {
+      ++spec.sinusoid_count;
     } else {
       return UsageError("model spec " + Quote(text) + ": unknown term " + Quote(term) +
                         "; known: " + ModelSpecTermNames());

@@ -33,7 +33,11 @@ struct ModelSpec {
 /// user may name in a spec, in their order (lib/noise_terms.h).
 std::string ModelSpecTermNames();
 
+/// Who wrote the spec text: a user (--model) names no tone; a fitted spec read
+/// back from a file (ModelSpec::ToString of a fit) carries the fit's "sinusoid" terms.
+enum class SpecSource { kUser, kFitted };
+
 /// Parses "white+gm+random_walk"; a usage error names the unknown term.
-Expected<ModelSpec> ParseModelSpec(std::string_view text);
+Expected<ModelSpec> ParseModelSpec(std::string_view text, SpecSource source = SpecSource::kUser);
 
 }  // namespace sn
