@@ -11,7 +11,8 @@
 #include "cli/resource_flags.h"
 #include "lib/atomic_file.h"
 #include "workbench/channel_runner.h"
-#include "workbench/results_json.h"
+#include "workbench/result/results_json.h"
+#include "workbench/run_result_start.h"
 
 namespace sn::cli {
 namespace {

@@ -15,9 +15,9 @@
 #include "lib/message_text.h"
 #include "workbench/channel_fit.h"
 #include "workbench/channel_runner.h"
-#include "workbench/fit_json.h"
 #include "workbench/params_writer.h"
-#include "workbench/results_json.h"
+#include "workbench/result/fit_json.h"
+#include "workbench/result/results_json.h"
 
 namespace sn::cli {
 namespace {

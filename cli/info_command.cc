@@ -10,7 +10,7 @@
 #include "lib/recording.h"
 
 #include "workbench/channel_analysis.h"
-#include "workbench/results_json.h"
+#include "workbench/result/results_json.h"
 
 namespace sn::cli {
 namespace {

@@ -19,9 +19,10 @@
 #include "lib/atomic_file.h"
 #include "lib/parallel.h"
 #include "workbench/fleet/fleet_simulation.h"
-#include "workbench/model_json.h"
+#include "workbench/model_file_json.h"
 #include "workbench/model_simulation.h"
 #include "workbench/presets.h"
+#include "workbench/result/model_json.h"
 
 namespace sn::cli {
 namespace {

@@ -6,7 +6,7 @@
 # out-of-memory, printing the reproducer's path, except those inside libhdf5
 # (tests/fuzz/upstream/README.md), which are listed.
 # Environment: FUZZ_SECONDS (default 60), FUZZ_BUILD_DIR (default build-fuzz),
-# FUZZ_TARGETS (default: recording_reader csv_import params_yaml analysis_json),
+# FUZZ_TARGETS (default: recording_reader csv_import params_yaml analysis_json run_result bag_reader),
 # JOBS (default 2), FUZZ_CC/FUZZ_CXX (default clang-16/clang++-16: Debian 12's
 # clang 14 cannot compile libstdc++ 12's <expected>).
 set -euo pipefail
@@ -15,7 +15,7 @@ cd "$root"
 build_dir="${FUZZ_BUILD_DIR:-build-fuzz}"
 seconds="${FUZZ_SECONDS:-60}"
 jobs="${JOBS:-2}"
-read -r -a targets <<<"${FUZZ_TARGETS:-recording_reader csv_import params_yaml analysis_json bag_reader}"
+read -r -a targets <<<"${FUZZ_TARGETS:-recording_reader csv_import params_yaml analysis_json run_result bag_reader}"
 
 CC="${FUZZ_CC:-clang-16}" CXX="${FUZZ_CXX:-clang++-16}" cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSN_FUZZ=ON \
   -DSN_BUILD_TESTS=OFF -DSN_BUILD_BENCH=OFF </dev/null >/dev/null

@@ -5,16 +5,15 @@
 # to a caller's callback (progress_note.h).
 add_library(sn_workbench STATIC
   tool_version.cc
+  model_file_json.cc
+  run_result_start.cc
   params_yaml.cc
-  model_json.cc
   presets.cc
   model_simulation.cc
   analysis_settings.cc
   channel_analysis.cc
   channel_fit.cc
-  results_json.cc
   params_writer.cc
-  fit_json.cc
   validation_json.cc
   validation_step.cc
   truth.cc
@@ -29,6 +28,6 @@ add_library(sn_workbench STATIC
 add_library(sensornoise::workbench ALIAS sn_workbench)
 target_compile_definitions(sn_workbench PRIVATE SN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sn_workbench
-  PUBLIC sensornoise::fitters sensornoise::analyzers sensornoise::exports sensornoise::kalman sensornoise::report sensornoise::core
+  PUBLIC sensornoise::fitters sensornoise::analyzers sensornoise::exports sensornoise::kalman sensornoise::report sensornoise::result sensornoise::core
          yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE sn_warnings)

@@ -15,6 +15,7 @@
 #include "lib/sample_buffer.h"
 #include "workbench/channel_runner.h"
 #include "workbench/progress_note.h"
+#include "workbench/result/analysis_result.h"
 
 namespace sn {
 
@@ -31,26 +32,6 @@ struct AnalysisOptions {
   /// Stretches [t0, t1) in seconds from the first sample left out (--skip-start,
   /// --exclude); the kept stretches are joined end to end (docs/commands.md).
   std::vector<std::pair<double, double>> cuts;
-};
-
-struct ChannelAnalysis {
-  std::string name;  ///< "gyro/x"
-  std::string units;
-  double sample_rate_hz = 0.0;
-  long long samples = 0;
-  double mean = 0.0;              ///< the record's mean: the turn-on bias [units]
-  std::vector<AllanCurve> allan;  ///< one per requested statistic, allan[0] = OADEV when requested first
-  PsdEstimate psd;
-  std::vector<SpectralLine> lines;
-  Resolution resolution;              ///< LSB and distinct values (of the first 2^20 samples)
-  OutlierScan outliers;               ///< robust outlier rule, shocks
-  long long outliers_replaced = 0;    ///< robust mode: samples replaced before the analysis
-  WarmupDrift warmup;                 ///< trend over the first part of the record
-  std::vector<std::string> warnings;  ///< what the user should act on
-  /// What the analysers did by design, e.g. the generated tau grid stopping at
-  /// the statistic's largest tau (not a warning: nothing was asked for and lost).
-  std::vector<std::string> notes;
-  double seconds = 0.0;  ///< wall time of the analysis
 };
 
 /// Resolution, outliers (replaced in place in robust mode: kOn, or kAuto when

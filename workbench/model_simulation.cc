@@ -7,7 +7,8 @@
 
 #include "lib/parallel.h"
 #include "lib/recording_writer.h"
-#include "workbench/model_json.h"
+#include "workbench/model_file_json.h"
+#include "workbench/result/model_json.h"
 #include "workbench/tool_version.h"
 
 namespace sn {

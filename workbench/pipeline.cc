@@ -16,15 +16,15 @@
 #include "workbench/channel_fit.h"
 #include "workbench/channel_runner.h"
 #include "workbench/file_digest.h"
-#include "workbench/fit_json.h"
 #include "workbench/params_writer.h"
 #include "workbench/progress_note.h"
 #include "workbench/report/report.h"
-#include "workbench/results_json.h"
+#include "workbench/result/fit_json.h"
+#include "workbench/result/run_result_json.h"
+#include "workbench/run_result_start.h"
 #include "workbench/streamed_channels.h"
 #include "workbench/tool_version.h"
 #include "workbench/truth.h"
-#include "workbench/validation_json.h"
 #include "workbench/validation_step.h"
 
 namespace sn {
@@ -35,12 +35,11 @@ double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 /// Everything one channel contributes.
 struct ChannelOutcome {
-  nlohmann::json json;
+  ChannelRecord record;
   ParamsChannel params;
   bool fit_usable = true;
   std::string fit_problem;
   bool pass = true;
-  std::vector<SpecCheck> spec;
   double seconds_analysis = 0.0, seconds_fit = 0.0, seconds_validation = 0.0;
   std::string summary;
 };
@@ -105,11 +104,9 @@ Expected<FittedChannel> FitAnalysedChannel(const PipelineOptions& o, const Signa
   f.fit = std::move(*fit);
   f.model = FittedNoiseModel(f.fit, analysis.mean);
   ChannelOutcome& out = f.out;
-  out.json = ChannelAnalysisToJson(analysis);
+  out.record.analysis = analysis;
+  out.record.fit = f.fit;
   const nlohmann::json fj = FitResultToJson(f.fit, analysis.mean, analysis.units);
-  out.json["noise_model"] = fj["noise_model"];
-  out.json["fit"] = fj["fit"];
-  out.json["classical"] = fj["classical"];
   out.params.model = {analysis.name, signal.units, f.model};
   out.params.extra["fit"] = fj["fit"];
   out.params.extra["classical"] = fj["classical"];
@@ -125,15 +122,13 @@ Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const C
   ChannelOutcome& out = f.out;
   const FitResult& fit = f.fit;
   if (validation != nullptr) {
-    out.json["validation"] = ValidationToJson(*validation);
+    out.record.validation = ValidationRecordOf(*validation);
     out.pass = validation->result.pass;
     f.verdict = validation->result.pass ? "pass" : "fail";
   } else {
-    out.json["validation"] = {{"verdict", "not validated"},
-                              {"reasons",
-                               {fit.usable ? "the model has no white or quantization noise, so no "
-                                             "measurement noise for the filter"
-                                           : "the fit is not usable"}}};
+    out.record.validation = NotValidated(fit.usable ? "the model has no white or quantization noise, so no "
+                                                      "measurement noise for the filter"
+                                                    : "the fit is not usable");
   }
   const double tau0 = 1.0 / signal.sample_rate_hz;
   out.summary = Summary(EscapeControl(analysis.name), EscapeControl(signal.units), fit, tau0, f.verdict);
@@ -149,12 +144,10 @@ Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const C
         c.verdict = SpecVerdict::kInconclusive;
         c.basis = "fit not usable; " + c.basis;
       }
-    out.spec = std::move(*checks);
-    out.json["spec"] = SpecChecksToJson(out.spec);
-    if (!out.spec.empty()) out.summary += "; spec " + SpecChecksSummary(out.spec);
+    if (!checks->empty()) out.summary += "; spec " + SpecChecksSummary(*checks);
+    out.record.spec = std::move(*checks);
   }
-  out.json["timings_s"] = {
-      {"analysis", out.seconds_analysis}, {"fit", out.seconds_fit}, {"validation", out.seconds_validation}};
+  out.record.timings = ChannelTimings{out.seconds_analysis, out.seconds_fit, out.seconds_validation};
   return {};
 }
 
@@ -274,24 +267,21 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   if (!outcomes) return std::unexpected(outcomes.error());
 
   // Results, parameter files and exports.
-  nlohmann::json results = ResultsSkeleton(*rec);
-  if (o.simulated_input) results["recording"]["path"] = o.simulated_input->display_path;
+  RunResult results = NewRunResult(*rec);
+  if (o.simulated_input) results.recording.path = o.simulated_input->display_path;
   auto sha = digest.get();
-  if (sha) results["recording"]["sha256"] = *sha;
+  if (sha) results.recording.sha256 = *sha;
   ParamsDocument params;
   params.recording_path = o.simulated_input ? o.simulated_input->display_path : rec->path;
   params.sample_rate_hz = rec->signals[0].sample_rate_hz;
   params.samples = rec->signals[0].samples;
   std::vector<std::string> unusable;
   bool all_pass = true;
-  nlohmann::json timings = nlohmann::json::object();
-  if (o.simulated_input) timings["demo_simulation"] = o.simulated_input->seconds;
   for (ChannelOutcome& c : *outcomes) {
-    results["channels"].push_back(c.json);
+    results.channels.push_back(c.record);
     params.channels.push_back(c.params);
     if (!c.fit_usable) unusable.push_back(c.fit_problem);
     all_pass = all_pass && c.pass;
-    timings["channels"][c.params.model.name] = c.json["timings_s"];
   }
   auto yaml = ParamsToYaml(params);
   if (!yaml) return std::unexpected(yaml.error());
@@ -303,21 +293,20 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   export_options.sample_rate_hz = params.sample_rate_hz;
   export_options.source = o.outdir + "/params.yaml";
   export_options.tool_version = ToolVersion();
-  nlohmann::json exports = nlohmann::json::object();
+  results.exports.emplace();
   std::string kalibr;
   if (IsInertial(models) && unusable.empty()) {
     for (ExportFormat f : {ExportFormat::kKalibr, ExportFormat::kOpenVins, ExportFormat::kPx4, ExportFormat::kArduPilot,
                            ExportFormat::kGazebo, ExportFormat::kSdf}) {
       auto doc = RenderFilterExport(f, export_channels, export_options);
       if (doc) {
-        exports[ExportFormatName(f)] = doc->text;
+        results.exports->emplace_back(ExportFormatName(f), doc->text);
         if (f == ExportFormat::kKalibr) kalibr = doc->text;
       } else {
-        exports[ExportFormatName(f)] = "not written: " + doc.error().message;
+        results.exports->emplace_back(ExportFormatName(f), "not written: " + doc.error().message);
       }
     }
   }
-  results["exports"] = exports;
   bool spec_fail = false;
   std::vector<std::string> spec_failures;
   if (o.spec) {
@@ -325,7 +314,7 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
     for (const SignalInfo& sig : rec->signals) signals.push_back(sig.name);
     std::string overall = "pass";
     for (const ChannelOutcome& c : *outcomes)
-      for (const SpecCheck& check : c.spec) {
+      for (const SpecCheck& check : c.record.spec.value_or(std::vector<SpecCheck>{})) {
         if (check.verdict == SpecVerdict::kFail) {
           overall = "fail";
           spec_failures.push_back(c.params.model.name + " " + check.key);
@@ -334,41 +323,32 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
         }
       }
     spec_fail = !spec_failures.empty();
-    results["spec"] = {{"path", o.spec->path},
-                       {"confidence", o.spec->confidence},
-                       {"verdict", overall},
-                       {"signals_missing", SpecSignalsMissing(*o.spec, signals)}};
+    results.spec = SpecSummaryRecord{o.spec->path, o.spec->confidence, overall, SpecSignalsMissing(*o.spec, signals)};
   }
-  timings["total_before_report"] = Since(start);
-  results["provenance"] = {
-      {"command_line", o.command_line},
-      {"options",
-       {{"analysis", o.analysis_description},
-        {"model", o.fit.auto_select ? std::string("auto") : o.fit.spec.ToString()},
-        {"max_gm", o.fit.max_gauss_markov},
-        {"bootstrap", o.fit.bootstrap},
-        {"fit", o.fit_description},
-        {"jobs", jobs},
-        {"max_memory_gb", o.max_memory_gb},
-        {"channels_at_once", streamed ? static_cast<int>(ListChannels(*rec).size()) : plan.workers},
-        {"streamed", streamed ? nlohmann::json{{"block_samples", streamed->block},
-                                               {"exact_oadev_up_to_m", streamed->exact_limit},
-                                               {"stride_above", streamed->stride},
-                                               {"head_samples", streamed->head}}
-                              : nlohmann::json(nullptr)},
-        {"threads_per_channel", plan.threads_per_channel},
-        {"smoother", o.smoother}}},
-      {"timings_s", timings}};
+  ProvenanceRecord& p = results.provenance.emplace();
+  p.command_line = o.command_line;
+  p.analysis_options = o.analysis_description;
+  p.model = o.fit.auto_select ? std::string("auto") : o.fit.spec.ToString();
+  p.max_gm = o.fit.max_gauss_markov;
+  p.bootstrap = o.fit.bootstrap;
+  p.fit_options = o.fit_description;
+  p.jobs = jobs;
+  p.max_memory_gb = o.max_memory_gb;
+  p.channels_at_once = streamed ? static_cast<int>(ListChannels(*rec).size()) : plan.workers;
+  if (streamed) p.streamed = StreamedRecord{streamed->block, streamed->exact_limit, streamed->stride, streamed->head};
+  p.threads_per_channel = plan.threads_per_channel;
+  p.smoother = o.smoother;
+  if (o.simulated_input) p.demo_simulation_s = o.simulated_input->seconds;
+  p.total_before_report_s = Since(start);
   const fs::path dir = output.staging();
-  if (auto ok = WriteFileAtomically((dir / "results.json").string(), results.dump(1) + "\n"); !ok)
-    return std::unexpected(ok.error());
+  if (auto ok = WriteRunResult(dir / "results.json", results); !ok) return std::unexpected(ok.error());
   if (auto ok = WriteFileAtomically((dir / "params.yaml").string(), *yaml); !ok) return std::unexpected(ok.error());
   if (!kalibr.empty())
     if (auto ok = WriteFileAtomically((dir / "kalibr_imu.yaml").string(), kalibr); !ok)
       return std::unexpected(ok.error());
   Note(o.progress, "run: report");
   std::error_code ec;
-  auto report = report::WriteReport(dir);
+  auto report = report::WriteReport(results, dir);
   if (!report) return std::unexpected(report.error().WithContext(o.outdir));
   if (o.simulated_input && !o.simulated_input->keep) fs::remove(o.recording, ec);
   if (auto published = output.Publish(); !published) return std::unexpected(published.error());

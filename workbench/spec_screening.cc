@@ -307,18 +307,6 @@ Expected<SpecFile> ReadSpecFile(const std::string& path) {
   return ParseSpecYaml(text.str(), path);
 }
 
-const char* SpecVerdictName(SpecVerdict v) {
-  switch (v) {
-    case SpecVerdict::kPass:
-      return "pass";
-    case SpecVerdict::kFail:
-      return "fail";
-    case SpecVerdict::kInconclusive:
-      return "inconclusive";
-  }
-  return "";
-}
-
 Expected<std::vector<SpecCheck>> CheckAgainstSpec(const SpecFile& spec, const SpecChannelInput& channel) {
   const std::string signal = channel.name.substr(0, channel.name.find('/'));
   std::vector<SpecCheck> out;
@@ -367,22 +355,6 @@ std::vector<std::string> SpecSignalsMissing(const SpecFile& spec, const std::vec
     if (std::find(signals.begin(), signals.end(), l.signal) == signals.end() &&
         std::find(out.begin(), out.end(), l.signal) == out.end())
       out.push_back(l.signal);
-  return out;
-}
-
-nlohmann::json SpecChecksToJson(const std::vector<SpecCheck>& checks) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const SpecCheck& c : checks) {
-    nlohmann::json j = {{"figure", c.key},
-                        {"unit", c.unit},
-                        {"max", c.limit},
-                        {"low", c.low},
-                        {"high", c.high},
-                        {"basis", c.basis},
-                        {"verdict", SpecVerdictName(c.verdict)}};
-    j["value"] = c.value ? nlohmann::json(*c.value) : nlohmann::json(nullptr);
-    out.push_back(j);
-  }
   return out;
 }
 

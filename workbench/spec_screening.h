@@ -23,6 +23,7 @@
 #include "lib/error.h"
 #include "lib/noise_model.h"
 #include "lib/units.h"
+#include "workbench/result/spec_check.h"
 
 namespace sn {
 
@@ -66,20 +67,6 @@ struct SpecChannelInput {
   ClassicalFigures classical;
 };
 
-enum class SpecVerdict { kPass, kFail, kInconclusive };
-const char* SpecVerdictName(SpecVerdict v);
-
-struct SpecCheck {
-  std::string channel;
-  std::string key;
-  std::string unit;  ///< the limit's unit; value/low/high are in it
-  double limit = 0.0;
-  std::optional<double> value;   ///< the estimate (absent for a bound)
-  double low = 0.0, high = 0.0;  ///< the interval [unit]
-  std::string basis;             ///< "fit", "Allan read-off", "Allan upper bound"
-  SpecVerdict verdict = SpecVerdict::kInconclusive;
-};
-
 /// The checks of every limit whose signal is the channel's ("gyro" for
 /// "gyro/x"). Input error when the channel's units do not measure what a limit's
 /// unit does (a deg/h limit on an m/s^2 channel) or are not convertible.
@@ -93,7 +80,6 @@ Status CheckSpecUnits(const SpecFile& spec, const std::string& signal, const std
 /// gyro-only record checks nothing there: the caller says so).
 std::vector<std::string> SpecSignalsMissing(const SpecFile& spec, const std::vector<std::string>& signals);
 
-nlohmann::json SpecChecksToJson(const std::vector<SpecCheck>& checks);
 /// "ARW pass, bias_instability inconclusive".
 std::string SpecChecksSummary(const std::vector<SpecCheck>& checks);
 bool AnySpecFail(const std::vector<SpecCheck>& checks);

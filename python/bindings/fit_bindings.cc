@@ -15,9 +15,9 @@
 #include "python/bindings/without_gil.h"
 #include "workbench/channel_analysis.h"
 #include "workbench/channel_fit.h"
-#include "workbench/fit_json.h"
 #include "workbench/params_writer.h"
-#include "workbench/results_json.h"
+#include "workbench/result/fit_json.h"
+#include "workbench/result/results_json.h"
 
 namespace sn::python {
 namespace {

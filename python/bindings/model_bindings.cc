@@ -14,9 +14,10 @@
 #include "lib/noise_theory.h"
 #include "python/bindings/python_errors.h"
 #include "python/bindings/python_values.h"
-#include "workbench/model_json.h"
+#include "workbench/model_file_json.h"
 #include "workbench/params_writer.h"
 #include "workbench/presets.h"
+#include "workbench/result/model_json.h"
 
 namespace sn::python {
 

@@ -9,8 +9,10 @@
 #include "lib/parallel.h"
 #include "python/bindings/python_errors.h"
 #include "python/bindings/python_settings.h"
+#include "python/bindings/python_values.h"
 #include "python/bindings/without_gil.h"
 #include "workbench/pipeline.h"
+#include "workbench/result/run_result_json.h"
 
 namespace sn::python {
 namespace {
@@ -57,12 +59,22 @@ py::dict Run(const std::string& recording, const std::string& outdir, bool force
   return out;
 }
 
+// results.json through the one codec (workbench/result/run_result_json.h): a
+// file it refuses raises; the dict is the file as the codec writes it (its
+// nulls are None, as json.load gives them).
+py::object ReadResults(const std::string& path) {
+  auto result = WithoutGil([&] { return ReadRunResult(path); });
+  const RunResult r = Unwrap(std::move(result), InputKind::kFile);
+  return ToPython(nlohmann::json::parse(RunResultText(r)));
+}
+
 }  // namespace
 
 void RegisterRun(py::module_& m) {
   m.def("_run", &Run, py::arg("recording"), py::arg("outdir"), py::arg("force"), py::arg("analysis"), py::arg("fit"),
         py::arg("datasets"), py::arg("rate"), py::arg("allow_gaps"), py::arg("jobs"), py::arg("max_memory_gb"),
         py::arg("smoother"));
+  m.def("_read_results", &ReadResults, py::arg("path"));
 }
 
 }  // namespace sn::python

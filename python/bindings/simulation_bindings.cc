@@ -12,8 +12,9 @@
 #include "python/bindings/python_errors.h"
 #include "python/bindings/python_values.h"
 #include "python/bindings/without_gil.h"
-#include "workbench/model_json.h"
+#include "workbench/model_file_json.h"
 #include "workbench/model_simulation.h"
+#include "workbench/result/model_json.h"
 
 namespace sn::python {
 namespace {

@@ -21,7 +21,6 @@ passes. Nothing is printed; errors raise the exceptions of sensornoise._errors
 with the command line's message.
 """
 
-import json as _json
 import os as _os
 import warnings as _warnings
 
@@ -39,7 +38,7 @@ from ._validation import Validation
 __version__ = _core.version
 
 __all__ = ["read", "write", "oadev", "adev", "mdev", "ohdev", "totdev", "welch", "fft_lines", "fit", "validate",
-           "export", "simulate", "simulate_file", "run", "presets", "export_formats", "Deviation", "Psd", "Line",
+           "export", "simulate", "simulate_file", "run", "read_results", "presets", "export_formats", "Deviation", "Psd", "Line",
            "Fit", "Model", "Validation", "Recording", "Signal", "Simulation", "RunResult", "ExportWarning",
            "SensornoiseError", "UsageError", "InputError", "RecordingError", "NumericalError", "VerdictFailure",
            "SpecFailure"]
@@ -413,6 +412,16 @@ def simulate_file(model, duration, path, rate=None, seed=1, truth=True, overwrit
                             _os.fspath(path), bool(overwrite), bool(truth), int(threads))
 
 
+def read_results(path):
+    """results.json as a dict, read through the library's one codec.
+
+    The file must be one that `run` or `analyze` wrote (docs/results.md): a
+    damaged or hand-edited file raises InputError naming the JSON path of the
+    part at fault ("channels[1].validation.nis_mean: expected a number").
+    """
+    return _core._read_results(_os.fspath(path))
+
+
 class RunResult:
     """What run() leaves: the files in `outdir` and their summary.
 
@@ -431,8 +440,7 @@ class RunResult:
         self.channel_lines = list(summary["channel_lines"])
         self.all_pass = bool(summary["all_pass"])
         self.seconds = summary["seconds"]
-        with open(_os.path.join(outdir, "results.json"), encoding="utf-8") as f:
-            self.results = _json.load(f)
+        self.results = read_results(_os.path.join(outdir, "results.json"))
         self.params = Model.load(_os.path.join(outdir, "params.yaml"))
 
     def __repr__(self):

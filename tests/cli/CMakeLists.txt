@@ -7,7 +7,7 @@ sn_add_test(cli_pipeline_test SOURCES cli_pipeline_test.cc LIBS sensornoise::cor
 target_include_directories(cli_pipeline_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 add_dependencies(cli_pipeline_test sensornoise)
 # Real recordings (found through SN_REAL_DATA_DIR; skipped with the reason when absent).
-sn_add_test(real_sensor_test SOURCES real_sensor_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json LABELS heavy)
+sn_add_test(real_sensor_test SOURCES real_sensor_test.cc LIBS sensornoise::result nlohmann_json::nlohmann_json LABELS heavy)
 add_dependencies(real_sensor_test sensornoise)
 sn_add_test(short_record_test SOURCES short_record_test.cc LIBS sensornoise::core nlohmann_json::nlohmann_json)
 add_dependencies(short_record_test sensornoise)

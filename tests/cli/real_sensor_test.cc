@@ -15,6 +15,8 @@
 //    rad/s/sqrt(Hz) on imu1 gyro X) and the OADEV at tau = 1 s computed by an
 //    independent numpy implementation (imu1 gyro X/Y/Z: 7.14e-4, 7.51e-4,
 //    6.75e-4 rad/s, where white noise dominates: N = sigma(1 s) sqrt(1 s));
+//  * results.json reads back through the one codec (workbench/result) and
+//    writes the same bytes;
 //  * info reports the gyro's LSB, 0.05 deg/s (the ADIS16405 datasheet's
 //    resolution), and a few tens of distinct values.
 #include <gtest/gtest.h>
@@ -27,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_command.h"
+#include "workbench/result/run_result_json.h"
 
 namespace sn {
 namespace {
@@ -55,7 +58,14 @@ nlohmann::json RunOn(const std::string& recording) {
       fs::temp_directory_path() / ("sn-real-" + fs::path(recording).stem().string() + "-" + std::to_string(::getpid()));
   const auto r = test::RunSensornoise("run " + recording + " -o " + out.string() + " --force --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  nlohmann::json j = nlohmann::json::parse(test::Slurp(out / "results.json"), nullptr, false);
+  const std::string text = test::Slurp(out / "results.json");
+  // The one codec reads what the run wrote into a RunResult that writes the same bytes.
+  auto record = ParseRunResult(text, "results.json");
+  EXPECT_TRUE(record.has_value()) << record.error().message;
+  if (record) {
+    EXPECT_TRUE(RunResultText(*record) == text) << "results.json does not read back byte for byte";
+  }
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   fs::remove_all(out);
   return j;
 }

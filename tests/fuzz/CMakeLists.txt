@@ -16,9 +16,14 @@ sn_add_fuzzer(fuzz_csv_import SOURCES csv_import_fuzzer.cc LIBS sensornoise::cor
 # into this build for nothing.
 sn_add_fuzzer(fuzz_params_yaml SOURCES params_yaml_fuzzer.cc ${PROJECT_SOURCE_DIR}/workbench/params_yaml.cc
   LIBS sensornoise::core yaml-cpp)
-sn_add_fuzzer(fuzz_analysis_json SOURCES analysis_json_fuzzer.cc ${PROJECT_SOURCE_DIR}/workbench/results_json.cc
-  ${PROJECT_SOURCE_DIR}/workbench/tool_version.cc LIBS sensornoise::core nlohmann_json::nlohmann_json)
-target_compile_definitions(fuzz_analysis_json PRIVATE SN_VERSION="fuzz")
+sn_add_fuzzer(fuzz_analysis_json SOURCES analysis_json_fuzzer.cc ${PROJECT_SOURCE_DIR}/workbench/result/results_json.cc
+  LIBS sensornoise::core nlohmann_json::nlohmann_json)
+# The results.json codec, with the few fitters/ and analysers' sources its section codecs call.
+sn_add_fuzzer(fuzz_run_result SOURCES run_result_fuzzer.cc
+  ${PROJECT_SOURCE_DIR}/workbench/result/run_result_json.cc ${PROJECT_SOURCE_DIR}/workbench/result/results_json.cc
+  ${PROJECT_SOURCE_DIR}/workbench/result/fit_json.cc ${PROJECT_SOURCE_DIR}/workbench/result/model_json.cc
+  ${PROJECT_SOURCE_DIR}/workbench/result/spec_check.cc ${PROJECT_SOURCE_DIR}/fitters/classical_figures.cc
+  LIBS sensornoise::core nlohmann_json::nlohmann_json fmt::fmt)
 
 # The ROS bag readers, every format behind one input (detection by content).
 sn_add_fuzzer(fuzz_bag_reader SOURCES bag_reader_fuzzer.cc LIBS sensornoise::bag)
@@ -30,6 +35,6 @@ target_link_libraries(make_bag_seeds PRIVATE sensornoise::bag sn_ros1 PkgConfig:
 target_include_directories(make_bag_seeds SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
 target_compile_definitions(make_bag_seeds PRIVATE SN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# All five: `cmake --build build-fuzz --target sn_fuzzers`.
+# All six: `cmake --build build-fuzz --target sn_fuzzers`.
 add_custom_target(sn_fuzzers DEPENDS fuzz_recording_reader fuzz_csv_import fuzz_params_yaml fuzz_analysis_json
-  fuzz_bag_reader)
+  fuzz_run_result fuzz_bag_reader)

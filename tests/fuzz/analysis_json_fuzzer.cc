@@ -1,4 +1,4 @@
-// libFuzzer target: the analysis.json reader (workbench/results_json.h), as `fit
+// libFuzzer target: the analysis.json reader (workbench/result/results_json.h), as `fit
 // analysis.json` uses it: parse without exceptions, then every channel and
 // every Allan curve in it.
 #include <cstddef>
@@ -8,7 +8,7 @@
 
 #include "cli/command.h"
 #include "tests/fuzz/fuzz_check.h"
-#include "workbench/results_json.h"
+#include "workbench/result/results_json.h"
 
 // results_json.cc stamps the version into what it writes; main.cc, which
 // defines it for the executable, is not part of this target.

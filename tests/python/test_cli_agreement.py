@@ -159,5 +159,7 @@ def test_run_writes_what_the_cli_run_writes(mems_recording, tmp_path):
         assert a["validation"]["verdict"] == b["validation"]["verdict"]
         close(a["allan"]["adev"], b["allan"]["adev"])
     assert (tmp_path / "py" / "params.yaml").read_text() == (tmp_path / "cli" / "params.yaml").read_text()
+    # read_results goes through the library's codec: the same values as the file, as json.load reads it.
+    assert sn.read_results(tmp_path / "cli" / "results.json") == cli
     _, stdout, _ = run_cli("run", mems_recording, "-o", tmp_path / "cli", "--force", "--quiet")
     assert [line for line in stdout.splitlines() if not line.startswith("wrote")] == result.channel_lines

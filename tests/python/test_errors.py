@@ -1,5 +1,7 @@
 """Errors: the exception classes, and the message the command line prints for
 the same failure; nothing on stdout."""
+import json
+
 import numpy as np
 import pytest
 
@@ -82,3 +84,13 @@ def test_unknown_model_text_and_channel():
         sn.simulate("no-such-preset", 10, 100)
     with pytest.raises(sn.UsageError, match="several channels"):
         sn.validate(np.ones(1000), sn.Model.preset("table1"), 100)
+
+
+def test_read_results_refuses_a_damaged_file_naming_the_part(table1_recording, tmp_path):
+    sn.run(table1_recording, tmp_path / "out")
+    results = json.loads((tmp_path / "out" / "results.json").read_text())
+    results["channels"][1]["validation"]["nis_mean"] = "high"
+    damaged = tmp_path / "damaged.json"
+    damaged.write_text(json.dumps(results))
+    with pytest.raises(sn.InputError, match=r"channels\[1\]\.validation\.nis_mean: expected a number"):
+        sn.read_results(damaged)

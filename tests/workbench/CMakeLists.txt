@@ -9,3 +9,6 @@ add_dependencies(spec_screening_test sensornoise)
 sn_add_test(streaming_cli_test SOURCES streaming_cli_test.cc LIBS sensornoise::workbench)
 add_dependencies(streaming_cli_test sensornoise)
 include(report_tests.cmake)
+# The one results.json codec: write, read, write gives the same bytes (the demo, a streamed run).
+sn_add_test(run_result_test SOURCES run_result_test.cc LIBS sensornoise::result nlohmann_json::nlohmann_json)
+add_dependencies(run_result_test sensornoise)

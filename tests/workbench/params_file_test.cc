@@ -9,7 +9,7 @@
 
 #include "workbench/params_writer.h"
 #include "workbench/params_yaml.h"
-#include "workbench/results_json.h"
+#include "workbench/result/results_json.h"
 
 namespace sn {
 

@@ -337,7 +337,9 @@ TEST(Report, MalformedResultsAreInputErrorsNamingTheProblem) {
   auto short_adev = ParseResults(j.dump(), "results.json");
   ASSERT_FALSE(short_adev.has_value());
   EXPECT_EQ(short_adev.error().code, ErrorCode::kInput);
-  EXPECT_NE(short_adev.error().message.find("channels[1].allan.adev: 22 values, tau_s has 23"), std::string::npos)
+  // The codec's words for a curve (as `fit analysis.json` says them): the channel, the curve, both lengths.
+  EXPECT_NE(short_adev.error().message.find("channels[1]: channel gyro/y.allan: 'adev' has 22 values, 'tau_s' 23"),
+            std::string::npos)
       << short_adev.error().message;
 
   json no_units = ExampleJson();

@@ -23,6 +23,7 @@
 #include "lib/parallel.h"
 #include "lib/units.h"
 #include "workbench/params_yaml.h"
+#include "workbench/result/run_result_json.h"
 
 namespace sn {
 namespace fs = std::filesystem;
@@ -114,7 +115,7 @@ nlohmann::json Figure(double value_si, double conventional, const std::string& u
 /// (IEEE Std 952-1997 Annex C): N (the effective white level above a front end),
 /// B (the fitted flicker term, else the ADEV read-off), K, and the first slow GM.
 Expected<nlohmann::json> UnitChannels(const fs::path& folder) {
-  auto results = ReadJson(folder / "results.json");
+  auto results = ReadRunResult(folder / "results.json");
   if (!results) return std::unexpected(results.error());
   auto params = ReadModelFile((folder / "params.yaml").string());
   if (!params) return std::unexpected(params.error());
@@ -122,27 +123,27 @@ Expected<nlohmann::json> UnitChannels(const fs::path& folder) {
   const double rate = params->sample_rate_hz.value_or(0.0);
   const double tau0 = rate > 0.0 ? 1.0 / rate : 0.0;
   for (const ChannelModel& c : params->channels) {
-    const nlohmann::json* r = nullptr;
-    for (const nlohmann::json& ch : (*results)["channels"])
-      if (ch.value("name", "") == c.name) r = &ch;
+    const ChannelRecord* r = nullptr;
+    for (const ChannelRecord& ch : results->channels)
+      if (ch.analysis.name == c.name) r = &ch;
     if (!r) return InputError((folder / "results.json").string() + ": no channel " + Quote(c.name));
     const UnitScale scale = ClassifyUnits(c.units);
     const SensorKind kind = scale.quantity == Quantity::kAngularRate    ? SensorKind::kGyro
                             : scale.quantity == Quantity::kAcceleration ? SensorKind::kAccelerometer
                                                                         : SensorKind::kOther;
     nlohmann::json ch = {{"name", c.name}, {"units", c.units}};
-    ch["model"] = (*r)["fit"].value("spec", "");
-    ch["usable"] = (*r)["fit"].value("usable", false);
-    ch["verdict"] = r->contains("validation") ? (*r)["validation"].value("verdict", "") : "";
-    if (r->contains("spec")) ch["spec"] = (*r)["spec"];
+    ch["model"] = r->fit ? r->fit->spec.ToString() : std::string();
+    ch["usable"] = r->fit && r->fit->usable;
+    ch["verdict"] = r->validation ? r->validation->verdict : std::string();
+    if (r->spec) ch["spec"] = SpecChecksToJson(*r->spec);
     nlohmann::json figures = nlohmann::json::object();
     const NoiseModel& m = c.model;
     std::optional<double> n, b, k;
     if (const double eff = EffectiveWhiteDensity(m, tau0); eff > 0.0) n = eff * scale.to_si;
     if (m.bias_instability && m.bias_instability->value > 0.0) {
       b = m.bias_instability->value * scale.to_si;
-    } else if ((*r)["classical"].contains("B")) {
-      b = (*r)["classical"]["B"].get<double>() * scale.to_si;
+    } else if (r->fit && r->fit->classical.bias_instability) {
+      b = *r->fit->classical.bias_instability * scale.to_si;
     }
     if (m.random_walk && m.random_walk->value > 0.0) k = m.random_walk->value * scale.to_si;
     const auto conventional = ToConventionalUnits(n, b, k, kind);

@@ -15,6 +15,12 @@ Expected<ReportSummary> WriteReport(const std::filesystem::path& outdir, const R
   return WriteReport(*data, outdir, options);
 }
 
+Expected<ReportSummary> WriteReport(const RunResult& run, const std::filesystem::path& outdir,
+                                    const ReportOptions& options) {
+  if (run.channels.empty()) return InputError(fmt::format("{}: no channel; nothing to report", outdir.string()));
+  return WriteReport(ReportDataOf(run), outdir, options);
+}
+
 Expected<ReportSummary> WriteReport(const ReportData& data, const std::filesystem::path& outdir,
                                     const ReportOptions& options) {
   if (!std::filesystem::is_directory(outdir)) {

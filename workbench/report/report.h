@@ -1,6 +1,6 @@
 // `sensornoise report OUTDIR` and the last stage of `sensornoise run`: rebuilds
 // OUTDIR/report.html, OUTDIR/report.md and OUTDIR/figures/ (SVG + PNG) from
-// OUTDIR/results.json alone (docs/results.md).
+// the run result alone: in memory, or OUTDIR/results.json (docs/results.md).
 #pragma once
 
 #include <filesystem>
@@ -32,7 +32,11 @@ struct ReportSummary {
 /// is not writable.
 Expected<ReportSummary> WriteReport(const std::filesystem::path& outdir, const ReportOptions& options = {});
 
-/// The same from an already parsed ReportData (for callers that hold it).
+/// The same from the run result in memory (the last stage of `run`).
+Expected<ReportSummary> WriteReport(const RunResult& run, const std::filesystem::path& outdir,
+                                    const ReportOptions& options = {});
+
+/// The same from an already built ReportData (for callers that hold it).
 Expected<ReportSummary> WriteReport(const ReportData& data, const std::filesystem::path& outdir,
                                     const ReportOptions& options = {});
 

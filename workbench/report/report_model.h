@@ -1,11 +1,13 @@
-// The report's input: a plain value read from OUTDIR/results.json (docs/results.md:
-// the Allan family, PSD, FFT lines, the fitted noise
-// model, the IEEE-952 read-off values, the validation and the provenance).
+// The report's view of a run: what the figures and the document draw, built
+// from the run result (workbench/result/run_result.h) in memory. `run` hands
+// its RunResult over; `report OUTDIR` reads OUTDIR/results.json through the one
+// codec (workbench/result/run_result_json.h) first. The curves are kept as the
+// report draws them (a deviation with its band) and the free-form parts
+// (signal descriptions, options, timings, whiteness and the other validation
+// statistics) as flattened key/value rows of what the codec writes.
 //
-// Only tool, recording, channels[].name/units/allan are required; every other
-// part is optional so that the report of an `analyze`-only run still works.
-// Free-form parts (timestamp quality, options, whiteness, ...) are kept as
-// flattened key/value rows so that this header does not depend on a JSON library.
+// Only tool, recording, channels[].name/units/allan are required in the file;
+// every other part is optional, so the report of an `analyze` run still works.
 #pragma once
 
 #include <filesystem>
@@ -17,6 +19,7 @@
 
 #include "lib/error.h"
 #include "lib/noise_model.h"
+#include "workbench/result/run_result.h"
 
 namespace sn::report {
 
@@ -144,17 +147,16 @@ struct ReportData {
   [[nodiscard]] std::vector<const ChannelResult*> ChannelsOf(std::string_view signal) const;
 };
 
-/// Parses the text of a results.json. `source` names the file in messages.
-/// Fails with an input error on malformed JSON, a missing required part
-/// (tool, recording, channels[].name/units/allan) or a wrong type or length,
-/// naming the JSON path: "results.json: channels[1].allan.adev: 40 values, tau_s has 41".
-/// JSON null inside a numeric array is read as NaN (a writer's spelling of NaN).
+/// The view of a run result.
+ReportData ReportDataOf(const RunResult& run);
+
+/// The view of a results.json text or file, read through the codec: input
+/// errors name the file and the JSON path ("results.json: channels[2].units:
+/// missing (required)"); a result without a channel has nothing to report.
 Expected<ReportData> ParseResults(std::string_view json_text, std::string_view source);
+Expected<ReportData> ReadResults(const std::filesystem::path& path);
 
 /// The plotted statistic's name for axis labels: "overlapping Allan deviation" for "oadev".
 std::string StatisticName(std::string_view statistic);
-
-/// Reads and parses a results.json file; an unreadable file is an input error.
-Expected<ReportData> ReadResults(const std::filesystem::path& path);
 
 }  // namespace sn::report

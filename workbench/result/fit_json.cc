@@ -1,10 +1,10 @@
-#include "workbench/fit_json.h"
+#include "workbench/result/fit_json.h"
 
 #include <cmath>
 #include <optional>
 
 #include "lib/units.h"
-#include "workbench/model_json.h"
+#include "workbench/result/model_json.h"
 
 namespace sn {
 namespace {

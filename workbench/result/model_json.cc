@@ -1,4 +1,4 @@
-#include "workbench/model_json.h"
+#include "workbench/result/model_json.h"
 
 #include <cmath>
 #include <string>
@@ -38,18 +38,6 @@ nlohmann::json NoiseModelToJson(const NoiseModel& model) {
       t["frequency_hz"] = s.frequency_hz;
       out[std::string(kSinusoidBlockName)].push_back(t);
     }
-  }
-  return out;
-}
-
-nlohmann::json ModelFileToJson(const ModelFile& file) {
-  nlohmann::json out;
-  if (file.sample_rate_hz) out["sample_rate_hz"] = *file.sample_rate_hz;
-  out["channels"] = nlohmann::json::object();
-  for (const ChannelModel& c : file.channels) {
-    nlohmann::json ch = NoiseModelToJson(c.model);
-    ch["units"] = c.units;
-    out["channels"][c.name] = ch;
   }
   return out;
 }

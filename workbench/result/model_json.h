@@ -7,12 +7,9 @@
 #include <vector>
 
 #include "lib/noise_model.h"
-#include "workbench/params_yaml.h"
 
 namespace sn {
 
 nlohmann::json NoiseModelToJson(const NoiseModel& model);
-/// {"sample_rate_hz": .., "channels": {"gyro/x": {"units": .., terms...}}}
-nlohmann::json ModelFileToJson(const ModelFile& file);
 
 }  // namespace sn

@@ -1,4 +1,4 @@
-#include "workbench/results_json.h"
+#include "workbench/result/results_json.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "lib/message_text.h"
-#include "workbench/tool_version.h"
 
 namespace sn {
 namespace {
@@ -78,9 +77,11 @@ Status IncreasingPositive(const std::vector<double>& v, const char* key, const s
   return {};
 }
 
-Status FiniteNonNegative(const std::vector<double>& v, const char* key, const std::string& where) {
+// `nan_allowed`: a null of the file (NaN here) passes; a negative or infinite value never does.
+Status FiniteNonNegative(const std::vector<double>& v, const char* key, const std::string& where,
+                         bool nan_allowed = false) {
   for (std::size_t i = 0; i < v.size(); ++i)
-    if (!(std::isfinite(v[i]) && v[i] >= 0.0))
+    if (!(std::isfinite(v[i]) && v[i] >= 0.0) && !(nan_allowed && std::isnan(v[i])))
       return InputError(where + ": " + key + "[" + std::to_string(i) + "] = " + FormatNumber(v[i]) +
                         "; required finite and >= 0");
   return {};
@@ -116,41 +117,6 @@ Expected<long long> SampleCount(const nlohmann::json& j, const std::string& wher
 
 }  // namespace
 
-nlohmann::json ResultsSkeleton(const RecordingInfo& recording) {
-  nlohmann::json out;
-  out["tool"] = {{"name", "sensornoise"}, {"version", ToolVersion()}};
-  double rate = recording.signals.empty() ? 0.0 : recording.signals[0].sample_rate_hz;
-  long long samples = recording.signals.empty() ? 0 : recording.signals[0].samples;
-  out["recording"] = {{"path", recording.path},
-                      {"size_bytes", recording.file_size_bytes},
-                      {"sample_rate_hz", rate},
-                      {"samples", samples},
-                      {"duration_s", rate > 0 ? static_cast<double>(samples) / rate : 0.0}};
-  nlohmann::json signals = nlohmann::json::array();
-  for (const SignalInfo& s : recording.signals) {
-    nlohmann::json js = {{"path", s.path},
-                         {"shape", s.shape},
-                         {"type", s.element_type},
-                         {"units", s.units},
-                         {"axes", s.axes},
-                         {"samples", s.samples},
-                         {"sample_rate_hz", s.sample_rate_hz},
-                         {"rate_source", s.rate_source},
-                         {"storage", s.storage}};
-    if (s.time.present)
-      js["time"] = {{"path", s.time.path},
-                    {"nominal_period_s", s.time.nominal_period_s},
-                    {"jitter_rms_s", s.time.jitter_rms_s},
-                    {"gaps", s.time.gaps},
-                    {"duplicates", s.time.duplicates},
-                    {"out_of_order", s.time.out_of_order}};
-    signals.push_back(js);
-  }
-  out["recording"]["signals"] = signals;
-  out["channels"] = nlohmann::json::array();
-  return out;
-}
-
 nlohmann::json AllanCurveToJson(const AllanCurve& c) {
   return {{"statistic", c.statistic},
           {"sample_period_s", c.sample_period_s},
@@ -166,7 +132,7 @@ nlohmann::json AllanCurveToJson(const AllanCurve& c) {
           {"alpha", c.alpha}};
 }
 
-Expected<AllanCurve> AllanCurveFromJson(const nlohmann::json& j, const std::string& where) {
+Expected<AllanCurve> AllanCurveFromJson(const nlohmann::json& j, const std::string& where, CurveUse use) {
   return Guarded(where, [&]() -> Expected<AllanCurve> {
     if (!j.is_object()) return InputError(where + ": not an object");
     AllanCurve c;
@@ -211,7 +177,8 @@ Expected<AllanCurve> AllanCurveFromJson(const nlohmann::json& j, const std::stri
           std::pair{"alpha", c.alpha.size()}})
       if (auto ok = SameLength(size, n, key, "tau_s", where); !ok) return std::unexpected(ok.error());
     if (auto ok = IncreasingPositive(c.tau_s, "tau_s", where); !ok) return std::unexpected(ok.error());
-    if (auto ok = FiniteNonNegative(c.deviation, "adev", where); !ok) return std::unexpected(ok.error());
+    if (auto ok = FiniteNonNegative(c.deviation, "adev", where, use == CurveUse::kAsWritten); !ok)
+      return std::unexpected(ok.error());
     for (std::size_t i = 0; i < c.m.size(); ++i)
       if (c.m[i] < 1)
         return InputError(where + ": m[" + std::to_string(i) + "] = " + std::to_string(c.m[i]) + "; required >= 1");
@@ -323,7 +290,55 @@ nlohmann::json ChannelAnalysisToJson(const ChannelAnalysis& a) {
   return out;
 }
 
-Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const std::string& where) {
+namespace {
+
+// A number of the screening block: null is a value the writer had as non-finite.
+double NumberOrNaN(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  if (v.is_null()) return std::nan("");
+  return v.get<double>();
+}
+
+// What ScreeningToJson wrote, back into `a` (far_above_gaussian, t_s and
+// duration_s are derived there and not read).
+Status ReadScreening(const nlohmann::json& j, const std::string& where, ChannelAnalysis& a) {
+  return Guarded(where, [&]() -> Status {
+    if (!j.is_object()) return InputError(where + ": not an object");
+    const nlohmann::json& r = j.at("resolution");
+    a.resolution.distinct = r.at("distinct_values").get<long long>();
+    a.resolution.distinct_capped = r.at("distinct_capped").get<bool>();
+    a.resolution.quantized = r.at("quantized").get<bool>();
+    a.resolution.lsb = NumberOrNaN(r, "lsb");
+    const nlohmann::json& o = j.at("outliers");
+    OutlierScan& scan = a.outliers;
+    scan.count = o.at("count").get<long long>();
+    scan.fraction = NumberOrNaN(o, "fraction");
+    scan.largest_sigma = NumberOrNaN(o, "largest_sigma");
+    scan.threshold_sigma = NumberOrNaN(o, "threshold_sigma");
+    scan.robust_sigma = NumberOrNaN(o, "robust_sigma");
+    scan.expected_gaussian = NumberOrNaN(o, "expected_gaussian");
+    scan.first_positions = o.at("first_positions").get<std::vector<long long>>();
+    a.outliers_replaced = o.at("replaced").get<long long>();
+    for (const auto& s : j.at("shocks")) {
+      // The run's length is stored as a duration: whole samples at the channel's rate.
+      const double samples = std::round(NumberOrNaN(s, "duration_s") * a.sample_rate_hz);
+      if (!(std::isfinite(samples) && samples >= 0 && samples < 9e15))
+        return InputError(where + ": a shock's duration_s is not a whole number of samples");
+      scan.shocks.push_back(
+          Shock{s.at("first").get<long long>(), static_cast<long long>(samples), NumberOrNaN(s, "peak_sigma")});
+    }
+    const nlohmann::json& w = j.at("warmup");
+    a.warmup.window_s = NumberOrNaN(w, "window_s");
+    a.warmup.change = NumberOrNaN(w, "change");
+    a.warmup.change_sigma = NumberOrNaN(w, "change_sigma");
+    a.warmup.significant = w.at("significant").get<bool>();
+    return {};
+  });
+}
+
+}  // namespace
+
+Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const std::string& where, CurveUse use) {
   if (!j.is_object() || !j.contains("name") || !j["name"].is_string())
     return InputError(where + ": a channel needs a name (a string)");
   const std::string w = where + ": channel " + Clip(j["name"].get<std::string>());
@@ -340,7 +355,7 @@ Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const
     a.mean = j.value("mean", 0.0);
     if (!std::isfinite(a.mean)) return InputError(w + ": 'mean' is not finite");
     if (!j.contains("allan")) return InputError(w + ": no 'allan' curve");
-    auto curve = AllanCurveFromJson(j["allan"], w + ".allan");
+    auto curve = AllanCurveFromJson(j["allan"], w + ".allan", use);
     if (!curve) return std::unexpected(curve.error());
     a.allan.push_back(std::move(*curve));
     if (j.contains("psd")) {
@@ -361,10 +376,31 @@ Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const
         a.lines.push_back(line);
       }
     }
+    if (j.contains("allan_family")) {
+      const nlohmann::json& family = j["allan_family"];
+      if (!family.is_object()) return InputError(w + ": 'allan_family' is not an object");
+      // The first statistic is "allan" itself; the others follow in the file's order.
+      for (const auto& [statistic, curve_json] : family.items()) {
+        if (statistic == a.allan[0].statistic) continue;
+        auto c = AllanCurveFromJson(curve_json, w + ".allan_family." + Clip(statistic), use);
+        if (!c) return std::unexpected(c.error());
+        a.allan.push_back(std::move(*c));
+      }
+    }
+    for (auto [key, target] : {std::pair{"warnings", &a.warnings}, std::pair{"notes", &a.notes}}) {
+      if (!j.contains(key)) continue;
+      if (!j[key].is_array()) return InputError(w + ": '" + key + "' is not an array of strings");
+      for (const auto& s : j[key]) {
+        if (!s.is_string()) return InputError(w + ": '" + key + "' is not an array of strings");
+        target->push_back(s.get<std::string>());
+      }
+    }
     if (a.sample_rate_hz <= 0.0 && a.allan[0].sample_period_s > 0) a.sample_rate_hz = 1.0 / a.allan[0].sample_period_s;
     if (!(a.sample_rate_hz > 0.0) || !std::isfinite(a.sample_rate_hz))
       return InputError(w + ": no sample rate (neither 'sample_rate_hz' nor allan.sample_period_s)");
     if (a.samples <= 0) a.samples = a.allan[0].samples;
+    if (j.contains("screening"))
+      if (auto ok = ReadScreening(j["screening"], w + ".screening", a); !ok) return std::unexpected(ok.error());
     return a;
   });
 }

@@ -7,17 +7,22 @@
 
 #include "lib/error.h"
 #include "lib/recording.h"
-#include "workbench/channel_analysis.h"
+#include "workbench/result/analysis_result.h"
 
 namespace sn {
-
-/// {"tool": {...}, "recording": {...}, "channels": []}
-nlohmann::json ResultsSkeleton(const RecordingInfo& recording);
 
 /// A curve as {"statistic", "tau_s", "adev", "adev_low", "adev_high", "edf", "m", "term_count", "alpha"}
 /// ("adev" is the deviation of whichever statistic, as the contract names it).
 nlohmann::json AllanCurveToJson(const AllanCurve& curve);
-Expected<AllanCurve> AllanCurveFromJson(const nlohmann::json& j, const std::string& where);
+
+/// What a curve read from a file is for. A fit needs every deviation finite
+/// (analysis.json for `fit`); a result as written may hold a null, a point the
+/// writer could not compute (results.json, drawn by the report).
+enum class CurveUse { kFit, kAsWritten };
+
+/// Input errors name `where` and the key: "'adev' has 22 values, 'tau_s' 23".
+Expected<AllanCurve> AllanCurveFromJson(const nlohmann::json& j, const std::string& where,
+                                        CurveUse use = CurveUse::kFit);
 
 /// The log-binned PSD with each bin's ordinate count and EDF.
 nlohmann::json PsdToJson(const PsdEstimate& psd);
@@ -29,7 +34,8 @@ Expected<PsdEstimate> PsdFromJson(const nlohmann::json& j, const std::string& wh
 nlohmann::json ScreeningToJson(const ChannelAnalysis& analysis);
 
 nlohmann::json ChannelAnalysisToJson(const ChannelAnalysis& analysis);
-Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const std::string& where);
+Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const std::string& where,
+                                                  CurveUse use = CurveUse::kFit);
 
 /// Reads a JSON file; input error naming the file on failure.
 Expected<nlohmann::json> ReadJsonFile(const std::string& path);

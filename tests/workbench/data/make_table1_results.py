@@ -80,8 +80,15 @@ def octave_ms():
     return ms
 
 
+def curve(statistic="oadev"):
+    """A curve as results.json carries it (every statistic has these fields)."""
+    return {"statistic": statistic, "sample_period_s": TAU0, "samples": N_SAMPLES, "confidence": 0.683,
+            "tau_s": [], "adev": [], "adev_low": [], "adev_high": [], "edf": [], "m": [], "term_count": [],
+            "alpha": []}
+
+
 def allan(sigma2):
-    out = {"statistic": "oadev", "tau_s": [], "adev": [], "adev_low": [], "adev_high": [], "edf": []}
+    out = curve()
     for m in octave_ms():
         av_w = WHITE_N ** 2 / (m * TAU0)
         av_g = gm_av_sampled(sigma2, T_TRUE, m)
@@ -91,6 +98,9 @@ def allan(sigma2):
         low, high = bounds(adev, edf)
         for k, v in (("tau_s", m * TAU0), ("adev", adev), ("adev_low", low), ("adev_high", high), ("edf", edf)):
             out[k].append(float(f"{v:.6g}"))
+        out["m"].append(m)
+        out["term_count"].append(N_SAMPLES - 2 * m + 1)
+        out["alpha"].append(0)  # white FM dominates at short tau; illustrative
     return out
 
 
@@ -98,7 +108,8 @@ def psd(sigma2):
     segment = 2 ** 17
     df = FS / segment
     segments = 2 * N_SAMPLES // segment - 1  # 50 % overlap
-    out = {"freq_hz": [], "density": []}
+    out = {"window": "hann", "segment_samples": segment, "segments_averaged": segments, "sample_rate_hz": FS,
+           "freq_hz": [], "density": [], "count": [], "edf": []}
     phi = math.exp(-TAU0 / T_TRUE)
     k = 1
     while k <= segment // 2:
@@ -113,6 +124,8 @@ def psd(sigma2):
         rel = 1 / math.sqrt(0.95 * segments * count)
         out["freq_hz"].append(float(f"{f:.6g}"))
         out["density"].append(float(f"{density * math.exp(rng.gauss(0, rel)):.6g}"))
+        out["count"].append(count)
+        out["edf"].append(float(f"{2 * 0.95 * segments * count:.6g}"))
         k = k_hi
     return out
 
@@ -128,24 +141,28 @@ def kalman_gain(sigma2):
 
 def validation(sigma2, nis_mean):
     k = kalman_gain(sigma2)
-    after = {"tau_s": [], "adev": [], "adev_low": [], "adev_high": []}
+    after = curve()
     white = {"tau_s": [], "adev": []}
-    band = {"name": "corrected", "tau_s": [], "adev": [], "expected": [], "accept_low": [], "accept_high": [],
-            "tested": [], "above": 0, "below": 0}
+    band = {"name": "corrected signal", "tau_s": [], "adev": [], "expected": [], "accept_low": [],
+            "accept_high": [], "tested": [], "apart": [], "above": 0, "below": 0}
     for m in octave_ms():
         tau = m * TAU0
         pred = WHITE_N * math.sqrt(1 - k) / math.sqrt(tau)
         edf = edf_white(m, N_SAMPLES)
         adev = pred * math.exp(rng.gauss(0, 1) / math.sqrt(2 * edf))
         low, high = bounds(adev, edf)
-        for key, v in (("tau_s", tau), ("adev", adev), ("adev_low", low), ("adev_high", high)):
+        for key, v in (("tau_s", tau), ("adev", adev), ("adev_low", low), ("adev_high", high), ("edf", edf)):
             after[key].append(float(f"{v:.6g}"))
+        after["m"].append(m)
+        after["term_count"].append(N_SAMPLES - 2 * m + 1)
+        after["alpha"].append(0)
         # The verdict's band: 99.9 % (z = 3.29) of the chi-square spread of ADEV.
         for key, v in (("tau_s", tau), ("adev", adev), ("expected", pred),
                        ("accept_low", pred * math.exp(-3.29 / math.sqrt(2 * edf))),
                        ("accept_high", pred * math.exp(3.29 / math.sqrt(2 * edf)))):
             band[key].append(float(f"{v:.6g}"))
         band["tested"].append(True)
+        band["apart"].append(False)
         white["tau_s"].append(float(f"{tau:.6g}"))
         white["adev"].append(float(f"{pred:.6g}"))
     half95 = 1.96 * math.sqrt(2 / N_SAMPLES)  # 95 % chi-square interval of the NIS mean
@@ -170,22 +187,42 @@ def validation(sigma2, nis_mean):
         "nis_high": float(f"{1 + half95:.6g}"),
         "nis_confidence": 0.95,
         "nis_accept": [float(f"{1 - max(half, floor):.6g}"), float(f"{1 + max(half, floor):.6g}")],
-        "test_level": 0.999,
+        "judged_from_tau_s": 0.0,
+        "tests": 2 * len(octave_ms()) + lags + 1,
+        "levels": {"family_wise_level": 0.001, "nis_floor": floor, "adev_floor": 0.1, "autocorrelation_floor": 0.01,
+                   "rule": "a true model fails a record with probability at most family_wise_level (Bonferroni "
+                           "over every tau, lag and statistic); a deviation smaller than its floor never fails"},
+        "test_level": float(f"{0.001 / (2 * len(octave_ms()) + lags + 1):.6g}"),
         "steady_state": {"bias_gain": float(f"{k:.6g}"), "innovation_variance": float(f"{p_minus + r_var:.6g}"),
                          "time_constant_s": float(f"{TAU0 / k:.4g}")},
         "allan_after": after,
         "predicted_white": white,
         "corrected_band": band,
+        # The normalised innovations against sqrt(tau0/tau): the same shape, unit variance.
+        "innovation_band": dict(band, name="normalised innovations"),
+        "final_bias": {"value": float(f"{rng.gauss(0, 0.01):.6g}"), "std": float(f"{math.sqrt(k * r_var):.6g}")},
         "whiteness": {
-            "lags": lags,
+            "lags": list(range(1, lags + 1)),
             "autocorrelation": [float(f"{r:.3g}") for r in rho],
             "bound": float(f"{bound:.3g}"),
+            "limit": float(f"{bound * 1.7:.3g}"),
+            "expected_lag1": 0.0,
             "outside": sum(1 for r in rho if abs(r) > bound),
             "ljung_box": float(f"{q_lb:.1f}"),
             "ljung_box_lags": lags,
             "ljung_box_p_value": float(f"{rng.uniform(0.2, 0.8):.3f}"),
         },
     }
+
+
+def screening():
+    """A clean float64 record: not quantized, Gaussian outliers only, no warm-up drift."""
+    return {"resolution": {"distinct_values": 65537, "distinct_capped": True, "quantized": False, "lsb": 0.0},
+            "outliers": {"count": 0, "fraction": 0.0, "largest_sigma": 5.2, "threshold_sigma": 6.0,
+                         "robust_sigma": 0.1, "expected_gaussian": 0.04, "first_positions": [],
+                         "far_above_gaussian": False, "replaced": 0},
+            "shocks": [],
+            "warmup": {"window_s": 1800.0, "change": 1.0e-4, "change_sigma": 2.0e-4, "significant": False}}
 
 
 def channel(axis, sigma2, nis_mean):
@@ -195,25 +232,35 @@ def channel(axis, sigma2, nis_mean):
     # Read-offs (IEEE 952 Annex C): N at tau = 1 s on the theory line, B from the minimum,
     # K on the +1/2 asymptote (the GM's random-walk equivalent sigma sqrt(2/T)).
     k_true = math.sqrt(2 * sigma2 / T_TRUE)
+    white_fit = float(f"{WHITE_N * (1 + rng.gauss(0, 3e-4)):.6g}")
+    bias = float(f"{rng.gauss(0, math.sqrt(sigma2 * 2 * T_TRUE / DURATION)):.4g}")
     return {
         "name": f"gyro/{axis}",
         "units": "rad/s",
+        "sample_rate_hz": FS,
+        "samples": N_SAMPLES,
+        "mean": bias,
         "allan": a,
+        "allan_family": {"oadev": a},
         "psd": psd(sigma2),
         "fft_lines": [],
         "warnings": [],
+        "notes": [],
+        "screening": screening(),
+        "timings_s": {"analysis": 1.4, "fit": 0.2, "validation": 1.1},
         "noise_model": {
-            "white": {"density": float(f"{WHITE_N * (1 + rng.gauss(0, 3e-4)):.6g}"), "density_stderr": 1.1e-5},
+            "white": {"density": white_fit, "density_stderr": 1.1e-5},
             "gauss_markov": [{
                 "sigma": sigma_fit, "tau_c_s": t_fit,
                 "sigma_stderr": float(f"{0.75 * math.sqrt(T_TRUE / DURATION) * sigma_fit:.3g}"),
                 "tau_c_s_stderr": float(f"{1.75 * math.sqrt(T_TRUE / DURATION) * t_fit:.3g}"),
                 "identifiable": True,
             }],
-            "bias": {"value": float(f"{rng.gauss(0, math.sqrt(sigma2 * 2 * T_TRUE / DURATION)):.4g}"),
-                     "value_stderr": float(f"{math.sqrt(sigma2 * 2 * T_TRUE / DURATION):.3g}")},
+            "bias": {"value": bias},
         },
         "classical": {
+            "method": "IEEE 952 read-off: N from the -1/2 line at tau = 1 s, B = ADEV minimum / 0.664, K from "
+                      "the +1/2 line at tau = 3 s",
             "N": float(f"{math.sqrt(WHITE_N ** 2 + gm_av_sampled(sigma2, T_TRUE, 100)):.5g}"), "N_tau_s": 1.0,
             "B": float(f"{a['adev'][i_min] / 0.664:.5g}"), "B_tau_s": a["tau_s"][i_min],
             "K": float(f"{k_true * (1 + rng.gauss(0, 0.03)):.5g}"), "K_tau_s": 3.0,
@@ -245,17 +292,24 @@ def main():
             "sample_rate_hz": FS,
             "samples": N_SAMPLES,
             "duration_s": DURATION,
-            # The shape workbench/results_json.cc writes for each signal.
+            # Each signal as results.json describes it.
             "signals": [{"path": "/gyro", "shape": [N_SAMPLES, 3], "type": "float64", "units": "rad/s",
-                         "axes": "x,y,z", "samples": N_SAMPLES, "sample_rate_hz": FS,
+                         "axes": ["x", "y", "z"], "samples": N_SAMPLES, "sample_rate_hz": FS,
                          "rate_source": "root attribute sample_rate_hz", "storage": "contiguous"}],
-            "timestamp_quality": {"source": "sample_rate_hz attribute", "jitter_rms_s": 0.0, "gaps": 0},
         },
         "channels": channels,
         "provenance": {
             "command_line": "sensornoise run --demo -o demo_out",
-            "options": {"model": "auto", "jobs": 2, "taus": "octave", "psd_segment_s": 1310.72, "seed": 1},
-            "timings_s": {"simulate": 2.9, "analyze": 4.1, "fit": 0.6, "validate": 3.2},
+            "options": {
+                "analysis": {"confidence": 0.683, "detrend": "mean", "exclude": [], "lines": True,
+                             "phase_input": False, "psd_overlap": 0.5, "psd_segment_s": 1310.72,
+                             "psd_window": "hann", "robust": "auto", "skip_start_s": 0.0, "stats": "oadev",
+                             "taus": "octave"},
+                "fit": {"bootstrap": 0, "max_gm": 3, "model": "auto", "refine": True, "seed": 1},
+                "model": "auto", "max_gm": 3, "bootstrap": 0, "jobs": 2, "max_memory_gb": 2.0,
+                "channels_at_once": 2, "streamed": None, "threads_per_channel": 1, "smoother": False},
+            "timings_s": {"channels": {c["name"]: c["timings_s"] for c in channels}, "demo_simulation": 2.9,
+                          "total_before_report": 10.4},
         },
         "exports": {"kalibr": kalibr, "px4": px4},
     }
