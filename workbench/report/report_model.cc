@@ -1,10 +1,6 @@
 #include "workbench/report/report_model.h"
 
 #include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <limits>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -15,8 +11,6 @@ namespace sn::report {
 namespace {
 
 using json = nlohmann::json;
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string ScalarText(const json& v) {
   if (v.is_string()) return v.get<std::string>();
@@ -84,8 +78,8 @@ ClassicalReadOff ReadOffOf(const ClassicalFigures& c) {
 }
 
 // The verdict and its statistics; every scalar the view does not name is kept
-// as a row, as the codec writes it.
-ValidationResult ValidationOf(const ValidationRecord& v) {
+// as a row of `written`, the block as the codec writes it.
+ValidationResult ValidationOf(const ValidationRecord& v, json written) {
   ValidationResult out;
   out.verdict = v.verdict;
   out.reasons = v.reasons;
@@ -103,7 +97,6 @@ ValidationResult ValidationOf(const ValidationRecord& v) {
   out.corrected_band.tau_s = v.corrected_band.tau_s;
   out.corrected_band.low = v.corrected_band.accept_low;
   out.corrected_band.high = v.corrected_band.accept_high;
-  json written = ValidationRecordToJson(v);
   out.whiteness = WithoutLongArrays(Flattened(&written["whiteness"]));
   for (const char* key : {"verdict", "reasons", "notes", "nis_mean", "nis_low", "nis_high", "nis_confidence",
                           "nis_accept", "whiteness", "allan_after", "predicted_white"})
@@ -112,7 +105,7 @@ ValidationResult ValidationOf(const ValidationRecord& v) {
   return out;
 }
 
-ChannelResult ChannelOf(const ChannelRecord& c) {
+ChannelResult ChannelOf(const ChannelRecord& c, const json& written) {
   const ChannelAnalysis& a = c.analysis;
   ChannelResult ch;
   ch.name = a.name;
@@ -143,7 +136,7 @@ ChannelResult ChannelOf(const ChannelRecord& c) {
       ch.fit_quality = std::move(fq);
     }
   }
-  if (c.validation) ch.validation = ValidationOf(*c.validation);
+  if (c.validation) ch.validation = ValidationOf(*c.validation, written.at("validation"));
   return ch;
 }
 
@@ -190,7 +183,8 @@ ReportData ReportDataOf(const RunResult& run) {
   ReportData data;
   if (!run.tool.name.empty()) data.tool_name = run.tool.name;
   data.tool_version = run.tool.version;
-  // The free-form parts (signals, options, timings) as rows of what the codec writes.
+  // The free-form parts (signals, options, timings, the validation's
+  // statistics) as rows of what the codec writes, serialised once.
   const json written = RunResultToJson(run);
   const RecordingRecord& rec = run.recording;
   data.recording.path = rec.path;
@@ -203,7 +197,8 @@ ReportData ReportDataOf(const RunResult& run) {
     data.recording.duration_s = rec.duration_s();
   }
   for (const json& s : written["recording"]["signals"]) data.recording.signals.push_back(Flattened(&s));
-  for (const ChannelRecord& c : run.channels) data.channels.push_back(ChannelOf(c));
+  for (std::size_t i = 0; i < run.channels.size(); ++i)
+    data.channels.push_back(ChannelOf(run.channels[i], written["channels"][i]));
   if (run.provenance) {
     Provenance p;
     p.command_line = run.provenance->command_line;

@@ -198,14 +198,12 @@ Parameter ReadEquivalent(const In& block) {
 }
 
 // The IEEE-952 read-off figures (the "classical" block), when the file has them.
-FitResult ReadClassical(const In& channel, FitResult& fit) {
-  if (!channel.Has("classical")) return fit;
+void ReadClassical(const In& channel, ClassicalFigures& c) {
+  if (!channel.Has("classical")) return;
   const In cl = channel.Object("classical");
-  ClassicalFigures& c = fit.classical;
   if (cl.Has("N")) c.white_density = cl.Number("N"), c.white_tau_s = cl.Number("N_tau_s");
   if (cl.Has("B")) c.bias_instability = cl.Number("B"), c.bias_instability_tau_s = cl.Number("B_tau_s");
   if (cl.Has("K")) c.random_walk = cl.Number("K"), c.random_walk_tau_s = cl.Number("K_tau_s");
-  return fit;
 }
 
 // What FitResultToJson wrote (noise_model, fit, classical) as a FitResult. The
@@ -232,7 +230,8 @@ FitResult ReadFit(const In& channel) {
     }
   }
   fit.spec = ModelSpec::Of(fit.model);
-  if (!channel.Has("fit")) return ReadClassical(channel, fit);
+  ReadClassical(channel, fit.classical);
+  if (!channel.Has("fit")) return fit;
   const In f = channel.Object("fit");
   fit.usable = f.Bool("usable");
   // A model without any term (a bias only) has the empty spec.
@@ -311,7 +310,7 @@ FitResult ReadFit(const In& channel) {
                                                 e.Number("low_2.5"), e.Number("high_97.5"), e.Int("replicates")});
     }
   }
-  return ReadClassical(channel, fit);
+  return fit;
 }
 
 // --- the validation -------------------------------------------------------------
