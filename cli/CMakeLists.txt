@@ -11,6 +11,7 @@ add_executable(sensornoise
   process_setup.cc
   simulate_command.cc
   info_command.cc
+  plan_command.cc
   import_command.cc
   analyze_command.cc
   fit_command.cc

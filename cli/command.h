@@ -36,5 +36,6 @@ const std::string& CommandLine();
 void SetCommandLine(int argc, char** argv);
 void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 void RegisterFleetCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
+void RegisterPlanCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags& common);
 
 }  // namespace sn::cli

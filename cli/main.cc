@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   RegisterReportCommand(app, commands, common);
   RegisterRunCommand(app, commands, common);
   RegisterFleetCommand(app, commands, common);
+  RegisterPlanCommand(app, commands, common);
   for (Command& c : commands) c.app->add_flag("--quiet,-q", common.quiet, "no progress text on stderr");
 
   int exit_code = 0;

@@ -11,6 +11,7 @@ add_library(sn_fitters
   model_selection.cc
   noise_fit.cc
   likelihood_fit.cc
+  cramer_rao.cc
 )
 add_library(sensornoise::fitters ALIAS sn_fitters)
 target_link_libraries(sn_fitters

@@ -53,12 +53,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "fitters/allan_fit.h"
 #include "fitters/classical_figures.h"
+#include "fitters/cramer_rao.h"
 #include "fitters/fit_quality.h"
 #include "fitters/psd_fit.h"
 #include "lib/allan_curve.h"
@@ -145,6 +147,9 @@ struct FitResult {
   PsdFitAgreement psd;                               ///< PSD fit and agreement (performed = false without a PSD)
   std::vector<BootstrapInterval> bootstrap;          ///< empty unless FitOptions::bootstrap > 0
   SpecFit allan_fit;                                 ///< the raw fit (log parameters and covariance)
+  /// The Cramér-Rao bound of every parameter for the fitted record (also in
+  /// model's Parameter::crb); absent when the record's shape is not known.
+  std::optional<PrecisionSummary> precision;
 };
 
 /// Fits the noise model of one channel to its overlapping Allan curve (and its

@@ -60,6 +60,32 @@ NoiseModel ParameterLayout::ToModel(const double* log_params) const {
   return model;
 }
 
+int ParameterLayout::Index(const std::string& name) const {
+  for (int i = 0; i < size; ++i)
+    if (Name(i) == name) return i;
+  return -1;
+}
+
+const Parameter* ParameterLayout::At(const NoiseModel& model, int index) const {
+  auto scalar = [&](const std::optional<Parameter>& p) { return p ? &*p : nullptr; };
+  if (index == quantization) return scalar(model.quantization);
+  if (index == white) return scalar(model.white);
+  if (index == bias_instability) return scalar(model.bias_instability);
+  if (index == random_walk) return scalar(model.random_walk);
+  if (index == rate_ramp) return scalar(model.rate_ramp);
+  for (std::size_t g = 0; g < gm_sigma.size() && g < model.gauss_markov.size(); ++g) {
+    if (index == gm_sigma[g]) return &model.gauss_markov[g].sigma;
+    if (index == gm_time[g]) return &model.gauss_markov[g].correlation_time_s;
+  }
+  for (std::size_t t = 0; t < sinusoid_amplitude.size() && t < model.sinusoids.size(); ++t)
+    if (index == sinusoid_amplitude[t]) return &model.sinusoids[t].amplitude;
+  return nullptr;
+}
+
+Parameter* ParameterLayout::At(NoiseModel& model, int index) const {
+  return const_cast<Parameter*>(At(static_cast<const NoiseModel&>(model), index));
+}
+
 std::string ParameterLayout::Name(int index) const {
   if (index == quantization) return "quantization.q";
   if (index == white) return "white.density";

@@ -38,6 +38,11 @@ struct ParameterLayout {
   [[nodiscard]] NoiseModel ToModel(const double* log_params) const;
   /// Human-readable name of a parameter: "white.density", "gauss_markov[1].tau_c_s", ...
   [[nodiscard]] std::string Name(int index) const;
+  /// The index of the parameter Name() calls `name`, or -1.
+  [[nodiscard]] int Index(const std::string& name) const;
+  /// The model's Parameter at `index` (the model must have the layout's terms), or null.
+  [[nodiscard]] Parameter* At(NoiseModel& model, int index) const;
+  [[nodiscard]] const Parameter* At(const NoiseModel& model, int index) const;
 };
 
 /// AV [units^2] of the layout's model at averaging factor m (docs/theory.md,

@@ -11,11 +11,15 @@
 
 namespace sn {
 
-/// A fitted or given value with its standard error (NaN when the source gives none).
+/// A fitted or given value with its standard error and its Cramér-Rao bound
+/// for the record it was fitted from (fitters/cramer_rao.h), each NaN when the
+/// source gives none.
 struct Parameter {
   double value = 0.0;
   double stderr_ = std::numeric_limits<double>::quiet_NaN();
+  double crb = std::numeric_limits<double>::quiet_NaN();  ///< bound on the standard deviation, the value's units
   [[nodiscard]] bool has_stderr() const { return std::isfinite(stderr_); }
+  [[nodiscard]] bool has_crb() const { return std::isfinite(crb); }
 };
 
 /// First-order Gauss-Markov term (docs/theory.md, Conventions):

@@ -19,6 +19,7 @@ add_library(sn_workbench STATIC
   truth.cc
   file_digest.cc
   spec_screening.cc
+  record_plan.cc
   stream_feed.cc
   streamed_analysis.cc
   streamed_validation.cc

@@ -15,6 +15,7 @@ namespace {
 void EmitParameter(YAML::Emitter& out, std::string_view key, const Parameter& p) {
   out << YAML::Key << std::string(key) << YAML::Value << p.value;
   if (p.has_stderr()) out << YAML::Key << (std::string(key) + "_stderr") << YAML::Value << p.stderr_;
+  if (p.has_crb()) out << YAML::Key << (std::string(key) + "_crb") << YAML::Value << p.crb;
 }
 
 void EmitMatrix(YAML::Emitter& out, const Eigen::MatrixXd& m) {

@@ -152,26 +152,7 @@ Expected<double> Number(const YAML::Node& node, const Place& at, const Limits& l
   return v;
 }
 
-// A term block {key: value, key_stderr: se}; no other key.
-Expected<Parameter> Param(const YAML::Node& block, std::string_view key, const Limits& limits, const Place& at) {
-  if (!block.IsMap()) return at.Fail(block, ": expected a mapping with key '" + std::string(key) + "'");
-  const std::string stderr_key = std::string(key) + "_stderr";
-  if (auto ok = OnlyKeys(block, {key, stderr_key}, at); !ok) return std::unexpected(ok.error());
-  const YAML::Node value = block[std::string(key)];
-  if (!value) return at.Fail(block, ": missing '" + std::string(key) + "'");
-  auto v = Number(value, at.Child(key), limits);
-  if (!v) return std::unexpected(v.error());
-  Parameter p;
-  p.value = *v;
-  if (const YAML::Node se = block[stderr_key]) {
-    auto s = Number(se, at.Child(stderr_key), kStderr);
-    if (!s) return std::unexpected(s.error());
-    p.stderr_ = *s;
-  }
-  return p;
-}
-
-// A list item of {key: value, key_stderr: se, ...}: value and standard error of `key`.
+// A list item of {key: value, key_stderr: se, key_crb: bound, ...}: value and standard error of `key`.
 Expected<Parameter> ItemParam(const YAML::Node& item, std::string_view key, const Limits& limits, const Place& at) {
   const YAML::Node value = item[std::string(key)];
   if (!value) return at.Fail(item, ": missing '" + std::string(key) + "'");
@@ -179,13 +160,25 @@ Expected<Parameter> ItemParam(const YAML::Node& item, std::string_view key, cons
   if (!v) return std::unexpected(v.error());
   Parameter p;
   p.value = *v;
-  const std::string stderr_key = std::string(key) + "_stderr";
-  if (const YAML::Node se = item[stderr_key]) {
-    auto s = Number(se, at.Child(stderr_key), kStderr);
-    if (!s) return std::unexpected(s.error());
-    p.stderr_ = *s;
+  // The standard error and the Cramér-Rao bound: each >= 0 when present.
+  for (auto [suffix, field] : {std::pair{"_stderr", &Parameter::stderr_}, std::pair{"_crb", &Parameter::crb}}) {
+    const std::string k = std::string(key) + suffix;
+    if (const YAML::Node se = item[k]) {
+      auto s = Number(se, at.Child(k), kStderr);
+      if (!s) return std::unexpected(s.error());
+      p.*field = *s;
+    }
   }
   return p;
+}
+
+// A term block {key: value, key_stderr: se, key_crb: bound}; no other key.
+Expected<Parameter> Param(const YAML::Node& block, std::string_view key, const Limits& limits, const Place& at) {
+  if (!block.IsMap()) return at.Fail(block, ": expected a mapping with key '" + std::string(key) + "'");
+  const std::string stderr_key = std::string(key) + "_stderr";
+  const std::string crb_key = std::string(key) + "_crb";
+  if (auto ok = OnlyKeys(block, {key, stderr_key, crb_key}, at); !ok) return std::unexpected(ok.error());
+  return ItemParam(block, key, limits, at);
 }
 
 Expected<std::string> Text(const YAML::Node& node, const Place& at) {
@@ -224,9 +217,10 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
         if (!g.IsMap()) return item.Fail(g, ": expected a mapping {sigma, tau_c_s}");
         // identifiable and random_walk_equivalent are written by `fit -o` (the
         // latter derived from sigma and tau_c_s, so not read).
-        if (auto ok = OnlyKeys(
-                g, {"sigma", "sigma_stderr", "tau_c_s", "tau_c_s_stderr", "identifiable", "random_walk_equivalent"},
-                item);
+        if (auto ok = OnlyKeys(g,
+                               {"sigma", "sigma_stderr", "sigma_crb", "tau_c_s", "tau_c_s_stderr", "tau_c_s_crb",
+                                "identifiable", "random_walk_equivalent"},
+                               item);
             !ok)
           return ok;
         GaussMarkovTerm gm;
@@ -256,7 +250,8 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
       for (const auto& g : v) {
         const Place item = here.Child("[" + std::to_string(index++) + "]");
         if (!g.IsMap()) return item.Fail(g, ": expected a mapping {amplitude, frequency_hz}");
-        if (auto ok = OnlyKeys(g, {"amplitude", "amplitude_stderr", "frequency_hz"}, item); !ok) return ok;
+        if (auto ok = OnlyKeys(g, {"amplitude", "amplitude_stderr", "amplitude_crb", "frequency_hz"}, item); !ok)
+          return ok;
         auto amplitude = ItemParam(g, "amplitude", kLevel, item);
         if (!amplitude) return std::unexpected(amplitude.error());
         const YAML::Node f = g["frequency_hz"];

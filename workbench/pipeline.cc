@@ -1,5 +1,7 @@
 #include "workbench/pipeline.h"
 
+#include "fitters/cramer_rao.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -44,6 +46,18 @@ struct ChannelOutcome {
   std::string summary;
 };
 
+// " (+/-23 %)" or " (+/-46 %, not determined by this record; +/-10 % needs 851 h)":
+// the Cramér-Rao bound of a fitted figure for this record (fitters/cramer_rao.h).
+std::string Bound(const FitResult& fit, const std::string& name) {
+  if (!fit.precision) return "";
+  const ParameterBound* b = fit.precision->Find(name);
+  return b ? " (" + DescribeBound(*b) + ")" : "";
+}
+
+// The terminal's line per channel. B is one thing on every surface: the fitted
+// bias-instability term when the model has one, otherwise the IEEE-952 read-off,
+// labelled as such. The model check says what it checks (the model against this
+// recording), so that it is never read as a datasheet (--spec) pass.
 std::string Summary(const std::string& name, const std::string& units, const FitResult& fit, double tau0_s,
                     const std::string& verdict) {
   char buf[512];
@@ -51,11 +65,14 @@ std::string Summary(const std::string& name, const std::string& units, const Fit
   // N is the effective white level (white + front end) at taus above the front end.
   if (const double n = EffectiveWhiteDensity(fit.model, tau0_s); n > 0.0) {
     std::snprintf(buf, sizeof buf, " N %.4g %s/sqrt(Hz)", n, units.c_str());
-    out += buf;
+    out += buf + (HasFrontEnd(fit.model, tau0_s) ? std::string() : Bound(fit, "white.density"));
   }
-  if (fit.classical.bias_instability) {
-    std::snprintf(buf, sizeof buf, ", B %.4g %s (ADEV min at %.3g s)", *fit.classical.bias_instability, units.c_str(),
-                  fit.classical.bias_instability_tau_s);
+  if (fit.model.bias_instability) {
+    std::snprintf(buf, sizeof buf, ", B %.4g %s", fit.model.bias_instability->value, units.c_str());
+    out += buf + Bound(fit, "bias_instability.b");
+  } else if (fit.classical.bias_instability) {
+    std::snprintf(buf, sizeof buf, ", B read-off %.4g %s (ADEV min / 0.664 at %.3g s; not a model term)",
+                  *fit.classical.bias_instability, units.c_str(), fit.classical.bias_instability_tau_s);
     out += buf;
   }
   for (std::size_t i = 0; i < fit.model.gauss_markov.size(); ++i) {
@@ -65,16 +82,22 @@ std::string Summary(const std::string& name, const std::string& units, const Fit
       out += buf;
       continue;
     }
-    std::snprintf(buf, sizeof buf, ", GM sigma %.4g %s T %.4g s%s", gm.sigma.value, units.c_str(),
-                  gm.correlation_time_s.value,
-                  i < fit.gauss_markov.size() && fit.gauss_markov[i].random_walk_like ? " (random-walk-like)" : "");
-    out += buf;
+    const std::string at = "gauss_markov[" + std::to_string(i) + "].";
+    std::snprintf(buf, sizeof buf, ", GM sigma %.4g %s", gm.sigma.value, units.c_str());
+    out += buf + Bound(fit, at + "sigma");
+    std::snprintf(buf, sizeof buf, " T %.4g s", gm.correlation_time_s.value);
+    out += buf + Bound(fit, at + "tau_c_s");
+    if (i < fit.gauss_markov.size() && fit.gauss_markov[i].random_walk_like) out += " (random-walk-like)";
   }
   if (fit.model.random_walk) {
     std::snprintf(buf, sizeof buf, ", K %.4g %s/sqrt(s)", fit.model.random_walk->value, units.c_str());
-    out += buf;
+    out += buf + Bound(fit, "random_walk.density");
   }
-  return out + "; model " + fit.spec.ToString() + (fit.usable ? "" : " (fit NOT usable)") + "; verdict " + verdict;
+  if (fit.precision) out += "; record " + FormatLength(fit.precision->record_length_s);
+  const std::string check = verdict == "pass"   ? "consistent with the recording"
+                            : verdict == "fail" ? "NOT consistent with the recording"
+                                                : verdict;
+  return out + "; model " + fit.spec.ToString() + (fit.usable ? "" : " (fit NOT usable)") + "; model check: " + check;
 }
 
 bool IsInertial(const std::vector<ChannelModel>& channels) {

@@ -122,6 +122,20 @@ Expected<double> PositiveNumber(const YAML::Node& node, const std::string& where
   return v;
 }
 
+// The limit's SI factor and quantity from its unit (one of the figure's).
+Status SetUnit(SpecLimit& limit, const std::string& where) {
+  const std::string normalized = Normalized(limit.unit);
+  const LimitUnit* unit = nullptr;
+  for (const LimitUnit& u : kUnits)
+    if (normalized == u.name) unit = &u;
+  if (!unit || unit->figure != limit.figure)
+    return InputError(where + ": unit " + Quote(limit.unit) + " is not one of " + FigureName(limit.figure) + ": " +
+                      UnitList(limit.figure));
+  limit.to_si = unit->to_si;
+  limit.quantity = unit->quantity;
+  return {};
+}
+
 Expected<SpecLimit> ReadLimit(const std::string& signal, const std::string& key, const YAML::Node& node,
                               const std::string& source) {
   const std::string where = source + ": " + Line(node) + Clip(signal + "." + key);
@@ -148,15 +162,7 @@ Expected<SpecLimit> ReadLimit(const std::string& signal, const std::string& key,
   if (!value) return std::unexpected(value.error());
   limit.value = *value;
   limit.unit = node["unit"].Scalar();
-  const std::string normalized = Normalized(limit.unit);
-  const LimitUnit* unit = nullptr;
-  for (const LimitUnit& u : kUnits)
-    if (normalized == u.name) unit = &u;
-  if (!unit || unit->figure != limit.figure)
-    return InputError(where + ": unit " + Quote(limit.unit) + " is not one of " + FigureName(limit.figure) + ": " +
-                      UnitList(limit.figure));
-  limit.to_si = unit->to_si;
-  limit.quantity = unit->quantity;
+  if (auto ok = SetUnit(limit, where); !ok) return std::unexpected(ok.error());
   return limit;
 }
 
@@ -366,6 +372,25 @@ std::string SpecChecksSummary(const std::vector<SpecCheck>& checks) {
 
 bool AnySpecFail(const std::vector<SpecCheck>& checks) {
   return std::any_of(checks.begin(), checks.end(), [](const SpecCheck& c) { return c.verdict == SpecVerdict::kFail; });
+}
+
+Expected<SpecLimit> ParseDatasheetFigure(SpecFigure figure, const std::string& text, const std::string& where) {
+  // A number immediately followed by its unit: "0.3deg/sqrt(h)", "5 deg/h".
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return UsageError(where + ": " + Quote(Clip(text, 40)) + " does not start with a number");
+  }
+  if (!std::isfinite(value) || !(value > 0.0)) return UsageError(where + ": the value must be > 0");
+  SpecLimit limit;
+  limit.figure = figure;
+  limit.value = value;
+  limit.unit = text.substr(used);
+  while (!limit.unit.empty() && limit.unit.front() == ' ') limit.unit.erase(0, 1);
+  if (auto ok = SetUnit(limit, where); !ok) return UsageError(ok.error().message);
+  return limit;
 }
 
 }  // namespace sn

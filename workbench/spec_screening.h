@@ -57,6 +57,11 @@ struct SpecFile {
 Expected<SpecFile> ReadSpecFile(const std::string& path);
 Expected<SpecFile> ParseSpecYaml(const std::string& text, const std::string& source);
 
+/// A datasheet figure written as a number and its unit ("0.3deg/sqrt(h)",
+/// "5 deg/h"; the units of a spec file): the limit's value, unit, SI factor and
+/// quantity (signal and key left empty). Usage error naming `where` otherwise.
+Expected<SpecLimit> ParseDatasheetFigure(SpecFigure figure, const std::string& text, const std::string& where);
+
 /// What the screening needs of one fitted channel.
 struct SpecChannelInput {
   std::string name;   ///< "gyro/x"

@@ -17,6 +17,7 @@
 #include "workbench/model_file_json.h"
 #include "workbench/params_writer.h"
 #include "workbench/presets.h"
+#include "workbench/record_plan.h"
 #include "workbench/result/model_json.h"
 
 namespace sn::python {
@@ -48,6 +49,23 @@ const ChannelModel& PickChannel(const ModelFile& file, const std::string& channe
 }
 
 namespace {
+
+/// sensornoise.plan: the model's text (or empty, with datasheet figures), the
+/// figures, the rate, and the options; the plan as `plan --json` writes it.
+py::object PlanModel(const std::string& text, const std::string& source, std::optional<std::string> arw,
+                     std::optional<std::string> bias_instability, std::optional<std::string> rrw,
+                     std::optional<double> rate, std::optional<double> duration_s, const std::string& precision) {
+  PlanRequest r;
+  if (!text.empty()) {
+    r.model = ParseModelText(text, source);
+    r.model_source = source;
+  }
+  r.figures = DatasheetFigures{std::move(arw), std::move(bias_instability), std::move(rrw)};
+  r.rate_hz = rate;
+  r.options.duration_s = duration_s;
+  if (!precision.empty()) r.options.targets = Unwrap(ParsePrecisionTargets(precision));
+  return ToPython(PlanToJson(Unwrap(Plan(r))));
+}
 
 /// {"yaml": canonical text, "model": the model as JSON-like dict}
 py::dict Describe(const ModelFile& file) {
@@ -136,6 +154,8 @@ void RegisterModels(py::module_& m) {
   m.def(
       "_preset", [](const std::string& name) { return Describe(Unwrap(PresetModel(name))); }, py::arg("name"));
   m.def("_preset_names", [] { return std::string(PresetNames()); });
+  m.def("_plan", &PlanModel, py::arg("text"), py::arg("source"), py::arg("arw"), py::arg("bias_instability"),
+        py::arg("rrw"), py::arg("rate"), py::arg("duration_s"), py::arg("precision"));
   m.def("_model_adev", &ModelAdev, py::arg("model"), py::arg("source"), py::arg("channel"), py::arg("m"),
         py::arg("tau0"));
   m.def("_model_psd", &ModelPsdCurves, py::arg("model"), py::arg("source"), py::arg("channel"), py::arg("freq"),

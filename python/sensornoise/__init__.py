@@ -38,7 +38,7 @@ from ._validation import Validation
 __version__ = _core.version
 
 __all__ = ["read", "write", "oadev", "adev", "mdev", "ohdev", "totdev", "welch", "fft_lines", "fit", "validate",
-           "export", "simulate", "simulate_file", "run", "read_results", "presets", "export_formats", "Deviation", "Psd", "Line",
+           "export", "simulate", "simulate_file", "run", "read_results", "plan", "presets", "export_formats", "Deviation", "Psd", "Line",
            "Fit", "Model", "Validation", "Recording", "Signal", "Simulation", "RunResult", "ExportWarning",
            "SensornoiseError", "UsageError", "InputError", "RecordingError", "NumericalError", "VerdictFailure",
            "SpecFailure"]
@@ -410,6 +410,34 @@ def simulate_file(model, duration, path, rate=None, seed=1, truth=True, overwrit
     m = _as_model(model)
     _core._simulate_to_file(m._text, m._source, float(duration), None if rate is None else float(rate), int(seed),
                             _os.fspath(path), bool(overwrite), bool(truth), int(threads))
+
+
+def plan(model=None, rate=None, duration=None, precision=None, arw=None, bias_instability=None, rrw=None):
+    """How long to record, or how precise a record will be: the Cramér-Rao
+    bound of each parameter for one contiguous record (`sensornoise plan`,
+    docs/commands.md; docs/theory.md, "Precision and record length").
+
+    Args:
+        model: a fitted Model, Fit or params.yaml path; or None with datasheet
+            figures arw= (or a VRW / noise density), bias_instability=, rrw=,
+            each a string with its spec-file unit ("0.3deg/sqrt(h)", "5deg/h").
+        rate: the sample rate [Hz] (default: the model's; required with figures).
+        duration: a record length [s]: the precision each parameter reaches.
+        precision: targets, "K=10%,T=30%" (or a dict {"K": 0.1}): the record
+            length each needs. Without targets every parameter aims at 10 %.
+
+    Returns the plan as `plan --json` writes it: per channel, per parameter,
+    its value, and "relative" / "determined" at the duration and "length_s"
+    for the target.
+    """
+    if isinstance(precision, dict):
+        precision = ",".join(f"{k}={float(v)}" for k, v in precision.items())
+    text, source = "", ""
+    if model is not None:
+        m = _as_model(model)
+        text, source = m._text, m._source
+    return _core._plan(text, source, arw, bias_instability, rrw, None if rate is None else float(rate),
+                       None if duration is None else float(duration), precision or "")
 
 
 def read_results(path):

@@ -94,6 +94,8 @@ class Fit:
     usable: bool
     terms: dict[str, Any]
     stderr: dict[str, float]
+    crb: dict[str, float]
+    precision: dict[str, Any] | None
     arw: float
     candidates: list[dict[str, Any]]
     selection_reason: str
@@ -218,5 +220,8 @@ def run(path: PathType, outdir: PathType, model: str = ..., force: bool = ..., j
         exclude: Sequence[str | tuple[float, float]] = ..., dataset: str | Sequence[str] | None = ...,
         rate: float | None = ..., allow_gaps: bool = ...) -> RunResult: ...
 def read_results(path: PathType) -> dict[str, Any]: ...
+def plan(model: Model | Fit | PathType | None = None, rate: float | None = None, duration: float | None = None,
+         precision: str | dict[str, float] | None = None, arw: str | None = None,
+         bias_instability: str | None = None, rrw: str | None = None) -> dict[str, Any]: ...
 def presets() -> list[str]: ...
 def export_formats() -> list[str]: ...

@@ -6,17 +6,18 @@ from ._curves import Deviation, Psd
 from ._model import Model
 
 
-def _stderrs(terms, prefix=""):
+def _by_suffix(terms, suffix, prefix=""):
+    """{"white.density": value of "density<suffix>"} over the term blocks."""
     out = {}
     for key, value in terms.items():
         if isinstance(value, dict):
-            out.update(_stderrs(value, f"{prefix}{key}."))
+            out.update(_by_suffix(value, suffix, f"{prefix}{key}."))
         elif isinstance(value, list):
             for i, item in enumerate(value):
                 if isinstance(item, dict):
-                    out.update(_stderrs(item, f"{prefix}{key}[{i}]."))
-        elif key.endswith("_stderr") and value is not None:
-            out[prefix + key[: -len("_stderr")]] = value
+                    out.update(_by_suffix(item, suffix, f"{prefix}{key}[{i}]."))
+        elif key.endswith(suffix) and value is not None:
+            out[prefix + key[: -len(suffix)]] = value
     return out
 
 
@@ -30,6 +31,11 @@ class Fit:
         usable: False when the fit did not converge or a parameter ended at a bound.
         terms: the fitted terms and their standard errors, as in params.yaml.
         stderr: the standard errors by name ("white.density", "gauss_markov[0].tau_c_s").
+        crb: the Cramér-Rao bound of each parameter for this record, same names
+            and units: the smallest 1-sigma any estimator can reach.
+        precision: the bounds with their relative size, whether the record
+            determines each parameter (<= 30 %), and the record length that
+            brings it to 10 % (results.json fit.precision; docs/results.md).
         arw: the effective white density N [units/sqrt(Hz)]: the ARW (gyro) or
             VRW (accel) coefficient at taus well above any fast front-end term.
         candidates: model="auto": every model tried, with its criterion (BIC).
@@ -51,7 +57,9 @@ class Fit:
         self.spec = result["spec"]
         self.usable = bool(result["usable"])
         self.terms = j["noise_model"]
-        self.stderr = _stderrs(j["noise_model"])
+        self.stderr = _by_suffix(j["noise_model"], "_stderr")
+        self.crb = _by_suffix(j["noise_model"], "_crb")
+        self.precision = j["fit"].get("precision")
         self.arw = result["effective_white"]
         fit = j["fit"]
         self.candidates = fit.get("candidates", [])

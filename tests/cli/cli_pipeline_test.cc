@@ -166,7 +166,7 @@ TEST_F(Pipeline, RunWritesEveryFileAndASelfContainedReport) {
   EXPECT_TRUE(results["provenance"]["timings_s"].contains("channels"));
   // One summary line per channel on stdout.
   EXPECT_NE(r.out.find("gyro/x:"), std::string::npos);
-  EXPECT_NE(r.out.find("verdict pass"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("model check: consistent with the recording"), std::string::npos) << r.out;
   // An earlier run is not overwritten without --force; `report` rebuilds from results.json alone.
   r = RunSensornoise("run " + Path("rec.h5") + " -o " + out);
   EXPECT_EQ(r.exit_code, 3);

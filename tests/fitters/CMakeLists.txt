@@ -15,3 +15,6 @@ sn_add_test(likelihood_fit_test
 sn_add_test(robust_fit_test
   SOURCES robust_fit_test.cc
   LIBS sensornoise::fitters)
+sn_add_test(cramer_rao_test
+  SOURCES cramer_rao_test.cc
+  LIBS sensornoise::fitters)

@@ -163,3 +163,32 @@ def test_run_writes_what_the_cli_run_writes(mems_recording, tmp_path):
     assert sn.read_results(tmp_path / "cli" / "results.json") == cli
     _, stdout, _ = run_cli("run", mems_recording, "-o", tmp_path / "cli", "--force", "--quiet")
     assert [line for line in stdout.splitlines() if not line.startswith("wrote")] == result.channel_lines
+
+
+def test_fit_carries_the_cramer_rao_bounds_of_the_cli(table1_recording, tmp_path):
+    params = tmp_path / "params.yaml"
+    run_cli("fit", table1_recording, "--model", "white+gm", "--quiet", "-o", params)
+    cli = yaml.safe_load(params.read_text())["channels"]["gyro/x"]
+    rec = sn.read(table1_recording)
+    fit = sn.fit(rec["gyro"][:, 0], 100, model="white+gm", name="gyro/x", units="rad/s")
+    close(fit.crb["white.density"], cli["white"]["density_crb"], rtol=1e-9)
+    close(fit.crb["gauss_markov[0].tau_c_s"], cli["gauss_markov"][0]["tau_c_s_crb"], rtol=1e-9)
+    names = [p["name"] for p in fit.precision["parameters"]]
+    assert names == ["white.density", "gauss_markov[0].sigma", "gauss_markov[0].tau_c_s"]
+    assert fit.precision["record_length_s"] == 2000.0
+
+
+@pytest.mark.parametrize("how", ["figures", "params"])
+def test_plan_equals_the_cli_plan(table1_recording, tmp_path, how):
+    if how == "figures":
+        args = ["--arw", "0.3deg/sqrt(h)", "--rrw", "2deg/h/sqrt(h)", "--rate", "200"]
+        mine = sn.plan(arw="0.3deg/sqrt(h)", rrw="2deg/h/sqrt(h)", rate=200, duration=3 * 3600,
+                       precision={"K": 0.1})
+    else:
+        params = tmp_path / "params.yaml"
+        run_cli("fit", table1_recording, "--model", "white+gm", "--quiet", "-o", params)
+        args = [params]
+        mine = sn.plan(params, duration=3 * 3600, precision="T=10%")
+    extra = ["--precision", "K=10%"] if how == "figures" else ["--precision", "T=10%"]
+    _, out, _ = run_cli("plan", *args, "--duration", "3h", *extra, "--json")
+    assert json.loads(out) == mine

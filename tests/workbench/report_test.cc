@@ -195,7 +195,8 @@ TEST_F(ExampleReport, ParameterTableShowsConventionalUnitsOfTheFit) {
   EXPECT_NE(html.find("9100 ± 3600"), std::string::npos);
   // K_eq of the fitted x GM: 0.0962 sqrt(2/9120) = 1.42460e-3 rad/s/sqrt(s), five digits;
   // in deg/h/sqrt(h): x (180/pi) 3600 60 = 17631.
-  EXPECT_NE(html.find("<td>0.0014246</td><td>rad/s/√s</td><td>17631 °/h/√h</td>"), std::string::npos);
+  // The derived K_eq has no bound of its own (the CRB column shows a dash).
+  EXPECT_NE(html.find("<td>0.0014246</td><td>—</td><td>rad/s/√s</td><td>17631 °/h/√h</td>"), std::string::npos);
 }
 
 TEST_F(ExampleReport, MarkdownReferencesExistingPngs) {
@@ -213,7 +214,7 @@ TEST_F(ExampleReport, MarkdownReferencesExistingPngs) {
   }
   EXPECT_EQ(images, 3);
   EXPECT_NE(md.find("```yaml\n# Kalibr IMU"), std::string::npos);
-  EXPECT_NE(md.find("| axis | verdict | NIS mean |"), std::string::npos);
+  EXPECT_NE(md.find("| axis | model check (consistent with the recording?) | NIS mean |"), std::string::npos);
 }
 
 TEST_F(ExampleReport, PngFiguresAreValidImagesOfTheConfiguredSize) {

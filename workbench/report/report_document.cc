@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "fitters/cramer_rao.h"
+#include "fitters/parameter_layout.h"
 #include "lib/noise_theory.h"
 #include "workbench/report/conventional_units.h"
 
@@ -149,15 +151,24 @@ std::string ConventionalText(double value, double se, ParameterKind kind, const 
   return out.empty() ? "—" : out;
 }
 
+// The Cramér-Rao bound of a value as "4.6e+03 (46 %; not determined by this record)".
+std::string BoundText(const Parameter& p) {
+  if (!p.has_crb()) return "—";
+  const double rel = p.crb / std::max(std::abs(p.value), 1e-300);
+  return fmt::format("{} ({} %{})", Number(p.crb, 2), Number(100.0 * rel, 2),
+                     rel > kDeterminedRelativeBound ? "; not determined by this record" : "");
+}
+
 void ParameterRow(Table& t, const std::string& term, const std::string& symbol, const Parameter& p, ParameterKind kind,
                   const ChannelResult& ch, const UnitFamily& family, std::string note) {
-  t.rows.push_back({term, symbol, FormatWithUncertainty(p.value, p.stderr_), SiUnit(kind, ch.units),
+  t.rows.push_back({term, symbol, FormatWithUncertainty(p.value, p.stderr_), BoundText(p), SiUnit(kind, ch.units),
                     ConventionalText(p.value, p.stderr_, kind, family), std::move(note)});
 }
 
 Table ParameterTable(const ChannelResult& ch, double tau0) {
   Table t;
-  t.header = {"term", "parameter", "value ± 1σ", "unit", "conventional", "identifiable / notes"};
+  t.header = {"term", "parameter",    "value ± 1σ",          "CRB (1σ, this record)",
+              "unit", "conventional", "identifiable / notes"};
   const NoiseModel& m = *ch.noise_model;
   const UnitFamily family = ClassifyUnits(ch.units);
   if (m.quantization) {
@@ -225,6 +236,20 @@ double Tau0(const ReportData& data) {
                                                                                : 0.0;
 }
 
+// The model check is the filter's consistency with this recording, not a
+// datasheet verdict: named so that it cannot be read as a --spec pass.
+std::string ModelCheckText(const std::string& verdict) {
+  if (verdict == "pass") return "the model is consistent with the recording";
+  if (verdict == "fail") return "the model is NOT consistent with the recording";
+  return verdict;
+}
+
+std::string ShortModelCheck(const std::string& verdict) {
+  if (verdict == "pass") return "consistent";
+  if (verdict == "fail") return "NOT consistent";
+  return verdict;
+}
+
 std::string SummaryLine(const ChannelResult& ch, double tau0) {
   std::vector<std::string> parts;
   const UnitFamily family = ClassifyUnits(ch.units);
@@ -236,34 +261,160 @@ std::string SummaryLine(const ChannelResult& ch, double tau0) {
     const NoiseModel& m = *ch.noise_model;
     // N is the effective white level (white + front end, docs/theory.md "Front end").
     const double n = tau0 > 0.0 ? EffectiveWhiteDensity(m, tau0) : (m.white ? m.white->value : 0.0);
+    auto bound = [&](const std::string& name) -> std::string {
+      const ParameterBound* b = ch.precision ? ch.precision->Find(name) : nullptr;
+      return b ? " (" + DescribeBound(*b) + ")" : "";
+    };
     if (n > 0.0) {
-      parts.push_back(fmt::format("N = {} {}{}", Number(n, 4), SiUnit(ParameterKind::kWhite, ch.units),
-                                  conv(n, ParameterKind::kWhite)));
+      parts.push_back(fmt::format("N = {} {}{}{}", Number(n, 4), SiUnit(ParameterKind::kWhite, ch.units),
+                                  conv(n, ParameterKind::kWhite),
+                                  tau0 > 0.0 && HasFrontEnd(m, tau0) ? "" : bound("white.density")));
     }
     if (m.bias_instability) {
-      parts.push_back(fmt::format("B = {} {}{}", Number(m.bias_instability->value, 4), ch.units,
-                                  conv(m.bias_instability->value, ParameterKind::kRate)));
+      parts.push_back(fmt::format("B = {} {}{}{}", Number(m.bias_instability->value, 4), ch.units,
+                                  conv(m.bias_instability->value, ParameterKind::kRate), bound("bias_instability.b")));
+    } else if (ch.classical && ch.classical->b) {
+      parts.push_back(fmt::format("B read-off = {} {} (ADEV minimum / 0.664; not a term of the model)",
+                                  Number(*ch.classical->b, 4), ch.units));
     }
-    for (const GaussMarkovTerm& gm : m.gauss_markov) {
+    for (std::size_t i = 0; i < m.gauss_markov.size(); ++i) {
+      const GaussMarkovTerm& gm = m.gauss_markov[i];
       if (tau0 > 0.0 && IsFrontEnd(gm, tau0)) continue;
-      parts.push_back(fmt::format("GM σ = {} {}, T = {} s{}", Number(gm.sigma.value, 4), ch.units,
-                                  Number(gm.correlation_time_s.value, 4),
+      const std::string at = "gauss_markov[" + std::to_string(i) + "].";
+      parts.push_back(fmt::format("GM σ = {} {}{}, T = {} s{}{}", Number(gm.sigma.value, 4), ch.units,
+                                  bound(at + "sigma"), Number(gm.correlation_time_s.value, 4), bound(at + "tau_c_s"),
                                   gm.identifiable ? "" : " (not identifiable)"));
     }
     if (m.random_walk) {
-      parts.push_back(
-          fmt::format("K = {} {}", Number(m.random_walk->value, 4), SiUnit(ParameterKind::kRandomWalk, ch.units)));
+      parts.push_back(fmt::format("K = {} {}{}", Number(m.random_walk->value, 4),
+                                  SiUnit(ParameterKind::kRandomWalk, ch.units), bound("random_walk.density")));
     }
   } else if (ch.classical && ch.classical->n) {
     parts.push_back(
         fmt::format("N (read-off) = {} {}", Number(*ch.classical->n, 4), SiUnit(ParameterKind::kWhite, ch.units)));
     if (ch.classical->b) parts.push_back(fmt::format("B (read-off) = {} {}", Number(*ch.classical->b, 4), ch.units));
   }
-  if (ch.validation && !ch.validation->verdict.empty()) parts.push_back("verdict: " + ch.validation->verdict);
+  if (ch.validation && !ch.validation->verdict.empty())
+    parts.push_back("model check: " + ModelCheckText(ch.validation->verdict));
   std::string line = ch.name + ": ";
   if (parts.empty()) return line + "Allan deviation only (no fitted model)";
   for (std::size_t i = 0; i < parts.size(); ++i) line += (i ? "; " : "") + parts[i];
   return line;
+}
+
+// ---- datasheet ---------------------------------------------------------------
+
+// How a bounded parameter is shown: its kind (units), its label, and the --spec
+// keys that state a limit on it (workbench/spec_screening.cc).
+struct DatasheetFigure {
+  ParameterKind kind = ParameterKind::kRate;
+  std::string label;
+  std::vector<std::string> spec_keys;
+};
+
+DatasheetFigure FigureOf(const std::string& name, const std::string& symbol, const UnitFamily& family) {
+  const bool accel = family.quantity == SensorKind::kAcceleration;
+  if (name == "white.density")
+    return {ParameterKind::kWhite, accel ? "VRW N" : "ARW N", {"arw", "vrw", "noise_density", "white"}};
+  if (name == "bias_instability.b")
+    return {ParameterKind::kRate, "bias instability B (fitted flicker term)", {"bias_instability"}};
+  if (name == "random_walk.density")
+    return {ParameterKind::kRandomWalk, accel ? "acceleration random walk K" : "RRW K", {"rrw", "random_walk"}};
+  if (name == "rate_ramp.r") return {ParameterKind::kRamp, "rate ramp R", {}};
+  if (name == "quantization.q") return {ParameterKind::kQuantization, "quantization Q", {}};
+  if (name.ends_with(".tau_c_s")) return {ParameterKind::kTime, "Gauss-Markov " + symbol + " (correlation time)", {}};
+  if (name.ends_with(".sigma")) return {ParameterKind::kRate, "Gauss-Markov " + symbol + " (stationary std)", {}};
+  return {ParameterKind::kRate, "tone amplitude " + symbol, {}};
+}
+
+// A value in the first conventional unit of its kind, else in the signal's units.
+std::pair<double, std::string> Display(ParameterKind kind, const ChannelResult& ch, const UnitFamily& family) {
+  const auto conv = ConventionalUnits(kind, family);
+  if (!conv.empty()) return {conv.front().scale, conv.front().unit};
+  return {1.0, SiUnit(kind, ch.units)};
+}
+
+// A 95 % interval from the fit's standard error: log-normal for a level (a scale
+// parameter's error is relative: value x exp(+/-1.96 se/value)), symmetric for
+// the signed ramp.
+std::string Interval95(const Parameter& p, bool signed_value, double scale) {
+  if (!p.has_stderr()) return "—";
+  constexpr double z = 1.959963984540054;
+  if (signed_value || p.value <= 0.0)
+    return fmt::format("[{}, {}]", Number((p.value - z * p.stderr_) * scale, 3),
+                       Number((p.value + z * p.stderr_) * scale, 3));
+  const double f = std::exp(z * p.stderr_ / p.value);
+  return fmt::format("[{}, {}]", Number(p.value / f * scale, 3), Number(p.value * f * scale, 3));
+}
+
+// The table a lab engineer hands on: per channel, each fitted figure with its
+// 95 % interval, its Cramér-Rao bound for this record, and the datasheet limit
+// and verdict when --spec gave one.
+void DatasheetSection(const ReportData& data, Document& doc) {
+  const bool any = std::any_of(data.channels.begin(), data.channels.end(),
+                               [](const ChannelResult& c) { return c.precision.has_value() || !c.spec.empty(); });
+  if (!any) return;
+  doc.blocks.push_back(Heading(2, "Datasheet", "datasheet"));
+  doc.blocks.push_back(Paragraph(
+      "Each figure of the fitted model, with its 95 % interval (from the fit's standard error) and its "
+      "Cramér-Rao bound: the smallest 1σ any estimator can reach from this record (docs/theory.md, \"Precision "
+      "and record length\"). A figure whose bound exceeds 30 % is not determined by this record; the last column "
+      "says how long one record must be to bring it to ±10 %. The datasheet verdict is the --spec check; the model "
+      "check further down is a different question (is the model consistent with this recording?).",
+      Tone::kNote));
+  std::vector<std::string> advice;
+  for (const ChannelResult& ch : data.channels) {
+    const UnitFamily family = ClassifyUnits(ch.units);
+    Table t;
+    t.header = {"figure",      "value",       "95 % interval",   "CRB (1σ)",
+                "determined?", "±10 % needs", "datasheet limit", "--spec verdict"};
+    std::vector<bool> spec_used(ch.spec.size(), false);
+    auto spec_cells = [&](const std::vector<std::string>& keys) -> std::pair<std::string, std::string> {
+      for (std::size_t i = 0; i < ch.spec.size(); ++i) {
+        if (std::find(keys.begin(), keys.end(), ch.spec[i].key) == keys.end()) continue;
+        spec_used[i] = true;
+        return {Number(ch.spec[i].limit, 4) + " " + ch.spec[i].unit, SpecVerdictName(ch.spec[i].verdict)};
+      }
+      return {"—", "—"};
+    };
+    if (ch.precision && ch.noise_model) {
+      const ParameterLayout layout = ParameterLayout::ForModel(*ch.noise_model);
+      for (const ParameterBound& b : ch.precision->parameters) {
+        const DatasheetFigure fig = FigureOf(b.name, b.symbol, family);
+        const auto [scale, unit] = Display(fig.kind, ch, family);
+        const Parameter* p = layout.At(*ch.noise_model, layout.Index(b.name));
+        const auto [limit, verdict] = spec_cells(fig.spec_keys);
+        t.rows.push_back(
+            {fig.label, Number(b.value * scale, 4) + " " + unit,
+             p ? Interval95(*p, b.name == "rate_ramp.r", scale) : "—",
+             fmt::format("{} ({} %)", Number(b.crb * scale, 2), Number(100.0 * b.relative(), 2)),
+             b.determined() ? "yes" : "NOT determined by this record",
+             b.relative() > kAdvisedRelativeBound
+                 ? (std::isfinite(b.length_for_advised_s) ? FormatLength(b.length_for_advised_s) : "out of reach")
+                 : "reached",
+             limit, verdict});
+        if (b.relative() > kAdvisedRelativeBound)
+          advice.push_back(ch.name + ": record " + FormatLength(ch.precision->record_length_s) + ": " + b.symbol + " " +
+                           DescribeBound(b));
+      }
+    }
+    // Limits on a figure the model has no term for (a B limit checked against
+    // the read-off or an upper bound): their own rows, with the basis named.
+    for (std::size_t i = 0; i < ch.spec.size(); ++i) {
+      if (spec_used[i]) continue;
+      const SpecCheck& c = ch.spec[i];
+      t.rows.push_back({c.key + " (" + c.basis + ")", c.value ? Number(*c.value, 4) + " " + c.unit : "—",
+                        fmt::format("[{}, {}]", Number(c.low, 3), Number(c.high, 3)) + " " + c.unit, "—", "—", "—",
+                        Number(c.limit, 4) + " " + c.unit, SpecVerdictName(c.verdict)});
+    }
+    if (t.rows.empty()) continue;
+    doc.blocks.push_back(Heading(3, ch.name + " [" + ch.units + "]"));
+    doc.blocks.push_back(TableBlock(std::move(t)));
+  }
+  if (!advice.empty()) {
+    doc.blocks.push_back(Heading(3, "Record length"));
+    doc.blocks.push_back(List(std::move(advice)));
+  }
 }
 
 // ---- sections --------------------------------------------------------------
@@ -352,7 +503,7 @@ void ConventionsSection(Document& doc) {
 
 Table ClassicalTable(const std::vector<const ChannelResult*>& channels) {
   Table t;
-  t.header = {"axis", "N (read at τ_N)", "B (ADEV min / 0.664)", "K (read at τ_K)"};
+  t.header = {"axis", "N read-off (at τ_N)", "B read-off (ADEV min / 0.664; not the model's B)", "K read-off (at τ_K)"};
   for (const auto* ch : channels) {
     if (!ch->classical) continue;
     const ClassicalReadOff& ro = *ch->classical;
@@ -384,7 +535,7 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
   if (figs && figs->validation) doc.blocks.push_back(FigureBlock(*figs->validation));
   Table t;
   t.header = {"axis",
-              "verdict",
+              "model check (consistent with the recording?)",
               "NIS mean",
               "χ² interval of the mean",
               "verdict band (test level, floor)",
@@ -402,7 +553,7 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
     const std::optional<double> hi = v.nis_accept_high ? v.nis_accept_high : v.nis_high;
     if (v.nis_accept_low && v.nis_accept_high) band = fmt::format("[{:.5f}, {:.5f}]", *lo, *hi);
     if (v.nis_mean && lo && hi) inside = (*v.nis_mean >= *lo && *v.nis_mean <= *hi) ? "yes" : "NO";
-    t.rows.push_back({ch->Axis(), v.verdict.empty() ? "—" : v.verdict,
+    t.rows.push_back({ch->Axis(), v.verdict.empty() ? "—" : ShortModelCheck(v.verdict),
                       v.nis_mean ? fmt::format("{:.5f}", *v.nis_mean) : "—", interval, band, inside});
   }
   doc.blocks.push_back(TableBlock(std::move(t)));
@@ -585,6 +736,7 @@ Document BuildDocument(const ReportData& data, const std::vector<SignalFigures>&
   std::vector<std::string> summary;
   for (const ChannelResult& ch : data.channels) summary.push_back(SummaryLine(ch, Tau0(data)));
   doc.blocks.push_back(List(std::move(summary)));
+  DatasheetSection(data, doc);
   RecordingSection(data, doc);
   ConventionsSection(doc);
   for (const std::string& signal : data.Signals()) {

@@ -122,6 +122,7 @@ ChannelResult ChannelOf(const ChannelRecord& c, const json& written) {
     ch.noise_model = c.fit->model;
     ch.noise_model->bias = Parameter{a.mean};
     ch.classical = ReadOffOf(c.fit->classical);
+    ch.precision = c.fit->precision;
     const FitQuality& q = c.fit->quality;
     if (!q.ratio.empty()) {
       FitQualityCurve fq;
@@ -137,6 +138,7 @@ ChannelResult ChannelOf(const ChannelRecord& c, const json& written) {
     }
   }
   if (c.validation) ch.validation = ValidationOf(*c.validation, written.at("validation"));
+  if (c.spec) ch.spec = *c.spec;
   return ch;
 }
 

@@ -17,9 +17,11 @@
 #include <string_view>
 #include <vector>
 
+#include "fitters/cramer_rao.h"
 #include "lib/error.h"
 #include "lib/noise_model.h"
 #include "workbench/result/run_result.h"
+#include "workbench/result/spec_check.h"
 
 namespace sn::report {
 
@@ -109,6 +111,8 @@ struct ChannelResult {
   std::optional<ClassicalReadOff> classical;
   std::optional<ValidationResult> validation;
   std::optional<FitQualityCurve> fit_quality;  ///< when results.json has fit.quality
+  std::optional<PrecisionSummary> precision;   ///< the Cramér-Rao bounds for this record (fit.precision)
+  std::vector<SpecCheck> spec;                 ///< the --spec checks of this channel (empty: no spec given)
   std::vector<std::string> warnings;           ///< the analysers' warnings ("warnings": [...])
   /// "gyro" for "gyro/x": the prefix before the last '/', or the whole name.
   [[nodiscard]] std::string Signal() const;

@@ -114,6 +114,26 @@ nlohmann::json FitResultToJson(const FitResult& fit, double bias, const std::str
     p["parameters"] = params;
     f["psd_fit"] = p;
   }
+  if (fit.precision) {
+    const PrecisionSummary& pr = *fit.precision;
+    nlohmann::json params = nlohmann::json::array();
+    for (const ParameterBound& b : pr.parameters)
+      params.push_back({{"name", b.name},
+                        {"symbol", b.symbol},
+                        {"value", Finite(b.value)},
+                        {"crb", Finite(b.crb)},
+                        {"relative", Finite(b.relative())},
+                        {"determined", b.determined()},
+                        {"length_for_advised_s", Finite(b.length_for_advised_s)}});
+    f["precision"] = {{"method", pr.method},
+                      {"record_length_s", pr.record_length_s},
+                      {"sample_rate_hz", pr.sample_rate_hz},
+                      {"samples", pr.samples},
+                      {"segments", pr.segments},
+                      {"determined_limit", kDeterminedRelativeBound},
+                      {"advised", kAdvisedRelativeBound},
+                      {"parameters", params}};
+  }
   if (!fit.bootstrap.empty()) {
     nlohmann::json b = nlohmann::json::array();
     for (const BootstrapInterval& i : fit.bootstrap)

@@ -11,6 +11,7 @@ namespace {
 void Put(nlohmann::json& block, std::string_view key, const Parameter& p) {
   block[std::string(key)] = p.value;
   if (p.has_stderr()) block[std::string(key) + "_stderr"] = p.stderr_;
+  if (p.has_crb()) block[std::string(key) + "_crb"] = p.crb;
 }
 }  // namespace
 

@@ -143,6 +143,8 @@ std::optional<Parameter> ReadParameter(const In& block, const std::string& key) 
   Parameter p{block.Number(key.c_str())};
   const std::string err = key + "_stderr";
   if (block.Has(err.c_str())) p.stderr_ = block.Number(err.c_str());
+  const std::string crb = key + "_crb";
+  if (block.Has(crb.c_str())) p.crb = block.Number(crb.c_str());
   return p;
 }
 
@@ -301,6 +303,27 @@ FitResult ReadFit(const In& channel) {
       pa.identifiable = e.Bool("identifiable_from_psd");
       a.parameters.push_back(pa);
     }
+  }
+  if (f.Has("precision")) {
+    const In p = f.Object("precision");
+    PrecisionSummary pr;
+    pr.method = p.String("method");
+    pr.record_length_s = p.Number("record_length_s");
+    pr.sample_rate_hz = p.Number("sample_rate_hz");
+    pr.samples = p.Integer("samples");
+    pr.segments = p.Int("segments");
+    const In params = p.At("parameters");
+    for (std::size_t i = 0; i < params.Size(); ++i) {
+      const In e = params.Element(i);
+      ParameterBound b;
+      b.name = e.String("name");
+      b.symbol = e.String("symbol");
+      b.value = e.Number("value");
+      b.crb = e.Number("crb");
+      b.length_for_advised_s = e.Number("length_for_advised_s");
+      pr.parameters.push_back(std::move(b));
+    }
+    fit.precision = std::move(pr);
   }
   if (f.Has("bootstrap")) {
     const In b = f.At("bootstrap");
