@@ -1,7 +1,7 @@
 // sensornoise fit (REC.h5 | analysis.json) [--model auto|SPEC] -o params.yaml
 //
 // Fits the composite noise model to each channel's Allan curve (and its PSD),
-// refines short records (< 300 T) by the exact likelihood of the samples, writes params.yaml with the model,
+// refines white+GM[+RW] and white+RW fits by the exact likelihood of the samples, writes params.yaml with the model,
 // uncertainties, identifiability, the fit summary and the Kalman configuration; exit 4 when a fit is not usable (the
 // file still says which and why).
 #include <cstdio>

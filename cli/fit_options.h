@@ -21,7 +21,7 @@ struct FitFlags : FitSettings {
     app.add_option("--bootstrap", bootstrap, "parametric bootstrap replicates (0 = off)")->check(NonNegativeInteger());
     app.add_option("--seed", seed, "seed of the bootstrap simulations");
     app.add_flag("--refine,!--no-refine", refine,
-                 "refine white+gm[+gm][+random_walk] fits of records shorter than 300 T by the exact likelihood of "
+                 "refine white+gm[+gm][+random_walk] and white+random_walk fits by the exact likelihood of "
                  "block means (docs/theory.md, \"Likelihood refinement and achievable accuracy\"; default on; "
                  "--no-refine keeps the Allan fit)");
   }

@@ -109,19 +109,8 @@ std::vector<double> Relative(const Layout& l, const NoiseModel& model, const Rec
     const double g = theory::ModelPsd(model, model.sinusoids[i].frequency_hz, tau0);
     rel[l.layout.sinusoid_amplitude[i]] = std::sqrt(g / length) / model.sinusoids[i].amplitude.value;
   }
-  if (l.layout.rate_ramp >= 0) {
-    // A line's slope in white noise of two-sided level n0^2 (12 n0^2 / L^3) and
-    // in a random walk (K^2 / L); bias instability as the random walk of its
-    // plateau at tau = L: K_eq^2 L / 3 = (2 ln 2 / pi) B^2.
-    double n0 = model.white ? model.white->value * model.white->value : 0.0;
-    for (const GaussMarkovTerm& gm : model.gauss_markov) n0 += WhiteEquivalentSquared(gm, tau0);
-    double k2 = model.random_walk ? model.random_walk->value * model.random_walk->value : 0.0;
-    if (model.bias_instability)
-      k2 += 3.0 * (2.0 * std::numbers::ln2 / std::numbers::pi) * model.bias_instability->value *
-            model.bias_instability->value / length;
-    const double var = 12.0 * n0 / (length * length * length) + k2 / length;
-    rel[l.layout.rate_ramp] = std::sqrt(var) / std::abs(model.rate_ramp->value);
-  }
+  if (l.layout.rate_ramp >= 0)
+    rel[l.layout.rate_ramp] = RateRampBound(model, shape.sample_rate_hz, length) / std::abs(model.rate_ramp->value);
   if (covariance) *covariance = std::move(cov);
   return rel;
 }
@@ -159,6 +148,20 @@ double LengthFor(const Layout& l, const NoiseModel& model, double fs, int index,
 }
 
 }  // namespace
+
+double RateRampBound(const NoiseModel& model, double sample_rate_hz, double length) {
+  // A line's slope in white noise of two-sided level n0^2 (12 n0^2 / L^3) and
+  // in a random walk (K^2 / L); bias instability as the random walk of its
+  // plateau at tau = L: K_eq^2 L / 3 = (2 ln 2 / pi) B^2.
+  const double tau0 = 1.0 / sample_rate_hz;
+  double n0 = model.white ? model.white->value * model.white->value : 0.0;
+  for (const GaussMarkovTerm& gm : model.gauss_markov) n0 += WhiteEquivalentSquared(gm, tau0);
+  double k2 = model.random_walk ? model.random_walk->value * model.random_walk->value : 0.0;
+  if (model.bias_instability)
+    k2 += 3.0 * (2.0 * std::numbers::ln2 / std::numbers::pi) * model.bias_instability->value *
+          model.bias_instability->value / length;
+  return std::sqrt(12.0 * n0 / (length * length * length) + k2 / length);
+}
 
 long long RecordShape::samples() const {
   long long n = 0;

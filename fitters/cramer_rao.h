@@ -102,6 +102,10 @@ Expected<std::vector<double>> RelativeBounds(const NoiseModel& model, const Reco
 /// length in [16, 10^13] samples reaches it.
 Expected<double> LengthForRelativeBound(const NoiseModel& model, double sample_rate_hz, int index, double target);
 
+/// The bound [units/s] on a rate ramp's slope in `model`'s noise for a record
+/// of `length_s` (see the file comment); the model's own ramp does not enter.
+double RateRampBound(const NoiseModel& model, double sample_rate_hz, double length_s);
+
 /// A length for people: "41 h", "3.2 d", "12 min".
 std::string FormatLength(double seconds);
 

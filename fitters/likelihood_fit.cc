@@ -17,10 +17,6 @@ namespace {
 
 constexpr int kMaxStates = 4;
 constexpr int kMaxParams = 8;
-// Measured (bench/fit_bench.cc, 50 seeds, GM + white at SNR 100): at L = 100 T the
-// likelihood reaches q95 sigma 0.15 / T 0.37 where the Allan fit gives 0.18 / 0.47;
-// at 300 T the Allan fit already meets the bounds (0.06 / 0.13).
-constexpr double kRefineBelowCorrelationTimes = 300.0;
 // Block length rule (see the header): the correlated part of the spectrum is at
 // most this fraction of the white level at the block means' Nyquist frequency.
 constexpr double kBlockWhiteFraction = 0.01;
@@ -251,17 +247,12 @@ Status LikelihoodFitOptions::Validate() const {
 }
 
 bool SupportsLikelihoodRefinement(const ModelSpec& spec) {
-  return spec.white && spec.gauss_markov_count >= 1 && !spec.quantization && !spec.bias_instability &&
-         !spec.rate_ramp && spec.gauss_markov_count + (spec.random_walk ? 1 : 0) <= kMaxStates &&
-         spec.ParameterCount() <= kMaxParams;
+  return spec.white && (spec.gauss_markov_count >= 1 || spec.random_walk) && !spec.quantization &&
+         !spec.bias_instability && !spec.rate_ramp &&
+         spec.gauss_markov_count + (spec.random_walk ? 1 : 0) <= kMaxStates && spec.ParameterCount() <= kMaxParams;
 }
 
-bool ShouldRefineByLikelihood(const NoiseModel& model, double record_length_s) {
-  if (!SupportsLikelihoodRefinement(ModelSpec::Of(model))) return false;
-  double t_max = 0.0;
-  for (const auto& gm : model.gauss_markov) t_max = std::max(t_max, gm.correlation_time_s.value);
-  return record_length_s < kRefineBelowCorrelationTimes * t_max;
-}
+bool ShouldRefineByLikelihood(const NoiseModel& model) { return SupportsLikelihoodRefinement(ModelSpec::Of(model)); }
 
 long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, long long samples) {
   if (!model.white || !(model.white->value > 0.0) || !(sample_rate_hz > 0.0)) return 1;
@@ -287,7 +278,8 @@ Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double 
                                               long long block_size) {
   const ModelSpec spec = ModelSpec::Of(model);
   if (!SupportsLikelihoodRefinement(spec))
-    return UsageError("likelihood: model '" + spec.ToString() + "' is not white + gm [+ gm ...] [+ random_walk]");
+    return UsageError("likelihood: model '" + spec.ToString() +
+                      "' is not white + gm [+ gm ...] [+ random_walk] or white + random_walk");
   if (block_size < 1 || static_cast<std::size_t>(block_size) > y.size())
     return UsageError("likelihood: block size " + std::to_string(block_size) + " not in [1, samples]");
   const ParameterLayout layout = ParameterLayout::For(spec);
@@ -302,7 +294,7 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   const ModelSpec spec = ModelSpec::Of(start);
   if (!SupportsLikelihoodRefinement(spec))
     return UsageError("likelihood refinement: model '" + spec.ToString() +
-                      "' is not white + gm [+ gm ...] [+ random_walk]");
+                      "' is not white + gm [+ gm ...] [+ random_walk] or white + random_walk");
   // The samples and the rate are the recording's, the start model the Allan
   // fit's: their problems are input and numerical errors, not usage ones.
   if (y.size() < 16) return InputError("likelihood refinement: " + std::to_string(y.size()) + " samples; need >= 16");

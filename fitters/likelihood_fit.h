@@ -1,7 +1,8 @@
 // Exact Gaussian likelihood refinement of a white + Gauss-Markov (+ random
-// walk) model, for records too short for the Allan fit (L < ~100-300 T;
-// docs/theory.md, "Likelihood refinement and achievable accuracy": there the AV-WLS fit overestimates T by
-// 15-24 % on average and has heavy tails).
+// walk) or white + random walk model: efficient where the Allan fit is not
+// (short records, L < ~100-300 T, where the AV-WLS fit overestimates T by
+// 15-24 % on average and has heavy tails; a random walk seen over a few
+// crossover times; docs/theory.md, "Likelihood refinement and achievable accuracy").
 //
 // The likelihood is the Kalman-filter prediction-error decomposition
 // (docs/theory.md, "Likelihood refinement and achievable accuracy"; Brown & Hwang 1997, ch. 5; Harvey 1989, 3.4):
@@ -68,14 +69,17 @@ struct LikelihoodFit {
 };
 
 /// True when the model can be refined here: terms only white (required), GM
-/// (at least one) and random walk.
+/// and random walk, at least one of them.
 bool SupportsLikelihoodRefinement(const ModelSpec& spec);
 
-/// True when refinement is advised: supported, and the record is shorter than
-/// 300 x the longest GM correlation time. docs/theory.md, "Likelihood refinement and achievable accuracy" puts the
-/// limit at 100 T; our 50-seed study (bench/fit_bench.cc) shows the Allan fit still ~25 % less efficient than the
-/// likelihood at 100 T (q95 sigma 0.18 vs 0.15, T 0.47 vs 0.37) and on par at 300 T.
-bool ShouldRefineByLikelihood(const NoiseModel& model, double record_length_s);
+/// True when refinement is advised: whenever it is supported, whatever the
+/// record length. The gate does not look at the fitted T: a gate on T (the
+/// earlier "L < 300 T") is decided by the very estimate it is meant to improve,
+/// and a short T-hat then kept the Allan fit where it was least efficient
+/// (docs/theory.md, "Likelihood refinement and achievable accuracy"). The
+/// block-mean likelihood costs O(n) once and O(n/m) per evaluation, so long
+/// records pay little for it.
+bool ShouldRefineByLikelihood(const NoiseModel& model);
 
 /// The block length (samples) for the likelihood of a record of `samples` at a
 /// model (see the file comment); 1 when blocks would not help (m < 4).

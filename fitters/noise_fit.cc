@@ -1,4 +1,5 @@
 #include "fitters/noise_fit.h"
+
 #include "lib/message_text.h"
 
 #include <algorithm>
@@ -224,9 +225,8 @@ constexpr double kRefineMaxDiscrepancy = 0.01;
 
 Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double sample_rate_hz, FitResult& result,
                                          bool force) {
-  const double record = static_cast<double>(samples.size()) / sample_rate_hz;
   if (!SupportsLikelihoodRefinement(result.spec)) return false;
-  if (!force && !ShouldRefineByLikelihood(result.model, record)) return false;
+  if (!force && !ShouldRefineByLikelihood(result.model)) return false;
   // The exact likelihood is exact only for data from the model family: with a
   // front-end term or a model discrepancy above the Allan curve's resolution
   // (a real sensor), it would trade the fit to the curve for the tau0-scale
@@ -258,8 +258,7 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
         std::sqrt(WhiteEquivalentSquared(result.model.gauss_markov[i], 1.0 / sample_rate_hz));
   }
   result.message +=
-      "; refined by the exact likelihood (record < 300 T; docs/theory.md, \"Likelihood refinement and achievable "
-      "accuracy\")";
+      "; refined by the exact likelihood (docs/theory.md, \"Likelihood refinement and achievable accuracy\")";
   if (ml->block_size > 1)
     result.message +=
         " of the means of blocks of " + std::to_string(ml->block_size) + " samples, N kept from the Allan fit";

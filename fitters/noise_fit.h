@@ -95,8 +95,8 @@ struct FitOptions {
   int bootstrap = 0;                             ///< parametric bootstrap replicates B (0 = off)
   std::uint64_t bootstrap_seed = 1;              ///< seed of the bootstrap simulations
   int bootstrap_threads = 1;                     ///< worker threads of the bootstrap (results independent of it)
-  /// Refine white + GM [+ RW] fits of records shorter than 300 T by the exact
-  /// likelihood of the samples (ApplyLikelihoodRefinement; workbench's FitChannel).
+  /// Refine white + GM [+ RW] and white + RW fits by the exact likelihood of
+  /// the samples (ApplyLikelihoodRefinement; workbench's FitChannel).
   bool refine_by_likelihood = true;
   [[nodiscard]] Status Validate() const;
 };
@@ -166,10 +166,10 @@ struct FitResult {
 Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* psd, const FitOptions& options,
                                   std::span<const SpectralLine> lines = {});
 
-/// Second stage for short records (docs/theory.md, "Likelihood refinement and achievable accuracy",
-/// fitters/likelihood_fit.h): when the fitted spec is white + GM(s) [+ random walk] and the record is shorter than 300
-/// x the longest T (ShouldRefineByLikelihood; or `force`), refines the white, GM and random-walk values and standard
-/// errors in `result` by the exact Gaussian likelihood of the rate samples, and notes it in result.message. Returns
+/// Second stage (docs/theory.md, "Likelihood refinement and achievable accuracy", fitters/likelihood_fit.h): when the
+/// fitted spec is white + GM(s) [+ random walk] or white + random walk (ShouldRefineByLikelihood; or `force`), refines
+/// the white, GM and random-walk values and standard errors in `result` by the exact Gaussian likelihood of the rate
+/// samples, and notes it in result.message. Returns
 /// true when the model was replaced; false when not applicable or the refinement did not converge (noted; the Allan fit
 /// is kept). The flags and the PSD comparison keep the Allan fit's values. Cost O(n) per evaluation, ~0.2 s per 1e5
 /// samples.

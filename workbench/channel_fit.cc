@@ -25,17 +25,16 @@ Expected<FitResult> FitAndRefine(const ChannelAnalysis& analysis, const FitSampl
   const PsdEstimate* psd = analysis.psd.binned_freq_hz.empty() ? nullptr : &analysis.psd;
   auto fit = FitNoiseModel(analysis.allan[0], psd, options, analysis.lines);
   if (!fit || !options.refine_by_likelihood || !fit->usable) return fit;
-  const double record_s = static_cast<double>(analysis.samples) / analysis.sample_rate_hz;
-  if (!ShouldRefineByLikelihood(fit->model, record_s)) return fit;
+  if (!ShouldRefineByLikelihood(fit->model)) return fit;
   switch (samples.source()) {
     case FitSamples::Source::kAnalysisFile:
       fit->message +=
-          "; not refined by the likelihood (record < 300 T): the fit came from an analysis file, "
+          "; not refined by the likelihood: the fit came from an analysis file, "
           "fit the recording itself to refine";
       return fit;
     case FitSamples::Source::kStreamed:
       fit->message +=
-          "; not refined by the likelihood (record < 300 T): the record was streamed, and the "
+          "; not refined by the likelihood: the record was streamed, and the "
           "likelihood needs its samples in memory (a larger --max-memory)";
       return fit;
     case FitSamples::Source::kInMemory:

@@ -29,8 +29,8 @@ class FitSamples {
 };
 
 /// Fits `analysis` (allan[0], and the PSD when present). With
-/// options.refine_by_likelihood, a white + GM [+ RW] fit of a record shorter
-/// than 300 T is refined by the likelihood of the samples when they are in
+/// options.refine_by_likelihood, a white + GM [+ RW] or white + RW fit is
+/// refined by the likelihood of the samples when they are in
 /// memory; otherwise the Allan fit is kept and the message says why.
 /// Errors name nothing: callers add context.
 Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, const FitSamples& samples, const FitOptions& options);

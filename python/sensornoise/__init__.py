@@ -297,7 +297,7 @@ def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=Tru
             bias_instability, gm (up to max_gm), random_walk, rate_ramp) or
             terms joined by '+', e.g. "white+gm", "white+gm+gm+random_walk".
         bootstrap, seed: parametric bootstrap replicates of the fit, and their seed.
-        refine: the likelihood refinement of white+GM fits of records shorter than 300 T.
+        refine: the likelihood refinement of white+GM[+RW] and white+RW fits.
         taus, confidence, robust ("auto" | "on" | "off"), lines, psd_segment [s],
         psd_window, psd_overlap, detrend, skip_start [s], exclude ([(t0, t1)] in
             s): the analysis, as the command line's flags.

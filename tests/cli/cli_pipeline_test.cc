@@ -105,7 +105,7 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
 }
 
 TEST_F(Pipeline, FitRefinesAShortRecordByTheLikelihoodUnlessToldNot) {
-  // L = 30 T: below 300 T, so `fit REC.h5` refines by the block-mean likelihood;
+  // L = 30 T: `fit REC.h5` refines by the block-mean likelihood;
   // --no-refine keeps the Allan fit; from analysis.json there are no samples.
   const auto r0 =
       RunSensornoise("simulate --model " + Path("truth.yaml") + " --duration 300 --seed 7 -o " + Path("short.h5"));

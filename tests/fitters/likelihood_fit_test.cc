@@ -1,6 +1,8 @@
 // Tests of the exact-likelihood refinement (fitters/likelihood_fit.h).
 #include "fitters/likelihood_fit.h"
 
+#include "fitters/cramer_rao.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -129,6 +131,62 @@ TEST(LikelihoodFit, BlockMeansMatchTheDenseGaussianRestrictedLikelihood) {
   EXPECT_EQ(GaussMarkovNeg2LogLikelihood(y, rate, a, 0).error().code, ErrorCode::kUsage);
 }
 
+TEST(LikelihoodFit, WhitePlusRandomWalkMatchesTheDenseLikelihood) {
+  // Kalibr's model, no Gauss-Markov term: the walk is the only state.
+  const double rate = 10.0, tau0 = 0.1;
+  const int n = 150;
+  NoiseModel a;
+  a.white = Parameter{0.3};
+  a.random_walk = Parameter{0.08};
+  NoiseModel b = a;
+  b.random_walk = Parameter{0.02};
+  b.white = Parameter{0.35};
+  const auto y = Simulate(a, n, rate, 9);
+  auto dense = [&](const NoiseModel& m) {
+    Eigen::MatrixXd cov(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        cov(i, j) = (i == j ? m.white->value * m.white->value / tau0 : 0.0) +
+                    m.random_walk->value * m.random_walk->value * tau0 * std::min(i, j);
+    return DenseRestrictedNeg2LogLikelihood(cov, Eigen::Map<const Eigen::VectorXd>(y.data(), n));
+  };
+  ASSERT_TRUE(SupportsLikelihoodRefinement(ModelSpec::Of(a)));
+  const double kf_a = *GaussMarkovNeg2LogLikelihood(y, rate, a), kf_b = *GaussMarkovNeg2LogLikelihood(y, rate, b);
+  EXPECT_NEAR(kf_a - kf_b, dense(a) - dense(b), 1e-8 * std::abs(dense(a)));
+}
+
+TEST(LikelihoodFit, RefinesARandomWalkToItsCramerRaoBound) {
+  // White + random walk crossing at 100 s, 40 crossover times at 10 Hz: the
+  // refined K over 12 seeds has an RMS relative error near its Cramér-Rao
+  // bound (fitters/cramer_rao.h), which the reported standard error matches.
+  const double rate = 10.0, n_white = 0.1, k = std::sqrt(3.0) * n_white / 100.0;
+  const long long n = 40000;
+  NoiseModel truth;
+  truth.white = Parameter{n_white};
+  truth.random_walk = Parameter{k};
+  const double crb = (*RelativeBounds(truth, RecordShape::Contiguous(rate, n)))[1];
+  double sum2 = 0.0, se_sum = 0.0;
+  const int seeds = 12;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const auto y = Simulate(truth, n, rate, 100 + seed);
+    NoiseModel start = truth;
+    start.random_walk->value *= 1.5;  // the Allan fit's value is somewhere else
+    auto ml = RefineByLikelihood(y, rate, start);
+    ASSERT_TRUE(ml.has_value()) << ml.error().message;
+    ASSERT_TRUE(ml->usable) << ml->message;
+    const double rel = ml->model.random_walk->value / k - 1.0;
+    sum2 += rel * rel;
+    se_sum += ml->model.random_walk->stderr_ / ml->model.random_walk->value;
+  }
+  const double rmse = std::sqrt(sum2 / seeds);
+  // An efficient estimator: the mean square of 12 draws over its expectation is
+  // chi-square(12)/12, inside [0.256, 2.36] with probability 0.99, so the RMS
+  // is inside [0.51, 1.54] of the bound.
+  EXPECT_GT(rmse / crb, 0.51);
+  EXPECT_LT(rmse / crb, 1.54);
+  EXPECT_NEAR(se_sum / seeds / crb, 1.0, 0.2);
+}
+
 TEST(LikelihoodFit, BlockSizeFollowsTheWhiteCrossover) {
   // Table 1 x axis (seed paper): N = 0.01, sigma = 0.1, T = 1e4 s at 100 Hz:
   // K_tot = sigma sqrt(2/T) = 1.414e-3, D = pi N sqrt(0.01) / K_tot = 2.22 s = 222 samples.
@@ -170,7 +228,7 @@ TEST(LikelihoodFit, ClosesTheGapOfTheAllanFitAtTwentyCorrelationTimes) {
     const ModelSpec spec{.white = true, .gauss_markov_count = 1};
     auto wls = FitAllanSpec(*data, spec, DefaultStarts(*data, spec));
     ASSERT_TRUE(wls.has_value());
-    EXPECT_TRUE(ShouldRefineByLikelihood(wls->model, n / rate));
+    EXPECT_TRUE(ShouldRefineByLikelihood(wls->model));
     auto ml = RefineByLikelihood(y, rate, wls->model);
     ASSERT_TRUE(ml.has_value()) << ml.error().message;
     EXPECT_TRUE(ml->usable) << ml->message;
@@ -201,12 +259,13 @@ TEST(LikelihoodFit, RefinesAShortRecordsFitResult) {
   EXPECT_NE(fit->message.find("refined by the exact likelihood"), std::string::npos);
   EXPECT_NE(fit->model.gauss_markov[0].correlation_time_s.value, t_allan);
   EXPECT_TRUE(fit->model.gauss_markov[0].correlation_time_s.has_stderr());
-  // A long record (L >= 300 T) is left to the Allan fit.
+  // A long record (L >= 300 T) is refined too: the gate does not look at the
+  // fitted T it would improve.
   const auto y_long = Simulate(GmWhite(0.5), 40000, rate, 22);
   auto fit_long =
       FitNoiseModel(sn::testing::MakeCurve(y_long, rate, sn::testing::OctaveFactors(40000)), nullptr, options);
   ASSERT_TRUE(fit_long.has_value());
-  EXPECT_FALSE(*ApplyLikelihoodRefinement(y_long, rate, *fit_long));
+  EXPECT_TRUE(*ApplyLikelihoodRefinement(y_long, rate, *fit_long));
 }
 
 TEST(LikelihoodFit, RefusesModelsItCannotRepresent) {
