@@ -1,7 +1,7 @@
 // sensornoise plan [PARAMS.yaml] [--arw ..] [--bias-instability ..] [--rrw ..]
 //   [--rate HZ] [--duration 3h | --precision K=10%,T=30%] [--json]:
 // the record length each parameter needs, or the precision a record of a given
-// length reaches (workbench/record_plan.h; docs/commands.md, "plan").
+// length reaches (workbench/record_plan.h; docs/commands.md, "How long to record").
 #include <cstdio>
 #include <memory>
 #include <string>

@@ -1,7 +1,11 @@
 #include "workbench/channel_fit.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "fitters/cramer_rao.h"
 #include "fitters/likelihood_fit.h"
+#include "fitters/parameter_layout.h"
 
 namespace sn {
 
@@ -24,7 +28,12 @@ Expected<FitResult> FitAndRefine(const ChannelAnalysis& analysis, const FitSampl
                                  const FitOptions& options) {
   const PsdEstimate* psd = analysis.psd.binned_freq_hz.empty() ? nullptr : &analysis.psd;
   auto fit = FitNoiseModel(analysis.allan[0], psd, options, analysis.lines);
-  if (!fit || !options.refine_by_likelihood || !fit->usable) return fit;
+  if (!fit || !options.refine_by_likelihood) return fit;
+  // A fit whose only fault is a term left at its lower bound (the curve does
+  // not show it) is refined too: the samples' likelihood may well determine it.
+  const bool at_bound_only = !fit->usable && fit->allan_fit.converged && !fit->allan_fit.at_lower_bound.empty() &&
+                             fit->allan_fit.at_upper_bound.empty();
+  if (!fit->usable && !at_bound_only) return fit;
   if (!ShouldRefineByLikelihood(fit->model)) return fit;
   switch (samples.source()) {
     case FitSamples::Source::kAnalysisFile:
@@ -40,9 +49,33 @@ Expected<FitResult> FitAndRefine(const ChannelAnalysis& analysis, const FitSampl
     case FitSamples::Source::kInMemory:
       break;
   }
+  // A random walk left at its bound starts where it would just show at a
+  // quarter of the record (K^2 tau / 3 = N^2 / tau at tau = L/4): from ~0 the
+  // likelihood's gradient in ln K vanishes and the search cannot leave.
+  const NoiseModel allan_model = fit->model;
+  const double quarter = 0.25 * static_cast<double>(analysis.samples) / analysis.sample_rate_hz;
+  if (at_bound_only && fit->model.random_walk && fit->model.white &&
+      std::find(fit->allan_fit.at_lower_bound.begin(), fit->allan_fit.at_lower_bound.end(), "random_walk.density") !=
+          fit->allan_fit.at_lower_bound.end())
+    fit->model.random_walk->value = std::sqrt(3.0) * fit->model.white->value / quarter;
   auto refined = ApplyLikelihoodRefinement(samples.samples(), analysis.sample_rate_hz, *fit);
   if (!refined) return std::unexpected(refined.error());
+  if (!*refined) fit->model = allan_model;
   if (*refined) fit->quality = AssessFitQuality(analysis.allan[0], fit->model);
+  if (*refined && at_bound_only) {
+    // Usable when the likelihood determines each such term: its value at
+    // least one standard error above 0.
+    const ParameterLayout layout = ParameterLayout::ForModel(fit->model);
+    bool determined = true;
+    for (const std::string& name : fit->allan_fit.at_lower_bound) {
+      const Parameter* p = layout.At(fit->model, layout.Index(name));
+      determined = determined && p && p->has_stderr() && p->value > p->stderr_;
+    }
+    if (determined) {
+      fit->usable = true;
+      fit->message += "; the likelihood of the samples determines what the Allan fit left at its lower bound";
+    }
+  }
   return fit;
 }
 

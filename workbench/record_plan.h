@@ -3,7 +3,7 @@
 // figures). Each answer is the Cramér-Rao bound of the parameter for one
 // contiguous record at the model's rate (fitters/cramer_rao.h): no estimator
 // does better, ours reaches it where docs/theory.md, "Precision and record
-// length" says so. Commands and flags: docs/commands.md, "plan".
+// length" says so. Commands and flags: docs/commands.md, "How long to record".
 #pragma once
 
 #include <nlohmann/json.hpp>

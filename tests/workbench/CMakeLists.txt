@@ -12,3 +12,4 @@ include(report_tests.cmake)
 # The one results.json codec: write, read, write gives the same bytes (the demo, a streamed run).
 sn_add_test(run_result_test SOURCES run_result_test.cc LIBS sensornoise::result nlohmann_json::nlohmann_json)
 add_dependencies(run_result_test sensornoise)
+sn_add_test(channel_fit_test SOURCES channel_fit_test.cc LIBS sensornoise::workbench)
