@@ -179,8 +179,6 @@ Status RecordShape::Validate() const {
   return {};
 }
 
-double ParameterBound::relative() const { return crb / std::max(std::abs(value), 1e-300); }
-
 const ParameterBound* PrecisionSummary::Find(const std::string& name) const {
   for (const ParameterBound& b : parameters)
     if (b.name == name) return &b;

@@ -38,6 +38,8 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -67,10 +69,11 @@ struct RecordShape {
 struct ParameterBound {
   std::string
       name;  ///< "white.density", "gauss_markov[0].tau_c_s", "sinusoid[0].amplitude" (fitters/parameter_layout.h)
-  std::string symbol;                     ///< "N", "T1", "sigma1", "A1", ...
-  double value = 0.0;                     ///< the model's value it is the bound of
-  double crb = 0.0;                       ///< bound on the standard deviation, the value's units
-  [[nodiscard]] double relative() const;  ///< crb / |value|
+  std::string symbol;  ///< "N", "T1", "sigma1", "A1", ...
+  double value = 0.0;  ///< the model's value it is the bound of
+  double crb = 0.0;    ///< bound on the standard deviation, the value's units
+  /// crb / |value|; inline, so that the results codec needs no fitter code.
+  [[nodiscard]] double relative() const { return crb / std::max(std::abs(value), 1e-300); }
   [[nodiscard]] bool determined() const { return relative() <= kDeterminedRelativeBound; }
   /// Length [s] of one contiguous record at the same rate whose bound is
   /// kAdvisedRelativeBound of the value; NaN when no length up to 10^13 samples reaches it.
