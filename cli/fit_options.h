@@ -24,6 +24,12 @@ struct FitFlags : FitSettings {
                  "refine white+gm[+gm][+random_walk] and white+random_walk fits by the exact likelihood of "
                  "block means (docs/theory.md, \"Likelihood refinement and achievable accuracy\"; default on; "
                  "--no-refine keeps the Allan fit)");
+    app.add_option("--selection", selection,
+                   "--model auto: 'likelihood' chooses the terms by the exact likelihood of the samples after the "
+                   "Allan criterion's search (docs/theory.md, \"Model selection by the likelihood\"); 'allan' keeps "
+                   "the Allan criterion's choice")
+        ->check(CLI::IsMember({"likelihood", "allan"}))
+        ->capture_default_str();
   }
 };
 

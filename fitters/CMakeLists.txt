@@ -11,6 +11,7 @@ add_library(sn_fitters
   model_selection.cc
   noise_fit.cc
   likelihood_fit.cc
+  likelihood_selection.cc
   cramer_rao.cc
 )
 add_library(sensornoise::fitters ALIAS sn_fitters)

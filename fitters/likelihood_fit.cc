@@ -10,12 +10,15 @@
 #include <vector>
 
 #include "fitters/parameter_layout.h"
+#include "lib/flicker_fit.h"
 #include "lib/message_text.h"
 
 namespace sn {
 namespace {
 
-constexpr int kMaxStates = 4;
+// Three GM terms, the random walk and up to six GM terms of the flicker
+// approximation.
+constexpr int kMaxStates = 10;
 constexpr int kMaxParams = 8;
 // Block length rule (see the header): the correlated part of the spectrum is at
 // most this fraction of the white level at the block means' Nyquist frequency.
@@ -69,19 +72,36 @@ void AddComponent(BlockModel<T>& b, const T& phi, const T& q, const T& qw, const
   b.p0[i] = p0;
 }
 
+// Bias instability as its GM-sum approximation (lib/flicker_fit.h) at
+// B = 1: for held correlation times the variances scale with B^2, so B stays
+// one free parameter.
+struct FlickerBasis {
+  std::vector<double> variance;  ///< sigma_i^2 at B = 1
+  std::vector<double> correlation_time_s;
+};
+
 template <typename T>
-BlockModel<T> MakeBlockModel(const ParameterLayout& layout, const T* p, double tau0, long long m) {
+void AddGaussMarkov(BlockModel<T>& b, const T& sigma2, const T& a, long long m) {
   using std::exp;
   using std::expm1;
+  const T q = -sigma2 * expm1(-2.0 * a);
+  const T qw = -sigma2 * expm1(-2.0 * static_cast<double>(m) * a);
+  AddComponent(b, exp(-a), q, qw, sigma2, m);  // stationary start
+}
+
+template <typename T>
+BlockModel<T> MakeBlockModel(const ParameterLayout& layout, const T* p, double tau0, long long m,
+                             const FlickerBasis* flicker) {
+  using std::exp;
   BlockModel<T> b;
   const T n_white = exp(p[layout.white]);
   b.r = n_white * n_white / (tau0 * static_cast<double>(m));
-  for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i) {
-    const T sigma2 = exp(2.0 * p[layout.gm_sigma[i]]);
-    const T a = tau0 / exp(p[layout.gm_time[i]]);
-    const T q = -sigma2 * expm1(-2.0 * a);
-    const T qw = -sigma2 * expm1(-2.0 * static_cast<double>(m) * a);
-    AddComponent(b, exp(-a), q, qw, sigma2, m);  // stationary start
+  for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i)
+    AddGaussMarkov(b, exp(2.0 * p[layout.gm_sigma[i]]), tau0 / exp(p[layout.gm_time[i]]), m);
+  if (layout.bias_instability >= 0 && flicker != nullptr) {
+    const T b2 = exp(2.0 * p[layout.bias_instability]);
+    for (std::size_t i = 0; i < flicker->variance.size(); ++i)
+      AddGaussMarkov(b, b2 * flicker->variance[i], T(tau0 / flicker->correlation_time_s[i]), m);
   }
   if (layout.random_walk >= 0) {
     const T k = exp(p[layout.random_walk]);
@@ -91,77 +111,107 @@ BlockModel<T> MakeBlockModel(const ParameterLayout& layout, const T* p, double t
   return b;
 }
 
-// -2 ln L (restricted, constant offset profiled out) of the block means y; see
-// the header. One-step predictor with correlated process and measurement noise
-// (Anderson & Moore 1979, 5.5): gain K = (F P H' + S) / (H P H' + R).
+// The prediction-error decomposition of the block means y under the model b,
+// run on y and on the regressors (the constant offset and, with `slope`, the
+// block index): sum ln S_k and the S-weighted cross products W[a][c] =
+// sum nu_a,k nu_c,k / S_k of the innovations of the sequences {y, 1, k}. One-step
+// predictor with correlated process and measurement noise (Anderson & Moore
+// 1979, 5.5): gain K = (F P H' + S) / (H P H' + R); the regressors' innovations
+// use the same gain because the filter is linear in its input.
 template <typename T>
-T Neg2LogLikelihood(std::span<const double> y, double tau0, long long m, const ParameterLayout& layout, const T* p) {
+struct InnovationSums {
+  T log_s;
+  T w[3][3];
+};
+
+template <typename T>
+InnovationSums<T> FilterSums(std::span<const double> y, const BlockModel<T>& b, bool slope) {
   using std::log;
-  const BlockModel<T> b = MakeBlockModel(layout, p, tau0, m);
   const int s = b.states;
+  const int seqs = slope ? 3 : 2;
   T P[kMaxStates][kMaxStates];
   for (int i = 0; i < kMaxStates; ++i)
     for (int j = 0; j < kMaxStates; ++j) P[i][j] = T(0.0);
   for (int i = 0; i < s; ++i) P[i][i] = b.p0[i];
 
-  T x[kMaxStates], xg[kMaxStates], gain[kMaxStates], gain_prev[kMaxStates];
-  for (int i = 0; i < kMaxStates; ++i) x[i] = xg[i] = gain[i] = gain_prev[i] = T(0.0);
+  T x[3][kMaxStates], gain[kMaxStates], gain_prev[kMaxStates];
+  for (int i = 0; i < kMaxStates; ++i) {
+    gain[i] = gain_prev[i] = T(0.0);
+    for (int a = 0; a < 3; ++a) x[a][i] = T(0.0);
+  }
+  InnovationSums<T> out;
+  out.log_s = T(0.0);
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) out.w[a][c] = T(0.0);
   T S = b.r, log_s = log(b.r);
-  T sum_log_s(0.0), sum_nu2(0.0), sum_nug(0.0), sum_g2(0.0);
   bool steady = false;
   int stable_steps = 0;
   const std::size_t n = y.size();
   std::size_t k = 0;
-  for (; k < n && !steady; ++k) {
-    // P holds P-_k. h = P H', innovation variance, predictor gain.
-    T h[kMaxStates];
-    S = b.r;
-    for (int i = 0; i < s; ++i) {
-      h[i] = T(0.0);
-      for (int j = 0; j < s; ++j) h[i] += P[i][j] * b.c[j];
-      S += b.c[i] * h[i];
-    }
-    for (int i = 0; i < s; ++i) gain[i] = (b.rho[i] * h[i] + b.cross[i]) / S;
-    log_s = log(S);
-    T nu = T(y[k]), nug = T(1.0);
-    for (int i = 0; i < s; ++i) nu -= b.c[i] * x[i], nug -= b.c[i] * xg[i];
-    sum_log_s += log_s;
-    sum_nu2 += nu * nu / S;
-    sum_nug += nu * nug / S;
-    sum_g2 += nug * nug / S;
-    for (int i = 0; i < s; ++i) {
-      x[i] = b.rho[i] * x[i] + gain[i] * nu;
-      xg[i] = b.rho[i] * xg[i] + gain[i] * nug;
-    }
-    // P-_{k+1} = F P- F' + Q - K S K'.
-    for (int i = 0; i < s; ++i)
-      for (int j = 0; j < s; ++j)
-        P[i][j] = b.rho[i] * b.rho[j] * P[i][j] + (i == j ? b.qw[i] : T(0.0)) - gain[i] * gain[j] * S;
-    double change = 0.0;
-    for (int i = 0; i < s; ++i) change = std::max(change, Change(gain[i], gain_prev[i]));
-    for (int i = 0; i < s; ++i) gain_prev[i] = gain[i];
-    stable_steps = change < 1e-12 ? stable_steps + 1 : 0;
-    steady = stable_steps >= 3;
-  }
-  // Steady state: fixed gain and S.
-  const T inv_s = 1.0 / S;
-  T acc_nu2(0.0), acc_nug(0.0), acc_g2(0.0);
+  auto input = [&](int a, std::size_t step) {
+    return a == 0 ? T(y[step]) : a == 1 ? T(1.0) : T(static_cast<double>(step));
+  };
+  T acc[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) acc[a][c] = T(0.0);
   for (; k < n; ++k) {
-    T nu = T(y[k]), nug = T(1.0);
-    for (int i = 0; i < s; ++i) nu -= b.c[i] * x[i], nug -= b.c[i] * xg[i];
-    acc_nu2 += nu * nu;
-    acc_nug += nu * nug;
-    acc_g2 += nug * nug;
-    for (int i = 0; i < s; ++i) {
-      x[i] = b.rho[i] * x[i] + gain[i] * nu;
-      xg[i] = b.rho[i] * xg[i] + gain[i] * nug;
+    if (!steady) {
+      // P holds P-_k. h = P H', innovation variance, predictor gain.
+      T h[kMaxStates];
+      S = b.r;
+      for (int i = 0; i < s; ++i) {
+        h[i] = T(0.0);
+        for (int j = 0; j < s; ++j) h[i] += P[i][j] * b.c[j];
+        S += b.c[i] * h[i];
+      }
+      for (int i = 0; i < s; ++i) gain[i] = (b.rho[i] * h[i] + b.cross[i]) / S;
+      log_s = log(S);
     }
-    sum_log_s += log_s;
+    T nu[3];
+    for (int a = 0; a < seqs; ++a) {
+      nu[a] = input(a, k);
+      for (int i = 0; i < s; ++i) nu[a] -= b.c[i] * x[a][i];
+    }
+    out.log_s += log_s;
+    if (steady) {
+      // Steady state: fixed gain and S, the sums divided by S once at the end.
+      for (int a = 0; a < seqs; ++a)
+        for (int c = a; c < seqs; ++c) acc[a][c] += nu[a] * nu[c];
+    } else {
+      for (int a = 0; a < seqs; ++a)
+        for (int c = a; c < seqs; ++c) out.w[a][c] += nu[a] * nu[c] / S;
+    }
+    for (int a = 0; a < seqs; ++a)
+      for (int i = 0; i < s; ++i) x[a][i] = b.rho[i] * x[a][i] + gain[i] * nu[a];
+    if (!steady) {
+      // P-_{k+1} = F P- F' + Q - K S K'.
+      for (int i = 0; i < s; ++i)
+        for (int j = 0; j < s; ++j)
+          P[i][j] = b.rho[i] * b.rho[j] * P[i][j] + (i == j ? b.qw[i] : T(0.0)) - gain[i] * gain[j] * S;
+      double change = 0.0;
+      for (int i = 0; i < s; ++i) change = std::max(change, Change(gain[i], gain_prev[i]));
+      for (int i = 0; i < s; ++i) gain_prev[i] = gain[i];
+      stable_steps = change < 1e-12 ? stable_steps + 1 : 0;
+      steady = stable_steps >= 3;
+    }
   }
-  sum_nu2 += acc_nu2 * inv_s;
-  sum_nug += acc_nug * inv_s;
-  sum_g2 += acc_g2 * inv_s;
-  return sum_log_s + sum_nu2 - sum_nug * sum_nug / sum_g2 + log(sum_g2);
+  const T inv_s = 1.0 / S;
+  for (int a = 0; a < seqs; ++a)
+    for (int c = a; c < seqs; ++c) {
+      out.w[a][c] += acc[a][c] * inv_s;
+      out.w[c][a] = out.w[a][c];
+    }
+  return out;
+}
+
+// -2 ln L (restricted, constant offset profiled out) of the block means y; see
+// the header.
+template <typename T>
+T Neg2LogLikelihood(std::span<const double> y, double tau0, long long m, const ParameterLayout& layout, const T* p,
+                    const FlickerBasis* flicker) {
+  using std::log;
+  const InnovationSums<T> w = FilterSums(y, MakeBlockModel(layout, p, tau0, m, flicker), false);
+  return w.log_s + w.w[0][0] - w.w[0][1] * w.w[0][1] / w.w[1][1] + log(w.w[1][1]);
 }
 
 // -ln L over the free log-parameters; with blocks (m > 1) the white density is
@@ -169,13 +219,14 @@ T Neg2LogLikelihood(std::span<const double> y, double tau0, long long m, const P
 class LikelihoodFunction final : public ceres::FirstOrderFunction {
  public:
   LikelihoodFunction(std::vector<double> y, double tau0, long long m, ParameterLayout layout, std::vector<double> start,
-                     std::vector<int> free)
+                     std::vector<int> free, FlickerBasis flicker)
       : y_(std::move(y)),
         tau0_(tau0),
         m_(m),
         layout_(std::move(layout)),
         start_(std::move(start)),
-        free_(std::move(free)) {
+        free_(std::move(free)),
+        flicker_(std::move(flicker)) {
     record_s_ = tau0_ * static_cast<double>(m_) * static_cast<double>(y_.size());
   }
   bool Evaluate(const double* q, double* cost, double* gradient) const override {
@@ -187,13 +238,13 @@ class LikelihoodFunction final : public ceres::FirstOrderFunction {
     for (double v : p)
       if (!std::isfinite(v) || std::abs(v) > 700.0) return false;
     if (gradient == nullptr) {
-      *cost = 0.5 * Neg2LogLikelihood<double>(y_, tau0_, m_, layout_, p.data());
+      *cost = 0.5 * Neg2LogLikelihood<double>(y_, tau0_, m_, layout_, p.data(), &flicker_);
       return std::isfinite(*cost);
     }
     Jet pj[kMaxParams];
     for (int i = 0; i < layout_.size; ++i) pj[i] = Jet(p[i]);
     for (std::size_t i = 0; i < free_.size(); ++i) pj[free_[i]] = Jet(p[free_[i]], static_cast<int>(i));
-    const Jet v = Neg2LogLikelihood<Jet>(y_, tau0_, m_, layout_, pj);
+    const Jet v = Neg2LogLikelihood<Jet>(y_, tau0_, m_, layout_, pj, &flicker_);
     *cost = 0.5 * v.a;
     bool ok = std::isfinite(*cost);
     for (std::size_t i = 0; i < free_.size(); ++i) {
@@ -216,8 +267,29 @@ class LikelihoodFunction final : public ceres::FirstOrderFunction {
   ParameterLayout layout_;
   std::vector<double> start_;
   std::vector<int> free_;
+  FlickerBasis flicker_;
   double record_s_;
 };
+
+// The flicker approximation over the taus the block means resolve, m tau0 to
+// half the record; empty when the spec has no bias instability.
+Expected<FlickerBasis> MakeFlickerBasis(const ModelSpec& spec, double tau0, long long m, std::size_t blocks) {
+  FlickerBasis basis;
+  if (!spec.bias_instability) return basis;
+  const double tau_min = static_cast<double>(m) * tau0;
+  const double tau_max = 0.5 * tau_min * static_cast<double>(blocks);
+  // The filter's approximation (2-6 terms, 5 % in AV): with a few thousand
+  // block means a coarser one (4 terms, 10 %) leaves a misfit that a spurious
+  // extra term takes up.
+  auto fit = FitFlickerWithGaussMarkov(1.0, tau0, tau_min, tau_max);
+  if (!fit) return std::unexpected(fit.error().WithContext("likelihood: bias instability"));
+  for (std::size_t i = 0; i < fit->sigma.size(); ++i) {
+    if (!(fit->sigma[i] > 0.0)) continue;  // a term the plateau fit left at 0
+    basis.variance.push_back(fit->sigma[i] * fit->sigma[i]);
+    basis.correlation_time_s.push_back(fit->correlation_time_s[i]);
+  }
+  return basis;
+}
 
 // Means of consecutive blocks of m mean-removed samples (a trailing partial block
 // is dropped). m = 1: the mean-removed samples.
@@ -248,15 +320,30 @@ Status LikelihoodFitOptions::Validate() const {
 
 bool SupportsLikelihoodRefinement(const ModelSpec& spec) {
   return spec.white && (spec.gauss_markov_count >= 1 || spec.random_walk) && !spec.quantization &&
-         !spec.bias_instability && !spec.rate_ramp &&
-         spec.gauss_markov_count + (spec.random_walk ? 1 : 0) <= kMaxStates && spec.ParameterCount() <= kMaxParams;
+         !spec.bias_instability && !spec.rate_ramp && spec.sinusoid_count == 0 &&
+         spec.gauss_markov_count + (spec.random_walk ? 1 : 0) <= 4 && spec.ParameterCount() <= kMaxParams;
 }
+
+bool SupportsLikelihood(const ModelSpec& spec) {
+  return spec.white && !spec.quantization && !spec.rate_ramp && spec.sinusoid_count == 0 &&
+         spec.gauss_markov_count <= 3 && spec.ParameterCount() <= kMaxParams;
+}
+
+namespace {
+// Usage error naming `what` when the spec is outside the likelihood's family.
+Status CheckFamily(const ModelSpec& spec, const char* what) {
+  if (SupportsLikelihood(spec)) return {};
+  return UsageError(std::string(what) + ": model '" + spec.ToString() +
+                    "' is not white [+ bias_instability] [+ gm ...] [+ random_walk]");
+}
+}  // namespace
 
 bool ShouldRefineByLikelihood(const NoiseModel& model) { return SupportsLikelihoodRefinement(ModelSpec::Of(model)); }
 
 long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, long long samples) {
   if (!model.white || !(model.white->value > 0.0) || !(sample_rate_hz > 0.0)) return 1;
   const double tau0 = 1.0 / sample_rate_hz;
+  const double n2 = model.white->value * model.white->value;
   // K_tot^2: the f^-2 level of every correlated term, 2 sigma^2 / T per GM plus K^2.
   double k2 = 0.0, t_min = std::numeric_limits<double>::infinity();
   for (const auto& gm : model.gauss_markov) {
@@ -264,10 +351,14 @@ long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, lo
     t_min = std::min(t_min, gm.correlation_time_s.value);
   }
   if (model.random_walk) k2 += model.random_walk->value * model.random_walk->value;
-  if (!(k2 > 0.0)) return 1;
+  const double b2 = model.bias_instability ? model.bias_instability->value * model.bias_instability->value : 0.0;
+  if (!(k2 > 0.0) && !(b2 > 0.0)) return 1;
   // Two-sided PSDs: correlated K^2/(4 pi^2 f^2) against white N^2; at the block
   // means' Nyquist frequency 1/(2D) their ratio is K^2 D^2 / (pi^2 N^2) <= eps.
-  double d = std::numbers::pi * model.white->value * std::sqrt(kBlockWhiteFraction / k2);
+  // A flicker floor (one-sided B^2 / (pi f) against 2 N^2): B^2 D / (pi N^2) <= eps.
+  double d = std::numeric_limits<double>::infinity();
+  if (k2 > 0.0) d = std::numbers::pi * model.white->value * std::sqrt(kBlockWhiteFraction / k2);
+  if (b2 > 0.0) d = std::min(d, kBlockWhiteFraction * std::numbers::pi * n2 / b2);
   d = std::min(d, 0.1 * t_min);  // the shortest GM's corner stays far inside the band
   const double m_max = static_cast<double>(samples / kMinBlocks);
   const double m = std::min(std::floor(d / tau0), m_max);
@@ -277,24 +368,22 @@ long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, lo
 Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
                                               long long block_size) {
   const ModelSpec spec = ModelSpec::Of(model);
-  if (!SupportsLikelihoodRefinement(spec))
-    return UsageError("likelihood: model '" + spec.ToString() +
-                      "' is not white + gm [+ gm ...] [+ random_walk] or white + random_walk");
+  if (Status s = CheckFamily(spec, "likelihood"); !s) return std::unexpected(s.error());
   if (block_size < 1 || static_cast<std::size_t>(block_size) > y.size())
     return UsageError("likelihood: block size " + std::to_string(block_size) + " not in [1, samples]");
   const ParameterLayout layout = ParameterLayout::For(spec);
   const std::vector<double> p = layout.FromModel(model);
   const std::vector<double> blocks = MeanRemovedBlockMeans(y, block_size);
-  return Neg2LogLikelihood<double>(blocks, 1.0 / sample_rate_hz, block_size, layout, p.data());
+  auto flicker = MakeFlickerBasis(spec, 1.0 / sample_rate_hz, block_size, blocks.size());
+  if (!flicker) return std::unexpected(flicker.error());
+  return Neg2LogLikelihood<double>(blocks, 1.0 / sample_rate_hz, block_size, layout, p.data(), &*flicker);
 }
 
 Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& start,
                                            const LikelihoodFitOptions& options) {
   if (Status s = options.Validate(); !s) return std::unexpected(s.error());
   const ModelSpec spec = ModelSpec::Of(start);
-  if (!SupportsLikelihoodRefinement(spec))
-    return UsageError("likelihood refinement: model '" + spec.ToString() +
-                      "' is not white + gm [+ gm ...] [+ random_walk] or white + random_walk");
+  if (Status s = CheckFamily(spec, "likelihood refinement"); !s) return std::unexpected(s.error());
   // The samples and the rate are the recording's, the start model the Allan
   // fit's: their problems are input and numerical errors, not usage ones.
   if (y.size() < 16) return InputError("likelihood refinement: " + std::to_string(y.size()) + " samples; need >= 16");
@@ -315,8 +404,23 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   std::vector<double> q;
   for (int i : free) q.push_back(p_start[i]);
 
+  std::vector<double> blocks = MeanRemovedBlockMeans(y, std::max(1LL, m));
+  auto flicker = MakeFlickerBasis(spec, tau0, std::max(1LL, m), blocks.size());
+  if (!flicker) return std::unexpected(flicker.error());
+  if (free.empty()) {
+    // White alone over block means: nothing to fit, the likelihood at the start.
+    LikelihoodFit fit;
+    fit.model = start;
+    fit.block_size = std::max(1LL, m);
+    fit.neg2_log_likelihood =
+        Neg2LogLikelihood<double>(blocks, tau0, fit.block_size, layout, p_start.data(), &*flicker);
+    fit.usable = std::isfinite(fit.neg2_log_likelihood);
+    fit.termination = "CONVERGENCE";
+    fit.message = "no free parameter (the white density is held over block means)";
+    return fit;
+  }
   auto* function =
-      new LikelihoodFunction(MeanRemovedBlockMeans(y, std::max(1LL, m)), tau0, std::max(1LL, m), layout, p_start, free);
+      new LikelihoodFunction(std::move(blocks), tau0, std::max(1LL, m), layout, p_start, free, std::move(*flicker));
   ceres::GradientProblem problem(function);
   ceres::GradientProblemSolver::Options so;
   so.line_search_direction_type = ceres::LBFGS;
@@ -372,6 +476,7 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
         fit.model.gauss_markov[i].correlation_time_s.stderr_ = se(layout.gm_time[i]);
       }
       if (layout.random_walk >= 0) fit.model.random_walk->stderr_ = se(layout.random_walk);
+      if (layout.bias_instability >= 0) fit.model.bias_instability->stderr_ = se(layout.bias_instability);
     } else {
       fit.usable = false;
       fit.message += "; Hessian not positive definite (parameters not identifiable from this record)";
@@ -382,6 +487,40 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   }
   fit.model.bias = start.bias;
   return fit;
+}
+
+}  // namespace sn
+
+namespace sn {
+
+Expected<RampTest> TestRateRamp(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
+                                long long block_size) {
+  const ModelSpec spec = ModelSpec::Of(model);
+  if (Status s = CheckFamily(spec, "rate-ramp test"); !s) return std::unexpected(s.error());
+  if (block_size < 1 || static_cast<std::size_t>(block_size) * 16 > y.size())
+    return UsageError("rate-ramp test: block size " + std::to_string(block_size) + " leaves fewer than 16 blocks");
+  const double tau0 = 1.0 / sample_rate_hz;
+  const ParameterLayout layout = ParameterLayout::For(spec);
+  const std::vector<double> p = layout.FromModel(model);
+  for (double v : p)
+    if (!std::isfinite(v)) return NumericalError("rate-ramp test: the model has a non-positive parameter");
+  const std::vector<double> blocks = MeanRemovedBlockMeans(y, block_size);
+  auto flicker = MakeFlickerBasis(spec, tau0, block_size, blocks.size());
+  if (!flicker) return std::unexpected(flicker.error());
+  const InnovationSums<double> w =
+      FilterSums(blocks, MakeBlockModel(layout, p.data(), tau0, block_size, &*flicker), true);
+  // GLS of the slope with the offset profiled out: the partial products of the
+  // slope regressor and of the data given the constant.
+  const double yt = w.w[0][2] - w.w[0][1] * w.w[1][2] / w.w[1][1];
+  const double tt = w.w[2][2] - w.w[1][2] * w.w[1][2] / w.w[1][1];
+  if (!(tt > 0.0) || !std::isfinite(yt)) return NumericalError("rate-ramp test: the slope is not estimable");
+  const double block_s = static_cast<double>(block_size) * tau0;
+  RampTest test;
+  test.block_size = block_size;
+  test.slope = yt / tt / block_s;
+  test.stderr_ = 1.0 / std::sqrt(tt) / block_s;
+  test.z = yt / std::sqrt(tt);
+  return test;
 }
 
 }  // namespace sn

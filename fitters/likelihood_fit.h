@@ -72,6 +72,13 @@ struct LikelihoodFit {
 /// and random walk, at least one of them.
 bool SupportsLikelihoodRefinement(const ModelSpec& spec);
 
+/// True when the likelihood can be evaluated and maximised for the spec: white
+/// (required), up to three GM terms, random walk, and bias instability as its
+/// GM-sum approximation over the taus the block means resolve (a B that scales
+/// held variances; lib/flicker_fit.h). Model selection compares these;
+/// the refinement keeps to SupportsLikelihoodRefinement.
+bool SupportsLikelihood(const ModelSpec& spec);
+
 /// True when refinement is advised: whenever it is supported, whatever the
 /// record length. The gate does not look at the fitted T: a gate on T (the
 /// earlier "L < 300 T") is decided by the very estimate it is meant to improve,
@@ -85,14 +92,28 @@ bool ShouldRefineByLikelihood(const NoiseModel& model);
 /// model (see the file comment); 1 when blocks would not help (m < 4).
 long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, long long samples);
 
-/// -2 ln L of the means of blocks of `block_size` rate samples y at a model (for
-/// tests and diagnostics; block_size = 1: of the samples). Usage error for an
+/// -2 ln L of the means of blocks of `block_size` rate samples y at a model
+/// (SupportsLikelihood; block_size = 1: of the samples). Usage error for an
 /// unsupported model or a block size outside [1, samples].
 Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
                                               long long block_size = 1);
 
+/// The generalised-least-squares slope of the rate (a rate ramp R = slope) in the
+/// block means of y under the noise `model` (SupportsLikelihood), the constant
+/// offset profiled out: z = slope / stderr is N(0, 1) without a ramp, and z^2 is
+/// the drop of -2 ln L that a ramp term would buy.
+struct RampTest {
+  double slope = 0.0;    ///< [units/s]
+  double stderr_ = 0.0;  ///< [units/s]
+  double z = 0.0;
+  long long block_size = 1;
+};
+Expected<RampTest> TestRateRamp(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
+                                long long block_size);
+
 /// Refines `start` (e.g. the Allan fit) by maximising the exact likelihood of
-/// the rate samples y. Usage error for an unsupported model or too few samples
+/// the rate samples y (any SupportsLikelihood model; white alone over block
+/// means has no free parameter and is evaluated). Usage error for an unsupported model or too few samples
 /// (< 16); a non-converged solve returns usable = false, never NaN values.
 Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& start,
                                            const LikelihoodFitOptions& options = {});

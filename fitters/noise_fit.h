@@ -33,18 +33,22 @@
 // barely shows (Table 1 at L = 20 T) is summarised as a random walk (K equal to
 // the GM's K_eq); white+gm is then the listed runner-up (typically within a few
 // units of the criterion), and a spec given by the user is fitted as asked.
-// This is what the data support, not an artefact of the Allan criterion: the
-// exact likelihood of the block means (fitters/likelihood_fit.h) ranked the same
-// two candidates by BIC_L = -2 ln L + k ln(n_blocks) on the demo record and agreed
-// (white+random_walk ahead by 7.0 / 5.0 / 0.8 on x / y / z; tried and
-// not kept): over 20 T only ~3 Fourier ordinates lie below the GM's corner
-// 1/(2 pi T), too few to pay for the extra parameter (AIC's penalty of 2 would).
+// The exact likelihood of the block means (fitters/likelihood_fit.h) with the
+// same ln(n_blocks) penalty agreed on the demo record (white+random_walk ahead
+// by 7.0 / 5.0 / 0.8 on x / y / z); priced by a likelihood-ratio test instead
+// (the second stage, below) it picks white+gm on all three axes.
 // A candidate is rejected ("not clean") when a
 // parameter ends at its lower bound (the term is not supported; the candidate is
 // then refitted without those terms, "pruned"), a GM has T at a bound (white- or
 // random-walk-like: the white / random_walk terms describe it with fewer
 // parameters), or the solver did not converge. Every fitted candidate is listed
 // with its criterion.
+//
+// This is the first stage. With the samples in memory (workbench's FitChannel)
+// the terms are chosen again by the exact likelihood of the record
+// (fitters/likelihood_selection.h): the Allan criterion's ln(n) penalty rejects
+// weak slow terms that the record does hold (a random walk ~3 standard errors
+// out over 3 h: found on 14/40 records here, 33/40 there).
 //
 // Identifiability (docs/theory.md, "Likelihood refinement and achievable accuracy"): a GM with T >
 // identifiable_max_fraction * L cannot be told from a random walk; it is reported identifiable = false with the
@@ -98,6 +102,10 @@ struct FitOptions {
   /// Refine white + GM [+ RW] and white + RW fits by the exact likelihood of
   /// the samples (ApplyLikelihoodRefinement; workbench's FitChannel).
   bool refine_by_likelihood = true;
+  /// auto_select with the samples in memory: choose the terms again by the exact
+  /// likelihood of the samples (fitters/likelihood_selection.h; workbench's
+  /// FitChannel); false: the Allan criterion alone. Needs refine_by_likelihood.
+  bool select_by_likelihood = true;
   [[nodiscard]] Status Validate() const;
 };
 

@@ -19,6 +19,7 @@ add_library(sn_core
   csv_import.cc
   units.cc
   fft_plan.cc
+  flicker_fit.cc
 )
 add_library(sensornoise::core ALIAS sn_core)
 target_include_directories(sn_core PUBLIC ${PROJECT_SOURCE_DIR})

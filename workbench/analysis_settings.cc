@@ -77,7 +77,8 @@ nlohmann::json AnalysisSettings::Describe() const {
 }
 
 nlohmann::json FitSettings::Describe() const {
-  return {{"model", model}, {"max_gm", max_gm}, {"bootstrap", bootstrap}, {"seed", seed}, {"refine", refine}};
+  return {{"model", model}, {"max_gm", max_gm}, {"bootstrap", bootstrap},
+          {"seed", seed},   {"refine", refine}, {"selection", selection}};
 }
 
 Expected<FitOptions> FitSettings::ToOptions() const {
@@ -94,6 +95,9 @@ Expected<FitOptions> FitSettings::ToOptions() const {
   o.bootstrap = bootstrap;
   o.bootstrap_seed = seed;
   o.refine_by_likelihood = refine;
+  if (selection != "likelihood" && selection != "allan")
+    return UsageError("--selection must be 'likelihood' or 'allan', not '" + selection + "'");
+  o.select_by_likelihood = selection == "likelihood";
   // Replicates are independent: the results do not depend on the thread count.
   o.bootstrap_threads = bootstrap_threads > 0 ? bootstrap_threads : DefaultJobs();
   if (auto ok = o.Validate(); !ok) return UsageError(ok.error().message);

@@ -36,12 +36,13 @@ struct AnalysisSettings {
 };
 
 struct FitSettings {
-  std::string model = "auto";  ///< auto | SPEC
-  int max_gm = 3;              ///< auto: at most this many GM terms
-  int bootstrap = 0;           ///< parametric bootstrap replicates
-  std::uint64_t seed = 1;      ///< bootstrap seed
-  bool refine = true;          ///< refine white+GM fits of short records by the exact likelihood
-  int bootstrap_threads = 0;   ///< 0: all cores
+  std::string model = "auto";            ///< auto | SPEC
+  int max_gm = 3;                        ///< auto: at most this many GM terms
+  int bootstrap = 0;                     ///< parametric bootstrap replicates
+  std::uint64_t seed = 1;                ///< bootstrap seed
+  bool refine = true;                    ///< refine white+GM fits of short records by the exact likelihood
+  std::string selection = "likelihood";  ///< auto: likelihood | allan (the criterion that chooses the terms)
+  int bootstrap_threads = 0;             ///< 0: all cores
   [[nodiscard]] Expected<FitOptions> ToOptions() const;
   /// The settings as given, for results.json's provenance (options.fit).
   [[nodiscard]] nlohmann::json Describe() const;

@@ -5,6 +5,7 @@
 
 #include "fitters/cramer_rao.h"
 #include "fitters/likelihood_fit.h"
+#include "fitters/likelihood_selection.h"
 #include "fitters/parameter_layout.h"
 
 namespace sn {
@@ -24,11 +25,44 @@ void AddPrecision(const ChannelAnalysis& analysis, FitResult& fit) {
   fit.precision = std::move(*bounds);
 }
 
+// The second stage of `--model auto` (fitters/likelihood_selection.h): the
+// terms chosen by the likelihood of the samples. The Allan selection's
+// candidates stay listed; a different winner is fitted as a fixed spec.
+Expected<FitResult> SelectBySamples(const ChannelAnalysis& analysis, const PsdEstimate* psd,
+                                    std::span<const double> samples, const FitOptions& options, FitResult fit) {
+  if (!fit.allan_fit.converged) return fit;
+  auto chosen = SelectByLikelihood(samples, analysis.sample_rate_hz, analysis.allan[0], fit, options);
+  if (!chosen) return std::unexpected(chosen.error());
+  if (!chosen->applied) {
+    fit.selection_reason += "; the likelihood stage: " + chosen->reason;
+    return fit;
+  }
+  const std::string allan_choice = fit.spec.ToString();
+  if (chosen->spec == fit.spec) {
+    fit.selection_reason = chosen->reason + "; the Allan criterion agrees: " + fit.selection_reason;
+    return fit;
+  }
+  FitOptions fixed = options;
+  fixed.auto_select = false;
+  fixed.spec = chosen->spec;
+  auto refit = FitNoiseModel(analysis.allan[0], psd, fixed, analysis.lines);
+  if (!refit) return std::unexpected(refit.error());
+  refit->candidates = std::move(fit.candidates);
+  for (Candidate& c : refit->candidates)
+    if (c.note == "selected") c.note = "the Allan criterion's choice";
+  refit->selection_reason = chosen->reason + "; the Allan criterion alone chose '" + allan_choice + "'";
+  return refit;
+}
+
 Expected<FitResult> FitAndRefine(const ChannelAnalysis& analysis, const FitSamples& samples,
                                  const FitOptions& options) {
   const PsdEstimate* psd = analysis.psd.binned_freq_hz.empty() ? nullptr : &analysis.psd;
   auto fit = FitNoiseModel(analysis.allan[0], psd, options, analysis.lines);
   if (!fit || !options.refine_by_likelihood) return fit;
+  if (options.auto_select && options.select_by_likelihood && samples.source() == FitSamples::Source::kInMemory) {
+    fit = SelectBySamples(analysis, psd, samples.samples(), options, std::move(*fit));
+    if (!fit) return fit;
+  }
   // A fit whose only fault is a term left at its lower bound (the curve does
   // not show it) is refined too: the samples' likelihood may well determine it.
   const bool at_bound_only = !fit->usable && fit->allan_fit.converged && !fit->allan_fit.at_lower_bound.empty() &&

@@ -35,8 +35,12 @@ RATE = 100.0
 HOUR = 3600.0
 
 
-def model(units="rad/s", white=None, gms=(), rw=None):
+def model(units="rad/s", white=None, gms=(), rw=None, q=None, b=None):
     ch = {"units": units}
+    if q is not None:
+        ch["quantization"] = {"q": q}
+    if b is not None:
+        ch["bias_instability"] = {"b": b}
     if white is not None:
         ch["white"] = {"density": white}
     if gms:
@@ -61,7 +65,17 @@ CASES = {
     "U3": (model(**USER), 3 * HOUR, "white+gm+gm+gm+random_walk"),
     "U24": (model(**USER), 24 * HOUR, "white+gm+gm+gm+random_walk"),
     "W": (model(white=1e-3), 3 * HOUR, "white"),
+    # Held out from the tuning of the selection: the composite cases of
+    # tests/fitters/noise_fit_test.cc and bench/fit_bench.cc (selection only).
+    "H1": (model(white=1e-3, gms=((5e-4, 10.0),), rw=2e-5), 2.5e4, "white+gm+random_walk"),
+    "H2": (model(white=1e-3, gms=((2e-3, 1.0), (1e-3, 100.0))), 3e4, "white+gm+gm"),
+    "H3": (model(white=1e-3, q=1.8e-4, b=1.5e-4), 1e4, "quantization+white+bias_instability"),
+    "H4": (model(white=5.9e-4, gms=((1e-3, 300.0),)), 2e4, "white+gm"),
+    # A flicker floor without quantization (the likelihood family holds it as
+    # its GM-sum approximation), 3 h.
+    "F": (model(white=1e-3, b=1.5e-4), 3 * HOUR, "white+bias_instability"),
 }
+SELECTION_ONLY = ("H1", "H2", "H3", "H4", "F")
 
 
 def parameters(terms):
@@ -92,21 +106,28 @@ def stderrs(terms):
 
 
 def one(job):
-    case, seed, auto = job
+    case, seed, auto, fixed, selection = job
     truth, duration, spec = CASES[case]
     y = sn.simulate(truth, duration, RATE, seed=seed)["gyro"][:, 0]
     units = truth["channels"]["gyro/x"]["units"]
     out = {"case": case, "seed": seed}
-    if spec != "white":
+    if fixed and spec != "white" and case not in SELECTION_ONLY:
         fit = sn.fit(y, RATE, model=spec, name="gyro/x", units=units)
         out.update(usable=fit.usable, spec=fit.spec, values=parameters(fit.terms), se=stderrs(fit.terms))
     if auto:
-        fit = sn.fit(y, RATE, model="auto", name="gyro/x", units=units)
         taus = [2.0 ** k / RATE for k in range(64) if 2.0 ** k / RATE <= duration / 4]
-        true_adev = sn.Model.from_dict(truth).adev(taus)
-        got = fit.model.adev(taus, rate=RATE)
+        true_adev = np.asarray(sn.Model.from_dict(truth).adev(taus))
+
+        def within(f):
+            return bool(np.all(np.abs(np.asarray(f.model.adev(taus, rate=RATE)) / true_adev - 1.0) <= 0.10))
+
+        fit = sn.fit(y, RATE, model="auto", selection=selection, name="gyro/x", units=units)
         out["auto"] = fit.spec
-        out["auto_adev_within"] = bool(np.all(np.abs(np.asarray(got) / np.asarray(true_adev) - 1.0) <= 0.10))
+        out["auto_adev_within"] = within(fit)
+        # What the record allows: the fit of the TRUE structure (at the bound
+        # where the bound is reached) against the same 10 % test.
+        if spec != "white":
+            out["true_adev_within"] = within(sn.fit(y, RATE, model=spec, name="gyro/x", units=units))
     return out
 
 
@@ -114,23 +135,27 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seeds", type=int, default=100)
     ap.add_argument("--auto-seeds", type=int, default=40)
-    ap.add_argument("--cases", default="A,B,C,D,U3,U24,W")
+    ap.add_argument("--cases", default="A,B,C,D,U3,U24,W,H1,H2,H3,H4,F")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--selection-only", action="store_true", help="only the model=auto table")
+    ap.add_argument("--selection", default="likelihood", choices=("likelihood", "allan"),
+                    help="model=auto's criterion (allan: the Allan criterion alone, for a before/after)")
     args = ap.parse_args()
     cases = args.cases.split(",")
     jobs = []
     for case in cases:
-        seeds = args.auto_seeds if case == "W" else args.seeds
-        jobs += [(case, s, s <= args.auto_seeds) for s in range(1, seeds + 1)]
+        seeds = args.auto_seeds if case == "W" or case in SELECTION_ONLY or args.selection_only else args.seeds
+        jobs += [(case, s, s <= args.auto_seeds, not args.selection_only, args.selection) for s in range(1, seeds + 1)]
     with multiprocessing.Pool(args.jobs) as pool:
         results = pool.map(one, jobs, chunksize=1)
 
-    print(f"sensornoise {sn.__version__}, fs = {RATE:g} Hz, seeds 1..{args.seeds} (auto: 1..{args.auto_seeds})\n")
+    print(f"sensornoise {sn.__version__}, fs = {RATE:g} Hz, seeds 1..{args.seeds} (auto: 1..{args.auto_seeds}, "
+          f"selection={args.selection})\n")
     print("| case | parameter | CRB | RMSE/CRB | log RMSE/CRB | se/sd | cover 95 % | fits (usable) |")
     print("|---|---|---|---|---|---|---|---|")
     for case in cases:
         truth, duration, spec = CASES[case]
-        if spec == "white":
+        if spec == "white" or case in SELECTION_ONLY or args.selection_only:
             continue
         bound = sn.plan(truth, rate=RATE, duration=duration)["channels"][0]["parameters"]
         crb = {p["name"]: p["relative"] for p in bound}
@@ -152,8 +177,8 @@ def main():
             mark = "" if c <= 0.30 else " (not determined)"
             print(f"| {case} | {name} | {100 * c:.3g} %{mark} | {rmse / c:.2f} | {rmse_log / c:.2f} | {calib:.2f} "
                   f"| {100 * cover:.0f} % | {len(rows)} ({sum(bool(r['usable']) for r in rows)}) |")
-    print("\n| case | truth | auto picks the truth | ADEV within 10 % | picks |")
-    print("|---|---|---|---|---|")
+    print("\n| case | truth | auto picks the truth | ADEV within 10 % | the true structure's fit within 10 % | picks |")
+    print("|---|---|---|---|---|---|")
     for case in cases:
         _, _, spec = CASES[case]
         rows = [r for r in results if r["case"] == case and "auto" in r]
@@ -170,7 +195,9 @@ def main():
         else:
             hit_text = f"{hit}/{len(rows)}"
         listing = ", ".join(f"{k} {v}" for k, v in sorted(picks.items(), key=lambda kv: -kv[1]))
-        print(f"| {case} | {spec} | {hit_text} | {near}/{len(rows)} | {listing} |")
+        oracle = sum(bool(r.get("true_adev_within")) for r in rows)
+        oracle_text = f"{oracle}/{len(rows)}" if spec != "white" else "-"
+        print(f"| {case} | {spec} | {hit_text} | {near}/{len(rows)} | {oracle_text} | {listing} |")
     return 0
 
 

@@ -1,7 +1,6 @@
 # sensornoise::kalman — exact discretisation, the bias Kalman filter, consistency
 # tests and the verdict.
 add_library(sn_kalman STATIC
-  flicker_fit.cc
   bias_model.cc
   bias_filter.cc
   consistency.cc

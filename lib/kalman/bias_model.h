@@ -8,7 +8,7 @@
 //                        Qd = sigma^2 (1 - e^{-2 dt/T}) = -sigma^2 expm1(-2 dt/T)  (exact) [1, 4]
 //   random walk          db/dt = K w                          Phi = 1, Qd = K^2 dt      (exact)
 //   bias instability     no finite state: a sum of 2-4 GM states fitted to its
-//                        Allan plateau over the recording's tau range (flicker_fit.h)
+//                        Allan plateau over the recording's tau range (lib/flicker_fit.h)
 //   constant bias        db/dt = 0, diffuse prior                Phi = 1, Qd = 0
 //   rate ramp            a slope state s, with the constant c:   c' = c + dt s (exact), diffuse
 // Front-end GM terms (T below 5 sample periods) are no states: their white
@@ -42,7 +42,7 @@
 #include <Eigen/Core>
 
 #include "lib/error.h"
-#include "lib/kalman/flicker_fit.h"
+#include "lib/flicker_fit.h"
 #include "lib/noise_model.h"
 
 namespace sn {

@@ -1,6 +1,7 @@
 // The compiled half of the Python package `sensornoise` (python/sensornoise):
 // thin functions over the workbench's libraries. The public API, its defaults
 // and docstrings are in sensornoise/__init__.py; docs/python.md describes it.
+#include <glog/logging.h>
 #include <pybind11/pybind11.h>
 
 #include "python/bindings/python_errors.h"
@@ -19,6 +20,11 @@ void RegisterRun(pybind11::module_& m);
 
 PYBIND11_MODULE(_sensornoise, m) {
   m.doc() = "sensornoise's compiled core; use the package sensornoise.";
+  // glog (through Ceres) would print warnings of numerical trouble (a line
+  // search on a flat likelihood) that the returned values already report, as the
+  // command line silences them (cli/process_setup.cc); only fatal ones may print.
+  if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("sensornoise");
+  FLAGS_minloglevel = google::GLOG_FATAL;
   sn::python::LoadExceptionClasses();
   sn::python::RegisterAnalysis(m);
   sn::python::RegisterRecordings(m);

@@ -60,6 +60,8 @@ FitSettings ToFitSettings(const py::dict& d) {
       s.seed = value.cast<std::uint64_t>();
     else if (key == "refine")
       s.refine = value.cast<bool>();
+    else if (key == "selection")
+      s.selection = value.cast<std::string>();
     else if (key == "threads")
       s.bootstrap_threads = value.cast<int>();
     else

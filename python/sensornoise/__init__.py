@@ -279,7 +279,7 @@ def _analysis_settings(taus, stats, confidence, robust, lines, psd_segment, psd_
             "exclude": [e if isinstance(e, str) else f"{float(e[0])!r}:{float(e[1])!r}" for e in exclude]}
 
 
-def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=True, taus="octave",
+def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=True, selection="likelihood", taus="octave",
         confidence=0.683, robust="auto", lines=True, psd_segment=None, psd_window="hann", psd_overlap=0.5,
         detrend="mean", skip_start=0.0, exclude=(), name="signal/x", units="", psd=None, mean=0.0, threads=0):
     """Fits the noise model of one channel, as `sensornoise fit` does.
@@ -298,6 +298,9 @@ def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=Tru
             terms joined by '+', e.g. "white+gm", "white+gm+gm+random_walk".
         bootstrap, seed: parametric bootstrap replicates of the fit, and their seed.
         refine: the likelihood refinement of white+GM[+RW] and white+RW fits.
+        selection: model="auto" from samples: "likelihood" chooses the terms by
+            the exact likelihood of the samples after the Allan search, "allan"
+            keeps the Allan criterion's choice.
         taus, confidence, robust ("auto" | "on" | "off"), lines, psd_segment [s],
         psd_window, psd_overlap, detrend, skip_start [s], exclude ([(t0, t1)] in
             s): the analysis, as the command line's flags.
@@ -312,7 +315,7 @@ def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=Tru
     usable False and the reason in message.
     """
     fit_settings = {"model": model, "max_gm": int(max_gm), "bootstrap": int(bootstrap), "seed": int(seed),
-                    "refine": bool(refine), "threads": int(threads)}
+                    "refine": bool(refine), "selection": str(selection), "threads": int(threads)}
     if isinstance(data, Deviation):
         return Fit(_core._fit_curve(data.to_dict(), None if psd is None else psd.to_dict(), name, units,
                                     float(mean), fit_settings))
@@ -476,7 +479,7 @@ class RunResult:
 
 
 def run(path, outdir, model="auto", force=False, jobs=0, max_memory_gb=2.0, smoother=False, max_gm=3, bootstrap=0,
-        seed=1, refine=True, taus="octave", stats="oadev", confidence=0.683, robust="auto", lines=True,
+        seed=1, refine=True, selection="likelihood", taus="octave", stats="oadev", confidence=0.683, robust="auto", lines=True,
         psd_segment=None, psd_window="hann", psd_overlap=0.5, detrend="mean", skip_start=0.0, exclude=(),
         dataset=None, rate=None, allow_gaps=False):
     """The whole job of `sensornoise run` on a recording: every channel
@@ -493,7 +496,7 @@ def run(path, outdir, model="auto", force=False, jobs=0, max_memory_gb=2.0, smoo
     analysis = _analysis_settings(taus, stats, confidence, robust, lines, psd_segment, psd_window, psd_overlap,
                                   detrend, False, skip_start, exclude)
     fit_settings = {"model": model, "max_gm": int(max_gm), "bootstrap": int(bootstrap), "seed": int(seed),
-                    "refine": bool(refine)}
+                    "refine": bool(refine), "selection": str(selection)}
     datasets = [] if dataset is None else [dataset] if isinstance(dataset, str) else list(dataset)
     outdir = _os.fspath(outdir)
     summary = _core._run(_os.fspath(path), outdir, bool(force), analysis, fit_settings, datasets,

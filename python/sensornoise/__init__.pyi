@@ -193,7 +193,8 @@ def fft_lines(y: ArrayLike | Psd, rate: float | None = ..., segment: float | Non
               overlap: float = ..., detrend: str = ..., false_alarm: float = ..., min_freq: float = ...,
               max_freq: float | None = ..., max_lines: int = ..., threads: int = ...) -> list[Line]: ...
 def fit(data: ArrayLike | Deviation, rate: float | None = ..., model: str = ..., max_gm: int = ...,
-        bootstrap: int = ..., seed: int = ..., refine: bool = ..., taus: Taus = ..., confidence: float = ...,
+        bootstrap: int = ..., seed: int = ..., refine: bool = ...,
+        selection: Literal["likelihood", "allan"] = ..., taus: Taus = ..., confidence: float = ...,
         robust: Literal["auto", "on", "off"] = ..., lines: bool = ..., psd_segment: float | None = ...,
         psd_window: str = ..., psd_overlap: float = ..., detrend: str = ..., skip_start: float = ...,
         exclude: Sequence[str | tuple[float, float]] = ..., name: str = ..., units: str = ...,
@@ -214,7 +215,8 @@ def simulate_file(model: Model | Fit | PathType | Mapping[str, Any], duration: f
                   threads: int = ...) -> None: ...
 def run(path: PathType, outdir: PathType, model: str = ..., force: bool = ..., jobs: int = ...,
         max_memory_gb: float = ..., smoother: bool = ..., max_gm: int = ..., bootstrap: int = ..., seed: int = ...,
-        refine: bool = ..., taus: Taus = ..., stats: str | Sequence[str] = ..., confidence: float = ...,
+        refine: bool = ..., selection: Literal["likelihood", "allan"] = ..., taus: Taus = ...,
+        stats: str | Sequence[str] = ..., confidence: float = ...,
         robust: Literal["auto", "on", "off"] = ..., lines: bool = ..., psd_segment: float | None = ...,
         psd_window: str = ..., psd_overlap: float = ..., detrend: str = ..., skip_start: float = ...,
         exclude: Sequence[str | tuple[float, float]] = ..., dataset: str | Sequence[str] | None = ...,

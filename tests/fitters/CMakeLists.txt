@@ -18,3 +18,6 @@ sn_add_test(robust_fit_test
 sn_add_test(cramer_rao_test
   SOURCES cramer_rao_test.cc
   LIBS sensornoise::fitters)
+sn_add_test(likelihood_selection_test
+  SOURCES likelihood_selection_test.cc
+  LIBS sensornoise::fitters)

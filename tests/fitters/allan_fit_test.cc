@@ -17,20 +17,12 @@
 #include "fitters/model_edf.h"
 #include "lib/noise_theory.h"
 #include "lib/simulator.h"
+#include "tests/fitters/test_support.h"
 
 namespace sn {
 namespace {
 
-std::vector<double> Simulate(const NoiseModel& model, long long n, double rate_hz, std::uint64_t seed) {
-  SimulatorOptions options;
-  options.sample_rate_hz = rate_hz;
-  options.seed = seed;
-  auto sim = ChannelSimulator::Create(model, options);
-  EXPECT_TRUE(sim.has_value());
-  std::vector<double> y(static_cast<std::size_t>(n));
-  if (sim) sim->Generate(y);
-  return y;
-}
+using testing::Simulate;
 
 AllanFitData OctaveData(std::span<const double> y, double rate_hz) {
   auto curve = ComputeAllanCurve(y, rate_hz, AllanOptions{});

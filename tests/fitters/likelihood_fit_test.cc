@@ -18,15 +18,7 @@
 namespace sn {
 namespace {
 
-std::vector<double> Simulate(const NoiseModel& model, long long n, double rate_hz, std::uint64_t seed) {
-  SimulatorOptions options;
-  options.sample_rate_hz = rate_hz;
-  options.seed = seed;
-  auto sim = ChannelSimulator::Create(model, options);
-  std::vector<double> y(static_cast<std::size_t>(n));
-  sim->Generate(y);
-  return y;
-}
+using testing::Simulate;
 
 constexpr double kN = 8.727e-5, kSigma = 8.727e-5;  // docs/theory.md, "Likelihood refinement and achievable accuracy"
 
@@ -269,12 +261,22 @@ TEST(LikelihoodFit, RefinesAShortRecordsFitResult) {
 }
 
 TEST(LikelihoodFit, RefusesModelsItCannotRepresent) {
+  // A front-end term and a deterministic ramp have no state form here.
   NoiseModel m;
   m.white = Parameter{1.0};
-  m.bias_instability = Parameter{1.0};
+  m.quantization = Parameter{1.0};
   m.gauss_markov.push_back({Parameter{1.0}, Parameter{1.0}, true});
   const std::vector<double> y(100, 0.0);
   EXPECT_EQ(RefineByLikelihood(y, 1.0, m).error().code, ErrorCode::kUsage);
+  EXPECT_FALSE(SupportsLikelihood(ModelSpec::Of(m)));
+  m.quantization.reset();
+  m.rate_ramp = Parameter{1.0};
+  EXPECT_EQ(RefineByLikelihood(y, 1.0, m).error().code, ErrorCode::kUsage);
+  // Bias instability is held as its GM-sum approximation: the likelihood (for
+  // the selection) takes it, the refinement of the reported values does not.
+  m.rate_ramp.reset();
+  m.bias_instability = Parameter{1.0};
+  EXPECT_TRUE(SupportsLikelihood(ModelSpec::Of(m)));
   EXPECT_FALSE(SupportsLikelihoodRefinement(ModelSpec::Of(m)));
 }
 

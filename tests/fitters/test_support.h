@@ -5,10 +5,13 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <vector>
 
 #include "lib/allan_curve.h"
+#include "lib/noise_model.h"
+#include "lib/simulator.h"
 
 namespace sn::testing {
 
@@ -64,6 +67,19 @@ inline AllanCurve MakeCurve(std::span<const double> y, double rate_hz, const std
     curve.term_count.push_back(curve.samples - 2 * m + 1);
   }
   return curve;
+}
+
+/// n rate samples of `model` at rate_hz from the simulator (lib/simulator.h);
+/// empty when the simulator refuses the model.
+inline std::vector<double> Simulate(const NoiseModel& model, long long n, double rate_hz, std::uint64_t seed) {
+  SimulatorOptions options;
+  options.sample_rate_hz = rate_hz;
+  options.seed = seed;
+  auto sim = ChannelSimulator::Create(model, options);
+  if (!sim) return {};
+  std::vector<double> y(static_cast<std::size_t>(n));
+  sim->Generate(y);
+  return y;
 }
 
 }  // namespace sn::testing

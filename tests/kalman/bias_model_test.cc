@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 
 #include "lib/kalman/bias_filter.h"
-#include "lib/kalman/flicker_fit.h"
+#include "lib/flicker_fit.h"
 #include "lib/noise_theory.h"
 #include "tests/kalman/test_support.h"
 

@@ -92,6 +92,23 @@ def test_fit_equals_the_cli_fit(table1_recording, tmp_path, spec):
         assert fit.usable
 
 
+@pytest.mark.parametrize("selection", ["likelihood", "allan"])
+def test_auto_selection_equals_the_cli(table1_recording, tmp_path, selection):
+    params = tmp_path / "params.yaml"
+    run_cli("fit", table1_recording, "--model", "auto", "--selection", selection, "--quiet", "-o", params)
+    cli = yaml.safe_load(params.read_text())["channels"]
+    rec = sn.read(table1_recording)
+    for axis, name in enumerate(["gyro/x", "gyro/y", "gyro/z"]):
+        fit = sn.fit(rec["gyro"][:, axis], 100, model="auto", selection=selection, name=name, units="rad/s")
+        mine = yaml.safe_load(fit.to_yaml())["channels"][name]
+        assert mine["fit"]["spec"] == cli[name]["fit"]["spec"] == fit.spec
+        assert mine["fit"]["selection_reason"] == cli[name]["fit"]["selection_reason"] == fit.selection_reason
+        # The likelihood stage names its data; the Allan criterion alone does not.
+        assert ("block means" in fit.selection_reason) == (selection == "likelihood")
+    with pytest.raises(sn.UsageError, match="selection"):
+        sn.fit(rec["gyro"][:, 0], 100, selection="bayes")
+
+
 def test_fit_of_a_curve_equals_the_cli_fit_of_analysis_json(table1_recording, tmp_path):
     analysis = tmp_path / "a.json"
     run_cli("analyze", table1_recording, "--quiet", "-o", analysis, "--no-lines")

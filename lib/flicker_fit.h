@@ -1,5 +1,6 @@
 // Bias instability (flicker FM, PSD B^2/(pi f)) has no finite-dimensional
-// state model. For the Kalman filter it is replaced by a sum of 2-4
+// state model. For the Kalman filter and the exact likelihood
+// (fitters/likelihood_fit.h) it is replaced by a sum of 2-6
 // first-order Gauss-Markov terms whose summed Allan variance is fitted to the
 // flicker plateau (2 ln2/pi) B^2 over the recording's tau range. The same
 // device the simulator uses in the frequency domain (Keshner 1982); here the

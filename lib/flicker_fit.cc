@@ -1,4 +1,4 @@
-#include "lib/kalman/flicker_fit.h"
+#include "lib/flicker_fit.h"
 
 #include <cmath>
 #include <limits>
