@@ -80,7 +80,16 @@ TEST_F(Fleet, WritesEveryUnitAndTheSummary) {
     EXPECT_EQ(n["units"], kUnits);
     EXPECT_LE(n["min"].get<double>(), n["median"].get<double>());
     EXPECT_LE(n["median"].get<double>(), n["max"].get<double>());
+    // The units' own bound on N: white noise alone gives 1/sqrt(2 n) relative
+    // (n = 5e4 samples: 0.32 %); the other terms only raise it.
+    const double white_only = 1.0 / std::sqrt(2.0 * 500.0 * 100.0);
+    ASSERT_TRUE(n.contains("median_relative_crb")) << channel;
+    EXPECT_GE(n["median_relative_crb"].get<double>(), 0.95 * white_only) << channel;
+    EXPECT_LE(n["median_relative_crb"].get<double>(), 3.0 * white_only) << channel;
+    EXPECT_GT(n["relative_spread"].get<double>(), 0.0) << channel;
   }
+  for (const nlohmann::json& unit : fleet["units"])
+    for (const nlohmann::json& c : unit["channels"]) EXPECT_TRUE(c["figures"]["N"].contains("relative_crb"));
   // The CSV: a header and one row per unit and channel.
   std::istringstream csv(test::Slurp(out / "fleet.csv"));
   std::string line;

@@ -397,6 +397,22 @@ TEST(ReportModel, ReadsTheExampleWithItsOptionalParts) {
   EXPECT_EQ(data->exports.count("kalibr"), 1u);
 }
 
+TEST(ReportDocument, ShowsTheAllanPsdDisagreementBesideTheDatasheet) {
+  auto data = ReadResults(kExample);
+  ASSERT_TRUE(data.has_value()) << data.error().message;
+  const std::string agreeing = RenderMarkdown(BuildDocument(*data, {}));
+  EXPECT_EQ(agreeing.find("disagree"), std::string::npos);
+  data->channels[1].psd_disagreement = "gauss_markov[0].tau_c_s: Allan 9120, PSD 3100 (z = 4.2)";
+  const std::string md = RenderMarkdown(BuildDocument(*data, {}));
+  const auto datasheet = md.find("Datasheet");
+  const auto line = md.find("The Allan and PSD fits disagree: ");
+  ASSERT_NE(datasheet, std::string::npos);
+  ASSERT_NE(line, std::string::npos) << md.substr(datasheet, 600);
+  EXPECT_GT(line, datasheet);
+  EXPECT_NE(md.find("Allan 9120, PSD 3100", line), std::string::npos);
+  EXPECT_LT(md.find("gyro/y", datasheet), line);  // under the channel it belongs to
+}
+
 TEST(ConventionalUnits, GyroFiguresOfTable1) {
   // docs/theory.md, Conventions: N = 0.01 rad/s/sqrt(Hz) "= 34 deg/sqrt(h)":
   // 0.01 * (180/pi) * 60 = 34.3775 deg/sqrt(h) (exact arithmetic, 1e-12 relative).

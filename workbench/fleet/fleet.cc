@@ -159,13 +159,36 @@ Expected<nlohmann::json> UnitChannels(const fs::path& folder) {
     put("N", n, {"ARW", "noise density"});
     put("B", b, {"bias instability"});
     put("K", k, {"RRW", "acceleration random walk", "random walk"});
-    for (const GaussMarkovTerm& gm : m.gauss_markov) {
+    std::string gm_name;
+    for (std::size_t i = 0; i < m.gauss_markov.size(); ++i) {
+      const GaussMarkovTerm& gm = m.gauss_markov[i];
       if (IsFrontEnd(gm, tau0)) continue;
       const auto g = ToConventionalUnits(std::nullopt, gm.sigma.value * scale.to_si, std::nullopt, kind);
       figures["GM_sigma"] = Figure(gm.sigma.value * scale.to_si, g.empty() ? gm.sigma.value : g[0].value,
                                    g.empty() ? c.units : g[0].unit);
       figures["GM_T"] = Figure(gm.correlation_time_s.value, gm.correlation_time_s.value, "s");
+      gm_name = "gauss_markov[" + std::to_string(i) + "]";
       break;
+    }
+    // The Cramér-Rao bound of each figure for this unit's record, relative
+    // (fitters/cramer_rao.h): the fleet's spread is read against it. N is the
+    // white density's bound (the effective level above a front end has none of
+    // its own); B only when it is the fitted term, not the read-off.
+    if (r->fit && r->fit->precision) {
+      const PrecisionSummary& p = *r->fit->precision;
+      auto bound = [&](const char* key, const std::string& name) {
+        const ParameterBound* pb = p.Find(name);
+        if (!figures.contains(key) || pb == nullptr || !(pb->crb > 0.0) || !std::isfinite(pb->crb)) return;
+        figures[key]["relative_crb"] = pb->relative();
+        figures[key]["determined"] = pb->determined();
+      };
+      bound("N", "white.density");
+      if (m.bias_instability && m.bias_instability->value > 0.0) bound("B", "bias_instability.b");
+      bound("K", "random_walk.density");
+      if (!gm_name.empty()) {
+        bound("GM_sigma", gm_name + ".sigma");
+        bound("GM_T", gm_name + ".tau_c_s");
+      }
     }
     ch["figures"] = figures;
     out.push_back(ch);

@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "fitters/cramer_rao.h"
 #include "lib/atomic_file.h"
 #include "lib/message_text.h"
 #include "lib/temporary_folder.h"
@@ -47,12 +48,17 @@ struct Sample {
   std::string unit;
   double value = 0.0;
   bool outlier = false;
+  double relative_crb = std::nan("");  ///< the unit's own Cramér-Rao bound, relative; NaN when unknown
 };
 
 struct Distribution {
   std::string channel, key, unit;
   std::vector<Sample> samples;
   double median = 0.0, mad_log10 = 0.0, min = 0.0, max = 0.0;
+  /// The units' median relative CRB, and the fleet's robust relative spread
+  /// 1.4826 MAD(ln x): a spread well above the bound is a real difference
+  /// between units, one at the bound is what each record could tell.
+  double median_relative_crb = std::nan(""), relative_spread = 0.0;
   std::optional<double> limit;  ///< the spec limit in the figure's unit
 };
 
@@ -69,6 +75,11 @@ void Analyse(Distribution& d) {
   std::vector<double> deviations;
   for (double l : logs) deviations.push_back(std::abs(l - centre));
   d.mad_log10 = Median(deviations);
+  d.relative_spread = 1.4826 * std::log(10.0) * d.mad_log10;
+  std::vector<double> bounds;
+  for (const Sample& s : d.samples)
+    if (std::isfinite(s.relative_crb)) bounds.push_back(s.relative_crb);
+  if (!bounds.empty()) d.median_relative_crb = Median(bounds);
   // Too few units give no robust scale to stand out from.
   if (d.samples.size() < 5 || !(d.mad_log10 > 0.0)) return;
   for (std::size_t i = 0; i < d.samples.size(); ++i)
@@ -111,8 +122,11 @@ Status WriteFigure(const fs::path& dir, const std::string& name, const std::stri
     for (std::size_t i = 0; i < d.samples.size(); ++i) {
       // A deterministic spread across the strip (golden-ratio sequence).
       const double jitter = (std::fmod(0.618034 * static_cast<double>(i + 1), 1.0) - 0.5) * 0.5;
+      // Columns: x, value, outlier, the value's +/- 1 sigma Cramér-Rao bound (0 when unknown).
+      const double rel = std::isfinite(d.samples[i].relative_crb) ? d.samples[i].relative_crb : 0.0;
       data << a + jitter << ' ' << fmt::format("{:.9g}", d.samples[i].value) << ' ' << (d.samples[i].outlier ? 1 : 0)
-           << '\n';
+           << ' ' << fmt::format("{:.9g}", std::max(d.samples[i].value * (1.0 - rel), 0.5 * d.samples[i].value)) << ' '
+           << fmt::format("{:.9g}", d.samples[i].value * (1.0 + rel)) << '\n';
     }
     medians << a << ' ' << fmt::format("{:.9g}", d.median) << '\n';
     lo = std::min(lo, d.min);
@@ -140,6 +154,8 @@ Status WriteFigure(const fs::path& dir, const std::string& name, const std::stri
     gp << "set arrow from graph 0, first " << *limit << " to graph 1, first " << *limit
        << " nohead dashtype 2 linecolor rgb '#c0392b' linewidth 1.5\n";
   gp << "plot " << report::GnuplotQuoted(name + ".dat")
+     << " using 1:2:4:5 with yerrorbars pointtype -1 linewidth 0.8 linecolor rgb '#aab7c4', "
+     << report::GnuplotQuoted(name + ".dat")
      << " using 1:($3 == 0 ? $2 : 1/0) with points pointtype 7 pointsize 0.6 linecolor rgb '#2e86c1', "
      << report::GnuplotQuoted(name + ".dat")
      << " using 1:($3 == 1 ? $2 : 1/0) with points pointtype 7 pointsize 0.9 linecolor rgb '#c0392b', "
@@ -194,7 +210,7 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
         d.key = key;
         d.unit = f.value("unit", "");
         const double v = NumberOf(f, "value");
-        if (v > 0.0 && std::isfinite(v)) d.samples.push_back({u.name, v, false});
+        if (v > 0.0 && std::isfinite(v)) d.samples.push_back({u.name, v, false, NumberOf(f, "relative_crb")});
       }
       if (c.contains("spec"))
         for (const nlohmann::json& check : c["spec"]) {
@@ -236,6 +252,8 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
       }
     stats[d.channel][d.key] = {{"unit", d.unit}, {"units", d.samples.size()}, {"median", d.median},  {"min", d.min},
                                {"max", d.max},   {"mad_log10", d.mad_log10},  {"outliers", outliers}};
+    stats[d.channel][d.key]["relative_spread"] = d.relative_spread;
+    if (std::isfinite(d.median_relative_crb)) stats[d.channel][d.key]["median_relative_crb"] = d.median_relative_crb;
   }
   summary.exit_code = summary.spec_failed > 0 ? static_cast<int>(ErrorCode::kSpecFail)
                       : summary.failed > 0    ? static_cast<int>(ErrorCode::kInput)
@@ -334,9 +352,9 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
        << summary.failed << " failed";
   if (o.unit.spec)
     html << ", " << summary.spec_failed << " outside the spec (" << report::HtmlEscape(o.unit.spec->path) << ")";
-  html
-      << ".</p>\n<h2>Distributions</h2>\n<p>Each point is a unit; the bar is the median; red points stand out by "
-      << "the modified z-score on log10 (|z| &gt; 3.5); the dashed line is the spec limit.</p>\n<div class=\"figs\">\n";
+  html << ".</p>\n<h2>Distributions</h2>\n<p>Each point is a unit, with its own Cramér-Rao bound (1 sigma, grey); the "
+       << "bar is the median; red points stand out by the modified z-score on log10 (|z| &gt; 3.5); the dashed line "
+       << "is the spec limit.</p>\n<div class=\"figs\">\n";
   for (const FigureFile& f : figures) {
     std::ifstream in(dir / "fleet_figures" / f.file);
     std::stringstream svg;
@@ -362,9 +380,13 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
          << "</td><td>" << report::HtmlEscape(r.value("reason", "")) << "</td></tr>\n";
   }
   html << "</table>\n<h2>Figures per channel</h2>\n<table><tr><th>channel</th><th>figure</th><th>unit</th>"
-       << "<th>median</th><th>min</th><th>max</th><th>stand out</th></tr>\n";
-  md << "\n## Distributions\n\n| channel | figure | unit | median | min | max | stand out "
-        "|\n|---|---|---|---|---|---|---|\n";
+       << "<th>median</th><th>min</th><th>max</th><th>spread between units</th><th>median bound (CRB)</th>"
+       << "<th>stand out</th></tr>\n";
+  md << "\n## Distributions\n\nThe spread between units is 1.4826 MAD of ln(value), relative; the bound is the "
+        "median of the units' own relative Cramér-Rao bounds (1 sigma): a spread well above the bound is a real "
+        "difference between units, one near it is what each record could tell.\n\n"
+        "| channel | figure | unit | median | min | max | spread between units | median bound (CRB) | stand out "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& c : channel_order)
     for (const char* key : kFigureKeys) {
       auto it = distributions.find({c, key});
@@ -373,11 +395,17 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
       std::string flagged;
       for (const Sample& s : d.samples)
         if (s.outlier) flagged += (flagged.empty() ? "" : ", ") + s.unit;
+      const std::string spread = fmt::format("{:.0f} %", 100.0 * d.relative_spread);
+      const std::string bound = std::isfinite(d.median_relative_crb)
+                                    ? fmt::format("{:.2g} %", 100.0 * d.median_relative_crb) +
+                                          (d.median_relative_crb > kDeterminedRelativeBound ? " (not determined)" : "")
+                                    : std::string("-");
       md << "| " << c << " | " << key << " | " << d.unit << " | " << Num(d.median) << " | " << Num(d.min) << " | "
-         << Num(d.max) << " | " << flagged << " |\n";
+         << Num(d.max) << " | " << spread << " | " << bound << " | " << flagged << " |\n";
       html << "<tr><td>" << report::HtmlEscape(c) << "</td><td>" << key << "</td><td>" << report::HtmlEscape(d.unit)
            << "</td><td>" << Num(d.median) << "</td><td>" << Num(d.min) << "</td><td>" << Num(d.max) << "</td><td>"
-           << report::HtmlEscape(flagged) << "</td></tr>\n";
+           << spread << "</td><td>" << report::HtmlEscape(bound) << "</td><td>" << report::HtmlEscape(flagged)
+           << "</td></tr>\n";
     }
   html << "</table>\n</body></html>\n";
   md << "\n## Figures\n\n";

@@ -351,8 +351,9 @@ std::string Interval95(const Parameter& p, bool signed_value, double scale) {
 // 95 % interval, its Cramér-Rao bound for this record, and the datasheet limit
 // and verdict when --spec gave one.
 void DatasheetSection(const ReportData& data, Document& doc) {
-  const bool any = std::any_of(data.channels.begin(), data.channels.end(),
-                               [](const ChannelResult& c) { return c.precision.has_value() || !c.spec.empty(); });
+  const bool any = std::any_of(data.channels.begin(), data.channels.end(), [](const ChannelResult& c) {
+    return c.precision.has_value() || !c.spec.empty() || c.psd_disagreement.has_value();
+  });
   if (!any) return;
   doc.blocks.push_back(Heading(2, "Datasheet", "datasheet"));
   doc.blocks.push_back(Paragraph(
@@ -407,9 +408,13 @@ void DatasheetSection(const ReportData& data, Document& doc) {
                         fmt::format("[{}, {}]", Number(c.low, 3), Number(c.high, 3)) + " " + c.unit, "—", "—", "—",
                         Number(c.limit, 4) + " " + c.unit, SpecVerdictName(c.verdict)});
     }
-    if (t.rows.empty()) continue;
+    if (t.rows.empty() && !ch.psd_disagreement) continue;
     doc.blocks.push_back(Heading(3, ch.name + " [" + ch.units + "]"));
-    doc.blocks.push_back(TableBlock(std::move(t)));
+    if (!t.rows.empty()) doc.blocks.push_back(TableBlock(std::move(t)));
+    // The figures are the Allan fit's; when the PSD fit of the same terms says
+    // otherwise the reader of a datasheet must see it beside them.
+    if (ch.psd_disagreement)
+      doc.blocks.push_back(Paragraph("The Allan and PSD fits disagree: " + *ch.psd_disagreement, Tone::kFail));
   }
   if (!advice.empty()) {
     doc.blocks.push_back(Heading(3, "Record length"));

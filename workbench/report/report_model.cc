@@ -123,6 +123,7 @@ ChannelResult ChannelOf(const ChannelRecord& c, const json& written) {
     ch.noise_model->bias = Parameter{a.mean};
     ch.classical = ReadOffOf(c.fit->classical);
     ch.precision = c.fit->precision;
+    if (c.fit->psd.performed && !c.fit->psd.agree) ch.psd_disagreement = c.fit->psd.summary;
     const FitQuality& q = c.fit->quality;
     if (!q.ratio.empty()) {
       FitQualityCurve fq;

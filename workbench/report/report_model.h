@@ -113,7 +113,9 @@ struct ChannelResult {
   std::optional<FitQualityCurve> fit_quality;  ///< when results.json has fit.quality
   std::optional<PrecisionSummary> precision;   ///< the Cramér-Rao bounds for this record (fit.precision)
   std::vector<SpecCheck> spec;                 ///< the --spec checks of this channel (empty: no spec given)
-  std::vector<std::string> warnings;           ///< the analysers' warnings ("warnings": [...])
+  /// The Allan/PSD comparison's one line when the two fits disagree (fit.psd_fit.agree false).
+  std::optional<std::string> psd_disagreement;
+  std::vector<std::string> warnings;  ///< the analysers' warnings ("warnings": [...])
   /// "gyro" for "gyro/x": the prefix before the last '/', or the whole name.
   [[nodiscard]] std::string Signal() const;
   /// "x" for "gyro/x"; the whole name when it has no '/'.
