@@ -9,6 +9,7 @@
 #include "cli/command.h"
 #include "cli/flag_checks.h"
 #include "lib/message_text.h"
+#include "lib/units.h"
 #include "workbench/record_plan.h"
 
 namespace sn::cli {
@@ -25,27 +26,19 @@ struct PlanFlags {
 
 // "3h", "90 min", "2d", "3600" (seconds): a length in seconds.
 Expected<double> ParseLength(const std::string& text) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  std::string unit = text.substr(used);
-  while (!unit.empty() && unit.front() == ' ') unit.erase(0, 1);
+  const std::optional<NumberWithUnit> q = SplitNumberAndUnit(text);
   double scale = 0.0;
-  if (unit.empty() || unit == "s")
+  if (q && (q->unit.empty() || q->unit == "s"))
     scale = 1.0;
-  else if (unit == "min")
+  else if (q && q->unit == "min")
     scale = 60.0;
-  else if (unit == "h")
+  else if (q && q->unit == "h")
     scale = 3600.0;
-  else if (unit == "d")
+  else if (q && q->unit == "d")
     scale = 86400.0;
-  if (used == 0 || scale == 0.0 || !std::isfinite(v) || !(v > 0.0))
+  if (scale == 0.0 || !(q->value > 0.0))
     return UsageError("--duration: " + Quote(Clip(text, 40)) + " is not a length > 0 (s, min, h or d)");
-  return v * scale;
+  return q->value * scale;
 }
 
 Status Run(const PlanFlags& f) {

@@ -1,6 +1,8 @@
 #include "lib/units.h"
 
 #include <cctype>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace sn {
@@ -34,6 +36,21 @@ UnitScale ClassifyUnits(std::string_view units) {
   if (u == "mg") return {Quantity::kAcceleration, 1e-3 * kStandardGravity};
   if (u == "ug" || u == "\xc2\xb5g") return {Quantity::kAcceleration, kMicroG};
   return {Quantity::kOther, 1.0};
+}
+
+std::optional<NumberWithUnit> SplitNumberAndUnit(std::string_view text) {
+  const std::string s(text);
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(s, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used == 0 || !std::isfinite(value)) return std::nullopt;
+  NumberWithUnit out{value, s.substr(used)};
+  while (!out.unit.empty() && out.unit.front() == ' ') out.unit.erase(0, 1);
+  return out;
 }
 
 }  // namespace sn

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <numbers>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace sn {
@@ -23,6 +25,15 @@ struct UnitScale {
 /// g, mg, ug (µg); case and spaces ignored. Anything else is kOther: callers
 /// print SI only or refuse, never guess.
 UnitScale ClassifyUnits(std::string_view units);
+
+/// A quantity as a user types it on the command line: a finite number, then
+/// optional spaces, then its unit text ("3h", "90 min", "10%", "0.3deg/sqrt(h)").
+struct NumberWithUnit {
+  double value = 0.0;
+  std::string unit;  ///< what follows the number, leading spaces removed; may be empty
+};
+/// Empty when the text does not start with a finite number.
+std::optional<NumberWithUnit> SplitNumberAndUnit(std::string_view text);
 
 }  // namespace sn
 

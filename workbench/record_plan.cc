@@ -6,6 +6,7 @@
 
 #include "fitters/cramer_rao.h"
 #include "lib/message_text.h"
+#include "lib/units.h"
 #include "workbench/spec_screening.h"
 
 namespace sn {
@@ -30,19 +31,11 @@ Expected<std::vector<PrecisionTarget>> ParsePrecisionTargets(const std::string& 
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
       return UsageError("--precision: " + Quote(Clip(item, 40)) + " is not SYMBOL=PERCENT% (e.g. K=10%)");
-    std::string value = item.substr(eq + 1);
-    const bool percent = !value.empty() && value.back() == '%';
-    if (percent) value.pop_back();
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != value.size() || !std::isfinite(v) || !(v > 0.0))
+    const std::optional<NumberWithUnit> q = SplitNumberAndUnit(item.substr(eq + 1));
+    if (!q || !(q->unit.empty() || q->unit == "%") || !(q->value > 0.0))
       return UsageError("--precision: " + Quote(Clip(item, 40)) + ": the precision must be a number > 0");
-    if (percent) v /= 100.0;
+    double v = q->value;
+    if (q->unit == "%") v /= 100.0;
     if (v >= 1.0) return UsageError("--precision: " + Quote(Clip(item, 40)) + ": a precision below 100 % is needed");
     out.push_back(PrecisionTarget{item.substr(0, eq), v});
     start = comma + 1;

@@ -376,19 +376,13 @@ bool AnySpecFail(const std::vector<SpecCheck>& checks) {
 
 Expected<SpecLimit> ParseDatasheetFigure(SpecFigure figure, const std::string& text, const std::string& where) {
   // A number immediately followed by its unit: "0.3deg/sqrt(h)", "5 deg/h".
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return UsageError(where + ": " + Quote(Clip(text, 40)) + " does not start with a number");
-  }
-  if (!std::isfinite(value) || !(value > 0.0)) return UsageError(where + ": the value must be > 0");
+  const std::optional<NumberWithUnit> q = SplitNumberAndUnit(text);
+  if (!q) return UsageError(where + ": " + Quote(Clip(text, 40)) + " does not start with a number");
+  if (!(q->value > 0.0)) return UsageError(where + ": the value must be > 0");
   SpecLimit limit;
   limit.figure = figure;
-  limit.value = value;
-  limit.unit = text.substr(used);
-  while (!limit.unit.empty() && limit.unit.front() == ' ') limit.unit.erase(0, 1);
+  limit.value = q->value;
+  limit.unit = q->unit;
   if (auto ok = SetUnit(limit, where); !ok) return UsageError(ok.error().message);
   return limit;
 }

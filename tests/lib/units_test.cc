@@ -36,3 +36,27 @@ TEST(Units, ClassifiesTheCommonImuUnitsWithTheirSiFactor) {
 
 }  // namespace
 }  // namespace sn
+
+namespace sn {
+namespace {
+
+TEST(Units, SplitsANumberFromItsUnit) {
+  auto a = SplitNumberAndUnit("3h");
+  ASSERT_TRUE(a.has_value());
+  EXPECT_DOUBLE_EQ(a->value, 3.0);
+  EXPECT_EQ(a->unit, "h");
+  auto b = SplitNumberAndUnit("0.3 deg/sqrt(h)");
+  ASSERT_TRUE(b.has_value());
+  EXPECT_DOUBLE_EQ(b->value, 0.3);
+  EXPECT_EQ(b->unit, "deg/sqrt(h)");
+  auto c = SplitNumberAndUnit("1e-3");
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->unit, "");
+  EXPECT_FALSE(SplitNumberAndUnit("h3").has_value());
+  EXPECT_FALSE(SplitNumberAndUnit("inf h").has_value());
+  EXPECT_FALSE(SplitNumberAndUnit("nan").has_value());
+  EXPECT_FALSE(SplitNumberAndUnit("").has_value());
+}
+
+}  // namespace
+}  // namespace sn
