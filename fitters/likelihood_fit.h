@@ -52,6 +52,11 @@
 
 namespace sn {
 
+/// Largest Allan-fit model discrepancy eps at which the likelihood's family is
+/// taken to describe the record (refinement and selection): above it a real
+/// sensor's curve follows no closed form exactly.
+inline constexpr double kLikelihoodMaxDiscrepancy = 0.01;
+
 struct LikelihoodFitOptions {
   int max_iterations = 100;  ///< L-BFGS iterations
   long long block_size = 0;  ///< samples per block mean: 0 = LikelihoodBlockSize, 1 = every sample

@@ -12,9 +12,6 @@
 namespace sn {
 namespace {
 
-// Largest Allan-fit model discrepancy at which the family is taken to describe
-// the record (the same limit as the refinement's, fitters/noise_fit.cc).
-constexpr double kMaxDiscrepancy = 0.01;
 constexpr std::size_t kMinBlocks = 64;
 // Most block means one candidate's likelihood reads (the cost of a long record
 // without a visible correlated term, where the block-length rule gives m = 1).
@@ -112,7 +109,7 @@ Expected<LikelihoodSelection> SelectByLikelihood(std::span<const double> y, doub
     out.reason = "not applicable: the Allan winner has a front-end term or tones, which the likelihood family lacks";
     return out;
   }
-  if (allan_winner.discrepancy > kMaxDiscrepancy) {
+  if (allan_winner.discrepancy > kLikelihoodMaxDiscrepancy) {
     out.reason = "not applicable: model discrepancy " + FormatNumber(allan_winner.discrepancy) +
                  " (no closed-form family follows this curve exactly)";
     return out;
@@ -179,10 +176,6 @@ Expected<LikelihoodSelection> SelectByLikelihood(std::span<const double> y, doub
     LikelihoodCandidate c;
     c.spec = s.spec.ToString();
     c.parameters = s.spec.ParameterCount() - (m > 1 ? 1 : 0);
-    // Starts: the spec's own Allan fit, and each fitted candidate one term
-    // smaller with that term added where it would just show (a larger model
-    // started from a smaller one's optimum cannot end below it; from its own
-    // Allan fit it may land in another basin).
     // Starts: the spec's own Allan fit, then each fitted candidate one term
     // smaller with that term added where it would just show, when the
     // likelihood there is already better than where the own start ended (a

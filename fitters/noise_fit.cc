@@ -218,11 +218,6 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
 }  // namespace sn
 
 namespace sn {
-namespace {
-// Largest model discrepancy eps at which the likelihood refinement still runs.
-constexpr double kRefineMaxDiscrepancy = 0.01;
-}  // namespace
-
 Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double sample_rate_hz, FitResult& result,
                                          bool force) {
   if (!SupportsLikelihoodRefinement(result.spec)) return false;
@@ -235,7 +230,7 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     result.message += "; not refined by the likelihood: the model has a front-end term (the Allan fit is kept)";
     return false;
   }
-  if (!force && result.discrepancy > kRefineMaxDiscrepancy) {
+  if (!force && result.discrepancy > kLikelihoodMaxDiscrepancy) {
     result.message += "; not refined by the likelihood: model discrepancy " + FormatNumber(result.discrepancy) +
                       " (the Allan fit is kept)";
     return false;
