@@ -26,13 +26,18 @@ class RunResultCodec : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("sn-run-result-" + std::to_string(::getpid()));
     fs::create_directories(dir_);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  // The demo with a spec and the smoother, run by the one test that needs it (ctest
+  // runs each test in its own process, so a suite-wide set-up would run it per test).
+  static fs::path Demo() {
     std::ofstream(dir_ / "spec.yaml")
         << "gyro:\n  arw: {max: 40, unit: deg/sqrt(h)}\n  rrw: {max: 1e6, unit: deg/h/sqrt(h)}\n";
     const auto demo = test::RunSensornoise("run --demo --smoother --quiet --force --spec " +
                                            (dir_ / "spec.yaml").string() + " -o " + (dir_ / "demo").string());
-    ASSERT_EQ(demo.exit_code, 0) << demo.err;
+    EXPECT_EQ(demo.exit_code, 0) << demo.err;
+    return dir_ / "demo" / "results.json";
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
   static fs::path dir_;
 };
 fs::path RunResultCodec::dir_;
@@ -45,10 +50,11 @@ std::string Rewritten(const std::string& text, const std::string& source) {
 }
 
 TEST_F(RunResultCodec, TheDemoWithSpecAndSmootherReadsBackByteForByte) {
-  const std::string text = test::Slurp(dir_ / "demo" / "results.json");
+  const fs::path demo = Demo();
+  const std::string text = test::Slurp(demo);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(Rewritten(text, "results.json"), text);
-  auto r = ReadRunResult(dir_ / "demo" / "results.json");
+  auto r = ReadRunResult(demo);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   // Every optional block was there to be read: the test is not vacuous.
   ASSERT_EQ(r->channels.size(), 3u);
@@ -90,7 +96,13 @@ TEST_F(RunResultCodec, AStreamedRunAndAnAnalysisReadBackByteForByte) {
 }
 
 TEST_F(RunResultCodec, ADamagedFileIsOneInputErrorNamingThePath) {
-  const std::string text = test::Slurp(dir_ / "demo" / "results.json");
+  const std::string rec = (dir_ / "short.h5").string();
+  ASSERT_EQ(
+      test::RunSensornoise("simulate --preset mems --duration 300 --rate 100 --seed 5 --quiet -o " + rec).exit_code, 0);
+  const auto run = test::RunSensornoise("run " + rec + " --quiet -o " + (dir_ / "short").string());
+  ASSERT_NE(run.exit_code, 2) << run.err;
+  const std::string text = test::Slurp(dir_ / "short" / "results.json");
+  ASSERT_FALSE(text.empty());
   nlohmann::json j = nlohmann::json::parse(text);
   {
     nlohmann::json bad = j;
