@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "fitters/parameter_layout.h"
@@ -24,6 +25,8 @@ constexpr int kMaxParams = 8;
 // most this fraction of the white level at the block means' Nyquist frequency.
 constexpr double kBlockWhiteFraction = 0.01;
 constexpr long long kMinBlocks = 200;
+// Curvature of -ln L in a log-parameter below which it is taken as flat.
+constexpr double kFlatCurvature = 1e-3;
 using Jet = ceres::Jet<double, kMaxParams>;
 
 double Change(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), 1e-300); }
@@ -308,6 +311,78 @@ std::vector<double> MeanRemovedBlockMeans(std::span<const double> y, long long m
   return out;
 }
 
+// Sum over full blocks of m samples of the squared deviations from each block's
+// own mean: the white information the block means leave out.
+struct WithinBlocks {
+  long double sum_squares = 0.0L;
+  long long blocks = 0;
+};
+WithinBlocks WithinBlockSumOfSquares(std::span<const double> y, long long m) {
+  WithinBlocks w;
+  w.blocks = static_cast<long long>(y.size()) / m;
+  for (long long b = 0; b < w.blocks; ++b) {
+    const double* p = y.data() + b * m;
+    double mean = 0.0;
+    for (long long i = 0; i < m; ++i) mean += p[i];
+    mean /= static_cast<double>(m);
+    double ss = 0.0;
+    for (long long i = 0; i < m; ++i) ss += (p[i] - mean) * (p[i] - mean);
+    w.sum_squares += ss;
+  }
+  return w;
+}
+
+// E sum_i (g_i - g_mean)^2 over one block of m samples of a stationary GM of
+// variance s2 and lag-1 correlation phi: m s2 - m Var(g_mean), with
+// m^2 Var(g_mean) = s2 (m + 2 sum_{k=1}^{m-1} (m - k) phi^k).
+double GaussMarkovWithinBlock(double s2, double phi, long long m) {
+  double acc = 0.0, phik = 1.0;
+  for (long long k = 1; k < m; ++k) {
+    phik *= phi;
+    acc += static_cast<double>(m - k) * phik;
+  }
+  const double md = static_cast<double>(m);
+  return s2 * (md - (md + 2.0 * acc) / md);
+}
+
+// The white density from the within-block deviations: E SS_w = B ((m - 1) N^2 / tau0
+// + C), C the correlated terms' own within-block spread at `model` (a GM by
+// GaussMarkovWithinBlock; a random walk of step variance q = K^2 tau0 has
+// E sum (x_i - x_mean)^2 = q (m^2 - 1) / 6). SS_w is chi-square with B (m - 1)
+// degrees of freedom for white noise, so N's relative standard error is
+// 1 / sqrt(2 B (m - 1)): the bound 1 / sqrt(2 n) times sqrt(m / (m - 1)).
+// The block means hold N fixed (their white part is confounded with the slow
+// terms at a block's resolution); this puts the information of the samples
+// within the blocks back into N.
+struct WhiteEstimate {
+  double density = 0.0;
+  double stderr_ = 0.0;
+};
+std::optional<WhiteEstimate> WhiteFromWithinBlocks(const WithinBlocks& w, long long m, double tau0,
+                                                   const NoiseModel& model, const FlickerBasis& flicker) {
+  if (w.blocks < 1 || m < 2) return std::nullopt;
+  double c = 0.0;
+  for (const auto& gm : model.gauss_markov)
+    c += GaussMarkovWithinBlock(gm.sigma.value * gm.sigma.value, std::exp(-tau0 / gm.correlation_time_s.value), m);
+  if (model.bias_instability) {
+    const double b2 = model.bias_instability->value * model.bias_instability->value;
+    for (std::size_t i = 0; i < flicker.variance.size(); ++i)
+      c += GaussMarkovWithinBlock(b2 * flicker.variance[i], std::exp(-tau0 / flicker.correlation_time_s[i]), m);
+  }
+  if (model.random_walk) {
+    const double q = model.random_walk->value * model.random_walk->value * tau0;
+    const double md = static_cast<double>(m);
+    c += q * (md * md - 1.0) / 6.0;
+  }
+  const double per_block = static_cast<double>(w.sum_squares / static_cast<long double>(w.blocks));
+  const double n2 = tau0 * (per_block - c) / static_cast<double>(m - 1);
+  if (!(n2 > 0.0) || !std::isfinite(n2)) return std::nullopt;
+  WhiteEstimate e;
+  e.density = std::sqrt(n2);
+  e.stderr_ = e.density / std::sqrt(2.0 * static_cast<double>(w.blocks) * static_cast<double>(m - 1));
+  return e;
+}
+
 }  // namespace
 
 Status LikelihoodFitOptions::Validate() const {
@@ -392,7 +467,7 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
                       " Hz; required finite and > 0");
   const ParameterLayout layout = ParameterLayout::For(spec);
   const double tau0 = 1.0 / sample_rate_hz;
-  const std::vector<double> p_start = layout.FromModel(start);
+  std::vector<double> p_start = layout.FromModel(start);
   for (double v : p_start)
     if (!std::isfinite(v)) return NumericalError("likelihood refinement: the start model has a non-positive parameter");
   const long long n = static_cast<long long>(y.size());
@@ -407,10 +482,22 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   std::vector<double> blocks = MeanRemovedBlockMeans(y, std::max(1LL, m));
   auto flicker = MakeFlickerBasis(spec, tau0, std::max(1LL, m), blocks.size());
   if (!flicker) return std::unexpected(flicker.error());
+  // Over block means the white density is held: at the within-block estimate
+  // under the start's correlated terms, then again under the refined ones.
+  const WithinBlocks within = m > 1 ? WithinBlockSumOfSquares(y, m) : WithinBlocks{};
+  std::optional<WhiteEstimate> white;
+  if (m > 1) {
+    white = WhiteFromWithinBlocks(within, m, tau0, start, *flicker);
+    if (white) p_start[layout.white] = std::log(white->density);
+  }
   if (free.empty()) {
     // White alone over block means: nothing to fit, the likelihood at the start.
     LikelihoodFit fit;
     fit.model = start;
+    if (white) {
+      fit.model.white->value = white->density;
+      fit.model.white->stderr_ = white->stderr_;
+    }
     fit.block_size = std::max(1LL, m);
     fit.neg2_log_likelihood =
         Neg2LogLikelihood<double>(blocks, tau0, fit.block_size, layout, p_start.data(), &*flicker);
@@ -461,16 +548,35 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   }
   if (ok) {
     const Eigen::MatrixXd Hs = 0.5 * (H + H.transpose());
-    Eigen::LLT<Eigen::MatrixXd> llt(Hs);
-    if (llt.info() == Eigen::Success) {
-      const Eigen::MatrixXd cov = llt.solve(Eigen::MatrixXd::Identity(P, P));
+    // A term the record does not determine and the maximum drove to ~0 (an
+    // undetermined random walk, say) leaves the likelihood flat in its log:
+    // curvature below 1e-3 is a relative standard error above ~3000 %. Such
+    // parameters get no standard error and the others' come from the rest of
+    // the Hessian, so one flat term does not discard the refinement.
+    std::vector<int> kept, flat;
+    for (int k = 0; k < P; ++k) (Hs(k, k) < kFlatCurvature ? flat : kept).push_back(k);
+    Eigen::MatrixXd sub(kept.size(), kept.size());
+    for (std::size_t a = 0; a < kept.size(); ++a)
+      for (std::size_t b = 0; b < kept.size(); ++b) sub(a, b) = Hs(kept[a], kept[b]);
+    Eigen::LLT<Eigen::MatrixXd> llt(sub);
+    if (!kept.empty() && llt.info() == Eigen::Success) {
+      const Eigen::MatrixXd cov = llt.solve(Eigen::MatrixXd::Identity(sub.rows(), sub.cols()));
       auto se = [&](int layout_index) {
         const auto it = std::find(free.begin(), free.end(), layout_index);
         if (it == free.end()) return std::numeric_limits<double>::quiet_NaN();
-        const int k = static_cast<int>(it - free.begin());
+        const auto at = std::find(kept.begin(), kept.end(), static_cast<int>(it - free.begin()));
+        if (at == kept.end()) return std::numeric_limits<double>::quiet_NaN();
+        const auto k = at - kept.begin();
         return std::exp(p[layout_index]) * std::sqrt(std::max(0.0, cov(k, k)));
       };
+      for (int k : flat) fit.message += "; " + layout.Name(free[k]) + " not determined (the likelihood is flat in it)";
       fit.model.white->stderr_ = m == 1 ? se(layout.white) : start.white->stderr_;
+      if (m > 1) {
+        if (auto refined = WhiteFromWithinBlocks(within, m, tau0, fit.model, *flicker)) {
+          fit.model.white->value = refined->density;
+          fit.model.white->stderr_ = refined->stderr_;
+        }
+      }
       for (std::size_t i = 0; i < layout.gm_sigma.size(); ++i) {
         fit.model.gauss_markov[i].sigma.stderr_ = se(layout.gm_sigma[i]);
         fit.model.gauss_markov[i].correlation_time_s.stderr_ = se(layout.gm_time[i]);

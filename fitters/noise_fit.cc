@@ -46,6 +46,16 @@ void SortGaussMarkov(SpecFit& fit) {
   for (std::size_t i = 0; i < g; ++i) gm[i] = fit.model.gauss_markov[order[i]];
   fit.model.gauss_markov = gm;
   fit.log_params = p;
+  // The names of the parameters at a bound follow their terms.
+  std::vector<int> moved_to(static_cast<std::size_t>(layout.size));
+  for (int i = 0; i < layout.size; ++i) moved_to[perm[i]] = i;
+  for (auto* names : {&fit.at_lower_bound, &fit.at_upper_bound})
+    for (std::string& name : *names)
+      for (int i = 0; i < layout.size; ++i)
+        if (name == layout.Name(i)) {
+          name = layout.Name(moved_to[i]);
+          break;
+        }
 }
 
 double Quantile(std::vector<double> v, double q) {
@@ -218,6 +228,47 @@ Expected<FitResult> FitNoiseModel(const AllanCurve& allan, const PsdEstimate* ps
 }  // namespace sn
 
 namespace sn {
+namespace {
+
+// The GM terms of `model` put at correlation times spaced evenly in log between
+// 100 tau0 and L/20, each sigma set so that its Allan hump (at tau = T,
+// sigma^2 (4/e - 1/e^2 - 1) = 0.336 sigma^2) carries an equal share of what the
+// model's AV at T holds above white; at least a hump at the white level there.
+// The other terms keep their values.
+NoiseModel GmLadderStart(NoiseModel model, double sample_rate_hz, std::size_t samples) {
+  const double tau0 = 1.0 / sample_rate_hz;
+  const double record = static_cast<double>(samples) * tau0;
+  const std::size_t k = model.gauss_markov.size();
+  const double lo = 100.0 * tau0, hi = std::max(10.0 * lo, record / 20.0);
+  const NoiseModel reference = model;
+  const double n2 = model.white ? model.white->value * model.white->value : 0.0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const double step = k > 1 ? static_cast<double>(i) / static_cast<double>(k - 1) : 0.0;
+    const double t = lo * std::pow(hi / lo, step);
+    const long long m = std::max(1LL, std::llround(t / tau0));
+    const double above = theory::ModelAllanVariance(reference, m, tau0) - n2 / (static_cast<double>(m) * tau0);
+    const double s2 = std::max(n2 / t, above / (0.336 * static_cast<double>(k)));
+    model.gauss_markov[i].correlation_time_s = Parameter{t};
+    model.gauss_markov[i].sigma = Parameter{std::sqrt(s2)};
+  }
+  return model;
+}
+
+// True when every front-end GM of the fit has its T at the Allan fit's lower
+// bound and the spec has two or more GM terms.
+bool FrontEndIsACollapsedTerm(const FitResult& result, double tau0) {
+  if (result.spec.gauss_markov_count < 2 || !result.allan_fit.converged) return false;
+  const auto& bound = result.allan_fit.at_lower_bound;
+  for (std::size_t i = 0; i < result.model.gauss_markov.size(); ++i) {
+    if (!IsFrontEnd(result.model.gauss_markov[i], tau0)) continue;
+    const std::string name = "gauss_markov[" + std::to_string(i) + "].tau_c_s";
+    if (std::find(bound.begin(), bound.end(), name) == bound.end()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double sample_rate_hz, FitResult& result,
                                          bool force) {
   if (!SupportsLikelihoodRefinement(result.spec)) return false;
@@ -226,19 +277,33 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
   // front-end term or a model discrepancy above the Allan curve's resolution
   // (a real sensor), it would trade the fit to the curve for the tau0-scale
   // structure the closed-form terms do not describe.
+  // A front-end term the Allan fit made by collapsing one of two or more GM
+  // terms onto its lower bound of T is no front end the curve shows: the
+  // likelihood starts instead from the terms spread across the record
+  // (GmLadderStart), and its result is kept only without a front-end term.
+  std::optional<NoiseModel> ladder;
   if (!force && HasFrontEnd(result.model, 1.0 / sample_rate_hz)) {
-    result.message += "; not refined by the likelihood: the model has a front-end term (the Allan fit is kept)";
-    return false;
+    if (!FrontEndIsACollapsedTerm(result, 1.0 / sample_rate_hz)) {
+      result.message += "; not refined by the likelihood: the model has a front-end term (the Allan fit is kept)";
+      return false;
+    }
+    ladder = GmLadderStart(result.model, sample_rate_hz, samples.size());
   }
   if (!force && result.discrepancy > kLikelihoodMaxDiscrepancy) {
     result.message += "; not refined by the likelihood: model discrepancy " + FormatNumber(result.discrepancy) +
                       " (the Allan fit is kept)";
     return false;
   }
-  auto ml = RefineByLikelihood(samples, sample_rate_hz, result.model);
+  auto ml = RefineByLikelihood(samples, sample_rate_hz, ladder ? *ladder : result.model);
   if (!ml) return std::unexpected(ml.error().WithContext("likelihood refinement"));
   if (!ml->usable) {
     result.message += "; likelihood refinement not used (" + ml->termination + ": " + ml->message + ")";
+    return false;
+  }
+  if (ladder && HasFrontEnd(ml->model, 1.0 / sample_rate_hz)) {
+    result.message +=
+        "; not refined by the likelihood: from GM terms spread across the record it found a front-end term too (the "
+        "Allan fit is kept)";
     return false;
   }
   result.model.white = ml->model.white;
@@ -255,8 +320,11 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
   result.message +=
       "; refined by the exact likelihood (docs/theory.md, \"Likelihood refinement and achievable accuracy\")";
   if (ml->block_size > 1)
+    result.message += " of the means of blocks of " + std::to_string(ml->block_size) +
+                      " samples, N from the spread within the blocks";
+  if (ladder)
     result.message +=
-        " of the means of blocks of " + std::to_string(ml->block_size) + " samples, N kept from the Allan fit";
+        ", started from GM terms spread across the record (the Allan fit had collapsed one onto its lower bound of T)";
   return true;
 }
 

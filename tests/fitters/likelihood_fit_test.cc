@@ -179,6 +179,44 @@ TEST(LikelihoodFit, RefinesARandomWalkToItsCramerRaoBound) {
   EXPECT_NEAR(se_sum / seeds / crb, 1.0, 0.2);
 }
 
+TEST(LikelihoodFit, TakesTheWhiteDensityFromTheSpreadWithinTheBlocksAtItsBound) {
+  // White + GM (T 5 s) + random walk at 100 Hz, blocks of m > 1 samples, and a
+  // start whose N is 2 % off (an Allan fit biased by a fast term): the refined N
+  // over 12 seeds has an RMS relative error at its Cramér-Rao bound, and the
+  // reported standard error is 1 / sqrt(2 B (m - 1)), the bound times
+  // sqrt(m / (m - 1)) (docs/theory.md, "Likelihood refinement and achievable accuracy").
+  const double rate = 100.0;
+  const long long n = 200000;
+  NoiseModel truth;
+  truth.white = Parameter{1e-3};
+  truth.gauss_markov.push_back({Parameter{3e-4}, Parameter{5.0}, true});
+  truth.random_walk = Parameter{std::sqrt(3.0) * 1e-3 / 500.0};
+  const double crb = (*RelativeBounds(truth, RecordShape::Contiguous(rate, n)))[0];
+  double sum2 = 0.0, se_sum = 0.0;
+  long long m = 0;
+  const int seeds = 12;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const auto y = Simulate(truth, n, rate, 300 + seed);
+    NoiseModel start = truth;
+    start.white->value *= 1.02;
+    auto ml = RefineByLikelihood(y, rate, start);
+    ASSERT_TRUE(ml.has_value()) << ml.error().message;
+    ASSERT_TRUE(ml->usable) << ml->message;
+    m = ml->block_size;
+    const double rel = ml->model.white->value / truth.white->value - 1.0;
+    sum2 += rel * rel;
+    se_sum += ml->model.white->stderr_ / ml->model.white->value;
+  }
+  ASSERT_GT(m, 1);  // the block path, where the likelihood itself holds N
+  const double rmse = std::sqrt(sum2 / seeds);
+  // chi-square(12)/12 in [0.256, 2.36] with probability 0.99 (as above); the
+  // start's 2 % offset would be 2 / (100 crb) ~ 9 times the bound.
+  EXPECT_GT(rmse / crb, 0.51);
+  EXPECT_LT(rmse / crb, 1.54 * std::sqrt(m / (m - 1.0)));
+  const double blocks = static_cast<double>(n / m);
+  EXPECT_NEAR(se_sum / seeds, 1.0 / std::sqrt(2.0 * blocks * (m - 1.0)), 1e-3 * crb);
+}
+
 TEST(LikelihoodFit, BlockSizeFollowsTheWhiteCrossover) {
   // Table 1 x axis (seed paper): N = 0.01, sigma = 0.1, T = 1e4 s at 100 Hz:
   // K_tot = sigma sqrt(2/T) = 1.414e-3, D = pi N sqrt(0.01) / K_tot = 2.22 s = 222 samples.
