@@ -75,6 +75,8 @@ Status Run(const InfoOptions& o) {
     js["units"] = s.units;
     js["sample_rate_hz"] = s.sample_rate_hz;
     js["rate_source"] = s.rate_source;
+    if (s.measured_rate_hz > 0.0) js["measured_sample_rate_hz"] = s.measured_rate_hz;
+    if (!s.rate_note.empty()) js["rate_note"] = s.rate_note;
     js["duration_s"] = s.duration_s();
     js["storage"] = s.storage;
     js["compressed"] = s.compressed;
@@ -92,6 +94,10 @@ Status Run(const InfoOptions& o) {
     for (std::size_t i = 0; i < s.axes.size(); ++i) text += (i ? "," : "") + s.axes[i];
     text += "\n  units       " + (s.units.empty() ? std::string("(none given)") : s.units) + "\n";
     text += "  rate        " + std::string(rate) + " (from " + s.rate_source + ")\n";
+    if (s.measured_rate_hz > 0.0 && s.rate_source.rfind("time stamps", 0) != 0 &&
+        s.rate_source.rfind("mean step", 0) != 0)
+      text += "  measured    " + FormatNumber(s.measured_rate_hz) + " Hz from the mean step of " + s.time.path + "\n";
+    if (!s.rate_note.empty()) text += "  rate note   " + s.rate_note + "\n";
     text += "  duration    " + Seconds(s.duration_s()) + "\n";
     text += "  storage     " + s.storage +
             (s.compressed ? " (compressed: reads at ~0.2 GB/s per thread against ~10 GB/s uncompressed)" : "") + "\n";
@@ -99,6 +105,7 @@ Status Run(const InfoOptions& o) {
       const TimestampQuality& q = s.time;
       nlohmann::json jt = {{"path", q.path},
                            {"nominal_period_s", q.nominal_period_s},
+                           {"mean_period_s", q.mean_period_s},
                            {"jitter_rms_s", q.jitter_rms_s},
                            {"max_step_s", q.max_step_s},
                            {"gaps", q.gaps},

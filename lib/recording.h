@@ -18,6 +18,7 @@ struct TimestampQuality {
   bool present = false;
   std::string path;               ///< e.g. "/time"
   double nominal_period_s = 0.0;  ///< median spacing
+  double mean_period_s = 0.0;     ///< mean of the regular steps (gaps left out): the record's average rate
   double jitter_rms_s = 0.0;      ///< rms of (dt - nominal) over the regular steps
   double max_step_s = 0.0;
   long long gaps = 0;  ///< dt > 1.5 nominal
@@ -51,8 +52,10 @@ struct SignalInfo {
   long long samples = 0;          ///< N
   std::vector<std::string> axes;  ///< k names
   std::string units;              ///< "" when absent
-  double sample_rate_hz = 0.0;
-  std::string rate_source;  ///< where the rate came from, in words
+  double sample_rate_hz = 0.0;  ///< the rate every analysis and export uses (the nominal one; lib/sample_rate.h)
+  std::string rate_source;      ///< where the rate came from, in words
+  double measured_rate_hz = 0.0;  ///< 1 / the time stamps' mean step; 0 without a time dataset
+  std::string rate_note;          ///< a rate error the time stamps show (empty: none)
   TimestampQuality time;
   std::string storage;  ///< "contiguous", "chunked", "chunked, deflate level 9, shuffle"
   bool compressed = false;

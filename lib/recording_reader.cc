@@ -10,6 +10,7 @@
 #include "lib/hdf5_handle.h"
 #include "lib/message_text.h"
 #include "lib/recording.h"
+#include "lib/sample_rate.h"
 #include "lib/upstream_parse_guard.h"
 
 namespace sn {
@@ -303,6 +304,7 @@ Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path,
   // streaming pass counts them exactly.
   have_previous = false;
   double jitter_sum = 0.0;
+  long double step_sum = 0.0L;
   long long jitter_count = 0;
   for (long long start = 0; start < n; start += static_cast<long long>(kBlockElements)) {
     const hsize_t count = std::min<hsize_t>(kBlockElements, static_cast<hsize_t>(n - start));
@@ -329,6 +331,7 @@ Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path,
         } else if (dt > 0.0) {
           const double d = dt - q.nominal_period_s;
           jitter_sum += d * d;
+          step_sum += dt;
           ++jitter_count;
         }
       }
@@ -337,6 +340,7 @@ Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path,
     }
   }
   q.jitter_rms_s = jitter_count > 0 ? std::sqrt(jitter_sum / static_cast<double>(jitter_count)) : 0.0;
+  q.mean_period_s = jitter_count > 0 ? static_cast<double>(step_sum / static_cast<long double>(jitter_count)) : 0.0;
   return q;
 }
 
@@ -482,9 +486,29 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
     auto quality = AnalyseTime(file, time_path, info.samples, file_path, file_size_bytes);
     if (!quality) return std::unexpected(quality.error());
     info.time = *quality;
-    if (!rate && info.time.nominal_period_s > 0.0) {
-      rate = 1.0 / info.time.nominal_period_s;
-      info.rate_source = "median step of " + time_path;
+    if (info.time.mean_period_s > 0.0) info.measured_rate_hz = 1.0 / info.time.mean_period_s;
+    if (rate && info.measured_rate_hz > 0.0 &&
+        std::abs(info.measured_rate_hz - *rate) > kNominalRateTolerance * *rate) {
+      // The stated rate is used; the stamps' disagreement is a clock error to report.
+      const double relative = (info.measured_rate_hz - *rate) / *rate;
+      info.rate_note = "the time stamps of " + time_path + " give " + FormatNumber(info.measured_rate_hz) + " Hz, " +
+                       FormatNumber(100.0 * std::abs(relative)) + " % " + (relative < 0.0 ? "below" : "above") +
+                       " the " + info.rate_source + " (" + FormatNumber(*rate) + " Hz): beyond the " +
+                       FormatNumber(100.0 * kNominalRateTolerance) + " % a device clock explains";
+    }
+    if (!rate && info.measured_rate_hz > 0.0) {
+      // The device's nominal rate when the mean step is within the tolerance of
+      // a round value (lib/sample_rate.h), else the measured one, said so.
+      if (const auto nominal = NominalRate(info.measured_rate_hz)) {
+        rate = *nominal;
+        info.rate_source = "time stamps of " + time_path + ": mean step " + FormatNumber(info.measured_rate_hz) +
+                           " Hz, nominal " + FormatNumber(*nominal) + " Hz (within " +
+                           FormatNumber(100.0 * kNominalRateTolerance) + " %)";
+      } else {
+        rate = info.measured_rate_hz;
+        info.rate_source = "mean step of " + time_path;
+        info.rate_note = RateErrorNote(info.measured_rate_hz);
+      }
     }
   }
   if (!rate && options.rate_hz) {

@@ -177,6 +177,7 @@ Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& rec
         if (!a) return std::unexpected(a.error().WithContext(recording.path + ": " + ref.name()));
         a->name = ref.name();
         a->units = ref.signal->units;
+        if (!ref.signal->rate_note.empty()) a->warnings.push_back("sample rate: " + ref.signal->rate_note);
         progress.Done(ref.name(), "analysed");
         return a;
       });

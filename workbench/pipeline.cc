@@ -267,6 +267,7 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
           if (!analysis) return std::unexpected(analysis.error().WithContext(where));
           analysis->name = name;
           analysis->units = ref.signal->units;
+          if (!ref.signal->rate_note.empty()) analysis->warnings.push_back("sample rate: " + ref.signal->rate_note);
           const double seconds_analysis = Since(t);
           Note(o.progress, "run " + name + ": fit");
           auto fitted = FitAnalysedChannel(o, *ref.signal, *analysis, FitSamples::InMemory(buffers.samples.span()));

@@ -107,6 +107,7 @@ Expected<StreamedAnalysis> AnalyzeRecordingStreamed(const RecordingInfo& recordi
     const double fs = s.sample_rate_hz;
     st.out.name = s.ChannelName(channels[c].axis);
     st.out.units = s.units;
+    if (!s.rate_note.empty()) st.out.warnings.push_back("sample rate: " + s.rate_note);
     st.out.sample_rate_hz = fs;
     st.cuts = MergedCuts(options.cuts, fs, s.samples);
     st.kept = KeptSamples(st.cuts, s.samples);

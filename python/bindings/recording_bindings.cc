@@ -21,6 +21,7 @@ py::dict TimeToDict(const TimestampQuality& t) {
   d["present"] = t.present;
   d["path"] = t.path;
   d["nominal_period_s"] = t.nominal_period_s;
+  d["mean_period_s"] = t.mean_period_s;
   d["jitter_rms_s"] = t.jitter_rms_s;
   d["max_step_s"] = t.max_step_s;
   d["gaps"] = t.gaps;
@@ -64,6 +65,8 @@ py::list Read(const std::string& path, const std::vector<std::string>& datasets,
     d["axes"] = s.axes;
     d["rate"] = s.sample_rate_hz;
     d["rate_source"] = s.rate_source;
+    d["measured_rate"] = s.measured_rate_hz > 0.0 ? py::object(py::float_(s.measured_rate_hz)) : py::object(py::none());
+    d["rate_note"] = s.rate_note;
     d["element_type"] = s.element_type;
     d["storage"] = s.storage;
     d["time"] = TimeToDict(s.time);

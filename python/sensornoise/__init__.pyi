@@ -135,6 +135,8 @@ class Signal:
     axes: list[str]
     rate: float
     rate_source: str
+    measured_rate: float | None
+    rate_note: str
     time: dict[str, Any]
     element_type: str
     storage: str

@@ -11,12 +11,16 @@ class Signal:
         name: "gyro"; path: the dataset, "/gyro".
         data: (N, k) samples in `units` (integer storage scaled to them).
         units: e.g. "rad/s"; axes: the k axis names, e.g. ["x", "y", "z"].
-        rate: sample rate [Hz]; rate_source: where it came from.
+        rate: sample rate [Hz], the nominal one from time stamps
+            (docs/formats.md); rate_source: where it came from;
+            measured_rate: 1 / the time stamps' mean step (None without
+            them); rate_note: a rate error the stamps show ("" when none).
         time: timestamp quality of the /time dataset (present, nominal period,
             jitter, gaps, duplicates, out-of-order steps).
     """
 
-    __slots__ = ("name", "path", "data", "units", "axes", "rate", "rate_source", "time", "element_type", "storage")
+    __slots__ = ("name", "path", "data", "units", "axes", "rate", "rate_source", "measured_rate", "rate_note", "time",
+                 "element_type", "storage")
 
     def __init__(self, values):
         for key in self.__slots__:

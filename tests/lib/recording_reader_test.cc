@@ -175,6 +175,50 @@ TEST_F(RecordingReader, TakesRateFromGroupThenRootThenTimeThenOption) {
   EXPECT_DOUBLE_EQ(rec3->signals[0].sample_rate_hz, 400.0);
 }
 
+TEST_F(RecordingReader, TimeStampsGiveTheNominalRateAndTheMeasuredOneBesideIt) {
+  // Stamps of a 200 Hz device whose clock runs 25 ppm slow (a mean step of
+  // 1/199.995 s): analysed at 200 Hz, 199.995 measured. At 196.1 Hz (1.95 %
+  // off) the measured rate is used and the error noted; an attribute of 200 Hz
+  // with such stamps stays the rate, the disagreement noted.
+  auto stamps = [](double rate) {
+    std::vector<double> t(1000);
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) / rate;
+    return t;
+  };
+  const std::string slow = Path("slow.h5"), drift = Path("drift.h5"), stated = Path("stated.h5");
+  {
+    H5Fixture f(slow);
+    f.Doubles("/gyro", {1000}, Ramp(1000));
+    f.Doubles("/time", {1000}, stamps(199.995));
+  }
+  {
+    H5Fixture f(drift);
+    f.Doubles("/gyro", {1000}, Ramp(1000));
+    f.Doubles("/time", {1000}, stamps(196.1));
+  }
+  {
+    H5Fixture f(stated);
+    f.Doubles("/gyro", {1000}, Ramp(1000));
+    f.Attribute("/gyro", "sample_rate_hz", 200.0);
+    f.Doubles("/time", {1000}, stamps(196.1));
+  }
+  auto a = InspectRecording(slow);
+  ASSERT_TRUE(a.has_value()) << a.error().message;
+  EXPECT_EQ(a->signals[0].sample_rate_hz, 200.0);
+  EXPECT_NEAR(a->signals[0].measured_rate_hz, 199.995, 1e-9);
+  EXPECT_TRUE(a->signals[0].rate_note.empty());
+  EXPECT_NE(a->signals[0].rate_source.find("nominal 200 Hz"), std::string::npos) << a->signals[0].rate_source;
+  auto b = InspectRecording(drift);
+  ASSERT_TRUE(b.has_value()) << b.error().message;
+  EXPECT_NEAR(b->signals[0].sample_rate_hz, 196.1, 1e-9);
+  EXPECT_NE(b->signals[0].rate_note.find("1.95 % below 200 Hz"), std::string::npos) << b->signals[0].rate_note;
+  auto c = InspectRecording(stated);
+  ASSERT_TRUE(c.has_value()) << c.error().message;
+  EXPECT_EQ(c->signals[0].sample_rate_hz, 200.0);
+  EXPECT_NEAR(c->signals[0].measured_rate_hz, 196.1, 1e-9);
+  EXPECT_NE(c->signals[0].rate_note.find("1.95 % below the attribute"), std::string::npos) << c->signals[0].rate_note;
+}
+
 TEST_F(RecordingReader, ReportsAndRejectsTimestampProblems) {
   const std::string path = Path("time.h5");
   {

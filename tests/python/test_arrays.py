@@ -87,6 +87,18 @@ def test_recording_round_trip(tmp_path, y):
     np.testing.assert_array_equal(sn.read(tmp_path / "r.h5", dataset="accel")["accel"], block)
 
 
+def test_time_stamps_give_the_nominal_rate_and_the_measured_one(tmp_path, y):
+    # A 200 Hz device whose stamps average 199.995 Hz (lib/sample_rate.h).
+    h5py = pytest.importorskip("h5py")
+    with h5py.File(tmp_path / "t.h5", "w") as f:
+        f.create_dataset("gyro", data=y[:, None])
+        f.create_dataset("time", data=np.arange(y.size) / 199.995)
+    signal = sn.read(tmp_path / "t.h5").signals["gyro"]
+    assert signal.rate == 200.0
+    assert abs(signal.measured_rate - 199.995) < 1e-9
+    assert signal.rate_note == ""
+
+
 def test_low_memory_oadev_equals_the_buffered_one(y):
     low = sn.oadev(y, RATE)
     fast = sn.oadev(y, RATE, low_memory=False)

@@ -559,9 +559,12 @@ json SignalToJson(const SignalInfo& s) {
              {"sample_rate_hz", s.sample_rate_hz},
              {"rate_source", s.rate_source},
              {"storage", s.storage}};
+  if (s.measured_rate_hz > 0.0) js["measured_sample_rate_hz"] = s.measured_rate_hz;
+  if (!s.rate_note.empty()) js["rate_note"] = s.rate_note;
   if (s.time.present)
     js["time"] = {{"path", s.time.path},
                   {"nominal_period_s", s.time.nominal_period_s},
+                  {"mean_period_s", s.time.mean_period_s},
                   {"jitter_rms_s", s.time.jitter_rms_s},
                   {"gaps", s.time.gaps},
                   {"duplicates", s.time.duplicates},
@@ -583,12 +586,15 @@ SignalInfo ReadSignal(const In& j) {
   s.samples = j.Integer("samples");
   s.sample_rate_hz = j.Number("sample_rate_hz");
   s.rate_source = j.String("rate_source");
+  if (j.Has("measured_sample_rate_hz")) s.measured_rate_hz = j.Number("measured_sample_rate_hz");
+  if (j.Has("rate_note")) s.rate_note = j.String("rate_note");
   s.storage = j.String("storage");
   if (j.Has("time")) {
     const In t = j.Object("time");
     s.time.present = true;
     s.time.path = t.String("path");
     s.time.nominal_period_s = t.Number("nominal_period_s");
+    if (t.Has("mean_period_s")) s.time.mean_period_s = t.Number("mean_period_s");
     s.time.jitter_rms_s = t.Number("jitter_rms_s");
     s.time.gaps = t.Integer("gaps");
     s.time.duplicates = t.Integer("duplicates");
