@@ -1,8 +1,12 @@
 // PX4 EKF2 and ArduPilot EKF3 parameter files in the ground stations' line
 // grammar: one "NAME VALUE" (PX4; MAVProxy/pymavlink MAVParmDict.load) or
 // "NAME,VALUE" (ArduPilot; Mission Planner ParamFile, also pymavlink) per
-// line, comments only on lines of their own starting with '#'.
+// line, comments only on lines of their own starting with '#'; and PX4's
+// values as QGroundControl's parameter file (ParameterManager::
+// readParametersFromStream: lines not starting with '#' split at tabs into
+// exactly five fields, vehicle id, component id, name, value, MAV_PARAM_TYPE).
 #include <cmath>
+#include <sstream>
 
 #include "exports/autopilot_ranges.h"
 #include "exports/export_renderers.h"
@@ -55,6 +59,68 @@ ExportDocument Autopilot(const Inputs& in, bool px4) {
     lines += std::string("# no accelerometer channel: ") + an + ", " + ab + " not written\n";
   }
   s += lines;
+  return doc;
+}
+
+ExportDocument Px4Qgc(const Inputs& in) {
+  ExportDocument px4 = Autopilot(in, true);
+  ExportDocument doc;
+  doc.warnings = px4.warnings;
+  // QGroundControl's own header; it loads into the vehicle of system id 1
+  // (the default MAV_SYS_ID), component 1 (MAV_COMP_ID_AUTOPILOT1); type 9 is
+  // MAV_PARAM_TYPE_REAL32, PX4's type for these parameters.
+  doc.text =
+      "# Onboard parameters for Vehicle 1\n"
+      "#\n"
+      "# Stack: PX4 Pro\n"
+      "#\n"
+      "# QGroundControl parameter file: Vehicle-Id, Component-Id, Name, Value, Type (9 = REAL32), tab-separated.\n"
+      "# Load it in QGroundControl (Vehicle Setup > Parameters > Tools > Load from file). For another\n"
+      "# system id, change the first column.\n";
+  std::istringstream lines(px4.text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#') {
+      doc.text += line + "\n";
+      continue;
+    }
+    const auto space = line.find(' ');
+    doc.text += "1\t1\t" + line.substr(0, space) + "\t" + line.substr(space + 1) + "\t9\n";
+  }
+  return doc;
+}
+
+ExportDocument Vins(const Inputs& in) {
+  using export_text::Number;
+  const double fs = in.options.sample_rate_hz;
+  ExportDocument doc;
+  std::string& s = doc.text;
+  // VINS reads its configuration with OpenCV's cv::FileStorage, which insists
+  // on its directive as the very first line.
+  s += "%YAML:1.0\n";
+  s += HeaderLines("#", in.options, "VINS-Mono / VINS-Fusion IMU noise (the imu block of its config)");
+  s += "# Conventions: DISCRETE standard deviations at the IMU rate fs = " + Number(fs) +
+       " Hz, as VINS's mid-point\n"
+       "# preintegration (IntegrationBase) uses them: each step adds 0.5*gyr_n^2*dt^2 to the attitude\n"
+       "# variance from the two samples it averages, where a white rate of density N adds N^2*dt, so\n"
+       "# gyr_n = N*sqrt(2*fs) (acc_n likewise); it adds gyr_w^2*dt^2 to the bias variance, where a\n"
+       "# bias random walk K adds K^2*dt, so gyr_w = K*sqrt(fs) (acc_w likewise). N, K as in the Kalibr\n"
+       "# export. Units: acc_n m/s^2, gyr_n rad/s, acc_w m/s^3, gyr_w rad/s^2 (a bias step of w*dt).\n"
+       "# These are the SENSOR's noise only: VINS's shipped configs inflate them for vibration and\n"
+       "# model errors. Paste the four keys into the VINS config; g_norm and the rest stay yours.\n";
+  s += NoteLines("#", in.channels);
+  const double two_fs = std::sqrt(2.0 * fs), root_fs = std::sqrt(fs);
+  if (in.accel) {
+    s += "acc_n: " + Number(in.accel->noise_density * two_fs) + "  # m/s^2\n";
+    s += "acc_w: " + Number(in.accel->random_walk * root_fs) + "  # m/s^3\n";
+  } else {
+    s += "# no accelerometer channel: acc_n, acc_w not written\n";
+  }
+  if (in.gyro) {
+    s += "gyr_n: " + Number(in.gyro->noise_density * two_fs) + "  # rad/s\n";
+    s += "gyr_w: " + Number(in.gyro->random_walk * root_fs) + "  # rad/s^2\n";
+  } else {
+    s += "# no gyroscope channel: gyr_n, gyr_w not written\n";
+  }
   return doc;
 }
 

@@ -1,6 +1,7 @@
 // Kalibr's imu.yaml (read by kalibr_common ImuParameters with PyYAML
-// safe_load) and OpenVINS's kalibr_imu_chain.yaml (read by OpenCV's
-// cv::FileStorage: a "%YAML:1.0" first line, the values under imu0).
+// safe_load) and OpenVINS's kalibr_imu_chain.yaml (read by ov_core's
+// YamlParser over OpenCV's cv::FileStorage: a "%YAML:1.0" first line, the
+// values under imu0).
 #include "exports/export_renderers.h"
 #include "exports/export_text.h"
 
@@ -63,6 +64,23 @@ Expected<ExportDocument> Kalibr(const Inputs& in, bool openvins) {
          "    - [0.0, 0.0, 1.0, 0.0]\n"
          "    - [0.0, 0.0, 0.0, 1.0]\n";
     s += "  time_offset: 0.0\n";
+    // VioManagerOptions and StateOptions read these too and stop when one is
+    // missing: the IMU intrinsics of the "kalibr" model, identity scale and
+    // misalignment (Tw, Ta), identity sensor frames (R_IMUtoGYRO,
+    // R_IMUtoACC) and no g-sensitivity (Tg), until an intrinsic calibration
+    // replaces them.
+    s += "  # IMU intrinsics (OpenVINS's kalibr model): identity Tw, Ta, R_IMUtoGYRO, R_IMUtoACC and zero Tg,\n"
+         "  # i.e. an ideal IMU; an intrinsic calibration (Kalibr's imu0 M, C_gyro_i, A) provides them\n";
+    s += "  model: \"kalibr\"\n";
+    const char* identity =
+        "    - [1.0, 0.0, 0.0]\n"
+        "    - [0.0, 1.0, 0.0]\n"
+        "    - [0.0, 0.0, 1.0]\n";
+    for (const char* name : {"Tw", "R_IMUtoGYRO", "Ta", "R_IMUtoACC"}) s += std::string("  ") + name + ":\n" + identity;
+    s += "  Tg:\n"
+         "    - [0.0, 0.0, 0.0]\n"
+         "    - [0.0, 0.0, 0.0]\n"
+         "    - [0.0, 0.0, 0.0]\n";
   }
   return ExportDocument{s, {}};
 }

@@ -29,6 +29,8 @@ std::string NoteLines(const std::string& comment, const std::vector<ReducedNoise
 
 Expected<ExportDocument> Kalibr(const Inputs& in, bool openvins);                 // export_kalibr.cc
 ExportDocument Autopilot(const Inputs& in, bool px4);                             // export_autopilot.cc
+ExportDocument Px4Qgc(const Inputs& in);                                          // export_autopilot.cc
+ExportDocument Vins(const Inputs& in);                                            // export_autopilot.cc
 ExportDocument Rotors(const Inputs& in);                                          // export_gazebo.cc
 ExportDocument Sdf(const Inputs& in);                                             // export_gazebo.cc
 ExportDocument Json(const Inputs& in, const std::vector<ReducedNoise>& sensors);  // export_json.cc

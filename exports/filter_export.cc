@@ -67,11 +67,13 @@ Expected<ExportFormat> ParseExportFormat(std::string_view t) {
   if (t == "px4") return ExportFormat::kPx4;
   if (t == "ardupilot") return ExportFormat::kArduPilot;
   if (t == "openvins") return ExportFormat::kOpenVins;
+  if (t == "vins") return ExportFormat::kVins;
+  if (t == "px4-qgc") return ExportFormat::kPx4Qgc;
   if (t == "gazebo") return ExportFormat::kGazebo;
   if (t == "sdf") return ExportFormat::kSdf;
   if (t == "json") return ExportFormat::kJson;
   return UsageError("--format " + Quote(t) +
-                    " unknown; expected kalibr, openvins, px4, ardupilot, gazebo, sdf or json");
+                    " unknown; expected kalibr, openvins, vins, px4, px4-qgc, ardupilot, gazebo, sdf or json");
 }
 
 const char* ExportFormatName(ExportFormat f) {
@@ -80,6 +82,10 @@ const char* ExportFormatName(ExportFormat f) {
       return "kalibr";
     case ExportFormat::kOpenVins:
       return "openvins";
+    case ExportFormat::kVins:
+      return "vins";
+    case ExportFormat::kPx4Qgc:
+      return "px4-qgc";
     case ExportFormat::kSdf:
       return "sdf";
     case ExportFormat::kPx4:
@@ -339,8 +345,12 @@ Expected<ExportDocument> RenderFilterExport(ExportFormat format, const std::vect
       return export_render::Kalibr(in, false);
     case ExportFormat::kOpenVins:
       return export_render::Kalibr(in, true);
+    case ExportFormat::kVins:
+      return export_render::Vins(in);
     case ExportFormat::kPx4:
       return export_render::Autopilot(in, true);
+    case ExportFormat::kPx4Qgc:
+      return export_render::Px4Qgc(in);
     case ExportFormat::kArduPilot:
       return export_render::Autopilot(in, false);
     case ExportFormat::kGazebo:

@@ -18,6 +18,11 @@
 // Consumers:
 //   Kalibr / OpenVINS  noise_density = N_eff [u/sqrt(Hz)], random_walk = K_eff
 //                      [u/s/sqrt(Hz)]: continuous-time; discrete std = N sqrt(fs).
+//   VINS-Mono/Fusion   acc_n, gyr_n = N_eff sqrt(2 fs), acc_w, gyr_w = K_eff sqrt(fs): DISCRETE stds
+//                      at the IMU rate, as its mid-point preintegration uses them
+//                      (IntegrationBase: each step's attitude variance 0.5 gyr_n^2 dt^2 from the
+//                      two samples it averages, where a white rate of density N gives N^2 dt;
+//                      the bias's gyr_w^2 dt^2, where a random walk K gives K^2 dt).
 //   PX4 EKF2           EKF2_GYR_NOISE / EKF2_ACC_NOISE = N_eff sqrt(f_ekf) [rad/s, m/s^2]
 //                      (the EKF adds (dt * param)^2 to the delta-angle/velocity
 //                      variance each step, and a white rate of density N gives
@@ -25,6 +30,8 @@
 //                      K_eff sqrt(f_ekf) [rad/s^2, m/s^3] (the EKF adds
 //                      (dt^2 * param)^2 to the delta-angle bias variance, a
 //                      random walk gives K^2 dt^3).
+//                      px4: "NAME VALUE" lines; px4-qgc: QGroundControl's parameter file
+//                      (tab-separated vehicle id, component id, name, value, MAV_PARAM_TYPE).
 //   ArduPilot EKF3     EK3_GYRO_P_NSE, EK3_ACC_P_NSE, EK3_GBIAS_P_NSE,
 //                      EK3_ABIAS_P_NSE: the same discrete conversion at the EKF rate.
 //   Gazebo / RotorS    gazebo_imu_plugin block: noise density N_eff, and one GM bias slot
@@ -58,12 +65,17 @@
 
 namespace sn {
 
-enum class ExportFormat { kKalibr, kOpenVins, kPx4, kArduPilot, kGazebo, kSdf, kJson };
+enum class ExportFormat { kKalibr, kOpenVins, kVins, kPx4, kPx4Qgc, kArduPilot, kGazebo, kSdf, kJson };
+/// Every format, in the order the help text and Python list them.
+inline constexpr ExportFormat kExportFormats[] = {
+    ExportFormat::kKalibr,    ExportFormat::kOpenVins, ExportFormat::kVins, ExportFormat::kPx4, ExportFormat::kPx4Qgc,
+    ExportFormat::kArduPilot, ExportFormat::kGazebo,   ExportFormat::kSdf,  ExportFormat::kJson};
 enum class RotorsFork { kUpstream, kPx4 };
 enum class AxisPolicy { kPerAxis, kWorst, kMean };
 enum class ImuSensorKind { kGyroscope, kAccelerometer };
 
-/// "kalibr" | "openvins" | "px4" | "ardupilot" | "gazebo" | "sdf" | "json"; usage error otherwise.
+/// "kalibr" | "openvins" | "vins" | "px4" | "px4-qgc" | "ardupilot" | "gazebo" | "sdf" | "json"; usage
+/// error otherwise.
 Expected<ExportFormat> ParseExportFormat(std::string_view text);
 const char* ExportFormatName(ExportFormat format);
 /// "per_axis" | "worst" | "mean"; usage error otherwise.

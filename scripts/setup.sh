@@ -32,9 +32,9 @@ packages=(build-essential cmake pkg-config ccache
 # whose numpy it uses. openssl digests the recording (results.json's sha256).
 if [ "$mode" != "demo" ]; then
   # The test suite and the benchmarks. The export round trip (tests/consumers) reads
-  # our files with the consumers' own parsers: libsdformat (gz-sim), OpenCV's
+  # our files with the consumers' own parsers: libsdformat (gz-sim), OpenVINS's YamlParser (vendored; Boost.Filesystem) over OpenCV's
   # FileStorage (OpenVINS), PyYAML (Kalibr).
-  packages+=(libgtest-dev libgmock-dev libbenchmark-dev libsdformat-dev libopencv-core-dev python3-yaml)
+  packages+=(libgtest-dev libgmock-dev libbenchmark-dev libsdformat-dev libopencv-core-dev libboost-filesystem-dev python3-yaml)
 fi
 if [ "$mode" = "test" ]; then
   # The report is rendered in a real browser and its screenshot checked; results.json is

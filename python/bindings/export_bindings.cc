@@ -52,9 +52,7 @@ void RegisterExport(py::module_& m) {
         py::arg("link_name"), py::arg("robot_namespace"));
   m.def("_export_formats", [] {
     std::vector<std::string> names;
-    for (ExportFormat f : {ExportFormat::kKalibr, ExportFormat::kOpenVins, ExportFormat::kPx4, ExportFormat::kArduPilot,
-                           ExportFormat::kGazebo, ExportFormat::kSdf, ExportFormat::kJson})
-      names.emplace_back(ExportFormatName(f));
+    for (ExportFormat f : kExportFormats) names.emplace_back(ExportFormatName(f));
     return names;
   });
 }

@@ -1,7 +1,7 @@
 // The robotics workflow end to end: a ROS 1 bag of sensor_msgs/Imu with known
 // noise (white + bias random walk on every axis, gravity on z) is imported,
 // run, and exported in every format; each file is then read by the parser its
-// consumer uses. Expected values come from the simulated truth and from the
+// consumer uses (OpenVINS: its own ov_core::YamlParser). Expected values come from the simulated truth and from the
 // consumers' documented conventions, never from our own output.
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
@@ -21,8 +21,10 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "lib/bag/ros1_message_types.h"
+#include "opencv_yaml_parse.h"  // third_party/open_vins: OpenVINS's own parser
 #include "tests/support/run_command.h"
 
 namespace sn {
@@ -131,8 +133,10 @@ TEST_F(ConsumerRoundTrip, ImportRunExportAndEveryConsumerReadsItsFile) {
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 5) << r.err;
   const std::string params = Path("out/params.yaml");
   std::map<std::string, std::string> files;
-  for (const char* format : {"kalibr", "openvins", "px4", "ardupilot", "gazebo", "sdf", "json"}) {
-    const std::string file = Path(std::string("export.") + format);
+  for (const char* format : {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gazebo", "sdf", "json"}) {
+    // OpenVINS's file under the name its configurations give it.
+    const std::string file =
+        std::string(format) == "openvins" ? Path("kalibr_imu_chain.yaml") : Path(std::string("export.") + format);
     r = RunSensornoise("export " + params + " --format " + format + " -o " + file);
     ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
     files[format] = file;
@@ -167,16 +171,43 @@ TEST_F(ConsumerRoundTrip, ImportRunExportAndEveryConsumerReadsItsFile) {
   EXPECT_NEAR(gyro_k / kGyroK, 1.0, 0.5);
   EXPECT_NEAR(acc_k / kAccelK, 1.0, 0.5);
 
-  // OpenVINS: OpenCV's FileStorage, the values under imu0.
-  cv::FileStorage vins(files["openvins"], cv::FileStorage::READ);
-  ASSERT_TRUE(vins.isOpened()) << Slurp(files["openvins"]);
-  const cv::FileNode imu0 = vins["imu0"];
-  ASSERT_TRUE(imu0.isMap());
-  EXPECT_TRUE(imu0["gyroscope_noise_density"].isReal());
-  EXPECT_NEAR(static_cast<double>(imu0["gyroscope_noise_density"]) / gyro_n, 1.0, 1e-5);
-  EXPECT_NEAR(static_cast<double>(imu0["accelerometer_random_walk"]) / acc_k, 1.0, 1e-5);
-  EXPECT_EQ(static_cast<std::string>(imu0["rostopic"]), "/imu0");
-  EXPECT_NEAR(static_cast<double>(imu0["update_rate"]), kRate, 1e-9);
+  // OpenVINS: its own parser (ov_core::YamlParser, vendored in
+  // third_party/open_vins), called as VioManagerOptions and StateOptions call it:
+  // an estimator config naming the IMU file, every imu0 key they read, and
+  // successful() false if one were missing. The defaults differ from what the
+  // file must hold, so a key that is read changes its value.
+  std::ofstream(Path("estimator_config.yaml")) << "%YAML:1.0\nrelative_config_imu: \"kalibr_imu_chain.yaml\"\n";
+  {
+    ov_core::YamlParser parser(Path("estimator_config.yaml"));
+    double sigma_w = -1.0, sigma_wb = -1.0, sigma_a = -1.0, sigma_ab = -1.0;
+    parser.parse_external("relative_config_imu", "imu0", "gyroscope_noise_density", sigma_w);
+    parser.parse_external("relative_config_imu", "imu0", "gyroscope_random_walk", sigma_wb);
+    parser.parse_external("relative_config_imu", "imu0", "accelerometer_noise_density", sigma_a);
+    parser.parse_external("relative_config_imu", "imu0", "accelerometer_random_walk", sigma_ab);
+    std::string model = "none";
+    parser.parse_external("relative_config_imu", "imu0", "model", model);
+    Eigen::Matrix3d Tw = Eigen::Matrix3d::Zero(), Ta = Eigen::Matrix3d::Zero(), R_IMUtoACC = Eigen::Matrix3d::Zero(),
+                    R_IMUtoGYRO = Eigen::Matrix3d::Zero(), Tg = Eigen::Matrix3d::Constant(7.0);
+    parser.parse_external("relative_config_imu", "imu0", "Tw", Tw);
+    parser.parse_external("relative_config_imu", "imu0", "Ta", Ta);
+    parser.parse_external("relative_config_imu", "imu0", "R_IMUtoACC", R_IMUtoACC);
+    parser.parse_external("relative_config_imu", "imu0", "R_IMUtoGYRO", R_IMUtoGYRO);
+    parser.parse_external("relative_config_imu", "imu0", "Tg", Tg);
+    Eigen::Matrix4d T_i_b = Eigen::Matrix4d::Zero();
+    parser.parse_external("relative_config_imu", "imu0", "T_i_b", T_i_b);
+    double update_rate = 0.0;
+    parser.parse_external("relative_config_imu", "imu0", "update_rate", update_rate);
+    EXPECT_TRUE(parser.successful()) << Slurp(files["openvins"]);
+    EXPECT_NEAR(sigma_w / gyro_n, 1.0, 1e-5);
+    EXPECT_NEAR(sigma_wb / gyro_k, 1.0, 1e-5);
+    EXPECT_NEAR(sigma_a / acc_n, 1.0, 1e-5);
+    EXPECT_NEAR(sigma_ab / acc_k, 1.0, 1e-5);
+    EXPECT_EQ(model, "kalibr");
+    for (const Eigen::Matrix3d* m : {&Tw, &Ta, &R_IMUtoACC, &R_IMUtoGYRO}) EXPECT_TRUE(m->isIdentity(0.0)) << *m;
+    EXPECT_TRUE(Tg.isZero(0.0)) << Tg;
+    EXPECT_TRUE(T_i_b.isIdentity(0.0)) << T_i_b;
+    EXPECT_NEAR(update_rate, kRate, 1e-9);
+  }
 
   // PX4 and ArduPilot: the ground stations' grammar, discrete values at each
   // EKF's rate (PX4 100 Hz; EKF3 1/0.012 s).
@@ -188,6 +219,50 @@ TEST_F(ConsumerRoundTrip, ImportRunExportAndEveryConsumerReadsItsFile) {
     const bool px4 = std::string(format) == "px4";
     EXPECT_NEAR(p.at(px4 ? "EKF2_GYR_NOISE" : "EK3_GYRO_P_NSE") / (gyro_n * std::sqrt(f_ekf)), 1.0, 1e-5);
     EXPECT_NEAR(p.at(px4 ? "EKF2_ACC_B_NOISE" : "EK3_ABIAS_P_NSE") / (acc_k * std::sqrt(f_ekf)), 1.0, 1e-5);
+  }
+
+  // VINS-Mono / VINS-Fusion: OpenCV's FileStorage at the top level, as its
+  // readParameters does (fsSettings["acc_n"] >> ACC_N); discrete stds at the IMU
+  // rate, white x sqrt(2 fs) for its mid-point average of two samples, bias
+  // random walk x sqrt(fs).
+  {
+    cv::FileStorage vins(files["vins"], cv::FileStorage::READ);
+    ASSERT_TRUE(vins.isOpened()) << Slurp(files["vins"]);
+    for (const char* key : {"acc_n", "acc_w", "gyr_n", "gyr_w"}) EXPECT_TRUE(vins[key].isReal()) << key;
+    EXPECT_NEAR(static_cast<double>(vins["gyr_n"]) / (gyro_n * std::sqrt(2.0 * kRate)), 1.0, 1e-5);
+    EXPECT_NEAR(static_cast<double>(vins["acc_n"]) / (acc_n * std::sqrt(2.0 * kRate)), 1.0, 1e-5);
+    EXPECT_NEAR(static_cast<double>(vins["gyr_w"]) / (gyro_k * std::sqrt(kRate)), 1.0, 1e-5);
+    EXPECT_NEAR(static_cast<double>(vins["acc_w"]) / (acc_k * std::sqrt(kRate)), 1.0, 1e-5);
+  }
+
+  // QGroundControl: ParameterManager::readParametersFromStream's grammar. A line
+  // not starting with '#' splits at tabs into exactly five fields (a line of
+  // another count is skipped), the first the vehicle's system id (1, or QGC
+  // refuses the whole file), then the component, name, value, MAV_PARAM_TYPE.
+  {
+    std::istringstream in(Slurp(files["px4-qgc"]));
+    std::map<std::string, double> qgc;
+    int data_lines = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("#", 0) == 0) continue;
+      std::vector<std::string> fields;
+      std::size_t start = 0;
+      for (std::size_t tab; (tab = line.find('\t', start)) != std::string::npos; start = tab + 1)
+        fields.push_back(line.substr(start, tab - start));
+      fields.push_back(line.substr(start));
+      ++data_lines;
+      ASSERT_EQ(fields.size(), 5u) << line;
+      EXPECT_EQ(fields[0], "1");
+      EXPECT_EQ(fields[1], "1");
+      EXPECT_EQ(fields[4], "9");  // MAV_PARAM_TYPE_REAL32
+      qgc[fields[2]] = std::stod(fields[3]);
+    }
+    EXPECT_EQ(data_lines, 4);
+    const auto px4 = [&] {
+      int bad = 0;
+      return ReadParamFile(Slurp(files["px4"]), bad);
+    }();
+    for (const auto& [name, value] : px4) EXPECT_EQ(qgc.at(name), value) << name;
   }
 
   // gz-sim: libsdformat reads the <sensor type="imu"> block inside a link.
