@@ -3,7 +3,9 @@
 // Filter parameters for other tools from a fitted (or hand-edited) model; each
 // file states its conventions (exports/filter_export.h). Without -o the
 // text goes to stdout. Values outside a consumer's documented range are
-// warned about on stderr, and with --strict refused (exit 3).
+// warned about on stderr, and with --strict refused (exit 3); a channel whose
+// model failed its own check in the run (params.yaml's validation block) puts a
+// WARNING line into the file and on stderr, and with --strict exits 5.
 #include <cstdio>
 
 #include "cli/command.h"
@@ -72,7 +74,11 @@ Status Run(const ExportCommandOptions& o) {
   const double rate = o.rate_hz.value_or(file->sample_rate_hz.value_or(0.0));
   if (!(rate > 0.0)) return InputError(o.params + ": no recording.sample_rate_hz; give --rate");
   std::vector<ExportChannel> channels;
-  for (const ChannelModel& c : file->channels) channels.push_back({c.name, c.units, c.model});
+  std::vector<std::string> failures;
+  for (const ChannelModel& c : file->channels) {
+    channels.push_back({c.name, c.units, c.model});
+    if (!c.check_failure.empty()) failures.push_back(c.name + " (" + c.check_failure + ")");
+  }
   if (!o.accel_from.empty())
     if (auto ok = AddChannelsFrom(o.accel_from, Quantity::kAcceleration, "--accel-from", channels); !ok) return ok;
   if (!o.gyro_from.empty())
@@ -87,11 +93,16 @@ Status Run(const ExportCommandOptions& o) {
   options.robot_namespace = o.robot_namespace;
   options.source = o.params;
   options.tool_version = ToolVersion();
+  options.model_check_failures = failures;
   // The flags were checked when parsed and the file's rate when read: what
   // fails here keeps its own code.
   if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error().WithContext(o.params));
   auto doc = RenderFilterExport(*format, channels, options);
   if (!doc) return std::unexpected(doc.error().WithContext(o.params));
+  // --strict: a model that fails its own check is a verdict (exit 5), a value
+  // outside the consumer's range an input problem (exit 3).
+  if (o.strict && !options.model_check_failures.empty())
+    return std::unexpected(Error{ErrorCode::kVerdictFail, o.params + ": " + doc->warnings.back() + " (--strict)"});
   if (o.strict && !doc->warnings.empty()) return InputError(o.params + ": " + doc->warnings.front() + " (--strict)");
   for (const std::string& w : doc->warnings) std::fprintf(stderr, "warning: %s\n", EscapeControl(w).c_str());
   if (o.output.empty()) {
@@ -131,7 +142,9 @@ void RegisterExportCommand(CLI::App& root, std::vector<Command>& commands, const
       ->capture_default_str();
   app->add_option("--link-name", options->link_name, "gazebo: the IMU's link (else a placeholder to fill in)");
   app->add_option("--robot-namespace", options->robot_namespace, "gazebo: the robot namespace (else a placeholder)");
-  app->add_flag("--strict", options->strict, "a value outside the consumer's documented range is an error (exit 3)");
+  app->add_flag("--strict", options->strict,
+                "a value outside the consumer's documented range is an error (exit 3); a model that failed its own "
+                "check in the run (params.yaml validation: fail) exits 5");
   app->add_flag("--force", options->force, "replace an existing output file");
   commands.push_back({app, [options] { return Run(*options); }});
 }

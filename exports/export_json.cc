@@ -31,6 +31,10 @@ ExportDocument Json(const Inputs& in, const std::vector<ReducedNoise>& sensors) 
   std::string s;
   s += "{\n  \"tool\": {\"name\": \"sensornoise\", \"version\": " + JsonString(o.tool_version) + "},\n";
   s += "  \"source\": " + JsonString(o.source) + ",\n";
+  s += "  \"warnings\": [";
+  for (std::size_t i = 0; i < o.model_check_failures.size(); ++i)
+    s += (i ? ", " : "") + JsonString(ModelCheckWarning(o.model_check_failures[i]));
+  s += "],\n";
   s += "  \"conventions\": " +
        JsonString(
            "SI units; noise_density = continuous white density N (sqrt of the two-sided PSD, ADEV = "

@@ -19,10 +19,13 @@ struct Inputs {
   double filter_rate_hz = 0.0;  ///< FilterRateFor(format, options)
 };
 
-/// "what written by sensornoise VERSION from SOURCE" and the axis policy, as
+/// "what written by sensornoise VERSION from SOURCE", a WARNING line per model
+/// that fails its own check, and the axis policy, as
 /// comment lines opened by `comment` (and closed by `close`).
 std::string HeaderLines(const std::string& comment, const ExportOptions& options, std::string_view what,
                         const std::string& close = "");
+/// The warning a file carries for a channel whose model fails its own check.
+std::string ModelCheckWarning(const std::string& failure);
 /// How each term of each channel was mapped, as comment lines.
 std::string NoteLines(const std::string& comment, const std::vector<ReducedNoise>& channels,
                       const std::string& close = "");

@@ -302,6 +302,12 @@ std::vector<ReducedNoise> AggregateAxes(const std::vector<ReducedNoise>& reduced
 
 namespace export_render {
 
+std::string ModelCheckWarning(const std::string& failure) {
+  return failure +
+         ": this model FAILS its own check on the recording, so a filter given these values is not "
+         "consistent with the sensor (over- or under-confident); refit it (another model, a longer record) before use";
+}
+
 std::string HeaderLines(const std::string& comment, const ExportOptions& o, std::string_view what,
                         const std::string& close) {
   auto text = [&](std::string_view t) {
@@ -311,6 +317,8 @@ std::string HeaderLines(const std::string& comment, const ExportOptions& o, std:
   if (!o.tool_version.empty()) h += " " + text(o.tool_version);
   if (!o.source.empty()) h += " from " + text(o.source);
   h += close + "\n";
+  for (const std::string& failure : o.model_check_failures)
+    h += comment + " WARNING: " + text(ModelCheckWarning(failure)) + close + "\n";
   h += comment + " Axis policy: " + AxisPolicyName(o.axis_policy) +
        (o.axis_policy == AxisPolicy::kWorst ? " (largest value over the axes of each sensor)"
                                             : " (RMS over the axes: the mean variance)") +
@@ -340,27 +348,33 @@ Expected<ExportDocument> RenderFilterExport(ExportFormat format, const std::vect
   const std::vector<ReducedNoise> sensors = AggregateAxes(*reduced, o.axis_policy);
   const export_render::Inputs in{*reduced, Find(sensors, ImuSensorKind::kGyroscope),
                                  Find(sensors, ImuSensorKind::kAccelerometer), o, FilterRateFor(format, o)};
-  switch (format) {
-    case ExportFormat::kKalibr:
-      return export_render::Kalibr(in, false);
-    case ExportFormat::kOpenVins:
-      return export_render::Kalibr(in, true);
-    case ExportFormat::kVins:
-      return export_render::Vins(in);
-    case ExportFormat::kPx4:
-      return export_render::Autopilot(in, true);
-    case ExportFormat::kPx4Qgc:
-      return export_render::Px4Qgc(in);
-    case ExportFormat::kArduPilot:
-      return export_render::Autopilot(in, false);
-    case ExportFormat::kGazebo:
-      return export_render::Rotors(in);
-    case ExportFormat::kSdf:
-      return export_render::Sdf(in);
-    case ExportFormat::kJson:
-      return export_render::Json(in, sensors);
-  }
-  return UsageError("export: unknown format");
+  auto document = [&]() -> Expected<ExportDocument> {
+    switch (format) {
+      case ExportFormat::kKalibr:
+        return export_render::Kalibr(in, false);
+      case ExportFormat::kOpenVins:
+        return export_render::Kalibr(in, true);
+      case ExportFormat::kVins:
+        return export_render::Vins(in);
+      case ExportFormat::kPx4:
+        return export_render::Autopilot(in, true);
+      case ExportFormat::kPx4Qgc:
+        return export_render::Px4Qgc(in);
+      case ExportFormat::kArduPilot:
+        return export_render::Autopilot(in, false);
+      case ExportFormat::kGazebo:
+        return export_render::Rotors(in);
+      case ExportFormat::kSdf:
+        return export_render::Sdf(in);
+      case ExportFormat::kJson:
+        return export_render::Json(in, sensors);
+    }
+    return UsageError("export: unknown format");
+  }();
+  if (document)
+    for (const std::string& failure : o.model_check_failures)
+      document->warnings.push_back(export_render::ModelCheckWarning(failure));
+  return document;
 }
 
 }  // namespace sn

@@ -103,8 +103,12 @@ struct ExportOptions {
   /// A GM is mapped to a random walk when T >= this many sample periods, to white noise below.
   double gm_random_walk_min_samples = 10.0;
   double flicker_match_tau_s = 100.0;  ///< tau_B of the bias-instability mapping [s]
-  std::string source;                  ///< e.g. the params.yaml path, quoted in the header comment
-  std::string tool_version;            ///< written into the header comment
+  /// One line per channel whose model fails its own check on the recording
+  /// ("gyro/x: ..."): written into every file as a WARNING comment (JSON:
+  /// "warnings") and returned among the document's warnings.
+  std::vector<std::string> model_check_failures;
+  std::string source;        ///< e.g. the params.yaml path, quoted in the header comment
+  std::string tool_version;  ///< written into the header comment
   [[nodiscard]] Status Validate() const;
 };
 

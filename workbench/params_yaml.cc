@@ -107,7 +107,7 @@ std::vector<std::string_view> ChannelKeys() {
     keys.push_back(kScalarNoiseTerms[k].name);
   }
   for (std::string_view k : {kSinusoidBlockName, std::string_view("kalman"), std::string_view("fit"),
-                             std::string_view("classical"), std::string_view("notes")})
+                             std::string_view("classical"), std::string_view("notes"), std::string_view("validation")})
     keys.push_back(k);
   return keys;
 }
@@ -199,6 +199,29 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
     const Place here = at.Child(key);
     Expected<Parameter> p = Parameter{};
     if (key == "kalman" || key == "classical" || key == "fit" || key == "notes") continue;
+    if (key == "validation") {
+      // The run's own check of this model ({verdict, reasons}): a failing one
+      // is carried into every export as a warning.
+      if (!v.IsMap()) return here.Fail(v, ": expected a mapping {verdict, reasons}");
+      if (auto ok = OnlyKeys(v, {"verdict", "reasons"}, here); !ok) return ok;
+      auto verdict = Text(v["verdict"], here.Child("verdict"));
+      if (!verdict) return std::unexpected(verdict.error());
+      if (*verdict != "pass" && *verdict != "fail")
+        return here.Child("verdict").Fail(v["verdict"], ": " + Quote(*verdict) + " is not pass or fail");
+      if (*verdict == "fail") {
+        std::string reasons;
+        if (const YAML::Node r = v["reasons"]) {
+          if (!r.IsSequence()) return here.Child("reasons").Fail(r, ": expected a list of sentences");
+          for (const auto& sentence : r) {
+            auto t = Text(sentence, here.Child("reasons"));
+            if (!t) return std::unexpected(t.error());
+            reasons += (reasons.empty() ? "" : "; ") + *t;
+          }
+        }
+        cm.check_failure = reasons.empty() ? "the model check failed" : reasons;
+      }
+      continue;
+    }
     if (key == "units") {
       auto u = Text(v, here);
       if (!u) return std::unexpected(u.error());

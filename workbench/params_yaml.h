@@ -16,6 +16,9 @@ struct ChannelModel {
   std::string name;   ///< "gyro/x"
   std::string units;  ///< "rad/s"
   NoiseModel model;
+  /// Why the run's check of this model on its recording failed (params.yaml's
+  /// validation block, verdict fail); empty when it passed or was not checked.
+  std::string check_failure;
 };
 
 struct ModelFile {

@@ -130,7 +130,7 @@ Expected<FittedChannel> FitAnalysedChannel(const PipelineOptions& o, const Signa
   out.record.analysis = analysis;
   out.record.fit = f.fit;
   const nlohmann::json fj = FitResultToJson(f.fit, analysis.mean, analysis.units);
-  out.params.model = {analysis.name, signal.units, f.model};
+  out.params.model = {analysis.name, signal.units, f.model, ""};
   out.params.extra["fit"] = fj["fit"];
   out.params.extra["classical"] = fj["classical"];
   out.fit_usable = f.fit.usable;
@@ -148,6 +148,7 @@ Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const C
     out.record.validation = ValidationRecordOf(*validation);
     out.pass = validation->result.pass;
     f.verdict = validation->result.pass ? "pass" : "fail";
+    out.params.extra["validation"] = {{"verdict", f.verdict}, {"reasons", validation->result.reasons}};
   } else {
     out.record.validation = NotValidated(fit.usable ? "the model has no white or quantization noise, so no "
                                                       "measurement noise for the filter"
@@ -314,6 +315,14 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   std::vector<ExportChannel> export_channels;
   for (const ChannelModel& c : models) export_channels.push_back({c.name, c.units, c.model});
   ExportOptions export_options;
+  for (const ChannelOutcome& c : *outcomes)
+    if (!c.pass) {
+      std::string reasons;
+      if (c.record.validation)
+        for (const std::string& r : c.record.validation->reasons) reasons += (reasons.empty() ? "" : "; ") + r;
+      export_options.model_check_failures.push_back(c.params.model.name + " (" +
+                                                    (reasons.empty() ? "the model check failed" : reasons) + ")");
+    }
   export_options.sample_rate_hz = params.sample_rate_hz;
   export_options.source = o.outdir + "/params.yaml";
   export_options.tool_version = ToolVersion();

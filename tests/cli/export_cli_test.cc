@@ -1,6 +1,7 @@
 // `export` through the command line: the flags the consumers need
 // (--accel-from, --strict, --rotors-fork, --link-name, the per-consumer filter
-// rate named in the file), one-line errors, and nothing written on refusal.
+// rate named in the file), a model that failed its check named in every file,
+// one-line errors, and nothing written on refusal.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,6 +82,41 @@ TEST_F(Export, StrictRefusesAValueOutsideTheDocumentedRange) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\nEKF2_GYR_NOISE 0.02\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("from --filter-rate"), std::string::npos);
+}
+
+TEST_F(Export, AModelThatFailedItsCheckIsNamedInEveryFileAndStrictExits5) {
+  // params.yaml's validation block as `run` writes it: a fail is a WARNING
+  // line in each format's file (JSON: "warnings") and on stderr; --strict
+  // refuses with exit 5 and writes nothing; a pass adds nothing.
+  const std::string failed =
+      Write("failed.yaml",
+            "recording: {sample_rate_hz: 200}\nchannels:\n"
+            "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, random_walk: {density: 1.0e-5},\n"
+            "           validation: {verdict: fail, reasons: [\"the filter is over-confident\"]}}\n"
+            "  accel/x: {units: m/s^2, white: {density: 2.0e-3}, random_walk: {density: 3.0e-4},\n"
+            "            validation: {verdict: pass, reasons: []}}\n");
+  for (const char* format : {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gazebo", "sdf", "json"}) {
+    auto r = RunSensornoise("export " + failed + " --format " + format);
+    ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
+    EXPECT_NE(r.out.find("gyro/x (the filter is over-confident): this model FAILS its own check"), std::string::npos)
+        << format << "\n"
+        << r.out;
+    EXPECT_EQ(r.out.find("accel/x (the"), std::string::npos) << format;
+    EXPECT_EQ(r.ErrLines(), 1) << format << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("warning: gyro/x", 0), 0u) << r.err;
+  }
+  auto r = RunSensornoise("export " + failed + " --format px4 --strict -o " + Path("strict.params"));
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(Path("strict.params")));
+  // A verdict that is neither pass nor fail is an input error naming its place.
+  const std::string odd = Write("odd.yaml",
+                                "recording: {sample_rate_hz: 200}\nchannels:\n"
+                                "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, validation: {verdict: maybe}}\n");
+  r = RunSensornoise("export " + odd + " --format px4");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("validation.verdict"), std::string::npos) << r.err;
 }
 
 TEST_F(Export, GazeboNamesFollowTheForkAndTheLinkIsFilled) {
