@@ -102,6 +102,10 @@ void RegisterRunCommand(CLI::App& root, std::vector<Command>& commands, const Co
   app->add_flag("--force", options->force, "replace the files of an earlier run in OUTDIR");
   options->resources.Add(*app);
   app->add_flag("--smoother", options->pipeline.smoother, "also run the RTS smoother");
+  app->add_flag(
+      "--no-fallback", [options](std::int64_t) { options->pipeline.fallback = false; },
+      "--model auto: keep the selected model when it fails its own check (default: fit and check the "
+      "runners-up and the larger nested models, and keep the first that passes)");
   app->add_flag("--strict", options->strict, "exit 5 when the verdict of any channel is fail");
   app->add_option("--spec", options->spec_path,
                   "datasheet limits (docs/fleet.md, Spec files); exit 6 when a figure fails")

@@ -115,16 +115,31 @@ struct FittedChannel {
   NoiseModel model;
   bool validate = false;  ///< the fit is usable and gives the filter a measurement noise
   std::string verdict = "not validated";
+  /// After a failed check of the auto selection's model: what the summary line
+  /// adds ("'white+random_walk' failed it and was replaced", "no alternative passes").
+  std::string fallback;
+};
+
+/// A model tried in place of the auto selection's, which failed its own check:
+/// the selection it replaces keeps its candidates and reason, with `note`.
+struct Replacing {
+  const FitResult* selected = nullptr;
+  std::string note;
 };
 
 Expected<FittedChannel> FitAnalysedChannel(const PipelineOptions& o, const SignalInfo& signal,
-                                           const ChannelAnalysis& analysis, const FitSamples& samples) {
+                                           const ChannelAnalysis& analysis, const FitSamples& samples,
+                                           const Replacing* replacing = nullptr) {
   FittedChannel f;
   const auto t = Clock::now();
   auto fit = FitChannel(analysis, samples, o.fit);
   if (!fit) return std::unexpected(fit.error());
   f.out.seconds_fit = Since(t);
   f.fit = std::move(*fit);
+  if (replacing != nullptr) {
+    f.fit.candidates = replacing->selected->candidates;
+    f.fit.selection_reason = replacing->selected->selection_reason + "; " + replacing->note;
+  }
   f.model = FittedNoiseModel(f.fit, analysis.mean);
   ChannelOutcome& out = f.out;
   out.record.analysis = analysis;
@@ -137,6 +152,113 @@ Expected<FittedChannel> FitAnalysedChannel(const PipelineOptions& o, const Signa
   if (!f.fit.usable) out.fit_problem = analysis.name + " (" + f.fit.termination + ": " + f.fit.message + ")";
   f.validate = f.fit.usable && HasMeasurementNoise(f.model, 1.0 / signal.sample_rate_hz);
   return f;
+}
+
+/// What the auto selection tries when its model fails its own check (in this
+/// order, at most five): the two best-ranked clean runners-up of the Allan
+/// criterion, then the selected model with a random walk added, with a
+/// bias-instability term added, with one more GM term. A model missing a slow
+/// term leaves the filter's bias too stiff (over-confident); the larger nested
+/// models give it that freedom.
+std::vector<ModelSpec> FallbackSpecs(const FitResult& fit, int max_gauss_markov) {
+  std::vector<ModelSpec> out;
+  auto add = [&](const ModelSpec& spec) {
+    // A spec with tones takes its frequencies from the line search inside the
+    // auto selection only; fixed, it has no start to fit from.
+    if (spec.sinusoid_count > 0) return;
+    if (spec == fit.spec || std::find(out.begin(), out.end(), spec) != out.end()) return;
+    out.push_back(spec);
+  };
+  std::vector<const Candidate*> ranked;
+  for (const Candidate& c : fit.candidates)
+    if (c.clean && std::isfinite(c.criterion)) ranked.push_back(&c);
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const Candidate* a, const Candidate* b) { return a->criterion < b->criterion; });
+  for (const Candidate* c : ranked) {
+    if (out.size() >= 2) break;
+    if (auto spec = ParseModelSpec(c->spec, SpecSource::kFitted)) add(*spec);
+  }
+  if (!fit.spec.random_walk) {
+    ModelSpec larger = fit.spec;
+    larger.random_walk = true;
+    add(larger);
+  }
+  if (!fit.spec.bias_instability) {
+    ModelSpec larger = fit.spec;
+    larger.bias_instability = true;
+    add(larger);
+  }
+  if (fit.spec.gauss_markov_count < max_gauss_markov) {
+    ModelSpec larger = fit.spec;
+    ++larger.gauss_markov_count;
+    add(larger);
+  }
+  return out;
+}
+
+/// The auto selection's model failed its own check on the recording: each of
+/// FallbackSpecs is fitted and checked in turn on the same samples (read and
+/// analysed again: the check consumed them), and the first that passes
+/// replaces it, the reason saying so. When none passes, the selected model
+/// stays, its reason and a warning say so. Costs one read, analysis, fit and
+/// check per model tried, only on a channel whose check failed.
+Status TryPassingAlternatives(const PipelineOptions& o, const RecordingInfo& rec, const ChannelRef& ref,
+                              WorkerBuffers& buffers, FittedChannel& fitted,
+                              std::optional<ChannelValidation>& validation, ChannelAnalysis& analysis) {
+  const std::string selected = fitted.fit.spec.ToString();
+  const std::string why = validation->result.reasons.empty() ? "its check failed" : validation->result.reasons[0];
+  std::vector<std::string> tried;
+  for (const ModelSpec& spec : FallbackSpecs(fitted.fit, o.fit.max_gauss_markov)) {
+    if (auto ok = ReadFiniteChannel(rec, *ref.signal, ref.axis, buffers.samples); !ok) return ok;
+    auto again =
+        AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, o.analysis, buffers.scratch, buffers.threads);
+    if (!again) return std::unexpected(again.error());
+    again->name = analysis.name;
+    again->units = analysis.units;
+    again->warnings = analysis.warnings;
+    PipelineOptions fixed = o;
+    fixed.fit.auto_select = false;
+    fixed.fit.spec = spec;
+    tried.push_back(spec.ToString());
+    const Replacing replacing{&fitted.fit, "'" + selected + "' failed its own check on the recording (" + why + "); '" +
+                                               spec.ToString() + "' passes it and replaces it"};
+    auto alternative =
+        FitAnalysedChannel(fixed, *ref.signal, *again, FitSamples::InMemory(buffers.samples.span()), &replacing);
+    // A model that cannot be fitted or checked here is passed over: the
+    // fallback never fails a run that its selection alone completes.
+    if (!alternative) {
+      tried.back() += " (not fitted: " + alternative.error().message + ")";
+      continue;
+    }
+    if (!alternative->validate) continue;
+    auto checked = ValidateOneChannel(rec, ref, alternative->model, buffers, o.smoother);
+    if (!checked) {
+      if (checked.error().code == ErrorCode::kInput) return std::unexpected(checked.error());  // the file
+      tried.back() += " (not checked: " + checked.error().message + ")";
+      continue;
+    }
+    if (!checked->result.pass) continue;
+    alternative->out.seconds_analysis = fitted.out.seconds_analysis;
+    alternative->out.seconds_fit += fitted.out.seconds_fit;
+    alternative->fallback = "the selected '" + selected + "' failed it and was replaced";
+    fitted = std::move(*alternative);
+    validation = std::move(*checked);
+    analysis = std::move(*again);
+    return {};
+  }
+  std::string list;
+  for (const std::string& t : tried) list += (list.empty() ? "'" : ", '") + t + "'";
+  const std::string note =
+      "'" + selected + "' fails its own check on the recording (" + why + ")" +
+      (tried.empty() ? std::string("; no other model to try") : "; no alternative passes either (tried " + list + ")");
+  fitted.fit.selection_reason += "; " + note;
+  if (fitted.out.record.fit) fitted.out.record.fit->selection_reason = fitted.fit.selection_reason;
+  if (fitted.out.params.extra.contains("fit"))
+    fitted.out.params.extra["fit"]["selection_reason"] = fitted.fit.selection_reason;
+  fitted.out.record.analysis.warnings.push_back("model check: " + note +
+                                                "; the filter parameters are not consistent with this sensor");
+  fitted.fallback = tried.empty() ? "no other model to try" : "no alternative passes either";
+  return {};
 }
 
 /// The verdict, the summary line and the spec checks of a fitted channel.
@@ -156,6 +278,7 @@ Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const C
   }
   const double tau0 = 1.0 / signal.sample_rate_hz;
   out.summary = Summary(EscapeControl(analysis.name), EscapeControl(signal.units), fit, tau0, f.verdict);
+  if (!f.fallback.empty()) out.summary += " (" + f.fallback + ")";
   if (o.spec) {
     SpecChannelInput input{
         analysis.name, signal.units, tau0, fit.model, analysis.allan.empty() ? nullptr : &analysis.allan[0],
@@ -213,6 +336,12 @@ Expected<std::vector<ChannelOutcome>> RunStreamed(const PipelineOptions& o, cons
     f.out.seconds_analysis = seconds_analysis;
     if (f.validate) f.out.seconds_validation = seconds_validation;
     const ChannelValidation* v = (*validations)[c] ? &*(*validations)[c] : nullptr;
+    if (v != nullptr && !v->result.pass && o.fit.auto_select && o.fallback) {
+      // The alternatives need the samples in memory, which a streamed record has not.
+      f.fallback = "alternatives not tried: the record was streamed; a larger --max-memory tries them";
+      f.out.record.analysis.warnings.push_back("model check: the selected '" + f.fit.spec.ToString() +
+                                               "' fails its own check; " + f.fallback);
+    }
     if (auto ok = FinishChannel(o, *refs[c].signal, analysis->channels[c], f, v); !ok)
       return std::unexpected(ok.error().WithContext(o.recording + ": " + refs[c].name()));
     progress.Done(refs[c].name(), "done (" + f.verdict + ")");
@@ -282,6 +411,13 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
             if (!v) return std::unexpected(v.error().WithContext(where));
             fitted->out.seconds_validation = Since(t);
             validation = std::move(*v);
+            if (!validation->result.pass && o.fit.auto_select && o.fallback) {
+              Note(o.progress, "run " + name + ": the model fails its check; trying the alternatives");
+              t = Clock::now();
+              if (auto ok = TryPassingAlternatives(o, *rec, ref, buffers, *fitted, validation, *analysis); !ok)
+                return std::unexpected(ok.error().WithContext(where));
+              fitted->out.seconds_validation += Since(t);
+            }
           }
           if (auto ok = FinishChannel(o, *ref.signal, *analysis, *fitted, validation ? &*validation : nullptr); !ok)
             return std::unexpected(ok.error());

@@ -44,6 +44,10 @@ struct PipelineOptions {
   int jobs = 0;  ///< threads in all (0: all cores)
   double max_memory_gb = 2.0;
   bool smoother = false;
+  /// --model auto: when the selected model fails its own check, fit and check
+  /// the runners-up and the larger nested models and keep the first that
+  /// passes (in memory only; a streamed record keeps the selection, noted).
+  bool fallback = true;
   /// --spec: datasheet limits checked per channel (spec_screening.h) into
   /// results.json (`spec` per channel and at the top).
   std::optional<SpecFile> spec;

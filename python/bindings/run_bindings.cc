@@ -21,7 +21,7 @@ namespace py = pybind11;
 
 py::dict Run(const std::string& recording, const std::string& outdir, bool force, const py::dict& analysis,
              const py::dict& fit, const std::vector<std::string>& datasets, std::optional<double> rate, bool allow_gaps,
-             int jobs, double max_memory_gb, bool smoother) {
+             int jobs, double max_memory_gb, bool smoother, bool fallback) {
   PipelineOptions p;
   p.recording = recording;
   p.outdir = outdir;
@@ -38,6 +38,7 @@ py::dict Run(const std::string& recording, const std::string& outdir, bool force
   if (!(max_memory_gb > 0.0)) Raise(Error{ErrorCode::kUsage, "max_memory_gb must be > 0"});
   p.max_memory_gb = max_memory_gb;
   p.smoother = smoother;
+  p.fallback = fallback;
   p.command_line = "sensornoise.run (Python)";
   if (outdir.empty()) Raise(Error{ErrorCode::kUsage, "outdir: the output folder name is empty"});
   OutputFolderOptions folder_options;
@@ -73,7 +74,7 @@ py::object ReadResults(const std::string& path) {
 void RegisterRun(py::module_& m) {
   m.def("_run", &Run, py::arg("recording"), py::arg("outdir"), py::arg("force"), py::arg("analysis"), py::arg("fit"),
         py::arg("datasets"), py::arg("rate"), py::arg("allow_gaps"), py::arg("jobs"), py::arg("max_memory_gb"),
-        py::arg("smoother"));
+        py::arg("smoother"), py::arg("fallback"));
   m.def("_read_results", &ReadResults, py::arg("path"));
 }
 

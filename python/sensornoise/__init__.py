@@ -481,13 +481,14 @@ class RunResult:
 def run(path, outdir, model="auto", force=False, jobs=0, max_memory_gb=2.0, smoother=False, max_gm=3, bootstrap=0,
         seed=1, refine=True, selection="likelihood", taus="octave", stats="oadev", confidence=0.683, robust="auto", lines=True,
         psd_segment=None, psd_window="hann", psd_overlap=0.5, detrend="mean", skip_start=0.0, exclude=(),
-        dataset=None, rate=None, allow_gaps=False):
+        dataset=None, rate=None, allow_gaps=False, fallback=True):
     """The whole job of `sensornoise run` on a recording: every channel
     analysed, fitted and validated; results.json, params.yaml, the exports and
     report.html / report.md written into `outdir` (docs/results.md).
 
     The folder is created, or must hold only an earlier run's files (replaced
-    with force=True). Arguments are the command line's flags. Raises
+    with force=True). Arguments are the command line's flags (fallback=False:
+    --no-fallback, keep an auto-selected model that fails its own check). Raises
     NumericalError after writing the files when a channel's fit is not usable
     (as `run` exits 4).
 
@@ -501,7 +502,7 @@ def run(path, outdir, model="auto", force=False, jobs=0, max_memory_gb=2.0, smoo
     outdir = _os.fspath(outdir)
     summary = _core._run(_os.fspath(path), outdir, bool(force), analysis, fit_settings, datasets,
                          None if rate is None else float(rate), bool(allow_gaps), int(jobs), float(max_memory_gb),
-                         bool(smoother))
+                         bool(smoother), bool(fallback))
     return RunResult(outdir, summary)
 
 

@@ -138,6 +138,39 @@ TEST_F(Pipeline, FitRefinesAShortRecordByTheLikelihoodUnlessToldNot) {
   }
 }
 
+TEST_F(Pipeline, AnAutoSelectedModelThatFailsItsCheckIsReplacedByOneThatPasses) {
+  // The consumer-MEMS preset (white + bias instability + random walk) over ten
+  // minutes: on gyro/x the auto selection picks white noise alone, whose
+  // filter is over-confident against the simulated truth (NEES far above its
+  // band). run fits and checks the alternatives and keeps the first that
+  // passes; --no-fallback keeps the failing model, names it in every export
+  // and exits 5 with --strict.
+  const auto sim =
+      RunSensornoise("simulate --preset mems --duration 600 --rate 200 --seed 2 --quiet -o " + Path("mems.h5"));
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  auto r = RunSensornoise("run " + Path("mems.h5") + " --quiet --no-fallback --strict -o " + Path("kept"));
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  auto kept = nlohmann::json::parse(Slurp(Path("kept/results.json")));
+  ASSERT_EQ(kept["channels"][0]["name"], "gyro/x");
+  ASSERT_EQ(kept["channels"][0]["validation"]["verdict"], "fail") << "the premise: the selection's model fails";
+  const std::string failed_spec = kept["channels"][0]["fit"]["spec"];
+  EXPECT_NE(kept["exports"]["px4"].get<std::string>().find("# WARNING: gyro/x"), std::string::npos);
+
+  r = RunSensornoise("run " + Path("mems.h5") + " -o " + Path("replaced"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto replaced = nlohmann::json::parse(Slurp(Path("replaced/results.json")));
+  const auto& x = replaced["channels"][0];
+  EXPECT_EQ(x["validation"]["verdict"], "pass") << x["fit"]["selection_reason"];
+  EXPECT_NE(x["fit"]["spec"], failed_spec);
+  const std::string reason = x["fit"]["selection_reason"];
+  EXPECT_NE(reason.find("'" + failed_spec + "' failed its own check"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("passes it and replaces it"), std::string::npos) << reason;
+  EXPECT_NE(r.out.find("failed it and was replaced"), std::string::npos) << r.out;
+  // The candidates of the selection it replaced are kept.
+  EXPECT_EQ(x["fit"]["candidates"].size(), kept["channels"][0]["fit"]["candidates"].size());
+  EXPECT_EQ(replaced["exports"]["px4"].get<std::string>().find("# WARNING: gyro/x"), std::string::npos);
+}
+
 TEST_F(Pipeline, RunWritesEveryFileAndASelfContainedReport) {
   const std::string out = Path("run2");
   auto r = RunSensornoise("run " + Path("rec.h5") + " --model white+gm -o " + out);

@@ -182,6 +182,16 @@ def test_run_writes_what_the_cli_run_writes(mems_recording, tmp_path):
     assert [line for line in stdout.splitlines() if not line.startswith("wrote")] == result.channel_lines
 
 
+def test_run_without_fallback_equals_the_cli_no_fallback(mems_recording, tmp_path):
+    # fallback=False is --no-fallback: the same models and verdicts channel by channel.
+    run_cli("run", mems_recording, "-o", tmp_path / "cli", "--quiet", "--no-fallback")
+    mine = sn.run(mems_recording, tmp_path / "py", fallback=False).results
+    cli = json.loads((tmp_path / "cli" / "results.json").read_text())
+    for a, b in zip(mine["channels"], cli["channels"]):
+        assert a["fit"]["spec"] == b["fit"]["spec"]
+        assert a["validation"]["verdict"] == b["validation"]["verdict"]
+
+
 def test_fit_carries_the_cramer_rao_bounds_of_the_cli(table1_recording, tmp_path):
     params = tmp_path / "params.yaml"
     run_cli("fit", table1_recording, "--model", "white+gm", "--quiet", "-o", params)
