@@ -21,6 +21,7 @@ add_library(sn_core
   fft_plan.cc
   flicker_fit.cc
   sample_rate.cc
+  drift.cc
 )
 add_library(sensornoise::core ALIAS sn_core)
 target_include_directories(sn_core PUBLIC ${PROJECT_SOURCE_DIR})
