@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include "exports/filter_export.h"
 #include "lib/atomic_file.h"
+#include "lib/drift.h"
 #include "lib/message_text.h"
 #include "lib/parallel.h"
 #include "workbench/channel_analysis.h"
@@ -261,6 +262,73 @@ Status TryPassingAlternatives(const PipelineOptions& o, const RecordingInfo& rec
   return {};
 }
 
+/// The units of the integral of a signal in `units`: "rad/s" -> "rad",
+/// "m/s^2" -> "m/s" -> "m"; otherwise "<units>*s" (or "*s^2").
+std::string IntegratedUnits(const std::string& units, int order) {
+  auto ends = [&](const std::string& tail) {
+    return units.size() > tail.size() && units.compare(units.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  if (ends("/s^2")) return order == 1 ? units.substr(0, units.size() - 2) : units.substr(0, units.size() - 4);
+  if (ends("/s")) return order == 1 ? units.substr(0, units.size() - 2) : units.substr(0, units.size() - 2) + "*s";
+  return units + (order == 1 ? "*s" : "*s^2");
+}
+
+/// The drift every channel's fitted model means (lib/drift.h) from 1 s to 1 h,
+/// and the drift of the model each consumer family is given (the reduced
+/// white + random walk of Kalibr, OpenVINS, VINS, PX4 and ArduPilot; Gazebo's
+/// white + one GM): a gyro's angle, an accelerometer's velocity and position.
+/// The bias-instability floor is taken to hold up to the longest horizon.
+void AddDrift(RunResult& results, const std::vector<ExportChannel>& channels, const ExportOptions& export_options) {
+  const double fs = export_options.sample_rate_hz;
+  const std::vector<double> horizons = DriftHorizons(1.0, 3600.0, 4);
+  auto reduced = ReduceChannels(channels, export_options);
+  for (std::size_t i = 0; i < results.channels.size() && i < channels.size(); ++i) {
+    ChannelRecord& record = results.channels[i];
+    if (!record.fit || !record.fit->usable) continue;
+    const ExportChannel& channel = channels[i];
+    const std::string signal = channel.name.substr(0, channel.name.find('/'));
+    const ReducedNoise* r = nullptr;
+    if (reduced)
+      for (const ReducedNoise& x : *reduced)
+        if (x.name == channel.name) r = &x;
+    std::vector<std::pair<std::string, NoiseModel>> consumers;
+    if (r != nullptr && r->to_si > 0.0) {
+      // Back to the channel's units: the reduction is in SI.
+      NoiseModel walk;
+      walk.white = Parameter{r->noise_density / r->to_si};
+      if (r->random_walk > 0.0) walk.random_walk = Parameter{r->random_walk / r->to_si};
+      consumers.emplace_back("white+random_walk (kalibr, openvins, vins, px4, ardupilot)", walk);
+      NoiseModel gazebo;
+      gazebo.white = walk.white;
+      const double t = r->bias_correlation_time_s, k = r->gazebo_random_walk / r->to_si;
+      if (t > 0.0 && k > 0.0) {
+        gazebo.gauss_markov.push_back({Parameter{k * std::sqrt(t / 2.0)}, Parameter{t}, true});
+      } else if (k > 0.0) {
+        gazebo.random_walk = Parameter{k};
+      }
+      consumers.emplace_back("gazebo (white + one GM)", gazebo);
+    }
+    const std::vector<std::pair<int, std::string>> quantities =
+        signal == "accel"  ? std::vector<std::pair<int, std::string>>{{1, "velocity"}, {2, "position"}}
+        : signal == "gyro" ? std::vector<std::pair<int, std::string>>{{1, "angle"}}
+                           : std::vector<std::pair<int, std::string>>{{1, "integral"}};
+    for (const auto& [order, quantity] : quantities) {
+      auto full = PredictDrift(channel.model, fs, horizons, order);
+      if (!full) continue;
+      DriftRecord d;
+      d.quantity = quantity;
+      d.units = IntegratedUnits(channel.units, order);
+      d.order = order;
+      d.horizon_s = horizons;
+      d.full = full->sigma;
+      d.left_out = full->left_out;
+      for (const auto& [name, model] : consumers)
+        if (auto c = PredictDrift(model, fs, horizons, order)) d.consumers.emplace_back(name, c->sigma);
+      record.drift.push_back(std::move(d));
+    }
+  }
+}
+
 /// The verdict, the summary line and the spec checks of a fitted channel.
 Status FinishChannel(const PipelineOptions& o, const SignalInfo& signal, const ChannelAnalysis& analysis,
                      FittedChannel& f, const ChannelValidation* validation) {
@@ -462,6 +530,7 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   export_options.sample_rate_hz = params.sample_rate_hz;
   export_options.source = o.outdir + "/params.yaml";
   export_options.tool_version = ToolVersion();
+  AddDrift(results, export_channels, export_options);
   results.exports.emplace();
   std::string kalibr;
   if (IsInertial(models) && unusable.empty()) {

@@ -75,6 +75,21 @@ TEST_F(Pipeline, AnalyzeFitValidateExportRecoverTheTruth) {
     EXPECT_NEAR(m["gauss_markov"][0]["tau_c_s"].get<double>() / kT, 1.0, 4 * rel) << c["name"];
     EXPECT_TRUE(c["fit"]["usable"].get<bool>());
     EXPECT_EQ(c["validation"]["verdict"], "pass") << c["validation"]["reasons"].dump();
+    // The drift of the angle under the fitted white + GM (lib/drift.h), from
+    // the integral of its covariance written out here: N^2 t + 2 sigma^2 T^2 (t/T - 1 + e^(-t/T)).
+    ASSERT_EQ(c["drift"].size(), 1u);
+    const auto& d = c["drift"][0];
+    EXPECT_EQ(d["quantity"], "angle");
+    EXPECT_EQ(d["units"], "rad");
+    const double n = m["white"]["density"], sigma = m["gauss_markov"][0]["sigma"], tc = m["gauss_markov"][0]["tau_c_s"];
+    ASSERT_EQ(d["horizon_s"].front(), 1.0);
+    ASSERT_EQ(d["horizon_s"].back(), 3600.0);
+    for (std::size_t h = 0; h < d["horizon_s"].size(); ++h) {
+      const double t = d["horizon_s"][h];
+      const double expected = std::sqrt(n * n * t + 2 * sigma * sigma * tc * tc * (t / tc - 1 + std::exp(-t / tc)));
+      EXPECT_NEAR(d["full"][h].get<double>() / expected, 1.0, 1e-9) << t;
+    }
+    EXPECT_EQ(d["consumers"].size(), 2u);
   }
 
   // validate the fitted params: pass; a wrong model (sigma x10): fail, exit 5 with --strict.

@@ -105,6 +105,20 @@ struct ChannelTimings {
 
 /// One channel: its analysis, and after a fit its model and read-off figures,
 /// validation, spec checks and timings.
+/// The drift a channel's model means (lib/drift.h): the 1-sigma error of the
+/// integrated signal at each horizon, under the fitted model and under the
+/// model each consumer family is given by its export (filter_export.h).
+struct DriftRecord {
+  std::string quantity;  ///< "angle" (a gyro), "velocity" or "position" (an accelerometer)
+  std::string units;     ///< of the integral: "rad", "m/s", "m", or "<units>*s" ...
+  int order = 1;         ///< 1: the integral, 2: the double integral
+  std::vector<double> horizon_s;
+  std::vector<double> full;  ///< under the fitted model
+  /// Under each consumer family's model: {name, sigma per horizon}.
+  std::vector<std::pair<std::string, std::vector<double>>> consumers;
+  std::vector<std::string> left_out;  ///< terms not in a 1-sigma drift (lib/drift.h)
+};
+
 struct ChannelRecord {
   ChannelAnalysis analysis;
   /// False when the file has no fft_lines: the line search was not run (a
@@ -116,6 +130,7 @@ struct ChannelRecord {
   std::optional<ValidationRecord> validation;
   std::optional<std::vector<SpecCheck>> spec;
   std::optional<ChannelTimings> timings;
+  std::vector<DriftRecord> drift;  ///< empty when not computed (no usable fit)
 };
 
 /// The run's verdict against a spec (--spec), over every channel.

@@ -509,6 +509,34 @@ std::vector<SpecCheck> ReadSpecChecks(const In& j, const std::string& channel) {
   return out;
 }
 
+json DriftToJson(const DriftRecord& d) {
+  json consumers = json::array();
+  for (const auto& [name, sigma] : d.consumers) consumers.push_back({{"name", name}, {"sigma", Numbers(sigma)}});
+  return {
+      {"quantity", d.quantity},  {"units", d.units},       {"order", d.order},      {"horizon_s", Numbers(d.horizon_s)},
+      {"full", Numbers(d.full)}, {"consumers", consumers}, {"left_out", d.left_out}};
+}
+
+DriftRecord ReadDrift(const In& j) {
+  DriftRecord d;
+  d.quantity = j.String("quantity");
+  d.units = j.String("units");
+  d.order = j.Int("order");
+  if (d.order != 1 && d.order != 2) j.At("order").Fail("expected 1 or 2");
+  d.horizon_s = j.Numbers("horizon_s");
+  d.full = j.Numbers("full");
+  j.SameLength(d.full.size(), d.horizon_s.size(), "full", "horizon_s");
+  const In consumers = j.At("consumers");
+  for (std::size_t i = 0; i < consumers.Size(); ++i) {
+    const In c = consumers.Element(i);
+    std::vector<double> sigma = c.Numbers("sigma");
+    c.SameLength(sigma.size(), d.horizon_s.size(), "sigma", "horizon_s");
+    d.consumers.emplace_back(c.String("name"), std::move(sigma));
+  }
+  d.left_out = j.Strings("left_out");
+  return d;
+}
+
 json ChannelToJson(const ChannelRecord& c) {
   json out = ChannelAnalysisToJson(c.analysis);
   if (c.fit) {
@@ -520,6 +548,11 @@ json ChannelToJson(const ChannelRecord& c) {
   if (c.timings)
     out["timings_s"] = {
         {"analysis", c.timings->analysis}, {"fit", c.timings->fit}, {"validation", c.timings->validation}};
+  if (!c.drift.empty()) {
+    json drift = json::array();
+    for (const DriftRecord& d : c.drift) drift.push_back(DriftToJson(d));
+    out["drift"] = drift;
+  }
   return out;
 }
 
@@ -545,6 +578,10 @@ ChannelRecord ReadChannel(const In& c) {
   if (c.Has("timings_s")) {
     const In t = c.Object("timings_s");
     r.timings = ChannelTimings{t.Number("analysis"), t.Number("fit"), t.Number("validation")};
+  }
+  if (c.Has("drift")) {
+    const In drift = c.At("drift");
+    for (std::size_t i = 0; i < drift.Size(); ++i) r.drift.push_back(ReadDrift(drift.Element(i)));
   }
   return r;
 }
