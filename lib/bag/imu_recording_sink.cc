@@ -94,7 +94,10 @@ Status ImuRecordingSink::Add(const ImuMessage& m) {
   // by 1e9, not multiplied by 1e-9 (which no double holds exactly): IEEE 754
   // division of two exact operands rounds once, to the nearest double, as
   // docs/formats.md promises.
-  times_.push_back(static_cast<double>(stamp - origin_ns_) / 1e9);
+  // stamp >= origin, but their int64 difference can overflow for hostile
+  // stamps (INT64_MAX - INT64_MIN): taken in uint64, where it fits.
+  times_.push_back(static_cast<double>(static_cast<std::uint64_t>(stamp) - static_cast<std::uint64_t>(origin_ns_)) /
+                   1e9);
   if (times_.size() >= kBlockRows) return Flush();
   return {};
 }

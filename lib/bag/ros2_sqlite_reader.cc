@@ -223,7 +223,9 @@ Expected<std::vector<BagTopic>> ListRos2SqliteTopics(const std::string& path) {
     BagTopic topic{row.name, row.type, 0, 0.0};
     if (const auto it = spans.find(row.id); it != spans.end()) {
       topic.count = it->second.count;
-      const double seconds = static_cast<double>(it->second.last - it->second.first) * 1e-9;
+      // In double: the stamps are the file's, and last - first of two int64
+      // stamps can overflow (INT64_MAX - INT64_MIN).
+      const double seconds = (static_cast<double>(it->second.last) - static_cast<double>(it->second.first)) * 1e-9;
       if (topic.count >= 2 && seconds > 0) topic.rate_hz = static_cast<double>(topic.count - 1) / seconds;
     }
     out.push_back(std::move(topic));
