@@ -6,6 +6,8 @@
 // warned about on stderr, and with --strict refused (exit 3); a channel whose
 // model failed its own check in the run (params.yaml's validation block) puts a
 // WARNING line into the file and on stderr, and with --strict exits 5.
+// --inflate auto|none|X scales the noise density and random walk
+// (exports/inflation.h); every file states the principled factor either way.
 #include <cstdio>
 
 #include "cli/command.h"
@@ -31,6 +33,9 @@ struct ExportCommandOptions {
   std::string accel_from, gyro_from;
   std::string rotors_fork = "upstream";
   std::string link_name, robot_namespace;
+  std::string inflate = "none";
+  std::string horizon = "1:600";
+  double inflation_confidence = 0.95;
   bool strict = false;
   bool force = false;
 };
@@ -49,7 +54,7 @@ Status AddChannelsFrom(const std::string& path, Quantity kind, const char* flag,
   std::size_t added = 0;
   for (const ChannelModel& c : file->channels)
     if (IsKind(c, kind)) {
-      out.push_back({c.name, c.units, c.model});
+      out.push_back({c.name, c.units, c.model, c.alternatives});
       ++added;
     }
   if (added == 0)
@@ -76,7 +81,7 @@ Status Run(const ExportCommandOptions& o) {
   std::vector<ExportChannel> channels;
   std::vector<std::string> failures;
   for (const ChannelModel& c : file->channels) {
-    channels.push_back({c.name, c.units, c.model});
+    channels.push_back({c.name, c.units, c.model, c.alternatives});
     if (!c.check_failure.empty()) failures.push_back(c.name + " (" + c.check_failure + ")");
   }
   if (!o.accel_from.empty())
@@ -94,6 +99,9 @@ Status Run(const ExportCommandOptions& o) {
   options.source = o.params;
   options.tool_version = ToolVersion();
   options.model_check_failures = failures;
+  if (auto ok = ParseInflation(o.inflate, options); !ok) return ok;
+  if (auto ok = ParseHorizon(o.horizon, options.inflation); !ok) return ok;
+  options.inflation.confidence = o.inflation_confidence;
   // The flags were checked when parsed and the file's rate when read: what
   // fails here keeps its own code.
   if (auto ok = options.Validate(); !ok) return std::unexpected(ok.error().WithContext(o.params));
@@ -142,6 +150,19 @@ void RegisterExportCommand(CLI::App& root, std::vector<Command>& commands, const
       ->capture_default_str();
   app->add_option("--link-name", options->link_name, "gazebo: the IMU's link (else a placeholder to fill in)");
   app->add_option("--robot-namespace", options->robot_namespace, "gazebo: the robot namespace (else a placeholder)");
+  app->add_option("--inflate", options->inflate,
+                  "auto: multiply the noise density and random walk by each channel's principled factor (the "
+                  "smallest whose predicted drift bounds the fitted model and its alternatives; docs/robotics.md); "
+                  "a number: by that; none: the sensor's own values. Every file states the principled factor")
+      ->capture_default_str();
+  app->add_option("--horizon", options->horizon,
+                  "FROM:TO seconds: the horizons the principled factor covers (how long the filter runs on the IMU "
+                  "alone between corrections)")
+      ->capture_default_str();
+  app->add_option("--inflation-confidence", options->inflation_confidence,
+                  "one-sided level of the fit-uncertainty bound the principled factor covers, in (0.5, 1)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 1.0));
   app->add_flag("--strict", options->strict,
                 "a value outside the consumer's documented range is an error (exit 3); a model that failed its own "
                 "check in the run (params.yaml validation: fail) exits 5");

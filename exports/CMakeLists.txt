@@ -3,6 +3,7 @@
 # format behind filter_export.h. Uses the noise-model vocabulary of lib/ only.
 add_library(sn_exports STATIC
   filter_export.cc
+  inflation.cc
   export_text.cc
   autopilot_ranges.cc
   export_kalibr.cc

@@ -23,7 +23,9 @@ ExportDocument Json(const Inputs& in, const std::vector<ReducedNoise>& sensors) 
                     ", \"bias\": " + Number(r.bias) + ", \"turn_on_bias\": " + Number(r.turn_on_bias) +
                     ", \"discrete_noise_at_filter_rate\": " + Number(r.noise_density * std::sqrt(f_ekf)) +
                     ", \"discrete_bias_noise_at_filter_rate\": " + Number(r.random_walk * std::sqrt(f_ekf)) +
-                    ", \"discrete_bias_noise_units\": \"" + si(r.kind, "rad/s^2", "m/s^3") + "\", \"mapping\": [";
+                    ", \"discrete_bias_noise_units\": \"" + si(r.kind, "rad/s^2", "m/s^3") +
+                    "\", \"inflation_applied\": " + Number(r.inflation_applied) +
+                    ", \"inflation_principled\": " + Number(r.inflation_walk) + ", \"mapping\": [";
     for (std::size_t i = 0; i < r.notes.size(); ++i) e += (i ? ", " : "") + JsonString(r.notes[i]);
     return e + "]}";
   };
@@ -42,6 +44,7 @@ ExportDocument Json(const Inputs& in, const std::vector<ReducedNoise>& sensors) 
            "discrete_* = value * sqrt(filter_rate_hz), the PX4/ArduPilot convention; bias = this record's "
            "bias (accelerometers: gravity removed), turn_on_bias its magnitude: one power-up, not a sigma") +
        ",\n";
+  s += "  \"inflation\": " + JsonString(InflationLine(o)) + ",\n";
   s += "  \"sample_rate_hz\": " + Number(o.sample_rate_hz) + ", \"filter_rate_hz\": " + Number(f_ekf) +
        ", \"axis_policy\": \"" + AxisPolicyName(o.axis_policy) + "\",\n";
   s += "  \"channels\": [\n";

@@ -24,6 +24,8 @@ struct Inputs {
 /// comment lines opened by `comment` (and closed by `close`).
 std::string HeaderLines(const std::string& comment, const ExportOptions& options, std::string_view what,
                         const std::string& close = "");
+/// The header line that states the inflation mode, horizons and confidence.
+std::string InflationLine(const ExportOptions& options);
 /// The warning a file carries for a channel whose model fails its own check.
 std::string ModelCheckWarning(const std::string& failure);
 /// How each term of each channel was mapped, as comment lines.

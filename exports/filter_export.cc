@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -60,7 +61,106 @@ void RemoveGravity(std::vector<ReducedNoise>& channels) {
   }
 }
 
+// The integrals a filter of this sensor kind carries: a gyro's angle; an
+// accelerometer's velocity and position.
+struct Integrals {
+  std::vector<int> orders;
+  std::vector<std::string> quantities;
+};
+Integrals IntegralsOf(ImuSensorKind k) {
+  if (k == ImuSensorKind::kGyroscope) return {{1}, {"angle"}};
+  return {{1, 2}, {"velocity", "position"}};
+}
+
+// The principled factors of one reduced channel for both consumer families.
+void PrincipledFactors(const ExportChannel& ch, const ExportOptions& o, ReducedNoise& r) {
+  const Integrals in = IntegralsOf(r.kind);
+  auto one = [&](bool gazebo, double& factor, std::string& reasoning) {
+    auto inflation = InflationFor(ch.model, ch.alternatives, ConsumerModel(r, gazebo), o.sample_rate_hz, in.orders,
+                                  in.quantities, o.inflation);
+    if (inflation) {
+      factor = inflation->factor;
+      reasoning = inflation->reasoning;
+    } else {
+      factor = 0.0;
+      reasoning = "no principled factor: " + inflation.error().message;
+    }
+  };
+  one(false, r.inflation_walk, r.inflation_walk_reasoning);
+  if (r.bias_correlation_time_s > 0.0) {
+    one(true, r.inflation_gm, r.inflation_gm_reasoning);
+  } else {
+    r.inflation_gm = r.inflation_walk;
+    r.inflation_gm_reasoning = r.inflation_walk_reasoning;
+  }
+}
+
+// Scales every channel's noise density and random walk by the factor the
+// options ask for (exports/inflation.h: one factor on both keeps the filter's
+// gain and scales its covariance), and says so in its notes.
+void ApplyInflation(std::vector<ReducedNoise>& channels, bool gazebo, const ExportOptions& o) {
+  for (ReducedNoise& r : channels) {
+    const double principled = gazebo ? r.inflation_gm : r.inflation_walk;
+    const std::string& why = gazebo ? r.inflation_gm_reasoning : r.inflation_walk_reasoning;
+    double a = 1.0;
+    std::string note;
+    switch (o.inflation_mode) {
+      case InflationMode::kNone:
+        note = "not inflated (--inflate none); the principled factor: " + why;
+        break;
+      case InflationMode::kAuto:
+        a = principled > 0.0 ? principled : 1.0;
+        note = "inflated x" + Num(a) + " (--inflate auto): " + why;
+        break;
+      case InflationMode::kFactor:
+        a = o.inflation_factor;
+        note = "inflated x" + Num(a) + " (--inflate " + Num(a) + ", the user's factor); the principled factor: " + why;
+        break;
+    }
+    r.noise_density *= a;
+    r.random_walk *= a;
+    r.gazebo_random_walk *= a;
+    r.inflation_applied = a;
+    r.notes.push_back(note);
+  }
+}
+
 }  // namespace
+
+NoiseModel ConsumerModel(const ReducedNoise& r, bool gazebo) {
+  NoiseModel m;
+  const double u = r.to_si > 0.0 ? r.to_si : 1.0;
+  m.white = Parameter{r.noise_density / u};
+  const double k = (gazebo ? r.gazebo_random_walk : r.random_walk) / u;
+  if (k > 0.0) {
+    if (gazebo && r.bias_correlation_time_s > 0.0) {
+      // RotorS's GM bias slot: stationary variance K^2 T / 2 (filter_export.h).
+      m.gauss_markov.push_back(
+          {Parameter{k * std::sqrt(r.bias_correlation_time_s / 2.0)}, Parameter{r.bias_correlation_time_s}, true});
+    } else {
+      m.random_walk = Parameter{k};
+    }
+  }
+  return m;
+}
+
+Status ParseInflation(std::string_view t, ExportOptions& o) {
+  if (t == "none") {
+    o.inflation_mode = InflationMode::kNone;
+    return {};
+  }
+  if (t == "auto") {
+    o.inflation_mode = InflationMode::kAuto;
+    return {};
+  }
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v) || v <= 0.0 || v > 1e6)
+    return UsageError("--inflate " + Quote(t) + ": expected auto, none or a factor in (0, 1e6]");
+  o.inflation_mode = InflationMode::kFactor;
+  o.inflation_factor = v;
+  return {};
+}
 
 Expected<ExportFormat> ParseExportFormat(std::string_view t) {
   if (t == "kalibr") return ExportFormat::kKalibr;
@@ -142,7 +242,9 @@ Status ExportOptions::Validate() const {
                       "; required > 0");
   if (!std::isfinite(flicker_match_tau_s) || flicker_match_tau_s <= 0.0)
     return UsageError("ExportOptions::flicker_match_tau_s = " + Num(flicker_match_tau_s) + "; required > 0");
-  return {};
+  if (inflation_mode == InflationMode::kFactor && !(std::isfinite(inflation_factor) && inflation_factor > 0.0))
+    return UsageError("ExportOptions::inflation_factor = " + Num(inflation_factor) + "; required finite and > 0");
+  return inflation.Validate();
 }
 
 Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChannel>& channels, const ExportOptions& o) {
@@ -242,6 +344,7 @@ Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChann
     r.gazebo_random_walk = r.random_walk;
     r.bias = m.bias.value * u;
     r.turn_on_bias = std::abs(r.bias);
+    PrincipledFactors(ch, o, r);
     out.push_back(std::move(r));
   }
   RemoveGravity(out);
@@ -295,6 +398,12 @@ std::vector<ReducedNoise> AggregateAxes(const std::vector<ReducedNoise>& reduced
       a.bias_correlation_time_s = with_t > 0 ? std::exp(log_t / with_t) : 0.0;
     }
     a.gazebo_random_walk = a.random_walk;
+    // Each axis carries its own factor already; the sensor's is the largest.
+    for (const ReducedNoise* r : axes) {
+      a.inflation_walk = std::max(a.inflation_walk, r->inflation_walk);
+      a.inflation_gm = std::max(a.inflation_gm, r->inflation_gm);
+      a.inflation_applied = std::max(a.inflation_applied, r->inflation_applied);
+    }
     out.push_back(std::move(a));
   }
   return out;
@@ -308,6 +417,17 @@ std::string ModelCheckWarning(const std::string& failure) {
          "consistent with the sensor (over- or under-confident); refit it (another model, a longer record) before use";
 }
 
+std::string InflationLine(const ExportOptions& o) {
+  const std::string mode = o.inflation_mode == InflationMode::kNone   ? "none (the sensor's own values)"
+                           : o.inflation_mode == InflationMode::kAuto ? "auto (the principled factor of each channel)"
+                                                                      : Num(o.inflation_factor) + " (the user's)";
+  return "Inflation: " + mode + ". The principled factor (per channel in the notes): the smallest on the noise " +
+         "density and random walk whose predicted drift bounds the fitted model at its " +
+         Num(100.0 * o.inflation.confidence) + " % upper bound and the close alternatives over horizons " +
+         Num(o.inflation.horizon_from_s) + " to " + Num(o.inflation.horizon_to_s) +
+         " s (export --horizon FROM:TO, default 1:600; docs/robotics.md, Inflation)";
+}
+
 std::string HeaderLines(const std::string& comment, const ExportOptions& o, std::string_view what,
                         const std::string& close) {
   auto text = [&](std::string_view t) {
@@ -319,6 +439,7 @@ std::string HeaderLines(const std::string& comment, const ExportOptions& o, std:
   h += close + "\n";
   for (const std::string& failure : o.model_check_failures)
     h += comment + " WARNING: " + text(ModelCheckWarning(failure)) + close + "\n";
+  h += comment + " " + text(InflationLine(o)) + close + "\n";
   h += comment + " Axis policy: " + AxisPolicyName(o.axis_policy) +
        (o.axis_policy == AxisPolicy::kWorst ? " (largest value over the axes of each sensor)"
                                             : " (RMS over the axes: the mean variance)") +
@@ -345,6 +466,7 @@ Expected<ExportDocument> RenderFilterExport(ExportFormat format, const std::vect
   if (o.axis_policy == AxisPolicy::kPerAxis && format != ExportFormat::kJson)
     return UsageError(std::string("export --format ") + ExportFormatName(format) +
                       " takes one value per sensor; use the axis policy 'worst' or 'mean' (per_axis: json only)");
+  ApplyInflation(*reduced, format == ExportFormat::kGazebo || format == ExportFormat::kSdf, o);
   const std::vector<ReducedNoise> sensors = AggregateAxes(*reduced, o.axis_policy);
   const export_render::Inputs in{*reduced, Find(sensors, ImuSensorKind::kGyroscope),
                                  Find(sensors, ImuSensorKind::kAccelerometer), o, FilterRateFor(format, o)};

@@ -60,6 +60,7 @@
 #include <string_view>
 #include <vector>
 
+#include "exports/inflation.h"
 #include "lib/error.h"
 #include "lib/noise_model.h"
 
@@ -89,7 +90,12 @@ struct ExportChannel {
   std::string name;
   std::string units;
   NoiseModel model;
+  std::vector<AlternativeModel> alternatives;  ///< the selection's close runners-up (exports/inflation.h)
 };
+
+/// What the export does with the principled factor (exports/inflation.h),
+/// which every file states either way: none keeps the sensor's own values.
+enum class InflationMode { kNone, kAuto, kFactor };
 
 struct ExportOptions {
   double sample_rate_hz = 0.0;  ///< IMU rate fs [Hz] (Kalibr update_rate; quantization folding)
@@ -107,8 +113,11 @@ struct ExportOptions {
   /// ("gyro/x: ..."): written into every file as a WARNING comment (JSON:
   /// "warnings") and returned among the document's warnings.
   std::vector<std::string> model_check_failures;
-  std::string source;        ///< e.g. the params.yaml path, quoted in the header comment
-  std::string tool_version;  ///< written into the header comment
+  InflationMode inflation_mode = InflationMode::kNone;
+  double inflation_factor = 1.0;  ///< kFactor: the user's factor (>= 1 not required, > 0)
+  InflationOptions inflation;     ///< horizons and confidence of the principled factor
+  std::string source;             ///< e.g. the params.yaml path, quoted in the header comment
+  std::string tool_version;       ///< written into the header comment
   [[nodiscard]] Status Validate() const;
 };
 
@@ -125,6 +134,11 @@ struct ReducedNoise {
   double bias = 0.0;                     ///< this record's bias [SI], signed; gravity removed for accelerometers
   double turn_on_bias = 0.0;             ///< |bias| [SI]: one power-up's draw, not a sigma
   std::vector<std::string> notes;        ///< how each term was mapped, in words
+  /// The principled factors (exports/inflation.h) for the white + random walk
+  /// consumers and for Gazebo's white + one GM; 0 when they could not be computed.
+  double inflation_walk = 0.0, inflation_gm = 0.0;
+  std::string inflation_walk_reasoning, inflation_gm_reasoning;
+  double inflation_applied = 1.0;  ///< the factor the values carry (1 with InflationMode::kNone)
 };
 
 /// Reduces every channel (see the header comment). Input error when a
@@ -134,6 +148,14 @@ struct ReducedNoise {
 /// channel. Names and other user text are escaped in the files' comments.
 Expected<std::vector<ReducedNoise>> ReduceChannels(const std::vector<ExportChannel>& channels,
                                                    const ExportOptions& options);
+
+/// "auto" | "none" | a positive number: usage error otherwise.
+Status ParseInflation(std::string_view text, ExportOptions& options);
+
+/// The consumer model a reduced channel stands for, in the channel's own units:
+/// white N_eff + random walk K_eff, or with `gazebo` Gazebo's white + one GM
+/// (sigma = K sqrt(T/2), T) when the channel has a slow GM.
+NoiseModel ConsumerModel(const ReducedNoise& reduced, bool gazebo);
 
 /// Aggregates the channels of one sensor kind under the policy (worst: the
 /// largest N_eff and K_eff over the axes, T of the axis with the largest K;

@@ -176,6 +176,7 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
             Unclean(*again, ParameterLayout::For(spec)).empty()) {
           cached = *again;
           entry->candidate.objective = again->objective;
+          entry->candidate.model = again->model;
         }
       }
       Candidate c = entry->candidate;
@@ -197,6 +198,7 @@ Expected<Selected> SelectModel(const AllanFitData& data, const FitOptions& optio
       return std::nullopt;
     }
     c.objective = fit->objective;
+    c.model = fit->model;
     c.criterion = Criterion(*fit, options, penalty_n);
     c.note = Unclean(*fit, ParameterLayout::For(spec));
     c.clean = c.note.empty();
@@ -449,6 +451,7 @@ Expected<ModelSelection> SelectNoiseModel(const AllanCurve& allan, const AllanFi
       c.spec = toned->spec.ToString();
       c.parameters = toned->spec.ParameterCount();
       c.objective = toned->objective;
+      c.model = toned->model;
       c.criterion = Criterion(*toned, options, penalty_n);
       c.clean = true;
       c.note = "selected";

@@ -117,6 +117,7 @@ struct Candidate {
   double criterion = 0.0;  ///< BIC_w = objective + ln det Sigma + k ln(n)
   bool clean = false;      ///< usable as a winner (see the file comment)
   std::string note;        ///< why not clean, or "selected"
+  NoiseModel model;        ///< the candidate's Allan-fitted values (empty when its fit failed)
 };
 
 /// Per-GM-term report beside the NoiseModel's (sigma, T, identifiable).

@@ -64,10 +64,11 @@ Expected<DriftCurve> PredictDrift(const NoiseModel& model, double sample_rate_hz
   std::vector<GaussMarkovTerm> gms = model.gauss_markov;
   if (model.bias_instability && model.bias_instability->value > 0.0 && longest > tau0) {
     const double t_max = std::max(flicker_max_time_s > 0.0 ? flicker_max_time_s : longest, 10.0 * tau0);
-    auto flicker = FitFlickerWithGaussMarkov(model.bias_instability->value, tau0, tau0, t_max);
+    auto flicker = UnitFlickerFit(tau0, t_max);
     if (!flicker) return std::unexpected(flicker.error().WithContext("drift: bias instability"));
+    const double b = model.bias_instability->value;
     for (std::size_t i = 0; i < flicker->sigma.size(); ++i)
-      gms.push_back({Parameter{flicker->sigma[i]}, Parameter{flicker->correlation_time_s[i]}, true});
+      gms.push_back({Parameter{b * flicker->sigma[i]}, Parameter{flicker->correlation_time_s[i]}, true});
   }
   if (model.rate_ramp) out.left_out.push_back("rate_ramp: deterministic (R t^2 / 2 in the first integral)");
   if (!model.sinusoids.empty()) out.left_out.push_back("sinusoid: bounded, not a drift");

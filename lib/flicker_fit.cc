@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <string>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -133,6 +135,25 @@ Expected<FlickerFit> FitFlickerWithGaussMarkov(double b, double tau0_s, double t
     fit.sigma.push_back(std::sqrt(chosen.variance[i]));  // s_i = sigma_i^2
     fit.correlation_time_s.push_back(chosen.correlation_time_s[i]);
   }
+  return fit;
+}
+
+// A few (tau0, t_max) pairs occur per run: the drift of a model, its
+// perturbations (exports/inflation.h) and its alternatives share them.
+Expected<FlickerFit> UnitFlickerFit(double tau0, double t_max) {
+  static std::mutex mutex;
+  static std::vector<std::pair<std::pair<double, double>, FlickerFit>> cache;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [key, fit] : cache)
+      if (key.first == tau0 && key.second == t_max) return fit;
+  }
+  auto fit = FitFlickerWithGaussMarkov(1.0, tau0, tau0, t_max);
+  if (!fit) return fit;
+  const std::lock_guard<std::mutex> lock(mutex);
+  constexpr std::size_t kCacheSize = 32;
+  if (cache.size() >= kCacheSize) cache.erase(cache.begin());
+  cache.push_back({{tau0, t_max}, *fit});
   return fit;
 }
 

@@ -46,4 +46,9 @@ struct FlickerFit {
 Expected<FlickerFit> FitFlickerWithGaussMarkov(double b, double tau0_s, double tau_min_s, double tau_max_s,
                                                const FlickerFitOptions& options = {});
 
+/// The fit for b = 1 over [tau0_s, tau_max_s] (tau_min_s = tau0_s), memoised:
+/// the objective is the relative AV error, so the sigmas scale with b and one
+/// fit serves every b (sigma_i(b) = b sigma_i(1)).
+Expected<FlickerFit> UnitFlickerFit(double tau0_s, double tau_max_s);
+
 }  // namespace sn

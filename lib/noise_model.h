@@ -60,6 +60,14 @@ struct NoiseModel {
   }
 };
 
+/// A model the selection nearly chose: a clean runner-up close to the best
+/// criterion, kept so that what is exported can be made to cover it too.
+struct AlternativeModel {
+  std::string spec;              ///< canonical spec text ("white+gm")
+  double delta_criterion = 0.0;  ///< its selection criterion minus the best candidate's (>= 0)
+  NoiseModel model;
+};
+
 /// A GM term with a correlation time below this many sample periods is a
 /// front-end term: it colours the white noise over the first lags (anti-alias
 /// filtering, decimation, internal averaging) and is white at every tau well

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fitters/cramer_rao.h"
 #include "fitters/likelihood_fit.h"
@@ -127,6 +128,24 @@ NoiseModel FittedNoiseModel(const FitResult& fit, double bias) {
   for (std::size_t i = 0; i < fit.gauss_markov.size() && i < model.gauss_markov.size(); ++i)
     model.gauss_markov[i].identifiable = !fit.gauss_markov[i].random_walk_like && !fit.gauss_markov[i].white_like;
   return model;
+}
+
+// A BIC difference above 10 is "very strong" evidence against the worse model
+// (Kass & Raftery 1995, J. Am. Stat. Assoc. 90:773, section 3.2): within it, a
+// runner-up is a model the record does not rule out.
+constexpr double kAlternativeCriterionBand = 10.0;
+
+std::vector<AlternativeModel> CloseAlternatives(const FitResult& fit, const std::string& chosen, double tau0_s) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Candidate& c : fit.candidates)
+    if (c.clean) best = std::min(best, c.criterion);
+  std::vector<AlternativeModel> out;
+  for (const Candidate& c : fit.candidates) {
+    if (!c.clean || c.spec == chosen || c.criterion - best > kAlternativeCriterionBand) continue;
+    if (!c.model.HasAnyNoiseTerm() || !HasMeasurementNoise(c.model, tau0_s)) continue;
+    out.push_back({c.spec, c.criterion - best, c.model});
+  }
+  return out;
 }
 
 }  // namespace sn

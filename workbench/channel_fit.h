@@ -40,4 +40,10 @@ Expected<FitResult> FitChannel(const ChannelAnalysis& analysis, const FitSamples
 /// it is random-walk-like or white-like.
 NoiseModel FittedNoiseModel(const FitResult& fit, double bias);
 
+/// The auto selection's clean runners-up within a BIC_w margin of 10 of its
+/// best candidate, other than `chosen`, that a filter could be given (a
+/// measurement noise): what the export's principled inflation must cover too
+/// (params.yaml `alternatives`). Empty for a fixed spec.
+std::vector<AlternativeModel> CloseAlternatives(const FitResult& fit, const std::string& chosen, double tau0_s);
+
 }  // namespace sn

@@ -55,6 +55,44 @@ void EmitJson(YAML::Emitter& out, const nlohmann::json& j) {
   }
 }
 
+// The noise terms of `m` in the table's order, the Gauss-Markov terms at their
+// place in it (the keys ReadModelFile reads).
+void EmitTerms(YAML::Emitter& out, const NoiseModel& m) {
+  for (std::size_t k = 0; k < kScalarNoiseTerms.size(); ++k) {
+    if (k == kScalarTermsBeforeGaussMarkov) {
+      if (!m.gauss_markov.empty()) {
+        out << YAML::Key << std::string(kGaussMarkovBlockName) << YAML::Value << YAML::BeginSeq;
+        for (const GaussMarkovTerm& gm : m.gauss_markov) {
+          out << YAML::Flow << YAML::BeginMap;
+          EmitParameter(out, "sigma", gm.sigma);
+          EmitParameter(out, "tau_c_s", gm.correlation_time_s);
+          out << YAML::Key << "identifiable" << YAML::Value << gm.identifiable;
+          if (!gm.identifiable)
+            out << YAML::Key << "random_walk_equivalent" << YAML::Value << std::sqrt(gm.DrivingPsd());
+          out << YAML::EndMap;
+        }
+        out << YAML::EndSeq;
+      }
+    }
+    const ScalarNoiseTerm& t = kScalarNoiseTerms[k];
+    if (const std::optional<Parameter>& p = m.*t.in_model) {
+      out << YAML::Key << std::string(t.name) << YAML::Value << YAML::Flow << YAML::BeginMap;
+      EmitParameter(out, t.parameter, *p);
+      out << YAML::EndMap;
+    }
+  }
+  if (!m.sinusoids.empty()) {
+    out << YAML::Key << std::string(kSinusoidBlockName) << YAML::Value << YAML::BeginSeq;
+    for (const SinusoidTerm& s : m.sinusoids) {
+      out << YAML::Flow << YAML::BeginMap;
+      EmitParameter(out, "amplitude", s.amplitude);
+      out << YAML::Key << "frequency_hz" << YAML::Value << s.frequency_hz;
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+}
+
 }  // namespace
 
 Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
@@ -81,36 +119,13 @@ Expected<std::string> ParamsToYaml(const ParamsDocument& doc) {
     out << YAML::Key << "bias" << YAML::Value << YAML::Flow << YAML::BeginMap;
     EmitParameter(out, "value", m.bias);
     out << YAML::EndMap;
-    // The terms in the table's order, the Gauss-Markov terms at their place in it.
-    for (std::size_t k = 0; k < kScalarNoiseTerms.size(); ++k) {
-      if (k == kScalarTermsBeforeGaussMarkov) {
-        if (!m.gauss_markov.empty()) {
-          out << YAML::Key << std::string(kGaussMarkovBlockName) << YAML::Value << YAML::BeginSeq;
-          for (const GaussMarkovTerm& gm : m.gauss_markov) {
-            out << YAML::Flow << YAML::BeginMap;
-            EmitParameter(out, "sigma", gm.sigma);
-            EmitParameter(out, "tau_c_s", gm.correlation_time_s);
-            out << YAML::Key << "identifiable" << YAML::Value << gm.identifiable;
-            if (!gm.identifiable)
-              out << YAML::Key << "random_walk_equivalent" << YAML::Value << std::sqrt(gm.DrivingPsd());
-            out << YAML::EndMap;
-          }
-          out << YAML::EndSeq;
-        }
-      }
-      const ScalarNoiseTerm& t = kScalarNoiseTerms[k];
-      if (const std::optional<Parameter>& p = m.*t.in_model) {
-        out << YAML::Key << std::string(t.name) << YAML::Value << YAML::Flow << YAML::BeginMap;
-        EmitParameter(out, t.parameter, *p);
-        out << YAML::EndMap;
-      }
-    }
-    if (!m.sinusoids.empty()) {
-      out << YAML::Key << std::string(kSinusoidBlockName) << YAML::Value << YAML::BeginSeq;
-      for (const SinusoidTerm& s : m.sinusoids) {
-        out << YAML::Flow << YAML::BeginMap;
-        EmitParameter(out, "amplitude", s.amplitude);
-        out << YAML::Key << "frequency_hz" << YAML::Value << s.frequency_hz;
+    EmitTerms(out, m);
+    if (!pc.model.alternatives.empty()) {
+      out << YAML::Key << "alternatives" << YAML::Value << YAML::BeginSeq;
+      for (const AlternativeModel& a : pc.model.alternatives) {
+        out << YAML::BeginMap << YAML::Key << "spec" << YAML::Value << a.spec << YAML::Key << "delta_criterion"
+            << YAML::Value << a.delta_criterion;
+        EmitTerms(out, a.model);
         out << YAML::EndMap;
       }
       out << YAML::EndSeq;

@@ -100,15 +100,25 @@ Status OnlyKeys(const YAML::Node& map, std::initializer_list<std::string_view> k
 
 // The keys of a channel: its units and bias, every term of lib/noise_terms.h in
 // the table's order, and the metadata blocks that `fit -o` and `run` write.
-std::vector<std::string_view> ChannelKeys() {
-  std::vector<std::string_view> keys{"units", "bias"};
+// An alternative (the `alternatives` list) holds its spec, its criterion
+// margin and the terms: no units, bias or metadata of its own.
+std::vector<std::string_view> ChannelKeys(bool alternative) {
+  std::vector<std::string_view> keys;
+  if (alternative) {
+    keys = {"spec", "delta_criterion"};
+  } else {
+    keys = {"units", "bias"};
+  }
   for (std::size_t k = 0; k < kScalarNoiseTerms.size(); ++k) {
     if (k == kScalarTermsBeforeGaussMarkov) keys.push_back(kGaussMarkovBlockName);
     keys.push_back(kScalarNoiseTerms[k].name);
   }
-  for (std::string_view k : {kSinusoidBlockName, std::string_view("kalman"), std::string_view("fit"),
-                             std::string_view("classical"), std::string_view("notes"), std::string_view("validation")})
-    keys.push_back(k);
+  keys.push_back(kSinusoidBlockName);
+  if (!alternative)
+    for (std::string_view k :
+         {std::string_view("kalman"), std::string_view("fit"), std::string_view("classical"), std::string_view("notes"),
+          std::string_view("validation"), std::string_view("alternatives")})
+      keys.push_back(k);
   return keys;
 }
 
@@ -186,12 +196,15 @@ Expected<std::string> Text(const YAML::Node& node, const Place& at) {
   return node.Scalar();
 }
 
-Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
+// A channel, or with `alternative` set one entry of its `alternatives` list
+// (whose terms go into cm.model).
+Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm, AlternativeModel* alternative = nullptr) {
   if (!c.IsMap()) return at.Fail(c, ": expected a mapping of terms");
   // The metadata blocks (fit, classical, kalman, notes) are what `fit -o` and
   // `run` write beside the terms; the kalman block is recomputed from the terms.
-  static const std::vector<std::string_view> kChannelKeys = ChannelKeys();
-  if (auto ok = OnlyKeys(c, kChannelKeys, at); !ok) return ok;
+  static const std::vector<std::string_view> kChannelKeys = ChannelKeys(false);
+  static const std::vector<std::string_view> kAlternativeKeys = ChannelKeys(true);
+  if (auto ok = OnlyKeys(c, alternative != nullptr ? kAlternativeKeys : kChannelKeys, at); !ok) return ok;
   NoiseModel& m = cm.model;
   for (const auto& term : c) {
     const std::string& key = term.first.Scalar();
@@ -199,6 +212,32 @@ Status ReadChannel(const YAML::Node& c, const Place& at, ChannelModel& cm) {
     const Place here = at.Child(key);
     Expected<Parameter> p = Parameter{};
     if (key == "kalman" || key == "classical" || key == "fit" || key == "notes") continue;
+    if (alternative != nullptr && key == "spec") {
+      auto spec = Text(v, here);
+      if (!spec) return std::unexpected(spec.error());
+      alternative->spec = *spec;
+      continue;
+    }
+    if (alternative != nullptr && key == "delta_criterion") {
+      auto delta = Number(v, here, kLevel);
+      if (!delta) return std::unexpected(delta.error());
+      alternative->delta_criterion = *delta;
+      continue;
+    }
+    if (key == "alternatives") {
+      if (!v.IsSequence()) return here.Fail(v, ": expected a list of models {spec, delta_criterion, terms}");
+      int index = 0;
+      for (const auto& item : v) {
+        const Place place = here.Child("[" + std::to_string(index++) + "]");
+        ChannelModel terms;
+        AlternativeModel a;
+        if (auto ok = ReadChannel(item, place, terms, &a); !ok) return ok;
+        if (!terms.model.HasAnyNoiseTerm()) return place.Fail(item, ": an alternative model without a noise term");
+        a.model = std::move(terms.model);
+        cm.alternatives.push_back(std::move(a));
+      }
+      continue;
+    }
     if (key == "validation") {
       // The run's own check of this model ({verdict, reasons}): a failing one
       // is carried into every export as a warning.

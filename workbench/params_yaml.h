@@ -19,6 +19,9 @@ struct ChannelModel {
   /// Why the run's check of this model on its recording failed (params.yaml's
   /// validation block, verdict fail); empty when it passed or was not checked.
   std::string check_failure;
+  /// The selection's close runners-up (params.yaml `alternatives`): the models
+  /// the export's inflation must cover besides this one.
+  std::vector<AlternativeModel> alternatives;
 };
 
 struct ModelFile {

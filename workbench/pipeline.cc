@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <future>
 #include <mutex>
+#include <tuple>
 
 #include <fmt/format.h>
 #include "exports/filter_export.h"
@@ -146,7 +147,8 @@ Expected<FittedChannel> FitAnalysedChannel(const PipelineOptions& o, const Signa
   out.record.analysis = analysis;
   out.record.fit = f.fit;
   const nlohmann::json fj = FitResultToJson(f.fit, analysis.mean, analysis.units);
-  out.params.model = {analysis.name, signal.units, f.model, ""};
+  out.params.model = {analysis.name, signal.units, f.model, "",
+                      CloseAlternatives(f.fit, f.fit.spec.ToString(), 1.0 / signal.sample_rate_hz)};
   out.params.extra["fit"] = fj["fit"];
   out.params.extra["classical"] = fj["classical"];
   out.fit_usable = f.fit.usable;
@@ -307,6 +309,13 @@ void AddDrift(RunResult& results, const std::vector<ExportChannel>& channels, co
         gazebo.random_walk = Parameter{k};
       }
       consumers.emplace_back("gazebo (white + one GM)", gazebo);
+      const InflationOptions& io = export_options.inflation;
+      for (auto [name, factor, reasoning] :
+           {std::tuple{consumers[0].first, r->inflation_walk, r->inflation_walk_reasoning},
+            std::tuple{consumers[1].first, r->inflation_gm, r->inflation_gm_reasoning}})
+        // Without a slow GM Gazebo holds the same white + random walk: one record.
+        if (factor >= 1.0 && (name == consumers[0].first || r->bias_correlation_time_s > 0.0))
+          record.inflation.push_back({name, factor, reasoning, io.horizon_from_s, io.horizon_to_s, io.confidence});
     }
     const std::vector<std::pair<int, std::string>> quantities =
         signal == "accel"  ? std::vector<std::pair<int, std::string>>{{1, "velocity"}, {2, "position"}}
@@ -517,7 +526,7 @@ Expected<PipelineSummary> RunPipeline(const PipelineOptions& o, OutputFolder& ou
   std::vector<ChannelModel> models;
   for (const ParamsChannel& p : params.channels) models.push_back(p.model);
   std::vector<ExportChannel> export_channels;
-  for (const ChannelModel& c : models) export_channels.push_back({c.name, c.units, c.model});
+  for (const ChannelModel& c : models) export_channels.push_back({c.name, c.units, c.model, c.alternatives});
   ExportOptions export_options;
   for (const ChannelOutcome& c : *outcomes)
     if (!c.pass) {

@@ -18,7 +18,7 @@ namespace py = pybind11;
 py::tuple Export(const std::string& model_yaml, const std::string& source, const std::string& format_name,
                  std::optional<double> rate, std::optional<double> filter_rate, const std::string& axis_policy,
                  const std::string& rostopic, const std::string& rotors_fork, const std::string& link_name,
-                 const std::string& robot_namespace) {
+                 const std::string& robot_namespace, const std::string& inflate, const std::string& horizon) {
   const ExportFormat format = Unwrap(ParseExportFormat(format_name));
   auto policy = ParseAxisPolicy(axis_policy);
   if (!policy) Raise(Error{ErrorCode::kUsage, "axis_policy: " + policy.error().message});
@@ -36,9 +36,14 @@ py::tuple Export(const std::string& model_yaml, const std::string& source, const
   options.robot_namespace = robot_namespace;
   options.source = source;
   options.tool_version = ToolVersion();
+  Check(ParseInflation(inflate, options));
+  Check(ParseHorizon(horizon, options.inflation));
   Check(options.Validate());
   std::vector<ExportChannel> channels;
-  for (const ChannelModel& c : file.channels) channels.push_back({c.name, c.units, c.model});
+  for (const ChannelModel& c : file.channels) {
+    channels.push_back({c.name, c.units, c.model, c.alternatives});
+    if (!c.check_failure.empty()) options.model_check_failures.push_back(c.name + " (" + c.check_failure + ")");
+  }
   auto doc = RenderFilterExport(format, channels, options);
   if (!doc) Raise(doc.error().WithContext(source));
   return py::make_tuple(doc->text, doc->warnings);
@@ -49,7 +54,7 @@ py::tuple Export(const std::string& model_yaml, const std::string& source, const
 void RegisterExport(py::module_& m) {
   m.def("_export", &Export, py::arg("model"), py::arg("source"), py::arg("format"), py::arg("rate"),
         py::arg("filter_rate"), py::arg("axis_policy"), py::arg("rostopic"), py::arg("rotors_fork"),
-        py::arg("link_name"), py::arg("robot_namespace"));
+        py::arg("link_name"), py::arg("robot_namespace"), py::arg("inflate"), py::arg("horizon"));
   m.def("_export_formats", [] {
     std::vector<std::string> names;
     for (ExportFormat f : kExportFormats) names.emplace_back(ExportFormatName(f));

@@ -357,7 +357,7 @@ def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bia
 
 
 def export(model, format, rate=None, filter_rate=None, axis_policy="worst", rostopic="/imu0", rotors_fork="upstream",
-           link_name="", robot_namespace="", strict=False):
+           link_name="", robot_namespace="", strict=False, inflate="none", horizon="1:600"):
     """A model as a consumer's noise parameters, the text `sensornoise export` writes.
 
     Args:
@@ -371,13 +371,19 @@ def export(model, format, rate=None, filter_rate=None, axis_policy="worst", rost
         link_name, robot_namespace: gazebo plugin fields.
         strict: raise InputError on a value outside the consumer's range
             instead of an ExportWarning.
+        inflate: "auto" (each channel's principled factor on the noise density
+            and random walk: the smallest whose predicted drift bounds the
+            fitted model at its 95 % upper bound and its close alternatives),
+            a number, or "none" (the sensor's own values); the file states
+            the principled factor either way (docs/robotics.md, Inflation).
+        horizon: "FROM:TO" seconds the principled factor covers.
 
     Returns the file's text.
     """
     m = _as_model(model)
     text, problems = _core._export(m._text, m._source, format, None if rate is None else float(rate),
                                    None if filter_rate is None else float(filter_rate), axis_policy, rostopic,
-                                   rotors_fork, link_name, robot_namespace)
+                                   rotors_fork, link_name, robot_namespace, str(inflate), str(horizon))
     if strict and problems:
         raise InputError(f"{m._source}: {problems[0]} (strict)")
     for problem in problems:

@@ -119,6 +119,59 @@ TEST_F(Export, AModelThatFailedItsCheckIsNamedInEveryFileAndStrictExits5) {
   EXPECT_NE(r.err.find("validation.verdict"), std::string::npos) << r.err;
 }
 
+// Value of a JSON number field after `"key": ` at or after `from`; NaN when absent.
+double JsonNumber(const std::string& text, const std::string& key, std::size_t from = 0) {
+  const std::size_t at = text.find("\"" + key + "\": ", from);
+  return at == std::string::npos ? std::nan("") : std::strtod(text.c_str() + at + key.size() + 4, nullptr);
+}
+
+TEST_F(Export, EveryFileStatesThePrincipledFactorAndInflateAppliesIt) {
+  // White + bias instability with standard errors, and a close alternative:
+  // the consumer's white + random walk needs a factor > 1.
+  const std::string model =
+      Write("bi.yaml",
+            "recording: {sample_rate_hz: 100}\nchannels:\n"
+            "  gyro/x: {units: rad/s, white: {density: 1.5e-4, density_stderr: 2e-7},\n"
+            "           bias_instability: {b: 3e-5, b_stderr: 3e-6},\n"
+            "           alternatives: [{spec: white+random_walk, delta_criterion: 1.5, white: {density: 1.5e-4},\n"
+            "                           random_walk: {density: 4e-6}}]}\n"
+            "  accel/x: {units: m/s^2, white: {density: 1e-3, density_stderr: 1e-6},\n"
+            "            random_walk: {density: 3e-5, density_stderr: 3e-6}}\n");
+  for (const char* format : {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gazebo", "sdf", "json"}) {
+    auto r = RunSensornoise("export " + model + " --format " + format);
+    ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
+    EXPECT_NE(r.out.find("Inflation: none"), std::string::npos) << format << "\n" << r.out;
+    // (XML comments cannot hold "--": the gazebo and sdf files write "- -".)
+    EXPECT_NE(r.out.find("inflate none); the principled factor: x"), std::string::npos) << format;
+  }
+  auto none = RunSensornoise("export " + model + " --format json --axis-policy per_axis");
+  auto autoed = RunSensornoise("export " + model + " --format json --axis-policy per_axis --inflate auto");
+  auto twice = RunSensornoise("export " + model + " --format json --axis-policy per_axis --inflate 2");
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  ASSERT_EQ(autoed.exit_code, 0) << autoed.err;
+  ASSERT_EQ(twice.exit_code, 0) << twice.err;
+  const double factor = JsonNumber(autoed.out, "inflation_applied");
+  EXPECT_GT(factor, 1.0);
+  EXPECT_DOUBLE_EQ(JsonNumber(none.out, "inflation_applied"), 1.0);
+  EXPECT_NEAR(JsonNumber(none.out, "inflation_principled"), factor, 1e-5 * factor);
+  for (const char* key : {"noise_density", "random_walk"}) {
+    EXPECT_NEAR(JsonNumber(autoed.out, key), factor * JsonNumber(none.out, key), 1e-5 * JsonNumber(autoed.out, key));
+    EXPECT_NEAR(JsonNumber(twice.out, key), 2.0 * JsonNumber(none.out, key), 1e-5 * JsonNumber(twice.out, key));
+  }
+  EXPECT_NE(autoed.out.find("inflated x"), std::string::npos);
+  // A longer horizon asks more of a random walk that stands for a flicker floor.
+  auto longer = RunSensornoise("export " + model + " --format json --axis-policy per_axis --horizon 1:3600");
+  ASSERT_EQ(longer.exit_code, 0) << longer.err;
+  EXPECT_NE(JsonNumber(longer.out, "inflation_principled"), JsonNumber(none.out, "inflation_principled"));
+  for (const char* flags : {"--inflate bogus", "--inflate 0", "--inflate -1", "--horizon 600:1", "--horizon 10",
+                            "--inflation-confidence 1.5"}) {
+    auto r = RunSensornoise("export " + model + " --format px4 " + flags + " -o " + Path("refused.params"));
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
+    EXPECT_EQ(r.ErrLines(), 1) << flags << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(Path("refused.params"))) << flags;
+  }
+}
+
 TEST_F(Export, GazeboNamesFollowTheForkAndTheLinkIsFilled) {
   auto r = RunSensornoise("export " + Path("gyro.yaml") +
                           " --format gazebo --rotors-fork px4 --link-name base_imu "

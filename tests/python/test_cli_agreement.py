@@ -164,6 +164,19 @@ def test_export_equals_the_cli_export(mems_recording, tmp_path, fmt):
     assert sn.export(sn.Model.load(params), fmt) == expected
 
 
+@pytest.mark.parametrize("inflate", ["auto", "2.5", "none"])
+def test_inflated_export_equals_the_cli_inflated_export(mems_recording, tmp_path, inflate):
+    # The fitted file carries the selection's close alternatives: the
+    # principled factor covers them, the same in both.
+    params = tmp_path / "params.yaml"
+    run_cli("fit", mems_recording, "--quiet", "-o", params)
+    assert "alternatives:" in params.read_text()
+    _, expected, _ = run_cli("export", params, "--format", "kalibr", "--inflate", inflate, "--horizon", "1:300")
+    mine = sn.export(sn.Model.load(params), "kalibr", inflate=inflate, horizon="1:300")
+    assert mine == expected
+    assert ("inflated x" in mine) == (inflate != "none")
+
+
 def test_run_writes_what_the_cli_run_writes(mems_recording, tmp_path):
     run_cli("run", mems_recording, "-o", tmp_path / "cli", "--quiet")
     result = sn.run(mems_recording, tmp_path / "py")

@@ -130,6 +130,10 @@ TEST(ParamsYaml, EveryFileTheWriterWritesReadsBack) {
     slow.correlation_time_s = Parameter{138.0, 12.0};
     m.gauss_markov = {front, slow};
     m.sinusoids.push_back(SinusoidTerm{Parameter{9e-3}, 0.564});
+    NoiseModel alternative;
+    alternative.white = Parameter{7.2e-4, 3e-6};
+    alternative.gauss_markov.push_back({Parameter{3e-4, 2e-5}, Parameter{400.0, 90.0}, true});
+    pc.model.alternatives.push_back({"white+gm", 3.25, alternative});
     pc.extra["fit"] = {{"usable", true},
                        {"spec", "white+gm"},
                        {"quality", {{"ratio", {1.0, nullptr}}}},
@@ -155,7 +159,38 @@ TEST(ParamsYaml, EveryFileTheWriterWritesReadsBack) {
     EXPECT_DOUBLE_EQ(c.model.gauss_markov[1].correlation_time_s.value, 138.0);
     ASSERT_EQ(c.model.sinusoids.size(), 1u);
     EXPECT_DOUBLE_EQ(c.model.sinusoids[0].frequency_hz, 0.564);
+    ASSERT_EQ(c.alternatives.size(), 1u);
+    EXPECT_EQ(c.alternatives[0].spec, "white+gm");
+    EXPECT_DOUBLE_EQ(c.alternatives[0].delta_criterion, 3.25);
+    EXPECT_DOUBLE_EQ(c.alternatives[0].model.white->stderr_, 3e-6);
+    ASSERT_EQ(c.alternatives[0].model.gauss_markov.size(), 1u);
+    EXPECT_DOUBLE_EQ(c.alternatives[0].model.gauss_markov[0].correlation_time_s.value, 400.0);
   }
+}
+
+// An alternative holds its spec, its criterion margin and terms: no units,
+// bias, metadata or alternatives of its own, and at least one term.
+TEST(ParamsYaml, AnAlternativeIsOnlyASpecAMarginAndTerms) {
+  const std::string head = "channels:\n  gyro/x:\n    units: rad/s\n    white: {density: 1.0e-3}\n    alternatives:\n";
+  auto ok = ParseModelYaml(head +
+                               "      - {spec: white+random_walk, delta_criterion: 2, white: {density: 1.1e-3},\n"
+                               "         random_walk: {density: 1e-5}}\n",
+                           "p.yaml");
+  ASSERT_TRUE(ok.has_value()) << ok.error().message;
+  ASSERT_EQ(ok->channels[0].alternatives.size(), 1u);
+  EXPECT_DOUBLE_EQ(ok->channels[0].alternatives[0].model.random_walk->value, 1e-5);
+  for (const char* bad :
+       {"      - {spec: w, units: rad/s, white: {density: 1e-3}}\n",
+        "      - {spec: w, bias: {value: 1}, white: {density: 1e-3}}\n",
+        "      - {spec: w, fit: {}, white: {density: 1e-3}}\n",
+        "      - {spec: w, alternatives: [], white: {density: 1e-3}}\n",
+        "      - {spec: w, delta_criterion: -1, white: {density: 1e-3}}\n", "      - {spec: w}\n", "      - 3\n"}) {
+    auto r = ParseModelYaml(head + bad, "p.yaml");
+    ASSERT_FALSE(r.has_value()) << bad;
+    EXPECT_NE(r.error().message.find("alternatives[0]"), std::string::npos) << r.error().message;
+  }
+  auto not_a_list = ParseModelYaml(head.substr(0, head.size() - 1) + " 3\n", "p.yaml");
+  EXPECT_FALSE(not_a_list.has_value());
 }
 
 // A valid curve, then one field at a time made hostile.

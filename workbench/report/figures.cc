@@ -514,6 +514,57 @@ std::string FitQualityBody(const std::vector<const ChannelResult*>& channels, Sc
   return s;
 }
 
+bool HasDrift(const std::vector<const ChannelResult*>& channels) {
+  return std::any_of(channels.begin(), channels.end(), [](const auto* c) { return !c->drift.empty(); });
+}
+
+// The first integral's predicted 1-sigma error against the horizon, per axis:
+// under the fitted model (solid), under the white + random walk the filters
+// are given (dashed), and that inflated by its principled factor (dotted).
+std::string DriftBody(const std::vector<const ChannelResult*>& channels, Script& script) {
+  Range xr, yr;
+  PlotList plot;
+  std::string units;
+  for (std::size_t a = 0; a < channels.size(); ++a) {
+    const ChannelResult& ch = *channels[a];
+    const DriftRecord* d = nullptr;
+    for (const DriftRecord& r : ch.drift)
+      if (r.order == 1) d = &r;
+    if (d == nullptr) continue;
+    units = d->quantity + " [" + d->units + "]";
+    const char* colour = AxisColour(a);
+    auto include = [&](const std::vector<double>& y) {
+      for (std::size_t j = 0; j < y.size() && j < d->horizon_s.size(); ++j)
+        if (Positive(y[j]) && Positive(d->horizon_s[j])) xr.Include(d->horizon_s[j]), yr.Include(y[j]);
+    };
+    include(d->full);
+    const std::string full = script.Block({&d->horizon_s, &d->full});
+    if (!full.empty())
+      plot.Add(fmt::format("{} using 1:2 with lines lw 1.6 lc rgb \"{}\" {}", full, colour,
+                           Title(ch.Axis() + " fitted model")));
+    if (d->consumers.empty()) continue;
+    const auto& [name, given] = d->consumers.front();
+    include(given);
+    const std::string g = script.Block({&d->horizon_s, &given});
+    if (!g.empty()) plot.Add(fmt::format("{} using 1:2 with lines lw 1.2 dt 2 lc rgb \"{}\" notitle", g, colour));
+    for (const InflationRecord& inf : ch.inflation) {
+      if (inf.consumer != name) continue;
+      std::vector<double> inflated = given;
+      for (double& v : inflated) v *= inf.factor;
+      include(inflated);
+      // The block's columns are copied now: `inflated` is local.
+      const std::string i = script.Block({&d->horizon_s, &inflated});
+      if (!i.empty()) plot.Add(fmt::format("{} using 1:2 with lines lw 1.2 dt 3 lc rgb \"{}\" notitle", i, colour));
+    }
+  }
+  plot.Add("NaN with lines lw 1.2 dt 2 lc rgb \"#000000\" title \"exported (white + random walk)\"");
+  plot.Add("NaN with lines lw 1.2 dt 3 lc rgb \"#000000\" title \"exported, inflated by its principled factor\"");
+  std::string s = LogLogAxes("horizon t [s]", "1σ error of the integral, " + units, xr, yr);
+  s += kKeyBelow;
+  s += plot.Command();
+  return s;
+}
+
 bool HasValidation(const std::vector<const ChannelResult*>& channels) {
   return std::any_of(channels.begin(), channels.end(),
                      [](const auto* c) { return c->validation && !c->validation->allan_after.empty(); });
@@ -751,6 +802,18 @@ Expected<std::vector<SignalFigures>> MakeFigures(const ReportData& data, const f
                       script, body, options.width_px, options.height_px * 2 / 3, options, tmp->path(), outdir);
       if (!f) return std::unexpected(f.error());
       sf.fit_quality = std::move(*f);
+    }
+    if (HasDrift(channels)) {
+      Script script;
+      const std::string body = DriftBody(channels, script);
+      auto f = Render("drift_" + stem, signal + ": the drift each model means",
+                      "Predicted 1σ error of the integrated signal (a gyro's angle, an accelerometer's velocity) "
+                      "from a known start, against the horizon: under the fitted model (solid), under the white "
+                      "noise + random walk that Kalibr, OpenVINS, VINS, PX4 and ArduPilot are given (dashed), and "
+                      "those values multiplied by the principled inflation factor (dotted; export --inflate auto).",
+                      script, body, options.width_px, options.height_px, options, tmp->path(), outdir);
+      if (!f) return std::unexpected(f.error());
+      sf.drift = std::move(*f);
     }
     if (HasValidation(channels)) {
       Script script;

@@ -44,6 +44,7 @@ struct SignalFigures {
   std::optional<Figure> psd;          ///< when any channel has a PSD
   std::optional<Figure> validation;   ///< when any channel has allan_after
   std::optional<Figure> fit_quality;  ///< when any channel has fit.quality
+  std::optional<Figure> drift;        ///< when any channel has a drift prediction
 };
 
 /// Draws every figure of `data` into `outdir`/figures/ (created if needed),

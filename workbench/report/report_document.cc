@@ -608,6 +608,54 @@ void ValidationSection(const std::vector<const ChannelResult*>& channels, const 
   }
 }
 
+// The drift table: at a few horizons, the 1-sigma error of each integral under
+// the fitted model, the white + random walk exported, and that inflated by its
+// principled factor; then each factor's reasoning.
+void DriftSection(const std::vector<const ChannelResult*>& channels, const SignalFigures* figs,
+                  const std::string& signal, Document& doc) {
+  if (std::none_of(channels.begin(), channels.end(), [](const auto* c) { return !c->drift.empty(); })) return;
+  doc.blocks.push_back(Heading(3, signal + ": the drift each model means", Anchor(signal + "-drift")));
+  if (figs && figs->drift) doc.blocks.push_back(FigureBlock(*figs->drift));
+  const std::vector<double> wanted{1.0, 10.0, 100.0, 1000.0, 3600.0};
+  Table t;
+  t.header = {"axis", "quantity", "model"};
+  for (double h : wanted) t.header.push_back(Number(h, 4) + " s");
+  std::vector<std::string> reasons;
+  for (const auto* ch : channels) {
+    for (const DriftRecord& d : ch->drift) {
+      auto at = [&](const std::vector<double>& sigma, double factor) {
+        std::vector<std::string> cells;
+        for (double h : wanted) {
+          std::string cell = "—";
+          for (std::size_t j = 0; j < d.horizon_s.size() && j < sigma.size(); ++j)
+            if (std::abs(d.horizon_s[j] - h) <= 1e-6 * h) cell = Number(sigma[j] * factor, 3);
+          cells.push_back(cell);
+        }
+        return cells;
+      };
+      auto row = [&](const std::string& model, const std::vector<double>& sigma, double factor) {
+        std::vector<std::string> r{ch->Axis(), d.quantity + " [" + d.units + "]", model};
+        for (std::string& c : at(sigma, factor)) r.push_back(std::move(c));
+        t.rows.push_back(std::move(r));
+      };
+      row("fitted", d.full, 1.0);
+      if (d.consumers.empty()) continue;
+      const auto& [name, given] = d.consumers.front();
+      row("exported (white + random walk)", given, 1.0);
+      for (const InflationRecord& inf : ch->inflation)
+        if (inf.consumer == name) row("inflated x" + Number(inf.factor, 3), given, inf.factor);
+    }
+    for (const InflationRecord& inf : ch->inflation)
+      reasons.push_back(ch->name + ", " + inf.consumer + ": " + inf.reasoning);
+  }
+  doc.blocks.push_back(TableBlock(std::move(t)));
+  if (!reasons.empty()) {
+    doc.blocks.push_back(
+        Paragraph("The principled inflation factor (export --inflate auto applies it; docs/robotics.md, Inflation):"));
+    doc.blocks.push_back(List(std::move(reasons)));
+  }
+}
+
 void SignalSection(const ReportData& data, const std::string& signal, const SignalFigures* figs, Document& doc) {
   const auto channels = data.ChannelsOf(signal);
   doc.blocks.push_back(Heading(2, "Signal " + signal, Anchor("signal-" + signal)));
@@ -661,6 +709,7 @@ void SignalSection(const ReportData& data, const std::string& signal, const Sign
   }
   if (!any_model) doc.blocks.push_back(Paragraph("No fitted noise model in results.json.", Tone::kNote));
   ValidationSection(channels, figs, signal, doc);
+  DriftSection(channels, figs, signal, doc);
 }
 
 void ExportsSection(const ReportData& data, Document& doc) {

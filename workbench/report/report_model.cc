@@ -140,6 +140,8 @@ ChannelResult ChannelOf(const ChannelRecord& c, const json& written) {
   }
   if (c.validation) ch.validation = ValidationOf(*c.validation, written.at("validation"));
   if (c.spec) ch.spec = *c.spec;
+  ch.drift = c.drift;
+  ch.inflation = c.inflation;
   return ch;
 }
 

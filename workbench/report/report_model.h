@@ -115,7 +115,9 @@ struct ChannelResult {
   std::vector<SpecCheck> spec;                 ///< the --spec checks of this channel (empty: no spec given)
   /// The Allan/PSD comparison's one line when the two fits disagree (fit.psd_fit.agree false).
   std::optional<std::string> psd_disagreement;
-  std::vector<std::string> warnings;  ///< the analysers' warnings ("warnings": [...])
+  std::vector<std::string> warnings;       ///< the analysers' warnings ("warnings": [...])
+  std::vector<DriftRecord> drift;          ///< the integrated signal's predicted error (results.json drift)
+  std::vector<InflationRecord> inflation;  ///< the principled factor per consumer family
   /// "gyro" for "gyro/x": the prefix before the last '/', or the whole name.
   [[nodiscard]] std::string Signal() const;
   /// "x" for "gyro/x"; the whole name when it has no '/'.

@@ -119,6 +119,14 @@ struct DriftRecord {
   std::vector<std::string> left_out;  ///< terms not in a 1-sigma drift (lib/drift.h)
 };
 
+/// The principled factor a consumer family's values need (exports/inflation.h).
+struct InflationRecord {
+  std::string consumer;  ///< the DriftRecord consumer name it applies to
+  double factor = 1.0;   ///< >= 1
+  std::string reasoning;
+  double horizon_from_s = 0.0, horizon_to_s = 0.0, confidence = 0.0;
+};
+
 struct ChannelRecord {
   ChannelAnalysis analysis;
   /// False when the file has no fft_lines: the line search was not run (a
@@ -130,7 +138,8 @@ struct ChannelRecord {
   std::optional<ValidationRecord> validation;
   std::optional<std::vector<SpecCheck>> spec;
   std::optional<ChannelTimings> timings;
-  std::vector<DriftRecord> drift;  ///< empty when not computed (no usable fit)
+  std::vector<DriftRecord> drift;          ///< empty when not computed (no usable fit)
+  std::vector<InflationRecord> inflation;  ///< per consumer family; empty with the drift
 };
 
 /// The run's verdict against a spec (--spec), over every channel.

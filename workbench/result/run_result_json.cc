@@ -276,8 +276,13 @@ FitResult ReadFit(const In& channel) {
     const In cands = f.At("candidates");
     for (std::size_t i = 0; i < cands.Size(); ++i) {
       const In c = cands.Element(i);
-      fit.candidates.push_back(Candidate{c.String("spec"), c.Int("parameters"), c.Number("objective"),
-                                         c.Number("criterion"), c.Bool("clean"), c.String("note")});
+      fit.candidates.push_back(Candidate{c.String("spec"),
+                                         c.Int("parameters"),
+                                         c.Number("objective"),
+                                         c.Number("criterion"),
+                                         c.Bool("clean"),
+                                         c.String("note"),
+                                         {}});
     }
     fit.selection_reason = f.String("selection_reason");
   }
@@ -537,6 +542,24 @@ DriftRecord ReadDrift(const In& j) {
   return d;
 }
 
+json InflationToJson(const InflationRecord& r) {
+  return {{"consumer", r.consumer},         {"factor", r.factor},
+          {"reasoning", r.reasoning},       {"horizon_from_s", r.horizon_from_s},
+          {"horizon_to_s", r.horizon_to_s}, {"confidence", r.confidence}};
+}
+
+InflationRecord ReadInflation(const In& j) {
+  InflationRecord r;
+  r.consumer = j.String("consumer");
+  r.factor = j.Number("factor");
+  if (!(r.factor >= 1.0) || !std::isfinite(r.factor)) j.At("factor").Fail("expected a finite number >= 1");
+  r.reasoning = j.String("reasoning");
+  r.horizon_from_s = j.Number("horizon_from_s");
+  r.horizon_to_s = j.Number("horizon_to_s");
+  r.confidence = j.Number("confidence");
+  return r;
+}
+
 json ChannelToJson(const ChannelRecord& c) {
   json out = ChannelAnalysisToJson(c.analysis);
   if (c.fit) {
@@ -552,6 +575,11 @@ json ChannelToJson(const ChannelRecord& c) {
     json drift = json::array();
     for (const DriftRecord& d : c.drift) drift.push_back(DriftToJson(d));
     out["drift"] = drift;
+  }
+  if (!c.inflation.empty()) {
+    json inflation = json::array();
+    for (const InflationRecord& r : c.inflation) inflation.push_back(InflationToJson(r));
+    out["inflation"] = inflation;
   }
   return out;
 }
@@ -582,6 +610,10 @@ ChannelRecord ReadChannel(const In& c) {
   if (c.Has("drift")) {
     const In drift = c.At("drift");
     for (std::size_t i = 0; i < drift.Size(); ++i) r.drift.push_back(ReadDrift(drift.Element(i)));
+  }
+  if (c.Has("inflation")) {
+    const In inflation = c.At("inflation");
+    for (std::size_t i = 0; i < inflation.Size(); ++i) r.inflation.push_back(ReadInflation(inflation.Element(i)));
   }
   return r;
 }
