@@ -1,4 +1,4 @@
-// sensornoise export params.yaml --format kalibr|openvins|vins|px4|px4-qgc|ardupilot|gazebo|sdf|json [-o FILE]
+// sensornoise export params.yaml --format kalibr|openvins|vins|px4|px4-qgc|ardupilot|gtsam|gazebo|sdf|json [-o FILE]
 //
 // Filter parameters for other tools from a fitted (or hand-edited) model; each
 // file states its conventions (exports/filter_export.h). Without -o the
@@ -126,11 +126,12 @@ Status Run(const ExportCommandOptions& o) {
 void RegisterExportCommand(CLI::App& root, std::vector<Command>& commands, const CommonFlags&) {
   auto options = std::make_shared<ExportCommandOptions>();
   CLI::App* app = root.add_subcommand(
-      "export", "filter parameters for Kalibr, OpenVINS, PX4 EKF2, ArduPilot EKF3, Gazebo (RotorS, SDF), JSON");
+      "export",
+      "filter parameters for Kalibr, OpenVINS, VINS, PX4 EKF2, ArduPilot EKF3, GTSAM, Gazebo (RotorS, SDF), JSON");
   app->add_option("params", options->params, "params.yaml")->required();
   app->add_option("--format", options->format,
-                  "kalibr, openvins, vins (VINS-Mono/Fusion), px4, px4-qgc (QGroundControl file), ardupilot, gazebo "
-                  "(RotorS plugin), sdf or json")
+                  "kalibr, openvins, vins (VINS-Mono/Fusion), px4, px4-qgc (QGroundControl file), ardupilot, gtsam "
+                  "(IMUKittiExampleGPS's metadata file), gazebo (RotorS plugin), sdf or json")
       ->required();
   app->add_option("-o,--output", options->output, "output file (default: stdout)");
   app->add_option("--axis-policy", options->axis_policy, "one value per sensor: worst or mean axis (per-axis in json)")

@@ -36,6 +36,7 @@ Expected<ExportDocument> Kalibr(const Inputs& in, bool openvins);               
 ExportDocument Autopilot(const Inputs& in, bool px4);                             // export_autopilot.cc
 ExportDocument Px4Qgc(const Inputs& in);                                          // export_autopilot.cc
 ExportDocument Vins(const Inputs& in);                                            // export_autopilot.cc
+Expected<ExportDocument> Gtsam(const Inputs& in);                                 // export_gtsam.cc
 ExportDocument Rotors(const Inputs& in);                                          // export_gazebo.cc
 ExportDocument Sdf(const Inputs& in);                                             // export_gazebo.cc
 ExportDocument Json(const Inputs& in, const std::vector<ReducedNoise>& sensors);  // export_json.cc

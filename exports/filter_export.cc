@@ -172,8 +172,9 @@ Expected<ExportFormat> ParseExportFormat(std::string_view t) {
   if (t == "gazebo") return ExportFormat::kGazebo;
   if (t == "sdf") return ExportFormat::kSdf;
   if (t == "json") return ExportFormat::kJson;
+  if (t == "gtsam") return ExportFormat::kGtsam;
   return UsageError("--format " + Quote(t) +
-                    " unknown; expected kalibr, openvins, vins, px4, px4-qgc, ardupilot, gazebo, sdf or json");
+                    " unknown; expected kalibr, openvins, vins, px4, px4-qgc, ardupilot, gtsam, gazebo, sdf or json");
 }
 
 const char* ExportFormatName(ExportFormat f) {
@@ -188,6 +189,8 @@ const char* ExportFormatName(ExportFormat f) {
       return "px4-qgc";
     case ExportFormat::kSdf:
       return "sdf";
+    case ExportFormat::kGtsam:
+      return "gtsam";
     case ExportFormat::kPx4:
       return "px4";
     case ExportFormat::kArduPilot:
@@ -484,6 +487,8 @@ Expected<ExportDocument> RenderFilterExport(ExportFormat format, const std::vect
         return export_render::Px4Qgc(in);
       case ExportFormat::kArduPilot:
         return export_render::Autopilot(in, false);
+      case ExportFormat::kGtsam:
+        return export_render::Gtsam(in);
       case ExportFormat::kGazebo:
         return export_render::Rotors(in);
       case ExportFormat::kSdf:

@@ -34,6 +34,9 @@
 //                      (tab-separated vehicle id, component id, name, value, MAV_PARAM_TYPE).
 //   ArduPilot EKF3     EK3_GYRO_P_NSE, EK3_ACC_P_NSE, EK3_GBIAS_P_NSE,
 //                      EK3_ABIAS_P_NSE: the same discrete conversion at the EKF rate.
+//   GTSAM              the IMU metadata line of its IMUKittiExampleGPS: continuous N as
+//                      Accelerometer/GyroscopeSigma (PreintegrationParams covariances sigma^2 I),
+//                      the bias's per-sample std K sqrt(dt), dt (exports/export_gtsam.cc).
 //   Gazebo / RotorS    gazebo_imu_plugin block: noise density N_eff, and one GM bias slot
 //                      (b' = phi b + sqrt(-K^2 T/2 expm1(-2dt/T)) w): bias_correlation_time
 //                      = T of the dominant slow GM, random walk = K_eff (for that GM exactly
@@ -66,16 +69,16 @@
 
 namespace sn {
 
-enum class ExportFormat { kKalibr, kOpenVins, kVins, kPx4, kPx4Qgc, kArduPilot, kGazebo, kSdf, kJson };
+enum class ExportFormat { kKalibr, kOpenVins, kVins, kPx4, kPx4Qgc, kArduPilot, kGtsam, kGazebo, kSdf, kJson };
 /// Every format, in the order the help text and Python list them.
 inline constexpr ExportFormat kExportFormats[] = {
-    ExportFormat::kKalibr,    ExportFormat::kOpenVins, ExportFormat::kVins, ExportFormat::kPx4, ExportFormat::kPx4Qgc,
-    ExportFormat::kArduPilot, ExportFormat::kGazebo,   ExportFormat::kSdf,  ExportFormat::kJson};
+    ExportFormat::kKalibr,    ExportFormat::kOpenVins, ExportFormat::kVins,   ExportFormat::kPx4, ExportFormat::kPx4Qgc,
+    ExportFormat::kArduPilot, ExportFormat::kGtsam,    ExportFormat::kGazebo, ExportFormat::kSdf, ExportFormat::kJson};
 enum class RotorsFork { kUpstream, kPx4 };
 enum class AxisPolicy { kPerAxis, kWorst, kMean };
 enum class ImuSensorKind { kGyroscope, kAccelerometer };
 
-/// "kalibr" | "openvins" | "vins" | "px4" | "px4-qgc" | "ardupilot" | "gazebo" | "sdf" | "json"; usage
+/// "kalibr" | "openvins" | "vins" | "px4" | "px4-qgc" | "ardupilot" | "gtsam" | "gazebo" | "sdf" | "json"; usage
 /// error otherwise.
 Expected<ExportFormat> ParseExportFormat(std::string_view text);
 const char* ExportFormatName(ExportFormat format);

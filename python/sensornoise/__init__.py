@@ -362,7 +362,7 @@ def export(model, format, rate=None, filter_rate=None, axis_policy="worst", rost
 
     Args:
         model: a Model (or Fit, params.yaml path or text) with the channels to export.
-        format: "kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gazebo", "sdf" or "json".
+        format: "kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gtsam", "gazebo", "sdf" or "json".
         rate: the IMU rate [Hz] (default: the model's recording rate).
         filter_rate: the EKF prediction rate [Hz] for px4/ardupilot/json
             (default: the autopilot's own).

@@ -205,7 +205,7 @@ def validate(y: ArrayLike, model: Model | Fit | PathType | Mapping[str, Any], ra
              smoother: bool = ..., truth: ArrayLike | None = ..., truth_bias: float = ..., threads: int = ...,
              keep_series: bool = ...) -> Validation: ...
 def export(model: Model | Fit | PathType | Mapping[str, Any],
-           format: Literal["kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gazebo", "sdf", "json"],
+           format: Literal["kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gtsam", "gazebo", "sdf", "json"],
            rate: float | None = ..., filter_rate: float | None = ...,
            axis_policy: Literal["worst", "mean", "per_axis"] = ..., rostopic: str = ...,
            rotors_fork: Literal["upstream", "px4"] = ..., link_name: str = ..., robot_namespace: str = ...,

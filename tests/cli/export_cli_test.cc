@@ -95,7 +95,8 @@ TEST_F(Export, AModelThatFailedItsCheckIsNamedInEveryFileAndStrictExits5) {
             "           validation: {verdict: fail, reasons: [\"the filter is over-confident\"]}}\n"
             "  accel/x: {units: m/s^2, white: {density: 2.0e-3}, random_walk: {density: 3.0e-4},\n"
             "            validation: {verdict: pass, reasons: []}}\n");
-  for (const char* format : {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gazebo", "sdf", "json"}) {
+  for (const char* format :
+       {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gtsam", "gazebo", "sdf", "json"}) {
     auto r = RunSensornoise("export " + failed + " --format " + format);
     ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
     EXPECT_NE(r.out.find("gyro/x (the filter is over-confident): this model FAILS its own check"), std::string::npos)
@@ -137,7 +138,8 @@ TEST_F(Export, EveryFileStatesThePrincipledFactorAndInflateAppliesIt) {
             "                           random_walk: {density: 4e-6}}]}\n"
             "  accel/x: {units: m/s^2, white: {density: 1e-3, density_stderr: 1e-6},\n"
             "            random_walk: {density: 3e-5, density_stderr: 3e-6}}\n");
-  for (const char* format : {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gazebo", "sdf", "json"}) {
+  for (const char* format :
+       {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gtsam", "gazebo", "sdf", "json"}) {
     auto r = RunSensornoise("export " + model + " --format " + format);
     ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
     EXPECT_NE(r.out.find("Inflation: none"), std::string::npos) << format << "\n" << r.out;

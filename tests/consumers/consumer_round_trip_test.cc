@@ -15,6 +15,7 @@
 #include <sdf/Sensor.hh>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -133,7 +134,8 @@ TEST_F(ConsumerRoundTrip, ImportRunExportAndEveryConsumerReadsItsFile) {
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 5) << r.err;
   const std::string params = Path("out/params.yaml");
   std::map<std::string, std::string> files;
-  for (const char* format : {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gazebo", "sdf", "json"}) {
+  for (const char* format :
+       {"kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gtsam", "gazebo", "sdf", "json"}) {
     // OpenVINS's file under the name its configurations give it.
     const std::string file =
         std::string(format) == "openvins" ? Path("kalibr_imu_chain.yaml") : Path(std::string("export.") + format);
@@ -233,6 +235,28 @@ TEST_F(ConsumerRoundTrip, ImportRunExportAndEveryConsumerReadsItsFile) {
     EXPECT_NEAR(static_cast<double>(vins["acc_n"]) / (acc_n * std::sqrt(2.0 * kRate)), 1.0, 1e-5);
     EXPECT_NEAR(static_cast<double>(vins["gyr_w"]) / (gyro_k * std::sqrt(kRate)), 1.0, 1e-5);
     EXPECT_NEAR(static_cast<double>(vins["acc_w"]) / (acc_k * std::sqrt(kRate)), 1.0, 1e-5);
+  }
+
+  // GTSAM: IMUKittiExampleGPS's loadKittiData reads its IMU metadata file as
+  // getline (the header, skipped), getline, then sscanf "%lf" x 12 of that line:
+  // the body pose (identity), the continuous white densities, the integration
+  // sigma, the bias's per-sample std K sqrt(dt), and dt.
+  {
+    std::istringstream in(Slurp(files["gtsam"]));
+    std::string line;
+    std::getline(in, line);  // ignore the first line
+    std::getline(in, line);
+    double v[12];
+    const int scanned = std::sscanf(line.c_str(), "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1],
+                                    &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10], &v[11]);
+    ASSERT_EQ(scanned, 12) << Slurp(files["gtsam"]);
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(v[i], 0.0) << i;  // Pose3::Expmap(0) = identity, which the example requires
+    EXPECT_NEAR(v[6] / acc_n, 1.0, 1e-5);
+    EXPECT_NEAR(v[7] / gyro_n, 1.0, 1e-5);
+    EXPECT_EQ(v[8], 0.0);
+    EXPECT_NEAR(v[9] / (acc_k / std::sqrt(kRate)), 1.0, 1e-5);
+    EXPECT_NEAR(v[10] / (gyro_k / std::sqrt(kRate)), 1.0, 1e-5);
+    EXPECT_NEAR(v[11] * kRate, 1.0, 1e-5);
   }
 
   // QGroundControl: ParameterManager::readParametersFromStream's grammar. A line
