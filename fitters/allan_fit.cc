@@ -331,6 +331,18 @@ Expected<AllanFitData> PrepareAllanFitData(const AllanCurve& curve) {
   if (kept.size() < 3)
     return InputError("AllanCurve has " + std::to_string(kept.size()) +
                       " usable points (finite, positive, m < n/2); the fit needs at least 3");
+  // The fit weighs each AV by its variance ~AV^2 / edf, and the PSD fit and the
+  // covariance square those again: an AV outside [1e-120, 1e120] (an ADEV
+  // outside 1e-60..1e60 in the signal's units) under- or overflows there
+  // (subnormal Jacobians stall Ceres' SVD). No sensor's noise is that far
+  // from 1 in any unit; the remedy is the unit.
+  constexpr double kMinDeviation = 1e-60, kMaxDeviation = 1e60;
+  for (const auto& [m, av] : kept)
+    if (!(av >= kMinDeviation * kMinDeviation && av <= kMaxDeviation * kMaxDeviation))
+      return InputError("the Allan deviation " + FormatNumber(std::sqrt(av)) +
+                        " at tau = " + FormatNumber(static_cast<double>(m) * curve.sample_period_s) +
+                        " s is outside 1e-60..1e60 in the signal's units, where the fit's variances under- or "
+                        "overflow double arithmetic; give the samples in another unit");
   for (const auto& [m, av] : kept) {
     data.m.push_back(m);
     data.av.push_back(av);

@@ -348,12 +348,6 @@ Expected<TimestampQuality> AnalyseTime(hid_t file, const std::string& time_path,
 
 Status CheckTimeQuality(const SignalInfo& s, const std::string& file_path, bool allow_gaps);
 
-// The physical range of sample rates (docs/formats.md, Recordings): from one
-// sample in 11.6 days to 1 GHz. Outside it the analysers' time scales
-// overflow or underflow double precision; a value there is a damaged file.
-constexpr double kMinSampleRateHz = 1e-6;
-constexpr double kMaxSampleRateHz = 1e9;
-
 std::string ShapeText(const hsize_t* dims, int rank) {
   std::string s = "(";
   for (int i = 0; i < rank; ++i) s += (i ? ", " : "") + std::to_string(dims[i]);

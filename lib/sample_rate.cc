@@ -47,4 +47,10 @@ std::string RateErrorNote(double measured_hz, double tolerance) {
          " % a device clock explains (a clock error, or a device rate that is not round); the measured rate is used";
 }
 
+Status CheckSampleRate(double rate_hz, std::string_view what) {
+  if (std::isfinite(rate_hz) && rate_hz >= kMinSampleRateHz && rate_hz <= kMaxSampleRateHz) return {};
+  return InputError(std::string(what) + ": sample rate " + FormatNumber(rate_hz) + " Hz; required between " +
+                    FormatNumber(kMinSampleRateHz) + " and " + FormatNumber(kMaxSampleRateHz) + " Hz");
+}
+
 }  // namespace sn

@@ -10,8 +10,23 @@
 // +/-50 ppm: a larger rate error is a clock error and is reported, not hidden.
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include "lib/error.h"
 
 namespace sn {
+
+// The physical range of sample rates (docs/formats.md, Recordings): from one
+// sample in 11.6 days to 1 GHz. Outside it the analysers' time scales
+// overflow or underflow double precision; a value there is a damaged file or
+// a wrong argument. Every entry that takes a rate (the recording reader, the
+// Python module) checks it here.
+inline constexpr double kMinSampleRateHz = 1e-6;
+inline constexpr double kMaxSampleRateHz = 1e9;
+
+/// Input error "WHAT: sample rate R Hz; required between 1e-06 and 1e+09 Hz"
+/// unless the rate is finite and inside [kMinSampleRateHz, kMaxSampleRateHz].
+Status CheckSampleRate(double rate_hz, std::string_view what);
 
 inline constexpr double kNominalRateTolerance = 5e-4;
 

@@ -52,6 +52,16 @@ Expected<StreamPlan> PlanStreaming(const RecordingInfo& recording, const Analysi
   const auto channels = static_cast<double>(Channels(recording).size());
   const long long n = LongestSignal(recording);
   const double share = budget_bytes / std::max(1.0, channels);
+  // The strided phase keeps every stride-th of n samples in 1/64 of a
+  // channel's share: a budget that leaves not even one sample of it (stride
+  // above n) means nothing, and its stride would outgrow any integer. Above
+  // that, the plan's buffers are kept at kMinBlock at least, and may exceed a
+  // small budget (docs/streaming.md).
+  if (!(64.0 * static_cast<double>(n) / share <= static_cast<double>(n)))
+    return UsageError(
+        fmt::format("{}: --max-memory {:.3g} GB leaves {:.3g} bytes per channel, less than one sample of "
+                    "the streamed phase; raise it (a streamed channel holds about {:.3g} MB)",
+                    recording.path, budget_bytes / 1e9, share, 8.0 * 8.0 * static_cast<double>(kMinBlock) / 1e6));
   StreamPlan plan;
   plan.budget_bytes = budget_bytes;
   plan.threads = std::max(1, jobs);
@@ -64,7 +74,7 @@ Expected<StreamPlan> PlanStreaming(const RecordingInfo& recording, const Analysi
       std::min(plan.exact_limit, std::max<long long>(1, PowerOfTwoAtMost(static_cast<double>(n) / 32.0)));
   const double stride_min = 64.0 * static_cast<double>(n) / share;
   plan.stride = 1;
-  while (static_cast<double>(plan.stride) < stride_min) plan.stride *= 2;
+  while (static_cast<double>(plan.stride) < stride_min && plan.stride < n) plan.stride *= 2;
   plan.stride = std::max<long long>(1, plan.stride);
   // Above 64 d the strided estimator's stride factor m/d exceeds 64, where
   // Greenhall-Riley's EDF is the full estimator's (docs/streaming.md): exact

@@ -141,6 +141,37 @@ std::string_view ColumnText(sqlite3_stmt* stmt, int column) {
   return {text, static_cast<std::size_t>(sqlite3_column_bytes(stmt, column))};
 }
 
+// rosbag2's sqlite3 storage creates `topics` and `messages` as tables
+// (rosbag2_storage_default_plugins, SqliteStorage::initialize). A view of the
+// same name is a query the file chooses: a recursive one never ends, and a
+// zeroblob one produces gigabytes from a few kilobytes. Only tables are read,
+// and their size is bounded by the file's pages (CheckWholePages).
+Status CheckTablesAreTables(const std::string& path, sqlite3* db) {
+  for (const char* name : {"topics", "messages"}) {
+    auto stmt = Prepare(path, db, "SELECT type FROM sqlite_master WHERE name = ?1", "cannot read the schema");
+    if (!stmt) return std::unexpected(stmt.error());
+    sqlite3_bind_text(stmt->get(), 1, name, -1, SQLITE_STATIC);
+    const int rc = sqlite3_step(stmt->get());
+    if (rc == SQLITE_DONE)
+      return InputError(Where(path) + "is not a rosbag2 sqlite3 bag (no such table: " + name + ")");
+    if (rc != SQLITE_ROW) return SqliteError(path, db, "cannot read the schema");
+    const std::string_view type = ColumnText(stmt->get(), 0);
+    if (type != "table")
+      return InputError(Where(path) + "'" + name + "' is a " + EscapeControl(type) +
+                        ", not a table: rosbag2 writes tables, and a view is a query the file chooses (it may "
+                        "never end); refused");
+  }
+  return {};
+}
+
+// The bag opened read-only, its two tables checked.
+Expected<Db> OpenBag(const std::string& path) {
+  auto db = Open(path);
+  if (!db) return db;
+  if (auto ok = CheckTablesAreTables(path, db->get()); !ok) return std::unexpected(ok.error());
+  return db;
+}
+
 struct TopicRow {
   std::int64_t id = 0;
   std::string name, type, format;
@@ -190,7 +221,7 @@ std::string ImuTopicList(const std::vector<TopicRow>& topics) {
 }  // namespace
 
 Expected<std::vector<BagTopic>> ListRos2SqliteTopics(const std::string& path) {
-  auto db = Open(path);
+  auto db = OpenBag(path);
   if (!db) return std::unexpected(db.error());
   auto topics = ReadTopics(path, db->get());
   if (!topics) return std::unexpected(topics.error());
@@ -235,7 +266,7 @@ Expected<std::vector<BagTopic>> ListRos2SqliteTopics(const std::string& path) {
 }
 
 Status ReadRos2SqliteImu(const std::string& path, const std::string& topic, ImuMessageSink& sink) {
-  auto db = Open(path);
+  auto db = OpenBag(path);
   if (!db) return std::unexpected(db.error());
   auto topics = ReadTopics(path, db->get());
   if (!topics) return std::unexpected(topics.error());

@@ -4,6 +4,9 @@
 #include <glog/logging.h>
 #include <pybind11/pybind11.h>
 
+#include <string>
+
+#include "lib/sample_rate.h"
 #include "python/bindings/python_errors.h"
 #include "workbench/tool_version.h"
 
@@ -34,5 +37,9 @@ PYBIND11_MODULE(_sensornoise, m) {
   sn::python::RegisterExport(m);
   sn::python::RegisterSimulation(m);
   sn::python::RegisterRun(m);
+  // The rate range every recording is read under (lib/sample_rate.h): the
+  // package checks each rate argument with it before any work.
+  m.def("_check_rate",
+        [](double rate, const std::string& what) { sn::python::Check(sn::CheckSampleRate(rate, what)); });
   m.attr("version") = sn::ToolVersion();
 }

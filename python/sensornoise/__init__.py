@@ -54,6 +54,7 @@ def _rate(rate, what="rate"):
     rate = float(rate)
     if not _np.isfinite(rate) or rate <= 0:
         raise UsageError(f"{what} must be a positive sample rate in Hz (got {rate:g})")
+    _core._check_rate(rate, what)  # the range a recording's rate must lie in, shared with the command line
     return rate
 
 
@@ -89,7 +90,7 @@ def read(path, dataset=None, rate=None, allow_gaps=False):
     """
     datasets = [] if dataset is None else [dataset] if isinstance(dataset, str) else list(dataset)
     path = _os.fspath(path)
-    return Recording(path, _core._read(path, datasets, None if rate is None else float(rate), bool(allow_gaps)))
+    return Recording(path, _core._read(path, datasets, None if rate is None else _rate(rate), bool(allow_gaps)))
 
 
 def _default_axes(k):
@@ -381,7 +382,7 @@ def export(model, format, rate=None, filter_rate=None, axis_policy="worst", rost
     Returns the file's text.
     """
     m = _as_model(model)
-    text, problems = _core._export(m._text, m._source, format, None if rate is None else float(rate),
+    text, problems = _core._export(m._text, m._source, format, None if rate is None else _rate(rate),
                                    None if filter_rate is None else float(filter_rate), axis_policy, rostopic,
                                    rotors_fork, link_name, robot_namespace, str(inflate), str(horizon))
     if strict and problems:
@@ -409,7 +410,7 @@ def simulate(model, duration, rate=None, seed=1, truth=True, threads=0):
     the bias variation, sim.model the model with its rate.
     """
     m = _as_model(model)
-    return Simulation(_core._simulate(m._text, m._source, float(duration), None if rate is None else float(rate),
+    return Simulation(_core._simulate(m._text, m._source, float(duration), None if rate is None else _rate(rate),
                                       int(seed), bool(truth), int(threads)))
 
 
@@ -417,7 +418,7 @@ def simulate_file(model, duration, path, rate=None, seed=1, truth=True, overwrit
     """Simulates a model straight into a recording, in bounded memory, exactly
     as `sensornoise simulate` writes it."""
     m = _as_model(model)
-    _core._simulate_to_file(m._text, m._source, float(duration), None if rate is None else float(rate), int(seed),
+    _core._simulate_to_file(m._text, m._source, float(duration), None if rate is None else _rate(rate), int(seed),
                             _os.fspath(path), bool(overwrite), bool(truth), int(threads))
 
 
@@ -445,7 +446,7 @@ def plan(model=None, rate=None, duration=None, precision=None, arw=None, bias_in
     if model is not None:
         m = _as_model(model)
         text, source = m._text, m._source
-    return _core._plan(text, source, arw, bias_instability, rrw, None if rate is None else float(rate),
+    return _core._plan(text, source, arw, bias_instability, rrw, None if rate is None else _rate(rate),
                        None if duration is None else float(duration), precision or "")
 
 
@@ -507,7 +508,7 @@ def run(path, outdir, model="auto", force=False, jobs=0, max_memory_gb=2.0, smoo
     datasets = [] if dataset is None else [dataset] if isinstance(dataset, str) else list(dataset)
     outdir = _os.fspath(outdir)
     summary = _core._run(_os.fspath(path), outdir, bool(force), analysis, fit_settings, datasets,
-                         None if rate is None else float(rate), bool(allow_gaps), int(jobs), float(max_memory_gb),
+                         None if rate is None else _rate(rate), bool(allow_gaps), int(jobs), float(max_memory_gb),
                          bool(smoother), bool(fallback))
     return RunResult(outdir, summary)
 

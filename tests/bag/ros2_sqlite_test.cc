@@ -238,6 +238,30 @@ TEST_F(Ros2Sqlite, SqliteFileThatIsNoBag) {
   EXPECT_FALSE(ReadRos2SqliteImu(Path("other.db3"), "/imu", sink));
 }
 
+// A `messages` (or `topics`) that is a view is a query the file chooses: a
+// recursive one once ran until the disk was full. Refused before any query.
+TEST_F(Ros2Sqlite, ViewsInPlaceOfTheTablesAreRefusedAtOnce) {
+  for (const char* table : {"messages", "topics"}) {
+    const std::string bag = WriteDefault(std::string(table) + ".db3");
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(bag.c_str(), &db), SQLITE_OK);
+    Exec(db, std::string("ALTER TABLE ") + table + " RENAME TO real_" + table + ";");
+    Exec(db, std::string("CREATE VIEW ") + table +
+                 " AS WITH RECURSIVE r(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM r) SELECT * FROM real_" + table +
+                 ", r;");
+    sqlite3_close(db);
+    auto topics = ListRos2SqliteTopics(bag);
+    ASSERT_FALSE(topics) << table;
+    EXPECT_NE(topics.error().message.find(std::string("'") + table + "' is a view, not a table"), std::string::npos)
+        << topics.error().message;
+    CollectingSink sink;
+    const Status read = ReadRos2SqliteImu(bag, "/imu", sink);
+    ASSERT_FALSE(read);
+    EXPECT_NE(read.error().message.find("is a view"), std::string::npos) << read.error().message;
+    EXPECT_TRUE(sink.received.empty());
+  }
+}
+
 TEST_F(Ros2Sqlite, NotAFileOrNotSqlite) {
   CollectingSink sink;
   const Status missing = ReadRos2SqliteImu(Path("absent.db3"), "/imu", sink);

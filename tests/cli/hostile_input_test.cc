@@ -76,6 +76,49 @@ TEST_F(Hostile, SamplesNearTheDoubleRangeAreAnInputError) {
   }
 }
 
+// Samples of 1e-152 (their squares ~1e-304, the AV's variance below the
+// double range) once crashed Ceres' covariance SVD at the default --jobs; and
+// 1e70 overflows the fit's variances. The fit refuses both before any solver
+// runs; nothing is written; the analysis of such a record still works.
+TEST_F(Hostile, SamplesTooSmallOrLargeForTheFitAreExit3WithNothingWritten) {
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (const double scale : {1e-152, 1e-65, 1e65}) {
+    std::vector<double> y(20000);
+    for (double& v : y) v = scale * n(rng);
+    const std::string rec = Path("scaled.h5");
+    std::filesystem::remove(rec);
+    {
+      test::H5Fixture f(rec);
+      f.Doubles("/gyro", {y.size(), 2}, [&] {
+        std::vector<double> two;
+        for (double v : y) two.insert(two.end(), {v, -v});
+        return two;
+      }());
+      f.Attribute("/gyro", "units", std::string("rad/s"));
+      f.Attribute("/", "sample_rate_hz", 100.0);
+    }
+    const std::string params = Path("p.yaml"), out = Path("out");
+    ExpectCode("fit --quiet " + rec + " -o " + params, 3, {"outside 1e-60..1e60", "another unit"});
+    EXPECT_FALSE(std::filesystem::exists(params));
+    ExpectCode("run --quiet " + rec + " -o " + out, 3, {"outside 1e-60..1e60"});
+    EXPECT_FALSE(std::filesystem::exists(out));
+    ExpectCode("analyze --quiet " + rec + " -o " + Path("a.json") + " --force", 0);
+  }
+}
+
+// A budget that leaves less than a sample per channel once looped forever (the
+// streaming plan's stride doubled past 2^63 to 0): a usage error at once.
+TEST_F(Hostile, AMemoryBudgetTooSmallForAnyPlanIsAUsageError) {
+  const std::string rec = Recording();
+  for (const std::string cmd : {"analyze", "run"})
+    ExpectCode(cmd + " --quiet " + rec + " --max-memory 1e-25 -o " + Path(cmd + ".out"), 2,
+               {"--max-memory", "less than one sample"});
+  // fleet records it as each unit's failure (fleet.csv) and ends.
+  ExpectCode("fleet --quiet " + Path("") + " --max-memory 1e-25 -o " + Path("fleet.out"), 3, {"could not be"});
+  EXPECT_NE(Slurp(Path("fleet.out/fleet.csv")).find("less than one sample"), std::string::npos);
+}
+
 TEST_F(Hostile, ABadSampleRateInAModelFileIsExit3NamingTheKeyNotTheFlag) {
   for (const std::string rate : {"0", "-100", ".nan", "1e400"}) {
     const std::string model =

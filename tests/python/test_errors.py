@@ -94,3 +94,21 @@ def test_read_results_refuses_a_damaged_file_naming_the_part(table1_recording, t
     damaged.write_text(json.dumps(results))
     with pytest.raises(sn.InputError, match=r"channels\[1\]\.validation\.nis_mean: expected a number"):
         sn.read_results(damaged)
+
+
+@pytest.mark.parametrize("rate", [1e200, 1e12, 1e-9])
+def test_a_rate_outside_the_recording_range_is_refused_before_any_work(rate):
+    # The range the command line reads recordings under (lib/sample_rate.h);
+    # 1e200 once killed the interpreter in the fit.
+    y = 0.01 * np.random.default_rng(1).standard_normal(20000)
+    for call in (lambda: sn.fit(y, rate), lambda: sn.oadev(y, rate), lambda: sn.simulate("mems", 10, rate=rate)):
+        with pytest.raises(sn.InputError, match="required between 1e-06 and 1e[+]09 Hz"):
+            call()
+
+
+@pytest.mark.parametrize("scale", [1e-150, 1e70])
+def test_samples_too_small_or_large_for_the_fit_are_an_input_error(scale):
+    # 1e-150 once crashed Ceres' covariance SVD and the interpreter with it.
+    y = scale * np.random.default_rng(2).standard_normal(20000)
+    with pytest.raises(sn.InputError, match="outside 1e-60..1e60"):
+        sn.fit(y, 100)
