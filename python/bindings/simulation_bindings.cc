@@ -92,8 +92,10 @@ void SimulateToFile(const std::string& model_yaml, const std::string& source, do
                     bool with_truth, int threads) {
   ModelSimulation simulation =
       Unwrap(ModelSimulation::Create(ParseModelText(model_yaml, source), duration_s, rate, seed, source));
-  Status ok =
-      WithoutGil([&] { return WriteSimulatedRecording(simulation, path, overwrite, "", !with_truth, Jobs(threads)); });
+  // The model's file (its source, when it was loaded from one) is never the
+  // output, even with overwrite: the command line's "an output is never an input".
+  Status ok = WithoutGil(
+      [&] { return WriteSimulatedRecording(simulation, path, overwrite, source, !with_truth, Jobs(threads)); });
   Check(ok, InputKind::kFile);
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -196,6 +197,60 @@ TEST_F(Fleet, ABadRecordingFailsItsUnitNotTheJob) {
       3);
   EXPECT_EQ(test::RunSensornoise("fleet " + in.string() + " --resume --force -o " + (*dir_ / "x").string()).exit_code,
             2);
+}
+
+// The fields of one CSV record (RFC 4180: quoted fields, "" inside them).
+std::vector<std::string> CsvFields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      out.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+// A failed unit's row has the header's 18 fields like every other; a unit
+// name that starts like a spreadsheet formula is written as text, and a pipe
+// in it does not break the report's table.
+TEST_F(Fleet, EveryCsvRowHasTheHeadersFieldsAndNoCellIsAFormula) {
+  const fs::path in = *dir_ / "named";
+  fs::create_directories(in);
+  fs::copy_file(*dir_ / "units" / "unit-002.h5", in / "=HYPERLINK(1)|a.h5");
+  std::ofstream(in / "-broken.h5") << "not a recording";
+  const fs::path out = *dir_ / "named-out";
+  const auto r = test::RunSensornoise("fleet " + in.string() + " --quiet -o " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  std::istringstream csv(test::Slurp(out / "fleet.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const std::size_t columns = CsvFields(line).size();
+  EXPECT_EQ(columns, 18u) << line;
+  int rows = 0;
+  bool failed_row = false;
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> fields = CsvFields(line);
+    EXPECT_EQ(fields.size(), columns) << line;
+    for (const std::string& f : fields)
+      EXPECT_TRUE(f.empty() || std::string("=+@").find(f.front()) == std::string::npos ||
+                  (f.front() == '-' && f.size() > 1 && std::isdigit(static_cast<unsigned char>(f[1]))))
+          << "'" << f << "' in " << line;
+    if (fields[0] == "'-broken") failed_row = true;
+    ++rows;
+  }
+  EXPECT_GT(rows, 1);
+  EXPECT_TRUE(failed_row);
+  const std::string md = test::Slurp(out / "fleet_report.md");
+  EXPECT_NE(md.find("=HYPERLINK(1)\\|a"), std::string::npos) << md;
 }
 
 TEST_F(Fleet, MpiRanksGiveTheSameUnitResults) {

@@ -112,3 +112,15 @@ def test_samples_too_small_or_large_for_the_fit_are_an_input_error(scale):
     y = scale * np.random.default_rng(2).standard_normal(20000)
     with pytest.raises(sn.InputError, match="outside 1e-60..1e60"):
         sn.fit(y, 100)
+
+
+def test_simulate_file_never_replaces_its_own_model(tmp_path):
+    # Even with overwrite=True, as `simulate --force` refuses an output that is an input.
+    path = tmp_path / "m.yaml"
+    path.write_text("sample_rate_hz: 100\nchannels:\n  gyro/x: {units: rad/s, white: {density: 0.01}}\n")
+    before = path.read_bytes()
+    with pytest.raises(sn.InputError, match="input"):
+        sn.simulate_file(sn.Model.load(path), 10, path, overwrite=True)
+    with pytest.raises(sn.InputError, match="input"):
+        sn.simulate_file(str(path), 10, path, overwrite=True)
+    assert path.read_bytes() == before

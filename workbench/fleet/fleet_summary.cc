@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -21,6 +22,7 @@
 #include "workbench/report/figures.h"
 #include "workbench/report/gnuplot_runner.h"
 #include "workbench/report/html_report.h"
+#include "workbench/report/markdown_report.h"
 #include "workbench/tool_version.h"
 
 namespace sn {
@@ -86,11 +88,29 @@ void Analyse(Distribution& d) {
     d.samples[i].outlier = std::abs(0.6745 * (logs[i] - centre) / d.mad_log10) > kOutlierScore;
 }
 
+// One CSV cell (RFC 4180 quoting). A text cell that starts like a formula
+// (=, +, -, @, tab or carriage return: OWASP, "CSV Injection") gets a leading
+// apostrophe, which spreadsheets show as text instead of evaluating; numbers
+// are written by Num and never pass through here.
 std::string Csv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string cell = s;
+  if (!cell.empty() && std::string_view("=+-@\t\r").find(cell.front()) != std::string_view::npos) cell = "'" + cell;
+  if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
   std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
+}
+
+// fleet.csv's columns: every row has exactly these, a failed unit's too.
+constexpr std::string_view kCsvColumns[] = {"unit",     "status",        "channel", "model",  "usable",   "validation",
+                                            "N",        "N_unit",        "B",       "B_unit", "K",        "K_unit",
+                                            "GM_sigma", "GM_sigma_unit", "GM_T_s",  "spec",   "outliers", "reason"};
+constexpr std::size_t kCsvColumnCount = std::size(kCsvColumns);
+
+std::string CsvRow(const std::vector<std::string>& cells) {
+  std::string row;
+  for (std::size_t i = 0; i < kCsvColumnCount; ++i) row += (i ? "," : "") + (i < cells.size() ? cells[i] : "");
+  return row + "\n";
 }
 
 /// A number of a record, NaN when absent or not a number (a bound has value null).
@@ -273,26 +293,33 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
 
   // fleet.csv: one row per unit and channel (one row for a failed unit).
   std::ostringstream csv;
-  csv << "unit,status,channel,model,usable,validation,N,N_unit,B,B_unit,K,K_unit,GM_sigma,GM_sigma_unit,GM_T_s,"
-         "spec,outliers,reason\n";
+  {
+    std::vector<std::string> header(std::begin(kCsvColumns), std::end(kCsvColumns));
+    csv << CsvRow(header);
+  }
   for (const nlohmann::json& r : records) {
     const std::string unit = r.value("unit", "");
     if (r["channels"].empty()) {
-      csv << Csv(unit) << ',' << r.value("status", "") << ",,,,,,,,,,,,,,," << r.value("spec_verdict", "") << ",,"
-          << Csv(r.value("reason", "")) << '\n';
+      std::vector<std::string> row(kCsvColumnCount);
+      row[0] = Csv(unit);
+      row[1] = Csv(r.value("status", ""));
+      row[15] = Csv(r.value("spec_verdict", ""));
+      row[17] = Csv(r.value("reason", ""));
+      csv << CsvRow(row);
       continue;
     }
     for (const nlohmann::json& c : r["channels"]) {
       const std::string channel = c.value("name", "");
-      csv << Csv(unit) << ',' << r.value("status", "") << ',' << Csv(channel) << ',' << Csv(c.value("model", "")) << ','
-          << (c.value("usable", false) ? "true" : "false") << ',' << Csv(c.value("verdict", ""));
+      std::vector<std::string> row{Csv(unit),
+                                   Csv(r.value("status", "")),
+                                   Csv(channel),
+                                   Csv(c.value("model", "")),
+                                   c.value("usable", false) ? "true" : "false",
+                                   Csv(c.value("verdict", ""))};
       for (const char* key : kFigureKeys) {
-        if (c["figures"].contains(key)) {
-          csv << ',' << Num(NumberOf(c["figures"][key], "value"));
-          if (std::string(key) != "GM_T") csv << ',' << Csv(c["figures"][key].value("unit", ""));
-        } else {
-          csv << (std::string(key) != "GM_T" ? ",," : ",");
-        }
+        const bool has = c["figures"].contains(key);
+        row.push_back(has ? Num(NumberOf(c["figures"][key], "value")) : "");
+        if (std::string(key) != "GM_T") row.push_back(has ? Csv(c["figures"][key].value("unit", "")) : "");
       }
       std::string spec = "not screened", flagged;
       if (c.contains("spec")) {
@@ -306,7 +333,8 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
             if (s.unit == unit && s.outlier) flagged += (flagged.empty() ? "" : " ") + std::string(key);
       // A characterised unit's reason (exit 4 or 6) is in its columns already.
       const bool failed = r.value("status", "") != "done" || r.value("exit_code", 0) == 4;
-      csv << ',' << Csv(spec) << ',' << Csv(flagged) << ',' << Csv(failed ? r.value("reason", "") : "") << '\n';
+      row.insert(row.end(), {Csv(spec), Csv(flagged), Csv(failed ? r.value("reason", "") : "")});
+      csv << CsvRow(row);
     }
   }
 
@@ -371,8 +399,9 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
     for (const std::string& s : summary.outliers)
       if (s.rfind(unit + " ", 0) == 0) flagged += (flagged.empty() ? "" : "; ") + s.substr(unit.size() + 1);
     const std::string spec = r.value("spec_verdict", "");
-    md << "| " << unit << " | " << r.value("status", "") << " | " << spec << " | " << model_list << " | "
-       << OneLine(r.value("reason", "")) << " |\n";
+    md << "| " << report::MarkdownEscape(unit) << " | " << r.value("status", "") << " | " << spec << " | "
+       << report::MarkdownEscape(model_list) << " | " << report::MarkdownEscape(OneLine(r.value("reason", "")))
+       << " |\n";
     html << "<tr><td>" << report::HtmlEscape(unit) << "</td><td"
          << (r.value("status", "") == "done" ? "" : " class=\"fail\"") << ">"
          << report::HtmlEscape(r.value("status", "")) << "</td><td" << (spec == "fail" ? " class=\"fail\"" : "") << ">"
@@ -400,8 +429,9 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
                                     ? fmt::format("{:.2g} %", 100.0 * d.median_relative_crb) +
                                           (d.median_relative_crb > kDeterminedRelativeBound ? " (not determined)" : "")
                                     : std::string("-");
-      md << "| " << c << " | " << key << " | " << d.unit << " | " << Num(d.median) << " | " << Num(d.min) << " | "
-         << Num(d.max) << " | " << spread << " | " << bound << " | " << flagged << " |\n";
+      md << "| " << report::MarkdownEscape(c) << " | " << key << " | " << report::MarkdownEscape(d.unit) << " | "
+         << Num(d.median) << " | " << Num(d.min) << " | " << Num(d.max) << " | " << spread << " | " << bound << " | "
+         << report::MarkdownEscape(flagged) << " |\n";
       html << "<tr><td>" << report::HtmlEscape(c) << "</td><td>" << key << "</td><td>" << report::HtmlEscape(d.unit)
            << "</td><td>" << Num(d.median) << "</td><td>" << Num(d.min) << "</td><td>" << Num(d.max) << "</td><td>"
            << spread << "</td><td>" << report::HtmlEscape(bound) << "</td><td>" << report::HtmlEscape(flagged)
