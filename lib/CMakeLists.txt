@@ -21,6 +21,7 @@ add_library(sn_core
   fft_plan.cc
   flicker_fit.cc
   sample_rate.cc
+  text_file.cc
   drift.cc
 )
 add_library(sensornoise::core ALIAS sn_core)

@@ -1,4 +1,5 @@
 #include "workbench/params_yaml.h"
+#include "lib/text_file.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -405,11 +406,9 @@ Expected<ModelFile> ParseModelYaml(const std::string& text, const std::string& s
 }
 
 Expected<ModelFile> ReadModelFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return InputError(path + ": cannot open the model file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseModelYaml(text.str(), path);
+  auto text = ReadTextFile(path, kMaxSmallTextBytes, "model file");
+  if (!text) return std::unexpected(text.error());
+  return ParseModelYaml(*text, path);
 }
 
 }  // namespace sn

@@ -1,4 +1,5 @@
 #include "workbench/spec_screening.h"
+#include "lib/text_file.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -306,11 +307,9 @@ Expected<SpecFile> ParseSpecYaml(const std::string& text, const std::string& sou
 }
 
 Expected<SpecFile> ReadSpecFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return InputError(path + ": cannot open the spec file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseSpecYaml(text.str(), path);
+  auto text = ReadTextFile(path, kMaxSmallTextBytes, "spec file");
+  if (!text) return std::unexpected(text.error());
+  return ParseSpecYaml(*text, path);
 }
 
 Expected<std::vector<SpecCheck>> CheckAgainstSpec(const SpecFile& spec, const SpecChannelInput& channel) {

@@ -119,6 +119,18 @@ TEST_F(Hostile, AMemoryBudgetTooSmallForAnyPlanIsAUsageError) {
   EXPECT_NE(Slurp(Path("fleet.out/fleet.csv")).find("less than one sample"), std::string::npos);
 }
 
+// Every text file is read with a bound: an endless one (a device, a pipe that
+// never ends) is one input error, not memory grown until the limit.
+TEST_F(Hostile, EndlessTextFilesAreRefusedAtTheirBound) {
+  const std::string rec = Recording();
+  ExpectCode("run --quiet " + rec + " --spec /dev/zero -o " + Path("out"), 3, {"/dev/zero", "larger than 16 MiB"});
+  EXPECT_FALSE(std::filesystem::exists(Path("out")));
+  ExpectCode("export /dev/zero --format px4", 3, {"model file is larger than"});
+  ExpectCode("validate " + rec + " --params /dev/zero", 3, {"larger than"});
+  ExpectCode("fleet /dev/zero -o " + Path("fleet"), 3, {"list file is larger than"});
+  ExpectCode("export " + dir_.string() + " --format px4", 3, {"not a file"});
+}
+
 TEST_F(Hostile, ABadSampleRateInAModelFileIsExit3NamingTheKeyNotTheFlag) {
   for (const std::string rate : {"0", "-100", ".nan", "1e400"}) {
     const std::string model =

@@ -3,6 +3,7 @@ sn_add_test(simulator_test SOURCES simulator_test.cc LIBS sensornoise::core)
 sn_add_test(units_test SOURCES units_test.cc LIBS sensornoise::core)
 sn_add_test(sample_rate_test SOURCES sample_rate_test.cc LIBS sensornoise::core)
 sn_add_test(drift_test SOURCES drift_test.cc LIBS sensornoise::core)
+sn_add_test(text_file_test SOURCES text_file_test.cc LIBS sensornoise::core)
 sn_add_test(recording_reader_test SOURCES recording_reader_test.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
 target_include_directories(recording_reader_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 # The model spec text, typed by a user or written with a fit.

@@ -1,4 +1,5 @@
 #include "workbench/fleet/fleet.h"
+#include "lib/text_file.h"
 
 #include <fcntl.h>
 #include <glob.h>
@@ -66,8 +67,9 @@ Status ExpandInput(const std::string& input, std::vector<fs::path>& out) {
   if (!fs::exists(input, ec)) return InputError(Clip(input) + ": no such file, folder or pattern");
   if (fs::path(input).extension() == ".h5") return AddFile(input, out);
   // A list file: one recording per line.
-  std::ifstream in(input);
-  if (!in) return InputError(input + ": cannot open the list file");
+  auto list = ReadTextFile(input, kMaxSmallTextBytes, "list file");
+  if (!list) return std::unexpected(list.error());
+  std::istringstream in(*list);
   const fs::path base = fs::path(input).parent_path();
   std::string line;
   int number = 0;
@@ -98,10 +100,10 @@ RecordingIdentity Identify(const std::string& path) {
 fs::path UnitFolder(const FleetOptions& o, const FleetUnit& u) { return o.outdir / "units" / u.name; }
 
 Expected<nlohmann::json> ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return InputError(path.string() + ": cannot open");
+  auto text = ReadTextFile(path, kMaxSmallTextBytes, "unit record");
+  if (!text) return std::unexpected(text.error());
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& e) {
     return InputError(path.string() + ": not valid JSON: " + Clip(e.what()));
   }

@@ -18,6 +18,7 @@
 #include "lib/atomic_file.h"
 #include "lib/message_text.h"
 #include "lib/temporary_folder.h"
+#include "lib/text_file.h"
 #include "workbench/fleet/fleet.h"
 #include "workbench/report/figures.h"
 #include "workbench/report/gnuplot_runner.h"
@@ -198,10 +199,10 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
   std::vector<std::string> channel_order;
   std::map<std::string, std::map<std::string, int>> models;  // channel -> model -> units
   for (const FleetUnit& u : units) {
-    std::ifstream in(o.outdir / "units" / u.name / "unit.json");
+    const auto text = ReadTextFile(o.outdir / "units" / u.name / "unit.json", kMaxSmallTextBytes, "unit record");
     nlohmann::json r;
     try {
-      if (in) r = nlohmann::json::parse(in);
+      if (text) r = nlohmann::json::parse(*text);
     } catch (const nlohmann::json::exception&) {
       r = nullptr;
     }

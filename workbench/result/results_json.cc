@@ -1,4 +1,5 @@
 #include "workbench/result/results_json.h"
+#include "lib/text_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -406,10 +407,10 @@ Expected<ChannelAnalysis> ChannelAnalysisFromJson(const nlohmann::json& j, const
 }
 
 Expected<nlohmann::json> ReadJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return InputError(path + ": cannot open");
+  auto text = ReadTextFile(path, kMaxResultTextBytes, "JSON file");
+  if (!text) return std::unexpected(text.error());
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& e) {
     return InputError(path + ": not valid JSON: " + Clip(e.what(), 100));
   }

@@ -1,4 +1,5 @@
 #include "workbench/result/run_result_json.h"
+#include "lib/text_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -956,11 +957,9 @@ Expected<RunResult> ParseRunResult(std::string_view text, const std::string& sou
 }
 
 Expected<RunResult> ReadRunResult(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return InputError(path.string() + ": cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseRunResult(text.str(), path.string());
+  auto text = ReadTextFile(path, kMaxResultTextBytes, "results file");
+  if (!text) return std::unexpected(text.error());
+  return ParseRunResult(*text, path.string());
 }
 
 Status WriteRunResult(const std::filesystem::path& path, const RunResult& result) {
