@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -60,10 +61,16 @@ void ParallelFor(std::size_t count, int jobs, Fn&& fn) {
   };
   {
     std::vector<std::jthread> pool;
-    error.Run([&] {
-      pool.reserve(threads - 1);
-      for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-    });
+    error.Run([&] { pool.reserve(threads - 1); });
+    // A thread the system refuses (EAGAIN: the process's thread limit) is not
+    // an error: the workers share the items, so fewer of them do all of it.
+    for (std::size_t t = 1; t < threads && !error.failed(); ++t) {
+      try {
+        pool.emplace_back(worker);
+      } catch (const std::system_error&) {
+        break;
+      }
+    }
     worker();
   }  // joins
   error.Rethrow();

@@ -253,6 +253,32 @@ TEST_F(Fleet, EveryCsvRowHasTheHeadersFieldsAndNoCellIsAFormula) {
   EXPECT_NE(md.find("=HYPERLINK(1)\\|a"), std::string::npos) << md;
 }
 
+// What once ended as exit 1 "internal error": a symbolic-link loop in the
+// units folder (exit 3 naming it), a unit.json of other types on --resume (the
+// unit is redone), and more --jobs than the system gives threads.
+TEST_F(Fleet, AFolderLoopAForeignUnitRecordAndHugeJobsAreNoInternalError) {
+  const fs::path in = *dir_ / "odd";
+  fs::create_directories(in);
+  fs::copy_file(*dir_ / "units" / "unit-003.h5", in / "u.h5");
+  fs::create_symlink("loop.h5", in / "loop.h5");
+  const fs::path out = *dir_ / "odd-out";
+  auto r = test::RunSensornoise("fleet " + in.string() + " --quiet -o " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("loop.h5"), std::string::npos) << r.err;
+  fs::remove(in / "loop.h5");
+  r = test::RunSensornoise("fleet " + in.string() + " --quiet --jobs 100000 -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path unit_json = out / "units" / "u" / "unit.json";
+  nlohmann::json j = Json(unit_json);
+  j["status"] = 5;
+  j["channels"] = {{{"name", 3}}};
+  std::ofstream(unit_json) << j.dump();
+  r = test::RunSensornoise("fleet " + in.string() + " --quiet --resume -o " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Json(unit_json)["status"], "done");
+}
+
 TEST_F(Fleet, MpiRanksGiveTheSameUnitResults) {
 #ifndef SN_MPIEXEC
   GTEST_SKIP() << "built without -DSN_MPI=ON: no MPI fleet runner to test";

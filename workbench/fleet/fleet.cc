@@ -28,6 +28,41 @@
 
 namespace sn {
 namespace fs = std::filesystem;
+
+bool IsUnitRecord(const nlohmann::json& r) {
+  auto is = [](const nlohmann::json& object, const char* key, auto test) {
+    const auto it = object.find(key);
+    return it == object.end() || test(*it);
+  };
+  const auto string = [](const nlohmann::json& v) { return v.is_string(); };
+  const auto integer = [](const nlohmann::json& v) { return v.is_number_integer(); };
+  const auto number = [](const nlohmann::json& v) { return v.is_number() || v.is_null(); };
+  if (!r.is_object() || !r.contains("status") || !r["status"].is_string()) return false;
+  if (!is(r, "unit", string) || !is(r, "reason", string) || !is(r, "spec_verdict", string) ||
+      !is(r, "exit_code", integer) || !is(r, "seconds", number) || !is(r, "recording_size", integer) ||
+      !is(r, "recording_mtime_ns", integer))
+    return false;
+  if (!r.contains("channels") || !r["channels"].is_array()) return false;
+  for (const nlohmann::json& c : r["channels"]) {
+    if (!c.is_object() || !is(c, "name", string) || !is(c, "model", string) || !is(c, "verdict", string) ||
+        !is(c, "usable", [](const nlohmann::json& v) { return v.is_boolean(); }))
+      return false;
+    if (c.contains("figures")) {
+      if (!c["figures"].is_object()) return false;
+      for (const auto& [key, f] : c["figures"].items())
+        if (!f.is_object() || !is(f, "unit", string) || !is(f, "value", number)) return false;
+    }
+    if (c.contains("spec")) {
+      if (!c["spec"].is_array()) return false;
+      for (const nlohmann::json& check : c["spec"])
+        if (!check.is_object() || !is(check, "figure", string) || !is(check, "verdict", string) ||
+            !is(check, "value", number) || !is(check, "max", number))
+          return false;
+    }
+  }
+  return true;
+}
+
 namespace {
 
 bool IsPattern(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
@@ -56,8 +91,15 @@ Status ExpandInput(const std::string& input, std::vector<fs::path>& out) {
   }
   if (fs::is_directory(input, ec)) {
     std::vector<fs::path> found;
-    for (const auto& e : fs::directory_iterator(input, ec))
-      if (e.is_regular_file() && e.path().extension() == ".h5") found.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(input, ec)) {
+      if (e.path().extension() != ".h5") continue;
+      // An entry whose status cannot be taken (a symbolic-link loop, a
+      // dangling link) is named, not thrown: it was meant as a unit.
+      std::error_code status;
+      const bool regular = e.is_regular_file(status);
+      if (status) return InputError(e.path().string() + ": " + status.message());
+      if (regular) found.push_back(e.path());
+    }
     if (ec) return InputError(input + ": cannot list the folder: " + ec.message());
     if (found.empty()) return InputError(input + ": the folder holds no .h5 recording");
     std::sort(found.begin(), found.end());
@@ -274,7 +316,8 @@ Status PrepareFleetFolder(const FleetOptions& o, const std::vector<FleetUnit>& u
 std::optional<FleetUnitRecord> FinishedUnit(const FleetOptions& o, const FleetUnit& unit) {
   if (!o.resume) return std::nullopt;
   auto json = ReadJson(UnitFolder(o, unit) / "unit.json");
-  if (!json) return std::nullopt;
+  // A unit.json of another shape is not one this tool finished: redo the unit.
+  if (!json || !IsUnitRecord(*json)) return std::nullopt;
   const RecordingIdentity id = Identify(unit.recording);
   const nlohmann::json& r = *json;
   if (r.value("recording_size", -2LL) != id.size || r.value("recording_mtime_ns", -2LL) != id.mtime_ns)
@@ -346,7 +389,9 @@ std::vector<FleetUnitRecord> RunFleetUnits(const FleetOptions& o, const std::vec
                                            const FleetQueue& queue) {
   std::vector<FleetUnitRecord> out;
   std::mutex mutex;
-  const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
+  // No more workers than units: an idle thread costs a stack and nothing else.
+  const int jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(o.jobs > 0 ? o.jobs : DefaultJobs()),
+                                                          std::max<std::size_t>(1, units.size())));
   std::atomic<int> finished{0};
   ParallelFor(static_cast<std::size_t>(std::max(1, jobs)), jobs, [&](std::size_t) {
     while (true) {

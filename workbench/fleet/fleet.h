@@ -110,4 +110,9 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& options, const std:
 /// The names written at OUTDIR's top.
 std::vector<std::string> FleetOutputNames();
 
+/// Whether `record` has the shape a finished unit's unit.json has (the types
+/// of every field the summary reads): one of another shape is not a finished
+/// unit (`--resume` redoes it; the summary reports it as not readable).
+bool IsUnitRecord(const nlohmann::json& record);
+
 }  // namespace sn

@@ -206,12 +206,14 @@ Expected<FleetSummary> WriteFleetSummary(const FleetOptions& o, const std::vecto
     } catch (const nlohmann::json::exception&) {
       r = nullptr;
     }
-    if (!r.is_object())
+    const bool readable = IsUnitRecord(r);
+    if (!readable)
       r = {{"unit", u.name},
            {"recording", u.recording},
            {"status", "failed"},
            {"exit_code", 3},
-           {"reason", "no unit.json (the unit did not finish)"},
+           {"reason", r.is_null() ? "no unit.json (the unit did not finish)"
+                                  : "its unit.json is not a unit record (not written by this tool); run it again"},
            {"channels", nlohmann::json::array()}};
     ++summary.units;
     if (r.value("status", "") == "done") {
