@@ -202,6 +202,16 @@ class McapBag {
       if (compression_length == 0 && records != uncompressed)
         return InputError(where + " is uncompressed, but its records hold " + std::to_string(records) +
                           " bytes and its uncompressed_size says " + std::to_string(uncompressed));
+      // The library allocates uncompressed_size to decompress a chunk: a
+      // declared size is a budget, and one beyond 1024 times the compressed
+      // records (lz4's format cannot exceed ~255:1; IMU messages compress a
+      // few times) and beyond 64 MiB (rosbag2 writes 4 MiB chunks) is a
+      // damaged or hostile file, not an allocation.
+      constexpr std::uint64_t kMaxRatio = 1024, kAlwaysAllowed = 64ull << 20;
+      if (compression_length != 0 && uncompressed > kAlwaysAllowed &&
+          (records == 0 || uncompressed / records >= kMaxRatio))
+        return InputError(where + " declares " + std::to_string(uncompressed) + " bytes uncompressed from " +
+                          std::to_string(records) + " compressed (more than 1024:1 and 64 MiB); refused");
     }
     return {};
   }
@@ -386,6 +396,39 @@ Status ReadMcapImu(const std::string& path, const std::string& topic, ImuMessage
     if (auto ok = sink.Add(message); !ok) return ok;
   }
   if (problem) return McapError(path, *problem);
+  // No message is dropped silently. The library skips what it cannot reach (a
+  // chunk whose record no longer reads, a message index that lists fewer
+  // messages than its chunk holds: message indexes are under no CRC, and
+  // neither is the data section when its CRC is 0) and a log time of 2^64 - 1
+  // (its end time is exclusive). So the messages read are counted against what
+  // the file declares for the topic: the Statistics record's channel counts,
+  // else the message indexes'.
+  long long declared = -1;
+  if (const auto& statistics = bag.reader().statistics()) {
+    declared = 0;
+    for (const auto& [id, channel] : bag.Channels()) {
+      if (channel.first->topic != topic) continue;
+      const auto c = statistics->channelMessageCounts.find(id);
+      if (c == statistics->channelMessageCounts.end()) {
+        declared = -1;
+        break;
+      }
+      declared += static_cast<long long>(c->second);
+    }
+  }
+  if (declared < 0 && bag.indexed()) {
+    auto spans = ChannelSpans(bag);
+    if (!spans) return std::unexpected(spans.error());
+    declared = 0;
+    for (const auto& [id, channel] : bag.Channels())
+      if (channel.first->topic == topic)
+        if (const auto span = spans->find(id); span != spans->end()) declared += span->second.count;
+  }
+  if (declared >= 0 && number != declared)
+    return InputError(Where(path) + "a corrupt MCAP file: topic " + Quote(topic) + " has " + std::to_string(declared) +
+                      " messages by its " + (bag.reader().statistics() ? "statistics" : "message indexes") + ", and " +
+                      std::to_string(number) +
+                      " could be read (a chunk or message index is damaged, or a log time is 2^64 - 1)");
   return {};
 }
 

@@ -10,6 +10,8 @@
 #include "lib/bag/mcap_bag_reader.h"
 
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <mcap/writer.hpp>
 
 #include <algorithm>
@@ -378,6 +380,63 @@ TEST_F(McapBag, AnUncompressedChunkWhoseSizesDisagree) {
   const auto topics = ListMcapTopics(Path("sizes.mcap"));
   ASSERT_FALSE(topics.has_value());
   EXPECT_NE(topics.error().message.find("uncompressed_size says"), std::string::npos) << topics.error().message;
+}
+
+TEST_F(McapBag, ACompressedChunkDeclaringGigabytesIsRefusedBeforeAnyAllocation) {
+  // The library allocates a chunk's uncompressed_size to decompress it: a
+  // declared 1.5 GB from a few kilobytes (or 2^63) is refused from the header.
+  const std::string path = Write("zstd_size.mcap", {mcap::Compression::Zstd});
+  for (const std::uint64_t declared : {std::uint64_t{1'500'000'000}, std::uint64_t{1} << 63}) {
+    auto bytes = Bytes(path);
+    std::size_t at = 8;
+    auto u64 = [&](std::size_t i) {
+      std::uint64_t v = 0;
+      for (int k = 7; k >= 0; --k) v = (v << 8) | bytes[i + static_cast<std::size_t>(k)];
+      return v;
+    };
+    while (at + 9 <= bytes.size() && bytes[at] != 0x06) at += 9 + static_cast<std::size_t>(u64(at + 1));
+    ASSERT_LT(at + 9 + 28, bytes.size()) << "no Chunk record";
+    const std::size_t size_at = at + 9 + 16;
+    for (int k = 0; k < 8; ++k)
+      bytes[size_at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(declared >> (8 * k));
+    Put(Path("huge.mcap"), bytes, bytes.size());
+    CollectingSink sink;
+    const Status read = ReadMcapImu(Path("huge.mcap"), "/imu", sink);
+    ASSERT_FALSE(read);
+    EXPECT_NE(read.error().message.find("bytes uncompressed from"), std::string::npos) << read.error().message;
+    EXPECT_FALSE(ListMcapTopics(Path("huge.mcap")).has_value());
+  }
+}
+
+TEST_F(McapBag, AMessageTheLibraryCannotReachIsAnErrorNotALoss) {
+  // The library's end time is exclusive, so a log time of 2^64 - 1 is never
+  // read; the file's statistics say it is there: the count must match.
+  mcap::McapWriterOptions options("ros2");
+  options.chunkSize = 1024;
+  mcap::McapWriter writer;
+  const std::string path = Path("late.mcap");
+  ASSERT_TRUE(writer.open(path, options).ok());
+  mcap::Schema imu("sensor_msgs/msg/Imu", "ros2msg", kImuMsg);
+  writer.addSchema(imu);
+  mcap::Channel channel("/imu", "cdr", imu.id);
+  writer.addChannel(channel);
+  for (std::size_t i = 0; i < fixtures_.size(); ++i) {
+    mcap::Message m;
+    m.channelId = channel.id;
+    m.logTime = m.publishTime =
+        i + 1 == fixtures_.size() ? std::numeric_limits<std::uint64_t>::max() : kStart + i * kStep;
+    m.dataSize = fixtures_[i].bytes.size();
+    m.data = reinterpret_cast<const std::byte*>(fixtures_[i].bytes.data());
+    ASSERT_TRUE(writer.write(m).ok());
+  }
+  writer.close();
+  CollectingSink sink;
+  const Status read = ReadMcapImu(path, "/imu", sink);
+  ASSERT_FALSE(read);
+  EXPECT_NE(read.error().message.find("has " + std::to_string(fixtures_.size()) + " messages by its statistics, and " +
+                                      std::to_string(fixtures_.size() - 1) + " could be read"),
+            std::string::npos)
+      << read.error().message;
 }
 
 TEST_F(McapBag, CorruptCompressedChunk) {
