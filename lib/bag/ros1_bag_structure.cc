@@ -127,6 +127,7 @@ class Checker {
       return Fail(0, "no '#ROSBAG V2.0' version line");
     std::uint64_t pos = kVersionLine.size();
     std::optional<std::uint64_t> index_pos;
+    bool empty = false;  // no connection and no chunk
     std::set<std::uint64_t> record_offsets, chunk_offsets;
     // The chunk the index records that follow belong to: its uncompressed
     // size and, when uncompressed, its record offsets.
@@ -166,8 +167,11 @@ class Checker {
         case kOpBagHeader: {
           auto ip = U64(fields, "index_pos", at);
           if (!ip) return std::unexpected(ip.error());
-          for (const char* n : {"conn_count", "chunk_count"})
-            if (auto v = U32(fields, n, at); !v) return std::unexpected(v.error());
+          auto connections = U32(fields, "conn_count", at);
+          if (!connections) return std::unexpected(connections.error());
+          auto chunks = U32(fields, "chunk_count", at);
+          if (!chunks) return std::unexpected(chunks.error());
+          empty = *connections == 0 && *chunks == 0;
           index_pos = *ip;
           break;
         }
@@ -240,8 +244,11 @@ class Checker {
       if (!read_data) in.seekg(static_cast<std::streamoff>(pos));
     }
     if (!index_pos) return Fail(0, "no bag header");
-    // index_pos 0 is an unindexed bag, which the reader reports itself.
-    if (*index_pos != 0 && !record_offsets.contains(*index_pos))
+    // index_pos 0 is an unindexed bag, which the reader reports itself. An
+    // empty bag as the official writer closes it (no connection, no chunk) has
+    // its index, of no records, at the end of the file.
+    const bool empty_index_at_end = empty && *index_pos == file_size_;
+    if (*index_pos != 0 && !empty_index_at_end && !record_offsets.contains(*index_pos))
       return Fail(*index_pos, "the bag header's index_pos points at no record");
     for (std::uint64_t target : chunk_info_targets)
       if (!chunk_offsets.contains(target)) return Fail(target, "a chunk info points at no chunk");

@@ -366,6 +366,16 @@ TEST_F(Ros1BagTest, OneMessageHasNoRate) {
   EXPECT_EQ((*topics)[0].rate_hz, 0.0);
 }
 
+// An empty bag as rosbag::Bag closes it (no connection, no chunk, its index
+// of no records at the end of the file) is an empty bag, not a corrupt one.
+TEST_F(Ros1BagTest, AnEmptyBagFromTheOfficialWriterIsEmptyNotCorrupt) {
+  const fs::path p = dir_ / "empty.bag";
+  { rosbag::Bag bag(p.string(), rosbag::bagmode::Write); }
+  auto topics = ListRos1Topics(p.string());
+  ASSERT_TRUE(topics) << topics.error().message;
+  EXPECT_TRUE(topics->empty());
+}
+
 TEST_F(Ros1BagTest, TheSinksErrorIsPassedOnUnchanged) {
   const fs::path p = WriteStandardBag("a.bag", rosbag::compression::LZ4);
   class StopAtThird final : public ImuMessageSink {
