@@ -32,7 +32,8 @@ struct ExportCommandOptions {
   std::string rostopic = "/imu0";
   std::string accel_from, gyro_from;
   std::string rotors_fork = "upstream";
-  std::string link_name, robot_namespace;
+  std::string link_name;
+  std::optional<std::string> robot_namespace;
   std::string inflate = "none";
   std::string horizon = "1:600";
   double inflation_confidence = 0.95;

@@ -51,7 +51,7 @@ ExportDocument Rotors(const Inputs& in) {
        "       linkName\", \"Couldn't find specified link\"); the export options robot-namespace and link-name fill "
        "them -->\n";
   s += "  <robotNamespace>" +
-       (o.robot_namespace.empty() ? std::string("FILL_IN_robot_namespace") : export_text::XmlText(o.robot_namespace)) +
+       (o.robot_namespace ? export_text::XmlText(*o.robot_namespace) : std::string("FILL_IN_robot_namespace")) +
        "</robotNamespace>\n";
   s += "  <linkName>" + (o.link_name.empty() ? std::string("FILL_IN_imu_link") : export_text::XmlText(o.link_name)) +
        "</linkName>\n";

@@ -245,6 +245,23 @@ Status ExportOptions::Validate() const {
                       "; required > 0");
   if (!std::isfinite(flicker_match_tau_s) || flicker_match_tau_s <= 0.0)
     return UsageError("ExportOptions::flicker_match_tau_s = " + Num(flicker_match_tau_s) + "; required > 0");
+  // Text the files carry outside comments (Kalibr's and OpenVINS's rostopic,
+  // RotorS's and SDF's link and namespace): a control character or invalid
+  // UTF-8 there is read back differently by OpenCV, PyYAML or an XML parser,
+  // or not at all, so it is refused rather than escaped into another name.
+  for (const auto& [name, text] : {std::pair<const char*, const std::string*>{"rostopic", &rostopic},
+                                   {"link name", &link_name},
+                                   {"robot namespace", robot_namespace ? &*robot_namespace : nullptr}}) {
+    if (text == nullptr) continue;
+    const bool control = std::any_of(text->begin(), text->end(), [](char c) {
+      const auto u = static_cast<unsigned char>(c);
+      return u < 0x20 || u == 0x7f;
+    });
+    if (control || !IsValidUtf8(*text))
+      return UsageError(std::string("the ") + name + " " + Quote(EscapeControl(*text)) + " holds " +
+                        (control ? "a control character" : "invalid UTF-8") +
+                        ", which the consumer's parser would read as another name; give plain text");
+  }
   if (inflation_mode == InflationMode::kFactor && !(std::isfinite(inflation_factor) && inflation_factor > 0.0))
     return UsageError("ExportOptions::inflation_factor = " + Num(inflation_factor) + "; required finite and > 0");
   return inflation.Validate();

@@ -107,8 +107,9 @@ struct ExportOptions {
   AxisPolicy axis_policy = AxisPolicy::kWorst;     ///< one value per sensor: worst axis or RMS mean
   std::string rostopic = "/imu0";                  ///< kalibr / openvins
   RotorsFork rotors_fork = RotorsFork::kUpstream;  ///< gazebo: whose element names
-  std::string link_name;        ///< gazebo: <linkName>; "" = a placeholder that says it must be filled
-  std::string robot_namespace;  ///< gazebo: <robotNamespace>; "" = a placeholder
+  std::string link_name;  ///< gazebo: <linkName>; "" = a placeholder that says it must be filled
+  /// gazebo: <robotNamespace>; unset = a placeholder, "" = none (RotorS takes an empty one)
+  std::optional<std::string> robot_namespace;
   /// A GM is mapped to a random walk when T >= this many sample periods, to white noise below.
   double gm_random_walk_min_samples = 10.0;
   double flicker_match_tau_s = 100.0;  ///< tau_B of the bias-instability mapping [s]

@@ -18,7 +18,8 @@ namespace py = pybind11;
 py::tuple Export(const std::string& model_yaml, const std::string& source, const std::string& format_name,
                  std::optional<double> rate, std::optional<double> filter_rate, const std::string& axis_policy,
                  const std::string& rostopic, const std::string& rotors_fork, const std::string& link_name,
-                 const std::string& robot_namespace, const std::string& inflate, const std::string& horizon) {
+                 const std::optional<std::string>& robot_namespace, const std::string& inflate,
+                 const std::string& horizon) {
   const ExportFormat format = Unwrap(ParseExportFormat(format_name));
   auto policy = ParseAxisPolicy(axis_policy);
   if (!policy) Raise(Error{ErrorCode::kUsage, "axis_policy: " + policy.error().message});

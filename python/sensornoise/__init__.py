@@ -358,7 +358,7 @@ def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bia
 
 
 def export(model, format, rate=None, filter_rate=None, axis_policy="worst", rostopic="/imu0", rotors_fork="upstream",
-           link_name="", robot_namespace="", strict=False, inflate="none", horizon="1:600"):
+           link_name="", robot_namespace=None, strict=False, inflate="none", horizon="1:600"):
     """A model as a consumer's noise parameters, the text `sensornoise export` writes.
 
     Args:
@@ -369,7 +369,8 @@ def export(model, format, rate=None, filter_rate=None, axis_policy="worst", rost
             (default: the autopilot's own).
         axis_policy: "worst" or "mean" over the axes of a sensor ("per_axis": json only).
         rostopic: kalibr/openvins topic; rotors_fork: "upstream" or "px4" (gazebo);
-        link_name, robot_namespace: gazebo plugin fields.
+        link_name, robot_namespace: gazebo plugin fields (robot_namespace None:
+            a placeholder to fill in; "" an empty namespace, which RotorS takes).
         strict: raise InputError on a value outside the consumer's range
             instead of an ExportWarning.
         inflate: "auto" (each channel's principled factor on the noise density

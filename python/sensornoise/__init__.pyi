@@ -208,7 +208,7 @@ def export(model: Model | Fit | PathType | Mapping[str, Any],
            format: Literal["kalibr", "openvins", "vins", "px4", "px4-qgc", "ardupilot", "gtsam", "gazebo", "sdf", "json"],
            rate: float | None = ..., filter_rate: float | None = ...,
            axis_policy: Literal["worst", "mean", "per_axis"] = ..., rostopic: str = ...,
-           rotors_fork: Literal["upstream", "px4"] = ..., link_name: str = ..., robot_namespace: str = ...,
+           rotors_fork: Literal["upstream", "px4"] = ..., link_name: str = ..., robot_namespace: str | None = ...,
            strict: bool = ..., inflate: str | float = ..., horizon: str = ...) -> str: ...
 def simulate(model: Model | Fit | PathType | Mapping[str, Any], duration: float, rate: float | None = ...,
              seed: int = ..., truth: bool = ..., threads: int = ...) -> Simulation: ...

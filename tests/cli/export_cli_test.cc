@@ -174,6 +174,32 @@ TEST_F(Export, EveryFileStatesThePrincipledFactorAndInflateAppliesIt) {
   }
 }
 
+// Text written outside comments (the topic, the link, the namespace) with a
+// control character or invalid UTF-8 once gave files OpenCV misread and PyYAML
+// could not read: refused (exit 2), nothing written. An empty namespace is one
+// RotorS takes, not the placeholder.
+TEST_F(Export, TextTheConsumerWouldMisreadIsRefusedAndAnEmptyNamespaceIsKept) {
+  Write("both.yaml",
+        "recording: {sample_rate_hz: 200}\nchannels:\n"
+        "  gyro/x: {units: rad/s, white: {density: 1.0e-3}, random_walk: {density: 1.0e-5}}\n"
+        "  accel/x: {units: m/s^2, white: {density: 2.0e-3}, random_walk: {density: 3.0e-4}}\n");
+  // std::system runs /bin/sh: printf's octal escapes make the bytes.
+  for (const std::string flags :
+       {"--format openvins --rostopic \"$(printf 'imu\\001')\"", "--format kalibr --rostopic \"$(printf 'a\\nb')\"",
+        "--format kalibr --rostopic \"$(printf '\\377')\"", "--format gazebo --link-name \"$(printf 'l\\033[2J')\"",
+        "--format gazebo --robot-namespace \"$(printf 'n\\177')\""}) {
+    auto r = RunSensornoise("export " + Path("both.yaml") + " " + flags + " -o " + Path("refused.txt"));
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
+    EXPECT_EQ(r.ErrLines(), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(Path("refused.txt"))) << flags;
+  }
+  auto r = RunSensornoise("export " + Path("both.yaml") + " --format gazebo --robot-namespace ''");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("<robotNamespace></robotNamespace>"), std::string::npos) << r.out;
+  r = RunSensornoise("export " + Path("both.yaml") + " --format gazebo");
+  EXPECT_NE(r.out.find("<robotNamespace>FILL_IN_robot_namespace</robotNamespace>"), std::string::npos) << r.out;
+}
+
 TEST_F(Export, GazeboNamesFollowTheForkAndTheLinkIsFilled) {
   auto r = RunSensornoise("export " + Path("gyro.yaml") +
                           " --format gazebo --rotors-fork px4 --link-name base_imu "
