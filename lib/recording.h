@@ -2,6 +2,7 @@
 // how to read one channel of it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,6 +12,14 @@
 #include "lib/sample_buffer.h"
 
 namespace sn {
+
+/// What a recording may hold (docs/formats.md, Recordings): the reader refuses
+/// anything else, and the writer (simulate, import, Python's write) never
+/// writes what the reader would refuse.
+inline constexpr std::size_t kMaxAxes = 16;
+/// Text attributes (units, axes, layout) are short names; a longer one is a
+/// damaged or hostile file, refused before it reaches labels and messages.
+inline constexpr std::size_t kMaxTextAttributeBytes = 4096;
 
 /// Quality of a `time` dataset beside a signal. Positions are sample indices of
 /// the later sample of the offending pair.
@@ -52,8 +61,8 @@ struct SignalInfo {
   long long samples = 0;          ///< N
   std::vector<std::string> axes;  ///< k names
   std::string units;              ///< "" when absent
-  double sample_rate_hz = 0.0;  ///< the rate every analysis and export uses (the nominal one; lib/sample_rate.h)
-  std::string rate_source;      ///< where the rate came from, in words
+  double sample_rate_hz = 0.0;    ///< the rate every analysis and export uses (the nominal one; lib/sample_rate.h)
+  std::string rate_source;        ///< where the rate came from, in words
   double measured_rate_hz = 0.0;  ///< 1 / the time stamps' mean step; 0 without a time dataset
   std::string rate_note;          ///< a rate error the time stamps show (empty: none)
   TimestampQuality time;

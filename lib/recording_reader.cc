@@ -35,10 +35,6 @@ namespace {
 
 using hdf5::Handle;
 
-constexpr std::size_t kMaxAxes = 16;  // docs/formats.md, Recordings
-// Text attributes (units, axes, layout) are short names; a longer one is a
-// damaged or hostile file, refused before it reaches labels and messages.
-constexpr std::size_t kMaxTextAttributeBytes = 4096;
 constexpr hsize_t kBlockElements = 1u << 20;  // read block: 8 MiB of float64
 
 std::string Fmt(double v) {

@@ -1,5 +1,8 @@
 #include "lib/recording_writer.h"
 
+#include "lib/message_text.h"
+#include "lib/recording.h"
+
 #include <unistd.h>
 
 #include <array>
@@ -27,6 +30,7 @@ struct RecordingWriter::State {
     std::size_t axes = 1;
     long long rows = 0;
     bool as_vector = false;
+    std::string path;
   };
   std::vector<Signal> signals;
   bool committed = false;
@@ -110,10 +114,28 @@ Expected<int> RecordingWriter::AddSignal(const std::string& dataset_path, long l
                                          const std::vector<std::string>& axes, const std::string& units,
                                          bool as_vector) {
   if (axes.empty()) return InputError(dataset_path + ": a signal needs axes");
+  // Never a file the reader refuses (lib/recording.h).
+  if (axes.size() > kMaxAxes)
+    return InputError(dataset_path + ": " + std::to_string(axes.size()) + " axes; a recording holds at most " +
+                      std::to_string(kMaxAxes));
+  for (const std::string* text : {&units, &dataset_path})
+    if (text->size() > kMaxTextAttributeBytes || !IsValidUtf8(*text))
+      return InputError(dataset_path.substr(0, 64) + ": a name or units of " + std::to_string(text->size()) + " bytes" +
+                        (IsValidUtf8(*text) ? "" : " (not UTF-8)") + "; at most " +
+                        std::to_string(kMaxTextAttributeBytes) + " bytes of UTF-8");
+  std::size_t axes_bytes = 0;
+  for (const std::string& axis : axes) {
+    axes_bytes += axis.size() + 1;
+    if (!IsValidUtf8(axis)) return InputError(dataset_path + ": an axis name that is not UTF-8");
+  }
+  if (axes_bytes > kMaxTextAttributeBytes)
+    return InputError(dataset_path + ": axis names of " + std::to_string(axes_bytes) + " bytes; at most " +
+                      std::to_string(kMaxTextAttributeBytes) + " together");
   State::Signal signal;
   signal.axes = axes.size();
   signal.rows = rows;
   signal.as_vector = as_vector && axes.size() == 1;
+  signal.path = dataset_path;
   const int rank = signal.as_vector ? 1 : 2;
   // rows <= 0: length unknown (streamed import); the dataset grows with each write.
   const bool extendible = rows <= 0;
@@ -167,6 +189,15 @@ Status RecordingWriter::WriteRows(int index, long long first_row, std::span<cons
 }
 
 Status RecordingWriter::Commit() {
+  // A signal of unknown length (rows <= 0 at AddSignal) that got no row would
+  // be a dataset the reader refuses ("zero samples"): never published.
+  for (const State::Signal& s : state_->signals) {
+    hdf5::Handle space = hdf5::Dataspace(H5Dget_space(s.dataset.get()));
+    hsize_t now[2] = {0, 0};
+    H5Sget_simple_extent_dims(space.get(), now, nullptr);
+    if (now[0] == 0)
+      return InputError(state_->target + ": " + s.path + " has zero samples; a recording holds at least one");
+  }
   state_->signals.clear();
   const bool flushed = H5Fflush(state_->file.get(), H5F_SCOPE_GLOBAL) >= 0;
   const bool closed = H5Fclose(state_->file.get()) >= 0;

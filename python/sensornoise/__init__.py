@@ -58,12 +58,25 @@ def _rate(rate, what="rate"):
     return rate
 
 
+def _threads(threads):
+    """A thread count: 0 (all cores) or a positive integer, as --jobs takes."""
+    if isinstance(threads, bool) or not isinstance(threads, (int, _np.integer)) or threads < 0:
+        raise UsageError(f"threads: expected 0 (all cores) or a positive integer, got {threads!r}")
+    return int(threads)
+
+
+def _check_real(array, name):
+    if array.dtype == object or not _np.issubdtype(array.dtype, _np.number):
+        raise UsageError(f"{name}: expected numbers, got an array of {array.dtype}")
+    if _np.issubdtype(array.dtype, _np.complexfloating):
+        raise UsageError(f"{name}: expected real numbers, got an array of {array.dtype} (its imaginary part would be lost)")
+
+
 def _samples(y, name="y"):
     """A 1-D float64 view of y (no copy when it already is one) or, for a
     2-D (N, k) array, the list of its k columns."""
     array = _np.asarray(y)
-    if array.dtype == object or not _np.issubdtype(array.dtype, _np.number):
-        raise UsageError(f"{name}: expected numbers, got an array of {array.dtype}")
+    _check_real(array, name)
     if array.ndim == 1:
         return array
     if array.ndim == 2:
@@ -133,6 +146,7 @@ def write(path, signals, rate=None, units=None, axes=None, overwrite=False):
         if not signals:
             raise UsageError("write: no signals")
         for name, data in signals.items():
+            _check_real(_np.asarray(data), name)
             array = _np.asarray(data, dtype=_np.float64)
             k = 1 if array.ndim == 1 else array.shape[1] if array.ndim == 2 else -1
             if k < 1:
@@ -160,8 +174,8 @@ def _allan(statistic, y, rate, taus, confidence, phase, threads, edf, low_memory
     data = _samples(y)
     if isinstance(data, list):
         return [Deviation(_core._allan(c, rate, statistic, grid, factors, float(confidence), bool(phase),
-                                       int(threads), edf, bool(low_memory))) for c in data]
-    return Deviation(_core._allan(data, rate, statistic, grid, factors, float(confidence), bool(phase), int(threads),
+                                       _threads(threads), edf, bool(low_memory))) for c in data]
+    return Deviation(_core._allan(data, rate, statistic, grid, factors, float(confidence), bool(phase), _threads(threads),
                                   edf, bool(low_memory)))
 
 
@@ -241,7 +255,7 @@ def welch(y, rate, segment=None, window="hann", overlap=0.5, detrend="mean", bin
     segment_s = 0.0 if segment is None else float(segment)
     data = _samples(y)
     one = lambda c: Psd(_core._welch(c, rate, segment_s, 0, window, float(overlap), detrend, int(bins_per_decade),  # noqa: E731
-                                     int(threads)))
+                                     _threads(threads)))
     return [one(c) for c in data] if isinstance(data, list) else one(data)
 
 
@@ -316,7 +330,7 @@ def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=Tru
     usable False and the reason in message.
     """
     fit_settings = {"model": model, "max_gm": int(max_gm), "bootstrap": int(bootstrap), "seed": int(seed),
-                    "refine": bool(refine), "selection": str(selection), "threads": int(threads)}
+                    "refine": bool(refine), "selection": str(selection), "threads": _threads(threads)}
     if isinstance(data, Deviation):
         return Fit(_core._fit_curve(data.to_dict(), None if psd is None else psd.to_dict(), name, units,
                                     float(mean), fit_settings))
@@ -325,7 +339,7 @@ def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=Tru
         raise UsageError("fit: give one channel (a 1-D array); fit each column on its own")
     settings = _analysis_settings(taus, "oadev", confidence, robust, lines, psd_segment, psd_window, psd_overlap,
                                   detrend, False, skip_start, exclude)
-    return Fit(_core._fit_samples(samples, _rate(rate), name, units, settings, fit_settings, int(threads)))
+    return Fit(_core._fit_samples(samples, _rate(rate), name, units, settings, fit_settings, _threads(threads)))
 
 
 def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bias=0.0, threads=0, keep_series=False):
@@ -353,7 +367,7 @@ def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bia
         raise UsageError("validate: give one channel (a 1-D array)")
     truth_array = None if truth is None else _np.ascontiguousarray(truth, dtype=_np.float64)
     result = _core._validate(samples, _rate(rate), m._text, m._source, channel or "", bool(smoother),
-                             truth_array, float(truth_bias), int(threads), bool(keep_series))
+                             truth_array, float(truth_bias), _threads(threads), bool(keep_series))
     return Validation(result, _np.asarray(samples, dtype=_np.float64) if keep_series else None)
 
 
@@ -412,7 +426,7 @@ def simulate(model, duration, rate=None, seed=1, truth=True, threads=0):
     """
     m = _as_model(model)
     return Simulation(_core._simulate(m._text, m._source, float(duration), None if rate is None else _rate(rate),
-                                      int(seed), bool(truth), int(threads)))
+                                      int(seed), bool(truth), _threads(threads)))
 
 
 def simulate_file(model, duration, path, rate=None, seed=1, truth=True, overwrite=False, threads=0):
@@ -420,7 +434,7 @@ def simulate_file(model, duration, path, rate=None, seed=1, truth=True, overwrit
     as `sensornoise simulate` writes it."""
     m = _as_model(model)
     _core._simulate_to_file(m._text, m._source, float(duration), None if rate is None else _rate(rate), int(seed),
-                            _os.fspath(path), bool(overwrite), bool(truth), int(threads))
+                            _os.fspath(path), bool(overwrite), bool(truth), _threads(threads))
 
 
 def plan(model=None, rate=None, duration=None, precision=None, arw=None, bias_instability=None, rrw=None):

@@ -124,3 +124,21 @@ def test_simulate_file_never_replaces_its_own_model(tmp_path):
     with pytest.raises(sn.InputError, match="input"):
         sn.simulate_file(str(path), 10, path, overwrite=True)
     assert path.read_bytes() == before
+
+
+def test_write_refuses_what_read_would_refuse_and_arguments_are_checked(tmp_path):
+    y = np.zeros((100, 17))
+    with pytest.raises(sn.InputError, match="at most 16"):
+        sn.write(tmp_path / "a.h5", {"gyro": y}, rate=100)
+    with pytest.raises(sn.InputError, match="zero samples"):
+        sn.write(tmp_path / "b.h5", {"gyro": np.zeros(0)}, rate=100)
+    with pytest.raises(sn.InputError, match="at most 4096"):
+        sn.write(tmp_path / "c.h5", {"gyro": np.zeros(100)}, rate=100, units={"gyro": "r" * 5000})
+    for path in ("a.h5", "b.h5", "c.h5"):
+        assert not (tmp_path / path).exists()
+    with pytest.raises(sn.UsageError, match="real numbers"):
+        sn.write(tmp_path / "d.h5", {"gyro": np.zeros(100, dtype=complex)}, rate=100)
+    with pytest.raises(sn.UsageError, match="real numbers"):
+        sn.oadev(np.ones(1000) + 1j, 100.0)
+    with pytest.raises(sn.UsageError, match="threads"):
+        sn.oadev(np.ones(1000), 100.0, threads=-1)
