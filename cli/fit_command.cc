@@ -108,7 +108,9 @@ Status Run(const FitCommandOptions& o, const CommonFlags& common) {
     pc.model.name = a.name;
     pc.model.units = a.units;
     pc.model.model = FittedNoiseModel(fit, a.mean);
-    pc.model.alternatives = CloseAlternatives(fit, fit.spec.ToString(), 1.0 / a.sample_rate_hz);
+    pc.model.alternatives =
+        CloseAlternatives(fit, fit.spec.ToString(), 1.0 / a.sample_rate_hz,
+                          fit_options->identifiable_max_fraction * static_cast<double>(a.samples) / a.sample_rate_hz);
     const nlohmann::json j = FitResultToJson(fit, a.mean, a.units);
     pc.extra["fit"] = j["fit"];
     pc.extra["classical"] = j["classical"];

@@ -75,9 +75,11 @@ Integrals IntegralsOf(ImuSensorKind k) {
 // The principled factors of one reduced channel for both consumer families.
 void PrincipledFactors(const ExportChannel& ch, const ExportOptions& o, ReducedNoise& r) {
   const Integrals in = IntegralsOf(r.kind);
+  InflationOptions io = o.inflation;
+  io.white_like_samples = o.gm_random_walk_min_samples;
   auto one = [&](bool gazebo, double& factor, std::string& reasoning) {
     auto inflation = InflationFor(ch.model, ch.alternatives, ConsumerModel(r, gazebo), o.sample_rate_hz, in.orders,
-                                  in.quantities, o.inflation);
+                                  in.quantities, io);
     if (inflation) {
       factor = inflation->factor;
       reasoning = inflation->reasoning;

@@ -144,7 +144,8 @@ Expected<std::vector<double>> UpperDrift(const NoiseModel& model, double fs, std
   return v;
 }
 
-Expected<double> BiasErrorVariance(const NoiseModel& m, double gain, double fs, double flicker_max_time_s) {
+Expected<double> BiasErrorVariance(const NoiseModel& m, double gain, double fs, double flicker_max_time_s,
+                                   double white_like_samples) {
   if (!(gain > 0.0 && std::isfinite(gain))) return UsageError("BiasErrorVariance: gain must be finite and > 0");
   if (!(fs > 0.0 && std::isfinite(fs))) return UsageError("BiasErrorVariance: sample rate must be finite and > 0");
   const double tau0 = 1.0 / fs;
@@ -157,8 +158,15 @@ Expected<double> BiasErrorVariance(const NoiseModel& m, double gain, double fs, 
   v += n2 * gain / 2.0;
   // A random walk through the high-pass: K^2 / (2 L).
   if (m.random_walk) v += m.random_walk->value * m.random_walk->value / (2.0 * gain);
-  // A GM (a = 1/T) through the high-pass: sigma^2 a / (a + L).
+  // A GM (a = 1/T) through the high-pass: sigma^2 a / (a + L). One faster
+  // than white_like_samples sample periods (a front end) is what the consumer
+  // holds as white (filter_export.h): measurement noise to the filter, not
+  // bias, so it enters as white of its zero-frequency level, N_eq^2 L / 2.
   for (const GaussMarkovTerm& gm : m.gauss_markov) {
+    if (gm.correlation_time_s.value * fs < white_like_samples) {
+      v += WhiteEquivalentSquared(gm, tau0) * gain / 2.0;
+      continue;
+    }
     const double a = 1.0 / gm.correlation_time_s.value;
     v += gm.sigma.value * gm.sigma.value * a / (a + gain);
   }
@@ -242,7 +250,7 @@ Expected<Inflation> InflationFor(const NoiseModel& fitted, std::span<const Alter
     const double n = consumer.white->value, k = consumer.random_walk->value;
     const double gain = k / n, p = k * n;
     auto bias_variance = [&](const NoiseModel& m) -> Expected<std::vector<double>> {
-      auto v = BiasErrorVariance(m, gain, fs, o.horizon_to_s);
+      auto v = BiasErrorVariance(m, gain, fs, o.horizon_to_s, o.white_like_samples);
       if (!v) return std::unexpected(v.error());
       return std::vector<double>{*v};
     };

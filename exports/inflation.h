@@ -39,6 +39,9 @@ struct InflationOptions {
   double horizon_to_s = 600.0;  ///< the longest [s]
   double confidence = 0.95;     ///< one-sided level of the fit-uncertainty bound
   int per_decade = 8;           ///< horizons per decade, log-spaced, both ends included
+  /// A GM below this many sample periods is white to the consumer (the export's
+  /// gm_random_walk_min_samples), so measurement noise, not bias, to its filter.
+  double white_like_samples = 10.0;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -70,8 +73,10 @@ Expected<Inflation> InflationFor(const NoiseModel& fitted, std::span<const Alter
 /// with a = 1/T, bias instability (B^2/(2 pi)) ln((w_hi^2 + L^2)/(w_lo^2 + L^2)),
 /// w_hi = pi fs, w_lo = 2 pi / flicker_max_time_s (its PSD through the same
 /// high-pass up to Nyquist). At the filter's own model it is K N, its covariance.
+/// A GM faster than `white_like_samples` sample periods is what the consumer
+/// holds as white (a front end): it enters as white of its level N_eq.
 Expected<double> BiasErrorVariance(const NoiseModel& model, double gain, double sample_rate_hz,
-                                   double flicker_max_time_s);
+                                   double flicker_max_time_s, double white_like_samples = 10.0);
 
 /// The fitted model's drift at the one-sided `confidence` upper bound of its
 /// parameters (see above) at each horizon; `without_stderr` gets the names of

@@ -135,7 +135,8 @@ NoiseModel FittedNoiseModel(const FitResult& fit, double bias) {
 // runner-up is a model the record does not rule out.
 constexpr double kAlternativeCriterionBand = 10.0;
 
-std::vector<AlternativeModel> CloseAlternatives(const FitResult& fit, const std::string& chosen, double tau0_s) {
+std::vector<AlternativeModel> CloseAlternatives(const FitResult& fit, const std::string& chosen, double tau0_s,
+                                                double random_walk_like_above_s) {
   double best = std::numeric_limits<double>::infinity();
   for (const Candidate& c : fit.candidates)
     if (c.clean) best = std::min(best, c.criterion);
@@ -143,7 +144,25 @@ std::vector<AlternativeModel> CloseAlternatives(const FitResult& fit, const std:
   for (const Candidate& c : fit.candidates) {
     if (!c.clean || c.spec == chosen || c.criterion - best > kAlternativeCriterionBand) continue;
     if (!c.model.HasAnyNoiseTerm() || !HasMeasurementNoise(c.model, tau0_s)) continue;
-    out.push_back({c.spec, c.criterion - best, c.model});
+    // A GM the record cannot tell from a random walk (T beyond the fraction of
+    // L, often at the fit's bound) is kept as that random walk, K^2 = 2 sigma^2
+    // / T, as every export maps it: its sigma alone, a stationary offset the
+    // record never saw vary, would stand for a drift nobody measured.
+    NoiseModel model = c.model;
+    double k2 = model.random_walk ? model.random_walk->value * model.random_walk->value : 0.0;
+    bool walk = model.random_walk.has_value();
+    std::vector<GaussMarkovTerm> kept;
+    for (const GaussMarkovTerm& gm : model.gauss_markov) {
+      if (gm.correlation_time_s.value > random_walk_like_above_s) {
+        k2 += gm.DrivingPsd();
+        walk = true;
+      } else {
+        kept.push_back(gm);
+      }
+    }
+    model.gauss_markov = std::move(kept);
+    if (walk) model.random_walk = Parameter{std::sqrt(k2)};
+    out.push_back({c.spec, c.criterion - best, std::move(model)});
   }
   return out;
 }

@@ -44,6 +44,9 @@ NoiseModel FittedNoiseModel(const FitResult& fit, double bias);
 /// best candidate, other than `chosen`, that a filter could be given (a
 /// measurement noise): what the export's principled inflation must cover too
 /// (params.yaml `alternatives`). Empty for a fixed spec.
-std::vector<AlternativeModel> CloseAlternatives(const FitResult& fit, const std::string& chosen, double tau0_s);
+/// A GM slower than random_walk_like_above_s (FitOptions::identifiable_max_fraction
+/// of the record) is given as its random-walk equivalent.
+std::vector<AlternativeModel> CloseAlternatives(const FitResult& fit, const std::string& chosen, double tau0_s,
+                                                double random_walk_like_above_s);
 
 }  // namespace sn

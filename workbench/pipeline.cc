@@ -148,7 +148,9 @@ Expected<FittedChannel> FitAnalysedChannel(const PipelineOptions& o, const Signa
   out.record.fit = f.fit;
   const nlohmann::json fj = FitResultToJson(f.fit, analysis.mean, analysis.units);
   out.params.model = {analysis.name, signal.units, f.model, "",
-                      CloseAlternatives(f.fit, f.fit.spec.ToString(), 1.0 / signal.sample_rate_hz)};
+                      CloseAlternatives(f.fit, f.fit.spec.ToString(), 1.0 / signal.sample_rate_hz,
+                                        o.fit.identifiable_max_fraction * static_cast<double>(analysis.samples) /
+                                            signal.sample_rate_hz)};
   out.params.extra["fit"] = fj["fit"];
   out.params.extra["classical"] = fj["classical"];
   out.fit_usable = f.fit.usable;

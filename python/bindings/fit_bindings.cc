@@ -27,8 +27,10 @@ py::dict FitToDict(const ChannelAnalysis& a, const FitResult& fit) {
   doc.sample_rate_hz = a.sample_rate_hz;
   doc.samples = a.samples;
   ParamsChannel pc;
-  pc.model = {a.name, a.units, FittedNoiseModel(fit, a.mean), "",
-              CloseAlternatives(fit, fit.spec.ToString(), 1.0 / a.sample_rate_hz)};
+  pc.model = {
+      a.name, a.units, FittedNoiseModel(fit, a.mean), "",
+      CloseAlternatives(fit, fit.spec.ToString(), 1.0 / a.sample_rate_hz,
+                        FitOptions{}.identifiable_max_fraction * static_cast<double>(a.samples) / a.sample_rate_hz)};
   const nlohmann::json j = FitResultToJson(fit, a.mean, a.units);
   pc.extra["fit"] = j["fit"];
   pc.extra["classical"] = j["classical"];

@@ -120,6 +120,21 @@ TEST(BiasErrorVariance, BiasInstabilityBoundsTheMonteCarloOfTheFilterByItsBand) 
   EXPECT_LE(mc.mean - 4.5 * mc.standard_error, band(pi * kRate)) << mc.mean;
 }
 
+TEST(BiasErrorVariance, AFrontEndIsMeasurementNoiseToTheFilter) {
+  // A GM of 0.5 sample periods is white to the consumer (it is folded into
+  // its noise density): it costs the filter N_eq^2 L / 2, N_eq^2 from the
+  // sampled AR(1)'s zero-frequency level, not its whole variance sigma^2.
+  NoiseModel front;
+  front.gauss_markov.push_back({Parameter{6e-3}, Parameter{0.005}, false});
+  const double gain = 1.0 / 30.0;
+  auto v = BiasErrorVariance(front, gain, kRate, 600.0);
+  ASSERT_TRUE(v.has_value());
+  const double phi = std::exp(-0.01 / 0.005);
+  const double n_eq2 = 0.01 * 36e-6 * (1.0 + phi) / (1.0 - phi);
+  EXPECT_NEAR(*v, n_eq2 * gain / 2.0, 1e-12 * *v);
+  EXPECT_LT(*v, 0.01 * 36e-6);
+}
+
 NoiseModel WhiteAndWalk(double n, double k) {
   NoiseModel m;
   m.white = Parameter{n};

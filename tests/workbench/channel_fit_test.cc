@@ -60,3 +60,43 @@ TEST(ChannelFit, ARandomWalkTheAllanFitLeftAtItsBoundIsWeighedByTheLikelihood) {
 
 }  // namespace
 }  // namespace sn
+
+namespace sn {
+namespace {
+
+// The selection's close runners-up (params.yaml alternatives): clean ones
+// within BIC_w 10 of the best, not the chosen one, each GM the record cannot
+// tell from a random walk given as that random walk.
+TEST(CloseAlternatives, KeepsTheCleanRunnersUpWithinTenAndMapsARandomWalkLikeGm) {
+  FitResult fit;
+  auto candidate = [](std::string spec, double criterion, bool clean, NoiseModel model) {
+    Candidate c;
+    c.spec = std::move(spec);
+    c.criterion = criterion;
+    c.clean = clean;
+    c.model = std::move(model);
+    return c;
+  };
+  NoiseModel white;
+  white.white = Parameter{1e-3};
+  NoiseModel slow = white;
+  slow.gauss_markov.push_back({Parameter{2e-3}, Parameter{5e4}, true});
+  NoiseModel fast = white;
+  fast.gauss_markov.push_back({Parameter{2e-3}, Parameter{50.0}, true});
+  fit.candidates = {candidate("white", 100.0, true, white), candidate("white+gm", 104.0, true, slow),
+                    candidate("white+gm+gm", 109.5, true, fast), candidate("white+random_walk", 111.0, true, white),
+                    candidate("white+bias_instability", 101.0, false, white)};
+  const auto out = CloseAlternatives(fit, "white", 0.01, 1000.0);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].spec, "white+gm");
+  EXPECT_DOUBLE_EQ(out[0].delta_criterion, 4.0);
+  EXPECT_TRUE(out[0].model.gauss_markov.empty());
+  ASSERT_TRUE(out[0].model.random_walk.has_value());
+  EXPECT_NEAR(out[0].model.random_walk->value, 2e-3 * std::sqrt(2.0 / 5e4), 1e-15);
+  EXPECT_EQ(out[1].spec, "white+gm+gm");
+  ASSERT_EQ(out[1].model.gauss_markov.size(), 1u);  // T = 50 s < 1000 s: kept as a GM
+  EXPECT_FALSE(out[1].model.random_walk.has_value());
+}
+
+}  // namespace
+}  // namespace sn
