@@ -6,6 +6,7 @@
 // of a ROS 1 or ROS 2 bag (lib/bag/bag_import.h) to the contract's layout.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,10 +31,10 @@ struct ImportOptions {
   bool bag_flags = false;  ///< a bag-only flag (--topic, --stamp) was given
 };
 
-Status PrintTopics(const std::string& input, BagFormat format) {
-  auto topics = ListBagTopics(input);
-  if (!topics) return std::unexpected(topics.error());
-  std::printf("%s: %s, %zu topic%s\n", EscapeControl(input).c_str(), BagFormatName(format), topics->size(),
+Status PrintTopics(const ImportInput& input, const std::string& name) {
+  auto topics = ListBagTopics(input.path());
+  if (!topics) return std::unexpected(input.Named(topics.error()));
+  std::printf("%s: %s, %zu topic%s\n", EscapeControl(name).c_str(), BagFormatName(*input.format()), topics->size(),
               topics->size() == 1 ? "" : "s");
   std::printf("%-32s %-32s %10s %10s\n", "topic", "type", "messages", "rate_hz");
   for (const BagTopic& t : *topics)
@@ -43,22 +44,27 @@ Status PrintTopics(const std::string& input, BagFormat format) {
 }
 
 Status Run(ImportOptions& o) {
-  auto format = DetectBagFormat(o.input);
-  if (!format) return std::unexpected(format.error());
-  if (!*format) {
+  if (o.output.empty() && !o.list) return UsageError("-o REC.h5 is required (or --list to see a bag's topics)");
+  // A piped bag is copied beside the output (the same file system the output
+  // needs room on), or to the temporary folder for --list.
+  std::error_code ec;
+  const std::filesystem::path spool_parent = o.output.empty() ? std::filesystem::temp_directory_path(ec)
+                                                              : std::filesystem::absolute(o.output, ec).parent_path();
+  auto input = ImportInput::Open(o.input, spool_parent);
+  if (!input) return std::unexpected(input.error());
+  if (!input->format()) {
     if (o.list) return UsageError("--list: " + EscapeControl(o.input) + " is not a ROS bag (by its first bytes)");
     if (o.bag_flags)
       return UsageError("--topic and --stamp are for ROS bags; " + EscapeControl(o.input) +
                         " is not one (by its first bytes)");
-    if (o.output.empty()) return UsageError("-o REC.h5 is required");
+    if (std::istream* piped = input->stream()) return ImportCsv(*piped, o.input, o.output, o.force, o.csv);
     return ImportCsv(o.input, o.output, o.force, o.csv);
   }
   if (o.csv_flags)
     return UsageError(
         "--rate, --time-column, --columns, --units and --dataset are for text logs; a bag's "
         "sensor_msgs/Imu is rad/s and m/s^2 (REP-103) with its own stamps");
-  if (o.list) return PrintTopics(o.input, **format);
-  if (o.output.empty()) return UsageError("-o REC.h5 is required (or --list to see the topics)");
+  if (o.list) return PrintTopics(*input, o.input);
   if (o.stamp == "header") {
     o.bag.stamps = StampSource::kHeader;
   } else if (o.stamp == "receive") {
@@ -66,7 +72,10 @@ Status Run(ImportOptions& o) {
   } else {
     return UsageError("--stamp " + Quote(o.stamp) + ": expected header or receive");
   }
-  return ImportBag(o.input, o.output, o.force, o.bag);
+  if (input->copied()) o.bag.source = o.input;
+  if (Status imported = ImportBag(input->path(), o.output, o.force, o.bag); !imported)
+    return std::unexpected(input->Named(imported.error()));
+  return {};
 }
 
 }  // namespace

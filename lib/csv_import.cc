@@ -417,6 +417,11 @@ Status ImportCsv(const std::string& input, const std::string& output, bool overw
     return InputError(Printable(input) + ": is a directory, not a text log");
   std::ifstream in(input, std::ios::binary);
   if (!in) return InputError(Printable(input) + ": cannot open");
+  return ImportCsv(in, input, output, overwrite, options);
+}
+
+Status ImportCsv(std::istream& in, const std::string& input, const std::string& output, bool overwrite,
+                 const CsvImportOptions& options) {
   // Before reading a line: an empty name, an existing file, the log itself.
   if (auto ok = CheckOutputPath(output, overwrite, {input}); !ok) return ok;
   WriterSink sink(input, output, overwrite, options.rate_hz);

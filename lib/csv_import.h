@@ -66,4 +66,9 @@ Status ParseCsv(std::istream& in, const std::string& source, const CsvImportOpti
 /// attribute `sample_rate_hz`, the input path the root attribute `source`.
 Status ImportCsv(const std::string& input, const std::string& output, bool overwrite, const CsvImportOptions& options);
 
+/// The same from a stream already open (a pipe whose first bytes were read
+/// to tell its format), named `input` in the messages and the recording.
+Status ImportCsv(std::istream& in, const std::string& input, const std::string& output, bool overwrite,
+                 const CsvImportOptions& options);
+
 }  // namespace sn

@@ -45,4 +45,4 @@ add_library(sn_bag STATIC
 add_library(sensornoise::bag ALIAS sn_bag)
 target_include_directories(sn_bag SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
 target_link_libraries(sn_bag PUBLIC sensornoise::core
-  PRIVATE sn_warnings sn_ros1 PkgConfig::SQLITE3 PkgConfig::LZ4 PkgConfig::ZSTD)
+  PRIVATE sn_warnings sn_ros1 yaml-cpp PkgConfig::SQLITE3 PkgConfig::LZ4 PkgConfig::ZSTD)

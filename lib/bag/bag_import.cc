@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+
+#include <yaml-cpp/yaml.h>
 
 #include "lib/atomic_file.h"
 #include "lib/bag/imu_recording_sink.h"
@@ -12,6 +15,7 @@
 #include "lib/bag/ros1_bag_reader.h"
 #include "lib/bag/ros2_sqlite_reader.h"
 #include "lib/message_text.h"
+#include "lib/text_file.h"
 
 namespace sn {
 namespace {
@@ -25,12 +29,10 @@ constexpr std::string_view kRos1AnyVersion = "#ROSBAG V";
 constexpr std::string_view kSqliteMagic{"SQLite format 3\0", 16};
 constexpr std::string_view kMcapMagic = "\x89MCAP0\r\n";
 
-Expected<std::optional<BagFormat>> DetectFileFormat(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return InputError(EscapeControl(path) + ": cannot open");
-  std::array<char, 16> head{};
-  in.read(head.data(), head.size());
-  const std::string_view got(head.data(), static_cast<std::size_t>(in.gcount()));
+constexpr std::size_t kHeadBytes = 16;
+
+// The format told by a file's first kHeadBytes bytes (fewer for a short file).
+Expected<std::optional<BagFormat>> FormatOfHead(std::string_view got, const std::string& path) {
   if (got.starts_with(kRos1Magic)) return BagFormat::kRos1;
   if (got.starts_with(kRos1AnyVersion))
     return InputError(EscapeControl(path) + ": a ROS 1 bag of format " +
@@ -41,7 +43,67 @@ Expected<std::optional<BagFormat>> DetectFileFormat(const std::string& path) {
   return std::optional<BagFormat>{};
 }
 
+Expected<std::optional<BagFormat>> DetectFileFormat(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return InputError(EscapeControl(path) + ": cannot open");
+  std::array<char, kHeadBytes> head{};
+  in.read(head.data(), head.size());
+  return FormatOfHead(std::string_view(head.data(), static_cast<std::size_t>(in.gcount())), path);
+}
+
+// A stream that gives `prefix` (bytes already read from `rest`) and then the
+// rest of `rest`: a pipe's first bytes, read to tell its format, are not lost.
+class PrefixedBuffer final : public std::streambuf {
+ public:
+  PrefixedBuffer(std::string prefix, std::streambuf* rest) : prefix_(std::move(prefix)), rest_(rest) {
+    setg(prefix_.data(), prefix_.data(), prefix_.data() + prefix_.size());
+  }
+
+ protected:
+  int_type underflow() override {
+    if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+    const std::streamsize n = rest_->sgetn(block_.data(), static_cast<std::streamsize>(block_.size()));
+    if (n <= 0) return traits_type::eof();
+    setg(block_.data(), block_.data(), block_.data() + n);
+    return traits_type::to_int_type(*gptr());
+  }
+
+ private:
+  std::string prefix_;
+  std::streambuf* rest_;
+  std::array<char, 1 << 16> block_{};
+};
+
 bool IsStorageFile(const fs::path& p) { return p.extension() == ".db3" || p.extension() == ".mcap"; }
+
+// The storage file a bag folder's metadata.yaml names. Bags of format version
+// 1 to 3 name their files with the folder in front, later ones without it: the
+// file is taken by its last component, in the folder, as rosbag2 reads both.
+Expected<std::string> StorageFileFromMetadata(const std::string& folder, const fs::path& metadata) {
+  const std::string where = EscapeControl(metadata.string());
+  auto text = ReadTextFile(metadata, kMaxSmallTextBytes, "bag metadata");
+  if (!text) return std::unexpected(text.error());
+  std::vector<std::string> names;
+  try {
+    const YAML::Node files = YAML::Load(*text)["rosbag2_bagfile_information"]["relative_file_paths"];
+    if (!files || !files.IsSequence())
+      return InputError(where +
+                        ": no rosbag2_bagfile_information.relative_file_paths list (not a ROS 2 bag's metadata)");
+    for (const YAML::Node& f : files) names.push_back(f.as<std::string>());
+  } catch (const YAML::Exception& e) {
+    return InputError(where + ": not a ROS 2 bag's metadata (" + EscapeControl(e.what()) + ")");
+  }
+  if (names.empty()) return InputError(where + ": names no storage file (relative_file_paths is empty)");
+  if (names.size() > 1)
+    return InputError(EscapeControl(folder) + ": a split bag of " + std::to_string(names.size()) + " storage files (" +
+                      Quote(names.front()) + ", ...); import them one at a time");
+  const fs::path name = fs::path(names.front()).filename();
+  const fs::path file = fs::path(folder) / name;
+  std::error_code ec;
+  if (name.empty() || !fs::is_regular_file(file, ec))
+    return InputError(where + ": names the storage file " + Quote(names.front()) + ", which is not in the folder");
+  return file.string();
+}
 
 }  // namespace
 
@@ -60,7 +122,11 @@ const char* BagFormatName(BagFormat format) {
 Expected<std::string> BagStorageFile(const std::string& path) {
   std::error_code ec;
   if (!fs::is_directory(path, ec)) return path;
-  // A ROS 2 bag folder: metadata.yaml beside one storage file per split.
+  // A ROS 2 bag folder: metadata.yaml, when there is one, names the storage
+  // files (rosbag2_bagfile_information.relative_file_paths); a folder without
+  // it is read by the one storage file it holds.
+  const fs::path metadata = fs::path(path) / "metadata.yaml";
+  if (fs::exists(metadata, ec)) return StorageFileFromMetadata(path, metadata);
   std::vector<fs::path> storage;
   for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
     if (it->is_regular_file(ec) && IsStorageFile(it->path())) storage.push_back(it->path());
@@ -120,6 +186,63 @@ Status ReadBagImu(BagFormat format, const std::string& storage_file, const std::
   return InputError(EscapeControl(storage_file) + ": unknown bag format");
 }
 
+ImportInput::ImportInput(ImportInput&&) noexcept = default;
+ImportInput::~ImportInput() = default;
+
+Expected<ImportInput> ImportInput::Open(const std::string& path, const fs::path& spool_parent) {
+  ImportInput in;
+  in.name_ = in.path_ = path;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::is_fifo(status) && !fs::is_character_file(status) && !fs::is_socket(status)) {
+    auto format = DetectBagFormat(path);
+    if (!format) return std::unexpected(format.error());
+    in.format_ = *format;
+    return in;
+  }
+  auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!*file) return InputError(EscapeControl(path) + ": cannot open");
+  std::string head(kHeadBytes, '\0');
+  file->read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(file->gcount()));
+  auto format = FormatOfHead(head, path);
+  if (!format) return std::unexpected(format.error());
+  in.format_ = *format;
+  if (!*format) {
+    in.prefixed_ = std::make_unique<PrefixedBuffer>(std::move(head), file->rdbuf());
+    in.stream_ = std::make_unique<std::istream>(in.prefixed_.get());
+    in.file_ = std::move(file);
+    return in;
+  }
+  auto spool = TemporaryFolder::Create(spool_parent, "import-spool");
+  if (!spool) return std::unexpected(spool.error());
+  const fs::path copy = spool->path() / "bag";
+  std::ofstream out(copy, std::ios::binary);
+  out.write(head.data(), static_cast<std::streamsize>(head.size()));
+  std::vector<char> block(1 << 20);
+  while (out && *file) {
+    file->read(block.data(), static_cast<std::streamsize>(block.size()));
+    out.write(block.data(), file->gcount());
+  }
+  if (file->bad()) return InputError(EscapeControl(path) + ": read failed");
+  out.close();
+  if (!out)
+    return InputError(EscapeControl(spool_parent.string()) + ": cannot copy the piped bag there (" +
+                      std::strerror(errno) + "); give the bag as a file");
+  in.spool_.emplace(std::move(*spool));
+  in.path_ = copy.string();
+  return in;
+}
+
+Error ImportInput::Named(Error error) const {
+  if (!spool_) return error;
+  const std::string from = EscapeControl(path_), to = EscapeControl(name_);
+  for (std::size_t at = error.message.find(from); at != std::string::npos;
+       at = error.message.find(from, at + to.size()))
+    error.message.replace(at, from.size(), to);
+  return error;
+}
+
 Status ImportBag(const std::string& input, const std::string& output, bool overwrite, const BagImportOptions& options) {
   auto file = BagStorageFile(input);
   if (!file) return std::unexpected(file.error());
@@ -146,7 +269,7 @@ Status ImportBag(const std::string& input, const std::string& output, bool overw
     }
     topic = imu.front();
   }
-  ImuRecordingSink sink(*file, output, overwrite, topic, options.stamps);
+  ImuRecordingSink sink(options.source.empty() ? *file : options.source, output, overwrite, topic, options.stamps);
   if (Status read = ReadBagImu(**format, *file, topic, sink); !read) return read;
   return sink.Commit();
 }

@@ -5,12 +5,16 @@
 // (N x 3, m/s^2) and /time (N, seconds from the first stamp) beside them.
 #pragma once
 
+#include <filesystem>
+#include <istream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "lib/bag/imu_message.h"
 #include "lib/error.h"
+#include "lib/temporary_folder.h"
 
 namespace sn {
 
@@ -23,7 +27,8 @@ const char* BagFormatName(BagFormat format);
 /// for a folder without exactly one storage file.
 Expected<std::optional<BagFormat>> DetectBagFormat(const std::string& path);
 
-/// The storage file of a bag given as a file or as a ROS 2 bag folder.
+/// The storage file of a bag given as a file or as a ROS 2 bag folder (the
+/// one its metadata.yaml names, else the one .db3 or .mcap file it holds).
 Expected<std::string> BagStorageFile(const std::string& path);
 
 /// Every topic of the bag, sorted by name.
@@ -43,6 +48,8 @@ struct BagImportOptions {
   /// naming them when there are several, or none).
   std::string topic;
   StampSource stamps = StampSource::kHeader;
+  /// The name of the input written as the recording's source; "" = `input`.
+  std::string source;
 };
 
 /// Imports one Imu topic, streaming (memory stays at a block of rows whatever
@@ -53,5 +60,39 @@ struct BagImportOptions {
 /// stamps that go backwards (the message index; --stamp receive may help),
 /// a field that stops or starts being present midway.
 Status ImportBag(const std::string& input, const std::string& output, bool overwrite, const BagImportOptions& options);
+
+/// An import input opened once. A file or a folder is read in place, by its
+/// path. A pipe, FIFO or character device (`<(zcat log.csv.gz)`, /dev/stdin)
+/// can be read only once, from its first byte: its leading bytes tell the
+/// format, a text log is then parsed from the same stream, and a bag (whose
+/// readers seek) is first copied whole into a private temporary folder under
+/// `spool_parent`, removed with the ImportInput.
+class ImportInput {
+ public:
+  static Expected<ImportInput> Open(const std::string& path, const std::filesystem::path& spool_parent);
+  ImportInput(ImportInput&&) noexcept;
+  ImportInput& operator=(ImportInput&&) = delete;
+  ~ImportInput();
+
+  /// The bag format, or nullopt for a text log.
+  [[nodiscard]] const std::optional<BagFormat>& format() const { return format_; }
+  /// The path to read: the input itself, or a piped bag's copy.
+  [[nodiscard]] const std::string& path() const { return path_; }
+  /// Whether path() is a piped bag's temporary copy.
+  [[nodiscard]] bool copied() const { return spool_.has_value(); }
+  /// A piped text log from its first byte; nullptr for a file (read by path()).
+  [[nodiscard]] std::istream* stream() { return stream_.get(); }
+  /// `error` naming the input as the user gave it, not its temporary copy.
+  [[nodiscard]] Error Named(Error error) const;
+
+ private:
+  ImportInput() = default;
+  std::string name_, path_;
+  std::optional<BagFormat> format_;
+  std::optional<TemporaryFolder> spool_;
+  std::unique_ptr<std::istream> file_;
+  std::unique_ptr<std::streambuf> prefixed_;
+  std::unique_ptr<std::istream> stream_;
+};
 
 }  // namespace sn

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <std_msgs/String.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -443,6 +444,94 @@ TEST_P(BagImportCli, ImportWritesTheRecordingWithHeaderStamps) {
   EXPECT_NE(info.out.find("200 Hz"), std::string::npos) << info.out;
 }
 
+class PipedBagImportCli : public BagImportCli {};
+class BagFolderImportCli : public BagImportCli {};
+
+// A FIFO at `fifo` fed with the bytes of `file` by a background writer: what
+// `import <(zcat bag.gz)` or `cat bag | import /dev/stdin` hands the tool,
+// a stream that can be read once and never reopened or rewound.
+void FeedFifo(const fs::path& fifo, const fs::path& file) {
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << fifo;
+  ASSERT_EQ(std::system(("cat " + Q(file) + " > " + Q(fifo) + " &").c_str()), 0);
+}
+
+TEST_P(PipedBagImportCli, APipedBagIsImportedWhole) {
+  const std::vector<Topic> topics = StandardTopics();
+  const Bag bag = Write(topics);
+  const fs::path fifo = dir_ / "piped";
+  FeedFifo(fifo, bag.storage);
+  const auto r = RunSensornoise("import " + Q(fifo) + " -o " + Out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(OutputFolder(), std::vector<std::string>{"rec.h5"}) << "the bag's copy is removed";
+  const test::H5Reader h5(Out());
+  ASSERT_TRUE(h5.ok());
+  ExpectSamples(h5, topics[0].samples);
+  EXPECT_EQ(RootAttribute(h5, "source"), fifo.string());
+}
+
+TEST_P(PipedBagImportCli, APipedTruncatedBagIsRefusedByItsOwnName) {
+  const Bag bag = Write(StandardTopics());
+  fs::resize_file(bag.storage, fs::file_size(bag.storage) * 2 / 3);
+  const fs::path fifo = dir_ / "piped";
+  FeedFifo(fifo, bag.storage);
+  const auto r = RunSensornoise("import " + Q(fifo) + " -o " + Out());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("sensornoise import: " + fifo.string() + ": ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.find("import-spool"), std::string::npos) << "the temporary copy is not the user's name: " << r.err;
+  EXPECT_EQ(OutputFolder(), std::vector<std::string>{});
+}
+
+// metadata.yaml, the folder's own account of its storage, with the storage
+// file named `name` in relative_file_paths.
+void RenameStorageInMetadata(const fs::path& folder, const std::string& from, const std::string& to) {
+  std::string text = test::Slurp(folder / "metadata.yaml");
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  std::ofstream(folder / "metadata.yaml") << text;
+}
+
+TEST_P(BagFolderImportCli, AFolderWhoseMetadataNamesAMissingFileIsRefused) {
+  const Bag bag = Write(StandardTopics());
+  RenameStorageInMetadata(bag.arg, bag.storage.filename().string(), "rec_1.mcap");
+  const auto r = RunSensornoise("import " + Q(bag.arg) + " -o " + Out());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("metadata.yaml: names the storage file 'rec_1.mcap', which is not in the folder"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(OutputFolder(), std::vector<std::string>{});
+}
+
+TEST_P(BagFolderImportCli, AFolderIsReadByTheFileItsMetadataNames) {
+  const std::vector<Topic> topics = StandardTopics();
+  const Bag bag = Write(topics);
+  // Another storage file beside it (a copy left by a tool) is not the bag's;
+  // bags of format version 1 to 3 name their file with the folder in front.
+  fs::copy_file(bag.storage, bag.arg / "backup.mcap");
+  const std::string name = bag.storage.filename().string();
+  RenameStorageInMetadata(bag.arg, "- " + name, "- rec/" + name);
+  const auto r = RunSensornoise("import " + Q(bag.arg) + " -o " + Out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test::H5Reader h5(Out());
+  ASSERT_TRUE(h5.ok());
+  ExpectSamples(h5, topics[0].samples);
+  EXPECT_EQ(RootAttribute(h5, "source"), bag.storage.string());
+}
+
+TEST_P(BagFolderImportCli, AFolderWhoseMetadataIsNotABagsIsRefused) {
+  const Bag bag = Write(StandardTopics());
+  for (const std::string text : {"rosbag2_bagfile_information: [1, 2\n", "other: 1\n"}) {
+    std::ofstream(bag.arg / "metadata.yaml") << text;
+    const auto r = RunSensornoise("import " + Q(bag.arg) + " -o " + Out());
+    EXPECT_EQ(r.exit_code, 3) << text << r.err;
+    EXPECT_EQ(r.ErrLines(), 1) << r.err;
+    EXPECT_NE(r.err.find("metadata.yaml: "), std::string::npos) << r.err;
+    EXPECT_EQ(OutputFolder(), std::vector<std::string>{});
+  }
+}
+
 TEST_P(BagImportCli, StampReceiveTakesTheRecordTimes) {
   const std::vector<Topic> topics = StandardTopics();
   const Bag bag = Write(topics);
@@ -585,6 +674,10 @@ std::string FormatName(const ::testing::TestParamInfo<Format>& info) { return Fo
 
 INSTANTIATE_TEST_SUITE_P(Formats, BagImportCli,
                          ::testing::Values(Format::kRos1, Format::kDb3, Format::kMcap, Format::kFolder), FormatName);
+// A pipe holds one file; metadata.yaml belongs to a bag folder.
+INSTANTIATE_TEST_SUITE_P(Formats, PipedBagImportCli, ::testing::Values(Format::kRos1, Format::kDb3, Format::kMcap),
+                         FormatName);
+INSTANTIATE_TEST_SUITE_P(Formats, BagFolderImportCli, ::testing::Values(Format::kFolder), FormatName);
 INSTANTIATE_TEST_SUITE_P(Formats, ChunkedBagImportCli, ::testing::Values(Format::kRos1, Format::kMcap, Format::kFolder),
                          FormatName);
 
@@ -623,6 +716,40 @@ TEST_F(ImportNotABag, AFileOfNoBagFormatIsImportedAsText) {
   ASSERT_TRUE(h5.ok());
   std::string topic;
   EXPECT_FALSE(h5.RootAttribute("ros_topic", topic)) << "not imported as a bag";
+}
+
+TEST_F(ImportNotABag, APipedTextLogLosesNoRow) {
+  // Longer than any stream buffer, so that a reader reopening the pipe after
+  // sniffing its first bytes would lose rows and take a data row for the header.
+  const fs::path csv = dir_ / "log.csv";
+  const int rows = 3000;
+  {
+    std::ofstream out(csv);
+    out << "time,gx,gy,gz\n";
+    for (int i = 0; i < rows; ++i) out << i * 0.01 << "," << i << ",0.5,-0.25\n";
+  }
+  const fs::path fifo = dir_ / "piped.csv";
+  FeedFifo(fifo, csv);
+  const fs::path rec = dir_ / "rec.h5";
+  const auto r = RunSensornoise("import " + Q(fifo) + " --units rad/s -o " + Q(rec));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test::H5Reader h5(rec.string());
+  ASSERT_TRUE(h5.ok());
+  const test::H5Doubles gyro = h5.Doubles("/gyro");
+  ASSERT_TRUE(gyro.found);
+  ASSERT_EQ(gyro.dims, (std::vector<hsize_t>{static_cast<hsize_t>(rows), 3}));
+  for (int i = 0; i < rows; ++i) ASSERT_EQ(gyro.values[3 * i], i) << "row " << i;
+  EXPECT_EQ(RootAttribute(h5, "source"), fifo.string());
+}
+
+TEST_F(ImportNotABag, ListOfAPipedTextLogIsAUsageError) {
+  const fs::path csv = dir_ / "log.csv";
+  std::ofstream(csv) << "time,gx\n0,1\n0.005,2\n";
+  const fs::path fifo = dir_ / "piped";
+  FeedFifo(fifo, csv);
+  const auto r = RunSensornoise("import " + Q(fifo) + " --list");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.ErrLines(), 1) << r.err;
 }
 
 // The CDR encoder of tests/bag/bag_writers.h against the fixture bytes that
