@@ -511,9 +511,8 @@ Expected<SignalInfo> InspectSignal(hid_t file, const std::string& file_path, con
     return InputError(where + ": time dataset " + time_path + " has no positive step, so no sample rate");
   }
   if (!rate) return InputError(where + ": no sample rate (no sample_rate_hz attribute, no time dataset, no --rate)");
-  if (!std::isfinite(*rate) || *rate < kMinSampleRateHz || *rate > kMaxSampleRateHz)
-    return InputError(where + ": sample rate " + Fmt(*rate) + " Hz from " + info.rate_source + "; required between " +
-                      Fmt(kMinSampleRateHz) + " and " + Fmt(kMaxSampleRateHz) + " Hz");
+  if (auto ok = CheckSampleRate(*rate, where + " (rate from " + info.rate_source + ")"); !ok)
+    return std::unexpected(ok.error());
   info.sample_rate_hz = *rate;
   return info;
 }

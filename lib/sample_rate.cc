@@ -1,6 +1,8 @@
 #include "lib/sample_rate.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "lib/message_text.h"
 
@@ -48,8 +50,19 @@ std::string RateErrorNote(double measured_hz, double tolerance) {
 }
 
 Status CheckSampleRate(double rate_hz, std::string_view what) {
-  if (std::isfinite(rate_hz) && rate_hz >= kMinSampleRateHz && rate_hz <= kMaxSampleRateHz) return {};
-  return InputError(std::string(what) + ": sample rate " + FormatNumber(rate_hz) + " Hz; required between " +
+  const auto inside = [](double r) { return std::isfinite(r) && r >= kMinSampleRateHz && r <= kMaxSampleRateHz; };
+  if (inside(rate_hz)) return {};
+  // As many digits as it takes for the printed rate to be outside the range
+  // too (stamps 1 ns apart give 1000000000.0000001 Hz, which "%.6g" would
+  // print as the bound itself); 17 digits always round-trip a double.
+  std::string shown;
+  for (int digits = 6; digits <= 17; ++digits) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, rate_hz);
+    shown = buf;
+    if (!inside(std::strtod(buf, nullptr))) break;
+  }
+  return InputError(std::string(what) + ": sample rate " + shown + " Hz; required between " +
                     FormatNumber(kMinSampleRateHz) + " and " + FormatNumber(kMaxSampleRateHz) + " Hz");
 }
 

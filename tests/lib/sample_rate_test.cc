@@ -41,4 +41,23 @@ TEST(NominalRate, TheNoteSaysHowFarAClockErrorLies) {
 }
 
 }  // namespace
+// A rate just outside the range is printed with the digits that show it is
+// outside: not "1e+09 Hz; required between 1e-06 and 1e+09 Hz".
+TEST(CheckSampleRate, ARefusedRateIsPrintedOutsideTheRange) {
+  EXPECT_TRUE(CheckSampleRate(kMaxSampleRateHz, "r").has_value());
+  EXPECT_TRUE(CheckSampleRate(kMinSampleRateHz, "r").has_value());
+  const double just_above = std::nextafter(kMaxSampleRateHz, 2 * kMaxSampleRateHz);
+  const auto above = CheckSampleRate(just_above, "rec.h5: /gyro");
+  ASSERT_FALSE(above.has_value());
+  EXPECT_EQ(above.error().message,
+            "rec.h5: /gyro: sample rate 1000000000.0000001 Hz; required between 1e-06 and 1e+09 Hz");
+  const auto below = CheckSampleRate(std::nextafter(kMinSampleRateHz, 0.0), "r");
+  ASSERT_FALSE(below.has_value());
+  EXPECT_EQ(below.error().message, "r: sample rate 9.999999999999997e-07 Hz; required between 1e-06 and 1e+09 Hz");
+  const auto huge = CheckSampleRate(2e9, "r");
+  ASSERT_FALSE(huge.has_value());
+  EXPECT_EQ(huge.error().message, "r: sample rate 2e+09 Hz; required between 1e-06 and 1e+09 Hz");
+  EXPECT_FALSE(CheckSampleRate(std::nan(""), "r").has_value());
+}
+
 }  // namespace sn
