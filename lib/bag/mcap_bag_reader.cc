@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <span>
+#include <utility>
 
 #include "lib/bag/cdr_imu.h"
 #include "lib/message_text.h"
@@ -90,10 +91,30 @@ class McapBag {
     const auto on_problem = [&problem](const mcap::Status& s) {
       if (!problem) problem = s;
     };
-    if (auto s = reader_.readSummary(mcap::ReadSummaryMethod::AllowFallbackScan, on_problem); !s.ok())
-      return McapError(path, s);
-    if (problem) return McapError(path, *problem);
-    if (auto ok = CheckChunkSizes(); !ok) return ok;
+    // The summary section first, without the library's fallback scan: a scan
+    // decompresses every chunk it meets, so the chunks' sizes are checked
+    // before one runs (CheckChunkSizesBeforeAScan).
+    const bool summarised =
+        reader_.readSummary(mcap::ReadSummaryMethod::NoFallbackScan, [](const mcap::Status&) {}).ok();
+    if (summarised)
+      if (auto ok = CheckChunkSizes(); !ok) return ok;
+    // The MCAP specification, "Summary Section": it repeats every Schema and
+    // Channel record of the data section. A summary that lists chunks or
+    // messages but no channel does not, and the library would take it at
+    // its word (0 topics): the channels are then found by a scan, as for a
+    // file without a (complete) summary, which has no Statistics record.
+    const auto& statistics = reader_.statistics();
+    const bool channels_missing =
+        reader_.channels().empty() && (!reader_.chunkIndexes().empty() || (statistics && statistics->messageCount > 0));
+    // Without chunk indexes the messages themselves are read by a scan.
+    if (!summarised || channels_missing || reader_.chunkIndexes().empty())
+      if (auto ok = CheckChunkSizesBeforeAScan(footer); !ok) return ok;
+    if (!summarised || channels_missing) {
+      if (auto s = reader_.readSummary(mcap::ReadSummaryMethod::ForceScan, on_problem); !s.ok())
+        return McapError(path, s);
+      if (problem) return McapError(path, *problem);
+      if (auto ok = CheckChunkSizes(); !ok) return ok;
+    }
     // Message indexes exist only when they come from the Summary section's
     // Chunk Index records; a scan leaves messageIndexLength at 0.
     const auto& chunks = reader_.chunkIndexes();
@@ -177,42 +198,68 @@ class McapBag {
   // (opcode, length, start and end time, uncompressed_size, uncompressed_crc,
   // compression, records length), without reading its records.
   Status CheckChunkSizes() {
+    for (const mcap::ChunkIndex& index : reader_.chunkIndexes())
+      if (auto ok = CheckChunkAt(index.chunkStartOffset); !ok) return ok;
+    return {};
+  }
+
+  // A scan of the data section (a file without a summary, or one whose
+  // summary lacks the channels) decompresses every chunk it meets: each
+  // chunk's sizes are checked first, walking the data section's records by
+  // their opcode and length fields alone (the MCAP specification, "Records").
+  Status CheckChunkSizesBeforeAScan(const mcap::Footer& footer) {
+    if (std::exchange(data_section_checked_, true)) return {};
     mcap::IReadable& source = *reader_.dataSource();
-    for (const mcap::ChunkIndex& index : reader_.chunkIndexes()) {
-      const std::uint64_t at = index.chunkStartOffset;
-      const std::string where = Where(path_) + "a corrupt MCAP file: the chunk at byte " + std::to_string(at);
-      constexpr std::uint64_t kFixed = 1 + 8 + 8 + 8 + 8 + 4 + 4;  // up to the compression string's length
+    const std::uint64_t end =
+        footer.summaryStart != 0 ? footer.summaryStart : source.size() - mcap::internal::FooterLength;
+    constexpr std::uint64_t kRecordHead = 1 + 8;
+    for (std::uint64_t at = sizeof(mcap::Magic); at < end && end - at >= kRecordHead;) {
       std::byte* head = nullptr;
-      if (at >= source.size() || source.size() - at < kFixed || source.read(&head, at, kFixed) != kFixed)
-        return InputError(where + " is cut short");
-      if (static_cast<mcap::OpCode>(head[0]) != mcap::OpCode::Chunk)
-        return InputError(where + " is not a Chunk record");
-      std::uint64_t uncompressed = 0;
-      std::uint32_t compression_length = 0;
-      std::memcpy(&uncompressed, head + 1 + 8 + 8 + 8, sizeof uncompressed);
-      std::memcpy(&compression_length, head + kFixed - 4, sizeof compression_length);
-      // MCAP is little-endian, like every machine this builds on (static_assert below).
-      const std::uint64_t records_at = at + kFixed + compression_length;
-      std::byte* tail = nullptr;
-      if (records_at < at || records_at > source.size() || source.size() - records_at < 8 ||
-          source.read(&tail, records_at, 8) != 8)
-        return InputError(where + " is cut short");
-      std::uint64_t records = 0;
-      std::memcpy(&records, tail, sizeof records);
-      if (compression_length == 0 && records != uncompressed)
-        return InputError(where + " is uncompressed, but its records hold " + std::to_string(records) +
-                          " bytes and its uncompressed_size says " + std::to_string(uncompressed));
-      // The library allocates uncompressed_size to decompress a chunk: a
-      // declared size is a budget, and one beyond 1024 times the compressed
-      // records (lz4's format cannot exceed ~255:1; IMU messages compress a
-      // few times) and beyond 64 MiB (rosbag2 writes 4 MiB chunks) is a
-      // damaged or hostile file, not an allocation.
-      constexpr std::uint64_t kMaxRatio = 1024, kAlwaysAllowed = 64ull << 20;
-      if (compression_length != 0 && uncompressed > kAlwaysAllowed &&
-          (records == 0 || uncompressed / records >= kMaxRatio))
-        return InputError(where + " declares " + std::to_string(uncompressed) + " bytes uncompressed from " +
-                          std::to_string(records) + " compressed (more than 1024:1 and 64 MiB); refused");
+      if (source.read(&head, at, kRecordHead) != kRecordHead) break;  // the scan says what is wrong
+      const auto opcode = static_cast<mcap::OpCode>(head[0]);
+      std::uint64_t length = 0;
+      std::memcpy(&length, head + 1, sizeof length);
+      if (opcode == mcap::OpCode::DataEnd || length > end - at - kRecordHead) break;
+      if (opcode == mcap::OpCode::Chunk)
+        if (auto ok = CheckChunkAt(at); !ok) return ok;
+      at += kRecordHead + length;
     }
+    return {};
+  }
+
+  Status CheckChunkAt(std::uint64_t at) {
+    mcap::IReadable& source = *reader_.dataSource();
+    const std::string where = Where(path_) + "a corrupt MCAP file: the chunk at byte " + std::to_string(at);
+    constexpr std::uint64_t kFixed = 1 + 8 + 8 + 8 + 8 + 4 + 4;  // up to the compression string's length
+    std::byte* head = nullptr;
+    if (at >= source.size() || source.size() - at < kFixed || source.read(&head, at, kFixed) != kFixed)
+      return InputError(where + " is cut short");
+    if (static_cast<mcap::OpCode>(head[0]) != mcap::OpCode::Chunk) return InputError(where + " is not a Chunk record");
+    std::uint64_t uncompressed = 0;
+    std::uint32_t compression_length = 0;
+    std::memcpy(&uncompressed, head + 1 + 8 + 8 + 8, sizeof uncompressed);
+    std::memcpy(&compression_length, head + kFixed - 4, sizeof compression_length);
+    // MCAP is little-endian, like every machine this builds on (static_assert below).
+    const std::uint64_t records_at = at + kFixed + compression_length;
+    std::byte* tail = nullptr;
+    if (records_at < at || records_at > source.size() || source.size() - records_at < 8 ||
+        source.read(&tail, records_at, 8) != 8)
+      return InputError(where + " is cut short");
+    std::uint64_t records = 0;
+    std::memcpy(&records, tail, sizeof records);
+    if (compression_length == 0 && records != uncompressed)
+      return InputError(where + " is uncompressed, but its records hold " + std::to_string(records) +
+                        " bytes and its uncompressed_size says " + std::to_string(uncompressed));
+    // The library allocates uncompressed_size to decompress a chunk: a
+    // declared size is a budget, and one beyond 1024 times the compressed
+    // records (lz4's format cannot exceed ~255:1; IMU messages compress a
+    // few times) and beyond 64 MiB (rosbag2 writes 4 MiB chunks) is a
+    // damaged or hostile file, not an allocation.
+    constexpr std::uint64_t kMaxRatio = 1024, kAlwaysAllowed = 64ull << 20;
+    if (compression_length != 0 && uncompressed > kAlwaysAllowed &&
+        (records == 0 || uncompressed / records >= kMaxRatio))
+      return InputError(where + " declares " + std::to_string(uncompressed) + " bytes uncompressed from " +
+                        std::to_string(records) + " compressed (more than 1024:1 and 64 MiB); refused");
     return {};
   }
   static_assert(std::endian::native == std::endian::little, "MCAP's fields are read as little-endian");
@@ -237,6 +284,7 @@ class McapBag {
   std::string path_;
   mcap::McapReader reader_;
   bool indexed_ = false;
+  bool data_section_checked_ = false;
   std::unique_ptr<std::FILE, FileClose> crc_file_;
   std::optional<mcap::FileReader> crc_reader_;
   std::set<mcap::ByteOffset> checked_chunks_;

@@ -44,7 +44,10 @@ struct Layout {
   bool chunked = true;
   bool summary = true;
   bool summary_crc = true;
-  bool reverse = true;  // write the Imu messages last first
+  bool reverse = true;           // write the Imu messages last first
+  bool summary_channels = true;  // the summary repeats the Schema and Channel records
+  bool statistics = true;
+  bool chunk_index = true;
 };
 
 struct Written {
@@ -60,6 +63,9 @@ void WriteMcap(const std::string& path, const std::vector<ImuFixture>& fixtures,
   options.forceCompression = true;
   options.noSummary = !layout.summary;
   options.noSummaryCRC = !layout.summary_crc;
+  options.noRepeatedSchemas = options.noRepeatedChannels = !layout.summary_channels;
+  options.noStatistics = !layout.statistics;
+  options.noChunkIndex = !layout.chunk_index;
   mcap::McapWriter writer;
   ASSERT_TRUE(writer.open(path, options).ok());
 
@@ -158,6 +164,24 @@ void Put(const std::string& path, const std::vector<std::uint8_t>& bytes, std::s
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(size));
 }
+// MCAP fields are little-endian; records are opcode, u64 length, body.
+std::uint64_t U64(const std::vector<std::uint8_t>& bytes, std::size_t at) {
+  std::uint64_t v = 0;
+  for (int k = 7; k >= 0; --k) v = (v << 8) | bytes[at + static_cast<std::size_t>(k)];
+  return v;
+}
+void PutU64(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint64_t v) {
+  for (int k = 0; k < 8; ++k) bytes[at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(v >> (8 * k));
+}
+// The offset of the first Chunk record's uncompressed_size field (after the
+// opcode, the record length, message_start_time and message_end_time).
+std::size_t FirstChunkUncompressedSize(const std::vector<std::uint8_t>& bytes) {
+  std::size_t at = 8;  // past the magic
+  while (at + 9 <= bytes.size() && bytes[at] != 0x06) at += 9 + static_cast<std::size_t>(U64(bytes, at + 1));
+  EXPECT_LT(at + 9 + 28, bytes.size()) << "no Chunk record";
+  return at + 9 + 16;
+}
+
 std::size_t Find(const std::vector<std::uint8_t>& hay, std::string_view needle, std::size_t from = 0) {
   const auto it = std::search(hay.begin() + static_cast<std::ptrdiff_t>(from), hay.end(), needle.begin(), needle.end(),
                               [](std::uint8_t a, char b) { return a == static_cast<std::uint8_t>(b); });
@@ -357,18 +381,8 @@ TEST_F(McapBag, AnUncompressedChunkWhoseSizesDisagree) {
   // refused before the library copies that many bytes out of the chunk.
   const std::string path = Write("none_sizes.mcap", {mcap::Compression::None});
   auto bytes = Bytes(path);
-  std::size_t at = 8;  // past the magic: records are opcode, u64 length, body
-  auto u64 = [&](std::size_t i) {
-    std::uint64_t v = 0;
-    for (int k = 7; k >= 0; --k) v = (v << 8) | bytes[i + static_cast<std::size_t>(k)];
-    return v;
-  };
-  while (at + 9 <= bytes.size() && bytes[at] != 0x06) at += 9 + static_cast<std::size_t>(u64(at + 1));
-  ASSERT_LT(at + 9 + 28, bytes.size()) << "no Chunk record";
-  const std::size_t size_at = at + 9 + 16, crc_at = size_at + 8;
-  const std::uint64_t larger = u64(size_at) + 4096;
-  for (int k = 0; k < 8; ++k)
-    bytes[size_at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(larger >> (8 * k));
+  const std::size_t size_at = FirstChunkUncompressedSize(bytes), crc_at = size_at + 8;
+  PutU64(bytes, size_at, U64(bytes, size_at) + 4096);
   for (int k = 0; k < 4; ++k) bytes[crc_at + static_cast<std::size_t>(k)] = 0;
   Put(Path("sizes.mcap"), bytes, bytes.size());
   CollectingSink sink;
@@ -384,28 +398,42 @@ TEST_F(McapBag, AnUncompressedChunkWhoseSizesDisagree) {
 
 TEST_F(McapBag, ACompressedChunkDeclaringGigabytesIsRefusedBeforeAnyAllocation) {
   // The library allocates a chunk's uncompressed_size to decompress it: a
-  // declared 1.5 GB from a few kilobytes (or 2^63) is refused from the header.
-  const std::string path = Write("zstd_size.mcap", {mcap::Compression::Zstd});
-  for (const std::uint64_t declared : {std::uint64_t{1'500'000'000}, std::uint64_t{1} << 63}) {
-    auto bytes = Bytes(path);
-    std::size_t at = 8;
-    auto u64 = [&](std::size_t i) {
-      std::uint64_t v = 0;
-      for (int k = 7; k >= 0; --k) v = (v << 8) | bytes[i + static_cast<std::size_t>(k)];
-      return v;
-    };
-    while (at + 9 <= bytes.size() && bytes[at] != 0x06) at += 9 + static_cast<std::size_t>(u64(at + 1));
-    ASSERT_LT(at + 9 + 28, bytes.size()) << "no Chunk record";
-    const std::size_t size_at = at + 9 + 16;
-    for (int k = 0; k < 8; ++k)
-      bytes[size_at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(declared >> (8 * k));
-    Put(Path("huge.mcap"), bytes, bytes.size());
-    CollectingSink sink;
-    const Status read = ReadMcapImu(Path("huge.mcap"), "/imu", sink);
-    ASSERT_FALSE(read);
-    EXPECT_NE(read.error().message.find("bytes uncompressed from"), std::string::npos) << read.error().message;
-    EXPECT_FALSE(ListMcapTopics(Path("huge.mcap")).has_value());
+  // declared 1.5 GB from a few kilobytes (or 2^63) is refused from the header,
+  // whether the chunk is found through the summary's chunk indexes or by the
+  // scan of a file without a summary, without statistics (the library then
+  // scans too) or without chunk indexes (its messages are read by a scan).
+  Layout no_summary, no_statistics, no_chunk_index;
+  no_summary.summary = false;
+  no_statistics.statistics = false;
+  no_chunk_index.chunk_index = false;
+  for (const Layout& layout : {Layout{}, no_summary, no_statistics, no_chunk_index}) {
+    const std::string path = Write("zstd_size.mcap", layout);
+    for (const std::uint64_t declared : {std::uint64_t{1'500'000'000}, std::uint64_t{1} << 63}) {
+      auto bytes = Bytes(path);
+      PutU64(bytes, FirstChunkUncompressedSize(bytes), declared);
+      Put(Path("huge.mcap"), bytes, bytes.size());
+      CollectingSink sink;
+      const Status read = ReadMcapImu(Path("huge.mcap"), "/imu", sink);
+      ASSERT_FALSE(read);
+      EXPECT_NE(read.error().message.find("bytes uncompressed from"), std::string::npos) << read.error().message;
+      const auto topics = ListMcapTopics(Path("huge.mcap"));
+      ASSERT_FALSE(topics.has_value());
+      EXPECT_NE(topics.error().message.find("bytes uncompressed from"), std::string::npos) << topics.error().message;
+    }
   }
+}
+
+TEST_F(McapBag, ASummaryWithoutTheChannelsIsCompletedByAScan) {
+  // The MCAP specification makes the summary repeat every Schema and Channel
+  // record; a file whose channels are only inside its chunks still lists and
+  // reads its topics (except /quiet, whose channel has no message to carry it
+  // into a chunk), not "0 topics".
+  Layout layout;
+  layout.summary_channels = false;
+  layout.reverse = false;  // a scan reads in file order (NoSummaryFallsBackToAScan)
+  const std::string path = Write("chunk_channels.mcap", layout);
+  ExpectListing(path, /*quiet=*/false);
+  ExpectImuRead(path);
 }
 
 TEST_F(McapBag, AMessageTheLibraryCannotReachIsAnErrorNotALoss) {
