@@ -24,10 +24,11 @@ jobs="${JOBS:-$(nproc)}"
 packages=(build-essential cmake pkg-config ccache
   libeigen3-dev libfftw3-dev libceres-dev libhdf5-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev gnuplot-nox
-  librosbag-dev libsensor-msgs-dev libstd-msgs-dev libsqlite3-dev liblz4-dev libzstd-dev
+  librosbag-dev libroslz4-dev libbz2-dev libsensor-msgs-dev libstd-msgs-dev libsqlite3-dev liblz4-dev libzstd-dev
   pybind11-dev python3-dev python3-numpy openssl)
 # ROS bags in (lib/bag): ROS 1 through librosbag with sensor_msgs, ROS 2 sqlite3
-# through libsqlite3, MCAP through third_party/mcap with lz4 and zstd.
+# through libsqlite3, MCAP through third_party/mcap with lz4 and zstd; a ROS 1 bag's
+# compressed chunks are checked through libbz2 and roslz4, as librosbag reads them.
 # The Python module (python/) is built with Debian's pybind11 for Debian's python3,
 # whose numpy it uses. openssl digests the recording (results.json's sha256).
 if [ "$mode" != "demo" ]; then

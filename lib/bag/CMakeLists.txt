@@ -10,6 +10,14 @@
 # which includes class_loader, ament_index_cpp, rcpputils and rcutils headers
 # installed the same way.
 find_library(SN_ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)
+# The structure check decompresses a ROS 1 bag's bz2 and lz4 chunks with the
+# libraries librosbag itself uses (libbz2, and roslz4 for its lz4 framing).
+find_package(BZip2 REQUIRED)
+find_library(SN_ROSLZ4_LIBRARY roslz4 REQUIRED)
+find_path(SN_ROSLZ4_INCLUDE_DIR roslz4/lz4s.h REQUIRED)
+add_library(sn_ros1_compression INTERFACE)
+target_include_directories(sn_ros1_compression SYSTEM INTERFACE ${SN_ROSLZ4_INCLUDE_DIR})
+target_link_libraries(sn_ros1_compression INTERFACE BZip2::BZip2 ${SN_ROSLZ4_LIBRARY})
 find_library(SN_ROSTIME_LIBRARY rostime REQUIRED)
 find_library(SN_CPP_COMMON_LIBRARY cpp_common REQUIRED)
 find_library(SN_ROSCPP_SERIALIZATION_LIBRARY roscpp_serialization REQUIRED)
@@ -45,4 +53,4 @@ add_library(sn_bag STATIC
 add_library(sensornoise::bag ALIAS sn_bag)
 target_include_directories(sn_bag SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
 target_link_libraries(sn_bag PUBLIC sensornoise::core
-  PRIVATE sn_warnings sn_ros1 yaml-cpp PkgConfig::SQLITE3 PkgConfig::LZ4 PkgConfig::ZSTD)
+  PRIVATE sn_warnings sn_ros1 yaml-cpp sn_ros1_compression PkgConfig::SQLITE3 PkgConfig::LZ4 PkgConfig::ZSTD)

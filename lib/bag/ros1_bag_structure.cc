@@ -9,6 +9,9 @@
 #include <string_view>
 #include <vector>
 
+#include <bzlib.h>
+#include <roslz4/lz4s.h>
+
 #include "lib/message_text.h"
 
 namespace sn {
@@ -41,9 +44,12 @@ class Checker {
  public:
   Checker(std::string path, std::uint64_t file_size) : path_(std::move(path)), file_size_(file_size) {}
 
+  // Inside a compressed chunk, `at` is an offset in its decompressed records.
   Status Fail(std::uint64_t at, const std::string& what) const {
+    const std::string where =
+        decompressed_chunk_at_ ? " of the decompressed chunk at byte " + std::to_string(*decompressed_chunk_at_) : "";
     return InputError(EscapeControl(path_) + ": a truncated or corrupt ROS 1 bag: " + what + " (byte " +
-                      std::to_string(at) + ")");
+                      std::to_string(at) + where + ")");
   }
 
   // Parses a header (or a connection record's data: the same field list).
@@ -119,6 +125,35 @@ class Checker {
     return {};
   }
 
+  // The records of a bz2 or lz4 chunk (ROS bag format 2.0: "bz2" is a bzip2
+  // stream, "lz4" the roslz4 framing that librosbag writes and reads), which
+  // must fill exactly the chunk's declared `size`, as librosbag assumes.
+  Expected<std::string> Decompress(const std::string& compression, std::string& compressed, std::uint32_t size,
+                                   std::uint64_t at) const {
+    // One byte of room beyond the size tells a chunk whose data is larger.
+    std::string out(static_cast<std::size_t>(size) + 1, '\0');
+    auto produced = static_cast<unsigned int>(out.size());
+    const auto in_size = static_cast<unsigned int>(compressed.size());
+    bool larger = false, ok = false;
+    if (compression == "bz2") {
+      const int rc = BZ2_bzBuffToBuffDecompress(out.data(), &produced, compressed.data(), in_size, 0, 0);
+      ok = rc == BZ_OK;
+      larger = rc == BZ_OUTBUFF_FULL;
+    } else {
+      const int rc = roslz4_buffToBuffDecompress(compressed.data(), in_size, out.data(), &produced);
+      ok = rc == ROSLZ4_OK;
+      larger = rc == ROSLZ4_OUTPUT_SMALL;
+    }
+    if (larger || (ok && produced != size))
+      return std::unexpected(Fail(at, "a " + compression + " chunk of " +
+                                          (larger ? "more than " + std::to_string(size) : std::to_string(produced)) +
+                                          " bytes decompressed, its size says " + std::to_string(size))
+                                 .error());
+    if (!ok) return std::unexpected(Fail(at, "a " + compression + " chunk that does not decompress").error());
+    out.resize(size);
+    return out;
+  }
+
   Status Run() {
     std::ifstream in(path_, std::ios::binary);
     if (!in) return InputError(EscapeControl(path_) + ": cannot open");
@@ -187,14 +222,24 @@ class Checker {
           chunk_offsets.insert(at);
           chunk_size = *size;
           chunk_records.clear();
-          chunk_checked = c->second == "none";
-          if (chunk_checked) {
-            if (*size != data_len) return Fail(at, "an uncompressed chunk whose size is not its data length");
-            data.resize(data_len);
-            if (!in.read(data.data(), data_len)) return Fail(at, "a chunk cut short");
-            read_data = true;
-            if (auto ok = ParseInChunk(data, data_at, chunk_records); !ok) return ok;
+          const bool compressed = c->second != "none";
+          if (!compressed && *size != data_len)
+            return Fail(at, "an uncompressed chunk whose size is not its data length");
+          data.resize(data_len);
+          if (!in.read(data.data(), data_len)) return Fail(at, "a chunk cut short");
+          read_data = true;
+          // A compressed chunk is decompressed here too: librosbag trusts the
+          // lengths of the records inside it as much as in an uncompressed one.
+          if (compressed) {
+            auto records = Decompress(c->second, data, *size, at);
+            if (!records) return std::unexpected(records.error());
+            data = std::move(*records);
+            decompressed_chunk_at_ = at;
           }
+          chunk_checked = true;
+          const Status inner = ParseInChunk(data, compressed ? 0 : data_at, chunk_records);
+          decompressed_chunk_at_.reset();
+          if (!inner) return inner;
           break;
         }
         case kOpIndexData: {
@@ -258,6 +303,7 @@ class Checker {
  private:
   std::string path_;
   std::uint64_t file_size_;
+  std::optional<std::uint64_t> decompressed_chunk_at_;  ///< while its records are parsed
 };
 
 }  // namespace

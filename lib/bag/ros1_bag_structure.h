@@ -4,9 +4,10 @@
 // on a corrupt bag it reads out of bounds or asks for gigabytes. This check
 // walks every top-level record of the file (ROS bag format 2.0: the version
 // line, then records of <header_len><header><data_len><data>, each header a
-// list of <field_len><name>=<value> fields) and every record inside
-// uncompressed chunks, and refuses what librosbag would trip on, so that it is
-// only handed a file whose structure holds.
+// list of <field_len><name>=<value> fields) and every record inside every
+// chunk (bz2 and lz4 chunks decompressed for it, so a compressed bag costs
+// its decompression twice), and refuses what librosbag would trip on, so that
+// it is only handed a file whose structure holds.
 #pragma once
 
 #include <string>
@@ -18,10 +19,10 @@ namespace sn {
 /// Input error, naming the file, the offset and what is wrong, for: a record
 /// or header field that runs past its container, a header without its `op`
 /// field, a chunk of unknown compression or of an uncompressed size over 1
-/// GiB, an index entry whose offset lies outside its chunk (or, in an
-/// uncompressed chunk, not at one of its records), a chunk info or bag header
-/// that points at no record, fixed-size fields of the wrong size. Compressed
-/// chunks are checked up to their inner records, which need decompression.
+/// GiB, a compressed chunk that does not decompress to its declared size, an
+/// index entry that does not point at one of its chunk's records, a chunk
+/// info or bag header that points at no record, fixed-size fields of the
+/// wrong size.
 Status CheckRos1BagStructure(const std::string& path);
 
 }  // namespace sn

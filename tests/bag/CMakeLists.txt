@@ -11,7 +11,7 @@ sn_add_test(mcap_bag_test SOURCES mcap_bag_test.cc LIBS sensornoise::bag)
 target_include_directories(mcap_bag_test SYSTEM PRIVATE ${PROJECT_SOURCE_DIR}/third_party/mcap/include)
 # ROS 1: the test writes its bags with rosbag::Bag (sn_ros1: rosbag and the
 # message headers, included as SYSTEM).
-sn_add_test(ros1_bag_test SOURCES ros1_bag_test.cc LIBS sensornoise::bag sn_ros1)
+sn_add_test(ros1_bag_test SOURCES ros1_bag_test.cc LIBS sensornoise::bag sn_ros1 sn_ros1_compression)
 # The recording sink fed by hand, read back with the HDF5 C API.
 sn_add_test(imu_recording_sink_test SOURCES imu_recording_sink_test.cc LIBS sensornoise::bag ${HDF5_C_LIBRARIES})
 target_include_directories(imu_recording_sink_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -23,10 +23,13 @@
 #include <iterator>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include <bzlib.h>
 #include <console_bridge/console.h>
 #include <rosbag/bag.h>
+#include <roslz4/lz4s.h>
 #include <std_msgs/String.h>
 
 #include "lib/bag/ros1_message_types.h"
@@ -318,6 +321,127 @@ TEST_P(Ros1BagCompressionTest, UnknownChunkCompressionIsAnInputErrorNamingIt) {
       << read.error().message;
   EXPECT_TRUE(sink.got.empty());
 }
+
+// The records inside a chunk, in a bag written by rosbag::Bag: the last
+// chunk's data decompressed (bz2 or roslz4, as librosbag reads them), changed
+// by `edit`, compressed again, and the file rewritten around it (the chunk's
+// data length, and the bag header's index_pos, which points past it).
+class Ros1CompressedChunkTest : public Ros1BagCompressionTest {
+ protected:
+  static std::uint32_t U32(const std::vector<char>& b, std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<std::size_t>(i)]);
+    return v;
+  }
+  static void Put32(std::vector<char>& b, std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xff);
+  }
+
+  std::string Decompress(std::vector<char> in, std::uint32_t size) const {
+    std::string out(size, '\0');
+    unsigned int n = size;
+    const auto in_size = static_cast<unsigned int>(in.size());
+    const int rc = std::string_view(GetParam().field) == "bz2"
+                       ? BZ2_bzBuffToBuffDecompress(out.data(), &n, in.data(), in_size, 0, 0)
+                       : roslz4_buffToBuffDecompress(in.data(), in_size, out.data(), &n);
+    EXPECT_EQ(rc, 0);
+    EXPECT_EQ(n, size);
+    return out;
+  }
+  std::vector<char> Compress(std::string in) const {
+    std::vector<char> out(in.size() * 2 + 1024);
+    unsigned int n = static_cast<unsigned int>(out.size());
+    const auto in_size = static_cast<unsigned int>(in.size());
+    const int rc = std::string_view(GetParam().field) == "bz2"
+                       ? BZ2_bzBuffToBuffCompress(out.data(), &n, in.data(), in_size, 9, 0, 0)
+                       : roslz4_buffToBuffCompress(in.data(), in_size, out.data(), &n, 6);
+    EXPECT_EQ(rc, 0);
+    out.resize(n);
+    return out;
+  }
+
+  template <typename Edit>
+  void RewriteLastChunk(const fs::path& p, Edit edit) {
+    const std::vector<char> bytes = ReadBytes(p);
+    // Top-level records from the version line: <header_len><header><data_len><data>.
+    std::size_t at = 13, last_chunk = 0;
+    while (at + 8 <= bytes.size()) {
+      const std::uint32_t header_len = U32(bytes, at);
+      const std::string header(bytes.begin() + static_cast<long>(at + 4),
+                               bytes.begin() + static_cast<long>(at + 4 + header_len));
+      if (header.find(std::string("op=\x05", 4)) != std::string::npos) last_chunk = at;
+      at += 4 + header_len + 4 + U32(bytes, at + 4 + header_len);
+    }
+    ASSERT_GT(last_chunk, 0u) << "no chunk";
+    const std::uint32_t header_len = U32(bytes, last_chunk);
+    const std::size_t data_len_at = last_chunk + 4 + header_len, data_at = data_len_at + 4;
+    const std::uint32_t data_len = U32(bytes, data_len_at);
+    const std::vector<std::size_t> size_field = Find(
+        std::vector<char>(bytes.begin() + static_cast<long>(last_chunk), bytes.begin() + static_cast<long>(data_at)),
+        "size=");
+    ASSERT_EQ(size_field.size(), 1u);
+    const std::uint32_t size = U32(bytes, last_chunk + size_field[0] + 5);
+    std::string records = Decompress(std::vector<char>(bytes.begin() + static_cast<long>(data_at),
+                                                       bytes.begin() + static_cast<long>(data_at + data_len)),
+                                     size);
+    edit(records);
+    const std::vector<char> packed = Compress(records);
+    std::vector<char> out(bytes.begin(), bytes.begin() + static_cast<long>(data_at));
+    Put32(out, data_len_at, static_cast<std::uint32_t>(packed.size()));
+    out.insert(out.end(), packed.begin(), packed.end());
+    out.insert(out.end(), bytes.begin() + static_cast<long>(data_at + data_len), bytes.end());
+    const std::vector<std::size_t> index_pos = Find(out, "index_pos=");
+    ASSERT_EQ(index_pos.size(), 1u);
+    const std::size_t ip = index_pos[0] + 10;
+    const std::uint64_t moved =
+        U32(out, ip) + (static_cast<std::uint64_t>(U32(out, ip + 4)) << 32) + packed.size() - data_len;
+    Put32(out, ip, static_cast<std::uint32_t>(moved));
+    Put32(out, ip + 4, static_cast<std::uint32_t>(moved >> 32));
+    WriteBytes(p, out, out.size());
+  }
+};
+
+TEST_P(Ros1CompressedChunkTest, ARecordRunningPastItsChunkIsRefusedInsideACompressedChunk) {
+  const fs::path p = WriteStandardBag("a.bag", GetParam().type);
+  // Rewritten as it was, the bag reads: the rewriting itself is sound.
+  RewriteLastChunk(p, [](std::string&) {});
+  {
+    Collect sink;
+    ASSERT_TRUE(ReadRos1Imu(p.string(), "/imu0", sink));
+    EXPECT_EQ(sink.got.size(), imu0_.size());
+  }
+  // The first record's data length made longer than its chunk: librosbag
+  // would read past the buffer it decompressed the chunk into.
+  RewriteLastChunk(p, [](std::string& records) {
+    const std::uint32_t header_len = U32(std::vector<char>(records.begin(), records.end()), 0);
+    std::vector<char> b(records.begin(), records.end());
+    Put32(b, 4 + header_len, 5000000);
+    records.assign(b.begin(), b.end());
+  });
+  auto list = ListRos1Topics(p.string());
+  ASSERT_FALSE(list);
+  ExpectInputError(list.error(), p);
+  EXPECT_NE(list.error().message.find("a record's data runs past its chunk (byte "), std::string::npos)
+      << list.error().message;
+  EXPECT_NE(list.error().message.find("of the decompressed chunk at byte "), std::string::npos) << list.error().message;
+  Collect sink;
+  EXPECT_FALSE(ReadRos1Imu(p.string(), "/imu0", sink));
+  EXPECT_TRUE(sink.got.empty());
+}
+
+TEST_P(Ros1CompressedChunkTest, AChunkThatDecompressesToAnotherSizeIsRefused) {
+  const fs::path p = WriteStandardBag("a.bag", GetParam().type);
+  RewriteLastChunk(p, [](std::string& records) { records += std::string(64, '\0'); });
+  auto list = ListRos1Topics(p.string());
+  ASSERT_FALSE(list);
+  ExpectInputError(list.error(), p);
+  EXPECT_NE(list.error().message.find("bytes decompressed, its size says"), std::string::npos) << list.error().message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Chunks, Ros1CompressedChunkTest,
+                         ::testing::Values(CompressionCase{"bz2", rosbag::compression::BZ2, "bz2"},
+                                           CompressionCase{"lz4", rosbag::compression::LZ4, "lz4"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(Chunks, Ros1BagCompressionTest,
                          ::testing::Values(CompressionCase{"none", rosbag::compression::Uncompressed, "none"},
