@@ -244,6 +244,7 @@ Error ImportInput::Named(Error error) const {
 }
 
 Status ImportBag(const std::string& input, const std::string& output, bool overwrite, const BagImportOptions& options) {
+  const Ros1StructureMemo checked_once;  // the topics are listed, then one is read
   auto file = BagStorageFile(input);
   if (!file) return std::unexpected(file.error());
   // Before reading a message: an empty name, an existing file, the bag itself.

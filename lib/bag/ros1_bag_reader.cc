@@ -1,5 +1,7 @@
 #include "lib/bag/ros1_bag_reader.h"
 
+#include <sys/stat.h>
+
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -8,6 +10,7 @@
 #include <new>
 #include <set>
 #include <string_view>
+#include <utility>
 
 #include <console_bridge/console.h>
 #include <ros/serialization.h>
@@ -122,10 +125,39 @@ std::vector<std::string> ImuTopics(const rosbag::Bag& bag) {
 
 }  // namespace
 
+namespace {
+
+thread_local Ros1StructureMemo* t_memo = nullptr;
+
+// The structure check, or, inside a Ros1StructureMemo, nothing for the file
+// that passed it there, unchanged since (the same device, inode, size and
+// modification time).
+Status CheckStructureOnce(const std::string& path) {
+  if (t_memo == nullptr) return CheckRos1BagStructure(path);
+  const auto identify = [&]() -> std::optional<Ros1StructureMemo::Identity> {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return std::nullopt;
+    return Ros1StructureMemo::Identity{
+        static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino),
+        static_cast<std::int64_t>(st.st_size),
+        static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1'000'000'000 + st.st_mtim.tv_nsec};
+  };
+  const auto before = identify();
+  if (before && t_memo->checked == before) return {};
+  if (Status ok = CheckRos1BagStructure(path); !ok) return ok;
+  if (before && identify() == before) t_memo->checked = before;
+  return {};
+}
+
+}  // namespace
+
+Ros1StructureMemo::Ros1StructureMemo() : previous_(std::exchange(t_memo, this)) {}
+Ros1StructureMemo::~Ros1StructureMemo() { t_memo = previous_; }
+
 Expected<std::vector<BagTopic>> ListRos1Topics(const std::string& path) {
   SilenceRosbagLog();
   if (Status ok = CheckFile(path); !ok) return std::unexpected(ok.error());
-  if (Status ok = CheckRos1BagStructure(path); !ok) return std::unexpected(ok.error());
+  if (Status ok = CheckStructureOnce(path); !ok) return std::unexpected(ok.error());
   return Guarded(path, [&]() -> Expected<std::vector<BagTopic>> {
     // Bag::open reads the connection records, the chunk infos and every
     // chunk's index records (format 2.0, "Index data"); no message is read or
@@ -161,7 +193,7 @@ Expected<std::vector<BagTopic>> ListRos1Topics(const std::string& path) {
 Status ReadRos1Imu(const std::string& path, const std::string& topic, ImuMessageSink& sink) {
   SilenceRosbagLog();
   if (Status ok = CheckFile(path); !ok) return ok;
-  if (Status ok = CheckRos1BagStructure(path); !ok) return ok;
+  if (Status ok = CheckStructureOnce(path); !ok) return ok;
   return Guarded(path, [&]() -> Status {
     // Memory: Bag::open loads the whole index, one std::multiset<IndexEntry>
     // node per message (about 64 bytes, no message data), and Bag keeps one
