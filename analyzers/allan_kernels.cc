@@ -2,6 +2,7 @@
 
 #include "analyzers/blocked_phase.h"
 
+#include "lib/interrupt.h"
 #include "lib/parallel.h"
 
 #include <algorithm>
@@ -163,6 +164,8 @@ void OverlappingFamily(int order, const double* x, long long n_pts, std::span<co
       const long long block_end = b + kBlock;
       std::size_t k = 0;
       for (; k < grouped; k += 4) {
+        // A block of every tau: seconds when the taus are many.
+        ThrowIfInterrupted();
         const long long common = std::min(count[k + 3], block_end);  // all four have these terms
         if (b < common) {
           double sums[4] = {0.0, 0.0, 0.0, 0.0};
@@ -176,6 +179,7 @@ void OverlappingFamily(int order, const double* x, long long n_pts, std::span<co
         }
       }
       for (; k < k_taus; ++k) {
+        ThrowIfInterrupted();
         if (b >= count[k]) continue;
         const long long e = std::min(count[k], block_end);
         slot[k] += order == 2 ? SecondDifferenceSquares(x, b, e, m[k]) : ThirdDifferenceSquares(x, b, e, m[k]);
@@ -382,6 +386,8 @@ void OverlappingBlocked(const BlockedPhase& phase, std::span<const long long> ms
         return slot_w->x.data();
       };
       for (std::size_t k = 0; k < k_taus; ++k) {
+        // A block of every tau: seconds when the taus are many.
+        ThrowIfInterrupted();
         if (b >= count[k]) continue;
         const long long len = std::min(count[k], b + kBlock) - b;
         if (2 * m[k] <= kBlock) {
@@ -427,6 +433,7 @@ double ModifiedBlocked(const BlockedPhase& phase, long long m) {
   long double inner = first;
   long double total = 0.0L;
   for (long long b = 0; b < count; b += kBlock) {
+    ThrowIfInterrupted();
     const long long len = std::min(kBlock, count - b);
     // The last s (j = count - 1) has no successor: its e would read past the record.
     const long long steps = (b + len == count) ? len - 1 : len;
@@ -550,13 +557,22 @@ void AllanVariances(AllanStatistic statistic, std::span<const double> x, std::sp
       OverlappingFamily(3, x.data(), n_pts, valid, out, threads);
       break;
     case AllanStatistic::kNonOverlapping:
-      for (std::size_t k = 0; k < valid.size(); ++k) out[k] = NonOverlapping(x.data(), n_pts, valid[k]);
+      for (std::size_t k = 0; k < valid.size(); ++k) {
+        ThrowIfInterrupted();
+        out[k] = NonOverlapping(x.data(), n_pts, valid[k]);
+      }
       break;
     case AllanStatistic::kModified:
-      for (std::size_t k = 0; k < valid.size(); ++k) out[k] = Modified(x.data(), n_pts, valid[k]);
+      for (std::size_t k = 0; k < valid.size(); ++k) {
+        ThrowIfInterrupted();
+        out[k] = Modified(x.data(), n_pts, valid[k]);
+      }
       break;
     case AllanStatistic::kTotal:
-      for (std::size_t k = 0; k < valid.size(); ++k) out[k] = Total(x.data(), n_pts, valid[k]);
+      for (std::size_t k = 0; k < valid.size(); ++k) {
+        ThrowIfInterrupted();
+        out[k] = Total(x.data(), n_pts, valid[k]);
+      }
       break;
   }
   for (std::size_t k = 0; k < valid.size(); ++k) variance[where[k]] = out[k];

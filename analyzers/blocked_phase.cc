@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analyzers/allan_kernels.h"
+#include "lib/interrupt.h"
 
 namespace sn {
 
@@ -12,6 +13,7 @@ BlockedPhase::BlockedPhase(std::span<const double> rate) : rate_(rate), mean_(Ac
   long double acc = 0.0L;
   checkpoints_.push_back(0.0L);
   for (long long b = 0; b + kCheckpointSpacing <= n; b += kCheckpointSpacing) {
+    ThrowIfInterrupted();
     double s = 0.0;
     for (long long i = b; i < b + kCheckpointSpacing; ++i) s += rate[static_cast<std::size_t>(i)] - mean_;
     acc += static_cast<long double>(s);

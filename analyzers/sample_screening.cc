@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "lib/chi_square.h"
+#include "lib/interrupt.h"
 #include "lib/parallel.h"
 #include "lib/random.h"
 
@@ -29,6 +30,7 @@ std::vector<double> BlockMedians(std::span<const double> y, int threads) {
   ParallelRanges(blocks, threads, [&](std::size_t, std::size_t first, std::size_t last) {
     std::vector<double> work;
     for (std::size_t b = first; b < last; ++b) {
+      ThrowIfInterrupted();
       const std::size_t start = b * kBlock, end = std::min(y.size(), start + kBlock);
       work.assign(y.begin() + static_cast<long>(start), y.begin() + static_cast<long>(end));
       medians[b] = MedianOf(work);

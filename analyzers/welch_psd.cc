@@ -11,6 +11,7 @@
 
 #include "analyzers/log_binning.h"
 #include "analyzers/welch_edf.h"
+#include "lib/interrupt.h"
 #include "lib/parallel.h"
 
 namespace sn {
@@ -87,6 +88,7 @@ void AccumulateSegments(std::span<const double> samples, std::span<const double>
   const double* w = window.data();
   const long long half = n / 2 + 1;
   for (long long s = first; s < last; ++s) {
+    ThrowIfInterrupted();
     const double* x = samples.data() + s * hop;
     // Four independent partial sums held in registers: a single accumulator
     // chain would make this loop latency-bound (measured 4x slower).

@@ -15,6 +15,7 @@
 
 #include "fitters/allan_cost.h"
 #include "fitters/model_edf.h"
+#include "fitters/solver_interrupt.h"
 #include "lib/noise_theory.h"
 
 namespace sn {
@@ -227,8 +228,11 @@ PassResult SolvePass(const AllanFitData& data, const ParameterLayout& layout, co
   options.gradient_tolerance = 1e-14;
   options.parameter_tolerance = 1e-10;
   options.num_threads = 1;
+  SolverInterrupt stop;
+  options.callbacks.push_back(&stop);
   ceres::Solver::Summary summary;
   ceres::Solve(options, problem, &summary);
+  ThrowIfInterrupted();
   PassResult result;
   result.converged = summary.termination_type == ceres::CONVERGENCE;
   result.iterations = static_cast<int>(summary.iterations.size());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fitters/parameter_layout.h"
+#include "fitters/solver_interrupt.h"
 #include "lib/flicker_fit.h"
 #include "lib/message_text.h"
 
@@ -303,6 +304,7 @@ std::vector<double> MeanRemovedBlockMeans(std::span<const double> y, long long m
   const std::size_t blocks = y.size() / static_cast<std::size_t>(m);
   std::vector<double> out(blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
+    if (b % 4096 == 0) ThrowIfInterrupted();
     double acc = 0.0;
     const double* p = y.data() + b * static_cast<std::size_t>(m);
     for (long long i = 0; i < m; ++i) acc += p[i] - mean;
@@ -516,8 +518,11 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   so.function_tolerance = 1e-12;
   so.gradient_tolerance = 1e-9;
   so.parameter_tolerance = 1e-10;
+  SolverInterrupt stop;
+  so.callbacks.push_back(&stop);
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(so, problem, q.data(), &summary);
+  ThrowIfInterrupted();
 
   LikelihoodFit fit;
   fit.termination = ceres::TerminationTypeToString(summary.termination_type);

@@ -1,11 +1,13 @@
 #include "fitters/psd_fit.h"
-#include "lib/message_text.h"
 
 #include <ceres/ceres.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
+
+#include "fitters/solver_interrupt.h"
+#include "lib/message_text.h"
 
 namespace sn {
 namespace {
@@ -105,8 +107,11 @@ Expected<SpecFit> FitPsdSpec(const PsdFitData& data, const ModelSpec& spec_in, c
     o.function_tolerance = 1e-12;
     o.parameter_tolerance = 1e-10;
     o.num_threads = 1;
+    SolverInterrupt stop;
+    o.callbacks.push_back(&stop);
     ceres::Solver::Summary summary;
     ceres::Solve(o, problem.get(), &summary);
+    ThrowIfInterrupted();
     fit.iterations += static_cast<int>(summary.iterations.size());
     fit.converged = summary.termination_type == ceres::CONVERGENCE;
     fit.termination = ceres::TerminationTypeToString(summary.termination_type);

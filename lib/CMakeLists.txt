@@ -23,6 +23,7 @@ add_library(sn_core
   sample_rate.cc
   text_file.cc
   drift.cc
+  interrupt.cc
 )
 add_library(sensornoise::core ALIAS sn_core)
 target_include_directories(sn_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,7 +4,8 @@
 // pass (blocks of a record) split over threads. An exception thrown by any item
 // (std::bad_alloc when a memory limit is reached) stops the remaining items and
 // is rethrown on the caller's thread after every thread has joined: a worker
-// never ends the process through std::terminate.
+// never ends the process through std::terminate. The threads stop with the
+// caller's InterruptScope (lib/interrupt.h).
 #pragma once
 
 #include <algorithm>
@@ -15,6 +16,8 @@
 #include <system_error>
 #include <thread>
 #include <vector>
+
+#include "lib/interrupt.h"
 
 namespace sn {
 
@@ -54,7 +57,9 @@ void ParallelFor(std::size_t count, int jobs, Fn&& fn) {
   }
   std::atomic<std::size_t> next{0};
   FirstException error;
+  InterruptScope* const scope = InterruptScope::Current();
   auto worker = [&] {
+    const InterruptScope::Adopt adopt(scope);
     error.Run([&] {
       for (std::size_t i = next++; i < count && !error.failed(); i = next++) fn(i);
     });
@@ -85,12 +90,16 @@ void ParallelRanges(std::size_t count, int parts, Fn&& fn) {
   const std::size_t p =
       std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, parts)), 1, std::max<std::size_t>(1, count));
   FirstException error;
+  InterruptScope* const scope = InterruptScope::Current();
   {
     std::vector<std::jthread> pool;
     error.Run([&] {
       pool.reserve(p - 1);
       for (std::size_t t = 1; t < p; ++t)
-        pool.emplace_back([&, t] { error.Run([&] { fn(t, count * t / p, count * (t + 1) / p); }); });
+        pool.emplace_back([&, t] {
+          const InterruptScope::Adopt adopt(scope);
+          error.Run([&] { fn(t, count * t / p, count * (t + 1) / p); });
+        });
     });
     error.Run([&] { fn(std::size_t{0}, std::size_t{0}, count / p); });
   }  // joins

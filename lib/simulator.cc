@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/interrupt.h"
 #include "lib/random.h"
 
 namespace sn {
@@ -141,6 +142,7 @@ Expected<ChannelSimulator> ChannelSimulator::Create(const NoiseModel& model, con
 }
 
 void ChannelSimulator::Generate(std::span<double> out, std::span<double> bias_variation) {
+  ThrowIfInterrupted();
   State& s = *state_;
   const std::size_t n = out.size();
   const bool want_truth = !bias_variation.empty();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <condition_variable>
 #include <deque>
@@ -11,6 +12,8 @@
 #include <thread>
 
 #include <fmt/format.h>
+
+#include "lib/interrupt.h"
 
 namespace sn::stream_detail {
 
@@ -114,15 +117,23 @@ Status StreamBlocks(long long samples, std::size_t channels, const StreamPlan& p
     if (!error) error = e;
     changed.notify_all();
   };
+  // An interruption (lib/interrupt.h) on any thread stops every thread, as an
+  // error does, and is thrown again on the caller's thread after they join.
+  std::atomic<bool> interrupted{false};
+  InterruptScope* const scope = InterruptScope::Current();
   auto guarded = [&](const std::function<Status()>& f) {
     // An allocation that fails on a worker thread becomes the pass's error.
     try {
       if (auto ok = f(); !ok) fail(ok.error());
     } catch (const std::bad_alloc&) {
       fail(Error{ErrorCode::kInput, label + ": out of memory (lower --max-memory or --jobs)"});
+    } catch (const Interruption&) {
+      interrupted = true;
+      fail(Error{ErrorCode::kInput, label + ": interrupted"});
     }
   };
   auto read_ahead = [&] {
+    const InterruptScope::Adopt adopt(scope);
     long long reported = -1;
     for (long long b = 0; b < blocks; ++b) {
       Slot& slot = slots[static_cast<std::size_t>(b) % kSlots];
@@ -150,6 +161,7 @@ Status StreamBlocks(long long samples, std::size_t channels, const StreamPlan& p
     }
   };
   auto work_through = [&](std::size_t c) {
+    const InterruptScope::Adopt adopt(scope);
     for (long long b = 0; b < blocks; ++b) {
       Slot& slot = slots[static_cast<std::size_t>(b) % kSlots];
       {
@@ -176,6 +188,7 @@ Status StreamBlocks(long long samples, std::size_t channels, const StreamPlan& p
     fail(Error{ErrorCode::kInput, label + ": cannot start a thread (" + std::string(e.what()) + ")"});
   }
   for (std::thread& t : threads) t.join();
+  if (interrupted) throw Interruption{};
   if (error) return std::unexpected(*error);
   return {};
 }

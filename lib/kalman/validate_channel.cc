@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "lib/interrupt.h"
 #include "lib/kalman/bias_filter.h"
 
 namespace sn {
@@ -44,6 +45,7 @@ Expected<ChannelValidation> Validate(std::span<const double> y, double sample_ra
     truth_chunk.resize(chunk);
   }
   for (std::size_t start = 0; start < n; start += chunk) {
+    ThrowIfInterrupted();
     const std::size_t len = std::min(chunk, n - start);
     BiasFilterOutputs o;
     o.corrected = buffers.corrected.subspan(start, len);
@@ -95,6 +97,7 @@ Expected<ChannelValidation> Validate(std::span<const double> y, double sample_ra
     if (with_truth) {
       TruthAccumulator sacc;
       for (std::size_t start = 0; start < n; start += chunk) {
+        ThrowIfInterrupted();
         const std::size_t len = std::min(chunk, n - start);
         truth_chunk.resize(std::max(truth_chunk.size(), len));
         for (std::size_t k = 0; k < len; ++k) truth_chunk[k] = truth[start + k] + options.truth_constant_bias;

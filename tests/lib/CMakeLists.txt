@@ -10,6 +10,7 @@ target_include_directories(recording_reader_test SYSTEM PRIVATE ${HDF5_INCLUDE_D
 sn_add_test(model_spec_test SOURCES model_spec_test.cc LIBS sensornoise::core)
 sn_add_test(output_files_test SOURCES output_files_test.cc LIBS sensornoise::core)
 sn_add_test(parallel_test SOURCES parallel_test.cc LIBS sensornoise::core)
+sn_add_test(interrupt_test SOURCES interrupt_test.cc LIBS sensornoise::core)
 sn_add_test(csv_import_test SOURCES csv_import_test.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
 target_include_directories(csv_import_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 sn_add_test(message_text_test SOURCES message_text_test.cc LIBS sensornoise::core)

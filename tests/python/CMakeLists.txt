@@ -4,7 +4,7 @@ if(NOT TARGET sn_python)
   return()
 endif()
 set(SN_PYTEST_FILES test_cli_agreement test_numpy_reference test_errors test_arrays test_memory_and_threads
-  test_quickstart test_stub)
+  test_quickstart test_stub test_interrupt)
 foreach(file IN LISTS SN_PYTEST_FILES)
   add_test(NAME Python.${file}
            COMMAND ${SN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs
