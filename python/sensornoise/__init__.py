@@ -51,18 +51,55 @@ class ExportWarning(UserWarning):
 def _rate(rate, what="rate"):
     if rate is None:
         raise UsageError(f"{what}: give the sample rate in Hz")
-    rate = float(rate)
-    if not _np.isfinite(rate) or rate <= 0:
+    rate = _number(rate, what)
+    if rate <= 0:
         raise UsageError(f"{what} must be a positive sample rate in Hz (got {rate:g})")
     _core._check_rate(rate, what)  # the range a recording's rate must lie in, shared with the command line
     return rate
 
 
-def _threads(threads):
+def _threads(threads, what="threads"):
     """A thread count: 0 (all cores) or a positive integer, as --jobs takes."""
     if isinstance(threads, bool) or not isinstance(threads, (int, _np.integer)) or threads < 0:
-        raise UsageError(f"threads: expected 0 (all cores) or a positive integer, got {threads!r}")
+        raise UsageError(f"{what}: expected 0 (all cores) or a positive integer, got {_shown(threads)}")
     return int(threads)
+
+
+# Every argument is checked for its type here, before the compiled module sees
+# it, so that a wrong one is a UsageError naming it, not pybind11's cast text.
+def _shown(value):
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _number(value, what):
+    """A finite float from a Python or numpy number (not a bool, not text)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, _np.integer, _np.floating)):
+        raise UsageError(f"{what}: expected a number, got {_shown(value)}")
+    value = float(value)
+    if not _np.isfinite(value):
+        raise UsageError(f"{what}: expected a finite number, got {value}")
+    return value
+
+
+def _count(value, what):
+    """A non-negative integer (seeds, replicate and term counts)."""
+    if isinstance(value, bool) or not isinstance(value, (int, _np.integer)) or value < 0 or value >= 2**63:
+        raise UsageError(f"{what}: expected an integer >= 0, got {_shown(value)}")
+    return int(value)
+
+
+def _flag(value, what):
+    """True or False (numpy's too): bool("no") is True, so text is refused."""
+    if not isinstance(value, (bool, _np.bool_)):
+        raise UsageError(f"{what}: expected True or False, got {_shown(value)}")
+    return bool(value)
+
+
+def _text(value, what):
+    if not isinstance(value, str):
+        raise UsageError(f"{what}: expected text, got {_shown(value)}")
+    return value
 
 
 def _check_real(array, name):
@@ -101,9 +138,9 @@ def read(path, dataset=None, rate=None, allow_gaps=False):
     signal's units; rec.signals["gyro"] has units, axes, rate and the timestamp
     quality. Raises RecordingError naming the file and the problem.
     """
-    datasets = [] if dataset is None else [dataset] if isinstance(dataset, str) else list(dataset)
+    datasets = [] if dataset is None else [dataset] if isinstance(dataset, str) else [_text(d, "dataset") for d in dataset]
     path = _os.fspath(path)
-    return Recording(path, _core._read(path, datasets, None if rate is None else _rate(rate), bool(allow_gaps)))
+    return Recording(path, _core._read(path, datasets, None if rate is None else _rate(rate), _flag(allow_gaps, "allow_gaps")))
 
 
 def _default_axes(k):
@@ -138,6 +175,9 @@ def write(path, signals, rate=None, units=None, axes=None, overwrite=False):
         if signals.truth:
             attributes.append(("/truth", "model", signals._model_json))
     else:
+        if not isinstance(signals, (Recording, dict)):
+            raise UsageError(f"signals: expected a Simulation, a Recording or a mapping of name to array, got "
+                             f"{_shown(signals)}")
         if isinstance(signals, Recording):
             rate = signals.rate if rate is None else rate
             units = units or {n: s.units for n, s in signals.signals.items()}
@@ -154,7 +194,7 @@ def write(path, signals, rate=None, units=None, axes=None, overwrite=False):
             unit = units.get(name, "") if isinstance(units, dict) else (units or "")
             axis_names = list(axes[name]) if isinstance(axes, dict) and name in axes else _default_axes(k)
             entries.append((name if name.startswith("/") else f"/{name}", array, unit, axis_names))
-    _core._write(path, entries, _rate(rate), bool(overwrite), attributes)
+    _core._write(path, entries, _rate(rate), _flag(overwrite, "overwrite"), attributes)
 
 
 # ---------------------------------------------------------------- analysers
@@ -171,12 +211,13 @@ def _allan(statistic, y, rate, taus, confidence, phase, threads, edf, low_memory
         if tau.size == 0 or not _np.all(_np.isfinite(tau)) or _np.any(tau <= 0):
             raise UsageError("taus: expected 'octave', 'decade', 'all', K (per decade) or positive taus in seconds")
         factors = sorted({max(1, int(round(t * rate))) for t in tau})
+    edf = _text(edf, "edf")
     data = _samples(y)
     if isinstance(data, list):
-        return [Deviation(_core._allan(c, rate, statistic, grid, factors, float(confidence), bool(phase),
-                                       _threads(threads), edf, bool(low_memory))) for c in data]
-    return Deviation(_core._allan(data, rate, statistic, grid, factors, float(confidence), bool(phase), _threads(threads),
-                                  edf, bool(low_memory)))
+        return [Deviation(_core._allan(c, rate, statistic, grid, factors, _number(confidence, "confidence"), _flag(phase, "phase"),
+                                       _threads(threads), edf, _flag(low_memory, "low_memory"))) for c in data]
+    return Deviation(_core._allan(data, rate, statistic, grid, factors, _number(confidence, "confidence"), _flag(phase, "phase"), _threads(threads),
+                                  edf, _flag(low_memory, "low_memory")))
 
 
 _ALLAN_DOC = """{title} of y (NIST SP 1065 eq. {equation}).
@@ -252,9 +293,11 @@ def welch(y, rate, segment=None, window="hann", overlap=0.5, detrend="mean", bin
     Returns a Psd (freq, density, binned_freq, binned_density, binned_edf, ...).
     """
     rate = _rate(rate)
-    segment_s = 0.0 if segment is None else float(segment)
+    segment_s = 0.0 if segment is None else _number(segment, "segment")
     data = _samples(y)
-    one = lambda c: Psd(_core._welch(c, rate, segment_s, 0, window, float(overlap), detrend, int(bins_per_decade),  # noqa: E731
+    window, detrend = _text(window, "window"), _text(detrend, "detrend")
+    one = lambda c: Psd(_core._welch(c, rate, segment_s, 0, window, _number(overlap, "overlap"), detrend,  # noqa: E731
+                                     _count(bins_per_decade, "bins_per_decade"),
                                      _threads(threads)))
     return [one(c) for c in data] if isinstance(data, list) else one(data)
 
@@ -277,8 +320,8 @@ def fft_lines(y, rate=None, segment=None, window="hann", overlap=0.5, detrend="m
     psd = y if isinstance(y, Psd) else welch(y, rate, segment, window, overlap, detrend, 20, threads)
     if isinstance(psd, list):
         raise UsageError("fft_lines: give one channel (a 1-D array)")
-    found = _core._lines_in_psd(psd.to_dict(), float(overlap), float(false_alarm), float(min_freq),
-                                0.0 if max_freq is None else float(max_freq), int(max_lines))
+    found = _core._lines_in_psd(psd.to_dict(), _number(overlap, "overlap"), _number(false_alarm, "false_alarm"), _number(min_freq, "min_freq"),
+                                0.0 if max_freq is None else _number(max_freq, "max_freq"), _count(max_lines, "max_lines"))
     return [Line(d["freq"], d["amplitude"], d["snr_db"]) for d in found]
 
 
@@ -286,11 +329,13 @@ def fft_lines(y, rate=None, segment=None, window="hann", overlap=0.5, detrend="m
 
 def _analysis_settings(taus, stats, confidence, robust, lines, psd_segment, psd_window, psd_overlap, detrend,
                        phase, skip_start, exclude):
-    return {"taus": str(taus), "stats": stats if isinstance(stats, str) else ",".join(stats),
-            "confidence": float(confidence), "robust": robust, "lines": bool(lines),
-            "psd_segment_s": 0.0 if psd_segment is None else float(psd_segment), "psd_window": psd_window,
-            "psd_overlap": float(psd_overlap), "detrend": detrend, "phase": bool(phase),
-            "skip_start_s": float(skip_start),
+    if not isinstance(stats, str):
+        stats = ",".join(_text(s, "stats") for s in stats)
+    return {"taus": str(taus), "stats": stats,
+            "confidence": _number(confidence, "confidence"), "robust": _text(robust, "robust"), "lines": _flag(lines, "lines"),
+            "psd_segment_s": 0.0 if psd_segment is None else _number(psd_segment, "psd_segment"), "psd_window": _text(psd_window, "psd_window"),
+            "psd_overlap": _number(psd_overlap, "psd_overlap"), "detrend": _text(detrend, "detrend"), "phase": _flag(phase, "phase"),
+            "skip_start_s": _number(skip_start, "skip_start"),
             "exclude": [e if isinstance(e, str) else f"{float(e[0])!r}:{float(e[1])!r}" for e in exclude]}
 
 
@@ -329,11 +374,14 @@ def fit(data, rate=None, model="auto", max_gm=3, bootstrap=0, seed=1, refine=Tru
     Raises NumericalError only for errors; an unusable fit is returned with
     usable False and the reason in message.
     """
-    fit_settings = {"model": model, "max_gm": int(max_gm), "bootstrap": int(bootstrap), "seed": int(seed),
-                    "refine": bool(refine), "selection": str(selection), "threads": _threads(threads)}
+    fit_settings = {"model": _text(model, "model"), "max_gm": _count(max_gm, "max_gm"),
+                    "bootstrap": _count(bootstrap, "bootstrap"), "seed": _count(seed, "seed"),
+                    "refine": _flag(refine, "refine"), "selection": _text(selection, "selection"),
+                    "threads": _threads(threads)}
+    name, units = _text(name, "name"), _text(units, "units")
     if isinstance(data, Deviation):
         return Fit(_core._fit_curve(data.to_dict(), None if psd is None else psd.to_dict(), name, units,
-                                    float(mean), fit_settings))
+                                    _number(mean, "mean"), fit_settings))
     samples = _samples(data)
     if isinstance(samples, list):
         raise UsageError("fit: give one channel (a 1-D array); fit each column on its own")
@@ -366,8 +414,8 @@ def validate(y, model, rate, channel=None, smoother=False, truth=None, truth_bia
     if isinstance(samples, list):
         raise UsageError("validate: give one channel (a 1-D array)")
     truth_array = None if truth is None else _np.ascontiguousarray(truth, dtype=_np.float64)
-    result = _core._validate(samples, _rate(rate), m._text, m._source, channel or "", bool(smoother),
-                             truth_array, float(truth_bias), _threads(threads), bool(keep_series))
+    result = _core._validate(samples, _rate(rate), m._text, m._source, "" if channel is None else _text(channel, "channel"), _flag(smoother, "smoother"),
+                             truth_array, _number(truth_bias, "truth_bias"), _threads(threads), _flag(keep_series, "keep_series"))
     return Validation(result, _np.asarray(samples, dtype=_np.float64) if keep_series else None)
 
 
@@ -397,8 +445,12 @@ def export(model, format, rate=None, filter_rate=None, axis_policy="worst", rost
     Returns the file's text.
     """
     m = _as_model(model)
+    format, axis_policy, rostopic = _text(format, "format"), _text(axis_policy, "axis_policy"), _text(rostopic, "rostopic")
+    rotors_fork, link_name = _text(rotors_fork, "rotors_fork"), _text(link_name, "link_name")
+    if robot_namespace is not None:
+        robot_namespace = _text(robot_namespace, "robot_namespace")
     text, problems = _core._export(m._text, m._source, format, None if rate is None else _rate(rate),
-                                   None if filter_rate is None else float(filter_rate), axis_policy, rostopic,
+                                   None if filter_rate is None else _number(filter_rate, "filter_rate"), axis_policy, rostopic,
                                    rotors_fork, link_name, robot_namespace, str(inflate), str(horizon))
     if strict and problems:
         raise InputError(f"{m._source}: {problems[0]} (strict)")
@@ -425,16 +477,16 @@ def simulate(model, duration, rate=None, seed=1, truth=True, threads=0):
     the bias variation, sim.model the model with its rate.
     """
     m = _as_model(model)
-    return Simulation(_core._simulate(m._text, m._source, float(duration), None if rate is None else _rate(rate),
-                                      int(seed), bool(truth), _threads(threads)))
+    return Simulation(_core._simulate(m._text, m._source, _number(duration, "duration"), None if rate is None else _rate(rate),
+                                      _count(seed, "seed"), _flag(truth, "truth"), _threads(threads)))
 
 
 def simulate_file(model, duration, path, rate=None, seed=1, truth=True, overwrite=False, threads=0):
     """Simulates a model straight into a recording, in bounded memory, exactly
     as `sensornoise simulate` writes it."""
     m = _as_model(model)
-    _core._simulate_to_file(m._text, m._source, float(duration), None if rate is None else _rate(rate), int(seed),
-                            _os.fspath(path), bool(overwrite), bool(truth), _threads(threads))
+    _core._simulate_to_file(m._text, m._source, _number(duration, "duration"), None if rate is None else _rate(rate), _count(seed, "seed"),
+                            _os.fspath(path), _flag(overwrite, "overwrite"), _flag(truth, "truth"), _threads(threads))
 
 
 def plan(model=None, rate=None, duration=None, precision=None, arw=None, bias_instability=None, rrw=None):
@@ -462,7 +514,7 @@ def plan(model=None, rate=None, duration=None, precision=None, arw=None, bias_in
         m = _as_model(model)
         text, source = m._text, m._source
     return _core._plan(text, source, arw, bias_instability, rrw, None if rate is None else _rate(rate),
-                       None if duration is None else float(duration), precision or "")
+                       None if duration is None else _number(duration, "duration"), precision or "")
 
 
 def read_results(path):
@@ -518,13 +570,14 @@ def run(path, outdir, model="auto", force=False, jobs=0, max_memory_gb=2.0, smoo
     """
     analysis = _analysis_settings(taus, stats, confidence, robust, lines, psd_segment, psd_window, psd_overlap,
                                   detrend, False, skip_start, exclude)
-    fit_settings = {"model": model, "max_gm": int(max_gm), "bootstrap": int(bootstrap), "seed": int(seed),
-                    "refine": bool(refine), "selection": str(selection)}
+    fit_settings = {"model": _text(model, "model"), "max_gm": _count(max_gm, "max_gm"),
+                    "bootstrap": _count(bootstrap, "bootstrap"), "seed": _count(seed, "seed"),
+                    "refine": _flag(refine, "refine"), "selection": _text(selection, "selection")}
     datasets = [] if dataset is None else [dataset] if isinstance(dataset, str) else list(dataset)
     outdir = _os.fspath(outdir)
-    summary = _core._run(_os.fspath(path), outdir, bool(force), analysis, fit_settings, datasets,
-                         None if rate is None else _rate(rate), bool(allow_gaps), int(jobs), float(max_memory_gb),
-                         bool(smoother), bool(fallback))
+    summary = _core._run(_os.fspath(path), outdir, _flag(force, "force"), analysis, fit_settings, datasets,
+                         None if rate is None else _rate(rate), _flag(allow_gaps, "allow_gaps"), _threads(jobs, "jobs"), _number(max_memory_gb, "max_memory_gb"),
+                         _flag(smoother, "smoother"), _flag(fallback, "fallback"))
     return RunResult(outdir, summary)
 
 

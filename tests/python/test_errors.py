@@ -1,6 +1,8 @@
 """Errors: the exception classes, and the message the command line prints for
 the same failure; nothing on stdout."""
 import json
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -142,3 +144,46 @@ def test_write_refuses_what_read_would_refuse_and_arguments_are_checked(tmp_path
         sn.oadev(np.ones(1000) + 1j, 100.0)
     with pytest.raises(sn.UsageError, match="threads"):
         sn.oadev(np.ones(1000), 100.0, threads=-1)
+
+
+# An argument of the wrong type is a UsageError naming it, one line, before the
+# compiled module sees it: never pybind11's "incompatible function arguments"
+# or "Unable to cast Python instance" text.
+@pytest.mark.parametrize("name, call", [
+    ("rate", lambda y, m: sn.oadev(y, "fast")),
+    ("confidence", lambda y, m: sn.oadev(y, 100, confidence="x")),
+    ("segment", lambda y, m: sn.welch(y, 100, segment="x")),
+    ("window", lambda y, m: sn.welch(y, 100, window=3)),
+    ("model", lambda y, m: sn.fit(y, 100, model=3)),
+    ("max_gm", lambda y, m: sn.fit(y, 100, max_gm="x")),
+    ("max_gm", lambda y, m: sn.fit(y, 100, max_gm=2**40)),
+    ("seed", lambda y, m: sn.fit(y, 100, seed=-1)),
+    ("refine", lambda y, m: sn.fit(y, 100, refine="no")),
+    ("signals", lambda y, m: sn.write("never.h5", 5, rate=100)),
+    ("format", lambda y, m: sn.export(m, 5)),
+    ("rostopic", lambda y, m: sn.export(m, "kalibr", rostopic=7)),
+    ("duration", lambda y, m: sn.simulate("table1", "x", 100)),
+    ("seed", lambda y, m: sn.simulate("table1", 10, 100, seed=-3)),
+    ("channel", lambda y, m: sn.validate(y, m, 100, channel=3)),
+    ("jobs", lambda y, m: sn.run("never.h5", "never", jobs=-1)),
+])
+def test_an_argument_of_the_wrong_type_is_a_usage_error_naming_it(name, call):
+    y = np.random.default_rng(5).standard_normal(4096)
+    m = sn.Model.from_dict({"sample_rate_hz": 100, "channels": {"gyro/x": {"units": "rad/s",
+                                                                            "white": {"density": 0.1}}}})
+    with pytest.raises(sn.UsageError) as e:
+        call(y, m)
+    assert str(e.value).startswith(name + ": "), str(e.value)
+    assert "\n" not in str(e.value) and "pybind11" not in str(e.value) and "cast" not in str(e.value)
+
+
+def test_an_allocation_that_fails_is_a_memory_error_that_says_what_to_do():
+    # Run in a child whose address space is capped: taus="all" of 10^6 samples
+    # needs two gigabytes of partial sums.
+    code = ("import resource, numpy as np, sensornoise as sn\n"
+            "x = np.random.default_rng(2).standard_normal(1_000_000)\n"
+            "resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))\n"
+            "try:\n    sn.oadev(x, 100.0, taus='all')\nexcept MemoryError as e:\n    print(e)\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("out of memory: the call needs more memory than this process may use"), done.stdout
