@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -284,7 +285,9 @@ TEST_F(Fleet, MpiRanksGiveTheSameUnitResults) {
   GTEST_SKIP() << "built without -DSN_MPI=ON: no MPI fleet runner to test";
 #else
   const fs::path out = *dir_ / "mpi";
-  const std::string cmd = std::string(SN_MPIEXEC) + " --allow-run-as-root --oversubscribe -n 2 " + SN_EXECUTABLE +
+  // -q: Open MPI's launcher adds a notice of its own for any non-zero exit
+  // (docs/fleet.md, "On MPI ranks"); with it the failure is our one line.
+  const std::string cmd = std::string(SN_MPIEXEC) + " -q --allow-run-as-root --oversubscribe -n 2 " + SN_EXECUTABLE +
                           " fleet " + (*dir_ / "units").string() + " --spec " + (*dir_ / "spec.yaml").string() +
                           " --jobs 1 --quiet -o " + out.string() + " >" + (*dir_ / "mpi.out").string() + " 2>" +
                           (*dir_ / "mpi.err").string() + " </dev/null";
@@ -299,8 +302,11 @@ TEST_F(Fleet, MpiRanksGiveTheSameUnitResults) {
   const nlohmann::json a = Json(out / "fleet.json"), b = Json(*dir_ / "ref" / "fleet.json");
   EXPECT_EQ(a["distributions"], b["distributions"]);
   EXPECT_EQ(a["counts"], b["counts"]);
-  // One summary line from rank 0 only.
+  // One summary line from rank 0 only, and one error line.
   EXPECT_EQ(test::Slurp(*dir_ / "mpi.out").find("fleet:"), test::Slurp(*dir_ / "mpi.out").rfind("fleet:"));
+  const std::string err = test::Slurp(*dir_ / "mpi.err");
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(err.rfind("sensornoise fleet: ", 0), 0u) << err;
 #endif
 }
 
