@@ -79,12 +79,8 @@ Status Run(const ExportCommandOptions& o) {
   if (!file) return std::unexpected(file.error());
   const double rate = o.rate_hz.value_or(file->sample_rate_hz.value_or(0.0));
   if (!(rate > 0.0)) return InputError(o.params + ": no recording.sample_rate_hz; give --rate");
-  std::vector<ExportChannel> channels;
   std::vector<std::string> failures;
-  for (const ChannelModel& c : file->channels) {
-    channels.push_back({c.name, c.units, c.model, c.alternatives});
-    if (!c.check_failure.empty()) failures.push_back(c.name + " (" + c.check_failure + ")");
-  }
+  std::vector<ExportChannel> channels = ExportChannelsOf(*file, failures);
   if (!o.accel_from.empty())
     if (auto ok = AddChannelsFrom(o.accel_from, Quantity::kAcceleration, "--accel-from", channels); !ok) return ok;
   if (!o.gyro_from.empty())

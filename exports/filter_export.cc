@@ -155,12 +155,10 @@ Status ParseInflation(std::string_view t, ExportOptions& o) {
     o.inflation_mode = InflationMode::kAuto;
     return {};
   }
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v) || v <= 0.0 || v > 1e6)
-    return UsageError("--inflate " + Quote(t) + ": expected auto, none or a factor in (0, 1e6]");
+  const std::optional<double> v = ParsePositiveNumber(t);
+  if (!v || *v > 1e6) return UsageError("--inflate " + Quote(t) + ": expected auto, none or a factor in (0, 1e6]");
   o.inflation_mode = InflationMode::kFactor;
-  o.inflation_factor = v;
+  o.inflation_factor = *v;
   return {};
 }
 

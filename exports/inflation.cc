@@ -19,11 +19,9 @@ namespace {
 std::string Num(double v) { return export_text::Number(v); }
 
 Expected<double> ParseSeconds(std::string_view t) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v) || v <= 0.0)
-    return UsageError("--horizon " + Quote(t) + ": expected a positive number of seconds");
-  return v;
+  const std::optional<double> v = ParsePositiveNumber(t);
+  if (!v) return UsageError("--horizon " + Quote(t) + ": expected a positive number of seconds");
+  return *v;
 }
 
 }  // namespace

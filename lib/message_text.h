@@ -4,13 +4,26 @@
 // channel name, a key, a value) is cut and has its control characters escaped.
 #pragma once
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 
 namespace sn {
 
 /// %.6g: "1e+308", "0.001", "nan".
+/// The finite number > 0 that is the whole of `text` ("2.5", "1e3"), or
+/// nullopt (empty text, trailing characters, nan, inf, zero, negative): the
+/// parse of a flag's positive number.
+inline std::optional<double> ParsePositiveNumber(std::string_view text) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v) || v <= 0.0) return std::nullopt;
+  return v;
+}
+
 inline std::string FormatNumber(double value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", value);

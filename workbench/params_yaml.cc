@@ -411,4 +411,13 @@ Expected<ModelFile> ReadModelFile(const std::string& path) {
   return ParseModelYaml(*text, path);
 }
 
+std::vector<ExportChannel> ExportChannelsOf(const ModelFile& file, std::vector<std::string>& check_failures) {
+  std::vector<ExportChannel> channels;
+  for (const ChannelModel& c : file.channels) {
+    channels.push_back({c.name, c.units, c.model, c.alternatives});
+    if (!c.check_failure.empty()) check_failures.push_back(c.name + " (" + c.check_failure + ")");
+  }
+  return channels;
+}
+
 }  // namespace sn

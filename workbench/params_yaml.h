@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "exports/filter_export.h"
 #include "lib/error.h"
 #include "lib/noise_model.h"
 
@@ -40,5 +41,10 @@ Expected<ModelFile> ReadModelFile(const std::string& path);
 
 /// Parses the same schema from text (`source` names it in errors).
 Expected<ModelFile> ParseModelYaml(const std::string& text, const std::string& source);
+
+/// The channels of `file` as the exports take them; `check_failures` gets
+/// "NAME (WHY)" for each channel whose model failed the run's check
+/// (ExportOptions::model_check_failures).
+std::vector<ExportChannel> ExportChannelsOf(const ModelFile& file, std::vector<std::string>& check_failures);
 
 }  // namespace sn

@@ -40,11 +40,7 @@ py::tuple Export(const std::string& model_yaml, const std::string& source, const
   Check(ParseInflation(inflate, options));
   Check(ParseHorizon(horizon, options.inflation));
   Check(options.Validate());
-  std::vector<ExportChannel> channels;
-  for (const ChannelModel& c : file.channels) {
-    channels.push_back({c.name, c.units, c.model, c.alternatives});
-    if (!c.check_failure.empty()) options.model_check_failures.push_back(c.name + " (" + c.check_failure + ")");
-  }
+  const std::vector<ExportChannel> channels = ExportChannelsOf(file, options.model_check_failures);
   auto doc = RenderFilterExport(format, channels, options);
   if (!doc) Raise(doc.error().WithContext(source));
   return py::make_tuple(doc->text, doc->warnings);
