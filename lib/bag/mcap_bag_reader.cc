@@ -108,7 +108,7 @@ class McapBag {
         reader_.channels().empty() && (!reader_.chunkIndexes().empty() || (statistics && statistics->messageCount > 0));
     // Without chunk indexes the messages themselves are read by a scan.
     if (!summarised || channels_missing || reader_.chunkIndexes().empty())
-      if (auto ok = CheckChunkSizesBeforeAScan(footer); !ok) return ok;
+      if (auto ok = CheckChunkSizesBeforeAScan(); !ok) return ok;
     if (!summarised || channels_missing) {
       if (auto s = reader_.readSummary(mcap::ReadSummaryMethod::ForceScan, on_problem); !s.ok())
         return McapError(path, s);
@@ -207,11 +207,14 @@ class McapBag {
   // summary lacks the channels) decompresses every chunk it meets: each
   // chunk's sizes are checked first, walking the data section's records by
   // their opcode and length fields alone (the MCAP specification, "Records").
-  Status CheckChunkSizesBeforeAScan(const mcap::Footer& footer) {
+  Status CheckChunkSizesBeforeAScan() {
     if (std::exchange(data_section_checked_, true)) return {};
     mcap::IReadable& source = *reader_.dataSource();
-    const std::uint64_t end =
-        footer.summaryStart != 0 ? footer.summaryStart : source.size() - mcap::internal::FooterLength;
+    // To the end of the file, past summary_start and the footer too: the
+    // library's scan ends where its own reading of the footer put the data
+    // section's end (the file's end when it found none), which a damaged
+    // summary_start need not match; a Chunk record is checked wherever it lies.
+    const std::uint64_t end = source.size();
     constexpr std::uint64_t kRecordHead = 1 + 8;
     for (std::uint64_t at = sizeof(mcap::Magic); at < end && end - at >= kRecordHead;) {
       std::byte* head = nullptr;
@@ -219,9 +222,12 @@ class McapBag {
       const auto opcode = static_cast<mcap::OpCode>(head[0]);
       std::uint64_t length = 0;
       std::memcpy(&length, head + 1, sizeof length);
-      if (opcode == mcap::OpCode::DataEnd || length > end - at - kRecordHead) break;
+      if (opcode == mcap::OpCode::DataEnd) break;
+      // A chunk is checked even when its length runs past the file: its
+      // header is what the library allocates by.
       if (opcode == mcap::OpCode::Chunk)
         if (auto ok = CheckChunkAt(at); !ok) return ok;
+      if (length > end - at - kRecordHead) break;
       at += kRecordHead + length;
     }
     return {};
