@@ -99,8 +99,8 @@ int main(int argc, char** argv) {
     std::string schema, topic_row, after;
   };
   for (const Db3Layout& l :
-       {Db3Layout{"ros2.db3", humble + messages, "INSERT INTO topics VALUES (1, '/imu0', 'sensor_msgs/msg/Imu', 'cdr', '');",
-                  ""},
+       {Db3Layout{"ros2.db3", humble + messages,
+                  "INSERT INTO topics VALUES (1, '/imu0', 'sensor_msgs/msg/Imu', 'cdr', '');", ""},
         Db3Layout{"ros2_jazzy.db3", jazzy + messages,
                   "INSERT INTO topics VALUES (1, '/imu0', 'sensor_msgs/msg/Imu', 'cdr', '', 'RIHS01_00');", ""},
         Db3Layout{"ros2_view.db3", humble + messages,
