@@ -91,11 +91,13 @@ Resolution EstimateResolution(std::span<const double> y, long long max_distinct)
   return r;
 }
 
-OutlierScan OutlierRule(std::span<const double> y, double lsb, long long record_samples, int threads) {
+namespace {
+
+// The rule from the block medians of y (BlockMedians).
+OutlierScan RuleFromMedians(std::span<const double> y, const std::vector<double>& medians, double lsb,
+                            long long record_samples) {
   OutlierScan out;
   const std::size_t n = y.size();
-  if (n < 2 * kBlock) return out;
-  const std::vector<double> medians = BlockMedians(y, threads);
   // Robust sigma from up to 1e6 residuals spread over the record.
   const std::size_t stride = std::max<std::size_t>(1, n / 1000000);
   std::vector<double> abs_r;
@@ -107,14 +109,24 @@ OutlierScan OutlierRule(std::span<const double> y, double lsb, long long record_
   return out;
 }
 
-OutlierScan ApplyOutlierRule(std::span<const double> y, const OutlierScan& rule, long long first_index, int threads) {
+}  // namespace
+
+OutlierScan OutlierRule(std::span<const double> y, double lsb, long long record_samples, int threads) {
+  if (y.size() < 2 * kBlock) return OutlierScan{};
+  return RuleFromMedians(y, BlockMedians(y, threads), lsb, record_samples);
+}
+
+namespace {
+
+// The rule applied with the block medians of y (BlockMedians).
+OutlierScan ApplyWithMedians(std::span<const double> y, const std::vector<double>& medians, const OutlierScan& rule,
+                             long long first_index) {
   OutlierScan out;
   out.robust_sigma = rule.robust_sigma;
   out.threshold_sigma = rule.threshold_sigma;
   out.expected_gaussian = rule.expected_gaussian;
   const std::size_t n = y.size();
   if (n == 0 || !(out.robust_sigma > 0.0)) return out;
-  const std::vector<double> medians = BlockMedians(y, threads);
   const double limit = out.threshold_sigma * out.robust_sigma;
   Shock run;
   long long last = -1000;
@@ -143,6 +155,13 @@ OutlierScan ApplyOutlierRule(std::span<const double> y, const OutlierScan& rule,
   return out;
 }
 
+}  // namespace
+
+OutlierScan ApplyOutlierRule(std::span<const double> y, const OutlierScan& rule, long long first_index, int threads) {
+  if (y.empty() || !(rule.robust_sigma > 0.0)) return ApplyWithMedians(y, {}, rule, first_index);
+  return ApplyWithMedians(y, BlockMedians(y, threads), rule, first_index);
+}
+
 void MergeOutlierScan(OutlierScan& total, const OutlierScan& part) {
   total.count += part.count;
   total.largest_sigma = std::max(total.largest_sigma, part.largest_sigma);
@@ -153,9 +172,11 @@ void MergeOutlierScan(OutlierScan& total, const OutlierScan& part) {
 }
 
 OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
-  const OutlierScan rule = OutlierRule(y, lsb, static_cast<long long>(y.size()), threads);
-  if (y.size() < 2 * kBlock) return rule;
-  return ApplyOutlierRule(y, rule, 0, threads);
+  if (y.size() < 2 * kBlock) return OutlierScan{};
+  // The rule and its application share one pass of block medians.
+  const std::vector<double> medians = BlockMedians(y, threads);
+  const OutlierScan rule = RuleFromMedians(y, medians, lsb, static_cast<long long>(y.size()));
+  return ApplyWithMedians(y, medians, rule, 0);
 }
 
 long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed, int threads) {
