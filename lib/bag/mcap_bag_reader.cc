@@ -16,7 +16,6 @@
 #include <optional>
 #include <set>
 #include <span>
-#include <utility>
 
 #include "lib/bag/cdr_imu.h"
 #include "lib/message_text.h"
@@ -113,7 +112,6 @@ class McapBag {
       if (auto s = reader_.readSummary(mcap::ReadSummaryMethod::ForceScan, on_problem); !s.ok())
         return McapError(path, s);
       if (problem) return McapError(path, *problem);
-      if (auto ok = CheckChunkSizes(); !ok) return ok;
     }
     // Message indexes exist only when they come from the Summary section's
     // Chunk Index records; a scan leaves messageIndexLength at 0.
@@ -208,7 +206,6 @@ class McapBag {
   // chunk's sizes are checked first, walking the data section's records by
   // their opcode and length fields alone (the MCAP specification, "Records").
   Status CheckChunkSizesBeforeAScan() {
-    if (std::exchange(data_section_checked_, true)) return {};
     mcap::IReadable& source = *reader_.dataSource();
     // To the end of the file, past summary_start and the footer too: the
     // library's scan ends where its own reading of the footer put the data
@@ -290,7 +287,6 @@ class McapBag {
   std::string path_;
   mcap::McapReader reader_;
   bool indexed_ = false;
-  bool data_section_checked_ = false;
   std::unique_ptr<std::FILE, FileClose> crc_file_;
   std::optional<mcap::FileReader> crc_reader_;
   std::set<mcap::ByteOffset> checked_chunks_;

@@ -123,10 +123,6 @@ std::vector<std::string> ImuTopics(const rosbag::Bag& bag) {
   return {names.begin(), names.end()};
 }
 
-}  // namespace
-
-namespace {
-
 thread_local Ros1StructureMemo* t_memo = nullptr;
 
 // The structure check, or, inside a Ros1StructureMemo, nothing for the file
