@@ -84,7 +84,19 @@ for t in "${targets[@]}"; do
   for artifact in "$work/$t/artifacts"/*; do
     [ -f "$artifact" ] || continue
     found=$((found + 1))
-    "$exe" "${limits[@]}" -runs=1 "$artifact" >"$artifact.log" 2>&1 && continue  # did not reproduce
+    if "$exe" "${limits[@]}" -runs=1 "$artifact" >"$artifact.log" 2>&1; then
+      # A crash that does not recur alone read memory that earlier inputs left
+      # (undefined behaviour): a failure all the same. A timeout or
+      # out-of-memory that does not recur was the machine's load.
+      case "$(basename "$artifact")" in
+        crash-* | leak-*)
+          echo "fuzz: $t: FAILED in the run but not alone (state left by earlier inputs); reproducer: $artifact (run log: $work/$t/fuzz.log)" >&2
+          grep -a -m3 -E "ERROR: |SUMMARY: " "$work/$t/fuzz.log" >&2 || true
+          failures+=("$t: $artifact")
+          ;;
+      esac
+      continue
+    fi
     if in_libhdf5 "$artifact.log"; then
       known=$((known + 1))
       upstream+=("$t: $artifact")

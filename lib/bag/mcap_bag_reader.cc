@@ -118,6 +118,9 @@ class McapBag {
     const auto& chunks = reader_.chunkIndexes();
     indexed_ =
         std::any_of(chunks.begin(), chunks.end(), [](const mcap::ChunkIndex& c) { return c.messageIndexLength > 0; });
+    if (indexed_)
+      for (const mcap::ChunkIndex& index : chunks)
+        if (auto ok = CheckMessageIndexesOf(index); !ok) return ok;
     return {};
   }
 
@@ -230,7 +233,49 @@ class McapBag {
     return {};
   }
 
-  Status CheckChunkAt(std::uint64_t at) {
+  // Reading in log-time order, MCAP C++ 2.1.3 decompresses the chunk a
+  // Chunk Index points at and then reads each message at the offset the
+  // Message Index records after it give (IndexedMessageReader::next), over
+  // the bytes from chunk_start_offset through chunk_length +
+  // message_index_length. An offset at or past the decompressed records'
+  // end yields no record and no error there, which the library then
+  // dereferences; a second chunk in that range would replace the first
+  // under offsets that were meant for it. So the range must hold one chunk
+  // and then Message Index records whose offsets lie inside that chunk's
+  // uncompressed_size (the MCAP specification, "Message Index": offsets
+  // into the chunk's decompressed records).
+  Status CheckMessageIndexesOf(const mcap::ChunkIndex& index) {
+    mcap::IReadable& source = *reader_.dataSource();
+    const std::string where = Where(path_) + "a corrupt MCAP file: the message indexes after the chunk at byte " +
+                              std::to_string(index.chunkStartOffset);
+    std::uint64_t uncompressed = 0, length = 0;
+    if (auto ok = CheckChunkAt(index.chunkStartOffset, &uncompressed, &length); !ok) return ok;
+    // The library's own end of the range, in its own (wrapping) arithmetic.
+    const std::uint64_t end = index.chunkStartOffset + index.chunkLength + index.messageIndexLength;
+    constexpr std::uint64_t kRecordHead = 1 + 8;
+    std::uint64_t at = index.chunkStartOffset + kRecordHead + length;
+    if (at < index.chunkStartOffset) return InputError(where + ": the chunk's length runs past the file");
+    while (at < end) {
+      mcap::Record record;
+      if (auto s = mcap::McapReader::ReadRecord(source, at, &record); !s.ok()) return McapError(path_, s);
+      if (record.opcode == mcap::OpCode::Chunk) return InputError(where + ": a second chunk in one index entry");
+      if (record.opcode == mcap::OpCode::MessageIndex) {
+        mcap::MessageIndex message_index;
+        if (auto s = mcap::McapReader::ParseMessageIndex(record, &message_index); !s.ok()) return McapError(path_, s);
+        for (const auto& [log_time, offset] : message_index.records)
+          if (offset >= uncompressed)
+            return InputError(where + ": a message at offset " + std::to_string(offset) + ", past the chunk's " +
+                              std::to_string(uncompressed) + " bytes of records");
+      }
+      const std::uint64_t next = at + record.recordSize();
+      if (next <= at) break;
+      at = next;
+    }
+    return {};
+  }
+
+  Status CheckChunkAt(std::uint64_t at, std::uint64_t* uncompressed_size = nullptr,
+                      std::uint64_t* record_length = nullptr) {
     mcap::IReadable& source = *reader_.dataSource();
     const std::string where = Where(path_) + "a corrupt MCAP file: the chunk at byte " + std::to_string(at);
     constexpr std::uint64_t kFixed = 1 + 8 + 8 + 8 + 8 + 4 + 4;  // up to the compression string's length
@@ -241,6 +286,8 @@ class McapBag {
     std::uint64_t uncompressed = 0;
     std::uint32_t compression_length = 0;
     std::memcpy(&uncompressed, head + 1 + 8 + 8 + 8, sizeof uncompressed);
+    if (uncompressed_size) *uncompressed_size = uncompressed;
+    if (record_length) std::memcpy(record_length, head + 1, sizeof *record_length);
     std::memcpy(&compression_length, head + kFixed - 4, sizeof compression_length);
     // MCAP is little-endian, like every machine this builds on (static_assert below).
     const std::uint64_t records_at = at + kFixed + compression_length;

@@ -467,6 +467,74 @@ TEST_F(McapBag, AMessageTheLibraryCannotReachIsAnErrorNotALoss) {
       << read.error().message;
 }
 
+// The offset of the first Message Index record of /imu (channel 1, the first
+// channel written) after the first chunk: opcode 0x07, length, channel_id.
+std::size_t FirstImuMessageIndex(const std::vector<std::uint8_t>& bytes) {
+  std::size_t at = 8;  // past the magic
+  while (at + 9 + 2 <= bytes.size() && !(bytes[at] == 0x07 && bytes[at + 9] == 1 && bytes[at + 10] == 0))
+    at += 9 + static_cast<std::size_t>(U64(bytes, at + 1));
+  EXPECT_LT(at + 9 + 2 + 4 + 16, bytes.size()) << "no Message Index record of /imu";
+  return at;
+}
+
+TEST_F(McapBag, AMessageIndexPointingPastItsChunkIsRefusedBeforeAnyRead) {
+  // The MCAP specification, "Message Index": each entry is a message's
+  // offset into its chunk's decompressed records. Message indexes are under
+  // no CRC; an offset at or past the records' end yields no record in the
+  // library's log-time reader, which then reads from whatever memory its
+  // record slot last held. Both an offset just past the end and one near
+  // 2^64 must be an input error naming the chunk, on every compression.
+  for (const auto compression : {mcap::Compression::None, mcap::Compression::Zstd, mcap::Compression::Lz4}) {
+    const std::string path = Write("index.mcap", {compression});
+    for (const bool just_past : {true, false}) {
+      auto bytes = Bytes(path);
+      const std::size_t index_at = FirstImuMessageIndex(bytes);
+      const std::size_t offset_at = index_at + 9 + 2 + 4 + 8;  // the first entry's offset
+      const std::uint64_t records = U64(bytes, FirstChunkUncompressedSize(bytes));
+      PutU64(bytes, offset_at, just_past ? records : std::numeric_limits<std::uint64_t>::max() - 3);
+      Put(Path("past.mcap"), bytes, bytes.size());
+      CollectingSink sink;
+      const Status read = ReadMcapImu(Path("past.mcap"), "/imu", sink);
+      ASSERT_FALSE(read) << just_past;
+      EXPECT_EQ(read.error().code, ErrorCode::kInput);
+      EXPECT_NE(read.error().message.find("past the chunk's " + std::to_string(records) + " bytes of records"),
+                std::string::npos)
+          << read.error().message;
+      EXPECT_TRUE(sink.received.empty());
+    }
+  }
+}
+
+TEST_F(McapBag, TwoChunksUnderOneChunkIndexAreRefused) {
+  // A Chunk Index whose chunk_length reaches over the next chunk: the
+  // library would decompress the second into the slot that the first's
+  // message offsets point into.
+  Layout layout{mcap::Compression::None};
+  layout.summary_crc = false;
+  const std::string path = Write("two.mcap", layout);
+  auto bytes = Bytes(path);
+  const std::size_t first = FirstChunkUncompressedSize(bytes) - 9 - 16;
+  std::size_t next_chunk = first + 9 + static_cast<std::size_t>(U64(bytes, first + 1));
+  while (next_chunk + 9 <= bytes.size() && bytes[next_chunk] != 0x06)
+    next_chunk += 9 + static_cast<std::size_t>(U64(bytes, next_chunk + 1));
+  ASSERT_LT(next_chunk, bytes.size());
+  // The Footer (opcode, length, summary_start, summary_offset_start,
+  // summary_crc) sits before the closing magic; the summary's first Chunk
+  // Index record (opcode 0x08) holds chunk_start_offset and chunk_length
+  // after message_start_time and message_end_time.
+  std::size_t at = static_cast<std::size_t>(U64(bytes, bytes.size() - 8 - 4 - 8 - 8));
+  while (at + 9 <= bytes.size() && bytes[at] != 0x08) at += 9 + static_cast<std::size_t>(U64(bytes, at + 1));
+  ASSERT_LT(at + 9 + 32, bytes.size());
+  ASSERT_EQ(U64(bytes, at + 9 + 16), first);
+  PutU64(bytes, at + 9 + 24, next_chunk - first + 1);
+  Put(Path("two_chunks.mcap"), bytes, bytes.size());
+  CollectingSink sink;
+  const Status read = ReadMcapImu(Path("two_chunks.mcap"), "/imu", sink);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().code, ErrorCode::kInput);
+  EXPECT_NE(read.error().message.find("a second chunk in one index entry"), std::string::npos) << read.error().message;
+}
+
 TEST_F(McapBag, CorruptCompressedChunk) {
   const std::string path = Write("zstd.mcap", {mcap::Compression::Zstd});
   auto bytes = Bytes(path);
