@@ -22,18 +22,82 @@ double MedianOf(std::vector<double>& v) {
   return *mid;
 }
 
-// Median of each block of kBlock samples; the blocks are independent, so
-// `threads` split them without changing a bit.
-std::vector<double> BlockMedians(std::span<const double> y, int threads) {
-  const std::size_t blocks = (y.size() + kBlock - 1) / kBlock;
-  std::vector<double> medians(blocks);
-  ParallelRanges(blocks, threads, [&](std::size_t, std::size_t first, std::size_t last) {
-    std::vector<double> work;
+std::span<const double> Block(std::span<const double> y, std::size_t b) {
+  const std::size_t start = b * kBlock;
+  return y.subspan(start, std::min(kBlock, y.size() - start));
+}
+
+std::size_t BlockCount(std::span<const double> y) { return (y.size() + kBlock - 1) / kBlock; }
+
+// What a block's mean says about its median m without finding it: for any
+// sample set, |mean - m| <= mean |y - mean| (|E[y] - m| <= E|y - m| <=
+// E|y - mean|, a median minimising E|y - c|; either middle element of an
+// even block is one). So every |y_i - m| lies within mean_abs of
+// |y_i - mean|, and a block whose farthest sample from its mean, plus
+// mean_abs, stays below the rule's limit holds no outlier and cannot hold
+// the record's largest residual unless its bound reaches the others'.
+struct BlockBound {
+  double mean = 0.0;
+  double mean_abs = 0.0;  // mean |y - mean|
+  double farthest = 0.0;  // max |y - mean|
+  bool finite = true;
+  double Upper() const { return farthest + mean_abs; }
+  double Lower() const { return farthest - mean_abs; }
+};
+
+std::vector<BlockBound> BlockBounds(std::span<const double> y, int threads) {
+  std::vector<BlockBound> bounds(BlockCount(y));
+  ParallelRanges(bounds.size(), threads, [&](std::size_t, std::size_t first, std::size_t last) {
     for (std::size_t b = first; b < last; ++b) {
-      ThrowIfInterrupted();
-      const std::size_t start = b * kBlock, end = std::min(y.size(), start + kBlock);
-      work.assign(y.begin() + static_cast<long>(start), y.begin() + static_cast<long>(end));
-      medians[b] = MedianOf(work);
+      if ((b & 1023) == 0) ThrowIfInterrupted();
+      const auto block = Block(y, b);
+      double sum = 0.0;
+      for (double v : block) sum += v;
+      BlockBound& out = bounds[b];
+      out.mean = sum / static_cast<double>(block.size());
+      double abs_sum = 0.0, farthest = 0.0;
+      for (double v : block) {
+        const double d = std::abs(v - out.mean);
+        abs_sum += d;
+        farthest = std::max(farthest, d);
+      }
+      out.mean_abs = abs_sum / static_cast<double>(block.size());
+      out.farthest = farthest;
+      out.finite = std::isfinite(out.mean) && std::isfinite(abs_sum);
+    }
+  });
+  return bounds;
+}
+
+// The blocks whose median the rule's application needs (BlockBound): those
+// that may hold an outlier or the record's largest residual, and those
+// with a non-finite sample (no bound). The margin covers the rounding of
+// the bounds (1e-9 relative, far above it).
+std::vector<std::size_t> BlocksToResolve(const std::vector<BlockBound>& bounds, double limit) {
+  double largest_lower = 0.0;
+  for (const BlockBound& b : bounds)
+    if (b.finite) largest_lower = std::max(largest_lower, b.Lower());
+  const double reach = std::min(limit, largest_lower);
+  std::vector<std::size_t> out;
+  for (std::size_t b = 0; b < bounds.size(); ++b) {
+    const BlockBound& bound = bounds[b];
+    const double margin = 1e-9 * (std::abs(bound.mean) + bound.farthest + limit);
+    if (!bound.finite || bound.Upper() + margin >= reach) out.push_back(b);
+  }
+  return out;
+}
+
+// Medians of the listed blocks (medians[i] of blocks[i]); the blocks are
+// independent, so `threads` split them without changing a bit.
+std::vector<double> MediansOf(std::span<const double> y, const std::vector<std::size_t>& blocks, int threads) {
+  std::vector<double> medians(blocks.size());
+  ParallelRanges(blocks.size(), threads, [&](std::size_t, std::size_t first, std::size_t last) {
+    std::vector<double> work;
+    for (std::size_t i = first; i < last; ++i) {
+      if ((i & 255) == 0) ThrowIfInterrupted();
+      const auto block = Block(y, blocks[i]);
+      work.assign(block.begin(), block.end());
+      medians[i] = MedianOf(work);
     }
   });
   return medians;
@@ -93,16 +157,22 @@ Resolution EstimateResolution(std::span<const double> y, long long max_distinct)
 
 namespace {
 
-// The rule from the block medians of y (BlockMedians).
-OutlierScan RuleFromMedians(std::span<const double> y, const std::vector<double>& medians, double lsb,
-                            long long record_samples) {
+// The robust sigma from the residuals of whole blocks spread evenly over the
+// record, up to ~1e6 residuals (every block of a record up to ~1e6 samples):
+// the MAD of 1e6 Gaussian residuals is within 0.2 % (1 sigma) of its limit,
+// so the threshold's false-alarm rate does not depend on which blocks serve.
+OutlierScan RuleOf(std::span<const double> y, double lsb, long long record_samples, int threads) {
   OutlierScan out;
-  const std::size_t n = y.size();
-  // Robust sigma from up to 1e6 residuals spread over the record.
-  const std::size_t stride = std::max<std::size_t>(1, n / 1000000);
+  constexpr std::size_t kResiduals = 1000000;
+  const std::size_t blocks = BlockCount(y);
+  const std::size_t stride = std::max<std::size_t>(1, blocks / ((kResiduals + kBlock - 1) / kBlock));
+  std::vector<std::size_t> chosen;
+  for (std::size_t b = 0; b < blocks; b += stride) chosen.push_back(b);
+  const std::vector<double> medians = MediansOf(y, chosen, threads);
   std::vector<double> abs_r;
-  abs_r.reserve(n / stride + 1);
-  for (std::size_t i = 0; i < n; i += stride) abs_r.push_back(std::abs(y[i] - medians[i / kBlock]));
+  abs_r.reserve(chosen.size() * kBlock);
+  for (std::size_t i = 0; i < chosen.size(); ++i)
+    for (double v : Block(y, chosen[i])) abs_r.push_back(std::abs(v - medians[i]));
   out.robust_sigma = std::max(1.4826 * MedianOf(abs_r), lsb / std::sqrt(12.0));
   out.threshold_sigma =
       NormalQuantile(1.0 - 0.5 * out.expected_gaussian / static_cast<double>(std::max<long long>(record_samples, 1)));
@@ -113,14 +183,16 @@ OutlierScan RuleFromMedians(std::span<const double> y, const std::vector<double>
 
 OutlierScan OutlierRule(std::span<const double> y, double lsb, long long record_samples, int threads) {
   if (y.size() < 2 * kBlock) return OutlierScan{};
-  return RuleFromMedians(y, BlockMedians(y, threads), lsb, record_samples);
+  return RuleOf(y, lsb, record_samples, threads);
 }
 
 namespace {
 
-// The rule applied with the block medians of y (BlockMedians).
-OutlierScan ApplyWithMedians(std::span<const double> y, const std::vector<double>& medians, const OutlierScan& rule,
-                             long long first_index) {
+// The rule applied to y: only the blocks BlocksToResolve lists are looked
+// at sample by sample (the others hold no outlier and not the largest
+// residual), in order, so counts, positions and shocks are those of a pass
+// over every sample.
+OutlierScan ApplyRule(std::span<const double> y, const OutlierScan& rule, long long first_index, int threads) {
   OutlierScan out;
   out.robust_sigma = rule.robust_sigma;
   out.threshold_sigma = rule.threshold_sigma;
@@ -128,27 +200,33 @@ OutlierScan ApplyWithMedians(std::span<const double> y, const std::vector<double
   const std::size_t n = y.size();
   if (n == 0 || !(out.robust_sigma > 0.0)) return out;
   const double limit = out.threshold_sigma * out.robust_sigma;
+  const std::vector<std::size_t> blocks = BlocksToResolve(BlockBounds(y, threads), limit);
+  const std::vector<double> medians = MediansOf(y, blocks, threads);
   Shock run;
   long long last = -1000;
   auto close_run = [&] {
     if (run.samples >= 5 && out.shocks.size() < 20) out.shocks.push_back(run);
     run = Shock{};
   };
-  for (std::size_t i = 0; i < n; ++i) {
-    const double z = std::abs(y[i] - medians[i / kBlock]) / out.robust_sigma;
-    if (!std::isfinite(z)) continue;
-    out.largest_sigma = std::max(out.largest_sigma, z);
-    if (z * out.robust_sigma <= limit) continue;
-    ++out.count;
-    const auto at = first_index + static_cast<long long>(i);
-    if (out.first_positions.size() < 10) out.first_positions.push_back(at);
-    if (at - last > 10) {
-      close_run();
-      run.first = at;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const std::size_t start = blocks[k] * kBlock;
+    const auto block = Block(y, blocks[k]);
+    for (std::size_t j = 0; j < block.size(); ++j) {
+      const double z = std::abs(block[j] - medians[k]) / out.robust_sigma;
+      if (!std::isfinite(z)) continue;
+      out.largest_sigma = std::max(out.largest_sigma, z);
+      if (z * out.robust_sigma <= limit) continue;
+      ++out.count;
+      const auto at = first_index + static_cast<long long>(start + j);
+      if (out.first_positions.size() < 10) out.first_positions.push_back(at);
+      if (at - last > 10) {
+        close_run();
+        run.first = at;
+      }
+      run.samples = at - run.first + 1;
+      run.peak_sigma = std::max(run.peak_sigma, z);
+      last = at;
     }
-    run.samples = at - run.first + 1;
-    run.peak_sigma = std::max(run.peak_sigma, z);
-    last = at;
   }
   close_run();
   out.fraction = static_cast<double>(out.count) / static_cast<double>(n);
@@ -158,8 +236,7 @@ OutlierScan ApplyWithMedians(std::span<const double> y, const std::vector<double
 }  // namespace
 
 OutlierScan ApplyOutlierRule(std::span<const double> y, const OutlierScan& rule, long long first_index, int threads) {
-  if (y.empty() || !(rule.robust_sigma > 0.0)) return ApplyWithMedians(y, {}, rule, first_index);
-  return ApplyWithMedians(y, BlockMedians(y, threads), rule, first_index);
+  return ApplyRule(y, rule, first_index, threads);
 }
 
 void MergeOutlierScan(OutlierScan& total, const OutlierScan& part) {
@@ -173,23 +250,34 @@ void MergeOutlierScan(OutlierScan& total, const OutlierScan& part) {
 
 OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
   if (y.size() < 2 * kBlock) return OutlierScan{};
-  // The rule and its application share one pass of block medians.
-  const std::vector<double> medians = BlockMedians(y, threads);
-  const OutlierScan rule = RuleFromMedians(y, medians, lsb, static_cast<long long>(y.size()));
-  return ApplyWithMedians(y, medians, rule, 0);
+  return ApplyRule(y, RuleOf(y, lsb, static_cast<long long>(y.size()), threads), 0, threads);
 }
 
 long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed, int threads) {
   if (!(scan.robust_sigma > 0.0)) return 0;
-  const std::vector<double> medians = BlockMedians(y, threads);
   const double limit = scan.threshold_sigma * scan.robust_sigma;
+  // Only a block that may hold an outlier needs its median (BlockBound);
+  // the draws come in sample order, so the replacements are those of a pass
+  // over every sample.
+  std::vector<std::size_t> blocks;
+  {
+    const auto bounds = BlockBounds(y, threads);
+    for (std::size_t b = 0; b < bounds.size(); ++b) {
+      const double margin = 1e-9 * (std::abs(bounds[b].mean) + bounds[b].farthest + limit);
+      if (!bounds[b].finite || bounds[b].Upper() + margin >= limit) blocks.push_back(b);
+    }
+  }
+  const std::vector<double> medians = MediansOf(y, blocks, threads);
   NormalStream normal(seed, 0x6f75746c69657273ULL);  // "outliers"
   long long replaced = 0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    const double base = medians[i / kBlock];
-    if (!(std::abs(y[i] - base) > limit)) continue;
-    y[i] = base + scan.robust_sigma * normal.Next();
-    ++replaced;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const std::size_t start = blocks[k] * kBlock, end = std::min(y.size(), start + kBlock);
+    const double base = medians[k];
+    for (std::size_t i = start; i < end; ++i) {
+      if (!(std::abs(y[i] - base) > limit)) continue;
+      y[i] = base + scan.robust_sigma * normal.Next();
+      ++replaced;
+    }
   }
   return replaced;
 }
