@@ -7,6 +7,7 @@ add_library(sn_core
   random.cc
   chi_square.cc
   simulator.cc
+  hdf5_direct_chunks.cc
   recording_reader.cc
   recording_blocks.cc
   upstream_parse_guard.cc

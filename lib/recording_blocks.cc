@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include <hdf5.h>
 
+#include "lib/hdf5_direct_chunks.h"
 #include "lib/hdf5_handle.h"
 #include "lib/upstream_parse_guard.h"
 
@@ -14,8 +16,9 @@ namespace sn {
 struct RecordingBlockReader::State {
   const RecordingInfo* recording = nullptr;
   hdf5::Handle file;
-  std::vector<hdf5::Handle> datasets;  ///< one per signal
-  std::vector<double> rows;            ///< one signal's block as stored
+  std::vector<hdf5::Handle> datasets;                          ///< one per signal
+  std::vector<double> rows;                                    ///< one signal's block as stored
+  std::vector<std::optional<hdf5::DirectChunkLayout>> direct;  ///< per signal: chunks read straight
 };
 
 RecordingBlockReader::RecordingBlockReader() = default;
@@ -38,6 +41,8 @@ Expected<RecordingBlockReader> RecordingBlockReader::Open(const RecordingInfo& r
     H5Pset_chunk_cache(dapl.get(), 521, std::size_t{64} << 20, 1.0);
     hdf5::Handle ds = hdf5::Dataset(H5Dopen2(st.file.get(), s.path.c_str(), dapl.get()));
     if (!ds.valid()) return InputError(recording.path + ": " + s.path + ": cannot open dataset");
+    st.direct.push_back(hdf5::DirectChunkLayoutOf(ds.get()));
+    if (st.direct.back() && st.direct.back()->rows != static_cast<hsize_t>(s.samples)) st.direct.back().reset();
     st.datasets.push_back(std::move(ds));
   }
   return out;
@@ -63,29 +68,43 @@ Status RecordingBlockReader::Read(long long first, long long count, std::vector<
     for (std::size_t a = 0; a < k; ++a) out[channel + a].resize(static_cast<std::size_t>(rows));
     if (rows > 0) {
       const int rank = static_cast<int>(s.shape.size());
-      hsize_t offs[2] = {0, 0}, cnt[2] = {0, 0};
-      if (rank == 1) {
-        offs[0] = static_cast<hsize_t>(first);
-        cnt[0] = static_cast<hsize_t>(rows);
-      } else if (s.axes_first) {
-        offs[1] = static_cast<hsize_t>(first);
-        cnt[0] = k;
-        cnt[1] = static_cast<hsize_t>(rows);
-      } else {
-        offs[0] = static_cast<hsize_t>(first);
-        cnt[0] = static_cast<hsize_t>(rows);
-        cnt[1] = k;
+      // Rows [r0, r0 + n) as stored, through the library's filter pipeline,
+      // into the block's place for them.
+      const auto read_rows = [&](hsize_t r0, hsize_t n) -> Status {
+        hsize_t offs[2] = {0, 0}, cnt[2] = {0, 0};
+        double* dst = st.rows.data() + (r0 - static_cast<hsize_t>(first)) * (rank == 2 && !s.axes_first ? k : 1);
+        if (rank == 1) {
+          offs[0] = r0;
+          cnt[0] = n;
+        } else if (s.axes_first) {
+          offs[1] = r0;
+          cnt[0] = k;
+          cnt[1] = n;
+        } else {
+          offs[0] = r0;
+          cnt[0] = n;
+          cnt[1] = k;
+        }
+        hdf5::Handle file_space = hdf5::Dataspace(H5Dget_space(st.datasets[si].get()));
+        if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs, nullptr, cnt, nullptr) < 0)
+          return InputError(rec.path + ": " + s.path + ": bad selection");
+        hdf5::Handle mem_space = hdf5::Dataspace(H5Screate_simple(rank, cnt, nullptr));
+        if (H5Dread(st.datasets[si].get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, dst) < 0)
+          return InputError(rec.path + ": " + s.path + ": read failed at sample " + std::to_string(r0) +
+                            (s.checksummed ? " (Fletcher-32 checksum mismatch or corrupted file: the data are damaged)"
+                                           : " (truncated or corrupted file)"));
+        return {};
+      };
+      // One spare value: room for the last chunk's checksum (hdf5_direct_chunks.h).
+      st.rows.resize(static_cast<std::size_t>(rows) * k + 1);
+      const auto r0 = static_cast<hsize_t>(first), n = static_cast<hsize_t>(rows);
+      if (st.direct[si] && (rank == 1 || !s.axes_first)) {
+        for (const hdf5::RowSpan& span : hdf5::ReadColumnDirect(st.datasets[si].get(), *st.direct[si],
+                                                                hdf5::kAllColumns, r0, n, st.rows.data(), true))
+          if (auto ok = read_rows(span.first, span.count); !ok) return ok;
+      } else if (auto ok = read_rows(r0, n); !ok) {
+        return ok;
       }
-      st.rows.resize(static_cast<std::size_t>(rows) * k);
-      hdf5::Handle file_space = hdf5::Dataspace(H5Dget_space(st.datasets[si].get()));
-      if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs, nullptr, cnt, nullptr) < 0)
-        return InputError(rec.path + ": " + s.path + ": bad selection");
-      hdf5::Handle mem_space = hdf5::Dataspace(H5Screate_simple(rank, cnt, nullptr));
-      if (H5Dread(st.datasets[si].get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT,
-                  st.rows.data()) < 0)
-        return InputError(rec.path + ": " + s.path + ": read failed at sample " + std::to_string(first) +
-                          (s.checksummed ? " (Fletcher-32 checksum mismatch or corrupted file: the data are damaged)"
-                                         : " (truncated or corrupted file)"));
       const bool convert = s.scale_factor != 1.0 || s.offset != 0.0;
       // (N,k) rows are interleaved; (k,N) and (N) are one run per axis.
       const bool interleaved = rank == 2 && !s.axes_first;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/hdf5_direct_chunks.h"
 #include "lib/hdf5_handle.h"
 #include "lib/message_text.h"
 #include "lib/recording.h"
@@ -648,43 +649,62 @@ Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInf
   hsize_t rows_per_block =
       (rank == 2 && !signal.axes_first) ? std::max<hsize_t>(1, kBlockElements / k) : kBlockElements;
   if (chunk_rows > 0 && chunk_rows <= rows_per_block) rows_per_block -= rows_per_block % chunk_rows;  // whole chunks
-  for (hsize_t start = 0; start < n; start += rows_per_block) {
-    const hsize_t count = std::min(rows_per_block, n - start);
-    hsize_t offs[2] = {0, 0}, cnt[2] = {0, 0};
-    double* target = out.data() + start;
-    hsize_t mem_count = count;
-    if (rank == 1) {
-      offs[0] = start;
-      cnt[0] = count;
-    } else if (signal.axes_first) {
-      offs[0] = static_cast<hsize_t>(axis);
-      offs[1] = start;
-      cnt[0] = 1;
-      cnt[1] = count;
-    } else {
-      offs[0] = start;
-      cnt[0] = count;
-      cnt[1] = k;
-      mem_count = count * k;
-      if (k > 1) {
-        interleaved.resize(static_cast<std::size_t>(mem_count));
-        target = interleaved.data();
+  // Rows [first, first + rows) of the axis into out, through the library's
+  // filter pipeline (H5Dread).
+  const auto read_rows = [&](hsize_t first, hsize_t rows) -> Status {
+    for (hsize_t start = first; start < first + rows; start += rows_per_block) {
+      const hsize_t count = std::min(rows_per_block, first + rows - start);
+      hsize_t offs[2] = {0, 0}, cnt[2] = {0, 0};
+      double* target = out.data() + start;
+      hsize_t mem_count = count;
+      if (rank == 1) {
+        offs[0] = start;
+        cnt[0] = count;
+      } else if (signal.axes_first) {
+        offs[0] = static_cast<hsize_t>(axis);
+        offs[1] = start;
+        cnt[0] = 1;
+        cnt[1] = count;
+      } else {
+        offs[0] = start;
+        cnt[0] = count;
+        cnt[1] = k;
+        mem_count = count * k;
+        if (k > 1) {
+          interleaved.resize(static_cast<std::size_t>(mem_count));
+          target = interleaved.data();
+        }
+      }
+      if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs, nullptr, cnt, nullptr) < 0)
+        return InputError(where + ": bad selection");
+      // The memory space has the selection's own shape, so HDF5 copies whole
+      // contiguous runs instead of iterating a shape-changing selection.
+      Handle mem_space = rank == 1 ? hdf5::Dataspace(H5Screate_simple(1, &mem_count, nullptr))
+                                   : hdf5::Dataspace(H5Screate_simple(2, cnt, nullptr));
+      if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, target) < 0)
+        return InputError(where + ": read failed at sample " + std::to_string(start) +
+                          (signal.checksummed
+                               ? " (Fletcher-32 checksum mismatch or corrupted file: the data are damaged)"
+                               : " (truncated or corrupted file)"));
+      if (target != out.data() + start) {
+        double* dst = out.data() + start;
+        for (hsize_t i = 0; i < count; ++i) dst[i] = interleaved[i * k + static_cast<std::size_t>(axis)];
       }
     }
-    if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offs, nullptr, cnt, nullptr) < 0)
-      return InputError(where + ": bad selection");
-    // The memory space has the selection's own shape, so HDF5 copies whole
-    // contiguous runs instead of iterating a shape-changing selection.
-    Handle mem_space = rank == 1 ? hdf5::Dataspace(H5Screate_simple(1, &mem_count, nullptr))
-                                 : hdf5::Dataspace(H5Screate_simple(2, cnt, nullptr));
-    if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, target) < 0)
-      return InputError(where + ": read failed at sample " + std::to_string(start) +
-                        (signal.checksummed ? " (Fletcher-32 checksum mismatch or corrupted file: the data are damaged)"
-                                            : " (truncated or corrupted file)"));
-    if (target != out.data() + start) {
-      double* dst = out.data() + start;
-      for (hsize_t i = 0; i < count; ++i) dst[i] = interleaved[i * k + static_cast<std::size_t>(axis)];
-    }
+    return {};
+  };
+  // Chunks of float64 with at most a Fletcher-32 checksum are read straight
+  // into place (lib/hdf5_direct_chunks.h); what that leaves, and every other
+  // layout, goes through H5Dread.
+  const auto direct = hdf5::DirectChunkLayoutOf(ds.get());
+  if (direct && direct->rows == n && (rank == 1 || !signal.axes_first)) {
+    out.Resize(static_cast<std::size_t>(n) + 1);  // room for the last chunk's checksum
+    out.Resize(static_cast<std::size_t>(n));
+    for (const hdf5::RowSpan& rows :
+         hdf5::ReadColumnDirect(ds.get(), *direct, rank == 1 ? 0 : static_cast<hsize_t>(axis), 0, n, out.data(), true))
+      if (auto ok = read_rows(rows.first, rows.count); !ok) return std::unexpected(ok.error());
+  } else if (auto ok = read_rows(0, n); !ok) {
+    return std::unexpected(ok.error());
   }
   SampleScan scan;
   double* v = out.data();

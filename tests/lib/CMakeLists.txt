@@ -14,3 +14,6 @@ sn_add_test(interrupt_test SOURCES interrupt_test.cc LIBS sensornoise::core)
 sn_add_test(csv_import_test SOURCES csv_import_test.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
 target_include_directories(csv_import_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 sn_add_test(message_text_test SOURCES message_text_test.cc LIBS sensornoise::core)
+# The direct chunk reader against the HDF5 library's own filter and reads.
+sn_add_test(hdf5_direct_chunks_test SOURCES hdf5_direct_chunks_test.cc LIBS sensornoise::core ${HDF5_C_LIBRARIES})
+target_include_directories(hdf5_direct_chunks_test SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
