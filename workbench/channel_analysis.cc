@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numeric>
 
+#include "analyzers/allan_kernels.h"
 #include "workbench/channel_runner.h"
 #include "workbench/progress_note.h"
 #include "workbench/streamed_channels.h"
@@ -113,9 +114,7 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
   out.sample_rate_hz = sample_rate_hz;
   out.samples = static_cast<long long>(samples.size());
   ScreenChannel(samples, sample_rate_hz, options.robust, out, std::max(1, threads));
-  long double sum = 0.0L;
-  for (double v : samples) sum += v;
-  out.mean = static_cast<double>(sum / static_cast<long double>(samples.size()));
+  out.mean = AccurateMean(samples);
 
   // Every m costs a full pass: on a long record `all` would run for hours, not a result anyone waits for.
   constexpr long long kMaxSamplesForAllTaus = 1'000'000;
