@@ -5,7 +5,10 @@
 // Outlier rule. The baseline is the median of each block of 256 samples (slow
 // bias variation is flat over a block; a block median has a std of 0.08 sigma
 // for Gaussian noise), the residual r = y - baseline, the robust sigma
-// 1.4826 MAD(r) (at least LSB / sqrt(12) for quantized data, whose MAD can be 0).
+// 1.4826 MAD(r) (at least LSB / sqrt(12) for quantized data, whose MAD can be 0)
+// over the residuals of whole blocks spread evenly over the record, ~1e6 of
+// them. A block's median is found only where |mean - median| <= mean |y - mean|
+// leaves room for an outlier or for the record's largest residual.
 // A sample is an outlier when |r| > z sigma with z chosen so that a Gaussian
 // record of n samples holds 0.01 of them in expectation:
 // z = Phi^-1(1 - 0.005 / n) (5.7 at n = 1e6, 6.4 at 1e8).
