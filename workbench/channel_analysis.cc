@@ -122,21 +122,6 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
     return InputError("--taus all on " + std::to_string(out.samples) + " samples needs one pass per tau (" +
                       std::to_string(out.samples / 4) + " passes); use --taus K (K per decade) or octave, or at most " +
                       std::to_string(kMaxSamplesForAllTaus) + " samples");
-  std::vector<AllanSummary> summaries;
-  AllanOptions allan = options.allan;
-  allan.threads = std::max(1, threads);
-  // OADEV of rate samples needs no phase buffer: the phase is kept every 64
-  // samples and rebuilt window by window (analyzers/blocked_phase.h), equal to
-  // the buffered curve within 1e-12, n * 8 bytes less per channel.
-  allan.bounded_memory =
-      !allan.phase_input && std::all_of(options.statistics.begin(), options.statistics.end(),
-                                        [](AllanStatistic s) { return s == AllanStatistic::kOverlapping; });
-  auto curves = ComputeAllanCurves(samples, sample_rate_hz, options.statistics, allan, &summaries, &workspace);
-  if (!curves) return std::unexpected(curves.error());
-  out.allan = std::move(*curves);
-  for (const AllanSummary& s : summaries)
-    if (!s.clip_message.empty()) out.notes.push_back(s.clip_message);
-
   WelchOptions welch = options.welch;
   welch.threads = std::max(1, threads);
   // A stage the record is too short for is skipped with a note; the rest is
@@ -150,6 +135,26 @@ Expected<ChannelAnalysis> AnalyzeChannel(SampleBuffer& buffer, double sample_rat
   } else {
     out.notes.push_back("PSD skipped: " + psd.error().message);
   }
+
+  std::vector<AllanSummary> summaries;
+  AllanOptions allan = options.allan;
+  allan.threads = std::max(1, threads);
+  // Samples the caller gives up hold the phase in place (the PSD has read
+  // them by then); otherwise OADEV of rate samples needs no phase buffer: the
+  // phase is kept every 64 samples and rebuilt window by window
+  // (analyzers/blocked_phase.h), equal to the buffered curve within 1e-12,
+  // n * 8 bytes less per channel.
+  const bool in_place = options.samples_expendable && !allan.phase_input;
+  allan.bounded_memory = !in_place && !allan.phase_input &&
+                         std::all_of(options.statistics.begin(), options.statistics.end(),
+                                     [](AllanStatistic s) { return s == AllanStatistic::kOverlapping; });
+  if (in_place) buffer.Resize(samples.size() + 1), buffer.Resize(samples.size());  // room for x_n
+  auto curves = ComputeAllanCurves(buffer.span(), sample_rate_hz, options.statistics, allan, &summaries,
+                                   in_place ? &buffer : &workspace);
+  if (!curves) return std::unexpected(curves.error());
+  out.allan = std::move(*curves);
+  for (const AllanSummary& s : summaries)
+    if (!s.clip_message.empty()) out.notes.push_back(s.clip_message);
 
   if (psd)
     if (auto ok = AddSpectralLines(out, options); !ok) return std::unexpected(ok.error());
@@ -169,10 +174,13 @@ Expected<std::vector<ChannelAnalysis>> AnalyzeRecording(const RecordingInfo& rec
   }
   ChannelProgress progress("analyze", static_cast<int>(ListChannels(recording).size()), recording.signals[0].samples,
                            note);
+  // Each channel is read for this analysis alone.
+  AnalysisOptions once = options;
+  once.samples_expendable = true;
   return ForEachChannel<ChannelAnalysis>(
       recording, plan, [&](const ChannelRef& ref, WorkerBuffers& buffers) -> Expected<ChannelAnalysis> {
         Note(note, "analyze " + ref.name());
-        auto a = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, options, buffers.scratch, buffers.threads);
+        auto a = AnalyzeChannel(buffers.samples, ref.signal->sample_rate_hz, once, buffers.scratch, buffers.threads);
         if (!a) return std::unexpected(a.error().WithContext(recording.path + ": " + ref.name()));
         a->name = ref.name();
         a->units = ref.signal->units;

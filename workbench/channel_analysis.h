@@ -32,6 +32,11 @@ struct AnalysisOptions {
   /// Stretches [t0, t1) in seconds from the first sample left out (--skip-start,
   /// --exclude); the kept stretches are joined end to end (docs/commands.md).
   std::vector<std::pair<double, double>> cuts;
+  /// The caller has no use for the samples after the analysis: the Allan
+  /// curves then take their phase in the samples' own memory (after the
+  /// screening and the PSD have read them), with no phase rebuilt window by
+  /// window and no second buffer. The samples are gone afterwards.
+  bool samples_expendable = false;
 };
 
 /// Resolution, outliers (replaced in place in robust mode: kOn, or kAuto when
