@@ -462,10 +462,17 @@ double AccurateMean(std::span<const double> samples) {
   long double total = 0.0L;
   for (long long b = 0; b < n; b += kBlock) {
     const long long e = std::min(n, b + kBlock);
-    double s = 0.0;
-#pragma omp simd reduction(+ : s)
-    for (long long i = b; i < e; ++i) s += y[i];
-    total += s;
+    // Four interleaved partial sums: one would wait on each addition's latency.
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    long long i = b;
+    for (; i + 4 <= e; i += 4) {
+      s0 += y[i];
+      s1 += y[i + 1];
+      s2 += y[i + 2];
+      s3 += y[i + 3];
+    }
+    for (; i < e; ++i) s0 += y[i];
+    total += (s0 + s1) + (s2 + s3);
   }
   return static_cast<double>(total / n);
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "analyzers/allan_kernels.h"
 #include "fitters/parameter_layout.h"
 #include "fitters/solver_interrupt.h"
 #include "lib/flicker_fit.h"
@@ -295,20 +296,31 @@ Expected<FlickerBasis> MakeFlickerBasis(const ModelSpec& spec, double tau0, long
   return basis;
 }
 
+// sum of (p[i] - c) over i < m in four interleaved partial sums: one running
+// sum would wait on every addition's latency (these passes run over every
+// sample, once per likelihood member).
+double SumMinus(const double* p, long long m, double c) {
+  double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+  long long i = 0;
+  for (; i + 4 <= m; i += 4) {
+    a0 += p[i] - c;
+    a1 += p[i + 1] - c;
+    a2 += p[i + 2] - c;
+    a3 += p[i + 3] - c;
+  }
+  for (; i < m; ++i) a0 += p[i] - c;
+  return (a0 + a1) + (a2 + a3);
+}
+
 // Means of consecutive blocks of m mean-removed samples (a trailing partial block
 // is dropped). m = 1: the mean-removed samples.
 std::vector<double> MeanRemovedBlockMeans(std::span<const double> y, long long m) {
-  long double total = 0.0L;
-  for (double v : y) total += v;
-  const double mean = static_cast<double>(total / static_cast<long double>(y.size()));
+  const double mean = AccurateMean(y);
   const std::size_t blocks = y.size() / static_cast<std::size_t>(m);
   std::vector<double> out(blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
     if (b % 4096 == 0) ThrowIfInterrupted();
-    double acc = 0.0;
-    const double* p = y.data() + b * static_cast<std::size_t>(m);
-    for (long long i = 0; i < m; ++i) acc += p[i] - mean;
-    out[b] = acc / static_cast<double>(m);
+    out[b] = SumMinus(y.data() + b * static_cast<std::size_t>(m), m, mean) / static_cast<double>(m);
   }
   return out;
 }
@@ -323,13 +335,20 @@ WithinBlocks WithinBlockSumOfSquares(std::span<const double> y, long long m) {
   WithinBlocks w;
   w.blocks = static_cast<long long>(y.size()) / m;
   for (long long b = 0; b < w.blocks; ++b) {
+    if (b % 4096 == 0) ThrowIfInterrupted();
     const double* p = y.data() + b * m;
-    double mean = 0.0;
-    for (long long i = 0; i < m; ++i) mean += p[i];
-    mean /= static_cast<double>(m);
-    double ss = 0.0;
-    for (long long i = 0; i < m; ++i) ss += (p[i] - mean) * (p[i] - mean);
-    w.sum_squares += ss;
+    const double mean = SumMinus(p, m, 0.0) / static_cast<double>(m);
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    long long i = 0;
+    for (; i + 4 <= m; i += 4) {
+      const double d0 = p[i] - mean, d1 = p[i + 1] - mean, d2 = p[i + 2] - mean, d3 = p[i + 3] - mean;
+      s0 += d0 * d0;
+      s1 += d1 * d1;
+      s2 += d2 * d2;
+      s3 += d3 * d3;
+    }
+    for (; i < m; ++i) s0 += (p[i] - mean) * (p[i] - mean);
+    w.sum_squares += (s0 + s1) + (s2 + s3);
   }
   return w;
 }
