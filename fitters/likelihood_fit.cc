@@ -353,6 +353,14 @@ WithinBlocks WithinBlockSumOfSquares(std::span<const double> y, long long m) {
   return w;
 }
 
+// The block means of y at m: the caller's when they are of this record and
+// block size, else taken now into `local`.
+const BlockMeans& BlockMeansFor(std::span<const double> y, long long m, const BlockMeans* given, BlockMeans& local) {
+  if (given != nullptr && given->block_size == m && given->samples == static_cast<long long>(y.size())) return *given;
+  local = BlockMeans::Of(y, m);
+  return local;
+}
+
 // E sum_i (g_i - g_mean)^2 over one block of m samples of a stationary GM of
 // variance s2 and lag-1 correlation phi: m s2 - m Var(g_mean), with
 // m^2 Var(g_mean) = s2 (m + 2 sum_{k=1}^{m-1} (m - k) phi^k).
@@ -461,15 +469,29 @@ long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, lo
   return m >= 4.0 ? static_cast<long long>(m) : 1;
 }
 
+BlockMeans BlockMeans::Of(std::span<const double> y, long long block_size) {
+  BlockMeans out;
+  out.block_size = std::max(1LL, block_size);
+  out.samples = static_cast<long long>(y.size());
+  out.means = MeanRemovedBlockMeans(y, out.block_size);
+  if (out.block_size > 1) {
+    const WithinBlocks within = WithinBlockSumOfSquares(y, out.block_size);
+    out.within_sum_squares = within.sum_squares;
+    out.within_blocks = within.blocks;
+  }
+  return out;
+}
+
 Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
-                                              long long block_size) {
+                                              long long block_size, const BlockMeans* block_means) {
   const ModelSpec spec = ModelSpec::Of(model);
   if (Status s = CheckFamily(spec, "likelihood"); !s) return std::unexpected(s.error());
   if (block_size < 1 || static_cast<std::size_t>(block_size) > y.size())
     return UsageError("likelihood: block size " + std::to_string(block_size) + " not in [1, samples]");
   const ParameterLayout layout = ParameterLayout::For(spec);
   const std::vector<double> p = layout.FromModel(model);
-  const std::vector<double> blocks = MeanRemovedBlockMeans(y, block_size);
+  BlockMeans local;
+  const std::vector<double>& blocks = BlockMeansFor(y, block_size, block_means, local).means;
   auto flicker = MakeFlickerBasis(spec, 1.0 / sample_rate_hz, block_size, blocks.size());
   if (!flicker) return std::unexpected(flicker.error());
   return Neg2LogLikelihood<double>(blocks, 1.0 / sample_rate_hz, block_size, layout, p.data(), &*flicker);
@@ -500,12 +522,14 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
   std::vector<double> q;
   for (int i : free) q.push_back(p_start[i]);
 
-  std::vector<double> blocks = MeanRemovedBlockMeans(y, std::max(1LL, m));
+  BlockMeans local;
+  const BlockMeans& data = BlockMeansFor(y, std::max(1LL, m), options.block_means, local);
+  std::vector<double> blocks = data.means;
   auto flicker = MakeFlickerBasis(spec, tau0, std::max(1LL, m), blocks.size());
   if (!flicker) return std::unexpected(flicker.error());
   // Over block means the white density is held: at the within-block estimate
   // under the start's correlated terms, then again under the refined ones.
-  const WithinBlocks within = m > 1 ? WithinBlockSumOfSquares(y, m) : WithinBlocks{};
+  const WithinBlocks within = m > 1 ? WithinBlocks{data.within_sum_squares, data.within_blocks} : WithinBlocks{};
   std::optional<WhiteEstimate> white;
   if (m > 1) {
     white = WhiteFromWithinBlocks(within, m, tau0, start, *flicker);
@@ -624,7 +648,7 @@ Expected<LikelihoodFit> RefineByLikelihood(std::span<const double> y, double sam
 namespace sn {
 
 Expected<RampTest> TestRateRamp(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
-                                long long block_size) {
+                                long long block_size, const BlockMeans* block_means) {
   const ModelSpec spec = ModelSpec::Of(model);
   if (Status s = CheckFamily(spec, "rate-ramp test"); !s) return std::unexpected(s.error());
   if (block_size < 1 || static_cast<std::size_t>(block_size) * 16 > y.size())
@@ -634,7 +658,8 @@ Expected<RampTest> TestRateRamp(std::span<const double> y, double sample_rate_hz
   const std::vector<double> p = layout.FromModel(model);
   for (double v : p)
     if (!std::isfinite(v)) return NumericalError("rate-ramp test: the model has a non-positive parameter");
-  const std::vector<double> blocks = MeanRemovedBlockMeans(y, block_size);
+  BlockMeans local;
+  const std::vector<double>& blocks = BlockMeansFor(y, block_size, block_means, local).means;
   auto flicker = MakeFlickerBasis(spec, tau0, block_size, blocks.size());
   if (!flicker) return std::unexpected(flicker.error());
   const InnovationSums<double> w =

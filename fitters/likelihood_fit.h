@@ -57,9 +57,26 @@ namespace sn {
 /// sensor's curve follows no closed form exactly.
 inline constexpr double kLikelihoodMaxDiscrepancy = 0.01;
 
+/// The likelihood's view of a record at one block length: the means of its
+/// blocks of block_size mean-removed samples (a trailing partial block
+/// dropped) and the squared deviations within those blocks. One pass over the
+/// samples; a model selection takes it once for all its members instead of
+/// once per fit.
+struct BlockMeans {
+  long long block_size = 1;
+  long long samples = 0;  ///< of the record it was taken from
+  std::vector<double> means;
+  long double within_sum_squares = 0.0L;
+  long long within_blocks = 0;
+  static BlockMeans Of(std::span<const double> y, long long block_size);
+};
+
 struct LikelihoodFitOptions {
   int max_iterations = 100;  ///< L-BFGS iterations
   long long block_size = 0;  ///< samples per block mean: 0 = LikelihoodBlockSize, 1 = every sample
+  /// The record's BlockMeans at the block size the fit uses, taken before;
+  /// null (or of another block size or record length): taken here.
+  const BlockMeans* block_means = nullptr;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -101,7 +118,7 @@ long long LikelihoodBlockSize(const NoiseModel& model, double sample_rate_hz, lo
 /// (SupportsLikelihood; block_size = 1: of the samples). Usage error for an
 /// unsupported model or a block size outside [1, samples].
 Expected<double> GaussMarkovNeg2LogLikelihood(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
-                                              long long block_size = 1);
+                                              long long block_size = 1, const BlockMeans* block_means = nullptr);
 
 /// The generalised-least-squares slope of the rate (a rate ramp R = slope) in the
 /// block means of y under the noise `model` (SupportsLikelihood), the constant
@@ -114,7 +131,7 @@ struct RampTest {
   long long block_size = 1;
 };
 Expected<RampTest> TestRateRamp(std::span<const double> y, double sample_rate_hz, const NoiseModel& model,
-                                long long block_size);
+                                long long block_size, const BlockMeans* block_means = nullptr);
 
 /// Refines `start` (e.g. the Allan fit) by maximising the exact likelihood of
 /// the rate samples y (any SupportsLikelihood model; white alone over block

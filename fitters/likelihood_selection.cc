@@ -166,8 +166,11 @@ Expected<LikelihoodSelection> SelectByLikelihood(std::span<const double> y, doub
   }
   out.block_size = m;
 
+  // One pass over the samples for every member and start.
+  const BlockMeans block_means = BlockMeans::Of(y, m);
   LikelihoodFitOptions lo;
   lo.block_size = m;
+  lo.block_means = &block_means;
   const LikelihoodCandidate* best = nullptr;
   std::vector<NoiseModel> fitted(starts.size());
   out.candidates.reserve(starts.size());
@@ -208,7 +211,7 @@ Expected<LikelihoodSelection> SelectByLikelihood(std::span<const double> y, doub
       if (s.spec.gauss_markov_count > static_cast<int>(grown.gauss_markov.size()))
         grown.gauss_markov.push_back({Parameter{0.0}, Parameter{0.1 * record_s}, true});
       grown = VisibleStart(grown, white, record_s, tau0);
-      auto at_start = GaussMarkovNeg2LogLikelihood(y, sample_rate_hz, grown, m);
+      auto at_start = GaussMarkovNeg2LogLikelihood(y, sample_rate_hz, grown, m, &block_means);
       if (fitted[i].white.has_value() && c.usable && at_start && *at_start >= c.neg2_log_likelihood) continue;
       refine_from(grown);
     }
@@ -236,7 +239,7 @@ Expected<LikelihoodSelection> SelectByLikelihood(std::span<const double> y, doub
   out.candidates[winner].note = "selected";
 
   // The rate ramp: tested under the winner's noise.
-  auto ramp = TestRateRamp(y, sample_rate_hz, fitted[winner], m);
+  auto ramp = TestRateRamp(y, sample_rate_hz, fitted[winner], m, &block_means);
   if (ramp) {
     out.ramp = *ramp;
     if (std::abs(ramp->z) > selection.ramp_z) out.spec.rate_ramp = true;
