@@ -243,7 +243,9 @@ NoiseModel GmLadderStart(NoiseModel model, double sample_rate_hz, std::size_t sa
   const NoiseModel reference = model;
   const double n2 = model.white ? model.white->value * model.white->value : 0.0;
   for (std::size_t i = 0; i < k; ++i) {
-    const double step = k > 1 ? static_cast<double>(i) / static_cast<double>(k - 1) : 0.0;
+    // One term: the middle of the span (log scale), not its fast end, where a
+    // start stays among the fast optima it is meant to leave.
+    const double step = k > 1 ? static_cast<double>(i) / static_cast<double>(k - 1) : 0.5;
     const double t = lo * std::pow(hi / lo, step);
     const long long m = std::max(1LL, std::llround(t / tau0));
     const double above = theory::ModelAllanVariance(reference, m, tau0) - n2 / (static_cast<double>(m) * tau0);
@@ -255,9 +257,10 @@ NoiseModel GmLadderStart(NoiseModel model, double sample_rate_hz, std::size_t sa
 }
 
 // True when every front-end GM of the fit has its T at the Allan fit's lower
-// bound and the spec has two or more GM terms.
+// bound: a term the fit collapsed (one GM of white + GM + random walk lands
+// there when its hump barely shows), not a front end the curve shows.
 bool FrontEndIsACollapsedTerm(const FitResult& result, double tau0) {
-  if (result.spec.gauss_markov_count < 2 || !result.allan_fit.converged) return false;
+  if (result.spec.gauss_markov_count < 1 || !result.allan_fit.converged) return false;
   const auto& bound = result.allan_fit.at_lower_bound;
   for (std::size_t i = 0; i < result.model.gauss_markov.size(); ++i) {
     if (!IsFrontEnd(result.model.gauss_markov[i], tau0)) continue;
@@ -282,8 +285,15 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
   // likelihood starts instead from the terms spread across the record
   // (GmLadderStart), and its result is kept only without a front-end term.
   std::optional<NoiseModel> ladder;
+  // The one GM of its spec at a front end's T: the hump it was meant for may
+  // be one the Allan fit missed (white + GM + random walk over 3 h, on ~1
+  // record in 100, docs/theory.md). The likelihood starts from the middle of
+  // the record's span and its result is kept only when the block means hold
+  // the slower term: a higher likelihood than the Allan model's on them.
+  const bool lone_front_end = !force && result.spec.gauss_markov_count == 1 && result.model.gauss_markov.size() == 1 &&
+                              IsFrontEnd(result.model.gauss_markov[0], 1.0 / sample_rate_hz);
   if (!force && HasFrontEnd(result.model, 1.0 / sample_rate_hz)) {
-    if (!FrontEndIsACollapsedTerm(result, 1.0 / sample_rate_hz)) {
+    if (!lone_front_end && !FrontEndIsACollapsedTerm(result, 1.0 / sample_rate_hz)) {
       result.message += "; not refined by the likelihood: the model has a front-end term (the Allan fit is kept)";
       return false;
     }
@@ -296,6 +306,23 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
   }
   auto ml = RefineByLikelihood(samples, sample_rate_hz, ladder ? *ladder : result.model);
   if (!ml) return std::unexpected(ml.error().WithContext("likelihood refinement"));
+  // One GM from its Allan fit can end in a fast local optimum (T a few tens
+  // of samples, sigma several times the truth, on ~1 record in 100 of white +
+  // GM + random walk over 3 h, docs/theory.md): it is refined again from the
+  // middle of the record's span on the same block means, and the higher
+  // likelihood without a front-end term is kept.
+  bool second_start = false;
+  if (!ladder && result.spec.gauss_markov_count == 1) {
+    LikelihoodFitOptions same;
+    same.block_size = ml->block_size;
+    auto again =
+        RefineByLikelihood(samples, sample_rate_hz, GmLadderStart(result.model, sample_rate_hz, samples.size()), same);
+    if (again && again->usable && !HasFrontEnd(again->model, 1.0 / sample_rate_hz) &&
+        (!ml->usable || again->neg2_log_likelihood < ml->neg2_log_likelihood)) {
+      ml = std::move(again);
+      second_start = true;
+    }
+  }
   if (!ml->usable) {
     result.message += "; likelihood refinement not used (" + ml->termination + ": " + ml->message + ")";
     return false;
@@ -305,6 +332,15 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
         "; not refined by the likelihood: from GM terms spread across the record it found a front-end term too (the "
         "Allan fit is kept)";
     return false;
+  }
+  if (ladder && lone_front_end) {
+    const auto allan = GaussMarkovNeg2LogLikelihood(samples, sample_rate_hz, result.model, ml->block_size);
+    if (!allan || !(ml->neg2_log_likelihood < *allan)) {
+      result.message +=
+          "; not refined by the likelihood: a slower GM in place of the front-end term does not raise the likelihood "
+          "of the block means (the Allan fit is kept)";
+      return false;
+    }
   }
   result.model.white = ml->model.white;
   if (result.spec.random_walk) result.model.random_walk = ml->model.random_walk;
@@ -323,8 +359,13 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     result.message += " of the means of blocks of " + std::to_string(ml->block_size) +
                       " samples, N from the spread within the blocks";
   if (ladder)
+    result.message += lone_front_end ? ", started from a GM in the middle of the record's span (the Allan fit had put "
+                                       "the only one at a front end's T, and the block means hold a slower one)"
+                                     : ", started from GM terms spread across the record (the Allan fit had collapsed "
+                                       "one onto its lower bound of T)";
+  if (second_start)
     result.message +=
-        ", started from GM terms spread across the record (the Allan fit had collapsed one onto its lower bound of T)";
+        ", from a second start in the middle of the record's span (a higher likelihood than from the Allan fit)";
   return true;
 }
 
