@@ -116,10 +116,11 @@ def test_fit_of_a_curve_equals_the_cli_fit_of_analysis_json(table1_recording, tm
     run_cli("fit", analysis, "--model", "white+gm", "--quiet", "-o", params)
     cli = yaml.safe_load(params.read_text())["channels"]["gyro/x"]
     rec = sn.read(table1_recording)
-    # Without a phase buffer, as `analyze` computes OADEV: the same curve to the
-    # last bit (a fit amplifies rounding-level differences of the curve in its
-    # poorly determined parameters, e.g. 1e-15 of the curve to 1e-7 of a GM's T here).
-    curve = sn.oadev(rec["gyro"][:, 0], 100, low_memory=True)
+    # With the whole phase, as `analyze` computes OADEV (its phase in the
+    # samples' own memory): the same curve to the last bit (a fit amplifies
+    # rounding-level differences of the curve in its poorly determined
+    # parameters, e.g. 1e-15 of the curve to 1e-7 of a GM's T here).
+    curve = sn.oadev(rec["gyro"][:, 0], 100, low_memory=False)
     psd = sn.welch(rec["gyro"][:, 0], 100)
     mean = float(np.mean(rec["gyro"][:, 0]))
     fit = sn.fit(curve, model="white+gm", name="gyro/x", units="rad/s", psd=psd, mean=mean)
