@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cstring>
+
+#include <unistd.h>
 
 #include "lib/hdf5_handle.h"
 
@@ -43,19 +46,14 @@ std::uint32_t Fletcher32(const unsigned char* data, std::size_t bytes) {
 std::optional<DirectChunkLayout> DirectChunkLayoutOf(hid_t dataset) {
   if constexpr (std::endian::native != std::endian::little) return std::nullopt;
   Handle dcpl = Plist(H5Dget_create_plist(dataset));
-  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CHUNKED) return std::nullopt;
-  DirectChunkLayout layout;
-  const int filters = H5Pget_nfilters(dcpl.get());
-  if (filters == 1) {
-    unsigned flags = 0, config = 0;
-    std::size_t values = 0;
-    char name[64];
-    if (H5Pget_filter2(dcpl.get(), 0, &flags, &values, nullptr, sizeof name, name, &config) != H5Z_FILTER_FLETCHER32)
-      return std::nullopt;
-    layout.checksummed = true;
-  } else if (filters != 0) {
+  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CHUNKED || H5Pget_nfilters(dcpl.get()) != 1)
     return std::nullopt;
-  }
+  unsigned flags = 0, config = 0;
+  std::size_t values = 0;
+  char name[64];
+  if (H5Pget_filter2(dcpl.get(), 0, &flags, &values, nullptr, sizeof name, name, &config) != H5Z_FILTER_FLETCHER32)
+    return std::nullopt;
+  DirectChunkLayout layout;
   Handle type = Datatype(H5Dget_type(dataset));
   if (!type.valid() || H5Tequal(type.get(), H5T_IEEE_F64LE) <= 0) return std::nullopt;
   Handle space = Dataspace(H5Dget_space(dataset));
@@ -70,8 +68,35 @@ std::optional<DirectChunkLayout> DirectChunkLayoutOf(hid_t dataset) {
   layout.rows = dims[0];
   layout.chunk_rows = chunk[0];
   layout.columns = dims[1];
+  // The file's own descriptor and the offset of address 0, for the default
+  // driver only (another driver's addresses need not be file offsets).
+  Handle file = File(H5Iget_file_id(dataset));
+  Handle fapl = Plist(H5Fget_access_plist(file.get()));
+  Handle fcpl = Plist(H5Fget_create_plist(file.get()));
+  if (!fapl.valid() || !fcpl.valid() || H5Pget_driver(fapl.get()) != H5FD_SEC2) return std::nullopt;
+  void* handle = nullptr;
+  if (H5Fget_vfd_handle(file.get(), fapl.get(), &handle) < 0 || handle == nullptr) return std::nullopt;
+  layout.fd = *static_cast<int*>(handle);
+  if (H5Pget_userblock(fcpl.get(), &layout.base) < 0) return std::nullopt;
   return layout;
 }
+
+namespace {
+
+// `bytes` from `offset` of the file, whole (pread may return less).
+bool ReadAll(int fd, unsigned char* out, std::size_t bytes, hsize_t offset) {
+  while (bytes > 0) {
+    const ssize_t got = ::pread(fd, out, bytes, static_cast<off_t>(offset));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    out += got;
+    bytes -= static_cast<std::size_t>(got);
+    offset += static_cast<hsize_t>(got);
+  }
+  return true;
+}
+
+}  // namespace
 
 std::vector<RowSpan> ReadColumnDirect(hid_t dataset, const DirectChunkLayout& layout, hsize_t column, hsize_t first_row,
                                       hsize_t rows, double* out, bool out_has_room_after) {
@@ -80,7 +105,7 @@ std::vector<RowSpan> ReadColumnDirect(hid_t dataset, const DirectChunkLayout& la
   const hsize_t width = all ? layout.columns : 1;  // values per row in out
   const hsize_t chunk_values = layout.chunk_rows * layout.columns;
   const hsize_t data_bytes = chunk_values * sizeof(double);
-  const hsize_t stored_bytes = data_bytes + (layout.checksummed ? 4 : 0);
+  const hsize_t stored_bytes = data_bytes + 4;  // the Fletcher-32 after the data
   std::vector<unsigned char> scratch;
   const hsize_t end = std::min(first_row + rows, layout.rows);
   for (hsize_t chunk = first_row - first_row % layout.chunk_rows; chunk < end; chunk += layout.chunk_rows) {
@@ -88,9 +113,13 @@ std::vector<RowSpan> ReadColumnDirect(hid_t dataset, const DirectChunkLayout& la
     const hsize_t from = std::max(chunk, first_row), to = std::min(chunk + layout.chunk_rows, end);
     double* target = out + (from - first_row) * width;
     const hsize_t offset[2] = {chunk, 0};
-    // The stored size first: a chunk is read only into room for what it holds.
+    // Where the chunk is and its stored size: read only when it is the size
+    // the layout implies and was written through its filter.
+    unsigned filter_mask = 0;
+    haddr_t address = HADDR_UNDEF;
     hsize_t size = 0;
-    if (H5Dget_chunk_storage_size(dataset, offset, &size) < 0 || size != stored_bytes) {
+    if (H5Dget_chunk_info_by_coord(dataset, offset, &filter_mask, &address, &size) < 0 || size != stored_bytes ||
+        filter_mask != 0 || address == HADDR_UNDEF || address > ~hsize_t{0} - layout.base - size) {
       left.push_back({from, to - from});
       continue;
     }
@@ -98,25 +127,22 @@ std::vector<RowSpan> ReadColumnDirect(hid_t dataset, const DirectChunkLayout& la
     // them), with room for its checksum after it (the next chunk's place, or
     // the caller's spare bytes).
     const bool in_place = (all || layout.columns == 1) && from == chunk && to == chunk + layout.chunk_rows &&
-                          (to < end || out_has_room_after || !layout.checksummed);
+                          (to < end || out_has_room_after);
     unsigned char* buffer = reinterpret_cast<unsigned char*>(target);
     if (!in_place) {
       scratch.resize(static_cast<std::size_t>(stored_bytes));
       buffer = scratch.data();
     }
-    std::uint32_t filter_mask = 0;
-    if (H5Dread_chunk(dataset, H5P_DEFAULT, offset, &filter_mask, buffer) < 0 || filter_mask != 0) {
+    if (!ReadAll(layout.fd, buffer, static_cast<std::size_t>(stored_bytes), layout.base + address)) {
       left.push_back({from, to - from});
       continue;
     }
-    if (layout.checksummed) {
-      // The HDF5 specification: the checksum follows the data, little-endian.
-      std::uint32_t stored = 0;
-      std::memcpy(&stored, buffer + data_bytes, sizeof stored);
-      if (Fletcher32(buffer, static_cast<std::size_t>(data_bytes)) != stored) {
-        left.push_back({from, to - from});  // the library's filter decides
-        continue;
-      }
+    // The HDF5 specification: the checksum follows the data, little-endian.
+    std::uint32_t stored = 0;
+    std::memcpy(&stored, buffer + data_bytes, sizeof stored);
+    if (Fletcher32(buffer, static_cast<std::size_t>(data_bytes)) != stored) {
+      left.push_back({from, to - from});  // the library's filter decides
+      continue;
     }
     if (in_place) continue;
     const unsigned char* first_value = buffer + (from - chunk) * layout.columns * sizeof(double);

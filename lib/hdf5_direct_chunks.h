@@ -1,6 +1,6 @@
 // Reading the samples of a chunked HDF5 dataset a chunk at a time, straight
-// from the file into the caller's memory (H5Dread_chunk), with its Fletcher-32
-// checksum verified here instead of by the library's filter pipeline.
+// from the file into the caller's memory, with its Fletcher-32 checksum
+// verified here instead of by the library's filter pipeline.
 //
 // Why: through H5Dread every chunk is read into the library's chunk cache,
 // checked by a scalar Fletcher-32 (about 2 GB/s) and copied again into the
@@ -9,11 +9,15 @@
 //
 // What it reads: float64 little-endian data (H5T_IEEE_F64LE) of rank 1, or of
 // rank 2 (rows, columns) chunked by whole rows (columns per chunk = all),
-// with no filter or with Fletcher-32 alone. Anything else (other types,
-// compression, shuffle, a chunk stored unfiltered) is left to H5Dread, and so
-// is any chunk whose checksum does not match here: the library's own filter
-// then gives its verdict, so a file is never accepted on this code's word
-// alone and never refused without the library's.
+// under Fletcher-32 alone, in a file opened with the default (sec2) driver.
+// The library gives each chunk's place and size (H5Dget_chunk_info_by_coord);
+// the bytes are read here with pread into a buffer of exactly the size the
+// layout implies, so a chunk index that disagrees with the file (damage, or a
+// file changed while open) can never write past it. A chunk whose size,
+// filter mask or checksum does not match is left to H5Dread, whose filter
+// then gives its verdict: a file is never accepted on this code's word alone
+// and never refused without the library's. Unchecksummed data always go
+// through H5Dread (without a checksum a misplaced read could not be told).
 #pragma once
 
 #include <hdf5.h>
@@ -33,10 +37,11 @@ std::uint32_t Fletcher32(const unsigned char* data, std::size_t bytes);
 
 /// The layout of a dataset this reader takes, from its creation properties.
 struct DirectChunkLayout {
-  hsize_t rows = 0;          ///< rows of the dataset
-  hsize_t chunk_rows = 0;    ///< rows per chunk
-  hsize_t columns = 1;       ///< values per row (1 for rank 1)
-  bool checksummed = false;  ///< Fletcher-32 is the dataset's one filter
+  hsize_t rows = 0;        ///< rows of the dataset
+  hsize_t chunk_rows = 0;  ///< rows per chunk
+  hsize_t columns = 1;     ///< values per row (1 for rank 1)
+  int fd = -1;             ///< the library's own descriptor of the file (sec2 driver)
+  hsize_t base = 0;        ///< file offset of HDF5 address 0 (the user block's size)
 };
 
 /// The layout when the dataset is one this reader takes (see the file comment);
@@ -57,7 +62,7 @@ inline constexpr hsize_t kAllColumns = ~hsize_t{0};
 /// `out` holds as stored (one column, or all) is read in place: its checksum
 /// lands on the first bytes of the next chunk's place before those are
 /// written, and after the last value when `out_has_room_after` (4 bytes);
-/// other chunks pass through a chunk-sized buffer. Returns the rows it left to
+/// other chunks pass through a buffer of the chunk's size. Returns the rows it left to
 /// the caller (a checksum that does not match here, a chunk stored without
 /// its filter or of another size, a failed read): those are not written and
 /// must be read with H5Dread.

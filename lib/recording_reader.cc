@@ -693,7 +693,7 @@ Expected<SampleScan> ReadChannel(const RecordingInfo& recording, const SignalInf
     }
     return {};
   };
-  // Chunks of float64 with at most a Fletcher-32 checksum are read straight
+  // Chunks of float64 under a Fletcher-32 checksum are read straight
   // into place (lib/hdf5_direct_chunks.h); what that leaves, and every other
   // layout, goes through H5Dread.
   const auto direct = hdf5::DirectChunkLayoutOf(ds.get());

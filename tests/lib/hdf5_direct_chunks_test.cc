@@ -27,10 +27,13 @@ struct Written {
 
 // A chunked dataset /gyro written by the HDF5 library with its own filters.
 Written Write(const fs::path& folder, const std::string& name, hsize_t rows, hsize_t columns, hsize_t chunk_rows,
-              bool fletcher, bool deflate, const std::vector<double>& values) {
+              bool fletcher, bool deflate, const std::vector<double>& values, hsize_t userblock = 0) {
   Written w{(folder / name).string(), values};
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t file = H5Fcreate(w.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+  if (userblock > 0) H5Pset_userblock(fcpl, userblock);
+  const hid_t file = H5Fcreate(w.path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  H5Pclose(fcpl);
   const int rank = columns == 1 ? 1 : 2;
   const hsize_t dims[2] = {rows, columns}, chunk[2] = {chunk_rows, columns};
   const hid_t space = H5Screate_simple(rank, dims, nullptr);
@@ -136,30 +139,34 @@ void ExpectReadsAsWritten(const Written& w, hsize_t columns) {
 
 TEST_F(DirectChunks, EveryLayoutItTakesReadsAsTheLibraryWroteIt) {
   // Rank 1 and rows x 3, whole and partial last chunks, with and without the
-  // checksum; a layout it leaves to H5Dread (deflate) reads the same.
+  // checksum; the layouts it leaves to H5Dread (no checksum, deflate) read
+  // the same.
+  // A user block (HDF5 addresses then start after it) reads the same.
   for (const hsize_t columns : {hsize_t{1}, hsize_t{3}})
     for (const hsize_t rows : {hsize_t{65536}, hsize_t{65536 + 17}, hsize_t{5}})
       for (const bool fletcher : {true, false})
-        for (const bool deflate : {false, true}) {
-          const Written w = Write(Folder(), "r.h5", rows, columns, std::min<hsize_t>(rows, 4096), fletcher, deflate,
-                                  Gaussian(rows * columns, static_cast<std::uint32_t>(rows + columns)));
-          SCOPED_TRACE("columns " + std::to_string(columns) + " rows " + std::to_string(rows) +
-                       (fletcher ? " fletcher" : "") + (deflate ? " deflate" : ""));
-          ExpectReadsAsWritten(w, columns);
-          const hid_t file = H5Fopen(w.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-          const hid_t ds = H5Dopen2(file, "/gyro", H5P_DEFAULT);
-          const auto layout = hdf5::DirectChunkLayoutOf(ds);
-          EXPECT_EQ(layout.has_value(), !deflate);
-          if (layout) {
-            // Nothing is left to H5Dread on an undamaged file.
-            std::vector<double> out(rows + 1);
-            EXPECT_TRUE(hdf5::ReadColumnDirect(ds, *layout, columns - 1, 0, rows, out.data(), true).empty());
-            for (hsize_t r = 0; r < rows; ++r)
-              ASSERT_EQ(std::memcmp(&out[r], &w.values[r * columns + columns - 1], sizeof(double)), 0) << "row " << r;
+        for (const bool deflate : {false, true})
+          for (const hsize_t userblock : {hsize_t{0}, hsize_t{1024}}) {
+            const Written w = Write(Folder(), "r.h5", rows, columns, std::min<hsize_t>(rows, 4096), fletcher, deflate,
+                                    Gaussian(rows * columns, static_cast<std::uint32_t>(rows + columns)), userblock);
+            SCOPED_TRACE("columns " + std::to_string(columns) + " rows " + std::to_string(rows) +
+                         (fletcher ? " fletcher" : "") + (deflate ? " deflate" : "") + " user block " +
+                         std::to_string(userblock));
+            ExpectReadsAsWritten(w, columns);
+            const hid_t file = H5Fopen(w.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+            const hid_t ds = H5Dopen2(file, "/gyro", H5P_DEFAULT);
+            const auto layout = hdf5::DirectChunkLayoutOf(ds);
+            EXPECT_EQ(layout.has_value(), fletcher && !deflate);
+            if (layout) {
+              // Nothing is left to H5Dread on an undamaged file.
+              std::vector<double> out(rows + 1);
+              EXPECT_TRUE(hdf5::ReadColumnDirect(ds, *layout, columns - 1, 0, rows, out.data(), true).empty());
+              for (hsize_t r = 0; r < rows; ++r)
+                ASSERT_EQ(std::memcmp(&out[r], &w.values[r * columns + columns - 1], sizeof(double)), 0) << "row " << r;
+            }
+            H5Dclose(ds);
+            H5Fclose(file);
           }
-          H5Dclose(ds);
-          H5Fclose(file);
-        }
 }
 
 TEST_F(DirectChunks, StretchesThatCutChunksReadAllColumnsAsStored) {
