@@ -69,15 +69,11 @@ std::vector<BlockBound> BlockBounds(std::span<const double> y, int threads) {
   return bounds;
 }
 
-// The blocks whose median the rule's application needs (BlockBound): those
-// that may hold an outlier or the record's largest residual, and those
-// with a non-finite sample (no bound). The margin covers the rounding of
-// the bounds (1e-9 relative, far above it).
-std::vector<std::size_t> BlocksToResolve(const std::vector<BlockBound>& bounds, double limit) {
-  double largest_lower = 0.0;
-  for (const BlockBound& b : bounds)
-    if (b.finite) largest_lower = std::max(largest_lower, b.Lower());
-  const double reach = std::min(limit, largest_lower);
+// The blocks whose bound reaches `reach` (at most the rule's limit), and
+// those with a non-finite sample (no bound): the only ones that may hold a
+// residual of at least `reach`. The margin covers the rounding of the bounds
+// (1e-9 relative, far above it).
+std::vector<std::size_t> BlocksReaching(const std::vector<BlockBound>& bounds, double reach, double limit) {
   std::vector<std::size_t> out;
   for (std::size_t b = 0; b < bounds.size(); ++b) {
     const BlockBound& bound = bounds[b];
@@ -85,6 +81,15 @@ std::vector<std::size_t> BlocksToResolve(const std::vector<BlockBound>& bounds, 
     if (!bound.finite || bound.Upper() + margin >= reach) out.push_back(b);
   }
   return out;
+}
+
+// The blocks whose median the rule's application needs: those that may hold
+// an outlier or the record's largest residual (at least the largest Lower()).
+std::vector<std::size_t> BlocksToResolve(const std::vector<BlockBound>& bounds, double limit) {
+  double largest_lower = 0.0;
+  for (const BlockBound& b : bounds)
+    if (b.finite) largest_lower = std::max(largest_lower, b.Lower());
+  return BlocksReaching(bounds, std::min(limit, largest_lower), limit);
 }
 
 // Medians of the listed blocks (medians[i] of blocks[i]); the blocks are
@@ -186,13 +191,10 @@ OutlierScan OutlierRule(std::span<const double> y, double lsb, long long record_
   return RuleOf(y, lsb, record_samples, threads);
 }
 
-namespace {
-
-// The rule applied to y: only the blocks BlocksToResolve lists are looked
-// at sample by sample (the others hold no outlier and not the largest
-// residual), in order, so counts, positions and shocks are those of a pass
-// over every sample.
-OutlierScan ApplyRule(std::span<const double> y, const OutlierScan& rule, long long first_index, int threads) {
+// Only the blocks BlocksToResolve lists are looked at sample by sample (the
+// others hold no outlier and not the largest residual), in order, so counts,
+// positions and shocks are those of a pass over every sample.
+OutlierScan ApplyOutlierRule(std::span<const double> y, const OutlierScan& rule, long long first_index, int threads) {
   OutlierScan out;
   out.robust_sigma = rule.robust_sigma;
   out.threshold_sigma = rule.threshold_sigma;
@@ -233,12 +235,6 @@ OutlierScan ApplyRule(std::span<const double> y, const OutlierScan& rule, long l
   return out;
 }
 
-}  // namespace
-
-OutlierScan ApplyOutlierRule(std::span<const double> y, const OutlierScan& rule, long long first_index, int threads) {
-  return ApplyRule(y, rule, first_index, threads);
-}
-
 void MergeOutlierScan(OutlierScan& total, const OutlierScan& part) {
   total.count += part.count;
   total.largest_sigma = std::max(total.largest_sigma, part.largest_sigma);
@@ -250,7 +246,7 @@ void MergeOutlierScan(OutlierScan& total, const OutlierScan& part) {
 
 OutlierScan ScanOutliers(std::span<const double> y, double lsb, int threads) {
   if (y.size() < 2 * kBlock) return OutlierScan{};
-  return ApplyRule(y, RuleOf(y, lsb, static_cast<long long>(y.size()), threads), 0, threads);
+  return ApplyOutlierRule(y, RuleOf(y, lsb, static_cast<long long>(y.size()), threads), 0, threads);
 }
 
 long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint64_t seed, int threads) {
@@ -259,14 +255,7 @@ long long CleanOutliers(std::span<double> y, const OutlierScan& scan, std::uint6
   // Only a block that may hold an outlier needs its median (BlockBound);
   // the draws come in sample order, so the replacements are those of a pass
   // over every sample.
-  std::vector<std::size_t> blocks;
-  {
-    const auto bounds = BlockBounds(y, threads);
-    for (std::size_t b = 0; b < bounds.size(); ++b) {
-      const double margin = 1e-9 * (std::abs(bounds[b].mean) + bounds[b].farthest + limit);
-      if (!bounds[b].finite || bounds[b].Upper() + margin >= limit) blocks.push_back(b);
-    }
-  }
+  const std::vector<std::size_t> blocks = BlocksReaching(BlockBounds(y, threads), limit, limit);
   const std::vector<double> medians = MediansOf(y, blocks, threads);
   NormalStream normal(seed, 0x6f75746c69657273ULL);  // "outliers"
   long long replaced = 0;
