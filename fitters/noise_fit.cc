@@ -304,7 +304,15 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
                       " (the Allan fit is kept)";
     return false;
   }
-  auto ml = RefineByLikelihood(samples, sample_rate_hz, ladder ? *ladder : result.model);
+  const NoiseModel& first_start = ladder ? *ladder : result.model;
+  // One pass over the samples for every likelihood below (both starts and the
+  // Allan model's), at the block size the first start asks for.
+  const BlockMeans data =
+      BlockMeans::Of(samples, LikelihoodBlockSize(first_start, sample_rate_hz, static_cast<long long>(samples.size())));
+  LikelihoodFitOptions shared;
+  shared.block_size = data.block_size;
+  shared.block_means = &data;
+  auto ml = RefineByLikelihood(samples, sample_rate_hz, first_start, shared);
   if (!ml) return std::unexpected(ml.error().WithContext("likelihood refinement"));
   // One GM from its Allan fit can end in a fast local optimum (T a few tens
   // of samples, sigma several times the truth, on ~1 record in 100 of white +
@@ -313,10 +321,8 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
   // likelihood without a front-end term is kept.
   bool second_start = false;
   if (!ladder && result.spec.gauss_markov_count == 1) {
-    LikelihoodFitOptions same;
-    same.block_size = ml->block_size;
-    auto again =
-        RefineByLikelihood(samples, sample_rate_hz, GmLadderStart(result.model, sample_rate_hz, samples.size()), same);
+    auto again = RefineByLikelihood(samples, sample_rate_hz,
+                                    GmLadderStart(result.model, sample_rate_hz, samples.size()), shared);
     if (again && again->usable && !HasFrontEnd(again->model, 1.0 / sample_rate_hz) &&
         (!ml->usable || again->neg2_log_likelihood < ml->neg2_log_likelihood)) {
       ml = std::move(again);
@@ -334,7 +340,7 @@ Expected<bool> ApplyLikelihoodRefinement(std::span<const double> samples, double
     return false;
   }
   if (ladder && lone_front_end) {
-    const auto allan = GaussMarkovNeg2LogLikelihood(samples, sample_rate_hz, result.model, ml->block_size);
+    const auto allan = GaussMarkovNeg2LogLikelihood(samples, sample_rate_hz, result.model, ml->block_size, &data);
     if (!allan || !(ml->neg2_log_likelihood < *allan)) {
       result.message +=
           "; not refined by the likelihood: a slower GM in place of the front-end term does not raise the likelihood "
